@@ -1,0 +1,10 @@
+# lastmile_add_gtest(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>])
+# One GoogleTest executable; every TEST() becomes its own CTest test.
+function(lastmile_add_gtest)
+    cmake_parse_arguments(ARG "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+    add_executable(${ARG_NAME} ${ARG_SOURCES})
+    target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${ARG_NAME} PRIVATE LASTMILE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    lastmile_set_warnings(${ARG_NAME})
+    gtest_discover_tests(${ARG_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 600)
+endfunction()

@@ -1,0 +1,51 @@
+#include "lastmile/core/Footprint.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lastmile
+{
+    CircleFootprint::CircleFootprint(double length, double width)
+      : length_(length), width_(width), radius_(circleRadius(length, width))
+    {
+        if (length / width < THREE_CIRCLE_ASPECT)
+            offsets_ = {0.0};
+        else
+            offsets_ = {-length / 3.0, 0.0, length / 3.0};
+    }
+
+    double CircleFootprint::circleRadius(double length, double width)
+    {
+        if (!(length > 0.0) || !(width > 0.0) || !std::isfinite(length) || !std::isfinite(width))
+            throw std::invalid_argument("footprint length and width must be positive and finite");
+        if (length / width < THREE_CIRCLE_ASPECT)
+            return std::sqrt((length * length + width * width) / 4.0);
+        return std::sqrt((length * length + 9.0 * width * width) / 36.0);
+    }
+
+    Circle CircleFootprint::circleAt(const Pose2 &pose, int i) const
+    {
+        const double d = offsets_[static_cast<std::size_t>(i)];
+        return {Eigen::Vector2d(pose.x + d * std::cos(pose.theta), pose.y + d * std::sin(pose.theta)), radius_};
+    }
+
+    std::vector<Circle> CircleFootprint::circlesAt(const Pose2 &pose) const
+    {
+        std::vector<Circle> circles;
+        circles.reserve(offsets_.size());
+        for (int i = 0; i < circleCount(); ++i)
+            circles.push_back(circleAt(pose, i));
+        return circles;
+    }
+
+    double CircleFootprint::boundingRadius() const { return std::abs(offsets_.back()) + radius_; }
+
+    std::array<Eigen::Vector2d, 4> CircleFootprint::rectangleCorners(const Pose2 &pose) const
+    {
+        const Eigen::Vector2d c(pose.x, pose.y);
+        const Eigen::Vector2d u(std::cos(pose.theta), std::sin(pose.theta));
+        const Eigen::Vector2d n(-u.y(), u.x());
+        const double hl = 0.5 * length_, hw = 0.5 * width_;
+        return {c - hl * u - hw * n, c + hl * u - hw * n, c + hl * u + hw * n, c - hl * u + hw * n};
+    }
+} // namespace lastmile

@@ -1,0 +1,11 @@
+# Pictures: a small SVG writer shared by every command that draws.
+add_library(lastmile_viz STATIC SvgCanvas.cpp)
+target_include_directories(lastmile_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen)
+lastmile_set_warnings(lastmile_viz)
+
+# The lastmile command-line program. Each subcommand lives in its own *Command.cpp.
+add_executable(lastmile lastmile.cpp)
+target_link_libraries(lastmile PRIVATE lastmile::ompl_ext lastmile_viz Boost::program_options)
+lastmile_set_warnings(lastmile)
+install(TARGETS lastmile RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,18 @@
+# Installs the built lastmile into a scratch prefix, then configures, builds and runs an outside
+# project that only knows find_package(lastmile). Run by CTest with -P.
+file(REMOVE_RECURSE "${WORK_DIR}")
+set(prefix "${WORK_DIR}/prefix")
+
+function(run_step what)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+    endif()
+    message(STATUS "${what}: ok")
+endfunction()
+
+run_step("install" ${CMAKE_COMMAND} --install "${LASTMILE_BUILD_DIR}" --prefix "${prefix}")
+run_step("configure outside project" ${CMAKE_COMMAND} -S "${PACKAGE_TEST_SOURCE}/outside_project"
+         -B "${WORK_DIR}/build" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run_step("build outside project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j2)
+run_step("run outside project" "${WORK_DIR}/build/outside_app")
