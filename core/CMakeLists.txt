@@ -6,6 +6,10 @@ add_library(lastmile_core
     src/FileUtil.cpp
     src/MovingObstacle.cpp
     src/Trajectory.cpp
+    src/Geometry2D.cpp
+    src/PgmImage.cpp
+    src/ScenarioIO.cpp
+    src/DiskWorld.cpp
 )
 add_library(lastmile::core ALIAS lastmile_core)
 set_target_properties(lastmile_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lastmile_core)

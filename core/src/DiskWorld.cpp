@@ -1,0 +1,51 @@
+#include "lastmile/core/DiskWorld.h"
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <utility>
+
+namespace lastmile
+{
+    namespace
+    {
+        /** Uniform in [0, 1) from the generator's top 53 bits: identical on every standard library. */
+        double unit(std::mt19937_64 &rng)
+        {
+            return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+        }
+
+        double uniform(std::mt19937_64 &rng, double lo, double hi)
+        {
+            return lo + (hi - lo) * unit(rng);
+        }
+    } // namespace
+
+    Scenario makeDiskWorld(std::uint64_t seed, double startHeading)
+    {
+        Scenario sc;
+        sc.name = "disk_world_" + std::to_string(seed);
+        sc.description = "The paper's random world: 15 disks of radius in [0.5, 2] between start and goal";
+        sc.bounds = {DiskWorld::BOUNDS_MIN, DiskWorld::BOUNDS_MIN, DiskWorld::BOUNDS_MAX, DiskWorld::BOUNDS_MAX};
+        sc.vehicle.maxCurvatureRate = DiskWorld::MAX_CURVATURE_RATE;
+        sc.start.pose = {0.0, 0.0, normalizeAngle(startHeading)};
+        sc.goal.pose = {DiskWorld::GOAL_X, DiskWorld::GOAL_Y, DiskWorld::GOAL_HEADING};
+
+        const double carRadius = 0.5 * std::hypot(sc.vehicle.length, sc.vehicle.width);
+        const Eigen::Vector2d keepClear[] = {{sc.start.pose.x, sc.start.pose.y}, {sc.goal.pose.x, sc.goal.pose.y}};
+        std::mt19937_64 rng(seed);
+        while (static_cast<int>(sc.staticObstacles.size()) < DiskWorld::DISK_COUNT)
+        {
+            DiskObstacle d;
+            d.centre.x() = uniform(rng, DiskWorld::CENTRE_MIN, DiskWorld::CENTRE_MAX);
+            d.centre.y() = uniform(rng, DiskWorld::CENTRE_MIN, DiskWorld::CENTRE_MAX);
+            d.radius = uniform(rng, DiskWorld::MIN_RADIUS, DiskWorld::MAX_RADIUS);
+            bool clear = true;
+            for (const Eigen::Vector2d &c : keepClear)
+                clear = clear && (d.centre - c).norm() > carRadius + DiskWorld::CLEARANCE_MARGIN + d.radius;
+            if (clear)
+                sc.staticObstacles.emplace_back(std::in_place_type<DiskObstacle>, d);
+        }
+        return sc;
+    }
+} // namespace lastmile

@@ -1,0 +1,590 @@
+#include "lastmile/core/ScenarioIO.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <stdexcept>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/PgmImage.h"
+
+namespace lastmile
+{
+    namespace
+    {
+        using json = nlohmann::json;
+
+        std::string composeMessage(const std::string &file, const std::string &keyPath, const std::string &reason)
+        {
+            return file + ": " + (keyPath.empty() ? "" : keyPath + ": ") + reason;
+        }
+
+        std::string keyOf(const std::string &path, const std::string &key)
+        {
+            return path.empty() ? key : path + "." + key;
+        }
+
+        std::string indexOf(const std::string &path, std::size_t i)
+        {
+            return path + "[" + std::to_string(i) + "]";
+        }
+
+        std::string joinKeys(std::initializer_list<const char *> keys)
+        {
+            std::string s;
+            for (const char *k : keys)
+                s += (s.empty() ? "" : ", ") + std::string(k);
+            return s;
+        }
+
+        /**
+         * Finds the first key that appears twice in one JSON object (nlohmann keeps the last one
+         * silently, which would hide a mistake just as an unknown key would), with its key path.
+         */
+        class DuplicateKeyFinder
+        {
+        public:
+            bool operator()(int /*depth*/, json::parse_event_t event, json &parsed)
+            {
+                switch (event)
+                {
+                case json::parse_event_t::object_start:
+                    elementStarts();
+                    frames_.push_back({false, -1, "", {}});
+                    break;
+                case json::parse_event_t::array_start:
+                    elementStarts();
+                    frames_.push_back({true, -1, "", {}});
+                    break;
+                case json::parse_event_t::object_end:
+                case json::parse_event_t::array_end:
+                    if (!frames_.empty())
+                        frames_.pop_back();
+                    break;
+                case json::parse_event_t::key:
+                    if (!frames_.empty())
+                    {
+                        Frame &f = frames_.back();
+                        f.key = parsed.get<std::string>();
+                        if (!f.keys.insert(f.key).second && duplicate_.empty())
+                            duplicate_ = currentPath();
+                    }
+                    break;
+                case json::parse_event_t::value:
+                    elementStarts();
+                    break;
+                }
+                return true;
+            }
+
+            /** Key path of the first duplicate, empty when there is none. */
+            const std::string &duplicate() const { return duplicate_; }
+
+        private:
+            struct Frame
+            {
+                bool isArray;
+                long index;
+                std::string key;
+                std::set<std::string> keys;
+            };
+
+            void elementStarts()
+            {
+                if (!frames_.empty() && frames_.back().isArray)
+                    ++frames_.back().index;
+            }
+
+            std::string currentPath() const
+            {
+                std::string path;
+                for (const Frame &f : frames_)
+                    path = f.isArray ? indexOf(path, static_cast<std::size_t>(f.index)) : keyOf(path, f.key);
+                return path;
+            }
+
+            std::vector<Frame> frames_;
+            std::string duplicate_;
+        };
+
+        /** The validating reader: every accessor names the key path in the error it throws. */
+        class ScenarioParser
+        {
+        public:
+            ScenarioParser(std::string file, std::string baseDir) : file_(std::move(file)), baseDir_(std::move(baseDir))
+            {
+            }
+
+            Scenario parse(const std::string &text)
+            {
+                DuplicateKeyFinder finder;
+                json root;
+                try
+                {
+                    root = json::parse(text, std::ref(finder));
+                }
+                catch (const json::parse_error &e)
+                {
+                    fail("", std::string("not valid JSON: ") + e.what());
+                }
+                if (!finder.duplicate().empty())
+                    fail(finder.duplicate(), "duplicate key");
+                return parseRoot(root);
+            }
+
+        private:
+            [[noreturn]] void fail(const std::string &path, const std::string &reason) const
+            {
+                throw ScenarioError(file_, path, reason);
+            }
+
+            void expectObject(const json &j, const std::string &path) const
+            {
+                if (!j.is_object())
+                    fail(path, std::string("must be an object, not ") + j.type_name());
+            }
+
+            void expectArray(const json &j, const std::string &path) const
+            {
+                if (!j.is_array())
+                    fail(path, std::string("must be an array, not ") + j.type_name());
+            }
+
+            /** Unknown keys are errors: a typo must not silently fall back to a default. */
+            void checkKeys(const json &j, const std::string &path, std::initializer_list<const char *> allowed) const
+            {
+                for (auto it = j.begin(); it != j.end(); ++it)
+                    if (std::none_of(allowed.begin(), allowed.end(), [&](const char *k) { return it.key() == k; }))
+                        fail(keyOf(path, it.key()), "unknown key (allowed here: " + joinKeys(allowed) + ")");
+            }
+
+            const json &required(const json &j, const std::string &path, const char *key) const
+            {
+                const auto it = j.find(key);
+                if (it == j.end())
+                    fail(keyOf(path, key), "missing required key");
+                return *it;
+            }
+
+            double number(const json &j, const std::string &path) const
+            {
+                if (!j.is_number())
+                    fail(path, std::string("must be a number, not ") + j.type_name());
+                const double v = j.get<double>();
+                if (!std::isfinite(v))
+                    fail(path, "must be a finite number");
+                return v;
+            }
+
+            double number(const json &obj, const std::string &path, const char *key) const
+            {
+                return number(required(obj, path, key), keyOf(path, key));
+            }
+
+            double optionalNumber(const json &obj, const std::string &path, const char *key, double fallback) const
+            {
+                return obj.contains(key) ? number(obj.at(key), keyOf(path, key)) : fallback;
+            }
+
+            double positive(double v, const std::string &path) const
+            {
+                if (!(v > 0.0))
+                    fail(path, "must be positive (got " + formatRoundTrip(v) + ")");
+                return v;
+            }
+
+            double nonNegative(double v, const std::string &path) const
+            {
+                if (!(v >= 0.0))
+                    fail(path, "must not be negative (got " + formatRoundTrip(v) + ")");
+                return v;
+            }
+
+            std::string string(const json &j, const std::string &path) const
+            {
+                if (!j.is_string())
+                    fail(path, std::string("must be a string, not ") + j.type_name());
+                return j.get<std::string>();
+            }
+
+            Eigen::Vector2d point(const json &j, const std::string &path) const
+            {
+                expectArray(j, path);
+                if (j.size() != 2)
+                    fail(path, "must be an [x, y] pair (got " + std::to_string(j.size()) + " elements)");
+                return {number(j[0], indexOf(path, 0)), number(j[1], indexOf(path, 1))};
+            }
+
+            Scenario parseRoot(const json &root)
+            {
+                expectObject(root, "");
+                checkKeys(root, "",
+                          {"format", "name", "description", "bounds", "vehicle", "start", "goal", "static_obstacles",
+                           "moving_obstacles", "sensing", "time_limit"});
+                const std::string format = string(required(root, "", "format"), "format");
+                if (format != "lastmile.scenario/1")
+                    fail("format", "must be \"lastmile.scenario/1\" (got \"" + format + "\")");
+
+                Scenario sc;
+                sc.name = root.contains("name") ? string(root.at("name"), "name")
+                                                : std::filesystem::path(file_).stem().string();
+                if (root.contains("description"))
+                    sc.description = string(root.at("description"), "description");
+                sc.bounds = parseBounds(required(root, "", "bounds"));
+                sc.vehicle = parseVehicle(required(root, "", "vehicle"));
+                sc.start = parseStart(required(root, "", "start"), sc.vehicle);
+                sc.goal = parseGoal(required(root, "", "goal"));
+                checkFootprintInside(sc.start.pose, sc.vehicle, sc.bounds, "start");
+                checkFootprintInside(sc.goal.pose, sc.vehicle, sc.bounds, "goal");
+
+                if (root.contains("static_obstacles"))
+                {
+                    const json &list = root.at("static_obstacles");
+                    expectArray(list, "static_obstacles");
+                    for (std::size_t i = 0; i < list.size(); ++i)
+                        sc.staticObstacles.push_back(parseStaticObstacle(list[i], indexOf("static_obstacles", i)));
+                }
+                if (root.contains("moving_obstacles"))
+                {
+                    const json &list = root.at("moving_obstacles");
+                    expectArray(list, "moving_obstacles");
+                    std::set<std::string> ids;
+                    for (std::size_t i = 0; i < list.size(); ++i)
+                    {
+                        const std::string path = indexOf("moving_obstacles", i);
+                        sc.movingObstacles.push_back(parseMovingObstacle(list[i], path));
+                        if (!ids.insert(sc.movingObstacles.back().id).second)
+                            fail(keyOf(path, "id"), "duplicate id \"" + sc.movingObstacles.back().id + "\"");
+                    }
+                }
+                if (root.contains("sensing"))
+                    sc.sensing = parseSensing(root.at("sensing"));
+                if (root.contains("time_limit"))
+                    sc.timeLimit = positive(number(root.at("time_limit"), "time_limit"), "time_limit");
+                return sc;
+            }
+
+            Bounds parseBounds(const json &j) const
+            {
+                const std::string p = "bounds";
+                expectObject(j, p);
+                checkKeys(j, p, {"xmin", "ymin", "xmax", "ymax"});
+                Bounds b{number(j, p, "xmin"), number(j, p, "ymin"), number(j, p, "xmax"), number(j, p, "ymax")};
+                if (!(b.xmin < b.xmax))
+                    fail("bounds.xmax", "must be greater than bounds.xmin");
+                if (!(b.ymin < b.ymax))
+                    fail("bounds.ymax", "must be greater than bounds.ymin");
+                return b;
+            }
+
+            VehicleParams parseVehicle(const json &j) const
+            {
+                const std::string p = "vehicle";
+                expectObject(j, p);
+                checkKeys(j, p, {"length", "width", "max_curvature", "max_curvature_rate", "max_speed", "max_accel"});
+                VehicleParams v;
+                v.length = positive(number(j, p, "length"), keyOf(p, "length"));
+                v.width = positive(number(j, p, "width"), keyOf(p, "width"));
+                v.maxCurvature = positive(number(j, p, "max_curvature"), keyOf(p, "max_curvature"));
+                if (j.contains("max_curvature_rate"))
+                    v.maxCurvatureRate = positive(number(j.at("max_curvature_rate"), keyOf(p, "max_curvature_rate")),
+                                                  keyOf(p, "max_curvature_rate"));
+                v.maxSpeed = positive(number(j, p, "max_speed"), keyOf(p, "max_speed"));
+                v.maxAccel = positive(number(j, p, "max_accel"), keyOf(p, "max_accel"));
+                return v;
+            }
+
+            Pose2 pose(const json &j, const std::string &p) const
+            {
+                return {number(j, p, "x"), number(j, p, "y"), normalizeAngle(number(j, p, "theta"))};
+            }
+
+            StartState parseStart(const json &j, const VehicleParams &vehicle) const
+            {
+                const std::string p = "start";
+                expectObject(j, p);
+                checkKeys(j, p, {"x", "y", "theta", "kappa", "v"});
+                StartState s;
+                s.pose = pose(j, p);
+                s.kappa = optionalNumber(j, p, "kappa", 0.0);
+                if (std::abs(s.kappa) > vehicle.maxCurvature)
+                    fail("start.kappa", "|kappa| must not exceed vehicle.max_curvature");
+                s.v = nonNegative(optionalNumber(j, p, "v", 0.0), "start.v");
+                if (s.v > vehicle.maxSpeed)
+                    fail("start.v", "must not exceed vehicle.max_speed");
+                return s;
+            }
+
+            GoalRegion parseGoal(const json &j) const
+            {
+                const std::string p = "goal";
+                expectObject(j, p);
+                checkKeys(j, p, {"x", "y", "theta", "position_tolerance", "heading_tolerance"});
+                GoalRegion g;
+                g.pose = pose(j, p);
+                g.positionTolerance = positive(optionalNumber(j, p, "position_tolerance", g.positionTolerance),
+                                               "goal.position_tolerance");
+                g.headingTolerance =
+                    positive(optionalNumber(j, p, "heading_tolerance", g.headingTolerance), "goal.heading_tolerance");
+                if (g.headingTolerance > M_PI)
+                    fail("goal.heading_tolerance", "must not exceed pi");
+                return g;
+            }
+
+            void checkFootprintInside(const Pose2 &pose, const VehicleParams &v, const Bounds &b,
+                                      const std::string &path) const
+            {
+                if (!rectangleInsideBounds(orientedRectangle(pose, v.length, v.width), b))
+                    fail(path, "the vehicle footprint (" + formatRoundTrip(v.length) + " m x " +
+                                   formatRoundTrip(v.width) + " m rectangle centred on the pose) is not inside bounds");
+            }
+
+            StaticObstacle parseStaticObstacle(const json &j, const std::string &p) const
+            {
+                expectObject(j, p);
+                const std::string type = string(required(j, p, "type"), keyOf(p, "type"));
+                if (type == "disk")
+                {
+                    checkKeys(j, p, {"type", "x", "y", "radius"});
+                    DiskObstacle d;
+                    d.centre = {number(j, p, "x"), number(j, p, "y")};
+                    d.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                    return d;
+                }
+                if (type == "polygon")
+                {
+                    checkKeys(j, p, {"type", "vertices"});
+                    const std::string vp = keyOf(p, "vertices");
+                    const json &list = required(j, p, "vertices");
+                    expectArray(list, vp);
+                    PolygonObstacle poly;
+                    for (std::size_t i = 0; i < list.size(); ++i)
+                        poly.vertices.push_back(point(list[i], indexOf(vp, i)));
+                    if (poly.vertices.size() < 3)
+                        fail(vp,
+                             "a polygon needs at least 3 vertices (got " + std::to_string(poly.vertices.size()) + ")");
+                    if (!isSimplePolygon(poly.vertices))
+                        fail(vp, "the polygon is not simple (its edges cross or touch, a vertex repeats, or it has "
+                                 "no area)");
+                    return poly;
+                }
+                if (type == "points")
+                {
+                    checkKeys(j, p, {"type", "radius", "points"});
+                    PointsObstacle pts;
+                    pts.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                    const std::string pp = keyOf(p, "points");
+                    const json &list = required(j, p, "points");
+                    expectArray(list, pp);
+                    for (std::size_t i = 0; i < list.size(); ++i)
+                        pts.points.push_back(point(list[i], indexOf(pp, i)));
+                    return pts;
+                }
+                if (type == "occupancy_grid")
+                {
+                    checkKeys(j, p, {"type", "image", "resolution", "origin", "occupied_thresh", "negate"});
+                    return parseGrid(j, p);
+                }
+                fail(keyOf(p, "type"), "unknown obstacle type \"" + type +
+                                           "\" (allowed: disk, polygon, points, "
+                                           "occupancy_grid)");
+            }
+
+            OccupancyGridObstacle parseGrid(const json &j, const std::string &p) const
+            {
+                OccupancyGridObstacle g;
+                const std::string image = string(required(j, p, "image"), keyOf(p, "image"));
+                if (image.empty())
+                    fail(keyOf(p, "image"), "must name a PGM file");
+                g.imagePath = (std::filesystem::path(baseDir_) / image).string();
+                g.resolution = positive(number(j, p, "resolution"), keyOf(p, "resolution"));
+                g.origin = point(required(j, p, "origin"), keyOf(p, "origin"));
+                g.occupiedThresh = optionalNumber(j, p, "occupied_thresh", g.occupiedThresh);
+                if (!(g.occupiedThresh >= 0.0 && g.occupiedThresh < 1.0))
+                    fail(keyOf(p, "occupied_thresh"), "must be in [0, 1)");
+                if (j.contains("negate"))
+                {
+                    const json &n = j.at("negate");
+                    if (n.is_boolean())
+                        g.negate = n.get<bool>();
+                    else if (n.is_number_integer() && (n.get<long long>() == 0 || n.get<long long>() == 1))
+                        g.negate = n.get<long long>() == 1;
+                    else
+                        fail(keyOf(p, "negate"), "must be 0, 1, true or false");
+                }
+
+                PgmImage img;
+                try
+                {
+                    img = readPgm(g.imagePath);
+                }
+                catch (const std::exception &e)
+                {
+                    fail(keyOf(p, "image"), e.what());
+                }
+                g.cols = img.width;
+                g.rows = img.height;
+                g.occupied.assign(img.pixels.size(), 0);
+                const double maxval = img.maxval;
+                for (int row = 0; row < g.rows; ++row)
+                    for (int col = 0; col < g.cols; ++col)
+                    {
+                        // Row 0 is the bottom row of the map, which is the last row of the image.
+                        const double value = img.at(col, g.rows - 1 - row);
+                        const double occupancy = g.negate ? value / maxval : (maxval - value) / maxval;
+                        g.occupied[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.cols) +
+                                   static_cast<std::size_t>(col)] = occupancy > g.occupiedThresh ? 1 : 0;
+                    }
+                return g;
+            }
+
+            ObstacleShape parseShape(const json &j, const std::string &p) const
+            {
+                expectObject(j, p);
+                const std::string type = string(required(j, p, "type"), keyOf(p, "type"));
+                ObstacleShape s;
+                if (type == "disk")
+                {
+                    checkKeys(j, p, {"type", "radius"});
+                    s.type = ObstacleShape::Type::Disk;
+                    s.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                }
+                else if (type == "box")
+                {
+                    checkKeys(j, p, {"type", "length", "width"});
+                    s.type = ObstacleShape::Type::Box;
+                    s.length = positive(number(j, p, "length"), keyOf(p, "length"));
+                    s.width = positive(number(j, p, "width"), keyOf(p, "width"));
+                }
+                else
+                    fail(keyOf(p, "type"), "unknown shape type \"" + type + "\" (allowed: box, disk)");
+                return s;
+            }
+
+            MovingObstacle parseMovingObstacle(const json &j, const std::string &p) const
+            {
+                expectObject(j, p);
+                checkKeys(j, p, {"id", "shape", "trajectory"});
+                MovingObstacle m;
+                m.id = string(required(j, p, "id"), keyOf(p, "id"));
+                if (m.id.empty() || m.id.find_first_of(",\"\r\n") != std::string::npos)
+                    fail(keyOf(p, "id"), "must be non-empty without commas, quotes or line breaks (it is a CSV field)");
+                m.shape = parseShape(required(j, p, "shape"), keyOf(p, "shape"));
+
+                const std::string tp = keyOf(p, "trajectory");
+                const json &list = required(j, p, "trajectory");
+                expectArray(list, tp);
+                if (list.empty())
+                    fail(tp, "needs at least one waypoint");
+                std::vector<Waypoint> wps;
+                std::vector<bool> hasTheta;
+                for (std::size_t i = 0; i < list.size(); ++i)
+                {
+                    const std::string wp = indexOf(tp, i);
+                    expectObject(list[i], wp);
+                    checkKeys(list[i], wp, {"t", "x", "y", "theta"});
+                    Waypoint w;
+                    w.t = number(list[i], wp, "t");
+                    if (i > 0 && !(w.t > wps.back().t))
+                        fail(keyOf(wp, "t"), "waypoint times must be strictly increasing (" + formatRoundTrip(w.t) +
+                                                 " follows " + formatRoundTrip(wps.back().t) + ")");
+                    w.pose.x = number(list[i], wp, "x");
+                    w.pose.y = number(list[i], wp, "y");
+                    hasTheta.push_back(list[i].contains("theta"));
+                    if (hasTheta.back())
+                        w.pose.theta = normalizeAngle(number(list[i].at("theta"), keyOf(wp, "theta")));
+                    wps.push_back(w);
+                }
+                resolveHeadings(wps, hasTheta);
+                m.trajectory = ScriptedTrajectory(std::move(wps));
+                return m;
+            }
+
+            /**
+             * The format's heading rule for waypoints without "theta": toward the next waypoint at a
+             * different position; else from the last earlier waypoint at a different position; else 0.
+             */
+            static void resolveHeadings(std::vector<Waypoint> &wps, const std::vector<bool> &hasTheta)
+            {
+                auto differs = [](const Pose2 &a, const Pose2 &b) { return a.x != b.x || a.y != b.y; };
+                const std::size_t n = wps.size();
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    if (hasTheta[i])
+                        continue;
+                    const Pose2 &here = wps[i].pose;
+                    double heading = 0.0;
+                    bool found = false;
+                    for (std::size_t k = i + 1; k < n && !found; ++k)
+                        if (differs(wps[k].pose, here))
+                        {
+                            heading = std::atan2(wps[k].pose.y - here.y, wps[k].pose.x - here.x);
+                            found = true;
+                        }
+                    for (std::size_t k = i; k-- > 0 && !found;)
+                        if (differs(wps[k].pose, here))
+                        {
+                            heading = std::atan2(here.y - wps[k].pose.y, here.x - wps[k].pose.x);
+                            found = true;
+                        }
+                    wps[i].pose.theta = heading;
+                }
+            }
+
+            SensingConfig parseSensing(const json &j) const
+            {
+                const std::string p = "sensing";
+                expectObject(j, p);
+                checkKeys(j, p, {"rate_hz", "position_noise_std", "seed"});
+                SensingConfig s;
+                s.rateHz = positive(optionalNumber(j, p, "rate_hz", s.rateHz), "sensing.rate_hz");
+                s.positionNoiseStd = nonNegative(optionalNumber(j, p, "position_noise_std", s.positionNoiseStd),
+                                                 "sensing.position_noise_std");
+                if (j.contains("seed"))
+                {
+                    const json &seed = j.at("seed");
+                    if (!seed.is_number_unsigned())
+                        fail("sensing.seed",
+                             std::string("must be a non-negative integer, not ") +
+                                 (seed.is_number() ? "a negative or fractional number" : seed.type_name()));
+                    s.seed = seed.get<std::uint64_t>();
+                }
+                return s;
+            }
+
+            std::string file_;
+            std::string baseDir_;
+        };
+    } // namespace
+
+    ScenarioError::ScenarioError(std::string file, std::string keyPath, std::string reason)
+        : std::runtime_error(composeMessage(file, keyPath, reason)), file_(std::move(file)),
+          keyPath_(std::move(keyPath)), reason_(std::move(reason))
+    {
+    }
+
+    Scenario parseScenario(const std::string &jsonText, const std::string &sourceName, const std::string &baseDir)
+    {
+        return ScenarioParser(sourceName, baseDir).parse(jsonText);
+    }
+
+    Scenario loadScenario(const std::string &path)
+    {
+        std::string text;
+        try
+        {
+            text = readFile(path);
+        }
+        catch (const std::exception &)
+        {
+            throw ScenarioError(path, "", "cannot read the file (missing or not readable)");
+        }
+        return parseScenario(text, path, std::filesystem::path(path).parent_path().string());
+    }
+} // namespace lastmile
