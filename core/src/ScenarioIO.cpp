@@ -129,8 +129,9 @@ namespace lastmile
                 {
                     root = json::parse(text, std::ref(finder));
                 }
-                catch (const json::parse_error &e)
+                catch (const json::exception &e)
                 {
+                    // Includes numbers too large for a double (1e999): nlohmann rejects them here.
                     fail("", std::string("not valid JSON: ") + e.what());
                 }
                 if (!finder.duplicate().empty())
