@@ -1,0 +1,333 @@
+#include "lastmile/ompl_ext/collision/CollisionWorld.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/broadphase/default_broadphase_callbacks.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include "lastmile/ompl_ext/collision/GridRectangles.h"
+#include "lastmile/ompl_ext/collision/PolygonTriangulation.h"
+
+namespace lastmile
+{
+    namespace
+    {
+        /** Obstacle prisms span z in [-PRISM_HALF_HEIGHT, PRISM_HALF_HEIGHT]; any height works, the
+         *  query spheres sit at z = 0. */
+        constexpr double PRISM_HALF_HEIGHT = 1.0;
+
+        /** GJK stopping tolerance: FCL's default 1e-6 leaves distance errors near 1e-3 m on prisms;
+         *  1e-12 measured ~1e-9 m. */
+        constexpr double DISTANCE_TOLERANCE = 1e-12;
+
+        using Object = fcl::CollisionObjectd;
+
+        std::string obstacleLabel(std::size_t index, const char *type)
+        {
+            return "CollisionWorld: static obstacle " + std::to_string(index) + " (" + type + "): ";
+        }
+
+        bool isSize(double v)
+        {
+            return std::isfinite(v) && v >= 0.0;
+        }
+
+        std::unique_ptr<Object> sphereAt(const std::shared_ptr<fcl::CollisionGeometryd> &geometry,
+                                         const Eigen::Vector2d &centre)
+        {
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+            return std::make_unique<Object>(geometry, tf);
+        }
+
+        std::unique_ptr<Object> prismOf(const Triangle2 &t)
+        {
+            auto vertices = std::make_shared<std::vector<Eigen::Vector3d>>();
+            for (double z : {-PRISM_HALF_HEIGHT, PRISM_HALF_HEIGHT})
+                for (const auto &p : t)
+                    vertices->emplace_back(p.x(), p.y(), z);
+            // Faces counter-clockwise seen from outside; t itself is counter-clockwise seen from +z.
+            auto faces = std::make_shared<std::vector<int>>(
+                std::vector<int>{3, 0, 2, 1, 3, 3, 4, 5, 4, 0, 1, 4, 3, 4, 1, 2, 5, 4, 4, 2, 0, 3, 5});
+            return std::make_unique<Object>(std::make_shared<fcl::Convexd>(vertices, 5, faces));
+        }
+
+        std::unique_ptr<Object> boxOf(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi)
+        {
+            const Eigen::Vector2d size = hi - lo, centre = 0.5 * (lo + hi);
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+            return std::make_unique<Object>(std::make_shared<fcl::Boxd>(size.x(), size.y(), 2.0 * PRISM_HALF_HEIGHT),
+                                            tf);
+        }
+
+        void validateBounds(const Bounds &b)
+        {
+            if (!std::isfinite(b.xmin) || !std::isfinite(b.ymin) || !std::isfinite(b.xmax) || !std::isfinite(b.ymax))
+                throw std::invalid_argument("CollisionWorld: bounds must be finite");
+            if (!(b.xmin < b.xmax) || !(b.ymin < b.ymax))
+                throw std::invalid_argument("CollisionWorld: bounds are empty (need xmin < xmax and ymin < ymax)");
+        }
+    } // namespace
+
+    struct CollisionWorld::Impl
+    {
+        /** Owned pieces; the manager keeps raw pointers to them. */
+        std::vector<std::unique_ptr<Object>> objects;
+        fcl::DynamicAABBTreeCollisionManagerd manager;
+
+        void add(std::unique_ptr<Object> object) { objects.push_back(std::move(object)); }
+
+        void addObstacle(std::size_t index, const StaticObstacle &obstacle)
+        {
+            if (const auto *disk = std::get_if<DiskObstacle>(&obstacle))
+            {
+                if (!isSize(disk->radius) || !disk->centre.allFinite())
+                    throw std::invalid_argument(obstacleLabel(index, "disk") +
+                                                "centre must be finite and radius finite and >= 0");
+                add(sphereAt(std::make_shared<fcl::Sphered>(disk->radius), disk->centre));
+            }
+            else if (const auto *points = std::get_if<PointsObstacle>(&obstacle))
+            {
+                if (!isSize(points->radius))
+                    throw std::invalid_argument(obstacleLabel(index, "points") + "radius must be finite and >= 0");
+                auto sphere = std::make_shared<fcl::Sphered>(points->radius);
+                for (std::size_t k = 0; k < points->points.size(); ++k)
+                {
+                    if (!points->points[k].allFinite())
+                        throw std::invalid_argument(obstacleLabel(index, "points") + "point " + std::to_string(k) +
+                                                    " is not finite");
+                    add(sphereAt(sphere, points->points[k]));
+                }
+            }
+            else if (const auto *polygon = std::get_if<PolygonObstacle>(&obstacle))
+            {
+                std::vector<Triangle2> triangles;
+                try
+                {
+                    triangles = triangulatePolygon(polygon->vertices);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw std::invalid_argument(obstacleLabel(index, "polygon") + e.what());
+                }
+                for (const auto &t : triangles)
+                    add(prismOf(t));
+            }
+            else
+            {
+                const auto &grid = std::get<OccupancyGridObstacle>(obstacle);
+                if (!std::isfinite(grid.resolution) || !(grid.resolution > 0.0) || !grid.origin.allFinite())
+                    throw std::invalid_argument(obstacleLabel(index, "occupancy_grid") +
+                                                "resolution must be finite and > 0 and origin finite");
+                std::vector<CellRectangle> rectangles;
+                try
+                {
+                    rectangles = mergeOccupiedCells(grid);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    throw std::invalid_argument(obstacleLabel(index, "occupancy_grid") + e.what());
+                }
+                for (const auto &r : rectangles)
+                {
+                    const Eigen::Vector2d lo = grid.origin + grid.resolution * Eigen::Vector2d(r.col, r.row);
+                    const Eigen::Vector2d hi =
+                        grid.origin + grid.resolution * Eigen::Vector2d(r.col + r.cols, r.row + r.rows);
+                    add(boxOf(lo, hi));
+                }
+            }
+        }
+
+        /** A query sphere at z = 0; built per query so that concurrent queries share nothing mutable. */
+        static Object query(const Eigen::Vector2d &centre, double radius)
+        {
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+            return Object(std::make_shared<fcl::Sphered>(radius), tf);
+        }
+
+        bool collides(const Eigen::Vector2d &centre, double radius) const
+        {
+            if (objects.empty())
+                return false;
+            Object q = query(centre, radius);
+            fcl::DefaultCollisionData<double> data; // stops at the first contact
+            manager.collide(&q, &data, fcl::DefaultCollisionFunction<double>);
+            return data.result.isCollision();
+        }
+
+        double distance(const Eigen::Vector2d &centre, double radius) const
+        {
+            if (objects.empty())
+                return std::numeric_limits<double>::infinity();
+            Object q = query(centre, radius);
+            fcl::DefaultDistanceData<double> data;
+            // Unsigned: FCL 0.7's penetration depth for convex pieces (EPA) can trip an internal assertion,
+            // and the depth into one piece is not the depth into the union anyway. Overlap reports -1.
+            data.request.enable_signed_distance = false;
+            data.request.distance_tolerance = DISTANCE_TOLERANCE;
+            manager.distance(&q, &data, fcl::DefaultDistanceFunction<double>);
+            return std::max(0.0, data.result.min_distance);
+        }
+    };
+
+    CollisionWorld::CollisionWorld(const Bounds &bounds, const std::vector<StaticObstacle> &obstacles,
+                                   const CircleFootprint &footprint)
+        : footprint_(footprint), bounds_(bounds), impl_(std::make_unique<Impl>())
+    {
+        validateBounds(bounds_);
+        for (std::size_t i = 0; i < obstacles.size(); ++i)
+            impl_->addObstacle(i, obstacles[i]);
+        std::vector<Object *> raw;
+        raw.reserve(impl_->objects.size());
+        for (auto &object : impl_->objects)
+            raw.push_back(object.get());
+        impl_->manager.registerObjects(raw);
+        impl_->manager.setup();
+    }
+
+    CollisionWorld::CollisionWorld(const Scenario &scenario)
+        : CollisionWorld(scenario.bounds, scenario.staticObstacles,
+                         CircleFootprint(scenario.vehicle.length, scenario.vehicle.width))
+    {
+    }
+
+    CollisionWorld::~CollisionWorld() = default;
+    CollisionWorld::CollisionWorld(CollisionWorld &&other) noexcept = default;
+    CollisionWorld &CollisionWorld::operator=(CollisionWorld &&other) noexcept = default;
+
+    std::size_t CollisionWorld::pieceCount() const
+    {
+        return impl_->objects.size();
+    }
+
+    double CollisionWorld::boundsDistance(const Circle &c) const
+    {
+        return std::min({c.centre.x() - bounds_.xmin, bounds_.xmax - c.centre.x(), c.centre.y() - bounds_.ymin,
+                         bounds_.ymax - c.centre.y()}) -
+               c.radius;
+    }
+
+    bool CollisionWorld::isCircleFree(const Circle &circle) const
+    {
+        return !impl_->collides(circle.centre, circle.radius);
+    }
+
+    double CollisionWorld::obstacleDistance(const Circle &circle) const
+    {
+        return impl_->distance(circle.centre, circle.radius);
+    }
+
+    bool CollisionWorld::circlesValid(const Pose2 &pose, double radius) const
+    {
+        if (!isFinite(pose))
+            return false;
+        for (int i = 0; i < footprint_.circleCount(); ++i)
+        {
+            Circle c = footprint_.circleAt(pose, i);
+            c.radius = radius;
+            if (boundsDistance(c) < 0.0 || !isCircleFree(c))
+                return false;
+        }
+        return true;
+    }
+
+    bool CollisionWorld::isValid(const Pose2 &pose) const
+    {
+        return circlesValid(pose, footprint_.radius());
+    }
+
+    bool CollisionWorld::isValid(const Pose2 &pose, double inflation) const
+    {
+        if (!std::isfinite(inflation) || inflation < 0.0)
+            throw std::invalid_argument("CollisionWorld::isValid: inflation must be finite and >= 0");
+        return circlesValid(pose, footprint_.radius() + inflation);
+    }
+
+    double CollisionWorld::clearance(const Pose2 &pose) const
+    {
+        if (!isFinite(pose))
+            throw std::invalid_argument("CollisionWorld::clearance: pose is not finite");
+        double best = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < footprint_.circleCount(); ++i)
+        {
+            const Circle c = footprint_.circleAt(pose, i);
+            best = std::min({best, boundsDistance(c), obstacleDistance(c)});
+        }
+        return best;
+    }
+
+    double CollisionWorld::motionCheckSpacing(double margin, double maxCurvature) const
+    {
+        if (!std::isfinite(margin) || !(margin > 0.0))
+            throw std::invalid_argument("CollisionWorld::motionCheckSpacing: margin must be finite and > 0");
+        if (!std::isfinite(maxCurvature) || maxCurvature < 0.0)
+            throw std::invalid_argument("CollisionWorld::motionCheckSpacing: maxCurvature must be finite and >= 0");
+        double dmax = 0.0;
+        for (double d : footprint_.offsets())
+            dmax = std::max(dmax, std::abs(d));
+        return 2.0 * margin / std::hypot(1.0, dmax * maxCurvature);
+    }
+
+    bool CollisionWorld::isMotionValid(const std::function<Pose2(double)> &poseAt, double length, double maxCurvature,
+                                       double margin) const
+    {
+        const double spacing = motionCheckSpacing(margin, maxCurvature);
+        if (!std::isfinite(length) || length < 0.0)
+            throw std::invalid_argument("CollisionWorld::isMotionValid: length must be finite and >= 0");
+        const double intervals = std::max(1.0, std::ceil(length / spacing));
+        if (intervals > 1e8)
+            throw std::invalid_argument("CollisionWorld::isMotionValid: length / spacing is too large");
+        const auto n = static_cast<std::size_t>(intervals);
+        const double step = length / intervals;
+
+        std::vector<Pose2> poses(n + 1);
+        for (std::size_t i = 0; i <= n; ++i)
+        {
+            poses[i] = poseAt(i == n ? length : step * static_cast<double>(i));
+            if (!isFinite(poses[i]))
+                return false;
+        }
+        // The spacing is exact only if s is arc length and |kappa| <= maxCurvature: catch gross misuse.
+        const double slack = 1.0 + 1e-6;
+        for (std::size_t i = 1; i <= n; ++i)
+        {
+            const double moved = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
+            const double turned = std::abs(angleDifference(poses[i].theta, poses[i - 1].theta));
+            if (moved > step * slack + 1e-9)
+                throw std::invalid_argument("CollisionWorld::isMotionValid: the curve moves farther than its arc "
+                                            "length between samples (is s the arc length?)");
+            if (turned > maxCurvature * step * slack + 1e-9)
+                throw std::invalid_argument("CollisionWorld::isMotionValid: the curve turns faster than "
+                                            "maxCurvature between samples");
+        }
+
+        const double radius = footprint_.radius() + margin;
+        if (!circlesValid(poses.front(), radius) || !circlesValid(poses.back(), radius))
+            return false;
+        // Bisection order: far-apart samples first, so that a colliding motion is rejected early.
+        std::vector<std::pair<std::size_t, std::size_t>> queue{{0, n}};
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const auto [lo, hi] = queue[head];
+            if (hi - lo < 2)
+                continue;
+            const std::size_t mid = lo + (hi - lo) / 2;
+            if (!circlesValid(poses[mid], radius))
+                return false;
+            queue.emplace_back(lo, mid);
+            queue.emplace_back(mid, hi);
+        }
+        return true;
+    }
+} // namespace lastmile

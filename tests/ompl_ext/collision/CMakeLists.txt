@@ -1,0 +1,4 @@
+lastmile_add_gtest(NAME test_collision
+    SOURCES PolygonTriangulationTest.cpp GridRectanglesTest.cpp CollisionWorldTest.cpp MotionCheckTest.cpp
+    LIBS lastmile::ompl_ext
+    LABELS collision)
