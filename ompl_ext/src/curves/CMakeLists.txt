@@ -4,4 +4,5 @@ target_sources(lastmile_ompl_ext PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveSolver.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveLibraryConfig.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveLibrary.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveLibraryFile.cpp
 )
