@@ -10,7 +10,8 @@ using namespace lastmile;
 
 TEST(PgmImage, ReadsBinaryAndAsciiWithComments)
 {
-    const std::string p5 = std::string("P5\n# a comment\n3 2 # trailing comment\n255\n") + std::string("\x00\x80\xff\x01\x02\x03", 6);
+    const std::string p5 =
+        std::string("P5\n# a comment\n3 2 # trailing comment\n255\n") + std::string("\x00\x80\xff\x01\x02\x03", 6);
     const PgmImage a = parsePgm(p5);
     EXPECT_EQ(a.width, 3);
     EXPECT_EQ(a.height, 2);
