@@ -1,0 +1,1 @@
+lastmile_add_benchmark(NAME bench_collision SOURCES BenchCollision.cpp LIBS lastmile::ompl_ext)
