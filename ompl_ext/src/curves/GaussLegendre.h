@@ -22,9 +22,9 @@ namespace lastmile::detail
     /**
      * \brief Largest (length x max |curvature knot|) one 8-point panel may span. Measured against a
      * 200000-step Simpson reference on curves with random knots: a panel within this bound
-     * integrates cos(theta) to about 1e-12 per metre even when the cubic wiggles as much as it can.
+     * integrates cos(theta) to about 1e-10 m even when the cubic wiggles hard (0.6 gave 4e-9 m).
      */
-    constexpr double MAX_PANEL_TURN = 0.6;
+    constexpr double MAX_PANEL_TURN = 0.45;
     /** \brief Longest panel (m), a safety net for nearly straight long curves. */
     constexpr double MAX_PANEL_LENGTH = 20.0;
     /** \brief Panel cap: beyond this the curve is a spiral no vehicle drives. */

@@ -1,0 +1,10 @@
+set(curves_test_sources CubicCurvatureCurveTest.cpp CurveSolverTest.cpp CurveLibraryTest.cpp)
+if(TARGET lastmile)
+    list(APPEND curves_test_sources CurvesCommandTest.cpp)
+endif()
+lastmile_add_gtest(NAME curves_tests SOURCES ${curves_test_sources} LIBS lastmile::ompl_ext LABELS curves)
+if(TARGET lastmile)
+    # The CLI test runs the built program.
+    target_compile_definitions(curves_tests PRIVATE LASTMILE_BINARY="$<TARGET_FILE:lastmile>")
+    add_dependencies(curves_tests lastmile)
+endif()
