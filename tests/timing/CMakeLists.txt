@@ -1,0 +1,4 @@
+lastmile_add_gtest(NAME timing_tests
+    SOURCES SafeIntervalTest.cpp SegmentMotionTest.cpp TimingPlannerTest.cpp ReferenceSolverTest.cpp
+    LIBS lastmile::timing
+    LABELS timing)

@@ -1,0 +1,354 @@
+// End-to-end properties of TimingPlanner: the obstacle-free optimum, invariances, monotonicity in
+// the obstacle set, dense (10 ms) exact-geometry simulation of the output motion, and bad input.
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "TimingTestSupport.h"
+#include "lastmile/timing/ConstantVelocityPrediction.h"
+#include "lastmile/timing/TimingPlanner.h"
+#include "lastmile/timing/TimingVerifier.h"
+
+using namespace lastmile;
+using namespace lastmile::timing;
+using namespace lastmile::timing::test;
+
+namespace
+{
+    ObstacleList randomCrossings(std::mt19937 &rng, const GeometricPath &path, int count)
+    {
+        ObstacleList list;
+        std::uniform_int_distribution<int> node(std::min(6, static_cast<int>(path.size()) - 2),
+                                                static_cast<int>(path.size()) - 2);
+        std::uniform_real_distribution<double> tc(2.0, 9.0), speed(0.8, 2.0), r(0.3, 0.8), pick(0.0, 1.0);
+        for (int k = 0; k < count; ++k)
+        {
+            const int at = node(rng);
+            const double p = pick(rng);
+            if (p < 0.6)
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), disk(r(rng))));
+            else if (p < 0.85)
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), box(4.0, 1.8)));
+            else
+            {
+                // A tracked pedestrian heading for the path with growing uncertainty.
+                const Pose2 &q = path[static_cast<std::size_t>(at)].pose;
+                const double t = tc(rng), v = speed(rng);
+                const Eigen::Vector2d n(-std::sin(q.theta), std::cos(q.theta));
+                const Pose2 start{q.x - n.x() * v * t, q.y - n.y() * v * t, 0.0};
+                list.push_back(
+                    std::make_shared<ConstantVelocityPrediction>(disk(0.3), 0.0, start, v * n, 0.05, 0.05, 2.0));
+            }
+        }
+        return list;
+    }
+
+    /** Dense 10 ms simulation of the timed motion against the obstacles' exact shapes. */
+    void expectCollisionFree(const GeometricPath &path, const TimingResult &res, const ObstacleList &obstacles,
+                             const VehicleParams &car, const std::string &label)
+    {
+        const PathGeometry g = linearPathGeometry(path);
+        const double t0 = res.timestamps.front(), t1 = res.timestamps.back();
+        for (double t = t0; t <= t1 + 1e-12; t += 0.01)
+        {
+            const Pose2 pose = poseAtTime(path, g, res.timestamps, res.speeds, t);
+            for (std::size_t k = 0; k < obstacles.size(); ++k)
+                ASSERT_FALSE(carMeetsObstacle(pose, car, *obstacles[k], t))
+                    << label << ": collision with obstacle " << k << " at t = " << t;
+        }
+    }
+
+    void expectTrajectoryWellFormed(const TimingResult &res, const VehicleParams &car, const std::string &label)
+    {
+        const Trajectory &tr = res.trajectory;
+        ASSERT_GE(tr.size(), 2u) << label;
+        EXPECT_DOUBLE_EQ(tr.front().t, res.timestamps.front());
+        EXPECT_NEAR(tr.back().t, res.timestamps.back(), 1e-12);
+        for (std::size_t k = 0; k < tr.size(); ++k)
+        {
+            ASSERT_GE(tr[k].v, -1e-9) << label;
+            ASSERT_LE(tr[k].v, car.maxSpeed + 1e-9) << label;
+            ASSERT_LE(std::abs(tr[k].a), car.maxAccel + 1e-9) << label;
+            if (k == 0)
+                continue;
+            ASSERT_GT(tr[k].t, tr[k - 1].t) << label;
+            ASSERT_LE(tr[k].t - tr[k - 1].t, 0.1 + 1e-9) << label;
+            ASSERT_GE(tr[k].s, tr[k - 1].s - 1e-12) << label;
+            ASSERT_LE(tr[k].s - tr[k - 1].s, 0.1 + 1e-9) << label;
+        }
+    }
+} // namespace
+
+namespace
+{
+    /** Oracle: the forward/backward pass on node speeds with constant acceleration per segment. */
+    void passProfile(const GeometricPath &path, double v0, const MotionLimits &lim, std::vector<double> &t,
+                     std::vector<double> &v)
+    {
+        const std::size_t n = path.size();
+        const double L = path.back().s;
+        t.assign(n, 0.0);
+        v.assign(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i)
+            v[i] = std::min({lim.maxSpeed, std::sqrt(v0 * v0 + 2.0 * lim.maxAccel * path[i].s),
+                             std::sqrt(2.0 * lim.maxAccel * (L - path[i].s))});
+        v[0] = v0;
+        v[n - 1] = 0.0;
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            t[i + 1] = t[i] + 2.0 * (path[i + 1].s - path[i].s) / (v[i] + v[i + 1]);
+    }
+} // namespace
+
+TEST(TimingPlanner, NoObstaclesTimeOnlyObjectiveReachesTheMinimumTraversalTime)
+{
+    const VehicleParams car = testVehicle();
+    TimingOptions options;
+    options.accelerationWeightScale = 1e-3; // (almost) pure time objective
+    const TimingPlanner planner(car, options);
+    double worst = 0.0;
+    for (unsigned seed = 0; seed < 30; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const GeometricPath path = randomPath(rng, 20 + static_cast<int>(seed % 4) * 10);
+        StartMotion start;
+        start.speed = 0.1 * (seed % 10);
+        const TimingResult res = planner.plan(path, start, {});
+        ASSERT_TRUE(res.ok()) << seed << ": " << res.message;
+        const double tn = res.timestamps.back();
+        worst = std::max(worst, tn / res.minimumTime - 1.0);
+        EXPECT_GE(tn, res.minimumTime * (1.0 - 1e-9)) << seed; // nothing beats the bang-bang profile
+        EXPECT_LE(tn, res.minimumTime * 1.02) << seed;
+        expectTrajectoryWellFormed(res, car, "seed " + std::to_string(seed));
+    }
+    RecordProperty("worst_tn_over_tmin_percent", std::to_string(100.0 * worst));
+}
+
+TEST(TimingPlanner, NoObstaclesPaperWeightsBeatTheMinimumTimeProfile)
+{
+    // With the paper's weights the optimum trades a few percent of time for gentler acceleration:
+    // it must cost no more than the (feasible) near-minimum-time pass profile, and stay close in time.
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    for (unsigned seed = 0; seed < 30; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const GeometricPath path = randomPath(rng, 20 + static_cast<int>(seed % 4) * 10);
+        StartMotion start;
+        start.speed = 0.1 * (seed % 10);
+        TimingProblemData data;
+        ASSERT_TRUE(planner.buildProblem(path, start, {}, {}, data).empty());
+        std::vector<double> t, v;
+        passProfile(path, start.speed, data.limits.shrunk(1e-6), t, v);
+        ASSERT_TRUE(verifyTiming(data, t, v).ok) << verifyTiming(data, t, v).reason;
+        EXPECT_LE(t.back(), data.minimumTime * 1.02) << seed; // the pass itself is near the minimum
+        const TimingResult res = planner.plan(path, start, {});
+        ASSERT_EQ(res.status, TimingStatus::Optimal) << seed << ": " << res.message;
+        EXPECT_LE(res.cost, timingCost(data, t, v) * (1.0 + 1e-6)) << seed;
+        EXPECT_LE(res.timestamps.back(), data.minimumTime * 1.05) << seed;
+    }
+}
+
+TEST(TimingPlanner, FarObstacleChangesNothing)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    for (unsigned seed = 0; seed < 10; ++seed)
+    {
+        std::mt19937 rng(40 + seed);
+        const GeometricPath path = randomPath(rng, 25);
+        ObstacleList near = randomCrossings(rng, path, 2);
+        const TimingResult a = planner.plan(path, {}, near);
+        ObstacleList withFar = near;
+        withFar.push_back(std::make_shared<ScriptedObstaclePrediction>(
+            makeObstacle(disk(1.0), {{0.0, {200.0, 200.0, 0.0}}, {20.0, {180.0, 220.0, 0.0}}})));
+        const TimingResult b = planner.plan(path, {}, withFar);
+        ASSERT_EQ(a.status, b.status);
+        ASSERT_EQ(a.timestamps.size(), b.timestamps.size());
+        for (std::size_t i = 0; i < a.timestamps.size(); ++i)
+            EXPECT_EQ(a.timestamps[i], b.timestamps[i]);
+    }
+}
+
+TEST(TimingPlanner, OutputMotionIsCollisionFreeUnderDenseExactSimulation)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    int solved = 0, optimal = 0;
+    for (unsigned seed = 0; seed < 60; ++seed)
+    {
+        std::mt19937 rng(1000 + seed);
+        const GeometricPath path = randomPath(rng, 15 + static_cast<int>(seed % 3) * 5);
+        const ObstacleList obstacles = randomCrossings(rng, path, 1 + static_cast<int>(seed % 4));
+        StartMotion start;
+        start.speed = 0.2 * (seed % 6);
+        const TimingResult res = planner.plan(path, start, obstacles);
+        ASSERT_NE(res.status, TimingStatus::InvalidInput) << res.message;
+        if (!res.ok())
+            continue;
+        ++solved;
+        optimal += res.status == TimingStatus::Optimal ? 1 : 0;
+        const std::string label = "seed " + std::to_string(seed);
+        expectCollisionFree(path, res, obstacles, car, label);
+        expectTrajectoryWellFormed(res, car, label);
+        EXPECT_LE(res.cost, res.searchCost + 1e-12);
+    }
+    RecordProperty("solved", solved);
+    RecordProperty("optimal", optimal);
+    EXPECT_GE(solved, 40);
+    EXPECT_GE(optimal, solved - 2);
+}
+
+TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    const GeometricPath path = straightPath(21, 1.0);
+    // Stands across node 12 until t = 8, then drives off sideways.
+    ObstacleList obstacles{std::make_shared<ScriptedObstaclePrediction>(
+        makeObstacle(box(4.0, 1.8), {{8.0, {12.0, 0.0, 1.5708}}, {14.0, {12.0, 12.0, 1.5708}}}))};
+    const TimingResult res = planner.plan(path, {}, obstacles);
+    ASSERT_TRUE(res.ok()) << res.message;
+    expectCollisionFree(path, res, obstacles, car, "wait");
+    expectTrajectoryWellFormed(res, car, "wait");
+    // Unobstructed the car would be at node 12 after about 5.3 s; it must yield until the box has left.
+    EXPECT_GT(res.timestamps[12], 8.0);
+}
+
+TEST(TimingPlanner, AddingAnObstacleNeverLowersTheOptimum)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    int compared = 0, lowered = 0;
+    for (unsigned seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937 rng(3000 + seed);
+        const GeometricPath path = randomPath(rng, 15);
+        const ObstacleList all = randomCrossings(rng, path, 3);
+        const ObstacleList fewer(all.begin(), all.end() - 1);
+        const TimingResult a = planner.plan(path, {}, fewer);
+        const TimingResult b = planner.plan(path, {}, all);
+        if (!a.ok() || !b.ok())
+        {
+            EXPECT_FALSE(b.ok() && !a.ok()) << "more obstacles solved, fewer did not: seed " << seed;
+            continue;
+        }
+        ++compared;
+        if (b.cost < a.cost * (1.0 - 1e-6))
+            ++lowered;
+    }
+    // The interval choice is a heuristic (see LayeredIntervalSearch): count the instances where more
+    // obstacles gave a lower cost, i.e. where the sequence chosen with fewer obstacles was not optimal.
+    RecordProperty("lowered", lowered);
+    RecordProperty("compared", compared);
+    EXPECT_GE(compared, 25);
+    EXPECT_LE(lowered, compared / 20);
+}
+
+TEST(TimingPlanner, CallerGeometryIsUsed)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    int solved = 0;
+    for (unsigned seed = 0; seed < 10; ++seed)
+    {
+        std::mt19937 rng(77 + seed);
+        const GeometricPath path = randomPath(rng, 14);
+        const ObstacleList obstacles = randomCrossings(rng, path, 2);
+        const TimingResult res = planner.plan(path, {}, obstacles, linearPathGeometry(path));
+        if (!res.ok())
+            continue;
+        ++solved;
+        expectCollisionFree(path, res, obstacles, car, "geometry seed " + std::to_string(seed));
+    }
+    EXPECT_GE(solved, 5);
+}
+
+TEST(TimingPlannerBadInput, ClearStatusesNeverACrash)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    const GeometricPath good = straightPath(10, 1.0);
+
+    EXPECT_EQ(planner.plan({}, {}, {}).status, TimingStatus::InvalidInput);
+    EXPECT_EQ(planner.plan(straightPath(1, 1.0), {}, {}).status, TimingStatus::InvalidInput);
+
+    GeometricPath zero = good;
+    zero[4].s = zero[3].s;
+    const TimingResult z = planner.plan(zero, {}, {});
+    EXPECT_EQ(z.status, TimingStatus::InvalidInput);
+    EXPECT_NE(z.message.find("zero-length"), std::string::npos) << z.message;
+
+    GeometricPath nan = good;
+    nan[2].pose.x = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(planner.plan(nan, {}, {}).status, TimingStatus::InvalidInput);
+
+    StartMotion fast;
+    fast.speed = 5.0;
+    EXPECT_EQ(planner.plan(good, fast, {}).status, TimingStatus::InvalidInput);
+    StartMotion nanStart;
+    nanStart.time = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(planner.plan(good, nanStart, {}).status, TimingStatus::InvalidInput);
+
+    EXPECT_EQ(planner.plan(good, {}, {nullptr}).status, TimingStatus::InvalidInput);
+
+    VehicleParams broken = car;
+    broken.maxSpeed = -1.0;
+    EXPECT_EQ(TimingPlanner(broken).plan(good, {}, {}).status, TimingStatus::InvalidInput);
+    broken = car;
+    broken.length = 0.0;
+    EXPECT_EQ(TimingPlanner(broken).plan(good, {}, {}).status, TimingStatus::InvalidInput);
+
+    // An obstacle parked on the start forever.
+    const ObstacleList parked{
+        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(disk(1.0), {{0.0, {0.5, 0.0, 0.0}}}))};
+    const TimingResult p = planner.plan(good, {}, parked);
+    EXPECT_EQ(p.status, TimingStatus::NoSafeTiming);
+    EXPECT_EQ(p.blockingNode, 0);
+    EXPECT_TRUE(p.timestamps.empty());
+    EXPECT_TRUE(p.trajectory.empty());
+
+    // An obstacle parked on node 6 forever blocks there.
+    const ObstacleList wall{
+        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(disk(0.5), {{0.0, {6.0, 0.0, 0.0}}}))};
+    const TimingResult w = planner.plan(good, {}, wall);
+    EXPECT_EQ(w.status, TimingStatus::NoSafeTiming);
+    EXPECT_GT(w.blockingNode, 0);
+    EXPECT_LE(w.blockingNode, 6);
+
+    // Goal unreachable within the horizon.
+    TimingOptions shortHorizon;
+    shortHorizon.horizon = 2.0;
+    const TimingResult h = TimingPlanner(car, shortHorizon).plan(good, {}, {});
+    EXPECT_EQ(h.status, TimingStatus::NoSafeTiming);
+    EXPECT_FALSE(h.message.empty());
+
+    // Too fast to stop within the path.
+    StartMotion tooFast;
+    tooFast.speed = 3.0;
+    const TimingResult f = planner.plan(straightPath(3, 1.0), tooFast, {});
+    EXPECT_EQ(f.status, TimingStatus::NoSafeTiming);
+
+    TimingOptions badOptions;
+    badOptions.horizon = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(TimingPlanner(car, badOptions).plan(good, {}, {}).status, TimingStatus::InvalidInput);
+}
+
+TEST(TimingVerifier, RejectsEveryKindOfViolation)
+{
+    TimingProblemData d;
+    d.segmentLengths = {1.0, 1.0};
+    d.segmentSafe = {{{0.0, 10.0}}, {{0.0, 10.0}}};
+    d.limits = {3.0, 1.0};
+    d.horizonEnd = 10.0;
+    d.minimumTime = 2.0;
+    const std::vector<double> t{0.0, 2.0, 4.0}, v{0.0, 0.75, 0.0};
+    ASSERT_TRUE(verifyTiming(d, t, v).ok) << verifyTiming(d, t, v).reason;
+    EXPECT_FALSE(verifyTiming(d, {0.0, 0.5, 1.0}, v).ok);  // too fast
+    EXPECT_FALSE(verifyTiming(d, {0.0, 2.0, 2.0}, v).ok);  // not increasing
+    EXPECT_FALSE(verifyTiming(d, t, {0.0, 0.75, 0.5}).ok); // not at rest
+    EXPECT_FALSE(verifyTiming(d, {0.1, 2.0, 4.0}, v).ok);  // wrong start time
+    TimingProblemData blocked = d;
+    blocked.segmentSafe[1] = {{0.0, 3.0}, {5.0, 10.0}};
+    EXPECT_FALSE(verifyTiming(blocked, t, v).ok); // segment 1 spans a collision
+}

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <vector>
+
+#include "lastmile/timing/TimingProblemData.h"
+
+namespace lastmile::timing
+{
+    /** \brief Settings of the augmented-Lagrangian Ceres solve. */
+    struct TimingOptimizerOptions
+    {
+        int maxOuterIterations{20};  ///< multiplier updates
+        int maxInnerIterations{40};  ///< Ceres iterations per outer iteration
+        double initialPenalty{10.0}; ///< rho_0
+        double penaltyGrowth{10.0};  ///< rho *= growth when the violation does not drop 4x
+        double maxPenalty{1e9};
+        double feasibilityTolerance{1e-8}; ///< normalised violation at which the outer loop may stop
+        double costTolerance{1e-9};        ///< relative cost change at which the outer loop may stop
+        /** Relative margin by which the solver stays inside the true limits (so rounding cannot break them). */
+        double limitMargin{1e-6};
+    };
+
+    /** \brief The optimiser's raw result (not yet verified). */
+    struct OptimizationOutcome
+    {
+        std::vector<double> t;
+        std::vector<double> v;
+        double cost{0.0};
+        double maxViolation{0.0}; ///< largest normalised constraint value (<= 0 when feasible)
+        int outerIterations{0};
+        int ceresIterations{0};
+        bool converged{false};
+    };
+
+    /**
+     * \brief Minimises w_t T^2 + w_a sum a^2 over (t, v) for a fixed interval sequence, from a feasible
+     * start (the layered search's timing): Ceres solves each augmented-Lagrangian subproblem (bounds
+     * exact, the rest as penalties), the multipliers are updated lambda <- max(0, lambda + rho g) and
+     * rho grows while the violation does not shrink. The problem is built once and re-solved.
+     */
+    class TimingOptimizer
+    {
+    public:
+        explicit TimingOptimizer(const TimingOptimizerOptions &options = {});
+
+        OptimizationOutcome optimize(const TimingProblemData &data, const NodeTimeBounds &bounds, std::vector<double> t,
+                                     std::vector<double> v) const;
+
+        const TimingOptimizerOptions &options() const { return options_; }
+
+    private:
+        TimingOptimizerOptions options_;
+    };
+} // namespace lastmile::timing

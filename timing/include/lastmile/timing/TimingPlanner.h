@@ -1,0 +1,89 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lastmile/core/Footprint.h"
+#include "lastmile/core/PathNode.h"
+#include "lastmile/core/Trajectory.h"
+#include "lastmile/core/VehicleParams.h"
+#include "lastmile/timing/LayeredIntervalSearch.h"
+#include "lastmile/timing/ObstaclePrediction.h"
+#include "lastmile/timing/PathGeometry.h"
+#include "lastmile/timing/SafeIntervalCalculator.h"
+#include "lastmile/timing/TimingOptimizer.h"
+#include "lastmile/timing/TimingProblemData.h"
+#include "lastmile/timing/TimingResult.h"
+
+namespace lastmile::timing
+{
+    /** \brief The start state of the timing: time, speed and (informational) acceleration. */
+    struct StartMotion
+    {
+        double time{0.0};         ///< s
+        double speed{0.0};        ///< m/s, in [0, vmax]
+        double acceleration{0.0}; ///< m/s^2; only checked against the limit (acceleration may jump at nodes)
+    };
+
+    /** \brief Everything tunable about timing. */
+    struct TimingOptions
+    {
+        double horizon{60.0};            ///< s after the start time
+        double sweepInflation{0.1};      ///< m, see SafeIntervalOptions
+        double curvatureBound{-1.0};     ///< 1/m for a caller geometry; < 0: the vehicle's maxCurvature
+        double bisectionTolerance{1e-3}; ///< s
+        IntervalSearchOptions search;
+        TimingOptimizerOptions optimizer;
+        bool optimize{true};                 ///< false: return the search's timing
+        double accelerationWeightScale{1.0}; ///< scales the paper's w_a (see TimingProblemData)
+        double sampleTimeStep{0.1};          ///< s, dense trajectory
+        double sampleDistanceStep{0.1};      ///< m, dense trajectory
+    };
+
+    /**
+     * \brief Times a geometric path against predicted obstacles: safe intervals per segment, the
+     * layered interval search, the Ceres optimisation, an independent verification and the dense
+     * trajectory. Never returns a timing that breaks a constraint; bad input gives a status.
+     */
+    class TimingPlanner
+    {
+    public:
+        explicit TimingPlanner(const VehicleParams &vehicle, const TimingOptions &options = {});
+
+        /**
+         * \brief Time \e path. \e geometry gives the pose at any arc length between nodes (the planner's
+         * exact curves); empty: nodes joined linearly.
+         */
+        TimingResult plan(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles,
+                          const PathGeometry &geometry = {}) const;
+
+        /**
+         * \brief The problem plan() solves (safe intervals included), for callers that run the stages
+         * themselves (tests, benchmarks). Returns the reason on bad input, else an empty string.
+         */
+        std::string buildProblem(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles,
+                                 const PathGeometry &geometry, TimingProblemData &data) const;
+
+        /** \brief The safe-interval calculator plan() uses for a start time. */
+        SafeIntervalCalculator safeIntervalCalculator(double startTime) const;
+
+        const VehicleParams &vehicle() const { return vehicle_; }
+        const TimingOptions &options() const { return options_; }
+
+    private:
+        std::string validate(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles) const;
+
+        VehicleParams vehicle_;
+        std::optional<CircleFootprint> footprint_; ///< empty when the vehicle's size is invalid
+        TimingOptions options_;
+    };
+
+    /**
+     * \brief The dense trajectory of a timing: rows at most \e timeStep and \e distanceStep apart
+     * (also while creeping), poses from \e geometry at s_0 + s(t), s measured from the first node.
+     */
+    lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,
+                                          const std::vector<double> &t, const std::vector<double> &v,
+                                          double timeStep = 0.1, double distanceStep = 0.1);
+} // namespace lastmile::timing

@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lastmile/timing/TimingProblemData.h"
+
+namespace lastmile::timing
+{
+    /** \brief Outcome of verifyTiming(). */
+    struct TimingCheck
+    {
+        bool ok{false};
+        double maxViolation{0.0}; ///< largest violation found, in the constraint's unit (s, m/s, m/s^2)
+        std::string reason;       ///< the first violated constraint, empty when ok
+    };
+
+    /**
+     * \brief Independent check of a timing against every hard constraint with the TRUE limits:
+     * start time and speed, rest at the goal, strictly increasing times, [t_i, t_{i+1}] inside one
+     * safe interval of segment i, arrival within the horizon, the segment's sufficient speed and
+     * acceleration limits, and the speed and acceleration sampled densely (64 points per segment).
+     */
+    TimingCheck verifyTiming(const TimingProblemData &data, const std::vector<double> &t, const std::vector<double> &v,
+                             double tolerance = 1e-9);
+} // namespace lastmile::timing

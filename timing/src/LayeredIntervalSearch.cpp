@@ -1,0 +1,170 @@
+#include "lastmile/timing/LayeredIntervalSearch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lastmile::timing
+{
+    namespace
+    {
+        struct Label
+        {
+            double t;
+            double v;
+            int parent; ///< index into the previous layer
+        };
+    } // namespace
+
+    LayeredIntervalSearch::LayeredIntervalSearch(const IntervalSearchOptions &options) : options_(options)
+    {
+        options_.speedLevels = std::max(2, options_.speedLevels);
+    }
+
+    IntervalSearchResult LayeredIntervalSearch::search(const TimingProblemData &data,
+                                                       const std::vector<int> *sequence) const
+    {
+        IntervalSearchResult result;
+        const std::size_t n = data.nodeCount();
+        const MotionLimits limits = data.limits.shrunk(options_.limitMargin);
+        // Targets are taken a hair inside the reachable range so the constant-acceleration extreme
+        // keeps a non-empty duration set after rounding.
+        const MotionLimits reachLimits = limits.shrunk(1e-6);
+        const int L = options_.speedLevels;
+        const double vmax = limits.maxSpeed;
+
+        // Remaining length to the goal at every node: the car must still be able to stop.
+        std::vector<double> remaining(n, 0.0);
+        for (std::size_t i = n - 1; i-- > 0;)
+            remaining[i] = remaining[i + 1] + data.segmentLengths[i];
+
+        std::vector<std::vector<Label>> layers(n);
+        if (data.startSpeed > limits.maxSpeed ||
+            data.startSpeed * data.startSpeed > 2.0 * limits.maxAccel * remaining[0])
+        {
+            result.blockingNode = static_cast<int>(n - 1);
+            return result;
+        }
+        if (findInterval(data.segmentSafe[0], data.startTime) < 0)
+        {
+            result.blockingNode = 0;
+            return result;
+        }
+        layers[0].push_back({data.startTime, data.startSpeed, -1});
+
+        std::vector<double> targets;
+        for (std::size_t i = 0; i + 1 < n; ++i)
+        {
+            const bool last = i + 2 == n;
+            const IntervalList &here = data.segmentSafe[i];
+            const IntervalList *next = last ? nullptr : &data.segmentSafe[i + 1];
+            // Buckets of layer i + 1: (interval of segment i + 1) x speed level; the last layer has one.
+            const std::size_t intervalsNext = last ? 1 : next->size();
+            std::vector<int> bucket(intervalsNext * static_cast<std::size_t>(L), -1);
+            std::vector<Label> &out = layers[i + 1];
+            const double ds = data.segmentLengths[i];
+            const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
+
+            auto offer = [&](double t1, double v1, int parent)
+            {
+                std::size_t key = 0;
+                if (!last)
+                {
+                    const int k = findInterval(*next, t1);
+                    if (k < 0 || (sequence && k != (*sequence)[i + 1]))
+                        return;
+                    key = static_cast<std::size_t>(k) * static_cast<std::size_t>(L);
+                }
+                key += static_cast<std::size_t>(std::lround(v1 / vmax * (L - 1)));
+                int &slot = bucket[key];
+                if (slot < 0)
+                {
+                    slot = static_cast<int>(out.size());
+                    out.push_back({t1, v1, parent});
+                }
+                else if (t1 < out[static_cast<std::size_t>(slot)].t)
+                    out[static_cast<std::size_t>(slot)] = {t1, v1, parent};
+            };
+
+            for (std::size_t li = 0; li < layers[i].size(); ++li)
+            {
+                const Label lab = layers[i][li];
+                const int j = findInterval(here, lab.t);
+                if (j < 0 || (sequence && j != (*sequence)[i]))
+                    continue;
+                const TimeInterval J = here[static_cast<std::size_t>(j)];
+                const double jEnd = std::min(J.end, data.horizonEnd);
+                TimeInterval reach = reachableEndSpeeds(ds, lab.v, reachLimits);
+                reach.end = std::min(reach.end, stopCap);
+                if (reach.empty())
+                    continue;
+                targets.clear();
+                if (last)
+                {
+                    if (reach.begin <= 0.0)
+                        targets.push_back(0.0);
+                }
+                else
+                {
+                    targets.push_back(reach.begin);
+                    targets.push_back(reach.end);
+                    if (reach.contains(lab.v))
+                        targets.push_back(lab.v);
+                    for (int k = 0; k < L; ++k)
+                    {
+                        const double u = vmax * k / (L - 1);
+                        if (reach.contains(u))
+                            targets.push_back(u);
+                    }
+                }
+                for (double v1 : targets)
+                {
+                    const IntervalList durations = feasibleDurations(ds, lab.v, v1, limits);
+                    if (durations.empty())
+                        continue;
+                    const double tFast = lab.t + durations.front().begin;
+                    if (tFast <= jEnd)
+                        offer(tFast, v1, static_cast<int>(li));
+                    if (last)
+                        continue;
+                    // Arrive exactly when a later safe interval of the next segment opens.
+                    for (const TimeInterval &K : *next)
+                    {
+                        if (K.begin <= tFast || K.begin > jEnd)
+                            continue;
+                        const double dt = K.begin - lab.t;
+                        if (findInterval(durations, dt) >= 0)
+                            offer(K.begin, v1, static_cast<int>(li));
+                    }
+                }
+            }
+            if (out.empty())
+            {
+                result.blockingNode = static_cast<int>(i + 1);
+                return result;
+            }
+        }
+
+        // Earliest arrival at rest at the last node, then backtrack.
+        const std::vector<Label> &goal = layers[n - 1];
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < goal.size(); ++k)
+            if (goal[k].t < goal[best].t)
+                best = k;
+        result.found = true;
+        result.t.assign(n, 0.0);
+        result.v.assign(n, 0.0);
+        int idx = static_cast<int>(best);
+        for (std::size_t i = n; i-- > 0;)
+        {
+            const Label &lab = layers[i][static_cast<std::size_t>(idx)];
+            result.t[i] = lab.t;
+            result.v[i] = lab.v;
+            idx = lab.parent;
+        }
+        result.v[n - 1] = 0.0;
+        result.sequence.resize(n - 1);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            result.sequence[i] = findInterval(data.segmentSafe[i], result.t[i]);
+        return result;
+    }
+} // namespace lastmile::timing

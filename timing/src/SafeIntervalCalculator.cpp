@@ -1,0 +1,219 @@
+#include "lastmile/timing/SafeIntervalCalculator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lastmile::timing
+{
+    namespace
+    {
+        /** Pose on a motion piece at time t: position linear, heading linear the short way. */
+        Pose2 interpolatePiece(const MotionSegment &piece, double t)
+        {
+            const double u = piece.t1 > piece.t0 ? (t - piece.t0) / (piece.t1 - piece.t0) : 0.0;
+            return {piece.pose0.x + u * (piece.pose1.x - piece.pose0.x),
+                    piece.pose0.y + u * (piece.pose1.y - piece.pose0.y),
+                    piece.pose0.theta + u * angleDifference(piece.pose1.theta, piece.pose0.theta)};
+        }
+
+        Eigen::Vector2d offsetCentre(const Pose2 &p, double d)
+        {
+            return {p.x + d * std::cos(p.theta), p.y + d * std::sin(p.theta)};
+        }
+
+        /**
+         * Times in [wa, wb] at which the point moving linearly from c0 (at wa) to c1 (at wb) is within
+         * distance D of q: the roots of a quadratic. Empty interval (end < begin) when none.
+         */
+        TimeInterval quadraticContact(const Eigen::Vector2d &q, const Eigen::Vector2d &c0, const Eigen::Vector2d &c1,
+                                      double wa, double wb, double D)
+        {
+            const TimeInterval none{1.0, 0.0};
+            if (D < 0.0)
+                return none;
+            const double T = wb - wa;
+            const Eigen::Vector2d d0 = c0 - q;
+            const double C = d0.squaredNorm() - D * D;
+            if (!(T > 0.0))
+                return C <= 0.0 ? TimeInterval{wa, wb} : none;
+            const Eigen::Vector2d w = (c1 - c0) / T;
+            const double A = w.squaredNorm();
+            const double B = d0.dot(w);
+            if (A <= 1e-18)
+                return C <= 0.0 ? TimeInterval{wa, wb} : none;
+            const double disc = B * B - A * C;
+            if (disc < 0.0)
+                return none;
+            const double sq = std::sqrt(disc);
+            // Pad the roots outward by a few ulps-worth so rounding never shortens a collision.
+            const double pad = 1e-9 * (1.0 + T);
+            const double r0 = (-B - sq) / A - pad, r1 = (-B + sq) / A + pad;
+            const double lo = std::max(0.0, r0), hi = std::min(T, r1);
+            if (lo > hi)
+                return none;
+            return {wa + lo, wa + hi};
+        }
+    } // namespace
+
+    SafeIntervalCalculator::SafeIntervalCalculator(const CircleFootprint &car, const SafeIntervalOptions &options)
+        : car_(car), options_(options)
+    {
+    }
+
+    void SafeIntervalCalculator::collidePiece(const std::vector<Circle> &probe, const ObstaclePrediction &obstacle,
+                                              const MotionSegment &piece, const std::vector<double> &offsets,
+                                              double radius, IntervalList &out) const
+    {
+        const double tol = std::max(1e-6, options_.bisectionTolerance);
+        const bool uncertain = obstacle.hasUncertainty();
+        const double totalTurn = std::abs(angleDifference(piece.pose1.theta, piece.pose0.theta));
+        const double T = piece.t1 - piece.t0;
+
+        struct Window
+        {
+            double a, b;
+        };
+        for (double d : offsets)
+        {
+            for (const Circle &q : probe)
+            {
+                // Depth-first bisection over windows of the piece.
+                std::vector<Window> stack{{piece.t0, piece.t1}};
+                while (!stack.empty())
+                {
+                    const Window w = stack.back();
+                    stack.pop_back();
+                    const Pose2 pa = interpolatePiece(piece, w.a), pb = interpolatePiece(piece, w.b);
+                    const Eigen::Vector2d ca = offsetCentre(pa, d), cb = offsetCentre(pb, d);
+                    // The offset circle follows an arc while the heading turns; it stays within
+                    // |d| ((1 - cos(h)) + (h - sin(h))), h = half the turn, of the straight line between
+                    // its end positions (radial and tangential parts bounded separately).
+                    const double h = T > 0.0 ? 0.5 * totalTurn * (w.b - w.a) / T : 0.0;
+                    const double e = std::abs(d) * ((1.0 - std::cos(h)) + (h - std::sin(h)));
+                    const double rb = uncertain ? obstacle.uncertaintyRadius(w.b) : 0.0;
+                    const double ra = uncertain ? obstacle.uncertaintyRadius(w.a) : 0.0;
+                    const TimeInterval over = quadraticContact(q.centre, ca, cb, w.a, w.b, q.radius + radius + e + rb);
+                    if (over.empty())
+                        continue;
+                    if (e == 0.0 && ra == rb)
+                    {
+                        out.push_back(over);
+                        continue;
+                    }
+                    const TimeInterval under = quadraticContact(q.centre, ca, cb, w.a, w.b, q.radius + radius - e + ra);
+                    const bool agree = !under.empty() && std::abs(over.begin - under.begin) <= tol &&
+                                       std::abs(over.end - under.end) <= tol;
+                    if (agree || w.b - w.a <= tol)
+                    {
+                        out.push_back(over);
+                        continue;
+                    }
+                    const double mid = 0.5 * (w.a + w.b);
+                    stack.push_back({mid, w.b});
+                    stack.push_back({w.a, mid});
+                }
+            }
+        }
+    }
+
+    IntervalList SafeIntervalCalculator::collisionIntervals(const std::vector<Circle> &probe,
+                                                            const ObstaclePrediction &obstacle) const
+    {
+        std::vector<double> offsets;
+        double radius = 0.0;
+        obstacle.coveringCircles(offsets, radius);
+        IntervalList hits;
+        for (const MotionSegment &seg : obstacle.segments(options_.horizonStart, options_.horizonEnd))
+        {
+            // Split pieces that turn a lot so the arc-vs-chord bound stays small.
+            const double turn = std::abs(angleDifference(seg.pose1.theta, seg.pose0.theta));
+            const int parts = std::max(1, static_cast<int>(std::ceil(turn / options_.maxHeadingStep)));
+            for (int k = 0; k < parts; ++k)
+            {
+                const double a = seg.t0 + (seg.t1 - seg.t0) * k / parts;
+                const double b = seg.t0 + (seg.t1 - seg.t0) * (k + 1) / parts;
+                MotionSegment piece{a, b, interpolatePiece(seg, a), interpolatePiece(seg, b)};
+                collidePiece(probe, obstacle, piece, offsets, radius, hits);
+            }
+        }
+        return mergeIntervals(std::move(hits));
+    }
+
+    IntervalList SafeIntervalCalculator::safeIntervals(const std::vector<Circle> &probe,
+                                                       const ObstacleList &obstacles) const
+    {
+        IntervalList all;
+        for (const auto &o : obstacles)
+        {
+            IntervalList c = collisionIntervals(probe, *o);
+            all.insert(all.end(), c.begin(), c.end());
+        }
+        return complementWithin(mergeIntervals(std::move(all)), options_.horizonStart, options_.horizonEnd);
+    }
+
+    std::vector<Circle> SafeIntervalCalculator::segmentCover(const PathGeometry &geometry, double sa, double sb,
+                                                             double positionRate, double headingRate) const
+    {
+        double maxOffset = 0.0;
+        for (double d : car_.offsets())
+            maxOffset = std::max(maxOffset, std::abs(d));
+        const double length = sb - sa;
+        const double growth = positionRate + maxOffset * headingRate; // |d centre / ds| bound
+        const int pieces =
+            std::max(1, static_cast<int>(std::ceil(length * growth / (2.0 * std::max(1e-3, options_.sweepInflation)))));
+        std::vector<Circle> cover;
+        cover.reserve(static_cast<std::size_t>(pieces) * car_.offsets().size());
+        const double half = 0.5 * length / pieces;
+        for (int k = 0; k < pieces; ++k)
+        {
+            const double sm = sa + (k + 0.5) * length / pieces;
+            const Pose2 pose = geometry(sm).pose;
+            for (int c = 0; c < car_.circleCount(); ++c)
+            {
+                Circle circle = car_.circleAt(pose, c);
+                // Every centre of this piece is within half * (rate of that centre) of the midpoint centre.
+                const double d = std::abs(car_.offsets()[static_cast<std::size_t>(c)]);
+                circle.radius += half * (positionRate + d * headingRate);
+                cover.push_back(circle);
+            }
+        }
+        return cover;
+    }
+
+    std::vector<IntervalList> SafeIntervalCalculator::nodeSafeIntervals(const GeometricPath &path,
+                                                                        const ObstacleList &obstacles) const
+    {
+        std::vector<IntervalList> out;
+        out.reserve(path.size());
+        for (const PathNode &n : path)
+            out.push_back(safeIntervals(car_.circlesAt(n.pose), obstacles));
+        return out;
+    }
+
+    std::vector<IntervalList> SafeIntervalCalculator::segmentSafeIntervals(const GeometricPath &path,
+                                                                           const PathGeometry &geometry,
+                                                                           const ObstacleList &obstacles) const
+    {
+        std::vector<IntervalList> out;
+        if (path.size() < 2)
+            return out;
+        const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
+        const PathGeometry &g = geometry ? geometry : linear;
+        out.reserve(path.size() - 1);
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        {
+            const PathNode &a = path[i], &b = path[i + 1];
+            const double ds = b.s - a.s;
+            double positionRate = 1.0, headingRate = options_.curvatureBound;
+            if (!geometry)
+            {
+                // Exact rates of the linear interpolation between the two nodes.
+                const double chord = std::hypot(b.pose.x - a.pose.x, b.pose.y - a.pose.y);
+                positionRate = chord / ds;
+                headingRate = std::abs(angleDifference(b.pose.theta, a.pose.theta)) / ds;
+            }
+            out.push_back(safeIntervals(segmentCover(g, a.s, b.s, positionRate, headingRate), obstacles));
+        }
+        return out;
+    }
+} // namespace lastmile::timing

@@ -1,0 +1,69 @@
+#include "lastmile/timing/TimeInterval.h"
+
+#include <algorithm>
+
+namespace lastmile::timing
+{
+    IntervalList mergeIntervals(IntervalList intervals)
+    {
+        intervals.erase(
+            std::remove_if(intervals.begin(), intervals.end(), [](const TimeInterval &i) { return i.empty(); }),
+            intervals.end());
+        std::sort(intervals.begin(), intervals.end(),
+                  [](const TimeInterval &a, const TimeInterval &b) { return a.begin < b.begin; });
+        IntervalList merged;
+        for (const TimeInterval &i : intervals)
+        {
+            if (!merged.empty() && i.begin <= merged.back().end)
+                merged.back().end = std::max(merged.back().end, i.end);
+            else
+                merged.push_back(i);
+        }
+        return merged;
+    }
+
+    IntervalList complementWithin(const IntervalList &covered, double lo, double hi)
+    {
+        IntervalList gaps;
+        double cursor = lo;
+        for (const TimeInterval &c : covered)
+        {
+            if (c.end < lo)
+                continue;
+            if (c.begin > hi)
+                break;
+            if (c.begin > cursor)
+                gaps.push_back({cursor, c.begin});
+            cursor = std::max(cursor, c.end);
+        }
+        if (cursor < hi)
+            gaps.push_back({cursor, hi});
+        return gaps;
+    }
+
+    IntervalList intersectIntervals(const IntervalList &a, const IntervalList &b)
+    {
+        IntervalList out;
+        std::size_t i = 0, j = 0;
+        while (i < a.size() && j < b.size())
+        {
+            const double lo = std::max(a[i].begin, b[j].begin);
+            const double hi = std::min(a[i].end, b[j].end);
+            if (lo <= hi)
+                out.push_back({lo, hi});
+            if (a[i].end < b[j].end)
+                ++i;
+            else
+                ++j;
+        }
+        return out;
+    }
+
+    int findInterval(const IntervalList &intervals, double t)
+    {
+        for (std::size_t k = 0; k < intervals.size(); ++k)
+            if (intervals[k].contains(t))
+                return static_cast<int>(k);
+        return -1;
+    }
+} // namespace lastmile::timing

@@ -1,0 +1,43 @@
+#include "lastmile/timing/TimingProblemData.h"
+
+#include <algorithm>
+
+namespace lastmile::timing
+{
+    double TimingProblemData::accelerationWeight() const
+    {
+        const double n = static_cast<double>(nodeCount());
+        return accelerationWeightScale / (std::max(1.0, n - 2.0) * limits.maxAccel * limits.maxAccel);
+    }
+
+    NodeTimeBounds boundsForSequence(const TimingProblemData &data, const std::vector<int> &sequence)
+    {
+        const std::size_t n = data.nodeCount();
+        NodeTimeBounds b;
+        b.lower.assign(n, data.startTime);
+        b.upper.assign(n, data.horizonEnd);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+        {
+            const TimeInterval &J = data.segmentSafe[i][static_cast<std::size_t>(sequence[i])];
+            for (std::size_t node : {i, i + 1})
+            {
+                b.lower[node] = std::max(b.lower[node], J.begin);
+                b.upper[node] = std::min(b.upper[node], J.end);
+            }
+        }
+        return b;
+    }
+
+    double timingCost(const TimingProblemData &data, const std::vector<double> &t, const std::vector<double> &v)
+    {
+        const double T = t.back() - data.startTime;
+        double acc = 0.0;
+        for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        {
+            const SegmentMotion m{data.segmentLengths[i], t[i + 1] - t[i], v[i], v[i + 1]};
+            const double as = m.startAcceleration(), ae = m.endAcceleration();
+            acc += 0.5 * (as * as + ae * ae);
+        }
+        return data.timeWeight() * T * T + data.accelerationWeight() * acc;
+    }
+} // namespace lastmile::timing

@@ -1,0 +1,67 @@
+#include "lastmile/timing/TimingVerifier.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lastmile::timing
+{
+    TimingCheck verifyTiming(const TimingProblemData &data, const std::vector<double> &t, const std::vector<double> &v,
+                             double tolerance)
+    {
+        TimingCheck check;
+        const std::size_t n = data.nodeCount();
+        auto fail = [&](double amount, const std::string &what)
+        {
+            check.maxViolation = std::max(check.maxViolation, amount);
+            if (amount > tolerance && check.reason.empty())
+                check.reason = what;
+        };
+        if (t.size() != n || v.size() != n)
+        {
+            check.reason = "timestamps or speeds do not match the node count";
+            check.maxViolation = INFINITY;
+            return check;
+        }
+        for (std::size_t i = 0; i < n; ++i)
+            if (!std::isfinite(t[i]) || !std::isfinite(v[i]))
+            {
+                check.reason = "non-finite timestamp or speed at node " + std::to_string(i);
+                check.maxViolation = INFINITY;
+                return check;
+            }
+        const double vmax = data.limits.maxSpeed, amax = data.limits.maxAccel;
+        fail(std::abs(t[0] - data.startTime), "first timestamp is not the start time");
+        fail(std::abs(v[0] - data.startSpeed), "first speed is not the start speed");
+        fail(std::abs(v[n - 1]), "the car does not arrive at rest");
+        fail(t[n - 1] - data.horizonEnd, "arrival after the horizon");
+        for (std::size_t i = 0; i + 1 < n; ++i)
+        {
+            const std::string seg = " on segment " + std::to_string(i);
+            const double dt = t[i + 1] - t[i];
+            if (!(dt > 0.0))
+            {
+                fail(INFINITY, "timestamps not strictly increasing" + seg);
+                continue;
+            }
+            double inside = INFINITY; // distance by which [t_i, t_{i+1}] sticks out of the best interval
+            for (const TimeInterval &J : data.segmentSafe[i])
+                inside = std::min(inside, std::max({0.0, J.begin - t[i], t[i + 1] - J.end}));
+            fail(inside, "segment time span leaves its safe intervals" + seg);
+            fail(std::max(-v[i], v[i] - vmax), "node speed out of range at node " + std::to_string(i));
+            const SegmentMotion m{data.segmentLengths[i], dt, v[i], v[i + 1]};
+            const double c = m.controlSpeed();
+            fail(std::max(-c, c - vmax), "control speed out of range" + seg);
+            fail(std::abs(m.startAcceleration()) - amax, "start acceleration beyond the limit" + seg);
+            fail(std::abs(m.endAcceleration()) - amax, "end acceleration beyond the limit" + seg);
+            for (int k = 0; k <= 64; ++k)
+            {
+                const double tau = dt * k / 64.0;
+                const double s = m.speedAt(tau), a = m.accelerationAt(tau);
+                fail(std::max(-s, s - vmax), "speed out of range inside" + seg);
+                fail(std::abs(a) - amax, "acceleration beyond the limit inside" + seg);
+            }
+        }
+        check.ok = check.reason.empty();
+        return check;
+    }
+} // namespace lastmile::timing
