@@ -221,6 +221,8 @@ namespace lastmile
 
     bool polygonsIntersect(PolygonView a, PolygonView b)
     {
+        if (a.size() == 0 || b.size() == 0)
+            return false;
         for (std::size_t i = 0; i < a.size(); ++i)
             for (std::size_t j = 0; j < b.size(); ++j)
                 if (segmentsIntersect(a[i], a.next(i), b[j], b.next(j)))

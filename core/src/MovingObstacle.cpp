@@ -1,12 +1,16 @@
 #include "lastmile/core/MovingObstacle.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace lastmile
 {
     ScriptedTrajectory::ScriptedTrajectory(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints))
     {
+        for (const Waypoint &w : waypoints_)
+            if (!std::isfinite(w.t) || !isFinite(w.pose))
+                throw std::invalid_argument("scripted trajectory: waypoint time and pose must be finite");
         for (std::size_t i = 1; i < waypoints_.size(); ++i)
             if (!(waypoints_[i].t > waypoints_[i - 1].t))
                 throw std::invalid_argument("scripted trajectory: waypoint times must be strictly increasing");
@@ -16,6 +20,9 @@ namespace lastmile
     {
         if (waypoints_.empty())
             return {};
+        // A NaN time would make the search below run off the end.
+        if (std::isnan(t))
+            throw std::invalid_argument("scripted trajectory: time is NaN");
         if (t <= waypoints_.front().t)
             return waypoints_.front().pose;
         if (t >= waypoints_.back().t)
@@ -31,6 +38,8 @@ namespace lastmile
 
     Eigen::Vector2d ScriptedTrajectory::velocityAt(double t) const
     {
+        if (std::isnan(t))
+            throw std::invalid_argument("scripted trajectory: time is NaN");
         if (waypoints_.size() < 2 || t < waypoints_.front().t || t >= waypoints_.back().t)
             return Eigen::Vector2d::Zero();
         const auto next = std::upper_bound(waypoints_.begin(), waypoints_.end(), t,

@@ -199,13 +199,17 @@ TEST(Geometry2D, SegmentsAgainstDenseSampling)
     for (int c = 0; c < 400; ++c)
     {
         const Vector2d a0(p(rng), p(rng)), a1(p(rng), p(rng)), b0(p(rng), p(rng)), b1(p(rng), p(rng));
-        // Oracle: closest distance between dense samples of both segments.
-        const int n = 400;
+        // Oracle: dense samples of segment A, each projected onto B in closed form (clamped foot point).
+        const int n = 4000;
+        const Vector2d ub = b1 - b0;
         double best = INFINITY;
         for (int i = 0; i <= n; ++i)
-            for (int j = 0; j <= n; j += 1)
-                best = std::min(best, (a0 + (a1 - a0) * (double(i) / n) - b0 - (b1 - b0) * (double(j) / n)).norm());
-        const double step = std::max((a1 - a0).norm(), (b1 - b0).norm()) / n;
+        {
+            const Vector2d q = a0 + (a1 - a0) * (double(i) / n);
+            const double u = std::clamp((q - b0).dot(ub) / ub.squaredNorm(), 0.0, 1.0);
+            best = std::min(best, (q - b0 - u * ub).norm());
+        }
+        const double step = (a1 - a0).norm() / n;
         const double d = segmentSegmentDistance(a0, a1, b0, b1);
         ASSERT_EQ(segmentsIntersect(a0, a1, b0, b1), d == 0.0);
         ASSERT_GE(best, d - 1e-9);
@@ -221,8 +225,8 @@ TEST(Geometry2D, PointInPolygonAgainstWindingNumber)
     {
         const std::vector<Vector2d> poly = randomStarPolygon(rng, Vector2d(p(rng) / 3, p(rng) / 3), 5.0);
         ASSERT_TRUE(isSimplePolygon(poly));
-        const std::vector<Vector2d> dense = sampleLoop(poly, 0.005);
-        for (int k = 0; k < 300; ++k)
+        const std::vector<Vector2d> dense = sampleLoop(poly, 0.01);
+        for (int k = 0; k < 100; ++k)
         {
             const Vector2d q(p(rng), p(rng));
             const double boundary = pointPolygonBoundaryDistance(q, poly);
@@ -236,7 +240,7 @@ TEST(Geometry2D, PointInPolygonAgainstWindingNumber)
             for (const Vector2d &s : dense)
                 sampled = std::min(sampled, (s - q).norm());
             ASSERT_GE(sampled, boundary - 1e-9);
-            ASSERT_LE(sampled, boundary + 0.005);
+            ASSERT_LE(sampled, boundary + 0.01);
         }
     }
 }

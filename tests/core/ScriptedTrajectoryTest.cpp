@@ -91,3 +91,14 @@ TEST(ScriptedTrajectory, RejectsNonIncreasingTimesAndHandlesEmpty)
     EXPECT_EQ(single.poseAt(9.0).y, 2.0);
     EXPECT_EQ(single.velocityAt(4.0), Eigen::Vector2d::Zero());
 }
+
+TEST(ScriptedTrajectory, NonFiniteInputIsAnErrorNotACrash)
+{
+    const ScriptedTrajectory tr = twoPoints();
+    EXPECT_THROW(tr.poseAt(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(tr.velocityAt(std::nan("")), std::invalid_argument);
+    EXPECT_EQ(tr.poseAt(INFINITY).x, 10.0);
+    EXPECT_EQ(tr.poseAt(-INFINITY).x, 0.0);
+    EXPECT_THROW(ScriptedTrajectory(std::vector<Waypoint>{{std::nan(""), {}}}), std::invalid_argument);
+    EXPECT_THROW(ScriptedTrajectory({{0.0, {}}, {1.0, {INFINITY, 0.0, 0.0}}}), std::invalid_argument);
+}
