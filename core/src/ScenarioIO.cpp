@@ -225,12 +225,13 @@ namespace lastmile
             Scenario parseRoot(const json &root)
             {
                 expectObject(root, "");
-                checkKeys(root, "",
-                          {"format", "name", "description", "bounds", "vehicle", "start", "goal", "static_obstacles",
-                           "moving_obstacles", "sensing", "time_limit"});
+                // The version first: a file of another version is expected to have other keys.
                 const std::string format = string(required(root, "", "format"), "format");
                 if (format != "lastmile.scenario/1")
                     fail("format", "must be \"lastmile.scenario/1\" (got \"" + format + "\")");
+                checkKeys(root, "",
+                          {"format", "name", "description", "bounds", "vehicle", "start", "goal", "static_obstacles",
+                           "moving_obstacles", "sensing", "time_limit"});
 
                 Scenario sc;
                 sc.name = root.contains("name") ? string(root.at("name"), "name")

@@ -308,6 +308,15 @@ TEST(ScenarioIO, RejectsWrongFormat)
         files, [](json &j) { j["format"] = 1; }, "format", "string");
     expectError(
         files, [](json &j) { j = json::array(); }, "", "object");
+    // Another version's keys are not reported as typos: the version is the problem.
+    expectError(
+        files,
+        [](json &j)
+        {
+            j["format"] = "lastmile.scenario/2";
+            j["lanes"] = json::array();
+        },
+        "format", "lastmile.scenario/1");
 }
 
 TEST(ScenarioIO, RejectsUnknownKeysWithTheirPath)
