@@ -361,6 +361,21 @@ TEST(ScenarioIO, RejectsDuplicateKeys)
         EXPECT_EQ(e.keyPath(), "static_obstacles[0].radius") << e.what();
         EXPECT_NE(e.reason().find("duplicate"), std::string::npos);
     }
+    // Deep inside arrays of arrays and objects: the path counts every element before it.
+    json j = specExample();
+    j["moving_obstacles"][1]["trajectory"].push_back(json::parse(R"({"t": 12, "x": 1, "y": 2})"));
+    text = j.dump();
+    const std::string last = "\"t\":12";
+    text.replace(text.find(last), last.size(), "\"t\":12,\"t\":13");
+    try
+    {
+        parseScenario(text, files.file(), files.dir().path());
+        ADD_FAILURE() << "duplicate key accepted";
+    }
+    catch (const ScenarioError &e)
+    {
+        EXPECT_EQ(e.keyPath(), "moving_obstacles[1].trajectory[2].t") << e.what();
+    }
 }
 
 TEST(ScenarioIO, RejectsMissingRequiredKeys)
