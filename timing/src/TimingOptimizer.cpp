@@ -14,11 +14,32 @@ namespace lastmile::timing
     OptimizationOutcome TimingOptimizer::optimize(const TimingProblemData &data, const NodeTimeBounds &bounds,
                                                   std::vector<double> t, std::vector<double> v) const
     {
+        // The subproblems are non-convex: different initial penalties end in different local optima,
+        // so every configured start penalty is tried and the cheapest accepted point wins.
+        OptimizationOutcome best;
+        bool first = true;
+        for (double rho0 : options_.initialPenalties)
+        {
+            OptimizationOutcome o = solveOnce(data, bounds, t, v, rho0);
+            const int outer = best.outerIterations + o.outerIterations,
+                      inner = best.ceresIterations + o.ceresIterations;
+            if (first || o.cost < best.cost)
+                best = std::move(o);
+            best.outerIterations = outer;
+            best.ceresIterations = inner;
+            first = false;
+        }
+        return best;
+    }
+
+    OptimizationOutcome TimingOptimizer::solveOnce(const TimingProblemData &data, const NodeTimeBounds &bounds,
+                                                   std::vector<double> t, std::vector<double> v, double rho0) const
+    {
         OptimizationOutcome out;
         const MotionLimits limits = data.limits.shrunk(options_.limitMargin);
         TimingProblemBuilder builder(data, bounds, limits);
         AugmentedLagrangianState al;
-        al.rho = options_.initialPenalty;
+        al.rho = rho0;
 
         ceres::Problem::Options problemOptions;
         problemOptions.enable_fast_removal = false;

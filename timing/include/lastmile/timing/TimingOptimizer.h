@@ -9,10 +9,11 @@ namespace lastmile::timing
     /** \brief Settings of the augmented-Lagrangian Ceres solve. */
     struct TimingOptimizerOptions
     {
-        int maxOuterIterations{20};  ///< multiplier updates
-        int maxInnerIterations{40};  ///< Ceres iterations per outer iteration
-        double initialPenalty{10.0}; ///< rho_0
-        double penaltyGrowth{10.0};  ///< rho *= growth when the violation does not drop 4x
+        int maxOuterIterations{20}; ///< multiplier updates
+        int maxInnerIterations{40}; ///< Ceres iterations per outer iteration
+        /** rho_0 of each run; every run starts from the given timing and the best accepted result wins. */
+        std::vector<double> initialPenalties{1.0, 100.0};
+        double penaltyGrowth{10.0}; ///< rho *= growth when the violation does not drop 4x
         double maxPenalty{1e9};
         double feasibilityTolerance{1e-8}; ///< normalised violation at which the outer loop may stop
         double costTolerance{1e-9};        ///< relative cost change at which the outer loop may stop
@@ -49,6 +50,9 @@ namespace lastmile::timing
         const TimingOptimizerOptions &options() const { return options_; }
 
     private:
+        OptimizationOutcome solveOnce(const TimingProblemData &data, const NodeTimeBounds &bounds,
+                                      std::vector<double> t, std::vector<double> v, double rho0) const;
+
         TimingOptimizerOptions options_;
     };
 } // namespace lastmile::timing
