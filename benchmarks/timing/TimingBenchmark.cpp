@@ -1,0 +1,275 @@
+// Timing stages for n nodes x m obstacles, and NLopt SLSQP on the same problems and constraints.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "TimingTestSupport.h"
+#include "lastmile/timing/LayeredIntervalSearch.h"
+#include "lastmile/timing/TimingOptimizer.h"
+#include "lastmile/timing/TimingPlanner.h"
+#include "lastmile/timing/TimingVerifier.h"
+
+#ifdef LASTMILE_HAVE_NLOPT
+#include <nlopt.hpp>
+#endif
+
+using namespace lastmile;
+using namespace lastmile::timing;
+using namespace lastmile::timing::test;
+
+namespace
+{
+    struct Instance
+    {
+        GeometricPath path;
+        ObstacleList obstacles;
+    };
+
+    /** n nodes ~1.1 m apart, m obstacles crossing the second half of the path, seeded. */
+    Instance makeInstance(int n, int m)
+    {
+        std::mt19937 rng(static_cast<unsigned>(7 * n + m));
+        Instance in;
+        in.path = randomPath(rng, n);
+        std::uniform_int_distribution<int> node(n / 2, n - 2);
+        std::uniform_real_distribution<double> speed(1.0, 2.5), r(0.3, 0.6);
+        for (int k = 0; k < m; ++k)
+        {
+            const int at = node(rng);
+            const double tc = 0.4 * in.path[static_cast<std::size_t>(at)].s + 2.0 + 3.0 * k;
+            in.obstacles.push_back(crossingObstacle(in.path, at, tc, speed(rng), disk(r(rng))));
+        }
+        return in;
+    }
+
+    TimingPlanner makePlanner()
+    {
+        TimingOptions o;
+        o.horizon = 200.0;
+        return TimingPlanner(testVehicle(), o);
+    }
+
+    void BM_SafeIntervals(benchmark::State &state)
+    {
+        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        const TimingPlanner planner = makePlanner();
+        const SafeIntervalCalculator calc = planner.safeIntervalCalculator(0.0);
+        for (auto _ : state)
+            benchmark::DoNotOptimize(calc.segmentSafeIntervals(in.path, {}, in.obstacles));
+    }
+
+    void BM_IntervalSearch(benchmark::State &state)
+    {
+        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        TimingProblemData d;
+        makePlanner().buildProblem(in.path, {}, in.obstacles, {}, d);
+        const LayeredIntervalSearch search;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(search.search(d));
+    }
+
+    /** The full timing: safe intervals, search, Ceres, verification, dense trajectory. */
+    void BM_TimingOptimize(benchmark::State &state)
+    {
+        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        const TimingPlanner planner = makePlanner();
+        TimingResult res;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(res = planner.plan(in.path, {}, in.obstacles));
+        state.counters["cost"] = res.cost;
+        state.counters["optimal"] = res.status == TimingStatus::Optimal ? 1.0 : 0.0;
+        state.counters["tn_over_tmin"] = res.ok() ? res.timestamps.back() / res.minimumTime : 0.0;
+    }
+
+    /** Only the Ceres stage, from the search's timing (what SLSQP below is compared with). */
+    void BM_CeresStage(benchmark::State &state)
+    {
+        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        TimingProblemData d;
+        makePlanner().buildProblem(in.path, {}, in.obstacles, {}, d);
+        const IntervalSearchResult s = LayeredIntervalSearch().search(d);
+        const NodeTimeBounds b = boundsForSequence(d, s.sequence);
+        OptimizationOutcome o;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(o = TimingOptimizer().optimize(d, b, s.t, s.v));
+        state.counters["cost"] = o.cost;
+        state.counters["verified"] = verifyTiming(d, o.t, o.v).ok ? 1.0 : 0.0;
+    }
+
+#ifdef LASTMILE_HAVE_NLOPT
+    /** SLSQP on x = (t_1..t_{n-1}, v_1..v_{n-2}): same objective, same constraints, same start. */
+    struct SlsqpProblem
+    {
+        const TimingProblemData *d;
+        MotionLimits lim;
+        std::size_t n;
+
+        void unpack(const double *x, std::vector<double> &t, std::vector<double> &v) const
+        {
+            t.assign(n, d->startTime);
+            v.assign(n, 0.0);
+            v[0] = d->startSpeed;
+            for (std::size_t i = 1; i < n; ++i)
+                t[i] = x[i - 1];
+            for (std::size_t i = 1; i + 1 < n; ++i)
+                v[i] = x[n - 1 + i - 1];
+        }
+        // Index of t_i / v_i in x, or -1 when fixed.
+        int ti(std::size_t i) const { return i == 0 ? -1 : static_cast<int>(i - 1); }
+        int vi(std::size_t i) const { return (i == 0 || i + 1 == n) ? -1 : static_cast<int>(n - 1 + i - 1); }
+    };
+
+    double slsqpObjective(unsigned dim, const double *x, double *grad, void *data)
+    {
+        const SlsqpProblem &p = *static_cast<SlsqpProblem *>(data);
+        std::vector<double> t, v;
+        p.unpack(x, t, v);
+        if (grad)
+            std::fill(grad, grad + dim, 0.0);
+        const double wt = p.d->timeWeight(), wa = p.d->accelerationWeight();
+        const double T = t[p.n - 1] - p.d->startTime;
+        double f = wt * T * T;
+        if (grad)
+            grad[p.ti(p.n - 1)] += 2.0 * wt * T;
+        for (std::size_t i = 0; i + 1 < p.n; ++i)
+        {
+            const double ds = p.d->segmentLengths[i], dt = t[i + 1] - t[i];
+            const double c = 3.0 * ds / dt - v[i] - v[i + 1];
+            const double as = 2.0 * (c - v[i]) / dt, ae = 2.0 * (v[i + 1] - c) / dt;
+            f += wa * 0.5 * (as * as + ae * ae);
+            if (!grad)
+                continue;
+            // d/d(t_i+1) = -d/d(t_i); dc/d(dt) = -3 ds / dt^2
+            const double dcdt = -3.0 * ds / (dt * dt);
+            const double dAs_ddt = 2.0 * dcdt / dt - as / dt, dAe_ddt = -2.0 * dcdt / dt - ae / dt;
+            const double dAs_dv0 = 2.0 * (-1.0 - 1.0) / dt, dAs_dv1 = 2.0 * (-1.0) / dt;
+            const double dAe_dv0 = -2.0 * (-1.0) / dt, dAe_dv1 = 2.0 * (1.0 + 1.0) / dt;
+            const double g_ddt = wa * (as * dAs_ddt + ae * dAe_ddt);
+            if (p.ti(i + 1) >= 0)
+                grad[p.ti(i + 1)] += g_ddt;
+            if (p.ti(i) >= 0)
+                grad[p.ti(i)] -= g_ddt;
+            if (p.vi(i) >= 0)
+                grad[p.vi(i)] += wa * (as * dAs_dv0 + ae * dAe_dv0);
+            if (p.vi(i + 1) >= 0)
+                grad[p.vi(i + 1)] += wa * (as * dAs_dv1 + ae * dAe_dv1);
+        }
+        return f;
+    }
+
+    void slsqpConstraints(unsigned m, double *result, unsigned dim, const double *x, double *grad, void *data)
+    {
+        const SlsqpProblem &p = *static_cast<SlsqpProblem *>(data);
+        std::vector<double> t, v;
+        p.unpack(x, t, v);
+        if (grad)
+            std::fill(grad, grad + m * dim, 0.0);
+        const double vmax = p.lim.maxSpeed, amax = p.lim.maxAccel;
+        for (std::size_t i = 0; i + 1 < p.n; ++i)
+        {
+            const double ds = p.d->segmentLengths[i], dt = t[i + 1] - t[i];
+            const double c = 3.0 * ds / dt - v[i] - v[i + 1];
+            const double as = 2.0 * (c - v[i]) / dt, ae = 2.0 * (v[i + 1] - c) / dt;
+            double *r = result + 6 * i;
+            r[0] = -c / vmax;
+            r[1] = (c - vmax) / vmax;
+            r[2] = as / amax - 1.0;
+            r[3] = -as / amax - 1.0;
+            r[4] = ae / amax - 1.0;
+            r[5] = -ae / amax - 1.0;
+            if (!grad)
+                continue;
+            const double dcdt = -3.0 * ds / (dt * dt);
+            // Partial derivatives of (c, as, ae) w.r.t. (dt, v0, v1).
+            const double d_c[3] = {dcdt, -1.0, -1.0};
+            const double d_as[3] = {2.0 * dcdt / dt - as / dt, -4.0 / dt, -2.0 / dt};
+            const double d_ae[3] = {-2.0 * dcdt / dt - ae / dt, 2.0 / dt, 4.0 / dt};
+            const double rows[6][3] = {
+                {-d_c[0] / vmax, -d_c[1] / vmax, -d_c[2] / vmax}, {d_c[0] / vmax, d_c[1] / vmax, d_c[2] / vmax},
+                {d_as[0] / amax, d_as[1] / amax, d_as[2] / amax}, {-d_as[0] / amax, -d_as[1] / amax, -d_as[2] / amax},
+                {d_ae[0] / amax, d_ae[1] / amax, d_ae[2] / amax}, {-d_ae[0] / amax, -d_ae[1] / amax, -d_ae[2] / amax}};
+            for (int k = 0; k < 6; ++k)
+            {
+                double *g = grad + (6 * i + static_cast<std::size_t>(k)) * dim;
+                if (p.ti(i + 1) >= 0)
+                    g[p.ti(i + 1)] += rows[k][0];
+                if (p.ti(i) >= 0)
+                    g[p.ti(i)] -= rows[k][0];
+                if (p.vi(i) >= 0)
+                    g[p.vi(i)] += rows[k][1];
+                if (p.vi(i + 1) >= 0)
+                    g[p.vi(i + 1)] += rows[k][2];
+            }
+        }
+    }
+
+    void BM_SlsqpStage(benchmark::State &state)
+    {
+        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+        TimingProblemData d;
+        makePlanner().buildProblem(in.path, {}, in.obstacles, {}, d);
+        const IntervalSearchResult s = LayeredIntervalSearch().search(d);
+        const NodeTimeBounds b = boundsForSequence(d, s.sequence);
+        SlsqpProblem p{&d, d.limits.shrunk(1e-6), d.nodeCount()};
+        const std::size_t n = p.n, dim = 2 * n - 3;
+        std::vector<double> lo(dim), hi(dim), x0(dim);
+        for (std::size_t i = 1; i < n; ++i)
+        {
+            lo[i - 1] = b.lower[i];
+            hi[i - 1] = b.upper[i];
+            x0[i - 1] = s.t[i];
+        }
+        for (std::size_t i = 1; i + 1 < n; ++i)
+        {
+            lo[n - 2 + i] = 0.0;
+            hi[n - 2 + i] = p.lim.maxSpeed;
+            x0[n - 2 + i] = s.v[i];
+        }
+        double cost = 0.0;
+        bool verified = false;
+        for (auto _ : state)
+        {
+            nlopt::opt opt(nlopt::LD_SLSQP, static_cast<unsigned>(dim));
+            opt.set_lower_bounds(lo);
+            opt.set_upper_bounds(hi);
+            opt.set_min_objective(slsqpObjective, &p);
+            opt.add_inequality_mconstraint(slsqpConstraints, &p, std::vector<double>(6 * (n - 1), 1e-9));
+            opt.set_ftol_rel(1e-10);
+            opt.set_maxeval(2000);
+            std::vector<double> x = x0;
+            double f = 0.0;
+            try
+            {
+                opt.optimize(x, f);
+            }
+            catch (const std::exception &)
+            {
+            }
+            std::vector<double> t, v;
+            p.unpack(x.data(), t, v);
+            verified = verifyTiming(d, t, v).ok;
+            cost = verified ? timingCost(d, t, v) : timingCost(d, s.t, s.v);
+        }
+        state.counters["cost"] = cost;
+        state.counters["verified"] = verified ? 1.0 : 0.0;
+    }
+#endif
+
+    void sizes(benchmark::internal::Benchmark *b)
+    {
+        for (int n : {20, 50, 100, 200})
+            for (int m : {1, 5, 10})
+                b->Args({n, m});
+        b->Unit(benchmark::kMicrosecond);
+    }
+} // namespace
+
+BENCHMARK(BM_SafeIntervals)->Apply(sizes);
+BENCHMARK(BM_IntervalSearch)->Apply(sizes);
+BENCHMARK(BM_TimingOptimize)->Apply(sizes);
+BENCHMARK(BM_CeresStage)->Apply(sizes);
+#ifdef LASTMILE_HAVE_NLOPT
+BENCHMARK(BM_SlsqpStage)->Apply(sizes);
+#endif
+BENCHMARK_MAIN();
