@@ -15,7 +15,8 @@ namespace lastmile
      * The heading theta(s) = kappa0 s + a s^2/2 + b s^3/3 + c s^4/4 is exact; x and y are integrated by
      * composite 8-point Gauss-Legendre with panels chosen from the length and the curvature knots
      * (panel length x max |knot| <= 0.45), which keeps the position error below about 1e-8 m over a
-     * 10 m curve even for strongly wiggling curvature (the requirement is 1e-6 m). The curve is a small value type (no heap).
+     * 10 m curve even for strongly wiggling curvature (the requirement is 1e-6 m). The curve is a small value type (no
+     * heap).
      */
     class CubicCurvatureCurve
     {
