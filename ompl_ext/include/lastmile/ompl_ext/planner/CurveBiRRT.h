@@ -1,0 +1,198 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "lastmile/core/PathNode.h"
+#include "lastmile/ompl_ext/curves/CurveLibrary.h"
+#include "lastmile/ompl_ext/planner/EllipseSampler.h"
+#include "lastmile/ompl_ext/planner/GaussianMixtureSampler.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+namespace lastmile
+{
+    class CurvatureStateSpace;
+    class CurveMotionValidator;
+
+    /**
+     * \brief The paper's modified bi-RRT (its Algorithms 1-3) as an OMPL planner, for a
+     * CurvatureStateSpace: every edge is a cubic-curvature curve, the path is driven forward only
+     * and its curvature is continuous everywhere.
+     *
+     * Loop: sample a point (uniform in an ellipse with foci start and goal, or, once the trees are
+     * closer than d_th and with probability p_th, from a Gaussian mixture on the nodes of the
+     * potentially shortest path start -> ... -> closest pair -> ... -> goal); take the nearest node
+     * (Euclidean) of the current tree; extend it with the table curve that best fits the direction
+     * (r clamped to [r_min, min(range, r_max)], beta to the table's span; among the cell's curves the
+     * one whose end heading points most directly at the sample; each curve at most once per node);
+     * insert; try to connect to the other tree's nodes within the connection radius whose bearing
+     * and heading change are within connection_max_angle, by solving the boundary-value problem
+     * online (a connection must also respect the limits and be shorter than the car); swap trees.
+     *
+     * The goal tree grows with curves that end at its nodes: a node is flipped (theta + pi, -kappa),
+     * extended with a table curve, and the result flipped back; the forward edge is the reversed
+     * curve. A node whose curvature is not a table level (a start with arbitrary curvature) is
+     * extended by solving the curve from its curvature to the chosen entry's end online.
+     *
+     * Randomness: the planner's own ompl::RNG. With parameter seed != 0 it is seeded with it at
+     * construction, at setSeed() and at clear(): the same seed, problem and parameters give the same
+     * path. With seed 0 it is a default ompl::RNG, drawn from OMPL's global seed
+     * (ompl::RNG::setSeed()), reproducible only when the program creates its OMPL objects in the
+     * same order.
+     */
+    class CurveBiRRT : public ompl::base::Planner
+    {
+    public:
+        /** \brief A sample drawn during solve(), kept for pictures. */
+        struct Sample
+        {
+            Eigen::Vector2d point;
+            bool fromMixture{false}; ///< drawn from the Gaussian mixture (else the ellipse)
+        };
+
+        /** \brief Tags of the two trees in getPlannerData(). */
+        static constexpr int START_TREE_TAG = 1;
+        static constexpr int GOAL_TREE_TAG = 2;
+
+        explicit CurveBiRRT(const ompl::base::SpaceInformationPtr &si);
+        ~CurveBiRRT() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        /** \brief Loads the curve library if none was set. \throws ompl::Exception for a non-CurvatureStateSpace */
+        void setup() override;
+        /** \brief Both trees (tags 1 and 2), edges in the driving direction, plus the connection edge. */
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief Upper clamp of the extension distance r (0: the table's largest radius), m. */
+        void setRange(double range);
+        double getRange() const { return range_; }
+        /** \brief d_th: the mixture is used only once the trees are closer than this, m. */
+        void setTreeDistanceThreshold(double d);
+        double getTreeDistanceThreshold() const { return treeDistanceThreshold_; }
+        /** \brief p_th: probability of a mixture sample once the trees are close. */
+        void setMixtureProbability(double p);
+        double getMixtureProbability() const { return mixtureProbability_; }
+        /** \brief Standard deviation of the mixture's Gaussians, m. */
+        void setMixtureSigma(double sigma);
+        double getMixtureSigma() const { return mixtureSigma_; }
+        /** \brief Eccentricity in (0, 1) of the uniform sampling ellipse (smaller: larger region). */
+        void setEccentricity(double e);
+        double getEccentricity() const { return eccentricity_; }
+        /** \brief Radius within which nodes of the other tree are connection candidates, m. */
+        void setConnectionRadius(double r);
+        double getConnectionRadius() const { return connectionRadius_; }
+        /** \brief Largest bearing and heading change of a connection candidate, rad. */
+        void setConnectionMaxAngle(double a);
+        double getConnectionMaxAngle() const { return connectionMaxAngle_; }
+        /** \brief "gmm" (the paper's mixture) or "random" (ellipse only). \throws std::invalid_argument */
+        void setSampling(const std::string &mode);
+        std::string getSampling() const { return useMixture_ ? "gmm" : "random"; }
+        /** \brief Curve library file (loaded, or generated and written when missing or stale); "" generates in memory.
+         */
+        void setTableFile(const std::string &file);
+        const std::string &getTableFile() const { return tableFile_; }
+        /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
+        void setSeed(unsigned int seed);
+        unsigned int getSeed() const { return seed_; }
+
+        /** \brief Use this library (must be made for the space's vehicle); otherwise setup() loads one. */
+        void setCurveLibrary(std::shared_ptr<const CurveLibrary> library);
+        const std::shared_ptr<const CurveLibrary> &curveLibrary() const { return library_; }
+
+        /** \brief Samples drawn since the last clear(). */
+        const std::vector<Sample> &samples() const { return samples_; }
+        /** \brief The edges of the last solution, in driving order (empty before a solution). */
+        const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
+        /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
+        std::vector<CurveSegment> treeEdges(int tag) const;
+
+        unsigned long iterationCount() const { return iterations_.load(); }
+        unsigned long nodeCount() const { return nodes_.load(); }
+        /** \brief Smallest distance found between the trees' nodes, m (infinity before both exist). */
+        double treeDistance() const { return treeDistance_.load(); }
+
+    protected:
+        /** \brief A tree node: its state, the edge that reaches it and the table curves used from it. */
+        struct Motion
+        {
+            ompl::base::State *state{nullptr};
+            PathNode node;
+            Motion *parent{nullptr};
+            /**
+             * Edge in the driving direction: start tree parent -> this (starting at parent->node), goal
+             * tree this -> parent (starting at node). Unused for roots.
+             */
+            CubicCurvatureCurve curve;
+            std::vector<std::uint32_t> usedEntries; ///< library entries already tried from this node
+            int tag{START_TREE_TAG};
+        };
+        using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
+
+        void freeMemory();
+        Motion *addRoot(Tree &tree, const ompl::base::State *state, int tag);
+        Eigen::Vector2d drawSample();
+        /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
+        Motion *extend(Motion *near, const Eigen::Vector2d &target);
+        /** \brief Try connections from the new node \e m to the other tree; true when the trees are joined. */
+        bool connect(Motion *m, Tree &other);
+        /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
+        bool solveLink(const PathNode &from, const PathNode &to, CubicCurvatureCurve &curve,
+                       int *solves = nullptr) const;
+        /** \brief Connect through a free intermediate state near the middle of X and Y (two solved curves). */
+        bool connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y);
+        /** \brief Check the link (solved in m's driving frame) from m to o and, when valid, record the solution. */
+        bool finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link);
+        /** \brief The child of \e parent reached by \e curve (in the parent's driving frame) ending at \e end; nullptr
+         * when invalid. */
+        Motion *makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end);
+        /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
+        Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
+        void updateClosestPair(Motion *m, Tree &other);
+        void rebuildMixtureCentres();
+        void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link);
+        double motionDistance(const Motion *a, const Motion *b) const;
+
+        const CurvatureStateSpace *space_{nullptr};
+        std::shared_ptr<CurveMotionValidator> validator_;
+        std::shared_ptr<const CurveLibrary> library_;
+        Tree tStart_;
+        Tree tGoal_;
+        ompl::RNG rng_;
+        std::unique_ptr<EllipseSampler> ellipse_;
+        std::unique_ptr<GaussianMixtureSampler> mixture_;
+        Motion query_; ///< reused for nearest-neighbour queries of a sample point
+
+        double range_{0.0};
+        double treeDistanceThreshold_{8.0};
+        double mixtureProbability_{0.5};
+        double mixtureSigma_{1.0};
+        double eccentricity_{0.8};
+        double connectionRadius_{3.5};
+        double connectionMaxAngle_{1.0};
+        bool useMixture_{true};
+        std::string tableFile_;
+        unsigned int seed_{0};
+
+        std::vector<Sample> samples_;
+        std::vector<CurveSegment> solution_;
+        Motion *closestStart_{nullptr};
+        Motion *closestGoal_{nullptr};
+        bool mixtureDirty_{true};
+        std::vector<Eigen::Vector2d> mixtureCentres_;
+        Motion *linkStart_{nullptr};
+        Motion *linkGoal_{nullptr};
+
+        std::atomic<unsigned long> iterations_{0};
+        std::atomic<unsigned long> nodes_{0};
+        std::atomic<double> treeDistance_;
+    };
+} // namespace lastmile

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <vector>
+
+#include "lastmile/core/PathNode.h"
+#include "lastmile/ompl_ext/curves/CubicCurvatureCurve.h"
+
+namespace lastmile
+{
+    /**
+     * \brief A state (x, y, theta, kappa) moved \e s along \e curve, whose start frame is \e start's pose.
+     *
+     * The one motion model shared by the planner's extend step, the state space's interpolate() and the
+     * control-based CurveStatePropagator. The curve's own kappa0 is used (callers pass curves that start
+     * at start.kappa); theta is wrapped to (-pi, pi]; the result's s is start.s + s.
+     */
+    PathNode advanceAlongCurve(const PathNode &start, const CubicCurvatureCurve &curve, double s);
+
+    /** \brief advanceAlongCurve() to the end of the curve. */
+    PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve);
+
+    /** \brief The state \e node flipped for the goal tree: theta + pi, -kappa (same place, driven the other way). */
+    PathNode flipped(const PathNode &node);
+
+    /**
+     * \brief One edge of a lastmile path, in the driving direction: a cubic-curvature curve starting at
+     * \e start (pose and curvature; start.s is the arc length of the path before this edge).
+     */
+    struct CurveSegment
+    {
+        PathNode start;
+        CubicCurvatureCurve curve;
+
+        /** \brief The state \e s along this segment (s clamped to [0, length]). */
+        PathNode at(double s) const { return advanceAlongCurve(start, curve, s); }
+        PathNode end() const { return curveEnd(start, curve); }
+    };
+
+    /**
+     * \brief Dense samples of consecutive segments: every segment sampled at most \e spacing apart
+     * (ends included, the shared junction node once), s accumulated from the first segment's start.s.
+     * \throws std::invalid_argument when spacing is not a positive finite number
+     */
+    GeometricPath sampleSegments(const std::vector<CurveSegment> &segments, double spacing);
+
+    /** \brief Sum of the segments' arc lengths, m. */
+    double totalLength(const std::vector<CurveSegment> &segments);
+} // namespace lastmile

@@ -1,0 +1,9 @@
+# The modified bi-RRT planner and its samplers, goal region and shared curve library.
+target_sources(lastmile_ompl_ext PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveLibraryCache.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/EllipseSampler.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/GaussianMixtureSampler.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/PoseGoalRegion.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRT.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/ScenarioSetup.cpp
+)

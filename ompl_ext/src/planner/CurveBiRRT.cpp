@@ -1,0 +1,744 @@
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+
+#include "lastmile/ompl_ext/planner/CurveLibraryCache.h"
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+
+namespace ob = ompl::base;
+
+namespace lastmile
+{
+    namespace
+    {
+        /** Connection candidates solved per new node: bounds the cost of an iteration. */
+        constexpr int MAX_CONNECTION_ATTEMPTS = 8;
+        /** Rough-condition factor: a curve of length about d turns by at most about kmax d. */
+        constexpr double CLOSE_TURN_FACTOR = 0.7;
+        /** Euclidean nearest nodes among which the forward-aware nearest node is chosen. */
+        constexpr std::size_t NEAREST_CANDIDATES = 16;
+        /** A two-step connection is tried only when its intermediate node scores below this, rad. */
+        constexpr double TWO_STEP_MAX_SCORE = 0.3;
+        /** Rejection tries to keep an ellipse sample inside the position bounds. */
+        constexpr int MAX_SAMPLE_TRIES = 10;
+
+        void requireFinite(double v, double lo, double hi, const char *what)
+        {
+            if (!std::isfinite(v) || v < lo || v > hi)
+                throw std::invalid_argument(std::string("CurveBiRRT: ") + what + " must be in [" + std::to_string(lo) +
+                                            ", " + std::to_string(hi) + "], got " + std::to_string(v));
+        }
+    } // namespace
+
+    CurveBiRRT::CurveBiRRT(const ob::SpaceInformationPtr &si)
+        : ob::Planner(si, "CurveBiRRT"), treeDistance_(std::numeric_limits<double>::infinity())
+    {
+        specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+        specs_.directed = true;
+        specs_.approximateSolutions = false;
+
+        declareParam<double>("range", this, &CurveBiRRT::setRange, &CurveBiRRT::getRange, "0.:0.25:20.");
+        declareParam<double>("tree_distance_threshold", this, &CurveBiRRT::setTreeDistanceThreshold,
+                             &CurveBiRRT::getTreeDistanceThreshold, "0.:0.5:100.");
+        declareParam<double>("gmm_probability", this, &CurveBiRRT::setMixtureProbability,
+                             &CurveBiRRT::getMixtureProbability, "0.:0.05:1.");
+        declareParam<double>("gmm_sigma", this, &CurveBiRRT::setMixtureSigma, &CurveBiRRT::getMixtureSigma,
+                             "0.05:0.05:20.");
+        declareParam<double>("eccentricity", this, &CurveBiRRT::setEccentricity, &CurveBiRRT::getEccentricity,
+                             "0.05:0.05:0.95");
+        declareParam<double>("connection_radius", this, &CurveBiRRT::setConnectionRadius,
+                             &CurveBiRRT::getConnectionRadius, "0.1:0.1:20.");
+        declareParam<double>("connection_max_angle", this, &CurveBiRRT::setConnectionMaxAngle,
+                             &CurveBiRRT::getConnectionMaxAngle, "0.05:0.05:3.14");
+        declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
+        declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
+        declareParam<unsigned int>("seed", this, &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
+
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount()); });
+        addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodeCount()); });
+        addPlannerProgressProperty("tree distance REAL", [this] { return ompl::toString(treeDistance()); });
+    }
+
+    CurveBiRRT::~CurveBiRRT()
+    {
+        freeMemory();
+    }
+
+    void CurveBiRRT::setRange(double range)
+    {
+        requireFinite(range, 0.0, 1e6, "range");
+        range_ = range;
+    }
+
+    void CurveBiRRT::setTreeDistanceThreshold(double d)
+    {
+        requireFinite(d, 0.0, 1e9, "tree_distance_threshold");
+        treeDistanceThreshold_ = d;
+    }
+
+    void CurveBiRRT::setMixtureProbability(double p)
+    {
+        requireFinite(p, 0.0, 1.0, "gmm_probability");
+        mixtureProbability_ = p;
+    }
+
+    void CurveBiRRT::setMixtureSigma(double sigma)
+    {
+        requireFinite(sigma, 1e-6, 1e6, "gmm_sigma");
+        mixtureSigma_ = sigma;
+    }
+
+    void CurveBiRRT::setEccentricity(double e)
+    {
+        if (!(e > 0.0 && e < 1.0))
+            throw std::invalid_argument("CurveBiRRT: eccentricity must be in (0, 1), got " + std::to_string(e));
+        eccentricity_ = e;
+    }
+
+    void CurveBiRRT::setConnectionRadius(double r)
+    {
+        requireFinite(r, 1e-6, 1e6, "connection_radius");
+        connectionRadius_ = r;
+    }
+
+    void CurveBiRRT::setConnectionMaxAngle(double a)
+    {
+        requireFinite(a, 0.0, M_PI, "connection_max_angle");
+        connectionMaxAngle_ = a;
+    }
+
+    void CurveBiRRT::setSampling(const std::string &mode)
+    {
+        if (mode == "gmm")
+            useMixture_ = true;
+        else if (mode == "random")
+            useMixture_ = false;
+        else
+            throw std::invalid_argument("CurveBiRRT: sampling must be \"gmm\" or \"random\", got \"" + mode + "\"");
+    }
+
+    void CurveBiRRT::setTableFile(const std::string &file)
+    {
+        if (file != tableFile_)
+            library_.reset(); // reloaded by the next setup()
+        tableFile_ = file;
+        setup_ = false;
+    }
+
+    void CurveBiRRT::setSeed(unsigned int seed)
+    {
+        seed_ = seed;
+        if (seed_ != 0)
+            rng_.setLocalSeed(seed_);
+    }
+
+    void CurveBiRRT::setCurveLibrary(std::shared_ptr<const CurveLibrary> library)
+    {
+        library_ = std::move(library);
+    }
+
+    void CurveBiRRT::setup()
+    {
+        ob::Planner::setup();
+        space_ = dynamic_cast<const CurvatureStateSpace *>(si_->getStateSpace().get());
+        if (!space_)
+            throw ompl::Exception(getName(), "needs a lastmile::CurvatureStateSpace");
+        validator_ = std::dynamic_pointer_cast<CurveMotionValidator>(si_->getMotionValidator());
+        if (!validator_)
+            validator_ = std::make_shared<CurveMotionValidator>(si_);
+        const VehicleParams &v = space_->vehicle();
+        if (!library_)
+            library_ = sharedCurveLibrary(v, tableFile_);
+        const VehicleParams &lv = library_->vehicle();
+        if (lv.length != v.length || lv.maxCurvature != v.maxCurvature || lv.maxCurvatureRate != v.maxCurvatureRate)
+            throw ompl::Exception(getName(), "the curve library was made for another vehicle");
+        const auto dist = [this](const Motion *a, const Motion *b) { return motionDistance(a, b); };
+        if (!tStart_)
+            tStart_ = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<Motion *>>();
+        if (!tGoal_)
+            tGoal_ = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<Motion *>>();
+        tStart_->setDistanceFunction(dist);
+        tGoal_->setDistanceFunction(dist);
+    }
+
+    double CurveBiRRT::motionDistance(const Motion *a, const Motion *b) const
+    {
+        // Euclidean in the plane: a metric (GNAT needs one), cheap; heading is handled by extend/connect.
+        return std::hypot(a->node.pose.x - b->node.pose.x, a->node.pose.y - b->node.pose.y);
+    }
+
+    void CurveBiRRT::freeMemory()
+    {
+        std::vector<Motion *> motions;
+        for (Tree *t : {&tStart_, &tGoal_})
+        {
+            if (!*t)
+                continue;
+            motions.clear();
+            (*t)->list(motions);
+            for (Motion *m : motions)
+            {
+                if (m->state)
+                    si_->freeState(m->state);
+                delete m;
+            }
+        }
+    }
+
+    void CurveBiRRT::clear()
+    {
+        ob::Planner::clear();
+        freeMemory();
+        if (tStart_)
+            tStart_->clear();
+        if (tGoal_)
+            tGoal_->clear();
+        samples_.clear();
+        solution_.clear();
+        closestStart_ = closestGoal_ = nullptr;
+        linkStart_ = linkGoal_ = nullptr;
+        mixtureDirty_ = true;
+        mixtureCentres_.clear();
+        ellipse_.reset();
+        mixture_.reset();
+        iterations_ = 0;
+        nodes_ = 0;
+        treeDistance_ = std::numeric_limits<double>::infinity();
+        if (seed_ != 0)
+            rng_.setLocalSeed(seed_);
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::addRoot(Tree &tree, const ob::State *state, int tag)
+    {
+        auto *m = new Motion();
+        m->state = si_->cloneState(state);
+        m->node = CurvatureStateSpace::toNode(state);
+        m->node.pose.theta = normalizeAngle(m->node.pose.theta);
+        m->tag = tag;
+        tree->add(m);
+        ++nodes_;
+        return m;
+    }
+
+    Eigen::Vector2d CurveBiRRT::drawSample()
+    {
+        Sample s;
+        const bool close = useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_;
+        if (close && rng_.uniform01() < mixtureProbability_)
+        {
+            if (mixtureDirty_)
+                rebuildMixtureCentres();
+            s.point = mixture_->sample(rng_);
+            s.fromMixture = true;
+        }
+        else
+        {
+            const ob::RealVectorBounds &b = space_->getBounds();
+            for (int i = 0; i < MAX_SAMPLE_TRIES; ++i)
+            {
+                s.point = ellipse_->sample(rng_);
+                if (s.point.x() >= b.low[0] && s.point.x() <= b.high[0] && s.point.y() >= b.low[1] &&
+                    s.point.y() <= b.high[1])
+                    break;
+            }
+        }
+        samples_.push_back(s);
+        return s.point;
+    }
+
+    void CurveBiRRT::rebuildMixtureCentres()
+    {
+        // The potentially shortest path: start root -> ... -> closest start-tree node, then the closest
+        // goal-tree node -> ... -> goal root.
+        std::vector<Eigen::Vector2d> centres;
+        for (const Motion *m = closestStart_; m; m = m->parent)
+            centres.emplace_back(m->node.pose.x, m->node.pose.y);
+        std::reverse(centres.begin(), centres.end());
+        for (const Motion *m = closestGoal_; m; m = m->parent)
+            centres.emplace_back(m->node.pose.x, m->node.pose.y);
+        mixture_->setCentres(std::move(centres));
+        mixtureDirty_ = false;
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::extend(Motion *near, const Eigen::Vector2d &target)
+    {
+        const CurveLibrary &lib = *library_;
+        const bool goalSide = near->tag == GOAL_TREE_TAG;
+        // The goal tree drives backwards into its nodes: extend the flipped node, flip the result back.
+        const PathNode frame = goalSide ? flipped(near->node) : near->node;
+        const Pose2 rel = relativePose(frame.pose, Pose2{target.x(), target.y(), 0.0});
+        const double rMax = range_ > 0.0 ? std::min(range_, lib.config().maxRadius) : lib.config().maxRadius;
+        const double r =
+            std::clamp(std::hypot(rel.x, rel.y), lib.config().minRadius, std::max(lib.config().minRadius, rMax));
+        const double beta = std::atan2(rel.y, rel.x);
+        const int level = lib.nearestCurvatureLevel(frame.kappa);
+        const bool onGrid = lib.exactCurvatureLevel(frame.kappa) >= 0;
+        const CurveEntryRange cell = lib.lookup(level, r, beta);
+
+        const double kmax = space_->vehicle().maxCurvature;
+        // Among the cell's unused curves, the one whose end heading points most directly at the sample.
+        std::size_t best = cell.end;
+        double bestScore = std::numeric_limits<double>::infinity();
+        for (std::size_t i = cell.begin; i < cell.end; ++i)
+        {
+            if (std::find(near->usedEntries.begin(), near->usedEntries.end(), i) != near->usedEntries.end())
+                continue;
+            const CurveEntry &e = lib.entry(i);
+            const double dir = std::atan2(rel.y - e.dy, rel.x - e.dx);
+            // Tie-break towards ending straighter: such nodes extend in more directions.
+            const double score = std::abs(normalizeAngle(dir - e.dtheta)) + 1e-3 * std::abs(e.kappaF) / kmax;
+            if (score < bestScore)
+            {
+                bestScore = score;
+                best = i;
+            }
+        }
+        if (best == cell.end)
+            return nullptr;
+        near->usedEntries.push_back(static_cast<std::uint32_t>(best));
+        const CurveEntry &e = lib.entry(best);
+
+        CubicCurvatureCurve curve = e.curve();
+        if (!onGrid)
+        {
+            // Off-grid curvature (e.g. the start's): solve online from it to the entry's end state.
+            const CurveSolverResult res = space_->solver().solve(frame.kappa, e.kappaF, e.dx, e.dy, e.dtheta);
+            if (!res.feasible() || !(res.curve.length() < lib.config().maxLength))
+                return nullptr;
+            curve = res.curve;
+        }
+        PathNode end = curveEnd(frame, curve);
+        end.kappa = e.kappaF; // exactly the level, so the next table lookup is on the grid
+        end.s = 0.0;
+        return makeChild(near, curve, end);
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end)
+    {
+        const bool goalSide = parent->tag == GOAL_TREE_TAG;
+        auto *m = new Motion();
+        m->tag = parent->tag;
+        m->parent = parent;
+        if (goalSide)
+        {
+            m->node = flipped(end);
+            m->curve = curve.reversed();
+        }
+        else
+        {
+            m->node = end;
+            m->curve = curve;
+        }
+        const PathNode &edgeStart = goalSide ? m->node : parent->node;
+        m->state = si_->allocState();
+        CurvatureStateSpace::fromNode(m->node, m->state);
+        if (!si_->isValid(m->state) || !validator_->checkCurve(edgeStart, m->curve))
+        {
+            si_->freeState(m->state);
+            delete m;
+            return nullptr;
+        }
+        return m;
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::nearestForward(Tree &tree, const Eigen::Vector2d &target)
+    {
+        query_.node.pose = Pose2{target.x(), target.y(), 0.0};
+        std::vector<Motion *> nbrs;
+        tree->nearestK(&query_, NEAREST_CANDIDATES, nbrs);
+        // A forward-only car reaches what lies ahead: distance plus the turn towards the target at the
+        // minimum turning radius (in the node's driving frame: flipped for the goal tree).
+        const double turnRadius = 1.0 / space_->vehicle().maxCurvature;
+        Motion *best = nullptr;
+        double bestCost = std::numeric_limits<double>::infinity();
+        for (Motion *m : nbrs)
+        {
+            const PathNode frame = m->tag == GOAL_TREE_TAG ? flipped(m->node) : m->node;
+            const Pose2 rel = relativePose(frame.pose, query_.node.pose);
+            const double cost = std::hypot(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
+            if (cost < bestCost)
+            {
+                bestCost = cost;
+                best = m;
+            }
+        }
+        return best;
+    }
+
+    void CurveBiRRT::updateClosestPair(Motion *m, Tree &other)
+    {
+        if (other->size() == 0)
+            return;
+        Motion *o = other->nearest(m);
+        const double d = motionDistance(m, o);
+        if (d < treeDistance_.load())
+        {
+            treeDistance_ = d;
+            closestStart_ = m->tag == START_TREE_TAG ? m : o;
+            closestGoal_ = m->tag == START_TREE_TAG ? o : m;
+            mixtureDirty_ = true;
+        }
+    }
+
+    bool CurveBiRRT::solveLink(const PathNode &from, const PathNode &to, CubicCurvatureCurve &curve, int *solves) const
+    {
+        const VehicleParams &v = space_->vehicle();
+        const Pose2 rel = relativePose(from.pose, to.pose);
+        const double d = std::hypot(rel.x, rel.y);
+        const double dtheta = std::abs(normalizeAngle(rel.theta));
+        // Rough conditions: the target ahead, a moderate heading change, and what the limits allow over
+        // a curve shorter than the car (necessary conditions only).
+        // The curve is at least d long and at most the car: it turns at most kmax times its length, and
+        // (on average) at most about kmax d / ... at the lateral offset its bearing implies.
+        const double bearing = std::abs(std::atan2(rel.y, rel.x));
+        if (!(d > 1e-6) || d >= v.length || bearing > connectionMaxAngle_ || dtheta > connectionMaxAngle_ ||
+            dtheta > v.maxCurvature * v.length || bearing > v.maxCurvature * v.length ||
+            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * v.length)
+            return false;
+        // Close pairs are only connectable when nearly aligned: |dtheta| and |bearing| scale with d.
+        if (dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d || bearing > CLOSE_TURN_FACTOR * v.maxCurvature * d)
+            return false;
+        if (solves)
+            ++*solves;
+        const CurveSolverResult res = space_->connect(from, to);
+        if (!res.feasible() || !(res.curve.length() < v.length))
+            return false;
+        curve = res.curve;
+        return true;
+    }
+
+    bool CurveBiRRT::connect(Motion *m, Tree &other)
+    {
+        if (other->size() == 0)
+            return false;
+        const CurveLibrary &lib = *library_;
+        const bool goalSide = m->tag == GOAL_TREE_TAG;
+        // Work in m's driving frame: flipped for the goal tree, where a curve from flipped(m) to
+        // flipped(o) is, reversed, the forward connection from o to m.
+        const auto frameOf = [goalSide](const Motion *x) { return goalSide ? flipped(x->node) : x->node; };
+        const PathNode X = frameOf(m);
+        const double twoStepRadius = connectionRadius_ + lib.config().maxRadius;
+        std::vector<Motion *> nbrs;
+        other->nearestR(m, twoStepRadius, nbrs);
+        const bool onGrid = lib.exactCurvatureLevel(X.kappa) >= 0;
+        int solves = 0;
+        CubicCurvatureCurve link;
+        for (Motion *o : nbrs)
+        {
+            if (solves >= MAX_CONNECTION_ATTEMPTS)
+                break;
+            const PathNode Y = frameOf(o);
+            const double d = motionDistance(m, o);
+            // Direct: one curve from m to o.
+            if (d <= connectionRadius_)
+            {
+                if (solveLink(X, Y, link, &solves) && finishLink(m, o, link))
+                    return true;
+            }
+            if (connectViaMidState(m, o, X, Y))
+                return true;
+            // Two steps: a table curve from m whose end is well placed for a curve to o.
+            if (!onGrid)
+                continue;
+            const Pose2 relY = relativePose(X.pose, Y.pose);
+            const double bearing = std::atan2(relY.y, relY.x);
+            if (std::abs(bearing) > connectionMaxAngle_)
+                continue;
+            const int level = lib.nearestCurvatureLevel(X.kappa);
+            std::size_t best = lib.size();
+            double bestScore = TWO_STEP_MAX_SCORE;
+            for (int ri = 0; ri < lib.config().radiusCount; ++ri)
+            {
+                if (lib.radius(ri) >= d)
+                    break;
+                const CurveEntryRange cell = lib.lookup(level, lib.radius(ri), bearing);
+                for (std::size_t i = cell.begin; i < cell.end; ++i)
+                {
+                    if (std::find(m->usedEntries.begin(), m->usedEntries.end(), i) != m->usedEntries.end())
+                        continue;
+                    const CurveEntry &e = lib.entry(i);
+                    const Pose2 rel = relativePose(Pose2{e.dx, e.dy, e.dtheta}, relY);
+                    const double dE = std::hypot(rel.x, rel.y);
+                    if (dE < lib.config().minRadius || dE > connectionRadius_)
+                        continue;
+                    const double bE = std::atan2(rel.y, rel.x);
+                    // How far the heading change differs from the natural one of a curve through both.
+                    const double score =
+                        std::abs(CurveLibrary::naturalHeading(e.kappaF, Y.kappa, dE, bE) - normalizeAngle(rel.theta)) +
+                        0.5 * std::abs(bE);
+                    if (score < bestScore)
+                    {
+                        bestScore = score;
+                        best = i;
+                    }
+                }
+            }
+            if (best == lib.size())
+                continue;
+            m->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            const CurveEntry &e = lib.entry(best);
+            PathNode E = curveEnd(X, e.curve());
+            E.kappa = e.kappaF;
+            E.s = 0.0;
+            ++solves;
+            if (!solveLink(E, Y, link))
+                continue;
+            Motion *mid = makeChild(m, e.curve(), E);
+            if (!mid)
+                continue;
+            Tree &own = goalSide ? tGoal_ : tStart_;
+            own->add(mid);
+            ++nodes_;
+            if (finishLink(mid, o, link))
+                return true;
+        }
+        return false;
+    }
+
+    bool CurveBiRRT::connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y)
+    {
+        // Two curves X -> M -> Y through a free intermediate state M near the chord's middle: each half
+        // needs half the turning, which makes far more pairs connectable than one curve.
+        const VehicleParams &v = space_->vehicle();
+        const Pose2 rel = relativePose(X.pose, Y.pose);
+        const double d = std::hypot(rel.x, rel.y);
+        if (d < 1.0 || d >= 2.0 * v.length * 0.95)
+            return false;
+        const double bearing = std::atan2(rel.y, rel.x);
+        const double dth = normalizeAngle(rel.theta);
+        if (std::abs(bearing) > connectionMaxAngle_ || std::abs(dth) > connectionMaxAngle_)
+            return false;
+        const double chordHeading = bearing;
+        // Mid heading candidates: chord direction, pushed away from the mean end heading (S-curves).
+        const double meanEnd = 0.5 * dth;
+        const double candidates[] = {chordHeading, chordHeading + 0.5 * (chordHeading - meanEnd),
+                                     0.5 * (chordHeading + meanEnd), chordHeading + (chordHeading - meanEnd)};
+        const double kmid[] = {0.0, 0.5 * (X.kappa + Y.kappa)};
+        CubicCurvatureCurve c1, c2;
+        for (double h : candidates)
+            for (double km : kmid)
+            {
+                PathNode M;
+                M.pose = compose(X.pose, Pose2{0.5 * rel.x, 0.5 * rel.y, h});
+                M.kappa = km;
+                if (!solveLink(X, M, c1))
+                    continue;
+                if (!solveLink(M, Y, c2))
+                    continue;
+                // M joins m's tree; then the second curve is the link.
+                Motion *mid = makeChild(m, c1, M);
+                if (!mid)
+                    continue;
+                Tree &own = m->tag == GOAL_TREE_TAG ? tGoal_ : tStart_;
+                own->add(mid);
+                ++nodes_;
+                return finishLink(mid, o, c2);
+            }
+        return false;
+    }
+
+    bool CurveBiRRT::finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link)
+    {
+        if (m->tag == START_TREE_TAG)
+        {
+            if (!validator_->checkCurve(m->node, link))
+                return false;
+            buildSolution(m, o, link);
+        }
+        else
+        {
+            const CubicCurvatureCurve forward = link.reversed();
+            if (!validator_->checkCurve(o->node, forward))
+                return false;
+            buildSolution(o, m, forward);
+        }
+        return true;
+    }
+
+    void CurveBiRRT::buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link)
+    {
+        std::vector<Motion *> chain;
+        for (Motion *m = startSide; m; m = m->parent)
+            chain.push_back(m);
+        std::reverse(chain.begin(), chain.end());
+        const std::size_t startCount = chain.size();
+        for (Motion *m = goalSide; m; m = m->parent)
+            chain.push_back(m);
+
+        solution_.clear();
+        double s = 0.0;
+        const auto push = [&](const PathNode &from, const CubicCurvatureCurve &curve)
+        {
+            CurveSegment seg{from, curve};
+            seg.start.s = s;
+            s += curve.length();
+            solution_.push_back(seg);
+        };
+        for (std::size_t i = 1; i < startCount; ++i)
+            push(chain[i - 1]->node, chain[i]->curve);
+        push(startSide->node, link);
+        for (std::size_t i = startCount; i + 1 < chain.size(); ++i)
+            push(chain[i]->node, chain[i]->curve);
+
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        for (const Motion *m : chain)
+            path->append(m->state);
+        linkStart_ = startSide;
+        linkGoal_ = goalSide;
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+    }
+
+    ob::PlannerStatus CurveBiRRT::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+        if (!goal)
+        {
+            OMPL_ERROR("%s: Unknown type of goal (needs a GoalSampleableRegion)", getName().c_str());
+            return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        }
+        while (const ob::State *st = pis_.nextStart())
+            addRoot(tStart_, st, START_TREE_TAG);
+        if (tStart_->size() == 0)
+        {
+            OMPL_ERROR("%s: No valid start state (in collision, out of bounds or |kappa| > kmax)", getName().c_str());
+            return ob::PlannerStatus::INVALID_START;
+        }
+        if (!goal->couldSample())
+        {
+            OMPL_ERROR("%s: Insufficient states in sampleable goal region", getName().c_str());
+            return ob::PlannerStatus::INVALID_GOAL;
+        }
+        if (!mixture_)
+            mixture_ = std::make_unique<GaussianMixtureSampler>(mixtureSigma_);
+        OMPL_INFORM("%s: Starting planning with %u states already in datastructure", getName().c_str(),
+                    static_cast<unsigned>(tStart_->size() + tGoal_->size()));
+
+        bool solved = false;
+        bool growStart = true;
+        while (!ptc)
+        {
+            if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
+            {
+                const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(ptc) : pis_.nextGoal();
+                if (st)
+                {
+                    Motion *root = addRoot(tGoal_, st, GOAL_TREE_TAG);
+                    updateClosestPair(root, tStart_);
+                    if (connect(root, tStart_))
+                    {
+                        solved = true;
+                        break;
+                    }
+                }
+                if (tGoal_->size() == 0)
+                {
+                    if (ptc)
+                        break;
+                    OMPL_ERROR("%s: No valid goal state (in collision, out of bounds or |kappa| > kmax)",
+                               getName().c_str());
+                    return ob::PlannerStatus::INVALID_GOAL;
+                }
+            }
+            if (!ellipse_)
+            {
+                std::vector<Motion *> roots;
+                tStart_->list(roots);
+                std::vector<Motion *> goals;
+                tGoal_->list(goals);
+                const Motion *s0 = nullptr, *g0 = nullptr;
+                for (const Motion *m : roots)
+                    if (!m->parent && !s0)
+                        s0 = m;
+                for (const Motion *m : goals)
+                    if (!m->parent && !g0)
+                        g0 = m;
+                ellipse_ = std::make_unique<EllipseSampler>(Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
+                                                            Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y),
+                                                            eccentricity_, 2.0 * space_->vehicle().length);
+            }
+            ++iterations_;
+            Tree &tree = growStart ? tStart_ : tGoal_;
+            Tree &other = growStart ? tGoal_ : tStart_;
+            growStart = !growStart;
+
+            const Eigen::Vector2d target = drawSample();
+            query_.node.pose = Pose2{target.x(), target.y(), 0.0};
+            Motion *near = nearestForward(tree, target);
+            Motion *m = extend(near, target);
+            if (!m)
+                continue;
+            tree->add(m);
+            ++nodes_;
+            updateClosestPair(m, other);
+            if (connect(m, other))
+            {
+                solved = true;
+                break;
+            }
+        }
+        OMPL_INFORM("%s: Created %u states (%u start + %u goal) in %lu iterations", getName().c_str(),
+                    static_cast<unsigned>(tStart_->size() + tGoal_->size()), static_cast<unsigned>(tStart_->size()),
+                    static_cast<unsigned>(tGoal_->size()), iterationCount());
+        return solved ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+    }
+
+    std::vector<CurveSegment> CurveBiRRT::treeEdges(int tag) const
+    {
+        std::vector<CurveSegment> out;
+        const Tree &tree = tag == START_TREE_TAG ? tStart_ : tGoal_;
+        if (!tree)
+            return out;
+        std::vector<Motion *> motions;
+        tree->list(motions);
+        for (const Motion *m : motions)
+        {
+            if (!m->parent)
+                continue;
+            out.push_back(CurveSegment{tag == START_TREE_TAG ? m->parent->node : m->node, m->curve});
+        }
+        return out;
+    }
+
+    void CurveBiRRT::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        std::vector<Motion *> motions;
+        if (tStart_)
+            tStart_->list(motions);
+        for (const Motion *m : motions)
+        {
+            const ob::PlannerDataVertex v(m->state, START_TREE_TAG);
+            if (!m->parent)
+                data.addStartVertex(v);
+            else
+                data.addEdge(ob::PlannerDataVertex(m->parent->state, START_TREE_TAG), v);
+        }
+        motions.clear();
+        if (tGoal_)
+            tGoal_->list(motions);
+        for (const Motion *m : motions)
+        {
+            const ob::PlannerDataVertex v(m->state, GOAL_TREE_TAG);
+            if (!m->parent)
+                data.addGoalVertex(v);
+            else // driving direction: from this node towards its parent (and the goal)
+                data.addEdge(v, ob::PlannerDataVertex(m->parent->state, GOAL_TREE_TAG));
+        }
+        if (linkStart_ && linkGoal_)
+            data.addEdge(ob::PlannerDataVertex(linkStart_->state, START_TREE_TAG),
+                         ob::PlannerDataVertex(linkGoal_->state, GOAL_TREE_TAG));
+        data.properties["iterations INTEGER"] = std::to_string(iterationCount());
+        data.properties["nodes INTEGER"] = std::to_string(nodeCount());
+        data.properties["tree distance REAL"] = ompl::toString(treeDistance());
+    }
+} // namespace lastmile

@@ -1,0 +1,164 @@
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <ompl/base/ProjectionEvaluator.h>
+
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+namespace ob = ompl::base;
+
+namespace lastmile
+{
+    namespace
+    {
+        CurveSolverOptions solverOptionsFor(const VehicleParams &vehicle)
+        {
+            if (!std::isfinite(vehicle.maxCurvature) || !(vehicle.maxCurvature > 0.0))
+                throw std::invalid_argument("CurvatureStateSpace: vehicle max_curvature must be a positive number");
+            if (std::isnan(vehicle.maxCurvatureRate) || !(vehicle.maxCurvatureRate > 0.0))
+                throw std::invalid_argument("CurvatureStateSpace: vehicle max_curvature_rate must be positive");
+            CurveSolverOptions options;
+            options.maxCurvature = vehicle.maxCurvature;
+            options.maxCurvatureRate = vehicle.maxCurvatureRate;
+            return options;
+        }
+    } // namespace
+
+    CurvatureStateSpace::CurvatureStateSpace(const VehicleParams &vehicle)
+        : vehicle_(vehicle), solver_(solverOptionsFor(vehicle))
+    {
+        setName("Curvature" + getName());
+        type_ = ob::STATE_SPACE_TYPE_COUNT + 71; // any id unused by OMPL's own spaces
+        addSubspace(std::make_shared<ob::SE2StateSpace>(), 1.0);
+        auto kappa = std::make_shared<ob::RealVectorStateSpace>(1);
+        kappa->setBounds(-vehicle.maxCurvature, vehicle.maxCurvature);
+        // Only the weight of the compound's unused default distance; distance() is overridden.
+        addSubspace(kappa, 1.0);
+        lock();
+    }
+
+    void CurvatureStateSpace::setBounds(const ob::RealVectorBounds &bounds)
+    {
+        as<ob::SE2StateSpace>(0)->setBounds(bounds);
+    }
+
+    void CurvatureStateSpace::setBounds(const Bounds &b)
+    {
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0, b.xmin);
+        bounds.setLow(1, b.ymin);
+        bounds.setHigh(0, b.xmax);
+        bounds.setHigh(1, b.ymax);
+        setBounds(bounds);
+    }
+
+    const ob::RealVectorBounds &CurvatureStateSpace::getBounds() const
+    {
+        return as<ob::SE2StateSpace>(0)->getBounds();
+    }
+
+    CurveSolverResult CurvatureStateSpace::connect(const PathNode &from, const PathNode &to) const
+    {
+        const Pose2 rel = relativePose(from.pose, to.pose);
+        return solver_.solve(from.kappa, to.kappa, rel.x, rel.y, normalizeAngle(rel.theta));
+    }
+
+    CurveSolverResult CurvatureStateSpace::connect(const ob::State *from, const ob::State *to) const
+    {
+        return connect(toNode(from), toNode(to));
+    }
+
+    double CurvatureStateSpace::forwardDistanceEstimate(const PathNode &from, const PathNode &to) const
+    {
+        const Pose2 rel = relativePose(from.pose, to.pose);
+        const double d = std::hypot(rel.x, rel.y);
+        const double dtheta = std::abs(normalizeAngle(rel.theta));
+        const double bearing = d > 0.0 ? std::abs(std::atan2(rel.y, rel.x)) : 0.0;
+        double estimate = d * (dtheta * dtheta / 5.0 + 1.0) + 2.0 * dtheta / 5.0;
+        estimate += 2.0 * std::max(0.0, bearing - M_PI / 2.0) / vehicle_.maxCurvature;
+        if (std::isfinite(vehicle_.maxCurvatureRate))
+            estimate += std::abs(to.kappa - from.kappa) / vehicle_.maxCurvatureRate;
+        return estimate;
+    }
+
+    double CurvatureStateSpace::distance(const ob::State *state1, const ob::State *state2) const
+    {
+        const PathNode from = toNode(state1), to = toNode(state2);
+        const CurveSolverResult res = connect(from, to);
+        if (res.converged())
+            return res.curve.length();
+        return forwardDistanceEstimate(from, to);
+    }
+
+    void CurvatureStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
+    {
+        const PathNode a = toNode(from), b = toNode(to);
+        const CurveSolverResult res = connect(a, b);
+        if (res.converged())
+        {
+            if (t >= 1.0)
+                copyState(state, to); // exact end, not the solver's 1e-8 approximation
+            else
+                fromNode(advanceAlongCurve(a, res.curve, t * res.curve.length()), state);
+            return;
+        }
+        // Fallback (no forward curve): SE(2) interpolation, kappa linear.
+        CompoundStateSpace::interpolate(from, to, t, state);
+    }
+
+    double CurvatureStateSpace::getMaximumExtent() const
+    {
+        const ob::RealVectorBounds &b = getBounds();
+        const double diagonal = std::hypot(b.high[0] - b.low[0], b.high[1] - b.low[1]);
+        const double rateTerm =
+            std::isfinite(vehicle_.maxCurvatureRate) ? 2.0 * vehicle_.maxCurvature / vehicle_.maxCurvatureRate : 0.0;
+        // Estimate: d (pi^2/5 + 1) + 2 pi/5 + pi / kmax + rate term; pi^2/5 + 1 < 3 < 6.
+        return 6.0 * diagonal + 2.0 * M_PI / 5.0 + M_PI / vehicle_.maxCurvature + rateTerm;
+    }
+
+    void CurvatureStateSpace::sanityChecks() const
+    {
+        const double zero = std::numeric_limits<double>::epsilon();
+        const double eps = 1e-6; // the solver's endpoint tolerance is 1e-8
+        unsigned int flags = ~0u;
+        flags &= ~STATESPACE_DISTANCE_SYMMETRIC;
+        flags &= ~STATESPACE_TRIANGLE_INEQUALITY;
+        StateSpace::sanityChecks(zero, eps, flags);
+    }
+
+    ob::State *CurvatureStateSpace::allocState() const
+    {
+        auto *state = new StateType();
+        allocStateComponents(state);
+        return state;
+    }
+
+    void CurvatureStateSpace::freeState(ob::State *state) const
+    {
+        CompoundStateSpace::freeState(state);
+    }
+
+    void CurvatureStateSpace::registerProjections()
+    {
+        registerDefaultProjection(std::make_shared<ob::SubspaceProjectionEvaluator>(this, 0));
+    }
+
+    PathNode CurvatureStateSpace::toNode(const ob::State *state)
+    {
+        const auto *s = state->as<StateType>();
+        PathNode node;
+        node.pose = s->pose();
+        node.kappa = s->getKappa();
+        return node;
+    }
+
+    void CurvatureStateSpace::fromNode(const PathNode &node, ob::State *state)
+    {
+        auto *s = state->as<StateType>();
+        s->setPose(node.pose);
+        s->setKappa(node.kappa);
+    }
+} // namespace lastmile

@@ -1,0 +1,155 @@
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <ompl/base/SpaceInformation.h>
+
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
+
+namespace ob = ompl::base;
+
+namespace lastmile
+{
+    namespace
+    {
+        const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si)
+        {
+            const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
+            if (!space)
+                throw std::invalid_argument("CurveMotionValidator: the space information must use a "
+                                            "CurvatureStateSpace");
+            return space;
+        }
+    } // namespace
+
+    CurveMotionValidator::CurveMotionValidator(const ob::SpaceInformationPtr &si,
+                                               std::shared_ptr<const CollisionWorld> world, double margin)
+        : ob::MotionValidator(si), space_(curvatureSpaceOf(si)), world_(std::move(world)), margin_(margin)
+    {
+        if (!std::isfinite(margin) || !(margin > 0.0))
+            throw std::invalid_argument("CurveMotionValidator: margin must be a positive number");
+    }
+
+    void CurveMotionValidator::setFallbackSpacing(double spacing)
+    {
+        if (!std::isfinite(spacing) || !(spacing > 0.0))
+            throw std::invalid_argument("CurveMotionValidator: fallback spacing must be a positive number");
+        fallbackSpacing_ = spacing;
+    }
+
+    const CollisionWorld *CurveMotionValidator::world() const
+    {
+        if (world_)
+            return world_.get();
+        // Looked up at check time: the checker may be set after this validator.
+        const auto *checker = dynamic_cast<const FootprintValidityChecker *>(si_->getStateValidityChecker().get());
+        return checker ? &checker->world() : nullptr;
+    }
+
+    bool CurveMotionValidator::withinLimits(const CubicCurvatureCurve &curve) const
+    {
+        const VehicleParams &v = space_->vehicle();
+        // Relative tolerance for curves that touch a limit exactly (the library's extreme levels).
+        return curve.maxAbsCurvature() <= v.maxCurvature * (1.0 + 1e-9) &&
+               curve.maxAbsCurvatureRate() <= v.maxCurvatureRate * (1.0 + 1e-9);
+    }
+
+    bool CurveMotionValidator::collisionFree(const PathNode &start, const CubicCurvatureCurve &curve) const
+    {
+        if (const CollisionWorld *w = world())
+        {
+            const auto poseAt = [&](double s) { return advanceAlongCurve(start, curve, s).pose; };
+            // A hair above the exact maximum so the world's precondition check never trips on rounding.
+            const double kBound = curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12;
+            return w->isMotionValid(poseAt, curve.length(), kBound, margin_);
+        }
+        return firstInvalid(start, curve) < 0.0;
+    }
+
+    double CurveMotionValidator::firstInvalid(const PathNode &start, const CubicCurvatureCurve &curve) const
+    {
+        const CollisionWorld *w = world();
+        double spacing = fallbackSpacing_;
+        if (w)
+            spacing = w->motionCheckSpacing(margin_, curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12);
+        const int n = std::max(1, static_cast<int>(std::ceil(curve.length() / spacing)));
+        ob::State *state = si_->allocState();
+        double bad = -1.0;
+        for (int i = 0; i <= n && bad < 0.0; ++i)
+        {
+            const double s = curve.length() * i / n;
+            const PathNode node = advanceAlongCurve(start, curve, s);
+            bool ok;
+            if (w)
+                ok = w->isValid(node.pose, margin_);
+            else
+            {
+                CurvatureStateSpace::fromNode(node, state);
+                ok = si_->isValid(state);
+            }
+            if (!ok)
+                bad = s;
+        }
+        si_->freeState(state);
+        return bad;
+    }
+
+    bool CurveMotionValidator::checkCurve(const PathNode &start, const CubicCurvatureCurve &curve) const
+    {
+        if (!withinLimits(curve))
+            return false;
+        ob::State *end = si_->allocState();
+        CurvatureStateSpace::fromNode(curveEnd(start, curve), end);
+        const bool inBounds = si_->satisfiesBounds(end);
+        si_->freeState(end);
+        return inBounds && collisionFree(start, curve);
+    }
+
+    bool CurveMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+    {
+        const CurveSolverResult res = space_->connect(s1, s2);
+        const bool ok = res.converged() && si_->isValid(s2) && checkCurve(CurvatureStateSpace::toNode(s1), res.curve);
+        if (ok)
+            ++valid_;
+        else
+            ++invalid_;
+        return ok;
+    }
+
+    bool CurveMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
+                                           std::pair<ob::State *, double> &lastValid) const
+    {
+        const PathNode start = CurvatureStateSpace::toNode(s1);
+        const CurveSolverResult res = space_->connect(s1, s2);
+        if (!res.converged() || !withinLimits(res.curve))
+        {
+            if (lastValid.first)
+                si_->copyState(lastValid.first, s1);
+            lastValid.second = 0.0;
+            ++invalid_;
+            return false;
+        }
+        if (checkCurve(start, res.curve) && si_->isValid(s2))
+        {
+            ++valid_;
+            return true;
+        }
+        // Find the first invalid sample and report the sample before it.
+        const double spacingLength = res.curve.length();
+        double bad = firstInvalid(start, res.curve);
+        if (bad < 0.0)
+            bad = spacingLength; // only the end (bounds or the checker) failed
+        const CollisionWorld *w = world();
+        const double spacing =
+            w ? w->motionCheckSpacing(margin_, res.curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12) : fallbackSpacing_;
+        const double good = std::max(0.0, bad - spacing);
+        if (lastValid.first)
+            CurvatureStateSpace::fromNode(advanceAlongCurve(start, res.curve, good), lastValid.first);
+        lastValid.second = good / spacingLength;
+        ++invalid_;
+        return false;
+    }
+} // namespace lastmile

@@ -1,0 +1,58 @@
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lastmile
+{
+    PathNode advanceAlongCurve(const PathNode &start, const CubicCurvatureCurve &curve, double s)
+    {
+        const double clamped = std::min(std::max(s, 0.0), curve.length());
+        Pose2 pose = compose(start.pose, curve.poseAt(clamped));
+        pose.theta = normalizeAngle(pose.theta);
+        PathNode out;
+        out.pose = pose;
+        out.kappa = curve.kappaAt(clamped);
+        out.s = start.s + clamped;
+        return out;
+    }
+
+    PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve)
+    {
+        return advanceAlongCurve(start, curve, curve.length());
+    }
+
+    PathNode flipped(const PathNode &node)
+    {
+        PathNode out = node;
+        out.pose.theta = normalizeAngle(node.pose.theta + M_PI);
+        out.kappa = -node.kappa;
+        return out;
+    }
+
+    GeometricPath sampleSegments(const std::vector<CurveSegment> &segments, double spacing)
+    {
+        if (!std::isfinite(spacing) || !(spacing > 0.0))
+            throw std::invalid_argument("sampleSegments: spacing must be a positive finite number");
+        GeometricPath out;
+        double s0 = segments.empty() ? 0.0 : segments.front().start.s;
+        for (const CurveSegment &seg : segments)
+        {
+            PathNode start = seg.start;
+            start.s = s0;
+            const std::vector<PathNode> local = seg.curve.sample(spacing);
+            for (std::size_t i = out.empty() ? 0 : 1; i < local.size(); ++i)
+                out.push_back(advanceAlongCurve(start, seg.curve, local[i].s));
+            s0 += seg.curve.length();
+        }
+        return out;
+    }
+
+    double totalLength(const std::vector<CurveSegment> &segments)
+    {
+        double sum = 0.0;
+        for (const CurveSegment &seg : segments)
+            sum += seg.curve.length();
+        return sum;
+    }
+} // namespace lastmile
