@@ -6,7 +6,7 @@ lastmile_set_warnings(lastmile_viz)
 
 # The lastmile command-line program. Each subcommand lives in its own *Command.cpp.
 add_executable(lastmile lastmile.cpp)
-target_sources(lastmile PRIVATE CurvesCommand.cpp)
+target_sources(lastmile PRIVATE CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp)
 target_link_libraries(lastmile PRIVATE lastmile::ompl_ext lastmile_viz Boost::program_options)
 lastmile_set_warnings(lastmile)
 install(TARGETS lastmile RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -25,4 +25,5 @@ namespace lastmile::cli
     const std::vector<Command> &commands();
 
     int runCurves(const std::vector<std::string> &args);
+    int runPlan(const std::vector<std::string> &args);
 } // namespace lastmile::cli

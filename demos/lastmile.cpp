@@ -13,6 +13,7 @@ namespace lastmile::cli
     {
         static const std::vector<Command> all = {
             {"curves", "generate, export and draw the cubic-curvature curve library", &runCurves},
+            {"plan", "plan a scenario (or the paper disk world) with CurveBiRRT, write a timed trajectory", &runPlan},
         };
         return all;
     }

@@ -642,7 +642,8 @@ namespace lastmile
                 }
                 if (tGoal_->size() == 0)
                 {
-                    if (ptc)
+                    // Still waiting for a goal sample that may come: a timeout, not an invalid goal.
+                    if (ptc && pis_.haveMoreGoalStates())
                         break;
                     OMPL_ERROR("%s: No valid goal state (in collision, out of bounds or |kappa| > kmax)",
                                getName().c_str());

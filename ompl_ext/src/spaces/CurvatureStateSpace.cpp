@@ -126,6 +126,9 @@ namespace lastmile
         unsigned int flags = ~0u;
         flags &= ~STATESPACE_DISTANCE_SYMMETRIC;
         flags &= ~STATESPACE_TRIANGLE_INEQUALITY;
+        // As for OMPL's Reeds-Shepp space: between random states the connecting curve may not exist
+        // (fallback interpolation) or a re-solve from an intermediate state may pick another curve.
+        flags &= ~STATESPACE_INTERPOLATION;
         StateSpace::sanityChecks(zero, eps, flags);
     }
 

@@ -99,7 +99,9 @@ namespace lastmile
 
         /**
          * \brief OMPL's generic checks without those that need a metric or a symmetric distance
-         * (STATESPACE_DISTANCE_SYMMETRIC, STATESPACE_TRIANGLE_INEQUALITY).
+         * (STATESPACE_DISTANCE_SYMMETRIC, STATESPACE_TRIANGLE_INEQUALITY) and, as OMPL's Reeds-Shepp space,
+         * without STATESPACE_INTERPOLATION (continued interpolation between random states may switch
+         * between the fallback and a curve).
          */
         void sanityChecks() const override;
 

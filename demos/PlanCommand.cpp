@@ -1,0 +1,226 @@
+// `lastmile plan`: plan a scenario's static path with CurveBiRRT and write it as a timed trajectory.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include "Commands.h"
+#include "PlanSvg.h"
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/ScenarioIO.h"
+#include "lastmile/core/Trajectory.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+namespace po = boost::program_options;
+
+namespace lastmile::cli
+{
+    namespace
+    {
+        /** Row spacing of the trajectory file (the format allows 0.1 m and 0.1 s; stay below both). */
+        constexpr double ROW_SPACING_M = 0.05;
+        constexpr double ROW_SPACING_S = 0.05;
+
+        /**
+         * The fastest profile along arc length [0, L] from v0 to rest with v <= vmax, |a| <= amax: the
+         * forward/backward pass, v(s) = min(vmax, sqrt(v0^2 + 2 amax s), sqrt(2 amax (L - s))). (The
+         * timing library has only the total time, so the profile lives here.) Time at each node from
+         * the exact travel time of the piecewise-constant-acceleration motion between them.
+         */
+        Trajectory timeFastest(const GeometricPath &path, double v0, double vmax, double amax)
+        {
+            const double L = path.back().s;
+            const auto speedAt = [&](double s) {
+                return std::min(
+                    {vmax, std::sqrt(v0 * v0 + 2.0 * amax * s), std::sqrt(std::max(0.0, 2.0 * amax * (L - s)))});
+            };
+            Trajectory out;
+            double t = 0.0;
+            for (std::size_t i = 0; i < path.size(); ++i)
+            {
+                const PathNode &n = path[i];
+                const double v = i + 1 == path.size() ? 0.0 : speedAt(n.s);
+                if (i > 0)
+                {
+                    const double ds = n.s - path[i - 1].s;
+                    const double vPrev = out.back().v;
+                    t += ds > 0.0 ? 2.0 * ds / std::max(vPrev + v, 1e-9) : 0.0;
+                }
+                TrajectorySample row;
+                row.t = t;
+                row.x = n.pose.x;
+                row.y = n.pose.y;
+                row.theta = n.pose.theta;
+                row.kappa = n.kappa;
+                row.s = n.s;
+                row.v = v;
+                out.push_back(row);
+            }
+            for (std::size_t i = 0; i + 1 < out.size(); ++i)
+            {
+                const double dt = out[i + 1].t - out[i].t;
+                out[i].a = dt > 0.0 ? (out[i + 1].v - out[i].v) / dt : 0.0;
+            }
+            return out;
+        }
+
+        /** Insert rows so that consecutive rows are at most \e maxDt apart (constant acceleration in between). */
+        Trajectory refineInTime(const Trajectory &in, double maxDt)
+        {
+            Trajectory out;
+            for (std::size_t i = 0; i < in.size(); ++i)
+            {
+                if (i > 0)
+                {
+                    const TrajectorySample &p = in[i - 1], &q = in[i];
+                    const double dt = q.t - p.t;
+                    const int n = static_cast<int>(std::ceil(dt / maxDt));
+                    for (int k = 1; k < n; ++k)
+                    {
+                        const double tau = dt * k / n, u = tau / dt;
+                        TrajectorySample r = p;
+                        r.t = p.t + tau;
+                        r.v = p.v + p.a * tau;
+                        const double ds = p.v * tau + 0.5 * p.a * tau * tau;
+                        const double f = q.s > p.s ? ds / (q.s - p.s) : u;
+                        r.x = p.x + f * (q.x - p.x);
+                        r.y = p.y + f * (q.y - p.y);
+                        r.theta = normalizeAngle(p.theta + f * angleDifference(q.theta, p.theta));
+                        r.kappa = p.kappa + f * (q.kappa - p.kappa);
+                        r.s = p.s + ds;
+                        out.push_back(r);
+                    }
+                }
+                out.push_back(in[i]);
+            }
+            return out;
+        }
+
+        double maxAbsCurvature(const std::vector<CurveSegment> &segments)
+        {
+            double k = 0.0;
+            for (const CurveSegment &s : segments)
+                k = std::max(k, s.curve.maxAbsCurvature());
+            return k;
+        }
+    } // namespace
+
+    int runPlan(const std::vector<std::string> &args)
+    {
+        std::string scenarioPath, outPath, svgPath, sampling = "gmm";
+        unsigned int seed = 1;
+        double timeLimit = 2.0;
+        po::options_description desc(
+            "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
+            "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
+            "timed with the fastest profile max_speed/max_accel allow (start.v to a stop).\n"
+            "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
+            "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
+            "\"timeout\", \"invalid_start\" or \"invalid_goal\"; nothing written); 2 bad input.\n\n"
+            "options");
+        desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
+            "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
+                                                                              "picture of trees, samples and path")(
+            "seed", po::value(&seed)->default_value(1), "planner seed (and disk world seed)")(
+            "time-limit", po::value(&timeLimit)->default_value(2.0),
+            "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random");
+        po::positional_options_description pos;
+        pos.add("scenario", 1);
+        po::variables_map vm;
+        try
+        {
+            po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            std::fprintf(stderr, "lastmile plan: %s\n", e.what());
+            return EXIT_BAD_INPUT;
+        }
+        if (vm.count("help"))
+        {
+            std::cout << desc << "\n";
+            return EXIT_DONE;
+        }
+        if (outPath.empty())
+        {
+            std::fprintf(stderr, "lastmile plan: --out is required\n");
+            return EXIT_BAD_INPUT;
+        }
+        if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+        {
+            std::fprintf(stderr, "lastmile plan: --time-limit must be a positive number\n");
+            return EXIT_BAD_INPUT;
+        }
+        if (sampling != "gmm" && sampling != "random")
+        {
+            std::fprintf(stderr, "lastmile plan: --sampling must be gmm or random, got '%s'\n", sampling.c_str());
+            return EXIT_BAD_INPUT;
+        }
+        Scenario scenario;
+        try
+        {
+            scenario = scenarioPath.empty() ? makeDiskWorld(seed) : loadScenario(scenarioPath);
+        }
+        catch (const ScenarioError &e)
+        {
+            std::fprintf(stderr, "lastmile plan: %s\n", e.what());
+            return EXIT_BAD_INPUT;
+        }
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const auto ss = makeScenarioSetup(scenario);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(seed);
+        planner->setSampling(sampling);
+        ss->setup();
+        const auto t0 = std::chrono::steady_clock::now();
+        const ompl::base::PlannerStatus status = ss->solve(timeLimit);
+        const double planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+        const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        std::string statusName = "timeout";
+        if (status == ompl::base::PlannerStatus::INVALID_START)
+            statusName = "invalid_start";
+        else if (status == ompl::base::PlannerStatus::INVALID_GOAL)
+            statusName = "invalid_goal";
+        else if (solved)
+            statusName = "solved";
+        const std::vector<CurveSegment> &segments = planner->solutionSegments();
+        if (status == ompl::base::PlannerStatus::INVALID_START)
+            std::fprintf(stderr,
+                         "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
+        if (status == ompl::base::PlannerStatus::INVALID_GOAL)
+            std::fprintf(stderr, "lastmile plan: the goal pose is in collision or out of bounds\n");
+
+        if (!svgPath.empty())
+            writeFileAtomically(
+                svgPath, viz::renderPlanSvg(scenario, *planner, solved ? segments : std::vector<CurveSegment>{}));
+        std::ostringstream json;
+        json << "{\"status\":\"" << statusName << "\",\"planning_ms\":" << formatRoundTrip(planMs)
+             << ",\"nodes\":" << planner->nodeCount() << ",\"iterations\":" << planner->iterationCount();
+        if (solved)
+        {
+            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
+            Trajectory traj = timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
+                                          scenario.vehicle.maxAccel);
+            traj = refineInTime(traj, ROW_SPACING_S);
+            writeTrajectoryCsv(outPath, traj);
+            json << ",\"path_length\":" << formatRoundTrip(totalLength(segments))
+                 << ",\"max_curvature\":" << formatRoundTrip(maxAbsCurvature(segments))
+                 << ",\"duration\":" << formatRoundTrip(traj.back().t);
+        }
+        json << "}";
+        std::printf("%s\n", json.str().c_str());
+        return solved ? EXIT_DONE : EXIT_NOT_DONE;
+    }
+} // namespace lastmile::cli

@@ -1,0 +1,194 @@
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/control/SimpleSetup.h>
+#include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
+
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/ompl_ext/collision/CollisionWorld.h"
+#include "lastmile/ompl_ext/planner/EllipseSampler.h"
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+#include "lastmile/ompl_ext/spaces/CurveStatePropagator.h"
+#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
+
+using namespace lastmile;
+namespace ob = ompl::base;
+
+namespace
+{
+    void addDisk(Scenario &sc, double x, double y, double r)
+    {
+        DiskObstacle d;
+        d.centre = Eigen::Vector2d(x, y);
+        d.radius = r;
+        sc.staticObstacles.emplace_back(std::move(d));
+    }
+
+    Scenario emptyWorld()
+    {
+        Scenario sc = makeDiskWorld(1);
+        sc.staticObstacles.clear();
+        return sc;
+    }
+
+    ob::SpaceInformationPtr makeSi(const Scenario &sc, std::shared_ptr<const CollisionWorld> *worldOut = nullptr)
+    {
+        auto space = std::make_shared<CurvatureStateSpace>(sc.vehicle);
+        space->setBounds(sc.bounds);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        auto world = std::make_shared<const CollisionWorld>(sc);
+        si->setStateValidityChecker(std::make_shared<FootprintValidityChecker>(si, world));
+        si->setMotionValidator(std::make_shared<CurveMotionValidator>(si, world));
+        si->setup();
+        if (worldOut)
+            *worldOut = world;
+        return si;
+    }
+
+    void set(ob::State *s, double x, double y, double th, double k)
+    {
+        PathNode n;
+        n.pose = {x, y, th};
+        n.kappa = k;
+        CurvatureStateSpace::fromNode(n, s);
+    }
+} // namespace
+
+// Oracle: a constant-curvature arc, (sin(k s)/k, (1 - cos(k s))/k, k s).
+TEST(CurvatureStateSpace, DistanceAndInterpolateFollowTheArc)
+{
+    const Scenario sc = emptyWorld();
+    auto si = makeSi(sc);
+    const double k = 0.1, s = 3.0;
+    ob::ScopedState<> a(si), b(si), m(si);
+    set(a.get(), 0, 0, 0, k);
+    set(b.get(), std::sin(k * s) / k, (1 - std::cos(k * s)) / k, k * s, k);
+    EXPECT_NEAR(si->distance(a.get(), b.get()), s, 1e-6);
+    si->getStateSpace()->interpolate(a.get(), b.get(), 0.5, m.get());
+    const PathNode mid = CurvatureStateSpace::toNode(m.get());
+    EXPECT_NEAR(mid.pose.x, std::sin(k * s / 2) / k, 1e-6);
+    EXPECT_NEAR(mid.pose.y, (1 - std::cos(k * s / 2)) / k, 1e-6);
+    EXPECT_NEAR(mid.kappa, k, 1e-6);
+    EXPECT_NEAR(si->distance(a.get(), a.get()), 0.0, 1e-12);
+    // Behind: no forward curve; the estimate is used and exceeds the straight-line distance.
+    EXPECT_GT(si->distance(b.get(), a.get()), std::hypot(b[0], b[1]));
+}
+
+TEST(CurvatureStateSpace, OmplSanityChecksPass)
+{
+    auto si = makeSi(emptyWorld());
+    EXPECT_NO_THROW(si->getStateSpace()->sanityChecks());
+}
+
+TEST(CurveMotionValidator, AcceptsFreeArcRejectsBlockedAndOverCurved)
+{
+    Scenario sc = emptyWorld();
+    addDisk(sc, 10.0, 0.0, 1.0);
+    auto si = makeSi(sc);
+    ob::ScopedState<> a(si), b(si), c(si), d(si);
+    set(a.get(), 0, 0, 0, 0);
+    set(b.get(), 3, 0, 0, 0);
+    set(c.get(), 8, 0, 0, 0); // straight into the disk's reach at x in [5.x, 8]
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+    ob::ScopedState<> from(si);
+    set(from.get(), 5, 0, 0, 0);
+    EXPECT_FALSE(si->checkMotion(from.get(), c.get()));
+    // A tight turn: needs |kappa| > kmax = 0.25.
+    set(d.get(), 1.0, 1.0, M_PI / 2, 0);
+    EXPECT_FALSE(si->checkMotion(a.get(), d.get()));
+}
+
+TEST(FootprintValidityChecker, CurvatureLimitAndClearance)
+{
+    std::shared_ptr<const CollisionWorld> world;
+    Scenario sc = emptyWorld();
+    addDisk(sc, 10.0, 0.0, 1.0);
+    auto si = makeSi(sc, &world);
+    ob::ScopedState<> a(si);
+    set(a.get(), 0, 0, 0, 0.3);
+    EXPECT_FALSE(si->isValid(a.get()));
+    set(a.get(), 0, 0, 0, 0.25);
+    EXPECT_TRUE(si->isValid(a.get()));
+    EXPECT_NEAR(si->getStateValidityChecker()->clearance(a.get()), world->clearance(Pose2{0, 0, 0}), 1e-12);
+}
+
+TEST(CurveStatePropagator, ZeroControlDrivesTheArc)
+{
+    const Scenario sc = emptyWorld();
+    auto space = std::make_shared<CurvatureStateSpace>(sc.vehicle);
+    space->setBounds(sc.bounds);
+    auto cspace = std::make_shared<ompl::control::RealVectorControlSpace>(space, 3);
+    auto si = std::make_shared<ompl::control::SpaceInformation>(space, cspace);
+    CurveStatePropagator prop(si);
+    ob::ScopedState<> a(space), b(space);
+    set(a.get(), 1, 2, 0.5, 0.2);
+    ompl::control::Control *u = si->allocControl();
+    auto *v = u->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    v[0] = v[1] = v[2] = 0.0;
+    prop.propagate(a.get(), u, 2.0, b.get());
+    const PathNode e = CurvatureStateSpace::toNode(b.get());
+    const Pose2 local{std::sin(0.4) / 0.2, (1 - std::cos(0.4)) / 0.2, 0.4};
+    const Pose2 want = compose(Pose2{1, 2, 0.5}, local);
+    EXPECT_NEAR(e.pose.x, want.x, 1e-9);
+    EXPECT_NEAR(e.pose.y, want.y, 1e-9);
+    EXPECT_NEAR(e.pose.theta, want.theta, 1e-9);
+    EXPECT_NEAR(e.kappa, 0.2, 1e-12);
+    si->freeControl(u);
+}
+
+TEST(CurveStatePropagator, SstReachesAGoalAheadOnAnEmptyWorld)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(7);
+    const Scenario sc = emptyWorld();
+    auto space = std::make_shared<CurvatureStateSpace>(sc.vehicle);
+    space->setBounds(sc.bounds);
+    auto cspace = std::make_shared<ompl::control::RealVectorControlSpace>(space, 3);
+    ob::RealVectorBounds cb(3);
+    cb.setLow(0, -0.05);
+    cb.setHigh(0, 0.05);
+    cb.setLow(1, -0.01);
+    cb.setHigh(1, 0.01);
+    cb.setLow(2, -0.002);
+    cb.setHigh(2, 0.002);
+    cspace->setBounds(cb);
+    ompl::control::SimpleSetup ss(cspace);
+    auto si = ss.getSpaceInformation();
+    auto world = std::make_shared<const CollisionWorld>(sc);
+    ss.setStateValidityChecker(std::make_shared<FootprintValidityChecker>(si, world));
+    ss.setStatePropagator(std::make_shared<CurveStatePropagator>(si));
+    si->setPropagationStepSize(0.5);
+    si->setMinMaxControlDuration(1, 6);
+    ob::ScopedState<> start(space), goal(space);
+    set(start.get(), 0, 0, 0, 0);
+    set(goal.get(), 8, 1, 0, 0);
+    ss.setStartAndGoalStates(start, goal, 2.0);
+    ss.setPlanner(std::make_shared<ompl::control::SST>(si));
+    const ob::PlannerStatus st = ss.solve(1.0);
+    ASSERT_TRUE(st == ob::PlannerStatus::EXACT_SOLUTION || st == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+    EXPECT_LT(ss.getProblemDefinition()->getSolutionDifference(), 2.0);
+}
+
+TEST(EllipseSampler, SamplesLieInsideAndFillTheEllipseUniformly)
+{
+    const EllipseSampler e(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 20), 0.8, 1.0);
+    ompl::RNG rng(3);
+    int inner = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i)
+    {
+        const Eigen::Vector2d p = e.sample(rng);
+        ASSERT_TRUE(e.contains(p));
+        // Uniform: the concentric half-scale ellipse holds a quarter of the area.
+        const Eigen::Vector2d q = e.centre() + 2.0 * (p - e.centre());
+        if (e.contains(q))
+            ++inner;
+    }
+    EXPECT_NEAR(static_cast<double>(inner) / n, 0.25, 0.02);
+}
