@@ -15,6 +15,7 @@ add_library(lastmile_timing
     src/TimingOptimizer.cpp
     src/TimingVerifier.cpp
     src/TimingPlanner.cpp
+    src/tracking/ConstantVelocityKalmanFilter.cpp src/tracking/PredictionUncertainty.cpp src/tracking/Assignment.cpp src/tracking/RandomDraws.cpp src/tracking/Detector.cpp src/tracking/TrackerConfig.cpp src/tracking/MultiTargetTracker.cpp
 )
 add_library(lastmile::timing ALIAS lastmile_timing)
 set_target_properties(lastmile_timing PROPERTIES EXPORT_NAME timing OUTPUT_NAME lastmile_timing)
