@@ -73,12 +73,32 @@ namespace lastmile::timing
         {
             double a, b;
         };
+        std::vector<Window> stack;
         for (double d : offsets)
         {
+            // Exactly the first window of the bisection below, so both paths give identical intervals.
+            const Eigen::Vector2d c0 = offsetCentre(interpolatePiece(piece, piece.t0), d),
+                                  c1 = offsetCentre(interpolatePiece(piece, piece.t1), d);
+            const double h0 = T > 0.0 ? 0.5 * totalTurn * (piece.t1 - piece.t0) / T : 0.0;
+            const double e0 = std::abs(d) * ((1.0 - std::cos(h0)) + (h0 - std::sin(h0)));
+            const double r0 = uncertain ? obstacle.uncertaintyRadius(piece.t0) : 0.0;
+            const double r1 = uncertain ? obstacle.uncertaintyRadius(piece.t1) : 0.0;
+            const bool exact = e0 == 0.0 && r0 == r1;
             for (const Circle &q : probe)
             {
+                // The whole piece first: most probe circles never come near the obstacle, and a
+                // straight, certain piece needs nothing more.
+                const TimeInterval whole =
+                    quadraticContact(q.centre, c0, c1, piece.t0, piece.t1, q.radius + radius + e0 + r1);
+                if (whole.empty())
+                    continue;
+                if (exact)
+                {
+                    out.push_back(whole);
+                    continue;
+                }
                 // Depth-first bisection over windows of the piece.
-                std::vector<Window> stack{{piece.t0, piece.t1}};
+                stack.assign(1, {piece.t0, piece.t1});
                 while (!stack.empty())
                 {
                     const Window w = stack.back();
@@ -116,13 +136,14 @@ namespace lastmile::timing
         }
     }
 
-    IntervalList SafeIntervalCalculator::collisionIntervals(const std::vector<Circle> &probe,
-                                                            const ObstaclePrediction &obstacle) const
+    SafeIntervalCalculator::PreparedObstacle SafeIntervalCalculator::prepare(const ObstaclePrediction &obstacle) const
     {
-        std::vector<double> offsets;
-        double radius = 0.0;
-        obstacle.coveringCircles(offsets, radius);
-        IntervalList hits;
+        PreparedObstacle p;
+        p.obstacle = &obstacle;
+        obstacle.coveringCircles(p.offsets, p.radius);
+        double maxOffset = 0.0;
+        for (double d : p.offsets)
+            maxOffset = std::max(maxOffset, std::abs(d));
         for (const MotionSegment &seg : obstacle.segments(options_.horizonStart, options_.horizonEnd))
         {
             // Split pieces that turn a lot so the arc-vs-chord bound stays small.
@@ -132,23 +153,72 @@ namespace lastmile::timing
             {
                 const double a = seg.t0 + (seg.t1 - seg.t0) * k / parts;
                 const double b = seg.t0 + (seg.t1 - seg.t0) * (k + 1) / parts;
-                MotionSegment piece{a, b, interpolatePiece(seg, a), interpolatePiece(seg, b)};
-                collidePiece(probe, obstacle, piece, offsets, radius, hits);
+                p.pieces.push_back({a, b, interpolatePiece(seg, a), interpolatePiece(seg, b)});
+                // Every covering circle lies within maxOffset + radius (+ uncertainty) of the pose
+                // centre, which moves linearly on the piece: the reach of a cheap rejection test.
+                p.reach.push_back(maxOffset + p.radius + obstacle.uncertaintyRadius(b));
             }
         }
+        return p;
+    }
+
+    void SafeIntervalCalculator::collide(const std::vector<Circle> &probe, const Circle &probeBound,
+                                         const PreparedObstacle &prepared, IntervalList &hits) const
+    {
+        for (std::size_t k = 0; k < prepared.pieces.size(); ++k)
+        {
+            const MotionSegment &piece = prepared.pieces[k];
+            const Eigen::Vector2d p0(piece.pose0.x, piece.pose0.y), p1(piece.pose1.x, piece.pose1.y);
+            if (quadraticContact(probeBound.centre, p0, p1, piece.t0, piece.t1, probeBound.radius + prepared.reach[k])
+                    .empty())
+                continue;
+            collidePiece(probe, *prepared.obstacle, piece, prepared.offsets, prepared.radius, hits);
+        }
+    }
+
+    Circle SafeIntervalCalculator::boundingCircle(const std::vector<Circle> &probe)
+    {
+        Circle b;
+        if (probe.empty())
+            return b;
+        for (const Circle &c : probe)
+            b.centre += c.centre;
+        b.centre /= static_cast<double>(probe.size());
+        for (const Circle &c : probe)
+            b.radius = std::max(b.radius, (c.centre - b.centre).norm() + c.radius);
+        // A hair more so that rounding in the rejection test never drops a touching circle.
+        b.radius += 1e-9 * (1.0 + b.radius);
+        return b;
+    }
+
+    IntervalList SafeIntervalCalculator::collisionIntervals(const std::vector<Circle> &probe,
+                                                            const ObstaclePrediction &obstacle) const
+    {
+        IntervalList hits;
+        collide(probe, boundingCircle(probe), prepare(obstacle), hits);
         return mergeIntervals(std::move(hits));
     }
 
     IntervalList SafeIntervalCalculator::safeIntervals(const std::vector<Circle> &probe,
                                                        const ObstacleList &obstacles) const
     {
-        IntervalList all;
+        std::vector<PreparedObstacle> prepared;
+        prepared.reserve(obstacles.size());
         for (const auto &o : obstacles)
-        {
-            IntervalList c = collisionIntervals(probe, *o);
-            all.insert(all.end(), c.begin(), c.end());
-        }
-        return complementWithin(mergeIntervals(std::move(all)), options_.horizonStart, options_.horizonEnd);
+            prepared.push_back(prepare(*o));
+        IntervalList hits;
+        return safeIntervals(probe, prepared, hits);
+    }
+
+    IntervalList SafeIntervalCalculator::safeIntervals(const std::vector<Circle> &probe,
+                                                       const std::vector<PreparedObstacle> &prepared,
+                                                       IntervalList &hits) const
+    {
+        hits.clear();
+        const Circle bound = boundingCircle(probe);
+        for (const PreparedObstacle &p : prepared)
+            collide(probe, bound, p, hits);
+        return complementWithin(mergeIntervals(std::move(hits)), options_.horizonStart, options_.horizonEnd);
     }
 
     std::vector<Circle> SafeIntervalCalculator::segmentCover(const PathGeometry &geometry, double sa, double sb,
@@ -185,8 +255,12 @@ namespace lastmile::timing
     {
         std::vector<IntervalList> out;
         out.reserve(path.size());
+        std::vector<PreparedObstacle> prepared;
+        for (const auto &o : obstacles)
+            prepared.push_back(prepare(*o));
+        IntervalList hits;
         for (const PathNode &n : path)
-            out.push_back(safeIntervals(car_.circlesAt(n.pose), obstacles));
+            out.push_back(safeIntervals(car_.circlesAt(n.pose), prepared, hits));
         return out;
     }
 
@@ -200,6 +274,10 @@ namespace lastmile::timing
         const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
         const PathGeometry &g = geometry ? geometry : linear;
         out.reserve(path.size() - 1);
+        std::vector<PreparedObstacle> prepared;
+        for (const auto &o : obstacles)
+            prepared.push_back(prepare(*o));
+        IntervalList hits;
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
             const PathNode &a = path[i], &b = path[i + 1];
@@ -212,7 +290,7 @@ namespace lastmile::timing
                 positionRate = chord / ds;
                 headingRate = std::abs(angleDifference(b.pose.theta, a.pose.theta)) / ds;
             }
-            out.push_back(safeIntervals(segmentCover(g, a.s, b.s, positionRate, headingRate), obstacles));
+            out.push_back(safeIntervals(segmentCover(g, a.s, b.s, positionRate, headingRate), prepared, hits));
         }
         return out;
     }

@@ -9,18 +9,70 @@
 
 namespace lastmile::timing
 {
+    namespace
+    {
+        std::vector<double> interleave(const std::vector<double> &t, const std::vector<double> &v)
+        {
+            std::vector<double> x(2 * t.size());
+            for (std::size_t i = 0; i < t.size(); ++i)
+            {
+                x[2 * i] = t[i];
+                x[2 * i + 1] = v[i];
+            }
+            x.back() = 0.0; // v_{n-1}: the car arrives at rest
+            return x;
+        }
+
+        void split(const std::vector<double> &x, std::vector<double> &t, std::vector<double> &v)
+        {
+            const std::size_t n = x.size() / 2;
+            t.resize(n);
+            v.resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                t[i] = x[2 * i];
+                v[i] = x[2 * i + 1];
+            }
+        }
+
+        /** Largest g / scale (unit-free violation; <= 0 when feasible). */
+        double normalisedViolation(const std::vector<double> &g, const std::vector<double> &scale)
+        {
+            double worst = -INFINITY;
+            for (std::size_t k = 0; k < g.size(); ++k)
+                worst = std::max(worst, g[k] / scale[k]);
+            return worst;
+        }
+    } // namespace
+
     TimingOptimizer::TimingOptimizer(const TimingOptimizerOptions &options) : options_(options) {}
+
+    ceres::Solver::Options TimingOptimizer::solverOptions(std::size_t nodeCount) const
+    {
+        ceres::Solver::Options o;
+        o.linear_solver_type = static_cast<int>(nodeCount) > options_.denseNodeLimit ? ceres::SPARSE_NORMAL_CHOLESKY
+                                                                                     : ceres::DENSE_NORMAL_CHOLESKY;
+        o.sparse_linear_algebra_library_type = options_.sparseLibrary;
+        o.max_num_iterations = options_.maxInnerIterations;
+        o.logging_type = ceres::SILENT;
+        o.minimizer_progress_to_stdout = false;
+        o.num_threads = 1;
+        o.function_tolerance = options_.innerFunctionTolerance;
+        o.gradient_tolerance = 1e-12;
+        o.parameter_tolerance = 1e-12;
+        return o;
+    }
 
     OptimizationOutcome TimingOptimizer::optimize(const TimingProblemData &data, const NodeTimeBounds &bounds,
                                                   std::vector<double> t, std::vector<double> v) const
     {
-        // The subproblems are non-convex: different initial penalties end in different local optima,
-        // so every configured start penalty is tried and the cheapest accepted point wins.
+        // The subproblems are non-convex: different start penalties can end in different local optima.
+        // They are tried in order until one converges; the cheapest accepted point wins.
         OptimizationOutcome best;
         bool first = true;
         for (double rho0 : options_.initialPenalties)
         {
-            OptimizationOutcome o = solveOnce(data, bounds, t, v, rho0);
+            OptimizationOutcome o = solveAugmentedLagrangian(data, bounds, t, v, rho0);
             const int outer = best.outerIterations + o.outerIterations,
                       inner = best.ceresIterations + o.ceresIterations;
             if (first || o.cost < best.cost)
@@ -28,63 +80,56 @@ namespace lastmile::timing
             best.outerIterations = outer;
             best.ceresIterations = inner;
             first = false;
+            // A run that converged is trusted; the next start penalty is only a rescue.
+            if (options_.stopAtFirstConverged && best.converged)
+                break;
         }
         return best;
     }
 
-    OptimizationOutcome TimingOptimizer::solveOnce(const TimingProblemData &data, const NodeTimeBounds &bounds,
-                                                   std::vector<double> t, std::vector<double> v, double rho0) const
+    OptimizationOutcome TimingOptimizer::solveAugmentedLagrangian(const TimingProblemData &data,
+                                                                  const NodeTimeBounds &bounds,
+                                                                  const std::vector<double> &t,
+                                                                  const std::vector<double> &v, double rho0) const
     {
         OptimizationOutcome out;
         const MotionLimits limits = data.limits.shrunk(options_.limitMargin);
         TimingProblemBuilder builder(data, bounds, limits);
         AugmentedLagrangianState al;
         al.rho = rho0;
+        std::vector<double> x = interleave(t, v);
 
         ceres::Problem::Options problemOptions;
         problemOptions.enable_fast_removal = false;
         ceres::Problem problem(problemOptions);
-        builder.build(problem, t, v, al);
-
-        ceres::Solver::Options solverOptions;
-        solverOptions.linear_solver_type =
-            data.nodeCount() > 24 ? ceres::SPARSE_NORMAL_CHOLESKY : ceres::DENSE_NORMAL_CHOLESKY;
-        solverOptions.max_num_iterations = options_.maxInnerIterations;
-        solverOptions.logging_type = ceres::SILENT;
-        solverOptions.minimizer_progress_to_stdout = false;
-        solverOptions.num_threads = 1;
-        solverOptions.function_tolerance = 1e-12;
-        solverOptions.gradient_tolerance = 1e-12;
-        solverOptions.parameter_tolerance = 1e-12;
+        builder.build(problem, x, al);
+        ceres::Solver::Options solverOpts = solverOptions(data.nodeCount());
 
         // A point is accepted when its violation of the shrunk limits is below half the margin: it then
         // satisfies the true limits with room to spare.
         const double acceptViolation = 0.5 * options_.limitMargin;
-        std::vector<double> g;
-        std::vector<double> bestT = t, bestV = v;
+        std::vector<double> g, scale, ts, vs;
+        std::vector<double> bestX = x;
         double bestCost = timingCost(data, t, v);
         double previousViolation = 1e300, previousCost = bestCost;
         for (int outer = 0; outer < options_.maxOuterIterations; ++outer)
         {
             ceres::Solver::Summary summary;
-            ceres::Solve(solverOptions, &problem, &summary);
+            ceres::Solve(solverOpts, &problem, &summary);
             out.ceresIterations += static_cast<int>(summary.iterations.size());
             out.outerIterations = outer + 1;
 
-            builder.evaluateConstraints(t, v, g);
-            double violation = -1e300;
+            builder.evaluateConstraints(x, g, scale);
+            const double violation = normalisedViolation(g, scale);
             for (std::size_t k = 0; k < g.size(); ++k)
-            {
-                violation = std::max(violation, g[k]);
-                al.lambda[k] = std::max(0.0, al.lambda[k] + al.rho * g[k]);
-            }
-            const double cost = timingCost(data, t, v);
+                al.lambda[k] = std::max(0.0, al.lambda[k] + al.rho * g[k] / scale[k]);
+            split(x, ts, vs);
+            const double cost = timingCost(data, ts, vs);
             // Keep the best point that satisfies the (margin-shrunk) constraints.
             if (violation <= acceptViolation && cost <= bestCost)
             {
                 bestCost = cost;
-                bestT = t;
-                bestV = v;
+                bestX = x;
             }
             const bool feasible = violation <= options_.feasibilityTolerance;
             if (feasible && std::abs(cost - previousCost) <= options_.costTolerance * std::max(1.0, cost))
@@ -92,26 +137,17 @@ namespace lastmile::timing
                 out.converged = true;
                 break;
             }
-            if (violation > 0.25 * previousViolation)
+            if (violation > options_.violationReduction * previousViolation)
                 al.rho = std::min(options_.maxPenalty, al.rho * options_.penaltyGrowth);
             previousViolation = std::max(violation, 0.0);
             previousCost = cost;
+            // Later subproblems start next to their solution: a few warm iterations suffice (inexact AL).
+            solverOpts.max_num_iterations = options_.warmInnerIterations;
         }
-        builder.evaluateConstraints(t, v, g);
-        double violation = -1e300;
-        for (double gk : g)
-            violation = std::max(violation, gk);
-        if (violation <= acceptViolation && timingCost(data, t, v) <= bestCost)
-        {
-            bestT = t;
-            bestV = v;
-            bestCost = timingCost(data, t, v);
-        }
-        out.t = bestT;
-        out.v = bestV;
+        split(bestX, out.t, out.v);
         out.cost = bestCost;
-        builder.evaluateConstraints(bestT, bestV, g);
-        out.maxViolation = *std::max_element(g.begin(), g.end());
+        builder.evaluateConstraints(bestX, g, scale);
+        out.maxViolation = normalisedViolation(g, scale);
         return out;
     }
 } // namespace lastmile::timing

@@ -74,6 +74,28 @@ namespace lastmile::timing
                                                        const ObstacleList &obstacles) const;
 
     private:
+        /** An obstacle's motion pieces and covering circles, computed once per path. */
+        struct PreparedObstacle
+        {
+            const ObstaclePrediction *obstacle{nullptr};
+            std::vector<MotionSegment> pieces;
+            std::vector<double> reach; ///< per piece: radius about the pose centre covering every circle
+            std::vector<double> offsets;
+            double radius{0.0};
+        };
+
+        PreparedObstacle prepare(const ObstaclePrediction &obstacle) const;
+
+        /** Smallest-ish circle containing every probe circle (centroid + farthest reach). */
+        static Circle boundingCircle(const std::vector<Circle> &probe);
+
+        /** Appends the collision intervals of \e probe (bounded by \e probeBound) with one obstacle. */
+        void collide(const std::vector<Circle> &probe, const Circle &probeBound, const PreparedObstacle &prepared,
+                     IntervalList &hits) const;
+
+        IntervalList safeIntervals(const std::vector<Circle> &probe, const std::vector<PreparedObstacle> &prepared,
+                                   IntervalList &hits) const;
+
         void collidePiece(const std::vector<Circle> &probe, const ObstaclePrediction &obstacle,
                           const MotionSegment &piece, const std::vector<double> &offsets, double radius,
                           IntervalList &out) const;

@@ -2,6 +2,9 @@
 
 #include <vector>
 
+#include <ceres/solver.h>
+#include <ceres/types.h>
+
 #include "lastmile/timing/TimingProblemData.h"
 
 namespace lastmile::timing
@@ -9,16 +12,25 @@ namespace lastmile::timing
     /** \brief Settings of the augmented-Lagrangian Ceres solve. */
     struct TimingOptimizerOptions
     {
-        int maxOuterIterations{20}; ///< multiplier updates
-        int maxInnerIterations{40}; ///< Ceres iterations per outer iteration
+        int maxOuterIterations{20};  ///< multiplier updates
+        int maxInnerIterations{40};  ///< Ceres iterations of the first subproblem
+        int warmInnerIterations{40}; ///< Ceres iterations of each later (warm-started) subproblem
         /** rho_0 of each run; every run starts from the given timing and the best accepted result wins. */
         std::vector<double> initialPenalties{1.0, 100.0};
+        /** Skip the remaining start penalties once a run converged (within the outer-iteration limit). */
+        bool stopAtFirstConverged{true};
         double penaltyGrowth{10.0}; ///< rho *= growth when the violation does not drop 4x
         double maxPenalty{1e9};
+        double violationReduction{0.25};   ///< rho grows unless the violation falls below this fraction of the last
         double feasibilityTolerance{1e-8}; ///< normalised violation at which the outer loop may stop
         double costTolerance{1e-9};        ///< relative cost change at which the outer loop may stop
         /** Relative margin by which the solver stays inside the true limits (so rounding cannot break them). */
         double limitMargin{1e-6};
+        /** Ceres' function tolerance of each subproblem solve. */
+        double innerFunctionTolerance{1e-10};
+        /** Up to this many nodes DENSE_NORMAL_CHOLESKY, above SPARSE_NORMAL_CHOLESKY. */
+        int denseNodeLimit{10};
+        ceres::SparseLinearAlgebraLibraryType sparseLibrary{ceres::SUITE_SPARSE};
     };
 
     /** \brief The optimiser's raw result (not yet verified). */
@@ -50,8 +62,10 @@ namespace lastmile::timing
         const TimingOptimizerOptions &options() const { return options_; }
 
     private:
-        OptimizationOutcome solveOnce(const TimingProblemData &data, const NodeTimeBounds &bounds,
-                                      std::vector<double> t, std::vector<double> v, double rho0) const;
+        OptimizationOutcome solveAugmentedLagrangian(const TimingProblemData &data, const NodeTimeBounds &bounds,
+                                                     const std::vector<double> &t, const std::vector<double> &v,
+                                                     double rho0) const;
+        ceres::Solver::Options solverOptions(std::size_t nodeCount) const;
 
         TimingOptimizerOptions options_;
     };

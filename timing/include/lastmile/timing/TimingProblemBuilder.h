@@ -9,36 +9,40 @@
 
 namespace lastmile::timing
 {
-    /** \brief Inequality constraints (augmented-Lagrangian multipliers) per segment: speed and acceleration. */
-    constexpr std::size_t CONSTRAINTS_PER_SEGMENT = 6;
-    /** \brief Inequality constraints per node: time window and speed range. */
-    constexpr std::size_t CONSTRAINTS_PER_NODE = 4;
-
     /**
-     * \brief Builds the Ceres problem of one interval sequence: variables t_1..t_{n-1} and
-     * v_1..v_{n-2} (t_0, v_0 and v_{n-1} = 0 held constant), the objective residuals
-     * (TraversalTimeCost, AccelerationCost) and every inequality constraint as an
-     * augmented-Lagrangian penalty: SafeIntervalBounds (t_i in its window), NodeSpeedBounds,
-     * SpeedLimitPenalty, AccelerationLimitPenalty. Ceres' parameter bounds are not used: they are
-     * enforced by projecting the trust-region step, which stalled with many active speed bounds.
-     * The windows are shrunk by a small margin so that the tiny AL violations stay inside the true ones.
+     * \brief Builds the Ceres problem of one interval sequence: parameter blocks (t_i, v_i) per node
+     * (node 0 constant, the last node's block is t_{n-1} alone since v_{n-1} = 0), and one
+     * SegmentResidual per segment carrying its objective terms and every inequality constraint as
+     * an augmented-Lagrangian penalty. Ceres' parameter bounds are not used: they are enforced by
+     * projecting the trust-region step, which stalled with many active speed bounds. The windows
+     * are shrunk by a small margin so that the tiny AL violations stay inside the true ones.
      */
     class TimingProblemBuilder
     {
     public:
-        /** \e limits are what the problem enforces (normally the true limits shrunk by a small margin). */
-        TimingProblemBuilder(const TimingProblemData &data, const NodeTimeBounds &bounds, const MotionLimits &limits);
+        /**
+         * \e limits are what the problem enforces: the true limits shrunk by a small margin, since the
+         * augmented Lagrangian's iterates may violate slightly; \e shrinkWindows likewise shrinks the
+         * windows by WINDOW_MARGIN.
+         */
+        TimingProblemBuilder(const TimingProblemData &data, const NodeTimeBounds &bounds, const MotionLimits &limits,
+                             bool shrinkWindows = true);
 
         /**
-         * \brief Add every residual block and bound to \e problem over the storage \e t and \e v (size n,
+         * \brief Add every residual block to \e problem over \e x = (t_0, v_0, t_1, v_1, ...) (size 2n,
          * which must outlive the problem); sizes \e al's multipliers.
          */
-        void build(ceres::Problem &problem, std::vector<double> &t, std::vector<double> &v,
-                   AugmentedLagrangianState &al) const;
+        void build(ceres::Problem &problem, std::vector<double> &x, AugmentedLagrangianState &al) const;
 
-        /** \brief Values g (<= 0 when satisfied) of all inequality constraints at (t, v), in multiplier order. */
-        void evaluateConstraints(const std::vector<double> &t, const std::vector<double> &v,
-                                 std::vector<double> &g) const;
+        /**
+         * \brief Values g (<= 0 when satisfied, in s, m/s or m/s^2) of all inequality constraints at x, in
+         * multiplier order, and their scales (vmax, amax, 1 s; g / scale is unit-free).
+         */
+        void evaluateConstraints(const std::vector<double> &x, std::vector<double> &g,
+                                 std::vector<double> &scale) const;
+
+        /** \brief Number of multipliers: CONSTRAINTS_PER_SEGMENT per segment. */
+        std::size_t constraintCount() const { return (data_.nodeCount() - 1) * CONSTRAINTS_PER_SEGMENT; }
 
         /** \brief Window margin, s: the windows the problem enforces are the chosen ones shrunk by this. */
         static constexpr double WINDOW_MARGIN = 1e-6;
@@ -46,10 +50,12 @@ namespace lastmile::timing
     private:
         double windowLower(std::size_t i) const;
         double windowUpper(std::size_t i) const;
+        SegmentResidualSpec spec(std::size_t i) const;
 
         const TimingProblemData &data_;
         NodeTimeBounds bounds_;
         MotionLimits limits_;
         double speedFloor_;
+        bool shrinkWindows_;
     };
 } // namespace lastmile::timing
