@@ -11,6 +11,7 @@ add_library(lastmile_timing
     src/TimingProblemData.cpp
     src/MinimumTraversalTime.cpp
     src/LayeredIntervalSearch.cpp
+    src/TimingCosts.cpp
     src/TimingProblemBuilder.cpp
     src/TimingOptimizer.cpp
     src/TimingVerifier.cpp
