@@ -36,7 +36,8 @@ namespace lastmile::timing
      * setOccluders()). A seen obstacle is then dropped with missProbability, else reported with
      * noisy position (and heading). The reports are shuffled, so their order says nothing about
      * identity. Random draws, in this order: per obstacle in list order, one uniform (miss), then
-     * two normals (x, y noise) and, for a box, one normal (heading); then the shuffle. The same
+     * two normals (x, y noise) and, for a box, one normal (heading), drawn whether the obstacle is seen or not so
+     * that hiding one obstacle never shifts another's noise; then the shuffle. The same
      * seed gives the same scans on every platform (RandomDraws.h).
      */
     class Detector
