@@ -1,7 +1,7 @@
 # Pictures: a small SVG writer shared by every command that draws.
-add_library(lastmile_viz STATIC SvgCanvas.cpp)
+add_library(lastmile_viz STATIC SvgCanvas.cpp TimingSvg.cpp)
 target_include_directories(lastmile_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen)
+target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen lastmile::timing)
 lastmile_set_warnings(lastmile_viz)
 
 # The lastmile command-line program. Each subcommand lives in its own *Command.cpp.

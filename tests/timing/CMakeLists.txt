@@ -5,3 +5,6 @@ lastmile_add_gtest(NAME timing_tests
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tracking/CMakeLists.txt)
     add_subdirectory(tracking)
 endif()
+if(TARGET lastmile_viz) # the Fig. 7 picture lives in demos/
+    lastmile_add_gtest(NAME timing_svg_tests SOURCES TimingSvgTest.cpp LIBS lastmile::timing lastmile_viz LABELS timing)
+endif()

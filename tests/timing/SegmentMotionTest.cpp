@@ -7,6 +7,7 @@
 
 #include "lastmile/timing/MinimumTraversalTime.h"
 #include "lastmile/timing/SegmentMotion.h"
+#include "lastmile/timing/TimingCosts.h"
 
 using namespace lastmile::timing;
 
@@ -117,4 +118,97 @@ TEST(MinimumTraversalTime, MatchesFineTimeSteppingOfTheBangBangProfile)
         }
     EXPECT_TRUE(std::isinf(minimumTraversalTime(1.0, 3.0, lim))); // cannot stop within 1 m from 3 m/s
     EXPECT_TRUE(std::isinf(minimumTraversalTime(0.0, 0.0, lim)));
+}
+
+// The analytic Jacobian of the per-segment Ceres residual against central finite differences,
+// with some penalties active and some not (kinks are avoided by skipping points next to them).
+TEST(SegmentResidual, AnalyticJacobianMatchesFiniteDifferences)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+        SegmentResidualSpec spec;
+        spec.ds = 0.5 + u(rng);
+        spec.accelWeight = 0.05 + u(rng);
+        spec.speedFloor = 1e-6;
+        spec.maxSpeed = 3.0;
+        spec.maxAccel = 1.0;
+        spec.windowLower = 1.0 + u(rng);
+        spec.windowUpper = spec.windowLower + 2.0 * u(rng);
+        spec.last = trial % 3 == 0;
+        spec.startTime = 0.0;
+        spec.timeWeight = 0.01 + u(rng);
+        AugmentedLagrangianState al;
+        al.rho = 0.5 + 50.0 * u(rng);
+        al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
+        for (double &l : al.lambda)
+            l = u(rng) < 0.5 ? 0.0 : 2.0 * u(rng);
+        const SegmentResidual residual(spec, &al, 0);
+        const int rows = residual.num_residuals(), width = spec.last ? 1 : 2;
+        ASSERT_EQ(rows, SegmentResidual::residualCount(spec.last));
+
+        double b0[2] = {u(rng), 3.0 * u(rng)}, b1[2] = {b0[0] + 0.3 + 2.0 * u(rng), spec.last ? 0.0 : 3.0 * u(rng)};
+        const double *params[2] = {b0, b1};
+        std::vector<double> r(static_cast<std::size_t>(rows)), j0(static_cast<std::size_t>(2 * rows)),
+            j1(static_cast<std::size_t>(width * rows));
+        double *jac[2] = {j0.data(), j1.data()};
+        ASSERT_TRUE(residual.Evaluate(params, r.data(), jac));
+
+        // Central differences per parameter; skip when a penalty switches within the step.
+        const double h = 1e-6;
+        bool smooth = true;
+        std::vector<std::vector<double>> fd;
+        for (int block = 0; block < 2; ++block)
+            for (int k = 0; k < (block == 0 ? 2 : width); ++k)
+            {
+                double *p = block == 0 ? b0 : b1;
+                const double keep = p[k];
+                std::vector<double> rp(r.size()), rm(r.size());
+                p[k] = keep + h;
+                ASSERT_TRUE(residual.Evaluate(params, rp.data(), nullptr));
+                p[k] = keep - h;
+                ASSERT_TRUE(residual.Evaluate(params, rm.data(), nullptr));
+                p[k] = keep;
+                std::vector<double> col(r.size());
+                for (std::size_t q = 0; q < r.size(); ++q)
+                {
+                    col[q] = (rp[q] - rm[q]) / (2.0 * h);
+                    // A penalty that is zero on one side only: its derivative jumps here.
+                    if ((rp[q] == 0.0) != (rm[q] == 0.0))
+                        smooth = false;
+                }
+                fd.push_back(col);
+            }
+        if (!smooth)
+            continue;
+        ++checked;
+        for (int q = 0; q < rows; ++q)
+        {
+            const std::size_t qs = static_cast<std::size_t>(q);
+            EXPECT_NEAR(j0[2 * qs], fd[0][qs], 1e-5 * (1.0 + std::abs(fd[0][qs]))) << "row " << q;
+            EXPECT_NEAR(j0[2 * qs + 1], fd[1][qs], 1e-5 * (1.0 + std::abs(fd[1][qs]))) << "row " << q;
+            for (int k = 0; k < width; ++k)
+                EXPECT_NEAR(j1[static_cast<std::size_t>(width) * qs + static_cast<std::size_t>(k)],
+                            fd[static_cast<std::size_t>(2 + k)][qs], 1e-5 * (1.0 + std::abs(fd[2 + k][qs])))
+                    << "row " << q;
+        }
+    }
+    EXPECT_GT(checked, 300);
+}
+
+// A segment that would reverse time is rejected, so Ceres never steps there.
+TEST(SegmentResidual, RejectsNonPositiveDurations)
+{
+    SegmentResidualSpec spec;
+    AugmentedLagrangianState al;
+    al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
+    const SegmentResidual residual(spec, &al, 0);
+    double b0[2] = {1.0, 0.5}, b1[2] = {1.0, 0.5};
+    const double *params[2] = {b0, b1};
+    std::vector<double> r(static_cast<std::size_t>(residual.num_residuals()));
+    EXPECT_FALSE(residual.Evaluate(params, r.data(), nullptr));
+    b1[0] = 0.5;
+    EXPECT_FALSE(residual.Evaluate(params, r.data(), nullptr));
 }
