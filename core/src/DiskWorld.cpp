@@ -1,5 +1,6 @@
 #include "lastmile/core/DiskWorld.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -19,6 +20,14 @@ namespace lastmile
         {
             return lo + (hi - lo) * unit(rng);
         }
+
+        /** Distance from \e p to the segment from \e a along unit direction \e u for \e length. */
+        double distanceToLane(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &u,
+                              double length)
+        {
+            const double along = std::clamp((p - a).dot(u), 0.0, length);
+            return (p - (a + along * u)).norm();
+        }
     } // namespace
 
     Scenario makeDiskWorld(std::uint64_t seed, double startHeading)
@@ -33,6 +42,10 @@ namespace lastmile
 
         const double carRadius = 0.5 * std::hypot(sc.vehicle.length, sc.vehicle.width);
         const Eigen::Vector2d keepClear[] = {{sc.start.pose.x, sc.start.pose.y}, {sc.goal.pose.x, sc.goal.pose.y}};
+        // Lead lanes: ahead of the start, and behind the goal (the car arrives along the goal heading).
+        const Eigen::Vector2d laneDir[] = {{std::cos(sc.start.pose.theta), std::sin(sc.start.pose.theta)},
+                                           {-std::cos(sc.goal.pose.theta), -std::sin(sc.goal.pose.theta)}};
+        const double laneHalfWidth = 0.5 * sc.vehicle.width + DiskWorld::CLEARANCE_MARGIN;
         std::mt19937_64 rng(seed);
         while (static_cast<int>(sc.staticObstacles.size()) < DiskWorld::DISK_COUNT)
         {
@@ -41,8 +54,11 @@ namespace lastmile
             d.centre.y() = uniform(rng, DiskWorld::CENTRE_MIN, DiskWorld::CENTRE_MAX);
             d.radius = uniform(rng, DiskWorld::MIN_RADIUS, DiskWorld::MAX_RADIUS);
             bool clear = true;
-            for (const Eigen::Vector2d &c : keepClear)
-                clear = clear && (d.centre - c).norm() > carRadius + DiskWorld::CLEARANCE_MARGIN + d.radius;
+            for (int i = 0; i < 2; ++i)
+                clear = clear &&
+                        (d.centre - keepClear[i]).norm() > carRadius + DiskWorld::CLEARANCE_MARGIN + d.radius &&
+                        distanceToLane(d.centre, keepClear[i], laneDir[i], DiskWorld::LEAD_LENGTH) >
+                            laneHalfWidth + d.radius;
             if (clear)
                 sc.staticObstacles.emplace_back(std::in_place_type<DiskObstacle>, d);
         }

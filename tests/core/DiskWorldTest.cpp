@@ -18,18 +18,16 @@ namespace
     }
 } // namespace
 
-TEST(DiskWorld, SameSeedSameWorldAndHeadingDoesNotChangeTheDisks)
+TEST(DiskWorld, SameSeedAndHeadingSameWorld)
 {
     for (std::uint64_t seed = 0; seed < 50; ++seed)
     {
-        const auto a = disksOf(makeDiskWorld(seed)), b = disksOf(makeDiskWorld(seed));
-        const auto c = disksOf(makeDiskWorld(seed, M_PI / 2));
+        const auto a = disksOf(makeDiskWorld(seed, 0.3)), b = disksOf(makeDiskWorld(seed, 0.3));
         ASSERT_EQ(a.size(), 15u);
         for (std::size_t i = 0; i < a.size(); ++i)
         {
             ASSERT_EQ(a[i].centre, b[i].centre);
             ASSERT_EQ(a[i].radius, b[i].radius);
-            ASSERT_EQ(a[i].centre, c[i].centre);
         }
         const auto other = disksOf(makeDiskWorld(seed + 1000));
         ASSERT_NE(a[0].centre, other[0].centre);
@@ -67,6 +65,21 @@ TEST(DiskWorld, LayoutAndClearanceOverManySeeds)
             // The margin holds against the exact rectangle at any start heading.
             ASSERT_GE(rectangleStaticClearance(start, s), DiskWorld::CLEARANCE_MARGIN);
             ASSERT_GE(rectangleStaticClearance(goal, s), DiskWorld::CLEARANCE_MARGIN);
+            // The lead lanes: the car slid LEAD_LENGTH along its heading out of the start, and into the
+            // goal, keeps the margin (the lane is the union of those rectangles).
+            for (double t = 0.0; t <= DiskWorld::LEAD_LENGTH; t += 0.05)
+            {
+                const Pose2 out{s.start.pose.x + t * std::cos(heading), s.start.pose.y + t * std::sin(heading),
+                                heading};
+                const Pose2 in{s.goal.pose.x - t * std::cos(M_PI / 4), s.goal.pose.y - t * std::sin(M_PI / 4),
+                               M_PI / 4};
+                for (const Pose2 &p : {out, in})
+                {
+                    const RectangleCorners lane = orientedRectangle(p, 1e-3, s.vehicle.width);
+                    ASSERT_GE(rectangleStaticClearance(lane, s), DiskWorld::CLEARANCE_MARGIN - 1e-9)
+                        << "seed " << seed << " lane at " << t;
+                }
+            }
             if (heading != 0.0)
                 continue;
             for (const DiskObstacle &d : disksOf(s))

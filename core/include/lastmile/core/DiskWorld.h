@@ -12,10 +12,13 @@ namespace lastmile
      * Start (0, 0, startHeading), goal (20, 20, 45 deg), 15 static disks of radius uniform in
      * [0.5, 2] with centres uniform in [0, 20] x [0, 20] (the square spanned by start and goal),
      * bounds [-5, 25] x [-5, 25], the default vehicle (VehicleParams{} with max_curvature_rate 0.15).
-     * A disk that comes within CLEARANCE_MARGIN of the circle circumscribing the vehicle at the start
-     * or at the goal is rejected and redrawn. The circumscribing circle (radius half the footprint
-     * diagonal) does not depend on the heading, so one seed gives the same disks for every start
-     * heading: the paper's heading study compares headings on identical worlds.
+     * "Start and goal kept clear" means: a disk that comes within CLEARANCE_MARGIN of the circle
+     * circumscribing the vehicle at the start or at the goal, or of the lead lanes (LEAD_LENGTH ahead
+     * of the start along its heading and behind the goal against its heading, as wide as the car plus
+     * CLEARANCE_MARGIN each side), is rejected and redrawn. The lanes matter because a car that
+     * cannot turn sharply (kmax 0.25, rate 0.15) cannot dodge a disk just ahead of its bumper: without
+     * them about a third of the paper's worlds are infeasible from the start. The start lane turns with
+     * the start heading, so worlds of one seed differ between start headings.
      */
     struct DiskWorld
     {
@@ -31,6 +34,8 @@ namespace lastmile
         static constexpr double GOAL_HEADING = M_PI / 4.0;
         /** \brief Free space kept between any disk and the start/goal circumscribing circles, m. */
         static constexpr double CLEARANCE_MARGIN = 0.5;
+        /** \brief Length of the clear lead lanes from the start and into the goal (from the pose centre), m. */
+        static constexpr double LEAD_LENGTH = 6.0;
         /** \brief The vehicle's curvature-rate limit in this world, 1/m^2. */
         static constexpr double MAX_CURVATURE_RATE = 0.15;
     };
