@@ -192,6 +192,17 @@ namespace lastmile
         return CubicCurvatureCurve(-k0, -k1, -k2, -k3, L);
     }
 
+    CubicCurvatureCurve CubicCurvatureCurve::subCurve(double s0, double s1) const
+    {
+        if (!(s0 >= 0.0 && s0 < s1 && s1 <= length_))
+            throw std::invalid_argument("CubicCurvatureCurve::subCurve: need 0 <= s0 < s1 <= length");
+        // kappa(s0 + u) expanded in powers of u (Taylor at s0 is exact for a cubic).
+        const double k0 = kappaAt(s0);
+        const double k1 = a_ + s0 * (2.0 * b_ + 3.0 * c_ * s0);
+        const double k2 = b_ + 3.0 * c_ * s0;
+        return CubicCurvatureCurve(k0, k1, k2, c_, s1 - s0);
+    }
+
     CubicCurvatureCurve CubicCurvatureCurve::mirrored() const
     {
         return CubicCurvatureCurve(-kappa0_, -a_, -b_, -c_, length_);

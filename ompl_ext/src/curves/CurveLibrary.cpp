@@ -194,6 +194,16 @@ namespace lastmile
                azimuthIndex;
     }
 
+    CurveEntryRange CurveLibrary::levelEntries(int level) const
+    {
+        const auto first = std::lower_bound(entries_.begin(), entries_.end(), level,
+                                            [](const CurveEntry &e, int l) { return e.startLevel < l; });
+        const auto last =
+            std::upper_bound(first, entries_.end(), level, [](int l, const CurveEntry &e) { return l < e.startLevel; });
+        return CurveEntryRange{static_cast<std::size_t>(first - entries_.begin()),
+                               static_cast<std::size_t>(last - entries_.begin())};
+    }
+
     void CurveLibrary::buildIndex()
     {
         const int nk = config_.curvatureLevelCount, nr = config_.radiusCount, nb = config_.azimuthCount;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -197,6 +198,39 @@ TEST(CubicCurvatureCurve, DenseSamplingIncludesEndsAndRespectsSpacing)
             EXPECT_NEAR(pts.back().pose.y, e.y, 1e-8);
         }
     }
+}
+
+TEST(CubicCurvatureCurve, SubCurvesChainBackToTheWholeCurve)
+{
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const CubicCurvatureCurve c = randomCurve(rng, 0.3, 1.0, 12.0);
+        // Split at random cuts; composing the pieces' end poses must land on the whole curve's poses,
+        // and each piece's curvature must be the whole curve's at the same arc length.
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<double> cuts = {0.0, u(rng) * c.length(), u(rng) * c.length(), c.length()};
+        std::sort(cuts.begin(), cuts.end());
+        Pose2 at{0.0, 0.0, 0.0};
+        for (std::size_t i = 1; i < cuts.size(); ++i)
+        {
+            if (!(cuts[i] > cuts[i - 1]))
+                continue;
+            const CubicCurvatureCurve piece = c.subCurve(cuts[i - 1], cuts[i]);
+            EXPECT_NEAR(piece.length(), cuts[i] - cuts[i - 1], 1e-12);
+            for (double f : {0.0, 0.37, 1.0})
+                EXPECT_NEAR(piece.kappaAt(f * piece.length()), c.kappaAt(cuts[i - 1] + f * piece.length()), 1e-9);
+            at = lastmile::compose(at, piece.endPose());
+            const Pose2 expect = c.poseAt(cuts[i]);
+            EXPECT_NEAR(at.x, expect.x, 1e-8);
+            EXPECT_NEAR(at.y, expect.y, 1e-8);
+            EXPECT_NEAR(lastmile::angleDifference(at.theta, expect.theta), 0.0, 1e-9);
+        }
+    }
+    const CubicCurvatureCurve c(0.1, 0.0, 0.0, 0.0, 2.0);
+    EXPECT_THROW(c.subCurve(1.0, 1.0), std::invalid_argument);
+    EXPECT_THROW(c.subCurve(-0.1, 1.0), std::invalid_argument);
+    EXPECT_THROW(c.subCurve(0.5, 2.5), std::invalid_argument);
 }
 
 TEST(CubicCurvatureCurve, RejectsInvalidInput)

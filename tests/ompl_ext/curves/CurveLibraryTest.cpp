@@ -176,6 +176,24 @@ TEST(CurveLibrary, LookupMatchesBruteForceNearestCell)
     EXPECT_THROW(lib.lookup(lib.curvatureLevelCount(), 1.0, 0.0), std::out_of_range);
 }
 
+TEST(CurveLibrary, LevelEntriesAreExactlyTheEntriesOfThatLevel)
+{
+    const CurveLibrary &lib = defaultLibrary();
+    std::size_t total = 0;
+    for (int level = 0; level < lib.curvatureLevelCount(); ++level)
+    {
+        const CurveEntryRange r = lib.levelEntries(level);
+        total += r.size();
+        std::size_t brute = 0;
+        for (const CurveEntry &e : lib.entries())
+            brute += e.startLevel == level ? 1 : 0;
+        EXPECT_EQ(r.size(), brute);
+        for (std::size_t i = r.begin; i < r.end; ++i)
+            EXPECT_EQ(lib.entry(i).startLevel, level);
+    }
+    EXPECT_EQ(total, lib.size());
+}
+
 TEST(CurveLibrary, UnboundedRateVehicleGivesMoreCurves)
 {
     VehicleParams v = defaultCar();

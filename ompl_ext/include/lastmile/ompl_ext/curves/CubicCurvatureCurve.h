@@ -80,6 +80,13 @@ namespace lastmile
          */
         CubicCurvatureCurve reversed() const;
 
+        /**
+         * \brief The piece of this curve between arc lengths \e s0 < \e s1, expressed in the frame of
+         * poseAt(s0): the planner splits long connection curves into pieces shorter than the car.
+         * \throws std::invalid_argument unless 0 <= s0 < s1 <= length()
+         */
+        CubicCurvatureCurve subCurve(double s0, double s1) const;
+
         /** \brief Mirror image about the x-axis: (x, -y, -theta), all curvatures negated. */
         CubicCurvatureCurve mirrored() const;
 

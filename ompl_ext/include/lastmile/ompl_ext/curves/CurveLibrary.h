@@ -110,6 +110,9 @@ namespace lastmile
 
         /** \brief Entries of the cell nearest to (r, beta) for start \e level (clamped, redirected when empty). */
         CurveEntryRange lookup(int level, double r, double beta) const;
+        /** \brief All entries that start at curvature level \e level (contiguous: entries are sorted by level first).
+         */
+        CurveEntryRange levelEntries(int level) const;
         /** \brief Entries of exactly this cell (may be empty). */
         CurveEntryRange cell(int level, int radiusIndex, int azimuthIndex) const;
 
