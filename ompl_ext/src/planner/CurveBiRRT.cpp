@@ -28,6 +28,14 @@ namespace lastmile
         constexpr std::size_t NEAREST_CANDIDATES = 16;
         /** A two-step connection is tried only when its intermediate node scores below this, rad. */
         constexpr double TWO_STEP_MAX_SCORE = 0.3;
+        /** Nearest nodes of the other tree that the two-curve connection modes are tried on. */
+        constexpr std::size_t MAX_CONNECTION_CANDIDATES = 12;
+        /** Curves tried per extension before the iteration gives up (the first is the paper's choice). */
+        constexpr int EXTEND_ATTEMPTS = 3;
+        /** A direct connection curve may be this many connection radii long (then it is split). */
+        constexpr double LINK_LENGTH_FACTOR = 1.5;
+        /** Pieces of a split connection are shorter than this fraction of the car length. */
+        constexpr double PIECE_FRACTION = 0.75;
         /** Rejection tries to keep an ellipse sample inside the position bounds. */
         constexpr int MAX_SAMPLE_TRIES = 10;
 
@@ -284,13 +292,54 @@ namespace lastmile
         const bool onGrid = lib.exactCurvatureLevel(frame.kappa) >= 0;
         const CurveEntryRange cell = lib.lookup(level, r, beta);
 
+        // The paper's choice first: among the cell's unused curves, the one whose end heading points
+        // most directly at the sample. When it collides, a short step in the same direction (the
+        // innermost ring), then the unused curve of the node's level ending nearest the clamped target:
+        // a node next to an obstacle still grows, and keeps growing until all its curves are tried.
+        const Eigen::Vector2d aim = Eigen::Vector2d(rel.x, rel.y).normalized() * r;
+        for (int attempt = 0; attempt < EXTEND_ATTEMPTS; ++attempt)
+        {
+            std::size_t best = lib.size();
+            if (attempt == 0)
+                best = bestCellEntry(near, cell, rel);
+            else if (attempt == 1)
+                best = bestCellEntry(near, lib.lookup(level, lib.config().minRadius, beta), rel);
+            if (best == lib.size())
+                best = nearestLevelEntry(near, level, aim);
+            if (best == lib.size())
+            {
+                near->exhausted = true;
+                return nullptr;
+            }
+            near->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            const CurveEntry &e = lib.entry(best);
+            CubicCurvatureCurve curve = e.curve();
+            if (!onGrid)
+            {
+                // Off-grid curvature (e.g. the start's): solve online from it to the entry's end state.
+                const CurveSolverResult res = space_->solver().solve(frame.kappa, e.kappaF, e.dx, e.dy, e.dtheta);
+                if (!res.feasible() || !(res.curve.length() < lib.config().maxLength))
+                    continue;
+                curve = res.curve;
+            }
+            PathNode end = curveEnd(frame, curve);
+            end.kappa = e.kappaF; // exactly the level, so the next table lookup is on the grid
+            end.s = 0.0;
+            if (Motion *child = makeChild(near, curve, end))
+                return child;
+        }
+        return nullptr;
+    }
+
+    std::size_t CurveBiRRT::bestCellEntry(const Motion *near, const CurveEntryRange &cell, const Pose2 &rel) const
+    {
+        const CurveLibrary &lib = *library_;
         const double kmax = space_->vehicle().maxCurvature;
-        // Among the cell's unused curves, the one whose end heading points most directly at the sample.
-        std::size_t best = cell.end;
+        std::size_t best = lib.size();
         double bestScore = std::numeric_limits<double>::infinity();
         for (std::size_t i = cell.begin; i < cell.end; ++i)
         {
-            if (std::find(near->usedEntries.begin(), near->usedEntries.end(), i) != near->usedEntries.end())
+            if (isUsed(near, i))
                 continue;
             const CurveEntry &e = lib.entry(i);
             const double dir = std::atan2(rel.y - e.dy, rel.x - e.dx);
@@ -302,24 +351,33 @@ namespace lastmile
                 best = i;
             }
         }
-        if (best == cell.end)
-            return nullptr;
-        near->usedEntries.push_back(static_cast<std::uint32_t>(best));
-        const CurveEntry &e = lib.entry(best);
+        return best;
+    }
 
-        CubicCurvatureCurve curve = e.curve();
-        if (!onGrid)
+    std::size_t CurveBiRRT::nearestLevelEntry(const Motion *near, int level, const Eigen::Vector2d &aim) const
+    {
+        const CurveLibrary &lib = *library_;
+        const CurveEntryRange all = lib.levelEntries(level);
+        std::size_t best = lib.size();
+        double bestDistance = std::numeric_limits<double>::infinity();
+        for (std::size_t i = all.begin; i < all.end; ++i)
         {
-            // Off-grid curvature (e.g. the start's): solve online from it to the entry's end state.
-            const CurveSolverResult res = space_->solver().solve(frame.kappa, e.kappaF, e.dx, e.dy, e.dtheta);
-            if (!res.feasible() || !(res.curve.length() < lib.config().maxLength))
-                return nullptr;
-            curve = res.curve;
+            if (isUsed(near, i))
+                continue;
+            const CurveEntry &e = lib.entry(i);
+            const double d = std::hypot(e.dx - aim.x(), e.dy - aim.y());
+            if (d < bestDistance)
+            {
+                bestDistance = d;
+                best = i;
+            }
         }
-        PathNode end = curveEnd(frame, curve);
-        end.kappa = e.kappaF; // exactly the level, so the next table lookup is on the grid
-        end.s = 0.0;
-        return makeChild(near, curve, end);
+        return best;
+    }
+
+    bool CurveBiRRT::isUsed(const Motion *m, std::size_t entry)
+    {
+        return std::find(m->usedEntries.begin(), m->usedEntries.end(), entry) != m->usedEntries.end();
     }
 
     CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end)
@@ -353,25 +411,32 @@ namespace lastmile
     CurveBiRRT::Motion *CurveBiRRT::nearestForward(Tree &tree, const Eigen::Vector2d &target)
     {
         query_.node.pose = Pose2{target.x(), target.y(), 0.0};
-        std::vector<Motion *> nbrs;
-        tree->nearestK(&query_, NEAREST_CANDIDATES, nbrs);
         // A forward-only car reaches what lies ahead: distance plus the turn towards the target at the
-        // minimum turning radius (in the node's driving frame: flipped for the goal tree).
+        // minimum turning radius (in the node's driving frame: flipped for the goal tree). Nodes whose
+        // curves are all tried are skipped; the candidate set widens until one is found.
         const double turnRadius = 1.0 / space_->vehicle().maxCurvature;
-        Motion *best = nullptr;
-        double bestCost = std::numeric_limits<double>::infinity();
-        for (Motion *m : nbrs)
+        std::vector<Motion *> nbrs;
+        for (std::size_t k = NEAREST_CANDIDATES;; k *= 4)
         {
-            const PathNode frame = m->tag == GOAL_TREE_TAG ? flipped(m->node) : m->node;
-            const Pose2 rel = relativePose(frame.pose, query_.node.pose);
-            const double cost = std::hypot(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
-            if (cost < bestCost)
+            tree->nearestK(&query_, k, nbrs);
+            Motion *best = nullptr;
+            double bestCost = std::numeric_limits<double>::infinity();
+            for (Motion *m : nbrs)
             {
-                bestCost = cost;
-                best = m;
+                if (m->exhausted)
+                    continue;
+                const PathNode frame = m->tag == GOAL_TREE_TAG ? flipped(m->node) : m->node;
+                const Pose2 rel = relativePose(frame.pose, query_.node.pose);
+                const double cost = std::hypot(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
+                if (cost < bestCost)
+                {
+                    bestCost = cost;
+                    best = m;
+                }
             }
+            if (best || nbrs.size() < k)
+                return best;
         }
-        return best;
     }
 
     void CurveBiRRT::updateClosestPair(Motion *m, Tree &other)
@@ -389,20 +454,19 @@ namespace lastmile
         }
     }
 
-    bool CurveBiRRT::solveLink(const PathNode &from, const PathNode &to, CubicCurvatureCurve &curve, int *solves) const
+    bool CurveBiRRT::solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
+                               int *solves) const
     {
         const VehicleParams &v = space_->vehicle();
         const Pose2 rel = relativePose(from.pose, to.pose);
         const double d = std::hypot(rel.x, rel.y);
         const double dtheta = std::abs(normalizeAngle(rel.theta));
-        // Rough conditions: the target ahead, a moderate heading change, and what the limits allow over
-        // a curve shorter than the car (necessary conditions only).
-        // The curve is at least d long and at most the car: it turns at most kmax times its length, and
-        // (on average) at most about kmax d / ... at the lateral offset its bearing implies.
+        // Rough conditions (necessary ones only): the target ahead, a heading change and a bearing that
+        // a curve at most maxLength long can turn through, and a curvature change the rate limit allows.
         const double bearing = std::abs(std::atan2(rel.y, rel.x));
-        if (!(d > 1e-6) || d >= v.length || bearing > connectionMaxAngle_ || dtheta > connectionMaxAngle_ ||
-            dtheta > v.maxCurvature * v.length || bearing > v.maxCurvature * v.length ||
-            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * v.length)
+        if (!(d > 1e-6) || d >= maxLength || bearing > connectionMaxAngle_ || dtheta > connectionMaxAngle_ ||
+            dtheta > v.maxCurvature * maxLength || bearing > v.maxCurvature * maxLength ||
+            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength)
             return false;
         // Close pairs are only connectable when nearly aligned: |dtheta| and |bearing| scale with d.
         if (dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d || bearing > CLOSE_TURN_FACTOR * v.maxCurvature * d)
@@ -410,7 +474,7 @@ namespace lastmile
         if (solves)
             ++*solves;
         const CurveSolverResult res = space_->connect(from, to);
-        if (!res.feasible() || !(res.curve.length() < v.length))
+        if (!res.feasible() || !(res.curve.length() < maxLength))
             return false;
         curve = res.curve;
         return true;
@@ -421,6 +485,7 @@ namespace lastmile
         if (other->size() == 0)
             return false;
         const CurveLibrary &lib = *library_;
+        const VehicleParams &v = space_->vehicle();
         const bool goalSide = m->tag == GOAL_TREE_TAG;
         // Work in m's driving frame: flipped for the goal tree, where a curve from flipped(m) to
         // flipped(o) is, reversed, the forward connection from o to m.
@@ -428,12 +493,13 @@ namespace lastmile
         const PathNode X = frameOf(m);
         const double twoStepRadius = connectionRadius_ + lib.config().maxRadius;
         std::vector<Motion *> nbrs;
-        other->nearestR(m, twoStepRadius, nbrs);
+        other->nearestR(m, twoStepRadius, nbrs); // sorted by distance
         const bool onGrid = lib.exactCurvatureLevel(X.kappa) >= 0;
         int solves = 0;
         CubicCurvatureCurve link;
-        for (Motion *o : nbrs)
+        for (std::size_t k = 0; k < nbrs.size(); ++k)
         {
+            Motion *o = nbrs[k];
             if (solves >= MAX_CONNECTION_ATTEMPTS)
                 break;
             const PathNode Y = frameOf(o);
@@ -441,9 +507,12 @@ namespace lastmile
             // Direct: one curve from m to o.
             if (d <= connectionRadius_)
             {
-                if (solveLink(X, Y, link, &solves) && finishLink(m, o, link))
+                if (solveLink(X, Y, maxLinkLength(), link, &solves) && finishLink(m, o, link))
                     return true;
             }
+            // The two-curve modes cost far more than a direct try: only for the nearest candidates.
+            if (k >= MAX_CONNECTION_CANDIDATES)
+                continue;
             if (connectViaMidState(m, o, X, Y))
                 return true;
             // Two steps: a table curve from m whose end is well placed for a curve to o.
@@ -463,7 +532,7 @@ namespace lastmile
                 const CurveEntryRange cell = lib.lookup(level, lib.radius(ri), bearing);
                 for (std::size_t i = cell.begin; i < cell.end; ++i)
                 {
-                    if (std::find(m->usedEntries.begin(), m->usedEntries.end(), i) != m->usedEntries.end())
+                    if (isUsed(m, i))
                         continue;
                     const CurveEntry &e = lib.entry(i);
                     const Pose2 rel = relativePose(Pose2{e.dx, e.dy, e.dtheta}, relY);
@@ -490,7 +559,7 @@ namespace lastmile
             E.kappa = e.kappaF;
             E.s = 0.0;
             ++solves;
-            if (!solveLink(E, Y, link))
+            if (!solveLink(E, Y, v.length, link))
                 continue;
             Motion *mid = makeChild(m, e.curve(), E);
             if (!mid)
@@ -530,9 +599,9 @@ namespace lastmile
                 PathNode M;
                 M.pose = compose(X.pose, Pose2{0.5 * rel.x, 0.5 * rel.y, h});
                 M.kappa = km;
-                if (!solveLink(X, M, c1))
+                if (!solveLink(X, M, v.length, c1))
                     continue;
-                if (!solveLink(M, Y, c2))
+                if (!solveLink(M, Y, v.length, c2))
                     continue;
                 // M joins m's tree; then the second curve is the link.
                 Motion *mid = makeChild(m, c1, M);
@@ -546,21 +615,41 @@ namespace lastmile
         return false;
     }
 
+    double CurveBiRRT::maxLinkLength() const
+    {
+        // A connection may be longer than the car: it is split into pieces below (every edge of the
+        // path stays shorter than the car), and a longer curve turns and changes curvature more gently.
+        return std::max(space_->vehicle().length, LINK_LENGTH_FACTOR * connectionRadius_);
+    }
+
     bool CurveBiRRT::finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link)
     {
-        if (m->tag == START_TREE_TAG)
+        // The link was solved in m's driving frame; for a goal-tree m it is the forward curve reversed.
+        Motion *a = m->tag == START_TREE_TAG ? m : o;
+        Motion *b = m->tag == START_TREE_TAG ? o : m;
+        const CubicCurvatureCurve forward = m->tag == START_TREE_TAG ? link : link.reversed();
+        if (!validator_->checkCurve(a->node, forward))
+            return false;
+        // Equal pieces, each shorter than PIECE_FRACTION of the car: the timing layer relies on short edges.
+        const double maxPiece = PIECE_FRACTION * space_->vehicle().length;
+        const int pieces = static_cast<int>(std::floor(forward.length() / maxPiece)) + 1;
+        const double step = forward.length() / pieces;
+        Motion *from = a;
+        for (int k = 1; k < pieces; ++k)
         {
-            if (!validator_->checkCurve(m->node, link))
-                return false;
-            buildSolution(m, o, link);
+            auto *mid = new Motion();
+            mid->tag = START_TREE_TAG;
+            mid->parent = from;
+            mid->curve = forward.subCurve((k - 1) * step, k * step);
+            mid->node = curveEnd(from->node, mid->curve);
+            mid->node.s = 0.0;
+            mid->state = si_->allocState();
+            CurvatureStateSpace::fromNode(mid->node, mid->state);
+            tStart_->add(mid);
+            ++nodes_;
+            from = mid;
         }
-        else
-        {
-            const CubicCurvatureCurve forward = link.reversed();
-            if (!validator_->checkCurve(o->node, forward))
-                return false;
-            buildSolution(o, m, forward);
-        }
+        buildSolution(from, b, pieces == 1 ? forward : forward.subCurve((pieces - 1) * step, forward.length()));
         return true;
     }
 
@@ -675,7 +764,7 @@ namespace lastmile
             const Eigen::Vector2d target = drawSample();
             query_.node.pose = Pose2{target.x(), target.y(), 0.0};
             Motion *near = nearestForward(tree, target);
-            Motion *m = extend(near, target);
+            Motion *m = near ? extend(near, target) : nullptr;
             if (!m)
                 continue;
             tree->add(m);

@@ -1,5 +1,6 @@
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +16,9 @@ namespace lastmile
 {
     namespace
     {
+        /** Relative slack on the curvature and curvature-rate limits of a re-solved curve. */
+        constexpr double LIMIT_TOLERANCE = 1e-6;
+
         const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si)
         {
             const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
@@ -52,9 +56,12 @@ namespace lastmile
     bool CurveMotionValidator::withinLimits(const CubicCurvatureCurve &curve) const
     {
         const VehicleParams &v = space_->vehicle();
-        // Relative tolerance for curves that touch a limit exactly (the library's extreme levels).
-        return curve.maxAbsCurvature() <= v.maxCurvature * (1.0 + 1e-9) &&
-               curve.maxAbsCurvatureRate() <= v.maxCurvatureRate * (1.0 + 1e-9);
+        // Relative tolerance for curves that touch a limit exactly (the library's extreme levels). It is
+        // 1e-6, not 1e-9: checkMotion() re-solves the curve between two states, and on a short piece (a
+        // path interpolated every few centimetres) the solver's 1e-8 m end tolerance moves the curvature
+        // by up to ~1e-8 / length^2.
+        return curve.maxAbsCurvature() <= v.maxCurvature * (1.0 + LIMIT_TOLERANCE) &&
+               curve.maxAbsCurvatureRate() <= v.maxCurvatureRate * (1.0 + LIMIT_TOLERANCE);
     }
 
     bool CurveMotionValidator::collisionFree(const PathNode &start, const CubicCurvatureCurve &curve) const
@@ -102,7 +109,11 @@ namespace lastmile
         if (!withinLimits(curve))
             return false;
         ob::State *end = si_->allocState();
-        CurvatureStateSpace::fromNode(curveEnd(start, curve), end);
+        PathNode last = curveEnd(start, curve);
+        // withinLimits() has checked the curvature (with its slack): bounds here are about the position.
+        const double kmax = space_->vehicle().maxCurvature;
+        last.kappa = std::clamp(last.kappa, -kmax, kmax);
+        CurvatureStateSpace::fromNode(last, end);
         const bool inBounds = si_->satisfiesBounds(end);
         si_->freeState(end);
         return inBounds && collisionFree(start, curve);

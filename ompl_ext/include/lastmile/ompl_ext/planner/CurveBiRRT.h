@@ -133,6 +133,7 @@ namespace lastmile
              */
             CubicCurvatureCurve curve;
             std::vector<std::uint32_t> usedEntries; ///< library entries already tried from this node
+            bool exhausted{false};                  ///< every curve of its level tried: skipped as nearest node
             int tag{START_TREE_TAG};
         };
         using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
@@ -142,14 +143,24 @@ namespace lastmile
         Eigen::Vector2d drawSample();
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
         Motion *extend(Motion *near, const Eigen::Vector2d &target);
+        /** \brief The unused entry of \e cell whose end heading points most directly at \e rel; size() when none. */
+        std::size_t bestCellEntry(const Motion *near, const CurveEntryRange &cell, const Pose2 &rel) const;
+        /** \brief The unused entry of curvature \e level ending nearest \e aim (node frame); size() when none. */
+        std::size_t nearestLevelEntry(const Motion *near, int level, const Eigen::Vector2d &aim) const;
+        static bool isUsed(const Motion *m, std::size_t entry);
         /** \brief Try connections from the new node \e m to the other tree; true when the trees are joined. */
         bool connect(Motion *m, Tree &other);
         /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
-        bool solveLink(const PathNode &from, const PathNode &to, CubicCurvatureCurve &curve,
+        bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                        int *solves = nullptr) const;
+        /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
+        double maxLinkLength() const;
         /** \brief Connect through a free intermediate state near the middle of X and Y (two solved curves). */
         bool connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y);
-        /** \brief Check the link (solved in m's driving frame) from m to o and, when valid, record the solution. */
+        /**
+         * \brief Check the link (solved in m's driving frame) between m and o and, when valid, split it into
+         * pieces shorter than the car (new start-tree nodes) and record the solution.
+         */
         bool finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link);
         /** \brief The child of \e parent reached by \e curve (in the parent's driving frame) ending at \e end; nullptr
          * when invalid. */
@@ -176,7 +187,7 @@ namespace lastmile
         double mixtureProbability_{0.5};
         double mixtureSigma_{1.0};
         double eccentricity_{0.8};
-        double connectionRadius_{3.5};
+        double connectionRadius_{8.0};
         double connectionMaxAngle_{1.0};
         bool useMixture_{true};
         std::string tableFile_;
