@@ -3,7 +3,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <cstdlib>
 
 #include "TimingTestSupport.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
@@ -83,32 +82,6 @@ namespace
         state.counters["tn_over_tmin"] = res.ok() ? res.timestamps.back() / res.minimumTime : 0.0;
     }
 
-    TimingOptimizerOptions experimentOptions()
-    {
-        TimingOptimizerOptions o;
-        if (const char *e = std::getenv("TS_DENSE"))
-            o.denseNodeLimit = std::atoi(e);
-        if (const char *e = std::getenv("TS_LIB"))
-            o.sparseLibrary = std::atoi(e) == 0 ? ceres::SUITE_SPARSE : ceres::EIGEN_SPARSE;
-        if (const char *e = std::getenv("TS_RHO"))
-            o.initialPenalties = {std::atof(e)};
-        if (const char *e = std::getenv("TS_FTOL"))
-            o.innerFunctionTolerance = std::atof(e);
-        if (const char *e = std::getenv("TS_INNER"))
-            o.maxInnerIterations = std::atoi(e);
-        if (const char *e = std::getenv("TS_WARM"))
-            o.warmInnerIterations = std::atoi(e);
-        if (const char *e = std::getenv("TS_GROW"))
-            o.penaltyGrowth = std::atof(e);
-        if (const char *e = std::getenv("TS_RED"))
-            o.violationReduction = std::atof(e);
-        if (const char *e = std::getenv("TS_FEAS"))
-            o.feasibilityTolerance = std::atof(e);
-        if (const char *e = std::getenv("TS_CTOL"))
-            o.costTolerance = std::atof(e);
-        return o;
-    }
-
     /** Only the Ceres stage, from the search's timing (what SLSQP below is compared with). */
     void BM_CeresStage(benchmark::State &state)
     {
@@ -119,7 +92,7 @@ namespace
         const NodeTimeBounds b = boundsForSequence(d, s.sequence);
         OptimizationOutcome o;
         for (auto _ : state)
-            benchmark::DoNotOptimize(o = TimingOptimizer(experimentOptions()).optimize(d, b, s.t, s.v));
+            benchmark::DoNotOptimize(o = TimingOptimizer().optimize(d, b, s.t, s.v));
         state.counters["cost"] = o.cost;
         state.counters["verified"] = verifyTiming(d, o.t, o.v).ok ? 1.0 : 0.0;
         state.counters["outer"] = o.outerIterations;
@@ -297,6 +270,8 @@ namespace
 BENCHMARK(BM_SafeIntervals)->Apply(sizes);
 BENCHMARK(BM_IntervalSearch)->Apply(sizes);
 BENCHMARK(BM_TimingOptimize)->Apply(sizes);
+// The target case on its own: the whole plan() for n = 50 nodes and 5 obstacles (target <= 2 ms).
+BENCHMARK(BM_TimingOptimize)->Name("BM_FullTiming_n50_m5")->Args({50, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CeresStage)->Apply(sizes);
 #ifdef LASTMILE_HAVE_NLOPT
 BENCHMARK(BM_SlsqpStage)->Apply(sizes);
