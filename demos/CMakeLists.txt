@@ -4,10 +4,15 @@ target_include_directories(lastmile_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen lastmile::timing)
 lastmile_set_warnings(lastmile_viz)
 
-# The lastmile command-line program. Each subcommand lives in its own *Command.cpp.
+# The subcommands, one *Command.cpp each, as a library the program and the CLI tests share.
+add_library(lastmile_commands STATIC CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp)
+target_include_directories(lastmile_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lastmile_commands PUBLIC lastmile::ompl_ext lastmile::timing lastmile_viz Boost::program_options)
+lastmile_set_warnings(lastmile_commands)
+
+# The lastmile command-line program.
 add_executable(lastmile lastmile.cpp)
-target_sources(lastmile PRIVATE CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp)
-target_link_libraries(lastmile PRIVATE lastmile::ompl_ext lastmile_viz Boost::program_options)
+target_link_libraries(lastmile PRIVATE lastmile_commands)
 lastmile_set_warnings(lastmile)
 install(TARGETS lastmile RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(ompl_app_example ompl_app_example.cpp)

@@ -12,6 +12,7 @@
 
 #include "Commands.h"
 #include "PlanSvg.h"
+#include "TimingSvg.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -19,6 +20,8 @@
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
+#include "lastmile/timing/ScriptedObstaclePrediction.h"
+#include "lastmile/timing/TimingPlanner.h"
 
 namespace po = boost::program_options;
 
@@ -105,6 +108,30 @@ namespace lastmile::cli
             return out;
         }
 
+        /** "plan.svg" -> "plan.timing.svg": the Fig. 7 picture beside the plan picture. */
+        std::string timingSvgPath(const std::string &svgPath)
+        {
+            const std::string ext = ".svg";
+            const bool hasExt =
+                svgPath.size() > ext.size() && svgPath.compare(svgPath.size() - ext.size(), ext.size(), ext) == 0;
+            return (hasExt ? svgPath.substr(0, svgPath.size() - ext.size()) : svgPath) + ".timing.svg";
+        }
+
+        /** The path timed against the scenario's scripted moving obstacles (timing library). */
+        timing::TimingResult timePath(const Scenario &scenario, const std::vector<CurveSegment> &segments)
+        {
+            timing::ObstacleList obstacles;
+            for (const MovingObstacle &o : scenario.movingObstacles)
+                obstacles.push_back(std::make_shared<timing::ScriptedObstaclePrediction>(o));
+            timing::TimingOptions options;
+            options.horizon = scenario.timeLimit;
+            const timing::TimingPlanner planner(scenario.vehicle, options);
+            timing::StartMotion start;
+            start.speed = std::max(0.0, scenario.start.v);
+            return planner.plan(segmentNodes(segments), start, obstacles,
+                                [&segments](double s) { return pathStateAt(segments, s); });
+        }
+
         double maxAbsCurvature(const std::vector<CurveSegment> &segments)
         {
             double k = 0.0;
@@ -122,10 +149,13 @@ namespace lastmile::cli
         po::options_description desc(
             "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
             "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
-            "timed with the fastest profile max_speed/max_accel allow (start.v to a stop).\n"
+            "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
+            "or, when the scenario has moving obstacles, with the safe-interval timing\n"
+            "against their scripted trajectories (open loop; status \"no_safe_timing\" if none).\n"
             "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
             "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
-            "\"timeout\", \"invalid_start\" or \"invalid_goal\"; nothing written); 2 bad input.\n\n"
+            "\"timeout\", \"invalid_start\", \"invalid_goal\" or \"no_safe_timing\"; nothing written);\n"
+            "2 bad input.\n\n"
             "options");
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
@@ -202,25 +232,64 @@ namespace lastmile::cli
         if (status == ompl::base::PlannerStatus::INVALID_GOAL)
             std::fprintf(stderr, "lastmile plan: the goal pose is in collision or out of bounds\n");
 
+        // Timing: the fastest profile on a static scenario; the safe-interval timing against the
+        // scripted moving obstacles (known in advance: open loop) otherwise.
+        Trajectory traj;
+        timing::TimingResult timed;
+        const bool timedAgainstObstacles = solved && !scenario.movingObstacles.empty();
+        if (timedAgainstObstacles)
+        {
+            timed = timePath(scenario, segments);
+            if (!timed.ok())
+            {
+                statusName = "no_safe_timing";
+                std::fprintf(stderr, "lastmile plan: no safe timing: %s\n", timed.message.c_str());
+            }
+            else
+                traj = timed.trajectory;
+        }
+        else if (solved)
+        {
+            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
+            traj = refineInTime(timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
+                                            scenario.vehicle.maxAccel),
+                                ROW_SPACING_S);
+        }
+        const bool done = !traj.empty();
+
         if (!svgPath.empty())
+        {
             writeFileAtomically(
                 svgPath, viz::renderPlanSvg(scenario, *planner, solved ? segments : std::vector<CurveSegment>{}));
+            if (timedAgainstObstacles)
+                writeFileAtomically(timingSvgPath(svgPath),
+                                    viz::drawTimingSvg(timed, segmentNodes(segments),
+                                                       {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
+        }
+        if (done)
+        {
+            // Table curves end exactly on +-kmax; evaluating them can overshoot it by rounding (1e-16),
+            // which a strict checker of the file would report.
+            const double kmax = scenario.vehicle.maxCurvature;
+            for (TrajectorySample &row : traj)
+                row.kappa = std::clamp(row.kappa, -kmax, kmax);
+            writeTrajectoryCsv(outPath, traj);
+        }
+
         std::ostringstream json;
         json << "{\"status\":\"" << statusName << "\",\"planning_ms\":" << formatRoundTrip(planMs)
              << ",\"nodes\":" << planner->nodeCount() << ",\"iterations\":" << planner->iterationCount();
+        if (timedAgainstObstacles)
+            json << ",\"timing\":\"" << timing::toString(timed.status) << "\"";
+        if (timedAgainstObstacles && !done)
+            json << ",\"blocking_node\":" << timed.blockingNode;
         if (solved)
-        {
-            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
-            Trajectory traj = timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
-                                          scenario.vehicle.maxAccel);
-            traj = refineInTime(traj, ROW_SPACING_S);
-            writeTrajectoryCsv(outPath, traj);
             json << ",\"path_length\":" << formatRoundTrip(totalLength(segments))
-                 << ",\"max_curvature\":" << formatRoundTrip(maxAbsCurvature(segments))
-                 << ",\"duration\":" << formatRoundTrip(traj.back().t);
-        }
+                 << ",\"max_curvature\":" << formatRoundTrip(maxAbsCurvature(segments));
+        if (done)
+            json << ",\"duration\":" << formatRoundTrip(traj.back().t);
         json << "}";
         std::printf("%s\n", json.str().c_str());
-        return solved ? EXIT_DONE : EXIT_NOT_DONE;
+        return done ? EXIT_DONE : EXIT_NOT_DONE;
     }
 } // namespace lastmile::cli

@@ -161,7 +161,12 @@ namespace lastmile
     void CurvatureStateSpace::fromNode(const PathNode &node, ob::State *state)
     {
         auto *s = state->as<StateType>();
-        s->setPose(node.pose);
+        // OMPL's SO(2) bounds are [-pi, pi); lastmile's normalizeAngle() gives (-pi, pi]: map pi to -pi.
+        Pose2 pose = node.pose;
+        pose.theta = normalizeAngle(pose.theta);
+        if (pose.theta >= M_PI)
+            pose.theta = -M_PI;
+        s->setPose(pose);
         s->setKappa(node.kappa);
     }
 } // namespace lastmile

@@ -1,5 +1,6 @@
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -54,5 +55,25 @@ namespace lastmile
         for (const CurveSegment &seg : segments)
             sum += seg.curve.length();
         return sum;
+    }
+    PathNode pathStateAt(const std::vector<CurveSegment> &segments, double s)
+    {
+        if (segments.empty())
+            throw std::invalid_argument("pathStateAt: no segments");
+        // The last segment whose start is at or before s.
+        const auto next = std::upper_bound(segments.begin(), segments.end(), s,
+                                           [](double x, const CurveSegment &seg) { return x < seg.start.s; });
+        const CurveSegment &seg = next == segments.begin() ? segments.front() : *(next - 1);
+        return seg.at(s - seg.start.s);
+    }
+
+    GeometricPath segmentNodes(const std::vector<CurveSegment> &segments)
+    {
+        GeometricPath nodes;
+        for (const CurveSegment &seg : segments)
+            nodes.push_back(seg.start);
+        if (!segments.empty())
+            nodes.push_back(segments.back().end());
+        return nodes;
     }
 } // namespace lastmile

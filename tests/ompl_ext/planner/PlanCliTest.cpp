@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -6,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "Commands.h"
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 
 namespace fs = std::filesystem;
@@ -47,6 +50,76 @@ TEST(PlanCli, ShippedScenariosWriteValidTrajectories)
         }
         EXPECT_TRUE(fs::exists(svg));
     }
+    fs::remove_all(dir);
+}
+
+namespace
+{
+    /** Does the ego rectangle at \e ego hit moving obstacle \e o at time \e t (exact geometry)? */
+    bool hitsMovingObstacle(const lastmile::Scenario &sc, const lastmile::Pose2 &ego, const lastmile::MovingObstacle &o,
+                            double t)
+    {
+        using namespace lastmile;
+        const RectangleCorners car = orientedRectangle(ego, sc.vehicle.length, sc.vehicle.width);
+        const Pose2 p = o.trajectory.poseAt(t);
+        if (o.shape.type == ObstacleShape::Type::Disk)
+            return rectangleIntersectsDisk(car, Eigen::Vector2d(p.x, p.y), o.shape.radius);
+        return rectanglesIntersect(car, orientedRectangle(p, o.shape.length, o.shape.width));
+    }
+} // namespace
+
+// Open loop against the scripted obstacles: every written trajectory is checked independently, at its
+// rows and every 10 ms between them (ego pose interpolated between rows <= 0.1 s and 0.1 m apart),
+// against the exact obstacle rectangles and disks, the static obstacles and the motion limits. A
+// scenario may end without a trajectory only with status "no_safe_timing" (exit 1).
+TEST(PlanCli, DynamicScenariosAreTimedSafelyOrRefused)
+{
+    using namespace lastmile;
+    const fs::path dir = tempDir();
+    int written = 0;
+    for (const std::string name : {"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"})
+    {
+        const std::string file = scenario("dynamic/" + name);
+        const Scenario sc = loadScenario(file);
+        const fs::path out = dir / (name + ".csv");
+        const int rc = cli::runPlan({file, "--out", out.string(), "--time-limit", "3"});
+        ASSERT_TRUE(rc == 0 || rc == 1) << name;
+        if (rc == 1)
+        {
+            EXPECT_FALSE(fs::exists(out)) << name;
+            continue;
+        }
+        ++written;
+        const Trajectory traj = readTrajectoryCsv(out.string());
+        ASSERT_GT(traj.size(), 2u);
+        const VehicleParams &v = sc.vehicle;
+        for (std::size_t i = 0; i < traj.size(); ++i)
+        {
+            const TrajectorySample &r = traj[i];
+            ASSERT_LE(r.v, v.maxSpeed + 1e-6) << name;
+            ASSERT_GE(r.v, -1e-9) << name;
+            ASSERT_LE(std::abs(r.a), v.maxAccel + 1e-6) << name;
+            ASSERT_LE(std::abs(r.kappa), v.maxCurvature) << name;
+            ASSERT_FALSE(rectangleHitsStaticObstacle(Pose2{r.x, r.y, r.theta}, sc)) << name << " t=" << r.t;
+            if (i == 0)
+                continue;
+            const TrajectorySample &q = traj[i - 1];
+            ASSERT_LE(r.t - q.t, 0.1 + 1e-9);
+            ASSERT_LE(r.s - q.s, 0.1 + 1e-9);
+            const int steps = static_cast<int>(std::ceil((r.t - q.t) / 0.01));
+            for (int k = 0; k <= steps; ++k)
+            {
+                const double f = static_cast<double>(k) / steps;
+                const Pose2 ego{q.x + f * (r.x - q.x), q.y + f * (r.y - q.y),
+                                q.theta + f * angleDifference(r.theta, q.theta)};
+                for (const MovingObstacle &o : sc.movingObstacles)
+                    ASSERT_FALSE(hitsMovingObstacle(sc, ego, o, q.t + f * (r.t - q.t)))
+                        << name << ": hits " << o.id << " at t = " << q.t + f * (r.t - q.t);
+            }
+        }
+    }
+    // Most of them must be timed (bypass may fail open loop: its one path can run into the oncoming car).
+    EXPECT_GE(written, 5);
     fs::remove_all(dir);
 }
 

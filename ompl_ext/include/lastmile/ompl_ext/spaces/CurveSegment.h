@@ -43,6 +43,16 @@ namespace lastmile
      */
     GeometricPath sampleSegments(const std::vector<CurveSegment> &segments, double spacing);
 
+    /**
+     * \brief The state at path arc length \e s of consecutive \e segments (s measured like their start.s;
+     * clamped to the path). Binary search over the segments: O(log n).
+     * \throws std::invalid_argument for an empty segment list
+     */
+    PathNode pathStateAt(const std::vector<CurveSegment> &segments, double s);
+
+    /** \brief The junction nodes of consecutive segments: every segment's start, then the last end. */
+    GeometricPath segmentNodes(const std::vector<CurveSegment> &segments);
+
     /** \brief Sum of the segments' arc lengths, m. */
     double totalLength(const std::vector<CurveSegment> &segments);
 } // namespace lastmile
