@@ -11,6 +11,7 @@ if [ "${1:-}" = "--sanitize" ]; then
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLASTMILE_SANITIZE=ON \
           -DLASTMILE_BUILD_BENCHMARKS=OFF -DLASTMILE_WERROR=ON
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+    export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 else
     build=build
