@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds lastmile (Release) and runs the main job on its built-in
-# default, writing its picture into out/. Usage: scripts/demo.sh
+# default: `lastmile plan` on the paper's random disk world (seed 1), writing the trajectory and
+# the picture of the trees, samples and path into out/; also draws the curve library.
+# Usage: scripts/demo.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -8,5 +10,6 @@ bash scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target lastmile
 mkdir -p out
-./build/demos/lastmile curves --out out/curves.bin --export out/curves.csv --svg out/curves.svg
-echo "demo: wrote out/curves.svg (the curve library, as the paper's Fig. 5(b))"
+./build/demos/lastmile plan --out out/plan.csv --svg out/plan.svg --time-limit 10
+./build/demos/lastmile curves --svg out/curves.svg
+echo "demo: wrote out/plan.svg (trees, samples and path, as the paper's Fig. 6(a)), out/plan.csv and out/curves.svg"

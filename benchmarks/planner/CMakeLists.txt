@@ -1,0 +1,2 @@
+# Planner quality and speed on the paper's disk worlds (issue 3's success-rate target).
+lastmile_add_benchmark(NAME bench_planner SOURCES PlannerBenchmark.cpp LIBS lastmile::ompl_ext)

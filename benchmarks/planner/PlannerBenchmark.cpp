@@ -1,0 +1,80 @@
+// CurveBiRRT on the paper's random disk worlds: success rate within a time limit and solve times.
+// One benchmark iteration plans every seed once; the figures are counters (success rate, median
+// and 90th-percentile time of the solved runs, median nodes and path length).
+//
+//   bench_planner --benchmark_filter=DiskWorld   (200 seeds x 1 s limit: about a minute)
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <ompl/util/Console.h>
+
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+
+namespace
+{
+    double quantile(std::vector<double> v, double q)
+    {
+        if (v.empty())
+            return 0.0;
+        std::sort(v.begin(), v.end());
+        return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+    }
+
+    void runDiskWorlds(benchmark::State &state, const char *sampling)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        const int seeds = static_cast<int>(state.range(0));
+        const double timeLimit = static_cast<double>(state.range(1)) / 1000.0;
+        std::vector<double> times, nodes, lengths;
+        int solved = 0;
+        for (auto _ : state)
+        {
+            times.clear();
+            nodes.clear();
+            lengths.clear();
+            solved = 0;
+            for (int seed = 1; seed <= seeds; ++seed)
+            {
+                const lastmile::Scenario sc = lastmile::makeDiskWorld(static_cast<std::uint64_t>(seed));
+                const auto ss = lastmile::makeScenarioSetup(sc);
+                auto planner = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(ss->getPlanner());
+                planner->setSeed(static_cast<unsigned>(seed));
+                planner->setSampling(sampling);
+                ss->setup(); // the curve library is generated (and cached) outside the timed solve
+                const auto t0 = std::chrono::steady_clock::now();
+                const bool ok = ss->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+                const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                if (!ok)
+                    continue;
+                ++solved;
+                times.push_back(dt);
+                nodes.push_back(static_cast<double>(planner->nodeCount()));
+                lengths.push_back(lastmile::totalLength(planner->solutionSegments()));
+            }
+        }
+        state.counters["success_rate"] = static_cast<double>(solved) / seeds;
+        state.counters["median_time_ms"] = 1000.0 * quantile(times, 0.5);
+        state.counters["p90_time_ms"] = 1000.0 * quantile(times, 0.9);
+        state.counters["median_nodes"] = quantile(nodes, 0.5);
+        state.counters["median_length_m"] = quantile(lengths, 0.5);
+    }
+
+    void BM_CurveBiRRTDiskWorldGmm(benchmark::State &state)
+    {
+        runDiskWorlds(state, "gmm");
+    }
+    void BM_CurveBiRRTDiskWorldRandom(benchmark::State &state)
+    {
+        runDiskWorlds(state, "random");
+    }
+} // namespace
+
+// Arguments: seeds, time limit in ms.
+BENCHMARK(BM_CurveBiRRTDiskWorldGmm)->Args({200, 1000})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_CurveBiRRTDiskWorldRandom)->Args({200, 1000})->Iterations(1)->Unit(benchmark::kSecond);
+
+BENCHMARK_MAIN();
