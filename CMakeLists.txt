@@ -19,6 +19,7 @@ option(LASTMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(LastmileWarnings)
+include(LastmileLibrary)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

@@ -11,13 +11,5 @@ add_library(lastmile_core
     src/ScenarioIO.cpp
     src/DiskWorld.cpp
 )
-add_library(lastmile::core ALIAS lastmile_core)
-set_target_properties(lastmile_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lastmile_core)
-target_include_directories(lastmile_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+lastmile_package_library(lastmile_core core)
 target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
-lastmile_set_warnings(lastmile_core)
-
-install(TARGETS lastmile_core EXPORT lastmileTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
