@@ -38,7 +38,7 @@ namespace
         {
             const int at = node(rng);
             const double tc = 0.4 * in.path[static_cast<std::size_t>(at)].s + 2.0 + 3.0 * k;
-            in.obstacles.push_back(crossingObstacle(in.path, at, tc, speed(rng), disk(r(rng))));
+            in.obstacles.push_back(crossingObstacle(in.path, at, tc, speed(rng), ObstacleShape::disk(r(rng))));
         }
         return in;
     }

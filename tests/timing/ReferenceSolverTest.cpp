@@ -183,7 +183,7 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
         std::uniform_real_distribution<double> tc(3.0, 8.0), speed(1.5, 3.0), r(0.2, 0.5);
         const int m = count(rng);
         for (int k = 0; k < m; ++k)
-            obstacles.push_back(crossingObstacle(path, node(rng), tc(rng), speed(rng), disk(r(rng))));
+            obstacles.push_back(crossingObstacle(path, node(rng), tc(rng), speed(rng), ObstacleShape::disk(r(rng))));
         StartMotion start;
         start.speed = 0.5 * (seed % 3);
 

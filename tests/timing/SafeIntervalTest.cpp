@@ -66,7 +66,7 @@ TEST(SafeIntervals, ExactIntervalsMatchOneMillisecondSampling)
     for (unsigned seed = 0; seed < 40; ++seed)
     {
         std::mt19937 rng(seed);
-        auto obstacle = randomWalker(rng, disk(0.3 + 0.1 * (seed % 5)), false);
+        auto obstacle = randomWalker(rng, ObstacleShape::disk(0.3 + 0.1 * (seed % 5)), false);
         const std::vector<Circle> probe = car.circlesAt({0.0, 0.0, 0.2 * seed});
         const IntervalList hits = calc.collisionIntervals(probe, *obstacle);
         withCollision += hits.empty() ? 0 : 1;
@@ -98,7 +98,7 @@ TEST(SafeIntervals, TurningBoxIsConservativeAndTight)
     for (unsigned seed = 0; seed < 30; ++seed)
     {
         std::mt19937 rng(100 + seed);
-        auto obstacle = randomWalker(rng, box(4.5, 1.9), true);
+        auto obstacle = randomWalker(rng, ObstacleShape::box(4.5, 1.9), true);
         const Pose2 node{0.0, 0.0, 0.1 * seed};
         const std::vector<Circle> probe = car.circlesAt(node);
         const IntervalList hits = calc.collisionIntervals(probe, *obstacle);
@@ -132,7 +132,7 @@ TEST(SafeIntervals, GrowingUncertaintyNeverUnderestimatesCollision)
     {
         std::mt19937 rng(500 + seed);
         std::uniform_real_distribution<double> u(-1.0, 1.0);
-        const ConstantVelocityPrediction cv(disk(0.4), 0.0, {6.0 * u(rng), 6.0 + 2.0 * u(rng), 0.0},
+        const ConstantVelocityPrediction cv(ObstacleShape::disk(0.4), 0.0, {6.0 * u(rng), 6.0 + 2.0 * u(rng), 0.0},
                                             {1.5 * u(rng), -1.5 + 0.5 * u(rng)}, 0.1, 0.3, 2.0);
         const std::vector<Circle> probe = car.circlesAt({0.0, 0.0, 0.0});
         const IntervalList hits = calc.collisionIntervals(probe, cv);
@@ -158,7 +158,8 @@ TEST(SafeIntervals, ShiftingObstacleTimesShiftsIntervals)
     for (unsigned seed = 0; seed < 20; ++seed)
     {
         std::mt19937 rng(900 + seed);
-        auto obstacle = randomWalker(rng, seed % 2 ? box(3.0, 1.5) : disk(0.6), seed % 3 == 0);
+        auto obstacle =
+            randomWalker(rng, seed % 2 ? ObstacleShape::box(3.0, 1.5) : ObstacleShape::disk(0.6), seed % 3 == 0);
         const double tau = 0.37 * (seed + 1);
         const SafeIntervalCalculator calc(car, horizon(-5.0, 30.0));
         const SafeIntervalCalculator shiftedCalc(car, horizon(-5.0 + tau, 30.0 + tau));
@@ -213,8 +214,8 @@ TEST(SafeIntervals, SafeIntervalsAreTheComplementWithinTheHorizon)
     const CircleFootprint car(4.0, 1.8);
     const SafeIntervalCalculator calc(car, horizon(0.0, 20.0));
     const GeometricPath path = straightPath(8, 1.0);
-    ObstacleList obstacles{crossingObstacle(path, 3, 5.0, 1.0, disk(0.5)),
-                           crossingObstacle(path, 5, 12.0, 2.0, disk(0.5))};
+    ObstacleList obstacles{crossingObstacle(path, 3, 5.0, 1.0, ObstacleShape::disk(0.5)),
+                           crossingObstacle(path, 5, 12.0, 2.0, ObstacleShape::disk(0.5))};
     const std::vector<Circle> probe = car.circlesAt(path[4].pose);
     const IntervalList safe = calc.safeIntervals(probe, obstacles);
     ASSERT_EQ(safe.size(), 3u);

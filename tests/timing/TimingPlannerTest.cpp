@@ -27,9 +27,9 @@ namespace
             const int at = node(rng);
             const double p = pick(rng);
             if (p < 0.6)
-                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), disk(r(rng))));
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::disk(r(rng))));
             else if (p < 0.85)
-                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), box(4.0, 1.8)));
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::box(4.0, 1.8)));
             else
             {
                 // A tracked pedestrian heading for the path with growing uncertainty.
@@ -37,8 +37,8 @@ namespace
                 const double t = tc(rng), v = speed(rng);
                 const Eigen::Vector2d n(-std::sin(q.theta), std::cos(q.theta));
                 const Pose2 start{q.x - n.x() * v * t, q.y - n.y() * v * t, 0.0};
-                list.push_back(
-                    std::make_shared<ConstantVelocityPrediction>(disk(0.3), 0.0, start, v * n, 0.05, 0.05, 2.0));
+                list.push_back(std::make_shared<ConstantVelocityPrediction>(ObstacleShape::disk(0.3), 0.0, start, v * n,
+                                                                            0.05, 0.05, 2.0));
             }
         }
         return list;
@@ -161,7 +161,7 @@ TEST(TimingPlanner, FarObstacleChangesNothing)
         const TimingResult a = planner.plan(path, {}, near);
         ObstacleList withFar = near;
         withFar.push_back(std::make_shared<ScriptedObstaclePrediction>(
-            makeObstacle(disk(1.0), {{0.0, {200.0, 200.0, 0.0}}, {20.0, {180.0, 220.0, 0.0}}})));
+            makeObstacle(ObstacleShape::disk(1.0), {{0.0, {200.0, 200.0, 0.0}}, {20.0, {180.0, 220.0, 0.0}}})));
         const TimingResult b = planner.plan(path, {}, withFar);
         ASSERT_EQ(a.status, b.status);
         ASSERT_EQ(a.timestamps.size(), b.timestamps.size());
@@ -206,7 +206,7 @@ TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
     const GeometricPath path = straightPath(21, 1.0);
     // Stands across node 12 until t = 8, then drives off sideways.
     ObstacleList obstacles{std::make_shared<ScriptedObstaclePrediction>(
-        makeObstacle(box(4.0, 1.8), {{8.0, {12.0, 0.0, 1.5708}}, {14.0, {12.0, 12.0, 1.5708}}}))};
+        makeObstacle(ObstacleShape::box(4.0, 1.8), {{8.0, {12.0, 0.0, 1.5708}}, {14.0, {12.0, 12.0, 1.5708}}}))};
     const TimingResult res = planner.plan(path, {}, obstacles);
     ASSERT_TRUE(res.ok()) << res.message;
     expectCollisionFree(path, res, obstacles, car, "wait");
@@ -301,7 +301,7 @@ TEST(TimingPlannerBadInput, ClearStatusesNeverACrash)
 
     // An obstacle parked on the start forever.
     const ObstacleList parked{
-        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(disk(1.0), {{0.0, {0.5, 0.0, 0.0}}}))};
+        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(ObstacleShape::disk(1.0), {{0.0, {0.5, 0.0, 0.0}}}))};
     const TimingResult p = planner.plan(good, {}, parked);
     EXPECT_EQ(p.status, TimingStatus::NoSafeTiming);
     EXPECT_EQ(p.blockingNode, 0);
@@ -310,7 +310,7 @@ TEST(TimingPlannerBadInput, ClearStatusesNeverACrash)
 
     // An obstacle parked on node 6 forever blocks there.
     const ObstacleList wall{
-        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(disk(0.5), {{0.0, {6.0, 0.0, 0.0}}}))};
+        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(ObstacleShape::disk(0.5), {{0.0, {6.0, 0.0, 0.0}}}))};
     const TimingResult w = planner.plan(good, {}, wall);
     EXPECT_EQ(w.status, TimingStatus::NoSafeTiming);
     EXPECT_GT(w.blockingNode, 0);

@@ -92,7 +92,7 @@ TEST(TimingSvg, DrawsAWellFormedFigureWithOneMarkerPerNode)
 {
     const GeometricPath path = straightPath(14, 1.0);
     // A disk crossing node 8 at t = 4 s: the car must yield, so some node has a collision interval.
-    const ObstacleList obstacles{crossingObstacle(path, 8, 4.0, 1.5, disk(0.5))};
+    const ObstacleList obstacles{crossingObstacle(path, 8, 4.0, 1.5, ObstacleShape::disk(0.5))};
     TimingOptions options;
     options.horizon = 30.0;
     const TimingPlanner planner(testVehicle(), options);

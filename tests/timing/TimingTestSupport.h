@@ -73,23 +73,6 @@ namespace lastmile::timing::test
         return o;
     }
 
-    inline ObstacleShape disk(double r)
-    {
-        ObstacleShape s;
-        s.type = ObstacleShape::Type::Disk;
-        s.radius = r;
-        return s;
-    }
-
-    inline ObstacleShape box(double l, double w)
-    {
-        ObstacleShape s;
-        s.type = ObstacleShape::Type::Box;
-        s.length = l;
-        s.width = w;
-        return s;
-    }
-
     /** An obstacle crossing the path perpendicularly at node \e k at time \e tc with speed \e speed. */
     inline std::shared_ptr<ScriptedObstaclePrediction> crossingObstacle(const GeometricPath &path, int k, double tc,
                                                                         double speed, const ObstacleShape &shape)

@@ -15,8 +15,8 @@ namespace
 {
     std::vector<MovingObstacle> twoObstacles()
     {
-        return {scripted("car", box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {10.0, 20.0, 0.0}}}),
-                scripted("walker", disk(0.3), {{{0.0, 5.0, -5.0}, {10.0, 5.0, 5.0}}})};
+        return {scripted("car", ObstacleShape::box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {10.0, 20.0, 0.0}}}),
+                scripted("walker", ObstacleShape::disk(0.3), {{{0.0, 5.0, -5.0}, {10.0, 5.0, 5.0}}})};
     }
 } // namespace
 
@@ -25,7 +25,7 @@ TEST(Detector, NoiseHasTheConfiguredMeanAndStandardDeviation)
     DetectorConfig cfg;
     cfg.positionNoiseStd = 0.2;
     cfg.headingNoiseStd = 0.05;
-    const Detector det({scripted("car", box(4.0, 1.8), {{{0.0, 1.0, 2.0}, {10.0, 21.0, 2.0}}})}, cfg);
+    const Detector det({scripted("car", ObstacleShape::box(4.0, 1.8), {{{0.0, 1.0, 2.0}, {10.0, 21.0, 2.0}}})}, cfg);
     std::mt19937_64 rng(17);
     const int N = 20000;
     double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, sh = 0, shh = 0;
@@ -88,7 +88,7 @@ TEST(Detector, RangeAndOcclusion)
     DetectorConfig cfg;
     cfg.positionNoiseStd = 0.0;
     cfg.range = 12.0;
-    Detector det({scripted("car", box(4.0, 1.8), {{{0.0, 0.0, 10.0}, {20.0, 40.0, 10.0}}})}, cfg);
+    Detector det({scripted("car", ObstacleShape::box(4.0, 1.8), {{{0.0, 0.0, 10.0}, {20.0, 40.0, 10.0}}})}, cfg);
     std::mt19937_64 rng(1);
     // Sensor at (0, 0): the car at (2t, 10) is within 12 m while |2t| <= sqrt(44).
     for (int i = 0; i <= 100; ++i)
@@ -116,7 +116,8 @@ TEST(Detector, BadInputIsRejected)
     cfg.positionNoiseStd = -0.1;
     EXPECT_THROW(Detector(twoObstacles(), cfg), std::invalid_argument);
     cfg = DetectorConfig();
-    EXPECT_THROW(Detector({MovingObstacle{"empty", disk(0.3), ScriptedTrajectory()}}, cfg), std::invalid_argument);
+    EXPECT_THROW(Detector({MovingObstacle{"empty", ObstacleShape::disk(0.3), ScriptedTrajectory()}}, cfg),
+                 std::invalid_argument);
     const Detector det(twoObstacles(), cfg);
     std::mt19937_64 rng(1);
     EXPECT_THROW(det.detect(NAN, rng), std::invalid_argument);

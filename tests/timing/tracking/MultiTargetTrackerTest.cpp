@@ -29,7 +29,7 @@ namespace
 
     constexpr int SEEDS = 20;
 
-    Detection detectionAt(double x, double y, const ObstacleShape &shape = box(4.0, 1.8))
+    Detection detectionAt(double x, double y, const ObstacleShape &shape = ObstacleShape::box(4.0, 1.8))
     {
         Detection d;
         d.position = {x, y};
@@ -101,7 +101,8 @@ TEST(MultiTargetTracker, CoastingTrackGrowsItsCovarianceAndReacquires)
 {
     MultiTargetTracker tracker;
     std::mt19937_64 rng(3);
-    const Detector det({scripted("car", box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {20.0, 40.0, 0.0}}})}, DetectorConfig());
+    const Detector det({scripted("car", ObstacleShape::box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {20.0, 40.0, 0.0}}})},
+                       DetectorConfig());
     for (int k = 0; k <= 30; ++k)
         tracker.processScan(det.detect(0.1 * k, rng));
     ASSERT_EQ(tracker.confirmedTracks().size(), 1u);
@@ -135,8 +136,9 @@ TEST(MultiTargetTracker, LateTargetGetsATrackAndLeavingTargetIsDropped)
     for (int seed = 1; seed <= SEEDS; ++seed)
     {
         // "in" enters the 15 m circle at x = -15 (t = 5 s); "out" leaves it at x = 15 (t = 5 s).
-        const std::vector<MovingObstacle> obs{scripted("in", box(4.0, 1.8), {{{0.0, -25.0, 0.0}, {20.0, 15.0, 0.0}}}),
-                                              scripted("out", disk(0.35), {{{0.0, 5.0, 3.0}, {10.0, 25.0, 3.0}}})};
+        const std::vector<MovingObstacle> obs{
+            scripted("in", ObstacleShape::box(4.0, 1.8), {{{0.0, -25.0, 0.0}, {20.0, 15.0, 0.0}}}),
+            scripted("out", ObstacleShape::disk(0.35), {{{0.0, 5.0, 3.0}, {10.0, 25.0, 3.0}}})};
         const Detector det(obs, dc);
         MultiTargetTracker tracker(tc);
         std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
@@ -200,8 +202,8 @@ TEST(MultiTargetTracker, PredictionsFollowTheTrackEstimate)
 {
     MultiTargetTracker tracker;
     std::mt19937_64 rng(8);
-    const Detector det({scripted("car", box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {10.0, 20.0, 20.0}}}),
-                        scripted("walker", disk(0.35), {{{0.0, 10.0, -5.0}, {10.0, 10.0, -5.0}}})},
+    const Detector det({scripted("car", ObstacleShape::box(4.0, 1.8), {{{0.0, 0.0, 0.0}, {10.0, 20.0, 20.0}}}),
+                        scripted("walker", ObstacleShape::disk(0.35), {{{0.0, 10.0, -5.0}, {10.0, 10.0, -5.0}}})},
                        DetectorConfig());
     for (int k = 0; k <= 20; ++k)
         tracker.processScan(det.detect(0.1 * k, rng));
@@ -236,7 +238,7 @@ TEST(MultiTargetTracker, DiskAndBoxDetectionsAreNotAssociated)
         tracker.processScan({0.1 * k, {detectionAt(0.0, 0.0)}});
     ASSERT_EQ(tracker.confirmedTracks().size(), 1u);
     // A pedestrian reported right at the car's estimate starts its own track; the car coasts.
-    tracker.processScan({0.5, {detectionAt(0.05, 0.0, disk(0.3))}});
+    tracker.processScan({0.5, {detectionAt(0.05, 0.0, ObstacleShape::disk(0.3))}});
     ASSERT_EQ(tracker.tracks().size(), 2u);
     EXPECT_EQ(tracker.tracks()[0].consecutiveMisses, 1);
     EXPECT_EQ(tracker.tracks()[1].shape.type, ObstacleShape::Type::Disk);
@@ -258,8 +260,9 @@ TEST(MultiTargetTracker, BadInputIsRejected)
     EXPECT_THROW(tracker.processScan({0.5, {}}), std::invalid_argument);
     EXPECT_THROW(tracker.processScan({NAN, {}}), std::invalid_argument);
     EXPECT_THROW(tracker.processScan({1.1, {detectionAt(NAN, 0.0)}}), std::invalid_argument);
-    EXPECT_THROW(tracker.processScan({1.1, {detectionAt(0.0, 0.0, box(0.0, 1.0))}}), std::invalid_argument);
-    EXPECT_THROW(tracker.processScan({1.1, {detectionAt(0.0, 0.0, disk(-1.0))}}), std::invalid_argument);
+    EXPECT_THROW(tracker.processScan({1.1, {detectionAt(0.0, 0.0, ObstacleShape::box(0.0, 1.0))}}),
+                 std::invalid_argument);
+    EXPECT_THROW(tracker.processScan({1.1, {detectionAt(0.0, 0.0, ObstacleShape::disk(-1.0))}}), std::invalid_argument);
     EXPECT_EQ(tracker.tracks().size(), 1u); // rejected scans change nothing
     EXPECT_DOUBLE_EQ(tracker.lastScanTime(), 1.0);
 

@@ -23,22 +23,22 @@ namespace lastmile::timing::test
     /** Two cars crossing at right angles, 1.5 s apart at the crossing point (closest approach ~2.1 m). */
     inline std::vector<MovingObstacle> perpendicularCrossing()
     {
-        return {scripted("a", box(4.0, 1.8), {{{0.0, -20.0, 0.0}, {20.0, 20.0, 0.0}}}),
-                scripted("b", box(4.0, 1.8), {{{1.5, 0.0, -20.0}, {21.5, 0.0, 20.0}}})};
+        return {scripted("a", ObstacleShape::box(4.0, 1.8), {{{0.0, -20.0, 0.0}, {20.0, 20.0, 0.0}}}),
+                scripted("b", ObstacleShape::box(4.0, 1.8), {{{1.5, 0.0, -20.0}, {21.5, 0.0, 20.0}}})};
     }
 
     /** Two cars meeting head-on in neighbouring lanes, centres 1.8 m apart, 5 m/s closing speed. */
     inline std::vector<MovingObstacle> headOnPassing()
     {
-        return {scripted("a", box(4.0, 1.8), {{{0.0, -25.0, 0.9}, {20.0, 25.0, 0.9}}}),
-                scripted("b", box(4.0, 1.8), {{{0.0, 25.0, -0.9}, {20.0, -25.0, -0.9}}})};
+        return {scripted("a", ObstacleShape::box(4.0, 1.8), {{{0.0, -25.0, 0.9}, {20.0, 25.0, 0.9}}}),
+                scripted("b", ObstacleShape::box(4.0, 1.8), {{{0.0, 25.0, -0.9}, {20.0, -25.0, -0.9}}})};
     }
 
     /** Head-on passing plus a pedestrian crossing the road, 2.9 m from each car as it passes. */
     inline std::vector<MovingObstacle> passingWithPedestrian()
     {
         std::vector<MovingObstacle> o = headOnPassing();
-        o.push_back(scripted("walker", disk(0.35), {{{0.0, 8.0, -12.0}, {20.0, 8.0, 12.0}}}));
+        o.push_back(scripted("walker", ObstacleShape::disk(0.35), {{{0.0, 8.0, -12.0}, {20.0, 8.0, 12.0}}}));
         return o;
     }
 
@@ -49,8 +49,9 @@ namespace lastmile::timing::test
         std::vector<std::array<double, 3>> turn{{0.0, -20.0, 8.0}, {6.0, -8.0, 8.0}};
         appendArc(turn, -8.0, 14.0, 6.0, -M_PI / 2, 0.0, 2.0);
         turn.push_back({turn.back()[0] + 5.0, -2.0, 24.0});
-        o.push_back(scripted("turner", box(4.5, 2.0), turn));
-        o.push_back(scripted("walker", disk(0.35), {{{0.0, 6.0, -10.0}, {8.0, 6.0, -2.0}, {16.0, 14.0, -2.0}}}));
+        o.push_back(scripted("turner", ObstacleShape::box(4.5, 2.0), turn));
+        o.push_back(
+            scripted("walker", ObstacleShape::disk(0.35), {{{0.0, 6.0, -10.0}, {8.0, 6.0, -2.0}, {16.0, 14.0, -2.0}}}));
         return o;
     }
 } // namespace lastmile::timing::test

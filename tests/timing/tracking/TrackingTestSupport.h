@@ -14,22 +14,6 @@
 
 namespace lastmile::timing::test
 {
-    inline ObstacleShape box(double length, double width)
-    {
-        ObstacleShape s;
-        s.type = ObstacleShape::Type::Box;
-        s.length = length;
-        s.width = width;
-        return s;
-    }
-
-    inline ObstacleShape disk(double radius)
-    {
-        ObstacleShape s;
-        s.type = ObstacleShape::Type::Disk;
-        s.radius = radius;
-        return s;
-    }
 
     /** An obstacle through (t, x, y) waypoints, headings along the motion. */
     inline MovingObstacle scripted(const std::string &id, const ObstacleShape &shape,

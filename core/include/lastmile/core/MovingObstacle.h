@@ -21,6 +21,11 @@ namespace lastmile
         double radius{0.0}; ///< disk only
         double length{0.0}; ///< box only, along the heading
         double width{0.0};  ///< box only
+
+        /** \brief A disk of radius \e r. */
+        static ObstacleShape disk(double r) { return {Type::Disk, r, 0.0, 0.0}; }
+        /** \brief A box \e length along the heading and \e width across, centred on the pose. */
+        static ObstacleShape box(double length, double width) { return {Type::Box, 0.0, length, width}; }
     };
 
     /** \brief One waypoint of a scripted trajectory, its heading already resolved. */
