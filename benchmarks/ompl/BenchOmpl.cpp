@@ -1,0 +1,408 @@
+// OMPL benchmark campaign (issue 4): the paper's sampling study (Fig. 6(b)) and a comparison with
+// OMPL's car planners on the same worlds with the same three-circle validity checking.
+//
+//   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
+//              [--long-time S] [--seed N] [--scenarios DIR]
+//
+// Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
+// into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
+// and into the figure and table with scripts/benchmark_report.py (scripts/benchmark_ompl.sh runs all).
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/core/ScenarioIO.h"
+#include "lastmile/ompl_ext/collision/CollisionWorld.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
+
+#include "PathMetrics.h"
+#include "Se2FootprintValidityChecker.h"
+#include "Se2PoseGoal.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+namespace ot = ompl::tools;
+
+namespace
+{
+    using lastmile::CollisionWorld;
+    using lastmile::Scenario;
+
+    /** Spacing of the samples the per-run metrics are computed on, and of OMPL's motion checks, m. */
+    constexpr double SAMPLE_SPACING = 0.05;
+
+    struct Options
+    {
+        bool quick{false};
+        std::string outDir{"ompl_benchmark"};
+        std::string scenarioDir{LASTMILE_SCENARIO_DIR};
+        int runs{20};        ///< disk worlds per heading difference (lastmile and RRTConnect)
+        int refRuns{3};      ///< of those, worlds also given to RRT* and BIT* (long limit)
+        int extraRuns{8};    ///< runs per extra world (lastmile and RRTConnect)
+        int extraRefRuns{3}; ///< runs per extra world for RRT* and BIT*
+        double time{1.0};
+        double longTime{3.0};
+        unsigned int seed{42};
+        std::vector<int> headings{90, 80, 70, 60, 50, 40, 30, 20, 10, 0};
+    };
+
+    /** The world of run \e index (0-based) of an experiment. */
+    using WorldSource = std::function<Scenario(int index)>;
+
+    /** One experiment: a world family (fresh world per run or a fixed scenario) and its metadata. */
+    struct Experiment
+    {
+        std::string name;
+        WorldSource world;
+        bool hasHeading{false};
+        int headingDifferenceDeg{0};
+        int runs{0};
+        int refRuns{0};
+        bool freshWorlds{false}; ///< a new seeded world per run (else one fixed world, seeds vary the planners)
+    };
+
+    enum class Family
+    {
+        LASTMILE,
+        REEDS_SHEPP,
+        DUBINS
+    };
+
+    /** State shared by the pre- and post-run events of one Benchmark. */
+    struct RunContext
+    {
+        std::shared_ptr<CollisionWorld> world;
+        WorldSource source;
+        Family family{Family::LASTMILE};
+        double turningRadius{4.0};
+        std::shared_ptr<ob::StateSpace> space;
+        std::map<std::string, int> runIndex; ///< next run per planner name
+        int currentIndex{0};
+        std::chrono::steady_clock::time_point started;
+        std::atomic<double> firstSolution{-1.0};
+    };
+
+    void addRunMetrics(RunContext &ctx, const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
+    {
+        run["world seed INTEGER"] = std::to_string(ctx.currentIndex + 1);
+        const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
+        if (ctx.family == Family::LASTMILE)
+            run["tree nodes INTEGER"] =
+                std::to_string(std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->nodeCount());
+        else
+            run["tree nodes INTEGER"] = run["graph states INTEGER"];
+        if (!pdef->hasExactSolution())
+            return;
+
+        std::vector<lastmile::bench::PathSample> samples;
+        if (ctx.family == Family::LASTMILE)
+        {
+            samples = lastmile::bench::sampleCurvePath(
+                std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->solutionSegments(), SAMPLE_SPACING);
+        }
+        else
+        {
+            const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+            if (!path)
+                return;
+            if (ctx.family == Family::DUBINS)
+                samples = lastmile::bench::sampleDubinsPath(*ctx.space->as<ob::DubinsStateSpace>(), ctx.turningRadius,
+                                                            *path, SAMPLE_SPACING);
+            else
+                samples = lastmile::bench::sampleReedsSheppPath(*ctx.space->as<ob::ReedsSheppStateSpace>(),
+                                                                ctx.turningRadius, *path, SAMPLE_SPACING);
+        }
+        if (samples.empty())
+            return;
+        const lastmile::bench::PathMetrics m = lastmile::bench::measurePath(samples, *ctx.world);
+        run["path length REAL"] = ompl::toString(m.length);
+        run["max curvature REAL"] = ompl::toString(m.maxCurvature);
+        run["max curvature jump REAL"] = ompl::toString(m.maxCurvatureJump);
+        run["min clearance REAL"] = ompl::toString(m.minClearance);
+        run["cusps INTEGER"] = std::to_string(m.cusps);
+        // Planners that stop at their first solution report nothing intermediate: their time is it.
+        const double first = ctx.firstSolution.load();
+        run["time to first solution REAL"] = first >= 0.0 ? ompl::toString(first) : run["time REAL"];
+    }
+
+    /** A Benchmark over \e ss whose pre-run event loads run i's world and post-run event adds our columns. */
+    void runBenchmark(og::SimpleSetup &ss, const std::shared_ptr<RunContext> &ctx, const Experiment &ex,
+                      const std::vector<ob::PlannerPtr> &planners, double maxTime, int runs, const std::string &file)
+    {
+        ot::Benchmark b(ss, ex.name);
+        if (ex.hasHeading)
+            b.addExperimentParameter("heading_difference_deg", "INTEGER", std::to_string(ex.headingDifferenceDeg));
+        b.addExperimentParameter("fresh_worlds", "BOOLEAN", ex.freshWorlds ? "1" : "0");
+        for (const ob::PlannerPtr &p : planners)
+            b.addPlanner(p);
+        ss.getProblemDefinition()->setIntermediateSolutionCallback(
+            [ctx](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
+            {
+                if (ctx->firstSolution.load() < 0.0)
+                    ctx->firstSolution =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->started).count();
+            });
+        b.setPreRunEvent(
+            [ctx](const ob::PlannerPtr &planner)
+            {
+                const int index = ctx->runIndex[planner->getName()]++;
+                ctx->currentIndex = index;
+                *ctx->world = CollisionWorld(ctx->source(index));
+                if (auto curve = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner))
+                    curve->setSeed(static_cast<unsigned>(index + 1));
+                ctx->firstSolution = -1.0;
+                ctx->started = std::chrono::steady_clock::now();
+            });
+        b.setPostRunEvent([ctx](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
+                          { addRunMetrics(*ctx, planner, run); });
+        ot::Benchmark::Request req(maxTime, 4096.0, static_cast<unsigned>(runs), 0.05, true, false, false);
+        b.benchmark(req);
+        b.saveResultsToFile(file.c_str());
+    }
+
+    std::shared_ptr<RunContext> makeContext(const Experiment &ex, Family family)
+    {
+        auto ctx = std::make_shared<RunContext>();
+        const Scenario first = ex.world(0);
+        ctx->world = std::make_shared<CollisionWorld>(first);
+        ctx->source = ex.world;
+        ctx->family = family;
+        ctx->turningRadius = 1.0 / first.vehicle.maxCurvature;
+        return ctx;
+    }
+
+    /** An SE(2) car setup (Dubins or Reeds-Shepp) with the three-circle checker over ctx's world. */
+    std::shared_ptr<og::SimpleSetup> makeSe2Setup(const Scenario &sc, RunContext &ctx, bool longReference)
+    {
+        if (ctx.family == Family::DUBINS)
+            ctx.space = std::make_shared<ob::DubinsStateSpace>(ctx.turningRadius);
+        else
+            ctx.space = std::make_shared<ob::ReedsSheppStateSpace>(ctx.turningRadius);
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0, sc.bounds.xmin);
+        bounds.setLow(1, sc.bounds.ymin);
+        bounds.setHigh(0, sc.bounds.xmax);
+        bounds.setHigh(1, sc.bounds.ymax);
+        ctx.space->as<ob::SE2StateSpace>()->setBounds(bounds);
+        auto ss = std::make_shared<og::SimpleSetup>(ctx.space);
+        const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+        si->setStateValidityChecker(std::make_shared<lastmile::bench::Se2FootprintValidityChecker>(si, ctx.world));
+        // OMPL checks motions at states this far apart along the Dubins/Reeds-Shepp curve.
+        si->setStateValidityCheckingResolution(SAMPLE_SPACING / ctx.space->getMaximumExtent());
+        ob::ScopedState<ob::SE2StateSpace> start(ctx.space);
+        start->setXY(sc.start.pose.x, sc.start.pose.y);
+        start->setYaw(sc.start.pose.theta);
+        ss->setStartState(start);
+        ss->setGoal(std::make_shared<lastmile::bench::Se2PoseGoal>(si, sc.goal.pose, sc.goal.positionTolerance,
+                                                                   sc.goal.headingTolerance));
+        if (longReference)
+        {
+            // A cost threshold no path meets: RRT* and BIT* refine for the whole (long) limit.
+            auto obj = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            obj->setCostThreshold(ob::Cost(0.0));
+            ss->setOptimizationObjective(obj);
+        }
+        return ss;
+    }
+
+    void runExperiment(const Experiment &ex, const Options &opt)
+    {
+        const std::string tag =
+            opt.outDir + "/" + ex.name + (ex.hasHeading ? "_h" + std::to_string(ex.headingDifferenceDeg) : "");
+        const Scenario first = ex.world(0);
+
+        { // lastmile: CurveBiRRT with GMM and with random sampling
+            auto ctx = makeContext(ex, Family::LASTMILE);
+            auto ss = lastmile::makeScenarioSetup(first);
+            const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+            si->setStateValidityChecker(std::make_shared<lastmile::FootprintValidityChecker>(si, ctx->world));
+            si->setMotionValidator(std::make_shared<lastmile::CurveMotionValidator>(si, ctx->world));
+            std::vector<ob::PlannerPtr> planners;
+            for (const char *mode : {"gmm", "random"})
+            {
+                auto p = std::make_shared<lastmile::CurveBiRRT>(si);
+                p->setSampling(mode);
+                p->setName(std::string("CurveBiRRT_") + mode);
+                planners.push_back(p);
+            }
+            runBenchmark(*ss, ctx, ex, planners, opt.time, ex.runs, tag + "_lastmile.log");
+        }
+        for (Family family : {Family::REEDS_SHEPP, Family::DUBINS})
+        {
+            auto ctx = makeContext(ex, family);
+            auto ss = makeSe2Setup(first, *ctx, false);
+            auto p = std::make_shared<og::RRTConnect>(ss->getSpaceInformation());
+            p->setName(family == Family::DUBINS ? "RRTConnect_Dubins" : "RRTConnect_ReedsShepp");
+            runBenchmark(*ss, ctx, ex, {p}, opt.time, ex.runs,
+                         tag + (family == Family::DUBINS ? "_dubins.log" : "_reedsshepp.log"));
+        }
+        if (ex.refRuns > 0)
+        {
+            auto ctx = makeContext(ex, Family::DUBINS);
+            auto ss = makeSe2Setup(first, *ctx, true);
+            auto rrtStar = std::make_shared<og::RRTstar>(ss->getSpaceInformation());
+            rrtStar->setName("RRTstar_Dubins");
+            auto bitStar = std::make_shared<og::BITstar>(ss->getSpaceInformation());
+            bitStar->setName("BITstar_Dubins");
+            runBenchmark(*ss, ctx, ex, {rrtStar, bitStar}, opt.longTime, ex.refRuns, tag + "_dubins_long.log");
+        }
+    }
+
+    double parsePositive(const std::string &flag, const std::string &value)
+    {
+        std::size_t used = 0;
+        double v = 0.0;
+        try
+        {
+            v = std::stod(value, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used != value.size() || !(v > 0.0) || !std::isfinite(v))
+            throw std::invalid_argument(flag + " needs a positive number, got '" + value + "'");
+        return v;
+    }
+
+    int parseCount(const std::string &flag, const std::string &value, int min)
+    {
+        const double v = parsePositive(flag, value);
+        if (v != std::floor(v) || v < min || v > 100000)
+            throw std::invalid_argument(flag + " needs a whole number >= " + std::to_string(min) + ", got '" + value +
+                                        "'");
+        return static_cast<int>(v);
+    }
+
+    Options parseOptions(int argc, char **argv)
+    {
+        Options opt;
+        std::vector<std::string> args(argv + 1, argv + argc);
+        for (const std::string &a : args)
+            if (a == "--quick")
+            {
+                opt.quick = true;
+                opt.runs = 2;
+                opt.refRuns = 1;
+                opt.extraRuns = 1;
+                opt.extraRefRuns = 1;
+                opt.time = 0.3;
+                opt.longTime = 0.5;
+                opt.headings = {90, 40, 0};
+            }
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &a = args[i];
+            if (a == "--quick")
+                continue;
+            if (a == "--help" || a == "-h")
+                throw std::invalid_argument("");
+            if (i + 1 >= args.size())
+                throw std::invalid_argument("unknown option or missing value: '" + a + "'");
+            const std::string &v = args[++i];
+            if (a == "--out")
+                opt.outDir = v;
+            else if (a == "--scenarios")
+                opt.scenarioDir = v;
+            else if (a == "--runs")
+                opt.runs = parseCount(a, v, 1);
+            else if (a == "--ref-runs")
+                opt.refRuns = parseCount(a, v, 1);
+            else if (a == "--extra-runs")
+                opt.extraRuns = parseCount(a, v, 1);
+            else if (a == "--time")
+                opt.time = parsePositive(a, v);
+            else if (a == "--long-time")
+                opt.longTime = parsePositive(a, v);
+            else if (a == "--seed")
+                opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
+            else
+                throw std::invalid_argument("unknown option '" + a + "'");
+        }
+        opt.refRuns = std::min(opt.refRuns, opt.runs);
+        opt.extraRefRuns = std::min(opt.extraRefRuns, opt.extraRuns);
+        return opt;
+    }
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Options opt;
+    try
+    {
+        opt = parseOptions(argc, argv);
+    }
+    catch (const std::invalid_argument &e)
+    {
+        if (*e.what())
+            std::cerr << "bench_ompl: " << e.what() << "\n";
+        std::cerr << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
+                     "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n";
+        return *e.what() ? 2 : 0;
+    }
+    ompl::RNG::setSeed(opt.seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        std::filesystem::create_directories(opt.outDir);
+        std::vector<Experiment> experiments;
+        for (int h : opt.headings)
+        {
+            // Heading difference h between start and goal (45 deg): start heading 45 - h deg.
+            const double startHeading = (45.0 - h) * M_PI / 180.0;
+            Experiment ex;
+            ex.name = "disk_world";
+            ex.world = [startHeading](int i)
+            { return lastmile::makeDiskWorld(static_cast<std::uint64_t>(i + 1), startHeading); };
+            ex.hasHeading = true;
+            ex.headingDifferenceDeg = h;
+            ex.runs = opt.runs;
+            ex.refRuns = opt.refRuns;
+            ex.freshWorlds = true;
+            experiments.push_back(ex);
+        }
+        for (const char *name : {"corridor_90", "parking_lot", "grid_map"})
+        {
+            const Scenario sc = lastmile::loadScenario(opt.scenarioDir + "/" + name + ".json");
+            Experiment ex;
+            ex.name = name;
+            ex.world = [sc](int) { return sc; };
+            ex.runs = opt.extraRuns;
+            ex.refRuns = opt.extraRefRuns;
+            experiments.push_back(ex);
+        }
+        for (const Experiment &ex : experiments)
+            runExperiment(ex, opt);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "bench_ompl: " << e.what() << "\n";
+        return 1;
+    }
+    std::cout << "bench_ompl: logs written to " << opt.outDir << "\n";
+    return 0;
+}

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include "lastmile/core/Pose2.h"
+
+namespace lastmile::bench
+{
+    /**
+     * \brief The scenario's goal for OMPL's SE(2)-based spaces, defined like lastmile's PoseGoalRegion:
+     * position within \e positionTolerance and heading within \e headingTolerance; sampleGoal() gives
+     * the goal pose itself. distanceGoal() is the sum of both excesses (threshold 0).
+     */
+    class Se2PoseGoal : public ompl::base::GoalSampleableRegion
+    {
+    public:
+        Se2PoseGoal(const ompl::base::SpaceInformationPtr &si, const Pose2 &goal, double positionTolerance,
+                    double headingTolerance)
+            : ompl::base::GoalSampleableRegion(si), goal_(goal), positionTolerance_(positionTolerance),
+              headingTolerance_(headingTolerance)
+        {
+            setThreshold(0.0);
+        }
+
+        double distanceGoal(const ompl::base::State *st) const override
+        {
+            const auto *s = st->as<ompl::base::SE2StateSpace::StateType>();
+            const double dp = std::hypot(s->getX() - goal_.x, s->getY() - goal_.y);
+            const double dh = std::abs(angleDifference(s->getYaw(), goal_.theta));
+            return std::max(0.0, dp - positionTolerance_) + std::max(0.0, dh - headingTolerance_);
+        }
+
+        void sampleGoal(ompl::base::State *st) const override
+        {
+            auto *s = st->as<ompl::base::SE2StateSpace::StateType>();
+            s->setXY(goal_.x, goal_.y);
+            s->setYaw(goal_.theta);
+        }
+
+        unsigned int maxSampleCount() const override { return 1; }
+
+    private:
+        Pose2 goal_;
+        double positionTolerance_;
+        double headingTolerance_;
+    };
+} // namespace lastmile::bench
