@@ -26,4 +26,5 @@ namespace lastmile::cli
 
     int runCurves(const std::vector<std::string> &args);
     int runPlan(const std::vector<std::string> &args);
+    int runSimulate(const std::vector<std::string> &args);
 } // namespace lastmile::cli

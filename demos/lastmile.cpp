@@ -14,6 +14,8 @@ namespace lastmile::cli
         static const std::vector<Command> all = {
             {"curves", "generate, export and draw the cubic-curvature curve library", &runCurves},
             {"plan", "plan a scenario (or the paper disk world) with CurveBiRRT, write a timed trajectory", &runPlan},
+            {"simulate", "drive a dynamic scenario in closed loop (tracking, 10 Hz replanning), write the run folder",
+             &runSimulate},
         };
         return all;
     }

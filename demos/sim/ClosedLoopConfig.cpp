@@ -1,0 +1,48 @@
+#include "sim/ClosedLoopConfig.h"
+
+#include <cmath>
+
+namespace lastmile::sim
+{
+    namespace
+    {
+        bool positive(double v)
+        {
+            return std::isfinite(v) && v > 0.0;
+        }
+        bool nonNegative(double v)
+        {
+            return std::isfinite(v) && v >= 0.0;
+        }
+    } // namespace
+
+    std::string ClosedLoopConfig::validate() const
+    {
+        if (!positive(cycle))
+            return "cycle must be a positive number of seconds";
+        if (!positive(simulationStep) || simulationStep > 0.01 + 1e-12)
+            return "simulationStep must be in (0, 0.01] s";
+        const double ratio = cycle / simulationStep;
+        if (std::abs(ratio - std::round(ratio)) > 1e-9)
+            return "simulationStep must divide cycle";
+        if (!positive(timingHorizon))
+            return "timingHorizon must be positive";
+        if (!nonNegative(uncertaintyCapTime))
+            return "uncertaintyCapTime must be >= 0";
+        if (!nonNegative(uncertaintyInflation))
+            return "uncertaintyInflation must be >= 0";
+        if (!nonNegative(replanTimer))
+            return "replanTimer must be >= 0";
+        if (!positive(initialPlanTime) || !positive(replanPlanTime))
+            return "initialPlanTime and replanPlanTime must be positive";
+        if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation))
+            return "stoppedSpeed and stoppedInflation must be >= 0";
+        if (!nonNegative(startupDelay))
+            return "startupDelay must be >= 0";
+        if (!(missProbability >= 0.0 && missProbability < 1.0))
+            return "missProbability must be in [0, 1)";
+        if (!nonNegative(noiseScale))
+            return "noiseScale must be >= 0";
+        return {};
+    }
+} // namespace lastmile::sim

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <string>
+
+namespace lastmile::sim
+{
+    /**
+     * \brief Every parameter of the closed loop (docs/closed-loop.md), with its default and why.
+     */
+    struct ClosedLoopConfig
+    {
+        /** Replanning cycle, s: the paper's 10 Hz. */
+        double cycle{0.1};
+        /** Simulation step, s: the car and the obstacles move and collisions are judged every step
+            (the issue asks for <= 10 ms). Must divide the cycle. */
+        double simulationStep{0.01};
+        /** The timing looks this far ahead of the current time, s: long enough to wait for a car and
+            still drive the rest of a 50 m path. */
+        double timingHorizon{30.0};
+        /** A prediction's uncertainty radius stops growing after this look-ahead, s. The tracker's growth
+            law bounds the Kalman covariance up to 3 s (TrackerConfig::predictionHorizon); beyond it the
+            radius would swallow the road, and the loop re-predicts every cycle anyway. */
+        double uncertaintyCapTime{3.0};
+        /** Added to every prediction's radius, m: covers the car's motion within one cycle at low speed
+            and the tracker's lag after a standing start (up to ~0.75 m for ~1 s, docs/tracking.md). */
+        double uncertaintyInflation{0.3};
+        /** After timing first fails, the path is replanned once this timer runs out, s (then again after
+            each further timer length while timing keeps failing). */
+        double replanTimer{2.0};
+        /** Planning time of the first path, s. */
+        double initialPlanTime{2.0};
+        /** Planning time of a replanned path inside a cycle, s. */
+        double replanPlanTime{0.1};
+        /** A confirmed track slower than this is treated as a static obstacle when replanning, m/s. */
+        double stoppedSpeed{0.3};
+        /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
+        double stoppedInflation{0.5};
+        /** A car starting at rest waits this long for the tracker to confirm what it sees (3 hits in
+            5 scans at 10 Hz), s: driving off blind could commit it to a place it cannot wait in. */
+        double startupDelay{0.5};
+        /** Probability that the simulated sensor misses an obstacle in a scan (robustness runs). */
+        double missProbability{0.0};
+        /** Multiplies the scenario's sensing.position_noise_std (robustness runs). */
+        double noiseScale{1.0};
+
+        /** \brief Empty when every value is usable, else the reason naming the field. */
+        std::string validate() const;
+    };
+} // namespace lastmile::sim

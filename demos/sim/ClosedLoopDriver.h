@@ -1,0 +1,93 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lastmile/core/Scenario.h"
+#include "lastmile/timing/ObstaclePrediction.h"
+#include "lastmile/timing/TimingPlanner.h"
+#include "lastmile/timing/tracking/Detection.h"
+#include "lastmile/timing/tracking/MultiTargetTracker.h"
+#include "sim/ClosedLoopConfig.h"
+#include "sim/PlannedMotion.h"
+
+namespace lastmile::sim
+{
+    /** \brief What one cycle decided. */
+    enum class CycleOutcome
+    {
+        Timed,     ///< the remaining path was re-timed safely
+        Kept,      ///< timing failed; the last trajectory is still clear of the predictions and is kept
+        Braking,   ///< timing failed and the last trajectory is not clear: braking to a stop along the path
+        Replanned, ///< the replan timer ran out: a new path from the current state, timed safely
+        Warmup,    ///< standing at the start while the tracker confirms its first tracks
+    };
+
+    /** \brief "timed", "kept", "braking", "replanned". */
+    const char *toString(CycleOutcome outcome);
+
+    /** \brief The record of one cycle. */
+    struct CycleRecord
+    {
+        double t{0.0};
+        CycleOutcome outcome{CycleOutcome::Timed};
+        double planningMs{0.0}; ///< wall time of the cycle's tracking, timing and replanning
+        int tracks{0};          ///< confirmed tracks
+        bool replanAttempted{false};
+    };
+
+    /**
+     * \brief The 10 Hz replanning loop (the paper's Fig. 3): tracking, timing of the remaining path
+     * from the car's current state, the replan timer and the emergency stop.
+     *
+     * Each cycle(): the tracker takes the cycle's detection scans; its predictions (uncertainty capped
+     * and inflated, CappedPrediction) are the obstacles the REMAINING path is timed against, from the
+     * car's current speed (TimingPlanner). If that fails, the last trajectory is kept when it is still
+     * clear of the predictions, else the car brakes at max_accel along the path; a timer starts, and
+     * when it runs out the path is replanned from the car's pose and curvature (CurveBiRRT) with the
+     * stopped tracks as static obstacles. The car is assumed to execute motion() exactly.
+     */
+    class ClosedLoopDriver
+    {
+    public:
+        /** \throws std::invalid_argument for a bad config */
+        ClosedLoopDriver(Scenario scenario, const ClosedLoopConfig &config, std::uint64_t seed);
+
+        /** \brief Plan the first path and its obstacle-free timing. False when no path was found. */
+        bool initialize();
+
+        /** \brief One cycle at time \e t; \e car is where motion() puts the car at \e t. */
+        CycleRecord cycle(double t, const CarState &car, const std::vector<timing::DetectionScan> &scans);
+
+        /** \brief What the car executes now. */
+        const PlannedMotion &motion() const { return motion_; }
+        /** \brief Paths planned so far, the first included. */
+        const std::vector<std::vector<CurveSegment>> &paths() const { return paths_; }
+        int replans() const { return static_cast<int>(paths_.size()) - 1; }
+        double initialPlanningMs() const { return initialPlanningMs_; }
+        const timing::MultiTargetTracker &tracker() const { return tracker_; }
+        /** \brief The predictions used by the last cycle. */
+        const timing::ObstacleList &predictions() const { return predictions_; }
+
+    private:
+        timing::ObstacleList cappedPredictions() const;
+        /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
+        bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out) const;
+        bool motionClear(const PlannedMotion &motion, double t) const;
+        bool replanPath(const CarState &car, PlannedMotion &out);
+        bool planPath(const Scenario &problem, double timeLimit, std::vector<CurveSegment> &segments) const;
+
+        Scenario scenario_;
+        ClosedLoopConfig config_;
+        std::uint64_t seed_;
+        timing::TimingPlanner timer_;
+        timing::MultiTargetTracker tracker_;
+        timing::ObstacleList predictions_;
+        PlannedMotion motion_;
+        std::vector<std::vector<CurveSegment>> paths_;
+        double failingSince_{-1.0}; ///< < 0: timing did not fail in the last cycle
+        double initialPlanningMs_{0.0};
+        int planAttempts_{0};
+    };
+} // namespace lastmile::sim

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <vector>
+
+#include "lastmile/core/Pose2.h"
+#include "lastmile/core/Trajectory.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+namespace lastmile::sim
+{
+    /** \brief The car's state on its path at one instant. */
+    struct CarState
+    {
+        double t{0.0};
+        Pose2 pose;
+        double kappa{0.0};
+        double pathS{0.0}; ///< arc length along the current path's segments, m
+        double v{0.0};
+        double a{0.0};
+    };
+
+    /** \brief One knot of a motion along a path: time, path arc length and speed. */
+    struct MotionKnot
+    {
+        double t{0.0};
+        double s{0.0};
+        double v{0.0};
+    };
+
+    /**
+     * \brief What the car executes: a path (curve segments) and a timing as knots (t, s, v).
+     *
+     * Between two knots s(t) is the cubic Hermite of their (s, v). The timing library's rows lie on
+     * one cubic per path segment and include every node time, and braking at constant deceleration is
+     * a quadratic, so this reproduces both motions exactly. After the last knot the car stands.
+     */
+    class PlannedMotion
+    {
+    public:
+        PlannedMotion() = default;
+        PlannedMotion(std::vector<CurveSegment> segments, std::vector<MotionKnot> knots);
+
+        /** \brief The motion of a timing-library trajectory whose rows' s is measured from \e s0. */
+        static PlannedMotion fromTrajectory(std::vector<CurveSegment> segments, const Trajectory &rows, double s0);
+
+        /** \brief Braking at \e decel from \e state to a stop along the same path (rows <= \e dt apart). */
+        PlannedMotion braking(const CarState &state, double decel, double dt = 0.05) const;
+
+        /** \brief The state at time \e t (clamped to the first knot; standing after the last). */
+        CarState stateAt(double t) const;
+
+        bool empty() const { return knots_.empty(); }
+        double endTime() const { return knots_.empty() ? 0.0 : knots_.back().t; }
+        const std::vector<CurveSegment> &segments() const { return segments_; }
+        const std::vector<MotionKnot> &knots() const { return knots_; }
+        /** \brief Arc length of the path, m. */
+        double pathLength() const;
+
+    private:
+        std::vector<CurveSegment> segments_;
+        std::vector<MotionKnot> knots_;
+    };
+} // namespace lastmile::sim

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "lastmile/core/Scenario.h"
+#include "sim/Simulator.h"
+
+namespace lastmile::sim
+{
+    /** \brief metrics.json of a run (docs/formats.md section 3, plus extra fields). */
+    std::string metricsJson(const Scenario &scenario, const SimulationResult &result);
+
+    /** \brief obstacles.csv: header "t,id,x,y,theta", one row per obstacle per step. */
+    std::string obstaclesCsv(const SimulationResult &result);
+
+    /** \brief cycles.csv: one row per cycle, "t,outcome,planning_ms,tracks,replan_attempted". */
+    std::string cyclesCsv(const SimulationResult &result);
+
+    /**
+     * \brief The run picture (the paper's Fig. 8, first and second rows): static obstacles, car and
+     * obstacle footprints every second fading with time, the driven trace coloured by speed.
+     */
+    std::string runSvg(const Scenario &scenario, const SimulationResult &result);
+
+    /** \brief Write trace.csv, obstacles.csv, metrics.json, cycles.csv and run.svg into \e dir (created). */
+    void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result);
+} // namespace lastmile::sim

@@ -1,0 +1,155 @@
+#include "sim/Simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/timing/tracking/Detector.h"
+
+namespace lastmile::sim
+{
+    namespace
+    {
+        /** Exact distance between the car rectangle and an obstacle's true footprint (0: touching or overlapping). */
+        double footprintDistance(const RectangleCorners &car, const MovingObstacle &o, const Pose2 &pose)
+        {
+            if (o.shape.type == ObstacleShape::Type::Disk)
+                return polygonDiskDistance(car, Eigen::Vector2d(pose.x, pose.y), o.shape.radius);
+            return polygonPolygonDistance(car, orientedRectangle(pose, o.shape.length, o.shape.width));
+        }
+
+        double percentile(std::vector<double> v, double q)
+        {
+            if (v.empty())
+                return 0.0;
+            std::sort(v.begin(), v.end());
+            const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
+            return v[std::min(i, v.size() - 1)];
+        }
+    } // namespace
+
+    SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed)
+    {
+        const std::string why = config.validate();
+        if (!why.empty())
+            throw std::invalid_argument("closed-loop config: " + why);
+        SimulationResult res;
+        res.seed = seed;
+        const double inf = std::numeric_limits<double>::infinity();
+        res.minClearanceMoving = inf;
+        res.minClearanceStatic = inf;
+
+        ClosedLoopDriver driver(scenario, config, seed);
+        res.planned = driver.initialize();
+        res.initialPlanningMs = driver.initialPlanningMs();
+
+        timing::DetectorConfig sensorConfig;
+        sensorConfig.positionNoiseStd = scenario.sensing.positionNoiseStd * config.noiseScale;
+        sensorConfig.missProbability = config.missProbability;
+        timing::Detector sensor(scenario.movingObstacles, sensorConfig);
+        sensor.setOccluders(scenario.staticObstacles);
+        std::mt19937_64 rng(seed);
+
+        const VehicleParams &veh = scenario.vehicle;
+        const double dt = config.simulationStep;
+        const long stepsPerCycle = std::lround(config.cycle / dt);
+        const long lastStep = static_cast<long>(std::floor(scenario.timeLimit / dt + 1e-9));
+        const double scanPeriod = 1.0 / scenario.sensing.rateHz;
+        long nextScan = 0;
+        double drivenS = 0.0, lastPathS = 0.0;
+        int pathsSeen = 0;
+        std::vector<double> cycleMs;
+
+        for (long step = 0; step <= lastStep; ++step)
+        {
+            const double t = static_cast<double>(step) * dt;
+            if (res.planned && step % stepsPerCycle == 0)
+            {
+                std::vector<timing::DetectionScan> scans;
+                for (double ts = static_cast<double>(nextScan) * scanPeriod; ts <= t + 1e-9;
+                     ts = static_cast<double>(++nextScan) * scanPeriod)
+                {
+                    const CarState at = driver.motion().stateAt(ts);
+                    scans.push_back(sensor.detect(ts, rng, Eigen::Vector2d(at.pose.x, at.pose.y)));
+                }
+                const CarState here = driver.motion().stateAt(t);
+                res.cycles.push_back(driver.cycle(t, here, scans));
+                cycleMs.push_back(res.cycles.back().planningMs);
+            }
+
+            CarState car;
+            if (res.planned)
+            {
+                car = driver.motion().stateAt(t);
+                if (static_cast<int>(driver.paths().size()) != pathsSeen)
+                {
+                    // A new path starts at the car: arc length restarts there.
+                    pathsSeen = static_cast<int>(driver.paths().size());
+                    lastPathS = car.pathS;
+                }
+                drivenS += std::max(0.0, car.pathS - lastPathS);
+                lastPathS = car.pathS;
+            }
+            else
+            {
+                car.t = t;
+                car.pose = scenario.start.pose;
+                car.kappa = scenario.start.kappa;
+            }
+
+            TrajectorySample row;
+            row.t = t;
+            row.x = car.pose.x;
+            row.y = car.pose.y;
+            row.theta = normalizeAngle(car.pose.theta);
+            row.kappa = std::clamp(car.kappa, -veh.maxCurvature, veh.maxCurvature);
+            row.s = drivenS;
+            row.v = car.v;
+            row.a = car.a;
+            res.trace.push_back(row);
+
+            const RectangleCorners rect = orientedRectangle(car.pose, veh.length, veh.width);
+            for (const MovingObstacle &o : scenario.movingObstacles)
+            {
+                const Pose2 pose = o.trajectory.poseAt(t);
+                res.obstacles.push_back({t, o.id, pose});
+                const double d = footprintDistance(rect, o, pose);
+                res.minClearanceMoving = std::min(res.minClearanceMoving, d);
+                if (d <= 0.0 && !res.collided)
+                {
+                    res.collided = true;
+                    res.collisionTime = t;
+                }
+            }
+            const double ds = rectangleStaticClearance(rect, scenario, 10.0);
+            res.minClearanceStatic = std::min(res.minClearanceStatic, ds);
+            if (ds <= 0.0 && !res.collided)
+            {
+                res.collided = true;
+                res.collisionTime = t;
+            }
+            res.totalTime = t;
+            if (res.collided || !res.planned)
+                break;
+            const double toGoal = std::hypot(car.pose.x - scenario.goal.pose.x, car.pose.y - scenario.goal.pose.y);
+            const double turn = std::abs(angleDifference(car.pose.theta, scenario.goal.pose.theta));
+            if (toGoal <= scenario.goal.positionTolerance && turn <= scenario.goal.headingTolerance && car.v <= 1e-9 &&
+                t >= driver.motion().endTime())
+            {
+                res.reachedGoal = true;
+                break;
+            }
+        }
+        res.stopped = res.trace.back().v <= 1e-6;
+        res.pathLength = drivenS;
+        res.minClearance = std::min(res.minClearanceMoving, res.minClearanceStatic);
+        res.replans = driver.replans() < 0 ? 0 : driver.replans();
+        res.planningMsMax = cycleMs.empty() ? 0.0 : *std::max_element(cycleMs.begin(), cycleMs.end());
+        res.planningMsP99 = percentile(cycleMs, 0.99);
+        res.paths = driver.paths();
+        return res;
+    }
+} // namespace lastmile::sim

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "lastmile/core/Pose2.h"
+#include "lastmile/core/Scenario.h"
+#include "lastmile/core/Trajectory.h"
+#include "sim/ClosedLoopConfig.h"
+#include "sim/ClosedLoopDriver.h"
+
+namespace lastmile::sim
+{
+    /** \brief The true pose of one moving obstacle at one simulation step (a row of obstacles.csv). */
+    struct ObstacleRow
+    {
+        double t{0.0};
+        std::string id;
+        Pose2 pose;
+    };
+
+    /** \brief Everything a closed-loop run produced. */
+    struct SimulationResult
+    {
+        bool planned{false}; ///< a first path was found
+        bool reachedGoal{false};
+        bool collided{false};
+        bool stopped{false}; ///< standing still at the end
+        double collisionTime{-1.0};
+        double totalTime{0.0};    ///< s, until the goal was reached, a collision or the time limit
+        double pathLength{0.0};   ///< m driven
+        double minClearance{0.0}; ///< m, to moving and static obstacles (exact footprints)
+        double minClearanceMoving{0.0};
+        double minClearanceStatic{0.0};
+        int replans{0};
+        double planningMsMax{0.0}; ///< the slowest cycle
+        double planningMsP99{0.0};
+        double initialPlanningMs{0.0};
+        std::uint64_t seed{0};
+        Trajectory trace;                   ///< the car as driven, every simulation step
+        std::vector<ObstacleRow> obstacles; ///< every step
+        std::vector<CycleRecord> cycles;
+        std::vector<std::vector<CurveSegment>> paths;
+    };
+
+    /**
+     * \brief Drives the scenario in closed loop: the car executes the driver's motion exactly, the
+     * moving obstacles follow their scripts, the sensor (Detector, occluded by the static obstacles)
+     * reports noisy detections at sensing.rate_hz from \e seed, and every simulation step (10 ms) judges
+     * collision of the exact car rectangle against the exact obstacle boxes/disks and the static
+     * obstacles. Ends at the goal (within its tolerances, standing), at a collision or at time_limit.
+     */
+    SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed);
+} // namespace lastmile::sim

@@ -1,0 +1,200 @@
+// Closed-loop runs on shipped dynamic scenarios, judged independently from the written run folder:
+// trace.csv and the scenario's scripted obstacles, exact rectangle/disk geometry at every 10 ms row.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../core/TestTempDir.h"
+#include "Commands.h"
+#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/ScenarioIO.h"
+#include "lastmile/core/Trajectory.h"
+#include "sim/RunFolder.h"
+#include "sim/Simulator.h"
+
+using namespace lastmile;
+
+namespace
+{
+    std::string scenarioFile(const std::string &name)
+    {
+        return std::string(LASTMILE_SOURCE_DIR) + "/scenarios/dynamic/" + name + ".json";
+    }
+
+    /** The trajectory-format rules of docs/formats.md section 2, checked on the file's rows. */
+    void expectTraceFormat(const Trajectory &trace)
+    {
+        ASSERT_FALSE(trace.empty());
+        EXPECT_EQ(trace.front().t, 0.0);
+        for (std::size_t i = 1; i < trace.size(); ++i)
+        {
+            const TrajectorySample &p = trace[i - 1], &q = trace[i];
+            ASSERT_GT(q.t, p.t) << "row " << i;
+            ASSERT_LE(q.t - p.t, 0.1 + 1e-12) << "row " << i;
+            ASSERT_GE(q.s, p.s) << "row " << i;
+            ASSERT_LE(q.s - p.s, 0.1 + 1e-12) << "row " << i;
+            ASSERT_LE(std::hypot(q.x - p.x, q.y - p.y), q.s - p.s + 1e-6) << "row " << i; // driven, not jumped
+        }
+    }
+
+    /**
+     * Independent judge: the exact car rectangle at every trace row (10 ms apart) against every
+     * scripted obstacle's exact footprint and the static obstacles. Between rows the car moves
+     * <= 3 cm; the returned clearance is the smallest exact distance to a moving obstacle.
+     */
+    double independentMovingClearance(const Scenario &sc, const Trajectory &trace, bool &collided)
+    {
+        collided = false;
+        double minD = std::numeric_limits<double>::infinity();
+        for (const TrajectorySample &r : trace)
+        {
+            const RectangleCorners car = orientedRectangle({r.x, r.y, r.theta}, sc.vehicle.length, sc.vehicle.width);
+            if (rectangleHitsStaticObstacle(car, sc))
+                collided = true;
+            for (const MovingObstacle &o : sc.movingObstacles)
+            {
+                const Pose2 p = o.trajectory.poseAt(r.t);
+                const Eigen::Vector2d c(p.x, p.y);
+                const bool hit = o.shape.type == ObstacleShape::Type::Disk
+                                     ? rectangleIntersectsDisk(car, c, o.shape.radius)
+                                     : rectanglesIntersect(car, orientedRectangle(p, o.shape.length, o.shape.width));
+                collided = collided || hit;
+                minD = std::min(minD,
+                                o.shape.type == ObstacleShape::Type::Disk
+                                    ? polygonDiskDistance(car, c, o.shape.radius)
+                                    : polygonPolygonDistance(car, orientedRectangle(p, o.shape.length, o.shape.width)));
+            }
+        }
+        return minD;
+    }
+
+    /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace. */
+    Trajectory runAndJudge(const std::string &name, std::uint64_t seed, const test::TempDir &dir)
+    {
+        const Scenario sc = loadScenario(scenarioFile(name));
+        const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), seed);
+        const std::string folder = dir.file(name + "_" + std::to_string(seed));
+        sim::writeRunFolder(folder, sc, res);
+
+        const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
+        expectTraceFormat(trace);
+        bool collided = false;
+        const double clearance = independentMovingClearance(sc, trace, collided);
+        EXPECT_FALSE(collided) << name << " seed " << seed;
+
+        // Reached the goal (pose within tolerance, standing) or stopped: never moving at the end.
+        const TrajectorySample &last = trace.back();
+        const bool atGoal = std::hypot(last.x - sc.goal.pose.x, last.y - sc.goal.pose.y) <= sc.goal.positionTolerance &&
+                            std::abs(angleDifference(last.theta, sc.goal.pose.theta)) <= sc.goal.headingTolerance;
+        EXPECT_TRUE(atGoal) << name << " seed " << seed << " ends at (" << last.x << ", " << last.y << ")";
+        EXPECT_EQ(last.v, 0.0);
+
+        // metrics.json agrees with the independent judge.
+        const nlohmann::json m = nlohmann::json::parse(readFile(folder + "/metrics.json"));
+        for (const char *key :
+             {"reached_goal", "collided", "total_time", "path_length", "min_clearance", "replans", "planning_ms_max"})
+            EXPECT_TRUE(m.contains(key)) << key;
+        EXPECT_EQ(m["collided"].get<bool>(), collided);
+        EXPECT_EQ(m["reached_goal"].get<bool>(), atGoal);
+        EXPECT_NEAR(m["total_time"].get<double>(), last.t, 1e-9);
+        EXPECT_NEAR(m["path_length"].get<double>(), last.s, 1e-9);
+        EXPECT_NEAR(m["min_clearance_moving"].get<double>(), clearance, 1e-9);
+        EXPECT_LE(m["min_clearance"].get<double>(), clearance + 1e-12);
+
+        // obstacles.csv: the header, then one row per obstacle per trace row, on the script.
+        std::ifstream obs(folder + "/obstacles.csv");
+        std::string line;
+        std::getline(obs, line);
+        EXPECT_EQ(line, "t,id,x,y,theta");
+        std::size_t rows = 0;
+        while (std::getline(obs, line))
+        {
+            std::stringstream ss(line);
+            std::string t, id, x, y, th;
+            std::getline(ss, t, ',');
+            std::getline(ss, id, ',');
+            std::getline(ss, x, ',');
+            std::getline(ss, y, ',');
+            std::getline(ss, th, ',');
+            const MovingObstacle &o = sc.movingObstacles[rows % sc.movingObstacles.size()];
+            EXPECT_EQ(id, o.id);
+            const Pose2 p = o.trajectory.poseAt(std::stod(t));
+            EXPECT_NEAR(std::stod(x), p.x, 1e-9);
+            EXPECT_NEAR(std::stod(y), p.y, 1e-9);
+            ++rows;
+        }
+        EXPECT_EQ(rows, trace.size() * sc.movingObstacles.size());
+        const std::string svg = readFile(folder + "/run.svg");
+        EXPECT_NE(svg.find("class='trace'"), std::string::npos);
+        EXPECT_NE(svg.find("class='obstacle'"), std::string::npos);
+        return trace;
+    }
+} // namespace
+
+TEST(ClosedLoop, CrossYieldsToTheOncomingCarAndReachesTheGoal)
+{
+    const test::TempDir dir;
+    const Trajectory trace = runAndJudge("cross", 42, dir);
+    // Yielding: the car that cannot be beaten makes the ego slow well below its top speed before the turn.
+    const Scenario sc = loadScenario(scenarioFile("cross"));
+    double slowest = 1e9;
+    for (const TrajectorySample &r : trace)
+        if (r.t > 3.0 && r.y < 0.0)
+            slowest = std::min(slowest, r.v);
+    EXPECT_LT(slowest, 0.5 * sc.vehicle.maxSpeed);
+}
+
+TEST(ClosedLoop, WaitStaysOutOfThePassageUntilItIsClear)
+{
+    const test::TempDir dir;
+    const Trajectory trace = runAndJudge("wait", 1, dir);
+    const Scenario sc = loadScenario(scenarioFile("wait"));
+    const MovingObstacle &car = sc.movingObstacles.front();
+    // While the oncoming car is inside the passage (x in [15, 40]), the ego's front stays outside it.
+    for (const TrajectorySample &r : trace)
+    {
+        const double ox = car.trajectory.poseAt(r.t).x;
+        if (ox - 0.5 * car.shape.length < 40.0 && ox + 0.5 * car.shape.length > 15.0)
+        {
+            ASSERT_LT(r.x + 0.5 * sc.vehicle.length, 15.0) << "t = " << r.t;
+        }
+    }
+}
+
+TEST(ClosedLoop, FollowAndBlockedAndPedestrianEndAtTheGoalWithoutCollision)
+{
+    const test::TempDir dir;
+    runAndJudge("follow", 1, dir);
+    runAndJudge("blocked", 1, dir);
+    runAndJudge("pedestrian", 2, dir);
+}
+
+TEST(SimulateCli, BadInputExitsTwoAndWritesNothing)
+{
+    const test::TempDir dir;
+    const std::string bad = dir.write("bad.json", "{\"format\": \"lastmile.scenario/1\", \"radus\": 1}");
+    const std::string out = dir.file("out");
+    EXPECT_EQ(cli::runSimulate({bad, "--out", out}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian")}), cli::EXIT_BAD_INPUT); // no --out
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--runs", "0"}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
+{
+    const test::TempDir dir;
+    const std::string out = dir.file("runs");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--seed", "3", "--runs", "2"}),
+              cli::EXIT_DONE);
+    for (const char *run : {"run_000", "run_001"})
+        for (const char *f : {"trace.csv", "obstacles.csv", "metrics.json", "run.svg"})
+            EXPECT_TRUE(std::filesystem::exists(out + "/" + run + "/" + f)) << run << "/" << f;
+    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
+    EXPECT_EQ(m["seed"].get<int>(), 4);
+}
