@@ -36,6 +36,10 @@ namespace lastmile
         constexpr double LINK_LENGTH_FACTOR = 1.5;
         /** Pieces of a split connection are shorter than this fraction of the car length. */
         constexpr double PIECE_FRACTION = 0.75;
+        /** Table steps of a steering connection (the new node's tree grows towards the other node's pose). */
+        constexpr int STEER_STEPS = 4;
+        /** Other-tree nodes (Euclidean nearest) among which the steering connection picks its target. */
+        constexpr std::size_t STEER_CANDIDATES = 8;
         /** Rejection tries to keep an ellipse sample inside the position bounds. */
         constexpr int MAX_SAMPLE_TRIES = 10;
 
@@ -615,6 +619,102 @@ namespace lastmile
         return false;
     }
 
+    std::size_t CurveBiRRT::steerEntry(const Motion *c, const PathNode &from, const PathNode &to) const
+    {
+        // The unused table curve from c whose end sees \e to best for a direct curve: near, ahead, and
+        // with the heading change a curve through both would naturally have (pose distance in c's frame).
+        const CurveLibrary &lib = *library_;
+        const double turnRadius = 1.0 / space_->vehicle().maxCurvature;
+        const CurveEntryRange all = lib.levelEntries(lib.nearestCurvatureLevel(from.kappa));
+        const Pose2 relTo = relativePose(from.pose, to.pose);
+        std::size_t best = lib.size();
+        double bestScore = std::numeric_limits<double>::infinity();
+        for (std::size_t i = all.begin; i < all.end; ++i)
+        {
+            if (isUsed(c, i))
+                continue;
+            const CurveEntry &e = lib.entry(i);
+            const Pose2 rel = relativePose(Pose2{e.dx, e.dy, e.dtheta}, relTo);
+            const double d = std::hypot(rel.x, rel.y);
+            const double b = std::atan2(rel.y, rel.x);
+            const double turn =
+                d > 1e-6 ? std::abs(CurveLibrary::naturalHeading(e.kappaF, to.kappa, d, b) - normalizeAngle(rel.theta))
+                         : std::abs(normalizeAngle(rel.theta));
+            const double score = d + turnRadius * (std::abs(b) + turn);
+            if (score < bestScore)
+            {
+                bestScore = score;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    bool CurveBiRRT::steerConnect(Motion *m, Tree &other)
+    {
+        // RRT-Connect's "connect" for a car: trees that meet with incompatible headings have no direct
+        // curve between their nearby nodes; grow m's tree a few table steps towards the pose of the
+        // best-placed nearby node of the other tree, trying the direct link after each step.
+        if (other->size() == 0 || library_->exactCurvatureLevel(m->node.kappa) < 0)
+            return false;
+        const bool goalSide = m->tag == GOAL_TREE_TAG;
+        const auto frameOf = [goalSide](const Motion *x) { return goalSide ? flipped(x->node) : x->node; };
+        const double turnRadius = 1.0 / space_->vehicle().maxCurvature;
+        std::vector<Motion *> nbrs;
+        other->nearestK(m, STEER_CANDIDATES, nbrs);
+        const PathNode X = frameOf(m);
+        Motion *o = nullptr;
+        double bestCost = std::numeric_limits<double>::infinity();
+        for (Motion *cand : nbrs)
+        {
+            const Pose2 rel = relativePose(X.pose, frameOf(cand).pose);
+            const double cost = std::hypot(rel.x, rel.y) +
+                                turnRadius * (std::abs(std::atan2(rel.y, rel.x)) + std::abs(normalizeAngle(rel.theta)));
+            if (cost < bestCost)
+            {
+                bestCost = cost;
+                o = cand;
+            }
+        }
+        if (!o)
+            return false;
+        // (Steering the other tree's node towards m as well was measured: no better, slower.)
+        return steerTowards(m, o);
+    }
+
+    bool CurveBiRRT::steerTowards(Motion *m, Motion *o)
+    {
+        const bool goalSide = m->tag == GOAL_TREE_TAG;
+        const auto frameOf = [goalSide](const Motion *x) { return goalSide ? flipped(x->node) : x->node; };
+        const PathNode Y = frameOf(o);
+        Tree &own = goalSide ? tGoal_ : tStart_;
+        Tree &other = goalSide ? tStart_ : tGoal_;
+        Motion *c = m;
+        CubicCurvatureCurve link;
+        for (int step = 0; step < STEER_STEPS; ++step)
+        {
+            const PathNode from = frameOf(c);
+            const std::size_t best = steerEntry(c, from, Y);
+            if (best == library_->size())
+                return false;
+            c->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            const CurveEntry &e = library_->entry(best);
+            PathNode end = curveEnd(from, e.curve());
+            end.kappa = e.kappaF;
+            end.s = 0.0;
+            Motion *child = makeChild(c, e.curve(), end);
+            if (!child)
+                return false;
+            own->add(child);
+            ++nodes_;
+            updateClosestPair(child, other);
+            c = child;
+            if (solveLink(end, Y, maxLinkLength(), link) && finishLink(c, o, link))
+                return true;
+        }
+        return false;
+    }
+
     double CurveBiRRT::maxLinkLength() const
     {
         // A connection may be longer than the car: it is split into pieces below (every edge of the
@@ -713,7 +813,6 @@ namespace lastmile
                     static_cast<unsigned>(tStart_->size() + tGoal_->size()));
 
         bool solved = false;
-        bool growStart = true;
         while (!ptc)
         {
             if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
@@ -757,9 +856,11 @@ namespace lastmile
                                                             eccentricity_, 2.0 * space_->vehicle().length);
             }
             ++iterations_;
+            // Grow the smaller tree (measured better than alternating): a tree boxed in by obstacles,
+            // whose extensions mostly fail, keeps getting turns to find its way out.
+            const bool growStart = tStart_->size() <= tGoal_->size();
             Tree &tree = growStart ? tStart_ : tGoal_;
             Tree &other = growStart ? tGoal_ : tStart_;
-            growStart = !growStart;
 
             const Eigen::Vector2d target = drawSample();
             query_.node.pose = Pose2{target.x(), target.y(), 0.0};
@@ -770,7 +871,7 @@ namespace lastmile
             tree->add(m);
             ++nodes_;
             updateClosestPair(m, other);
-            if (connect(m, other))
+            if (connect(m, other) || steerConnect(m, other))
             {
                 solved = true;
                 break;

@@ -86,8 +86,9 @@ namespace
     }
 } // namespace
 
-// The issue asks >= 99 % of 200 seeds within 1 s; this planner does not reach that yet (see
-// docs/planner.md). The test measures and prints the rate on 30 seeds and guards against regression.
+// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 94 % (see
+// docs/planner.md; seeds 1..30 are all solved in Release). The test measures and prints the rate on
+// 30 seeds and guards against regression at 80 %: under ASan (~3x slower) runs near the limit time out.
 TEST(CurveBiRRT, DiskWorldSuccessRateAndPathsCheckedIndependently)
 {
     int solved = 0;
@@ -102,7 +103,7 @@ TEST(CurveBiRRT, DiskWorldSuccessRateAndPathsCheckedIndependently)
         checkPath(sc, r.planner->solutionSegments());
     }
     std::printf("CurveBiRRT disk worlds: %d / %d solved within 1 s\n", solved, n);
-    EXPECT_GE(solved, n / 3);
+    EXPECT_GE(solved, 4 * n / 5);
 }
 
 TEST(CurveBiRRT, OffGridStartCurvatureGivesContinuousPath)

@@ -35,7 +35,11 @@ namespace lastmile
      * one whose end heading points most directly at the sample; each curve at most once per node);
      * insert; try to connect to the other tree's nodes within the connection radius whose bearing
      * and heading change are within connection_max_angle, by solving the boundary-value problem
-     * online (a connection must also respect the limits and be shorter than the car); swap trees.
+     * online (a connection must also respect the limits and be shorter than the car); when none
+     * joins the trees, a steering connection (RRT-Connect's "connect" for a car): grow the new node's
+     * tree a few table curves towards the pose of the best-placed nearby node of the other tree,
+     * trying the direct link after each step. Then grow the smaller tree next (not the paper's strict
+     * alternation: a tree boxed in by obstacles keeps getting turns).
      *
      * The goal tree grows with curves that end at its nodes: a node is flipped (theta + pi, -kappa),
      * extended with a table curve, and the result flipped back; the forward edge is the reversed
@@ -153,6 +157,15 @@ namespace lastmile
         /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
         bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                        int *solves = nullptr) const;
+        /**
+         * \brief Steering connection: grow m's tree up to STEER_STEPS table curves towards the pose of the
+         * best-placed nearby node of \e other, trying the direct link after each step; true when joined.
+         */
+        bool steerConnect(Motion *m, Tree &other);
+        /** \brief Grow m's tree up to STEER_STEPS table curves towards o's pose, trying the link after each. */
+        bool steerTowards(Motion *m, Motion *o);
+        /** \brief The unused entry from \e c (driving frame \e from) whose end is best placed for a curve to \e to. */
+        std::size_t steerEntry(const Motion *c, const PathNode &from, const PathNode &to) const;
         /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
         double maxLinkLength() const;
         /** \brief Connect through a free intermediate state near the middle of X and Y (two solved curves). */
@@ -184,9 +197,9 @@ namespace lastmile
 
         double range_{0.0};
         double treeDistanceThreshold_{8.0};
-        double mixtureProbability_{0.5};
+        double mixtureProbability_{0.25};
         double mixtureSigma_{1.0};
-        double eccentricity_{0.8};
+        double eccentricity_{0.6};
         double connectionRadius_{8.0};
         double connectionMaxAngle_{1.0};
         bool useMixture_{true};
