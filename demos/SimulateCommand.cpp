@@ -64,11 +64,12 @@ namespace lastmile::cli
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outDir), "run folder to write (required)")(
             "seed", po::value(&seedArg), "sensing seed (default: the scenario's sensing.seed)")(
-            "runs", po::value(&runs)->default_value(1), "number of runs")(
-            "miss-probability", po::value(&config.missProbability)->default_value(0.0),
-            "robustness: probability of a missed detection")("noise-scale",
-                                                             po::value(&config.noiseScale)->default_value(1.0),
-                                                             "robustness: multiplies position_noise_std");
+            "runs", po::value(&runs)->default_value(1),
+            "number of runs")("miss-probability", po::value(&config.missProbability)->default_value(0.0),
+                              "robustness: probability of a missed detection")(
+            "noise-scale", po::value(&config.noiseScale)->default_value(1.0),
+            "robustness: multiplies position_noise_std")("occlusion", po::bool_switch(&config.occlusion),
+                                                         "robustness: static obstacles block the sensor's view");
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;

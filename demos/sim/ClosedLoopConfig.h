@@ -16,7 +16,7 @@ namespace lastmile::sim
         double simulationStep{0.01};
         /** The timing looks this far ahead of the current time, s: long enough to wait for a car and
             still drive the rest of a 50 m path. */
-        double timingHorizon{30.0};
+        double timingHorizon{60.0};
         /** A prediction's uncertainty radius stops growing after this look-ahead, s. The tracker's growth
             law bounds the Kalman covariance up to 3 s (TrackerConfig::predictionHorizon); beyond it the
             radius would swallow the road, and the loop re-predicts every cycle anyway. */
@@ -40,6 +40,10 @@ namespace lastmile::sim
         double startupDelay{0.5};
         /** Probability that the simulated sensor misses an obstacle in a scan (robustness runs). */
         double missProbability{0.0};
+        /** Static disks and polygons block the sensor's line of sight (robustness runs: an obstacle that
+            appears late). Off by default: in Wait the passage walls hide the oncoming car until the
+            ego is inside the passage, where it can no longer wait. */
+        bool occlusion{false};
         /** Multiplies the scenario's sensing.position_noise_std (robustness runs). */
         double noiseScale{1.0};
 

@@ -165,7 +165,8 @@ namespace lastmile::sim
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
         const double margin = scenario_.vehicle.maxSpeed * STEP / 2.0;
-        const double end = std::min(std::max(motion.endTime(), t), t + config_.timingHorizon);
+        // Standing after its end counts too: an obstacle may drive into the waiting car.
+        const double end = t + config_.timingHorizon;
         std::vector<double> offsets;
         double r = 0.0;
         for (double tau = t; tau <= end + 1e-9; tau += STEP)

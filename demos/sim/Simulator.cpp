@@ -50,7 +50,8 @@ namespace lastmile::sim
         sensorConfig.positionNoiseStd = scenario.sensing.positionNoiseStd * config.noiseScale;
         sensorConfig.missProbability = config.missProbability;
         timing::Detector sensor(scenario.movingObstacles, sensorConfig);
-        sensor.setOccluders(scenario.staticObstacles);
+        if (config.occlusion)
+            sensor.setOccluders(scenario.staticObstacles);
         std::mt19937_64 rng(seed);
 
         const VehicleParams &veh = scenario.vehicle;
