@@ -2,11 +2,13 @@
 // OMPL's car planners on the same worlds with the same three-circle validity checking.
 //
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
-//              [--long-time S] [--seed N] [--scenarios DIR]
+//              [--long-time S] [--seed N] [--scenarios DIR] [--headings 90,80,..|none]
+//              [--extra-worlds corridor_90,parking_lot,grid_map|none]
 //
 // Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
 // into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
 // and into the figure and table with scripts/benchmark_report.py (scripts/benchmark_ompl.sh runs all).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -68,7 +70,24 @@ namespace
         double longTime{3.0};
         unsigned int seed{42};
         std::vector<int> headings{90, 80, 70, 60, 50, 40, 30, 20, 10, 0};
+        std::vector<std::string> extraWorlds{"corridor_90", "parking_lot", "grid_map"};
     };
+
+    /** Comma-separated items of \e value ("none": no items). */
+    std::vector<std::string> splitList(const std::string &value)
+    {
+        std::vector<std::string> items;
+        if (value == "none")
+            return items;
+        std::size_t start = 0;
+        while (start <= value.size())
+        {
+            const std::size_t comma = std::min(value.find(',', start), value.size());
+            items.push_back(value.substr(start, comma - start));
+            start = comma + 1;
+        }
+        return items;
+    }
 
     /** The world of run \e index (0-based) of an experiment. */
     using WorldSource = std::function<Scenario(int index)>;
@@ -338,6 +357,29 @@ namespace
                 opt.time = parsePositive(a, v);
             else if (a == "--long-time")
                 opt.longTime = parsePositive(a, v);
+            else if (a == "--headings")
+            {
+                opt.headings.clear();
+                for (const std::string &h : splitList(v))
+                {
+                    std::size_t used = 0;
+                    int deg = -1;
+                    try
+                    {
+                        deg = std::stoi(h, &used);
+                    }
+                    catch (const std::exception &)
+                    {
+                        used = 0;
+                    }
+                    if (h.empty() || used != h.size() || deg < 0 || deg > 180)
+                        throw std::invalid_argument("--headings needs degrees in [0, 180] separated by commas, got '" +
+                                                    v + "'");
+                    opt.headings.push_back(deg);
+                }
+            }
+            else if (a == "--extra-worlds")
+                opt.extraWorlds = splitList(v);
             else if (a == "--seed")
                 opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
             else
@@ -360,8 +402,10 @@ int main(int argc, char **argv)
     {
         if (*e.what())
             std::cerr << "bench_ompl: " << e.what() << "\n";
-        std::cerr << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
-                     "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n";
+        std::cerr
+            << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
+               "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n"
+               "                  [--headings 90,80,...|none] [--extra-worlds corridor_90,parking_lot,grid_map|none]\n";
         return *e.what() ? 2 : 0;
     }
     ompl::RNG::setSeed(opt.seed);
@@ -385,7 +429,7 @@ int main(int argc, char **argv)
             ex.freshWorlds = true;
             experiments.push_back(ex);
         }
-        for (const char *name : {"corridor_90", "parking_lot", "grid_map"})
+        for (const std::string &name : opt.extraWorlds)
         {
             const Scenario sc = lastmile::loadScenario(opt.scenarioDir + "/" + name + ".json");
             Experiment ex;

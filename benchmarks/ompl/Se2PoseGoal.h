@@ -13,7 +13,9 @@ namespace lastmile::bench
     /**
      * \brief The scenario's goal for OMPL's SE(2)-based spaces, defined like lastmile's PoseGoalRegion:
      * position within \e positionTolerance and heading within \e headingTolerance; sampleGoal() gives
-     * the goal pose itself. distanceGoal() is the sum of both excesses (threshold 0).
+     * the goal pose itself. distanceGoal() is the sum of both excesses, zero exactly on the region.
+     * isSatisfied() is distanceGoal() == 0 (OMPL's GoalRegion compares strictly, d < threshold, so a
+     * threshold of 0 would reject the region itself and leave RRT* with approximate solutions only).
      */
     class Se2PoseGoal : public ompl::base::GoalSampleableRegion
     {
@@ -23,7 +25,16 @@ namespace lastmile::bench
             : ompl::base::GoalSampleableRegion(si), goal_(goal), positionTolerance_(positionTolerance),
               headingTolerance_(headingTolerance)
         {
-            setThreshold(0.0);
+            setThreshold(1e-9);
+        }
+
+        using ompl::base::GoalSampleableRegion::isSatisfied;
+        bool isSatisfied(const ompl::base::State *st, double *distance) const override
+        {
+            const double d = distanceGoal(st);
+            if (distance != nullptr)
+                *distance = d;
+            return d <= 0.0;
         }
 
         double distanceGoal(const ompl::base::State *st) const override

@@ -12,3 +12,11 @@ if(LASTMILE_BUILD_BENCHMARKS)
         message(STATUS "ompl_benchmark_statistics not found (package ompl-demos): benchmark pipeline test skipped")
     endif()
 endif()
+
+# bench_ompl's path metrics (its source lives with the benchmark).
+if(LASTMILE_BUILD_BENCHMARKS)
+    lastmile_add_gtest(NAME benchmark_tests
+                       SOURCES PathMetricsTest.cpp ${PROJECT_SOURCE_DIR}/benchmarks/ompl/PathMetrics.cpp
+                       LIBS lastmile::ompl_ext LABELS benchmark)
+    target_include_directories(benchmark_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/ompl)
+endif()
