@@ -7,7 +7,7 @@ lastmile_set_warnings(lastmile_viz)
 add_subdirectory(sim)
 
 # The subcommands, one *Command.cpp each, as a library the program and the CLI tests share.
-add_library(lastmile_commands STATIC CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp SimulateCommand.cpp)
+add_library(lastmile_commands STATIC CommandLine.cpp CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp SimulateCommand.cpp)
 target_include_directories(lastmile_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastmile_commands PUBLIC lastmile::ompl_ext lastmile::timing lastmile_viz lastmile_sim Boost::program_options)
 target_compile_definitions(lastmile_commands PRIVATE LASTMILE_DEFAULT_SIM_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/dynamic/cross.json")

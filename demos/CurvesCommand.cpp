@@ -10,6 +10,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "SvgCanvas.h"
 #include "lastmile/core/FileUtil.h"
@@ -162,21 +163,9 @@ namespace lastmile::cli
             "export", po::value<std::string>(), "write the library as CSV with a header row")(
             "svg", po::value<std::string>(), "draw the library (like the paper's Fig. 5(b))");
         po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(desc).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            std::fprintf(stderr, "lastmile curves: %s (see 'lastmile curves --help')\n", e.what());
-            return EXIT_BAD_INPUT;
-        }
-        if (vm.count("help"))
-        {
-            printHelp(desc);
-            return EXIT_DONE;
-        }
+        if (const auto stop = parseCommandLine("curves", args, desc, po::positional_options_description(), vm,
+                                               [&desc] { printHelp(desc); }))
+            return *stop;
 
         // The built-in car: the shipped scenarios' vehicle (VehicleParams leaves the rate unbounded).
         VehicleParams vehicle;

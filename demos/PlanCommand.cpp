@@ -10,6 +10,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "PlanSvg.h"
 #include "TimingSvg.h"
@@ -166,21 +167,8 @@ namespace lastmile::cli
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            std::fprintf(stderr, "lastmile plan: %s\n", e.what());
-            return EXIT_BAD_INPUT;
-        }
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return EXIT_DONE;
-        }
+        if (const auto stop = parseCommandLine("plan", args, desc, pos, vm, [&desc] { std::cout << desc << "\n"; }))
+            return *stop;
         if (outPath.empty())
         {
             std::fprintf(stderr, "lastmile plan: --out is required\n");

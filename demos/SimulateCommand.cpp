@@ -8,6 +8,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -73,21 +74,8 @@ namespace lastmile::cli
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            std::fprintf(stderr, "lastmile simulate: %s\n", e.what());
-            return EXIT_BAD_INPUT;
-        }
-        if (vm.count("help"))
-        {
-            std::cout << desc << "\n";
-            return EXIT_DONE;
-        }
+        if (const auto stop = parseCommandLine("simulate", args, desc, pos, vm, [&desc] { std::cout << desc << "\n"; }))
+            return *stop;
         if (outDir.empty())
         {
             std::fprintf(stderr, "lastmile simulate: --out is required\n");
