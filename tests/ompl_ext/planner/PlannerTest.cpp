@@ -7,24 +7,18 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
 using namespace lastmile;
+using lastmile::test::addDisk;
 namespace ob = ompl::base;
 
 namespace
 {
-    void addDisk(Scenario &sc, double x, double y, double r)
-    {
-        DiskObstacle d;
-        d.centre = Eigen::Vector2d(x, y);
-        d.radius = r;
-        sc.staticObstacles.emplace_back(std::move(d));
-    }
-
     struct PlanRun
     {
         std::shared_ptr<ompl::geometric::SimpleSetup> ss;

@@ -9,6 +9,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 
+#include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/ompl_ext/collision/CollisionWorld.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
@@ -18,18 +19,11 @@
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 using namespace lastmile;
+using lastmile::test::addDisk;
 namespace ob = ompl::base;
 
 namespace
 {
-    void addDisk(Scenario &sc, double x, double y, double r)
-    {
-        DiskObstacle d;
-        d.centre = Eigen::Vector2d(x, y);
-        d.radius = r;
-        sc.staticObstacles.emplace_back(std::move(d));
-    }
-
     Scenario emptyWorld()
     {
         Scenario sc = makeDiskWorld(1);
