@@ -126,6 +126,7 @@ namespace lastmile::cli
                 obstacles.push_back(std::make_shared<timing::ScriptedObstaclePrediction>(o));
             timing::TimingOptions options;
             options.horizon = scenario.timeLimit;
+            options.nodeIntervals = true; // the Fig. 7 picture (--svg) shows them
             const timing::TimingPlanner planner(scenario.vehicle, options);
             timing::StartMotion start;
             start.speed = std::max(0.0, scenario.start.v);

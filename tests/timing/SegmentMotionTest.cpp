@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "lastmile/timing/MinimumTraversalTime.h"
 #include "lastmile/timing/SegmentMotion.h"
@@ -196,6 +198,73 @@ TEST(SegmentResidual, AnalyticJacobianMatchesFiniteDifferences)
         }
     }
     EXPECT_GT(checked, 300);
+}
+
+// The squared residuals of one segment are exactly its share of the augmented-Lagrangian objective,
+// computed here term by term (each constraint's own penalty, no pairing), also when both bounds of a
+// pair are active (large multipliers).
+TEST(SegmentResidual, SquaredResidualsAreTheAugmentedLagrangianTerms)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int bothActive = 0;
+    for (int trial = 0; trial < 400; ++trial)
+    {
+        SegmentResidualSpec spec;
+        spec.ds = 0.2 + 2.0 * u(rng);
+        spec.accelWeight = 0.01 + u(rng);
+        spec.speedFloor = 1e-6;
+        spec.maxSpeed = 3.0;
+        spec.maxAccel = 1.0;
+        spec.windowLower = 1.0 + u(rng);
+        spec.windowUpper = spec.windowLower + 2.0 * u(rng);
+        spec.last = trial % 3 == 0;
+        spec.timeWeight = 0.01 + u(rng);
+        AugmentedLagrangianState al;
+        al.rho = 0.2 + 20.0 * u(rng);
+        al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
+        for (double &l : al.lambda)
+            l = u(rng) < 0.4 ? 0.0 : 40.0 * u(rng) * u(rng);
+        const SegmentResidual residual(spec, &al, 0);
+        const double t0 = u(rng), v0 = 3.0 * u(rng), t1 = t0 + 0.2 + 3.0 * u(rng), v1 = spec.last ? 0.0 : 3.0 * u(rng);
+        const double b0[2] = {t0, v0}, b1[2] = {t1, v1};
+        const double *params[2] = {b0, b1};
+        std::vector<double> r(static_cast<std::size_t>(residual.num_residuals()));
+        ASSERT_TRUE(residual.Evaluate(params, r.data(), nullptr));
+        double sum = 0.0;
+        for (double x : r)
+            sum += x * x;
+
+        // Independent: kinematics from SegmentMotion, constraints written out in multiplier order.
+        const SegmentMotion m{spec.ds, t1 - t0, v0, v1};
+        const double c = m.controlSpeed(), as = m.startAcceleration(), ae = m.endAcceleration();
+        std::vector<double> g = {(spec.speedFloor - c) / spec.maxSpeed,
+                                 (c - spec.maxSpeed) / spec.maxSpeed,
+                                 as / spec.maxAccel - 1.0,
+                                 -as / spec.maxAccel - 1.0,
+                                 ae / spec.maxAccel - 1.0,
+                                 -ae / spec.maxAccel - 1.0,
+                                 spec.windowLower - t1,
+                                 t1 - spec.windowUpper};
+        if (!spec.last)
+        {
+            g.push_back((spec.speedFloor - v1) / spec.maxSpeed);
+            g.push_back((v1 - spec.maxSpeed) / spec.maxSpeed);
+        }
+        double expected = spec.accelWeight * (as * as + ae * ae);
+        for (std::size_t k = 0; k < g.size(); ++k)
+        {
+            const double shifted = std::max(0.0, g[k] + al.lambda[k] / al.rho);
+            expected += al.rho * shifted * shifted;
+        }
+        for (std::size_t k = 0; k + 1 < g.size(); k += 2)
+            if (g[k] + al.lambda[k] / al.rho > 0.0 && g[k + 1] + al.lambda[k + 1] / al.rho > 0.0)
+                ++bothActive;
+        if (spec.last)
+            expected += 2.0 * spec.timeWeight * t1 * t1;
+        EXPECT_NEAR(sum, expected, 1e-9 * (1.0 + expected)) << "trial " << trial;
+    }
+    EXPECT_GT(bothActive, 20); // the rare case is exercised too
 }
 
 // A segment that would reverse time is rejected, so Ceres never steps there.

@@ -215,6 +215,35 @@ TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
     EXPECT_GT(res.timestamps[12], 8.0);
 }
 
+// Node intervals are picture-only data: computed only when asked, then exactly the calculator's, and
+// asking for them changes nothing else.
+TEST(TimingPlanner, NodeIntervalsOnlyWhenAsked)
+{
+    const VehicleParams car = testVehicle();
+    TimingOptions withNodes;
+    withNodes.nodeIntervals = true;
+    const TimingPlanner plain(car), picture(car, withNodes);
+    std::mt19937 rng(77);
+    const GeometricPath path = randomPath(rng, 20);
+    const ObstacleList obstacles = randomCrossings(rng, path, 3);
+    const TimingResult a = plain.plan(path, {}, obstacles), b = picture.plan(path, {}, obstacles);
+    ASSERT_TRUE(a.ok()) << a.message;
+    EXPECT_TRUE(a.nodeSafeIntervals.empty());
+    const std::vector<IntervalList> expected = picture.safeIntervalCalculator(0.0).nodeSafeIntervals(path, obstacles);
+    ASSERT_EQ(b.nodeSafeIntervals.size(), path.size());
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+        ASSERT_EQ(b.nodeSafeIntervals[i].size(), expected[i].size()) << "node " << i;
+        for (std::size_t k = 0; k < expected[i].size(); ++k)
+        {
+            EXPECT_EQ(b.nodeSafeIntervals[i][k].begin, expected[i][k].begin);
+            EXPECT_EQ(b.nodeSafeIntervals[i][k].end, expected[i][k].end);
+        }
+    }
+    EXPECT_EQ(a.timestamps, b.timestamps);
+    EXPECT_EQ(a.status, b.status);
+}
+
 TEST(TimingPlanner, AddingAnObstacleNeverLowersTheOptimum)
 {
     const VehicleParams car = testVehicle();

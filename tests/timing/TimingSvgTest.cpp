@@ -95,6 +95,7 @@ TEST(TimingSvg, DrawsAWellFormedFigureWithOneMarkerPerNode)
     const ObstacleList obstacles{crossingObstacle(path, 8, 4.0, 1.5, ObstacleShape::disk(0.5))};
     TimingOptions options;
     options.horizon = 30.0;
+    options.nodeIntervals = true; // the picture shades every node's collision intervals
     const TimingPlanner planner(testVehicle(), options);
     const TimingResult res = planner.plan(path, {}, obstacles);
     ASSERT_TRUE(res.ok()) << res.message;

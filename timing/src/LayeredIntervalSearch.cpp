@@ -52,6 +52,7 @@ namespace lastmile::timing
         layers[0].push_back({data.startTime, data.startSpeed, -1});
 
         std::vector<double> targets;
+        std::vector<int> bucket; // reused across layers
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             const bool last = i + 2 == n;
@@ -59,7 +60,7 @@ namespace lastmile::timing
             const IntervalList *next = last ? nullptr : &data.segmentSafe[i + 1];
             // Buckets of layer i + 1: (interval of segment i + 1) x speed level; the last layer has one.
             const std::size_t intervalsNext = last ? 1 : next->size();
-            std::vector<int> bucket(intervalsNext * static_cast<std::size_t>(L), -1);
+            bucket.assign(intervalsNext * static_cast<std::size_t>(L), -1);
             std::vector<Label> &out = layers[i + 1];
             const double ds = data.segmentLengths[i];
             const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
@@ -118,10 +119,11 @@ namespace lastmile::timing
                 }
                 for (double v1 : targets)
                 {
-                    const IntervalList durations = feasibleDurations(ds, lab.v, v1, limits);
-                    if (durations.empty())
+                    TimeInterval durations[MAX_DURATION_INTERVALS];
+                    const int durationCount = feasibleDurations(ds, lab.v, v1, limits, durations);
+                    if (durationCount == 0)
                         continue;
-                    const double tFast = lab.t + durations.front().begin;
+                    const double tFast = lab.t + durations[0].begin;
                     if (tFast <= jEnd)
                         offer(tFast, v1, static_cast<int>(li));
                     if (last)
@@ -132,7 +134,8 @@ namespace lastmile::timing
                         if (K.begin <= tFast || K.begin > jEnd)
                             continue;
                         const double dt = K.begin - lab.t;
-                        if (findInterval(durations, dt) >= 0)
+                        if (std::any_of(durations, durations + durationCount,
+                                        [dt](const TimeInterval &d) { return d.contains(dt); }))
                             offer(K.begin, v1, static_cast<int>(li));
                     }
                 }

@@ -42,47 +42,93 @@ namespace lastmile::timing
     {
         const double INF = std::numeric_limits<double>::infinity();
 
-        /** Where 6 ds x^2 - 2 b x + k <= 0 (below == true) or >= 0 (below == false), for x >= 0. */
-        IntervalList quadraticSet(double ds, double b, double k, bool below)
+        /** A sorted list of at most 4 disjoint intervals on the stack (the search calls this thousands of times). */
+        struct SmallIntervals
         {
+            TimeInterval items[4];
+            int count{0};
+
+            void push(double lo, double hi) { items[count++] = {lo, hi}; }
+        };
+
+        /** Where 6 ds x^2 - 2 b x + k <= 0 (below == true) or >= 0 (below == false), for x >= 0. */
+        SmallIntervals quadraticSet(double ds, double b, double k, bool below)
+        {
+            SmallIntervals out;
             const double A = 6.0 * ds;
             const double disc = b * b - A * k; // quarter discriminant of A x^2 - 2 b x + k
             if (disc < 0.0)
-                return below ? IntervalList{} : IntervalList{{0.0, INF}};
+            {
+                if (!below)
+                    out.push(0.0, INF);
+                return out;
+            }
             const double sq = std::sqrt(disc);
             const double r0 = (b - sq) / A, r1 = (b + sq) / A;
             if (below)
-                return r1 < 0.0 ? IntervalList{} : IntervalList{{std::max(0.0, r0), r1}};
-            IntervalList out;
+            {
+                if (r1 >= 0.0)
+                    out.push(std::max(0.0, r0), r1);
+                return out;
+            }
             if (r0 > 0.0)
-                out.push_back({0.0, r0});
-            out.push_back({std::max(0.0, r1), INF});
+                out.push(0.0, r0);
+            out.push(std::max(0.0, r1), INF);
+            return out;
+        }
+
+        /** intersectIntervals() on SmallIntervals: a list of <= 3 pieces cut by one of <= 2 stays <= 4. */
+        SmallIntervals intersect(const SmallIntervals &a, const SmallIntervals &b)
+        {
+            SmallIntervals out;
+            int i = 0, j = 0;
+            while (i < a.count && j < b.count && out.count < 4)
+            {
+                const double lo = std::max(a.items[i].begin, b.items[j].begin);
+                const double hi = std::min(a.items[i].end, b.items[j].end);
+                if (lo <= hi)
+                    out.push(lo, hi);
+                if (a.items[i].end < b.items[j].end)
+                    ++i;
+                else
+                    ++j;
+            }
             return out;
         }
     } // namespace
 
-    IntervalList feasibleDurations(double ds, double v0, double v1, const MotionLimits &limits)
+    int feasibleDurations(double ds, double v0, double v1, const MotionLimits &limits,
+                          TimeInterval out[MAX_DURATION_INTERVALS])
     {
         const double vmax = limits.maxSpeed, amax = limits.maxAccel;
         if (!(ds > 0.0) || v0 < 0.0 || v1 < 0.0 || v0 > vmax || v1 > vmax)
-            return {};
+            return 0;
         const double sigma = v0 + v1;
         // In x = 1/dt: c = 3 ds x - sigma in [0, vmax].
-        IntervalList x{{sigma / (3.0 * ds), (vmax + sigma) / (3.0 * ds)}};
+        SmallIntervals x;
+        x.push(sigma / (3.0 * ds), (vmax + sigma) / (3.0 * ds));
         const double B = 2.0 * v0 + v1; // a_start = 2x (3 ds x - B)
         const double C = v0 + 2.0 * v1; // a_end = 2x (C - 3 ds x)
-        x = intersectIntervals(x, quadraticSet(ds, B, -amax, true));
-        x = intersectIntervals(x, quadraticSet(ds, B, amax, false));
-        x = intersectIntervals(x, quadraticSet(ds, C, amax, false));
-        x = intersectIntervals(x, quadraticSet(ds, C, -amax, true));
-        IntervalList dt;
-        for (auto it = x.rbegin(); it != x.rend(); ++it)
+        x = intersect(x, quadraticSet(ds, B, -amax, true));
+        x = intersect(x, quadraticSet(ds, B, amax, false));
+        x = intersect(x, quadraticSet(ds, C, amax, false));
+        x = intersect(x, quadraticSet(ds, C, -amax, true));
+        int count = 0;
+        for (int k = x.count; k-- > 0;)
         {
-            if (it->end <= 0.0)
+            const TimeInterval &it = x.items[k];
+            if (it.end <= 0.0 || count == MAX_DURATION_INTERVALS)
                 continue;
-            dt.push_back({1.0 / it->end, it->begin > 0.0 ? 1.0 / it->begin : INF});
+            out[count++] = {1.0 / it.end, it.begin > 0.0 ? 1.0 / it.begin : INF};
         }
-        return dt;
+        return count;
+    }
+
+    IntervalList feasibleDurations(double ds, double v0, double v1, const MotionLimits &limits)
+    {
+        TimeInterval buffer[MAX_DURATION_INTERVALS];
+        const int count = feasibleDurations(ds, v0, v1, limits, buffer);
+        return IntervalList(buffer, buffer + count);
     }
 
     TimeInterval reachableEndSpeeds(double ds, double v0, const MotionLimits &limits)

@@ -75,8 +75,7 @@ namespace lastmile::timing
         const int constraints = segmentConstraints(spec_, t0, v0, t1, v1, g, wantJacobian ? dg : nullptr, scale);
 
         // Objective: sqrt(w_a) (a_start, a_end); a = +-(g + amax) of rows 2 and 4.
-        const int rows = num_residuals();
-        double grad[12][4];
+        double grad[7][4];
         const double sa = std::sqrt(spec_.accelWeight);
         residuals[0] = sa * (g[2] + spec_.maxAccel);
         residuals[1] = sa * (g[4] + spec_.maxAccel);
@@ -87,31 +86,44 @@ namespace lastmile::timing
                 grad[1][k] = sa * dg[4][k];
             }
 
+        // One residual per pair of opposite bounds (constraints 2p and 2p + 1): sqrt(rho) times the
+        // norm of their positive shifted parts, so its square is exactly the two penalty terms.
         const double rho = al_->rho, sr = std::sqrt(rho);
-        for (int k = 0; k < constraints; ++k)
+        const double *lambda = al_->lambda.data() + index_;
+        for (int pair = 0; 2 * pair < constraints; ++pair)
         {
-            // Normalised g (unit-free) for the augmented Lagrangian.
-            const double shifted = g[k] / scale[k] + al_->lambda[index_ + static_cast<std::size_t>(k)] / rho;
-            const bool active = shifted > 0.0;
-            residuals[2 + k] = active ? sr * shifted : 0.0;
-            if (wantJacobian)
+            const int lo = 2 * pair, hi = lo + 1, row = 2 + pair;
+            const double p = std::max(0.0, g[lo] / scale[lo] + lambda[lo] / rho);
+            const double q = std::max(0.0, g[hi] / scale[hi] + lambda[hi] / rho);
+            // Opposite bounds are rarely both active; then the norm keeps the value exact.
+            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
+            residuals[row] = sr * norm;
+            if (!wantJacobian)
+                continue;
+            if (norm == 0.0)
+                std::fill(grad[row], grad[row] + 4, 0.0);
+            else
+            {
+                const double wp = sr * p / (norm * scale[lo]), wq = sr * q / (norm * scale[hi]);
                 for (int j = 0; j < 4; ++j)
-                    grad[2 + k][j] = active ? sr * dg[k][j] / scale[k] : 0.0;
+                    grad[row][j] = wp * dg[lo][j] + wq * dg[hi][j];
+            }
         }
         if (spec_.last)
         {
             const double st = std::sqrt(2.0 * spec_.timeWeight);
-            residuals[10] = st * (t1 - spec_.startTime);
+            residuals[6] = st * (t1 - spec_.startTime);
             if (wantJacobian)
             {
-                grad[10][0] = grad[10][1] = grad[10][3] = 0.0;
-                grad[10][2] = st;
+                grad[6][0] = grad[6][1] = grad[6][3] = 0.0;
+                grad[6][2] = st;
             }
         }
 
         if (!wantJacobian)
             return true;
         // Row-major blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}) or (t_{i+1}).
+        const int rows = num_residuals();
         if (jacobians[0])
             for (int r = 0; r < rows; ++r)
             {

@@ -119,7 +119,8 @@ namespace lastmile::timing
         const std::size_t n = path.size();
         result.minimumTime = data.minimumTime;
         result.segmentSafeIntervals = data.segmentSafe;
-        result.nodeSafeIntervals = safeIntervalCalculator(start.time).nodeSafeIntervals(path, obstacles);
+        if (options_.nodeIntervals) // picture-only data: the constraints are the segment intervals
+            result.nodeSafeIntervals = safeIntervalCalculator(start.time).nodeSafeIntervals(path, obstacles);
         if (!std::isfinite(data.minimumTime))
         {
             result.status = TimingStatus::NoSafeTiming;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace lastmile::timing
 {
@@ -10,11 +11,13 @@ namespace lastmile::timing
     {
         TimingCheck check;
         const std::size_t n = data.nodeCount();
-        auto fail = [&](double amount, const std::string &what)
+        // The reason string is built only for the first violation: verification runs twice per plan()
+        // over 65 samples per segment, and a string per check dominated its time.
+        auto fail = [&](double amount, const char *what, const char *where = "", std::size_t index = 0)
         {
             check.maxViolation = std::max(check.maxViolation, amount);
             if (amount > tolerance && check.reason.empty())
-                check.reason = what;
+                check.reason = std::string(what) + (*where ? where + std::to_string(index) : std::string());
         };
         if (t.size() != n || v.size() != n)
         {
@@ -30,35 +33,35 @@ namespace lastmile::timing
                 return check;
             }
         const double vmax = data.limits.maxSpeed, amax = data.limits.maxAccel;
+        const char *const onSegment = " on segment ";
         fail(std::abs(t[0] - data.startTime), "first timestamp is not the start time");
         fail(std::abs(v[0] - data.startSpeed), "first speed is not the start speed");
         fail(std::abs(v[n - 1]), "the car does not arrive at rest");
         fail(t[n - 1] - data.horizonEnd, "arrival after the horizon");
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
-            const std::string seg = " on segment " + std::to_string(i);
             const double dt = t[i + 1] - t[i];
             if (!(dt > 0.0))
             {
-                fail(INFINITY, "timestamps not strictly increasing" + seg);
+                fail(INFINITY, "timestamps not strictly increasing", onSegment, i);
                 continue;
             }
             double inside = INFINITY; // distance by which [t_i, t_{i+1}] sticks out of the best interval
             for (const TimeInterval &J : data.segmentSafe[i])
                 inside = std::min(inside, std::max({0.0, J.begin - t[i], t[i + 1] - J.end}));
-            fail(inside, "segment time span leaves its safe intervals" + seg);
-            fail(std::max(-v[i], v[i] - vmax), "node speed out of range at node " + std::to_string(i));
+            fail(inside, "segment time span leaves its safe intervals", onSegment, i);
+            fail(std::max(-v[i], v[i] - vmax), "node speed out of range", " at node ", i);
             const SegmentMotion m{data.segmentLengths[i], dt, v[i], v[i + 1]};
             const double c = m.controlSpeed();
-            fail(std::max(-c, c - vmax), "control speed out of range" + seg);
-            fail(std::abs(m.startAcceleration()) - amax, "start acceleration beyond the limit" + seg);
-            fail(std::abs(m.endAcceleration()) - amax, "end acceleration beyond the limit" + seg);
+            fail(std::max(-c, c - vmax), "control speed out of range", onSegment, i);
+            fail(std::abs(m.startAcceleration()) - amax, "start acceleration beyond the limit", onSegment, i);
+            fail(std::abs(m.endAcceleration()) - amax, "end acceleration beyond the limit", onSegment, i);
             for (int k = 0; k <= 64; ++k)
             {
                 const double tau = dt * k / 64.0;
                 const double s = m.speedAt(tau), a = m.accelerationAt(tau);
-                fail(std::max(-s, s - vmax), "speed out of range inside" + seg);
-                fail(std::abs(a) - amax, "acceleration beyond the limit inside" + seg);
+                fail(std::max(-s, s - vmax), "speed out of range inside", onSegment, i);
+                fail(std::abs(a) - amax, "acceleration beyond the limit inside", onSegment, i);
             }
         }
         check.ok = check.reason.empty();

@@ -54,6 +54,16 @@ namespace lastmile::timing
      */
     IntervalList feasibleDurations(double ds, double v0, double v1, const MotionLimits &limits);
 
+    /** \brief feasibleDurations() has at most this many intervals (four sets of <= 2 pieces in 1/dt). */
+    constexpr int MAX_DURATION_INTERVALS = 3;
+
+    /**
+     * \brief feasibleDurations() without allocation (the layered search calls it thousands of times):
+     * writes the intervals to \e out and returns how many there are.
+     */
+    int feasibleDurations(double ds, double v0, double v1, const MotionLimits &limits,
+                          TimeInterval out[MAX_DURATION_INTERVALS]);
+
     /** \brief Range of end speeds reachable from v0 over ds with |a| <= amax and 0 <= v <= vmax. */
     TimeInterval reachableEndSpeeds(double ds, double v0, const MotionLimits &limits);
 } // namespace lastmile::timing

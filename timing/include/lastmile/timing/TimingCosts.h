@@ -62,7 +62,8 @@ namespace lastmile::timing
      * \brief Every residual of segment i in one block with analytic derivatives: the acceleration
      * cost sqrt(w_a) (a_start, a_end), the augmented-Lagrangian penalties
      * sqrt(rho) max(0, g + lambda / rho) of the segment's speed and acceleration limits and of node
-     * i + 1's window and speed range, and on the last segment the time cost sqrt(2 w_t) (t_{n-1} - t_0).
+     * i + 1's window and speed range (two opposite bounds per residual, see residualCount()), and on
+     * the last segment the time cost sqrt(2 w_t) (t_{n-1} - t_0).
      *
      * Parameter blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}), or (t_{i+1}) alone on the last segment.
      * One block per segment (instead of one per term) keeps Ceres' per-block overhead small, and
@@ -77,8 +78,14 @@ namespace lastmile::timing
 
         bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override;
 
-        /** \brief Residuals: 2 cost + 8 penalties + (2 speed penalties, or 1 time cost on the last segment). */
-        static int residualCount(bool last) { return last ? 11 : 12; }
+        /**
+         * \brief Residuals: 2 cost + 4 penalty pairs (control speed, start and end acceleration, window)
+         * + (the speed pair, or the time cost on the last segment). A pair of opposite bounds shares one
+         * residual sqrt(rho) |(max(0, g_lo + lambda_lo / rho), max(0, g_hi + lambda_hi / rho))|: its
+         * square is the same penalty, and the Jacobian is exact whenever at most one of the two is
+         * active (always, in practice); 7 rows instead of 12 make Ceres' per-row work smaller.
+         */
+        static int residualCount(bool /*last*/) { return 7; }
 
     private:
         SegmentResidualSpec spec_;

@@ -39,6 +39,8 @@ namespace lastmile::timing
         double accelerationWeightScale{1.0}; ///< scales the paper's w_a (see TimingProblemData)
         double sampleTimeStep{0.1};          ///< s, dense trajectory
         double sampleDistanceStep{0.1};      ///< m, dense trajectory
+        /** Also fill TimingResult::nodeSafeIntervals (only the Fig. 7 picture uses them). */
+        bool nodeIntervals{false};
     };
 
     /**

@@ -32,7 +32,7 @@ namespace lastmile::timing
         std::vector<int> intervalSequence; ///< per segment: the chosen safe interval
         lastmile::Trajectory trajectory;   ///< dense rows, <= 0.1 s and <= 0.1 m apart
 
-        std::vector<IntervalList> nodeSafeIntervals;    ///< per node (for pictures)
+        std::vector<IntervalList> nodeSafeIntervals;    ///< per node (for pictures; TimingOptions::nodeIntervals)
         std::vector<IntervalList> segmentSafeIntervals; ///< per segment (the constraints)
         std::vector<double> searchTimestamps;           ///< the layered search's timing
         std::vector<double> searchSpeeds;
