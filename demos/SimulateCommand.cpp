@@ -10,9 +10,11 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "PngExport.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "sim/RunFolder.h"
+#include "sim/RunSummary.h"
 #include "sim/Simulator.h"
 
 #ifndef LASTMILE_DEFAULT_SIM_SCENARIO
@@ -44,6 +46,21 @@ namespace lastmile::cli
                 std::fprintf(stderr, "\n");
             std::fflush(stderr);
         }
+
+        /** PNG beside each named SVG of \e dir; false (and a message) when a conversion failed. */
+        bool writePngs(const std::string &dir, const std::vector<std::string> &names)
+        {
+            for (const std::string &name : names)
+            {
+                const std::string why = viz::convertSvgToPng(dir + "/" + name + ".svg", dir + "/" + name + ".png");
+                if (!why.empty())
+                {
+                    std::fprintf(stderr, "lastmile simulate: %s\n", why.c_str());
+                    return false;
+                }
+            }
+            return true;
+        }
     } // namespace
 
     int runSimulate(const std::vector<std::string> &args)
@@ -51,14 +68,18 @@ namespace lastmile::cli
         std::string scenarioPath, outDir;
         long long seedArg = -1;
         int runs = 1;
+        bool png = false;
         sim::ClosedLoopConfig config;
         po::options_description desc(
-            "lastmile simulate [SCENARIO.json] --out DIR [--seed N] [--runs K]\n\n"
+            "lastmile simulate [SCENARIO.json] --out DIR [--seed N] [--runs K] [--png]\n\n"
             "Drives the scenario in closed loop: the car sees the moving obstacles only through noisy\n"
             "detections (sensing.rate_hz, position_noise_std), tracks them, re-times its path every\n"
             "0.1 s, replans the path when timing keeps failing and brakes when nothing is safe.\n"
-            "Writes DIR/trace.csv, obstacles.csv, metrics.json and run.svg (DIR/run_000/... when\n"
-            "K > 1; run k uses seed N + k). Without a scenario: the Cross scenario.\n"
+            "Writes DIR/trace.csv, obstacles.csv, metrics.json, cycles.csv and the pictures run.svg\n"
+            "(footprints), speed.svg (speed heat map), profile.svg (speed, acceleration); when K > 1\n"
+            "DIR/run_000/... (run k uses seed N + k) and DIR/summary.json, summary.csv, summary.svg\n"
+            "(box plots of total time and path length). --png also renders every picture to PNG\n"
+            "(needs rsvg-convert, Debian package librsvg2-bin). Without a scenario: the Cross scenario.\n"
             "Prints one JSON line per run. Exit 0 every run ended without collision (goal reached or\n"
             "stopped); 1 a run collided; 2 bad input (nothing written).\n\n"
             "options");
@@ -70,7 +91,8 @@ namespace lastmile::cli
                               "robustness: probability of a missed detection")(
             "noise-scale", po::value(&config.noiseScale)->default_value(1.0),
             "robustness: multiplies position_noise_std")("occlusion", po::bool_switch(&config.occlusion),
-                                                         "robustness: static obstacles block the sensor's view");
+                                                         "robustness: static obstacles block the sensor's view")(
+            "png", po::bool_switch(&png), "also write PNG pictures (rsvg-convert)");
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -97,6 +119,11 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile simulate: %s\n", why.c_str());
             return EXIT_BAD_INPUT;
         }
+        if (png && viz::findRsvgConvert().empty())
+        {
+            std::fprintf(stderr, "lastmile simulate: %s\n", viz::rsvgConvertMissingMessage());
+            return EXIT_BAD_INPUT;
+        }
         Scenario scenario;
         try
         {
@@ -109,11 +136,18 @@ namespace lastmile::cli
         }
         const std::uint64_t seed0 = vm.count("seed") ? static_cast<std::uint64_t>(seedArg) : scenario.sensing.seed;
 
-        bool anyCollision = false;
+        bool anyCollision = false, pngOk = true;
+        const std::string set = sim::robustnessSetName(config);
+        std::vector<sim::RunRecord> records;
         for (int k = 0; k < runs; ++k)
         {
             const sim::SimulationResult r = sim::simulate(scenario, config, seed0 + static_cast<std::uint64_t>(k));
-            sim::writeRunFolder(runFolder(outDir, k, runs), scenario, r);
+            const std::string folder = runFolder(outDir, k, runs);
+            sim::writeRunFolder(folder, scenario, r);
+            if (png)
+                pngOk = writePngs(folder, {"run", "speed", "profile"}) && pngOk;
+            if (runs > 1)
+                records.push_back(sim::makeRunRecord(scenario.name, set, r));
             anyCollision = anyCollision || r.collided;
             std::ostringstream line;
             line << "{\"run\":" << k << ",\"seed\":" << r.seed
@@ -125,6 +159,19 @@ namespace lastmile::cli
                 progress(k + 1, runs);
             std::printf("%s\n", line.str().c_str());
         }
+        if (runs > 1)
+        {
+            const std::vector<sim::RunSetSummary> summary{sim::summarizeRuns(records)};
+            sim::writeSummaryFiles(outDir, summary,
+                                   scenario.name + ": " + std::to_string(runs) + " runs, seeds " +
+                                       std::to_string(seed0) + ".." + std::to_string(seed0 + runs - 1) + " (" + set +
+                                       ")");
+            writeFileAtomically(outDir + "/runs.csv", sim::runsCsv(records));
+            if (png)
+                pngOk = writePngs(outDir, {"summary"}) && pngOk;
+        }
+        if (!pngOk)
+            return EXIT_NOT_DONE;
         return anyCollision ? EXIT_NOT_DONE : EXIT_DONE;
     }
 } // namespace lastmile::cli

@@ -14,6 +14,7 @@ packages=(
     libgtest-dev libbenchmark-dev
     libnlopt-cxx-dev                # SLSQP, the timing benchmark's baseline
     python3-matplotlib              # benchmark plots
+    librsvg2-bin                    # rsvg-convert: --png pictures (optional)
 )
 
 missing=()

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <variant>
 
+#include "PlotPanel.h"
+#include "ProfileSvg.h"
 #include "SvgCanvas.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
@@ -15,25 +17,46 @@ namespace lastmile::sim
 {
     namespace
     {
-        std::string number(double v)
-        {
-            return std::isfinite(v) ? formatRoundTrip(v) : std::string("null");
-        }
-
         std::vector<Eigen::Vector2d> corners(const Pose2 &pose, double length, double width)
         {
             const RectangleCorners c = orientedRectangle(pose, length, width);
             return {c.begin(), c.end()};
         }
 
-        /** Speed colour: blue (standing) through green to red (max speed). */
-        std::string speedColour(double v, double vmax)
+        /** Speed colour of a fraction u of max speed: blue (standing) through green to red (max speed). */
+        std::string speedColourOfFraction(double u)
         {
-            const double u = std::clamp(vmax > 0.0 ? v / vmax : 0.0, 0.0, 1.0);
-            const double hue = 240.0 * (1.0 - u);
+            const double hue = 240.0 * (1.0 - std::clamp(u, 0.0, 1.0));
             char buf[48];
             std::snprintf(buf, sizeof buf, "hsl(%.0f,85%%,45%%)", hue);
             return buf;
+        }
+
+        std::string speedColour(double v, double vmax)
+        {
+            return speedColourOfFraction(vmax > 0.0 ? v / vmax : 0.0);
+        }
+
+        /** Colour bands of the speed map: few enough to merge rows into long polylines. */
+        constexpr int SPEED_BANDS = 24;
+
+        int speedBand(double v, double vmax)
+        {
+            const double u = std::clamp(vmax > 0.0 ? v / vmax : 0.0, 0.0, 1.0);
+            return std::min(SPEED_BANDS - 1, static_cast<int>(u * SPEED_BANDS));
+        }
+
+        double bandCentre(int band)
+        {
+            return (band + 0.5) / SPEED_BANDS;
+        }
+
+        double maxTraceSpeed(const Trajectory &trace)
+        {
+            double v = 0.0;
+            for (const TrajectorySample &row : trace)
+                v = std::max(v, row.v);
+            return v;
         }
 
         void drawStatic(viz::SvgCanvas &svg, const Scenario &scenario)
@@ -67,14 +90,14 @@ namespace lastmile::sim
           << ",\n  \"reached_goal\": " << (r.reachedGoal ? "true" : "false")
           << ",\n  \"collided\": " << (r.collided ? "true" : "false")
           << ",\n  \"stopped\": " << (r.stopped ? "true" : "false")
-          << ",\n  \"collision_time\": " << (r.collided ? number(r.collisionTime) : "null")
-          << ",\n  \"total_time\": " << number(r.totalTime) << ",\n  \"path_length\": " << number(r.pathLength)
-          << ",\n  \"min_clearance\": " << number(r.minClearance)
-          << ",\n  \"min_clearance_moving\": " << number(r.minClearanceMoving)
-          << ",\n  \"min_clearance_static\": " << number(r.minClearanceStatic) << ",\n  \"replans\": " << r.replans
-          << ",\n  \"cycles\": " << r.cycles.size() << ",\n  \"planning_ms_max\": " << number(r.planningMsMax)
-          << ",\n  \"planning_ms_p99\": " << number(r.planningMsP99)
-          << ",\n  \"initial_planning_ms\": " << number(r.initialPlanningMs) << "\n}\n";
+          << ",\n  \"collision_time\": " << (r.collided ? jsonNumber(r.collisionTime) : "null")
+          << ",\n  \"total_time\": " << jsonNumber(r.totalTime) << ",\n  \"path_length\": " << jsonNumber(r.pathLength)
+          << ",\n  \"min_clearance\": " << jsonNumber(r.minClearance)
+          << ",\n  \"min_clearance_moving\": " << jsonNumber(r.minClearanceMoving)
+          << ",\n  \"min_clearance_static\": " << jsonNumber(r.minClearanceStatic) << ",\n  \"replans\": " << r.replans
+          << ",\n  \"cycles\": " << r.cycles.size() << ",\n  \"planning_ms_max\": " << jsonNumber(r.planningMsMax)
+          << ",\n  \"planning_ms_p99\": " << jsonNumber(r.planningMsP99)
+          << ",\n  \"initial_planning_ms\": " << jsonNumber(r.initialPlanningMs) << "\n}\n";
         return o.str();
     }
 
@@ -153,6 +176,78 @@ namespace lastmile::sim
         return svg.str();
     }
 
+    std::string jsonNumber(double v)
+    {
+        return std::isfinite(v) ? formatRoundTrip(v) : std::string("null");
+    }
+
+    std::string speedMapSvg(const Scenario &scenario, const SimulationResult &r)
+    {
+        const Bounds &b = scenario.bounds;
+        const double W = b.xmax - b.xmin, H = b.ymax - b.ymin;
+        // A strip right of the world for the colour bar.
+        viz::SvgCanvas svg(b.xmin, b.ymin, b.xmax + 0.16 * W, b.ymax, 1000.0);
+        svg.rect(b.xmin, b.ymin, b.xmax, b.ymax, "fill='white' stroke='#333' stroke-width='1'");
+        drawStatic(svg, scenario);
+        const VehicleParams &veh = scenario.vehicle;
+        svg.polygon(corners(scenario.goal.pose, veh.length, veh.width),
+                    "fill='none' stroke='#2a2' stroke-width='1.5' stroke-dasharray='4,3'");
+        // True paths of the moving obstacles (obstacles.csv rows are step-major).
+        const std::size_t nObs = scenario.movingObstacles.size();
+        for (std::size_t k = 0; k < nObs; ++k)
+        {
+            std::vector<Eigen::Vector2d> pts;
+            for (std::size_t i = k; i < r.obstacles.size(); i += nObs)
+                pts.push_back({r.obstacles[i].pose.x, r.obstacles[i].pose.y});
+            if (pts.size() >= 2)
+                svg.polyline(pts, "stroke='#d04020' stroke-width='1' stroke-dasharray='3,3' class='obstacle-path'");
+        }
+        // The trace in runs of rows of one colour band; each run ends at the next run's first row.
+        for (std::size_t i = 0; i + 1 < r.trace.size();)
+        {
+            const int band = speedBand(r.trace[i].v, veh.maxSpeed);
+            std::vector<Eigen::Vector2d> pts{{r.trace[i].x, r.trace[i].y}};
+            std::size_t j = i + 1;
+            while (j + 1 < r.trace.size() && speedBand(r.trace[j].v, veh.maxSpeed) == band)
+                ++j;
+            for (std::size_t k = i + 1; k <= j; ++k)
+                pts.push_back({r.trace[k].x, r.trace[k].y});
+            svg.polyline(pts,
+                         "stroke='" + speedColourOfFraction(bandCentre(band)) +
+                             "' stroke-width='4' stroke-linecap='round' stroke-linejoin='round' class='speed-trace'");
+            i = j;
+        }
+        // Colour bar, 0 (bottom) to max_speed (top), ticks in m/s.
+        const double x0 = b.xmax + 0.04 * W, x1 = b.xmax + 0.07 * W, y0 = b.ymin + 0.15 * H, y1 = b.ymax - 0.15 * H;
+        for (int k = 0; k < SPEED_BANDS; ++k)
+            svg.rect(x0, y0 + (y1 - y0) * k / SPEED_BANDS, x1, y0 + (y1 - y0) * (k + 1) / SPEED_BANDS,
+                     "fill='" + speedColourOfFraction(bandCentre(k)) + "' class='colourbar'");
+        svg.rect(x0, y0, x1, y1, "fill='none' stroke='#333' stroke-width='0.8'");
+        for (double v : viz::niceTicks(0.0, veh.maxSpeed, 4))
+        {
+            const double y = y0 + (y1 - y0) * v / veh.maxSpeed;
+            svg.line({x1, y}, {x1 + 0.01 * W, y}, "stroke='#333' stroke-width='1'");
+            svg.text({x1 + 0.015 * W, y - 0.004 * H}, viz::formatNumber("%.3g", v), 12.0);
+        }
+        svg.text({x0, y1 + 0.03 * H}, "speed (m/s)", 12.0);
+        std::ostringstream title;
+        title << scenario.name << " seed " << r.seed << ": speed along the driven trace, max "
+              << viz::formatNumber("%.2f", maxTraceSpeed(r.trace)) << " m/s (limit " << veh.maxSpeed << " m/s)";
+        svg.text({b.xmin + 0.01 * W, b.ymax - 0.04 * H}, title.str(), 13.0);
+        return svg.str();
+    }
+
+    std::string profileSvg(const Scenario &scenario, const SimulationResult &r)
+    {
+        std::ostringstream title;
+        title << scenario.name << " seed " << r.seed << ": speed and acceleration of the driven trace, "
+              << (r.collided      ? "COLLIDED"
+                  : r.reachedGoal ? "reached goal"
+                                  : "stopped")
+              << " at " << viz::formatNumber("%.1f", r.totalTime) << " s";
+        return viz::drawProfileSvg(r.trace, scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel, title.str());
+    }
+
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result)
     {
         std::filesystem::create_directories(dir);
@@ -161,5 +256,7 @@ namespace lastmile::sim
         writeFileAtomically(dir + "/metrics.json", metricsJson(scenario, result));
         writeFileAtomically(dir + "/run.svg", runSvg(scenario, result));
         writeFileAtomically(dir + "/cycles.csv", cyclesCsv(result));
+        writeFileAtomically(dir + "/speed.svg", speedMapSvg(scenario, result));
+        writeFileAtomically(dir + "/profile.svg", profileSvg(scenario, result));
     }
 } // namespace lastmile::sim

@@ -7,6 +7,9 @@
 
 namespace lastmile::sim
 {
+    /** \brief A JSON number in round-trip precision; "null" when not finite. */
+    std::string jsonNumber(double v);
+
     /** \brief metrics.json of a run (docs/formats.md section 3, plus extra fields). */
     std::string metricsJson(const Scenario &scenario, const SimulationResult &result);
 
@@ -22,6 +25,20 @@ namespace lastmile::sim
      */
     std::string runSvg(const Scenario &scenario, const SimulationResult &result);
 
-    /** \brief Write trace.csv, obstacles.csv, metrics.json, cycles.csv and run.svg into \e dir (created). */
+    /**
+     * \brief The speed heat map (the paper's Fig. 8, second row): static obstacles, the moving
+     * obstacles' true paths (thin, dashed), the goal and the driven trace coloured by speed (polylines of
+     * class 'speed-trace', one per run of rows in the same colour band) with a colour bar in m/s
+     * (24 rectangles of class 'colourbar', 0 to max_speed).
+     */
+    std::string speedMapSvg(const Scenario &scenario, const SimulationResult &result);
+
+    /** \brief Speed and acceleration of the driven trace against time with the vehicle's limits dashed. */
+    std::string profileSvg(const Scenario &scenario, const SimulationResult &result);
+
+    /**
+     * \brief Write trace.csv, obstacles.csv, metrics.json, cycles.csv and the pictures run.svg, speed.svg
+     * and profile.svg into \e dir (created).
+     */
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result);
 } // namespace lastmile::sim

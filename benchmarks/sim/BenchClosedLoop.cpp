@@ -1,0 +1,298 @@
+// bench_closed_loop: the closed loop (issue 6) over the shipped dynamic scenarios x many seeds, and
+// the robustness sets (missed detections, more noise, occlusion). Reports per scenario and set:
+// outcomes, time and length, clearance, planning-cycle times, replans. A plain program (each run is
+// seconds long; Google Benchmark's repetition model does not fit): Markdown on stdout, JSON/CSV and
+// the box plots (Fig. 9) in --out, progress on stderr.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <time.h>
+#include <vector>
+
+#include <boost/program_options.hpp>
+#include <ompl/util/Console.h>
+
+#include "PngExport.h"
+#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/ScenarioIO.h"
+#include "sim/RunFolder.h"
+#include "sim/RunSummary.h"
+#include "sim/Simulator.h"
+
+#ifndef LASTMILE_DYNAMIC_SCENARIO_DIR
+#define LASTMILE_DYNAMIC_SCENARIO_DIR "scenarios/dynamic"
+#endif
+
+namespace po = boost::program_options;
+using namespace lastmile;
+
+namespace
+{
+    struct RobustnessSet
+    {
+        std::string name;
+        sim::ClosedLoopConfig config;
+        bool robustness{false}; ///< uses --robust-seeds
+    };
+
+    /** The sets by name: nominal, miss20, noise3x, occlusion. */
+    bool makeSet(const std::string &name, RobustnessSet &set)
+    {
+        set = RobustnessSet{name, sim::ClosedLoopConfig{}, name != "nominal"};
+        if (name == "miss20")
+            set.config.missProbability = 0.2;
+        else if (name == "noise3x")
+            set.config.noiseScale = 3.0;
+        else if (name == "occlusion")
+            set.config.occlusion = true;
+        else if (name != "nominal")
+            return false;
+        return sim::robustnessSetName(set.config) == name;
+    }
+
+    std::vector<std::string> splitList(const std::string &list)
+    {
+        std::vector<std::string> out;
+        std::stringstream in(list);
+        std::string item;
+        while (std::getline(in, item, ','))
+            if (!item.empty())
+                out.push_back(item);
+        return out;
+    }
+
+    /** Scenario files of \e dir, the paper's order first (Fig. 9: C O B F W), then the others by name. */
+    std::vector<std::string> scenarioFiles(const std::string &dir, const std::vector<std::string> &only)
+    {
+        const std::vector<std::string> paper{"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"};
+        std::vector<std::string> stems;
+        for (const auto &e : std::filesystem::directory_iterator(dir))
+            if (e.path().extension() == ".json")
+                stems.push_back(e.path().stem().string());
+        const auto rank = [&paper](const std::string &s)
+        { return static_cast<std::size_t>(std::find(paper.begin(), paper.end(), s) - paper.begin()); };
+        std::sort(stems.begin(), stems.end(),
+                  [&](const std::string &a, const std::string &b)
+                  { return rank(a) != rank(b) ? rank(a) < rank(b) : a < b; });
+        std::vector<std::string> files;
+        for (const std::string &s : stems)
+            if (only.empty() || std::find(only.begin(), only.end(), s) != only.end())
+                files.push_back(dir + "/" + s + ".json");
+        return files;
+    }
+
+    std::string duration(double seconds)
+    {
+        char buf[32];
+        const int s = static_cast<int>(seconds);
+        std::snprintf(buf, sizeof buf, "%dh%02dm%02ds", s / 3600, (s / 60) % 60, s % 60);
+        return buf;
+    }
+
+    /** CPU time of the calling thread: with wall time it shows how much of a run waited for a core. */
+    double threadCpuSeconds()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+
+    struct Job
+    {
+        std::size_t scenario, set;
+        std::uint64_t seed;
+    };
+} // namespace
+
+int main(int argc, char **argv)
+{
+    std::string scenarioDir = LASTMILE_DYNAMIC_SCENARIO_DIR, scenarioList, setList = "nominal,miss20,noise3x,occlusion";
+    std::string outDir = "closed_loop_bench";
+    int seeds = 100, robustSeeds = 20, jobs = 2;
+    long long firstSeed = 1;
+    bool runFolders = false, png = false, quick = false;
+    po::options_description desc(
+        "bench_closed_loop [options]\n\n"
+        "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
+        "--robust-seeds seeds per robustness set (miss20: 20 % missed detections, noise3x: 3x the\n"
+        "sensing noise, occlusion: static obstacles hide the moving ones). Prints a Markdown table;\n"
+        "writes OUT/summary.json, summary.csv, summary.svg (box plots) and runs.csv.\n\n"
+        "options");
+    desc.add_options()("help,h", "this help")("scenario-dir", po::value(&scenarioDir),
+                                              "folder of scenario files (default: the shipped scenarios/dynamic)")(
+        "scenarios", po::value(&scenarioList), "comma-separated scenario names (default: all)")(
+        "sets", po::value(&setList)->default_value(setList), "comma-separated sets: nominal,miss20,noise3x,occlusion")(
+        "seeds", po::value(&seeds)->default_value(seeds), "seeds per scenario, nominal set")(
+        "robust-seeds", po::value(&robustSeeds)->default_value(robustSeeds), "seeds per scenario, robustness sets")(
+        "first-seed", po::value(&firstSeed)->default_value(firstSeed),
+        "first sensing seed")("jobs", po::value(&jobs)->default_value(jobs), "runs in parallel (threads)")(
+        "out", po::value(&outDir)->default_value(outDir), "folder for the summary files")(
+        "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
+        "png", po::bool_switch(&png), "also render summary.svg to summary.png (rsvg-convert)")(
+        "quick", po::bool_switch(&quick), "smoke test: pedestrian x 2 seeds, nominal set only");
+    po::variables_map vm;
+    try
+    {
+        po::store(po::parse_command_line(argc, argv, desc), vm);
+        po::notify(vm);
+    }
+    catch (const po::error &e)
+    {
+        std::fprintf(stderr, "bench_closed_loop: %s (see --help)\n", e.what());
+        return 2;
+    }
+    if (vm.count("help"))
+    {
+        std::cout << desc << "\n";
+        return 0;
+    }
+    if (quick)
+    {
+        scenarioList = "pedestrian";
+        setList = "nominal";
+        seeds = 2;
+    }
+    if (seeds < 1 || robustSeeds < 1 || jobs < 1 || jobs > 64 || firstSeed < 0)
+    {
+        std::fprintf(stderr, "bench_closed_loop: --seeds and --robust-seeds must be >= 1, --jobs in [1, 64], "
+                             "--first-seed >= 0\n");
+        return 2;
+    }
+    if (png && viz::findRsvgConvert().empty())
+    {
+        std::fprintf(stderr, "bench_closed_loop: %s\n", viz::rsvgConvertMissingMessage());
+        return 2;
+    }
+    std::vector<RobustnessSet> sets;
+    for (const std::string &name : splitList(setList))
+    {
+        RobustnessSet set;
+        if (!makeSet(name, set))
+        {
+            std::fprintf(stderr, "bench_closed_loop: unknown set '%s' (nominal, miss20, noise3x, occlusion)\n",
+                         name.c_str());
+            return 2;
+        }
+        sets.push_back(set);
+    }
+    std::vector<Scenario> scenarios;
+    if (!std::filesystem::is_directory(scenarioDir))
+    {
+        std::fprintf(stderr, "bench_closed_loop: --scenario-dir %s is not a folder\n", scenarioDir.c_str());
+        return 2;
+    }
+    const std::vector<std::string> only = splitList(scenarioList);
+    try
+    {
+        for (const std::string &file : scenarioFiles(scenarioDir, only))
+            scenarios.push_back(loadScenario(file));
+    }
+    catch (const ScenarioError &e)
+    {
+        std::fprintf(stderr, "bench_closed_loop: %s\n", e.what());
+        return 2;
+    }
+    if (scenarios.empty() || (!only.empty() && scenarios.size() != only.size()))
+    {
+        std::fprintf(stderr, "bench_closed_loop: no scenario file (or not one for each of --scenarios) in %s\n",
+                     scenarioDir.c_str());
+        return 2;
+    }
+
+    std::vector<Job> work;
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+            for (int s = 0; s < (sets[k].robustness ? robustSeeds : seeds); ++s)
+                work.push_back({i, k, static_cast<std::uint64_t>(firstSeed + s)});
+
+    // The simulator is thread-safe: no globals but OMPL's seed generator (mutex-protected; every planner
+    // is seeded locally) and the curve-table cache (mutex); each run owns its driver and planner.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::vector<sim::RunRecord> records(work.size());
+    std::atomic<std::size_t> next{0};
+    std::atomic<int> collided{0};
+    std::mutex progressMutex;
+    std::size_t done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&start]
+    { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    const auto worker = [&]
+    {
+        for (std::size_t j; (j = next.fetch_add(1)) < work.size();)
+        {
+            const Job &job = work[j];
+            const Scenario &scenario = scenarios[job.scenario];
+            const RobustnessSet &set = sets[job.set];
+            const auto wall0 = std::chrono::steady_clock::now();
+            const double cpu0 = threadCpuSeconds();
+            const sim::SimulationResult r = sim::simulate(scenario, set.config, job.seed);
+            const double cpu = threadCpuSeconds() - cpu0;
+            const double wallRun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            if (runFolders)
+                sim::writeRunFolder(outDir + "/runs/" + set.name + "/" + scenario.name + "/seed_" +
+                                        std::to_string(job.seed),
+                                    scenario, r);
+            records[j] = sim::makeRunRecord(scenario.name, set.name, r);
+            records[j].wallSeconds = wallRun;
+            records[j].cpuSeconds = cpu;
+            if (r.collided)
+                ++collided;
+            std::lock_guard<std::mutex> lock(progressMutex);
+            ++done;
+            const double t = elapsed();
+            std::fprintf(stderr, "\r%zu/%zu runs (%s %s), %d collided, elapsed %s, left ~%s   ", done, work.size(),
+                         set.name.c_str(), scenario.name.c_str(), collided.load(), duration(t).c_str(),
+                         duration(t / static_cast<double>(done) * static_cast<double>(work.size() - done)).c_str());
+            std::fflush(stderr);
+        }
+    };
+    std::vector<std::thread> threads;
+    for (int k = 0; k < std::min<int>(jobs, static_cast<int>(work.size())); ++k)
+        threads.emplace_back(worker);
+    for (std::thread &t : threads)
+        t.join();
+    const double wall = elapsed();
+    std::fprintf(stderr, "\n");
+
+    // Summaries in set, then scenario order.
+    std::vector<sim::RunSetSummary> summaries;
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        for (std::size_t i = 0; i < scenarios.size(); ++i)
+        {
+            std::vector<sim::RunRecord> group;
+            for (std::size_t j = 0; j < work.size(); ++j)
+                if (work[j].set == k && work[j].scenario == i)
+                    group.push_back(records[j]);
+            summaries.push_back(sim::summarizeRuns(group));
+        }
+    std::ostringstream extra;
+    extra << "\"first_seed\": " << firstSeed << ", \"seeds\": " << seeds << ", \"robust_seeds\": " << robustSeeds
+          << ", \"jobs\": " << jobs << ", \"runs\": " << work.size() << ", \"wall_time_s\": " << formatRoundTrip(wall)
+          << ", \"hardware_threads\": " << std::thread::hardware_concurrency();
+    std::ostringstream title;
+    title << "Closed loop: total time and path length per scenario (";
+    for (std::size_t k = 0; k < sets.size(); ++k)
+    {
+        const int n = sets[k].robustness ? robustSeeds : seeds;
+        title << (k ? ", " : "") << sets[k].name << " seeds " << firstSeed << ".." << firstSeed + n - 1;
+    }
+    title << ")";
+    sim::writeSummaryFiles(outDir, summaries, title.str(), extra.str());
+    writeFileAtomically(outDir + "/runs.csv", sim::runsCsv(records));
+    if (png)
+    {
+        const std::string why = viz::convertSvgToPng(outDir + "/summary.svg", outDir + "/summary.png");
+        if (!why.empty())
+            std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());
+    }
+    std::cout << sim::summaryMarkdown(summaries) << "\n"
+              << work.size() << " runs in " << duration(wall) << " wall time with --jobs " << jobs << " ("
+              << std::thread::hardware_concurrency() << " hardware threads); summary in " << outDir << "\n";
+    return 0;
+}

@@ -1,0 +1,10 @@
+# Closed-loop benchmark (issue 6): the shipped dynamic scenarios x 100 seeds and the robustness sets.
+lastmile_add_benchmark(NAME bench_closed_loop SOURCES BenchClosedLoop.cpp LIBS lastmile_sim lastmile_viz
+                       Boost::program_options)
+target_compile_definitions(bench_closed_loop PRIVATE LASTMILE_DYNAMIC_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios/dynamic")
+# Smoke test only (1 scenario x 2 seeds); the full run is by hand (docs/closed-loop.md).
+if(LASTMILE_BUILD_TESTS)
+    add_test(NAME benchmark.closed_loop_quick
+             COMMAND bench_closed_loop --quick --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+    set_tests_properties(benchmark.closed_loop_quick PROPERTIES LABELS "benchmark" TIMEOUT 120)
+endif()

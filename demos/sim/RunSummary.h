@@ -1,0 +1,84 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "SampleStatistics.h"
+#include "sim/Simulator.h"
+
+namespace lastmile::sim
+{
+    /** \brief What a summary keeps of one closed-loop run (a SimulationResult without its trace). */
+    struct RunRecord
+    {
+        std::string scenario; ///< scenario name
+        std::string set;      ///< e.g. "nominal", "miss20", "noise3x", "occlusion"
+        std::uint64_t seed{0};
+        bool planned{false}, reached{false}, collided{false}, stopped{false};
+        double totalTime{0.0}, pathLength{0.0}, minClearance{0.0};
+        int replans{0};
+        std::vector<double> cycleMs; ///< planning time of every cycle
+        double wallSeconds{0.0};     ///< wall time of the simulation (set by the caller; 0: not measured)
+        double cpuSeconds{0.0};      ///< CPU time of the simulating thread (set by the caller)
+    };
+
+    /**
+     * \brief Name of the robustness set of \e config: "nominal", or its departures from the defaults
+     * joined by '+', e.g. "miss20", "noise3x", "occlusion", "miss20+occlusion".
+     */
+    std::string robustnessSetName(const ClosedLoopConfig &config);
+
+    /** \brief The record of a run. */
+    RunRecord makeRunRecord(const std::string &scenario, const std::string &set, const SimulationResult &result);
+
+    /**
+     * \brief Runs of one scenario in one set, summarised. "stopped" counts runs that did not reach the
+     * goal, did not collide and stood still at the end; "other" the rest (no first path, or moving at
+     * the time limit). Time and length statistics are over the runs that reached the goal; cycle
+     * times over all cycles of all runs (nearest-rank percentiles).
+     */
+    struct RunSetSummary
+    {
+        std::string scenario, set;
+        int runs{0}, reached{0}, stopped{0}, collided{0}, other{0};
+        std::vector<double> totalTimes, pathLengths; ///< of the runs that reached the goal
+        double timeMedian{0.0}, timeP90{0.0}, lengthMedian{0.0}, lengthP90{0.0};
+        double minClearance{0.0}; ///< smallest over all runs
+        double cycleP50{0.0}, cycleP99{0.0}, cycleMax{0.0};
+        double worstRunCycleP99{0.0}; ///< the largest per-run p99
+        std::uint64_t worstRunSeed{0};
+        long cycles{0};
+        int replansTotal{0}, replansMax{0};
+        /** Sum of CPU over sum of wall time of the runs (NaN when not measured): below 1, the cycle
+         * times (wall clock) include waiting for a core. */
+        double cpuShare{0.0};
+        viz::BoxStats timeBox, lengthBox;
+    };
+
+    /** \brief Summary of \e records (all of one scenario and set; the first record names them). */
+    RunSetSummary summarizeRuns(const std::vector<RunRecord> &records);
+
+    /** \brief The Markdown table: one row per summary. */
+    std::string summaryMarkdown(const std::vector<RunSetSummary> &summaries);
+
+    /** \brief CSV with one row per summary (header first). */
+    std::string summaryCsv(const std::vector<RunSetSummary> &summaries);
+
+    /** \brief JSON: {"summaries": [...]} plus the members of \e extraJsonMembers (e.g. "\"jobs\": 2"). */
+    std::string summaryJson(const std::vector<RunSetSummary> &summaries, const std::string &extraJsonMembers = "");
+
+    /** \brief CSV with one row per run: scenario, set, seed, outcome flags, time, length, clearance, replans, cycle
+     * p99/max. */
+    std::string runsCsv(const std::vector<RunRecord> &records);
+
+    /**
+     * \brief The paper's Fig. 9: box plots of total time and path length (runs that reached the goal),
+     * one box per scenario, one row of two panels per set, in the order of \e summaries.
+     */
+    std::string summarySvg(const std::vector<RunSetSummary> &summaries, const std::string &title);
+
+    /** \brief Writes DIR/summary.json, summary.csv and summary.svg (atomically). */
+    void writeSummaryFiles(const std::string &dir, const std::vector<RunSetSummary> &summaries,
+                           const std::string &title, const std::string &extraJsonMembers = "");
+} // namespace lastmile::sim
