@@ -276,13 +276,12 @@ int main(int argc, char **argv)
           << ", \"jobs\": " << jobs << ", \"runs\": " << work.size() << ", \"wall_time_s\": " << formatRoundTrip(wall)
           << ", \"hardware_threads\": " << std::thread::hardware_concurrency();
     std::ostringstream title;
-    title << "Closed loop: total time and path length per scenario (";
+    title << "Closed loop (Fig. 9), seeds: ";
     for (std::size_t k = 0; k < sets.size(); ++k)
     {
         const int n = sets[k].robustness ? robustSeeds : seeds;
-        title << (k ? ", " : "") << sets[k].name << " seeds " << firstSeed << ".." << firstSeed + n - 1;
+        title << (k ? ", " : "") << sets[k].name << " " << firstSeed << ".." << firstSeed + n - 1;
     }
-    title << ")";
     sim::writeSummaryFiles(outDir, summaries, title.str(), extra.str());
     writeFileAtomically(outDir + "/runs.csv", sim::runsCsv(records));
     if (png)

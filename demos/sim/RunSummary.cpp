@@ -161,7 +161,8 @@ namespace lastmile::sim
               << cell(s.timeMedian, 1) << " / " << cell(s.timeP90, 1) << " | " << cell(s.lengthMedian, 1) << " / "
               << cell(s.lengthP90, 1) << " | " << cell(s.minClearance, 2) << " | " << cell(s.cycleP50, 1) << " / "
               << cell(s.cycleP99, 1) << " / " << cell(s.cycleMax, 1) << " | " << cell(s.worstRunCycleP99, 1) << " ("
-              << s.worstRunSeed << ") | " << s.replansTotal << " / " << s.replansMax << " |\n";
+              << s.worstRunSeed << ") | " << s.replansTotal << " / " << s.replansMax << " | " << cell(s.cpuShare, 2)
+              << " |\n";
         return o.str();
     }
 
@@ -177,7 +178,8 @@ namespace lastmile::sim
               << s.collided << "," << s.other << "," << num(s.timeMedian) << "," << num(s.timeP90) << ","
               << num(s.lengthMedian) << "," << num(s.lengthP90) << "," << num(s.minClearance) << "," << s.cycles << ","
               << num(s.cycleP50) << "," << num(s.cycleP99) << "," << num(s.cycleMax) << "," << num(s.worstRunCycleP99)
-              << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "\n";
+              << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "," << num(s.cpuShare)
+              << "\n";
         return o.str();
     }
 

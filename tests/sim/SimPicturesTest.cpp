@@ -376,6 +376,23 @@ TEST(RunSummary, CountsAndPercentilesOfRecords)
     EXPECT_EQ(j["summaries"][0]["reached"], 2);
     EXPECT_TRUE(j["summaries"][0]["cpu_share"].is_null());
     EXPECT_DOUBLE_EQ(j["summaries"][0]["total_time_box"]["median"].get<double>(), 15.0);
+    // Every table and CSV row has as many cells as its header.
+    const auto cells = [](const std::string &line, char sep) { return std::count(line.begin(), line.end(), sep); };
+    for (const auto &[text, sep] : {std::pair{sim::summaryMarkdown({s, s}), '|'},
+                                    std::pair{sim::summaryCsv({s, s}), ','}, std::pair{sim::runsCsv(records), ','}})
+    {
+        std::istringstream lines(text);
+        std::string header, line;
+        std::getline(lines, header);
+        int rows = 0;
+        while (std::getline(lines, line))
+            if (!line.empty())
+            {
+                EXPECT_EQ(cells(line, sep), cells(header, sep)) << line;
+                ++rows;
+            }
+        EXPECT_GE(rows, 2);
+    }
     const std::vector<Element> all = parseXml(sim::summarySvg({s}, "one set"));
     EXPECT_EQ(withClass(all, "box").size(), 2u); // time and length of cross
 }
