@@ -37,6 +37,20 @@ namespace lastmile::sim
             return "initialPlanTime and replanPlanTime must be positive";
         if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation))
             return "stoppedSpeed and stoppedInflation must be >= 0";
+        if (!positive(keepHorizon))
+            return "keepHorizon must be positive";
+        if (!nonNegative(corridorTrackAge))
+            return "corridorTrackAge must be >= 0";
+        if (!nonNegative(replanGain))
+            return "replanGain must be >= 0";
+        if (!nonNegative(replanRetry) || !nonNegative(replanBackoffMax))
+            return "replanRetry and replanBackoffMax must be >= 0";
+        if (!nonNegative(corridor.horizon))
+            return "corridor.horizon must be >= 0";
+        if (!positive(corridor.slowSpeed))
+            return "corridor.slowSpeed must be positive";
+        if (!nonNegative(corridor.slack) || !nonNegative(corridor.margin))
+            return "corridor.slack and corridor.margin must be >= 0";
         if (!nonNegative(startupDelay))
             return "startupDelay must be >= 0";
         if (!(missProbability >= 0.0 && missProbability < 1.0))

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "sim/MotionCorridor.h"
+
 namespace lastmile::sim
 {
     /**
@@ -20,24 +22,41 @@ namespace lastmile::sim
         /** A prediction's uncertainty radius stops growing after this look-ahead, s. The tracker's growth
             law bounds the Kalman covariance up to 3 s (TrackerConfig::predictionHorizon); beyond it the
             radius would swallow the road, and the loop re-predicts every cycle anyway. */
-        double uncertaintyCapTime{3.0};
+        double uncertaintyCapTime{1.0};
         /** Added to every prediction's radius, m: covers the car's motion within one cycle at low speed
             and the tracker's lag after a standing start (up to ~0.75 m for ~1 s, docs/tracking.md). */
         double uncertaintyInflation{0.3};
+        /** When timing fails, the last motion is kept if it is clear of the predictions this far ahead,
+            s, else the car brakes: at least the stopping time from max speed (3 s) plus margin. */
+        double keepHorizon{5.0};
+        /** A moving track adds its corridor to a replan once it is this old, s: before, its velocity
+            (from a 3 m/s prior) is too uncertain to say where it goes. */
+        double corridorTrackAge{1.0};
         /** After timing first fails, the path is replanned once this timer runs out, s (then again after
             each further timer length while timing keeps failing). */
         double replanTimer{2.0};
         /** Planning time of the first path, s. */
         double initialPlanTime{2.0};
-        /** Planning time of a replanned path inside a cycle, s. */
-        double replanPlanTime{0.1};
+        /** Planning time of a replanned path inside a cycle, s: with its timing (~10-30 ms) the cycle
+            stays under 100 ms. */
+        double replanPlanTime{0.08};
+        /** A replan while the current path still has a safe timing is adopted only if it arrives this
+            much earlier, s. */
+        double replanGain{1.0};
+        /** A failed corridor-triggered replan is retried after this, s, then after twice as long each
+            time up to replanBackoffMax (the planning runs in the background, between cycles). */
+        double replanRetry{0.5};
+        double replanBackoffMax{4.0};
         /** A confirmed track slower than this is treated as a static obstacle when replanning, m/s. */
         double stoppedSpeed{0.3};
         /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
         double stoppedInflation{0.5};
+        /** The moving tracks' predicted swept corridor added as static obstacles to a path replan
+            (MotionCorridor.h); horizon 0 switches it off. */
+        CorridorParams corridor;
         /** A car starting at rest waits this long for the tracker to confirm what it sees (3 hits in
             5 scans at 10 Hz), s: driving off blind could commit it to a place it cannot wait in. */
-        double startupDelay{0.5};
+        double startupDelay{1.0};
         /** Probability that the simulated sensor misses an obstacle in a scan (robustness runs). */
         double missProbability{0.0};
         /** Static disks and polygons block the sensor's line of sight (robustness runs: an obstacle that

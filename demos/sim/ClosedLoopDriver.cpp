@@ -14,6 +14,7 @@
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "sim/CappedPrediction.h"
+#include "sim/MotionCorridor.h"
 
 namespace lastmile::sim
 {
@@ -63,19 +64,17 @@ namespace lastmile::sim
         if (!why.empty())
             throw std::invalid_argument("closed-loop config: " + why);
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        corridorBackoff_ = config_.replanRetry;
     }
 
-    bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit,
-                                    std::vector<CurveSegment> &segments) const
+    bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit, unsigned int seed,
+                                    std::vector<CurveSegment> &segments)
     {
         try
         {
             const auto ss = makeScenarioSetup(problem);
             auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
-            // A fresh, reproducible, non-zero seed per attempt (0 would mean OMPL's global seeding).
-            const auto mixed =
-                static_cast<unsigned int>((seed_ * 2654435761ULL + 97ULL * planAttempts_) % 4000000000ULL);
-            planner->setSeed(mixed + 1u);
+            planner->setSeed(seed);
             ss->setup();
             if (ss->solve(timeLimit) != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 return false;
@@ -88,12 +87,18 @@ namespace lastmile::sim
         }
     }
 
+    unsigned int ClosedLoopDriver::nextPlannerSeed()
+    {
+        // A fresh, reproducible, non-zero seed per attempt (0 would mean OMPL's global seeding).
+        ++planAttempts_;
+        return static_cast<unsigned int>((seed_ * 2654435761ULL + 97ULL * planAttempts_) % 4000000000ULL) + 1u;
+    }
+
     bool ClosedLoopDriver::initialize()
     {
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<CurveSegment> segments;
-        ++planAttempts_;
-        const bool found = planPath(scenario_, config_.initialPlanTime, segments);
+        const bool found = planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), segments);
         bool ok = false;
         if (found)
         {
@@ -165,13 +170,19 @@ namespace lastmile::sim
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
         const double margin = scenario_.vehicle.maxSpeed * STEP / 2.0;
-        // Standing after its end counts too: an obstacle may drive into the waiting car.
+        // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
+        // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
+        // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
+        // the drifting constant-velocity predictions make flicker from cycle to cycle, be settled by
+        // the next cycles' re-timing; the stop after it keeps the car out of a place it cannot leave.
+        const double keepUntil = t + config_.keepHorizon;
+        const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), scenario_.vehicle.maxAccel);
         const double end = t + config_.timingHorizon;
         std::vector<double> offsets;
         double r = 0.0;
         for (double tau = t; tau <= end + 1e-9; tau += STEP)
         {
-            const CarState s = motion.stateAt(tau);
+            const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
             const std::vector<Circle> circles = car.circlesAt(s.pose);
             for (const auto &p : predictions_)
             {
@@ -190,51 +201,79 @@ namespace lastmile::sim
         return true;
     }
 
-    bool ClosedLoopDriver::replanPath(const CarState &car, PlannedMotion &out)
+    timing::ObstacleList ClosedLoopDriver::movingTracks() const
     {
-        Scenario problem = scenario_;
-        problem.start.pose = car.pose;
-        problem.start.kappa = std::clamp(car.kappa, -scenario_.vehicle.maxCurvature, scenario_.vehicle.maxCurvature);
-        problem.start.v = std::clamp(car.v, 0.0, scenario_.vehicle.maxSpeed);
-        // Tracked obstacles that have stopped become static: the new path goes round them.
+        timing::ObstacleList moving;
+        const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
         for (const timing::Track *track : tracker_.confirmedTracks())
-        {
-            if (track->filter.velocity().norm() >= config_.stoppedSpeed)
-                continue;
-            const Pose2 pose = tracker_.prediction(*track).poseAt(car.t);
-            const double g = config_.stoppedInflation;
-            // Built in place: GCC 12 reports a false "maybe-uninitialized" for a moved-in variant temporary.
-            if (track->shape.type == ObstacleShape::Type::Disk)
-            {
-                auto &disk =
-                    std::get<DiskObstacle>(problem.staticObstacles.emplace_back(std::in_place_type<DiskObstacle>));
-                disk.centre = Eigen::Vector2d(pose.x, pose.y);
-                disk.radius = track->shape.radius + g;
-            }
-            else
-            {
-                const RectangleCorners c =
-                    orientedRectangle(pose, track->shape.length + 2 * g, track->shape.width + 2 * g);
-                auto &poly = std::get<PolygonObstacle>(
-                    problem.staticObstacles.emplace_back(std::in_place_type<PolygonObstacle>));
-                poly.vertices.assign(c.begin(), c.end());
-            }
-        }
-        ++planAttempts_;
-        std::vector<CurveSegment> segments;
-        if (!planPath(problem, config_.replanPlanTime, segments))
-            return false;
-        CarState start = car;
-        start.pathS = segments.front().start.s;
-        if (!timeRemaining(segments, start, out))
-            return false;
-        paths_.push_back(segments);
-        return true;
+            if (track->filter.velocity().norm() >= config_.stoppedSpeed &&
+                tracker_.lastScanTime() - track->bornAt >= config_.corridorTrackAge)
+                moving.push_back(std::make_shared<CappedPrediction>(
+                    std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(*track)), capAt,
+                    config_.uncertaintyInflation));
+        return moving;
     }
 
-    CycleRecord ClosedLoopDriver::cycle(double t, const CarState &car, const std::vector<timing::DetectionScan> &scans)
+    bool ClosedLoopDriver::pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
+                                              const std::vector<StaticObstacle> &corridor) const
     {
-        const auto t0 = std::chrono::steady_clock::now();
+        if (corridor.empty() || segments.empty())
+            return false;
+        const double end = segments.back().end().s;
+        // Rectangles every 0.5 m: the corridor's pieces are at least a car width across.
+        for (double s = fromS;; s = std::min(s + 0.5, end))
+        {
+            const RectangleCorners r =
+                orientedRectangle(pathStateAt(segments, s).pose, scenario_.vehicle.length, scenario_.vehicle.width);
+            for (const StaticObstacle &o : corridor)
+            {
+                if (const auto *d = std::get_if<DiskObstacle>(&o);
+                    d && rectangleIntersectsDisk(r, d->centre, d->radius))
+                    return true;
+                if (const auto *g = std::get_if<PolygonObstacle>(&o); g && rectangleIntersectsPolygon(r, g->vertices))
+                    return true;
+            }
+            if (s >= end)
+                return false;
+        }
+    }
+
+    Scenario ClosedLoopDriver::replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const
+    {
+        Scenario problem = scenario_;
+        problem.start.pose = from.pose;
+        problem.start.kappa = std::clamp(from.kappa, -scenario_.vehicle.maxCurvature, scenario_.vehicle.maxCurvature);
+        problem.start.v = std::clamp(from.v, 0.0, scenario_.vehicle.maxSpeed);
+        // Tracked obstacles that have stopped become static: the new path goes round them. The moving
+        // ones add their predicted swept corridor where the ego could meet them (MotionCorridor.h), so
+        // the new path keeps out of their way instead of re-finding the path the timing failed on.
+        for (const timing::Track *track : tracker_.confirmedTracks())
+            if (track->filter.velocity().norm() < config_.stoppedSpeed)
+                appendFootprintObstacle(problem.staticObstacles, track->shape,
+                                        tracker_.prediction(*track).poseAt(from.t), config_.stoppedInflation);
+        problem.staticObstacles.insert(problem.staticObstacles.end(), corridor.begin(), corridor.end());
+        return problem;
+    }
+
+    void ClosedLoopDriver::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor)
+    {
+        pendingStart_ = from;
+        pending_ = std::async(
+            std::launch::async,
+            [problem = replanProblem(from, corridor), limit = config_.replanPlanTime, seed = nextPlannerSeed()]
+            {
+                const auto t0 = std::chrono::steady_clock::now();
+                ReplanResult r;
+                r.found = planPath(problem, limit, seed, r.segments);
+                r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                return r;
+            });
+    }
+
+    CycleRecord ClosedLoopDriver::cycle(double t, const CarState &now, const std::vector<timing::DetectionScan> &scans)
+    {
+        CarState car = now;
+        auto t0 = std::chrono::steady_clock::now();
         CycleRecord rec;
         rec.t = t;
         for (const timing::DetectionScan &scan : scans)
@@ -242,38 +281,119 @@ namespace lastmile::sim
         predictions_ = cappedPredictions();
         rec.tracks = static_cast<int>(predictions_.size());
 
-        PlannedMotion next;
         if (t + 1e-9 < config_.startupDelay && car.v <= 0.0 && replans() == 0)
+        {
             rec.outcome = CycleOutcome::Warmup;
-        else if (timeRemaining(motion_.segments(), car, next))
-        {
-            motion_ = std::move(next);
-            failingSince_ = -1.0;
-            rec.outcome = CycleOutcome::Timed;
+            rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            return rec;
         }
-        else
+        if (!driveOffChecked_)
         {
-            if (failingSince_ < 0.0)
-                failingSince_ = t;
-            bool replanned = false;
-            if (t - failingSince_ >= config_.replanTimer - 1e-9)
+            // The first path was planned before anything was seen. Standing at the start with the tracks
+            // now known, it is planned again with their corridor if it runs into one; the car has not
+            // moved, so this is part of the initial plan, not of a cycle.
+            driveOffChecked_ = true;
+            const auto p0 = std::chrono::steady_clock::now();
+            const std::vector<StaticObstacle> corridor =
+                config_.corridor.horizon > 0.0 ? motionCorridor(movingTracks(), car, scenario_, config_.corridor)
+                                               : std::vector<StaticObstacle>{};
+            std::vector<CurveSegment> segments;
+            if (car.v <= 0.0 && replans() == 0 && pathEntersCorridor(motion_.segments(), car.pathS, corridor) &&
+                planPath(replanProblem(car, corridor), config_.initialPlanTime, nextPlannerSeed(), segments))
             {
-                rec.replanAttempted = true;
-                replanned = replanPath(car, next);
-                failingSince_ = replanned ? -1.0 : t; // a failed replan restarts the timer
+                paths_.front() = segments;
+                motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});
+            }
+            const auto p1 = std::chrono::steady_clock::now();
+            initialPlanningMs_ += std::chrono::duration<double, std::milli>(p1 - p0).count();
+            t0 += p1 - p0;
+        }
+        car.pathS = motion_.stateAt(t).pathS; // changed only when the drive-off check replaced the path
+        PlannedMotion next;
+        const bool timed = timeRemaining(motion_.segments(), car, next);
+        if (timed)
+            failingSince_ = -1.0;
+        else if (failingSince_ < 0.0)
+            failingSince_ = t;
+
+        // The path replan launched last cycle ran in the background from where the car is now (the
+        // motion was not changed since). Waiting for it is not this cycle's work: it is planning time
+        // between the cycles, reported as replanMs.
+        bool replanned = false;
+        if (pending_.valid())
+        {
+            const auto w0 = std::chrono::steady_clock::now();
+            const ReplanResult r = pending_.get();
+            t0 += std::chrono::steady_clock::now() - w0;
+            rec.replanMs = r.ms;
+            PlannedMotion candidate;
+            CarState start = car;
+            const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-6;
+            // The planner's path starts within ~1 mm of the requested pose; a larger offset is not a join.
+            const bool starts = r.found && std::hypot(r.segments.front().start.pose.x - car.pose.x,
+                                                      r.segments.front().start.pose.y - car.pose.y) < 0.01;
+            if (starts && joins)
+            {
+                start.pathS = r.segments.front().start.s;
+                // Adopted when it is timed safely and either the current path has no safe timing or the
+                // new one arrives clearly earlier (a slower detour is not taken).
+                replanned = timeRemaining(r.segments, start, candidate) &&
+                            (!timed || candidate.endTime() < next.endTime() - config_.replanGain);
             }
             if (replanned)
             {
-                motion_ = std::move(next);
-                rec.outcome = CycleOutcome::Replanned;
+                paths_.push_back(r.segments);
+                next = std::move(candidate);
+                failingSince_ = -1.0;
+                corridorBackoff_ = config_.replanRetry;
+                nextCorridorAttempt_ = t + config_.replanTimer;
             }
-            else if (motionClear(motion_, t))
-                rec.outcome = CycleOutcome::Kept;
             else
             {
-                motion_ = motion_.braking(car, scenario_.vehicle.maxAccel);
-                rec.outcome = CycleOutcome::Braking;
+                if (!timed)
+                    failingSince_ = t; // a failed replan restarts the timer
+                nextCorridorAttempt_ = t + corridorBackoff_;
+                corridorBackoff_ = std::min(2.0 * corridorBackoff_, config_.replanBackoffMax);
             }
+        }
+
+        // A replan is launched when the timer runs out (timing kept failing) or when the path runs into
+        // the corridor of a moving track (it will meet that track); failed attempts back off.
+        bool launch = false;
+        std::vector<StaticObstacle> corridor;
+        if (!replanned)
+        {
+            if (config_.corridor.horizon > 0.0)
+                corridor = motionCorridor(movingTracks(), car, scenario_, config_.corridor);
+            const bool timerDue = !timed && t - failingSince_ >= config_.replanTimer - 1e-9;
+            const bool corridorDue =
+                t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), car.pathS, corridor);
+            launch = timerDue || corridorDue;
+        }
+
+        if (replanned)
+        {
+            motion_ = std::move(next);
+            rec.outcome = CycleOutcome::Replanned;
+        }
+        else if (timed)
+        {
+            motion_ = std::move(next);
+            rec.outcome = CycleOutcome::Timed;
+        }
+        else if (motionClear(motion_, t))
+            rec.outcome = CycleOutcome::Kept;
+        else
+        {
+            motion_ = motion_.braking(car, scenario_.vehicle.maxAccel);
+            rec.outcome = CycleOutcome::Braking;
+        }
+        if (launch)
+        {
+            // From where this cycle's motion puts the car at the next cycle, when the result is used.
+            rec.replanAttempted = true;
+            CarState from = motion_.stateAt(t + config_.cycle);
+            launchReplan(from, corridor);
         }
         rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         return rec;

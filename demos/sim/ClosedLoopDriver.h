@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,10 @@ namespace lastmile::sim
     {
         double t{0.0};
         CycleOutcome outcome{CycleOutcome::Timed};
-        double planningMs{0.0}; ///< wall time of the cycle's tracking, timing and replanning
-        int tracks{0};          ///< confirmed tracks
-        bool replanAttempted{false};
+        double planningMs{0.0};      ///< wall time of the cycle's tracking, timing and replanning
+        int tracks{0};               ///< confirmed tracks
+        bool replanAttempted{false}; ///< a path replan was launched (it runs until the next cycle)
+        double replanMs{0.0};        ///< wall time of the background replan collected in this cycle
     };
 
     /**
@@ -75,8 +77,24 @@ namespace lastmile::sim
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
         bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out) const;
         bool motionClear(const PlannedMotion &motion, double t) const;
-        bool replanPath(const CarState &car, PlannedMotion &out);
-        bool planPath(const Scenario &problem, double timeLimit, std::vector<CurveSegment> &segments) const;
+        /** Confirmed tracks faster than stoppedSpeed, as capped predictions. */
+        timing::ObstacleList movingTracks() const;
+        bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
+                                const std::vector<StaticObstacle> &corridor) const;
+        /** The replan problem from \e from: stopped tracks and \e corridor as static obstacles. */
+        Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
+        /** Starts planning from \e from in the background; collected by the next cycle. */
+        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor);
+        static bool planPath(const Scenario &problem, double timeLimit, unsigned int seed,
+                             std::vector<CurveSegment> &segments);
+        unsigned int nextPlannerSeed();
+
+        struct ReplanResult
+        {
+            bool found{false};
+            std::vector<CurveSegment> segments;
+            double ms{0.0};
+        };
 
         Scenario scenario_;
         ClosedLoopConfig config_;
@@ -89,5 +107,10 @@ namespace lastmile::sim
         double failingSince_{-1.0}; ///< < 0: timing did not fail in the last cycle
         double initialPlanningMs_{0.0};
         int planAttempts_{0};
+        double nextCorridorAttempt_{0.0};   ///< no corridor-triggered replan before this time
+        double corridorBackoff_{0.0};       ///< wait after the next failed attempt, s (set from the config)
+        bool driveOffChecked_{false};       ///< the first path was checked against the corridor at drive-off
+        std::future<ReplanResult> pending_; ///< the replan running in the background, if any
+        CarState pendingStart_;
     };
 } // namespace lastmile::sim

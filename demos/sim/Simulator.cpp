@@ -91,7 +91,12 @@ namespace lastmile::sim
                     pathsSeen = static_cast<int>(driver.paths().size());
                     lastPathS = car.pathS;
                 }
-                drivenS += std::max(0.0, car.pathS - lastPathS);
+                // Never less than the displacement since the last row: a new path joins the old one
+                // within the planner's ~1 mm, and the step in which it takes over is driven too.
+                const double chord = res.trace.empty()
+                                         ? 0.0
+                                         : std::hypot(car.pose.x - res.trace.back().x, car.pose.y - res.trace.back().y);
+                drivenS += std::max({0.0, car.pathS - lastPathS, chord});
                 lastPathS = car.pathS;
             }
             else

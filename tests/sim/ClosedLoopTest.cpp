@@ -14,6 +14,8 @@
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
+#include "lastmile/timing/ScriptedObstaclePrediction.h"
+#include "sim/MotionCorridor.h"
 #include "sim/RunFolder.h"
 #include "sim/Simulator.h"
 
@@ -74,10 +76,13 @@ namespace
     }
 
     /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace. */
-    Trajectory runAndJudge(const std::string &name, std::uint64_t seed, const test::TempDir &dir)
+    Trajectory runAndJudge(const std::string &name, std::uint64_t seed, const test::TempDir &dir,
+                           const sim::ClosedLoopConfig &config = sim::ClosedLoopConfig())
     {
         const Scenario sc = loadScenario(scenarioFile(name));
-        const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), seed);
+        const sim::SimulationResult res = sim::simulate(sc, config, seed);
+        EXPECT_TRUE(res.planned) << name << " seed " << seed << ": no first path";
+        EXPECT_GT(res.cycles.size(), 10u) << name << " seed " << seed;
         const std::string folder = dir.file(name + "_" + std::to_string(seed));
         sim::writeRunFolder(folder, sc, res);
 
@@ -172,6 +177,83 @@ TEST(ClosedLoop, FollowAndBlockedAndPedestrianEndAtTheGoalWithoutCollision)
     runAndJudge("follow", 1, dir);
     runAndJudge("blocked", 1, dir);
     runAndJudge("pedestrian", 2, dir);
+}
+
+TEST(ClosedLoop, BypassKeepsOffTheOncomingCarsLineAndReachesTheGoal)
+{
+    const test::TempDir dir;
+    const Scenario sc = loadScenario(scenarioFile("bypass"));
+    const MovingObstacle &car = sc.movingObstacles.front();
+    for (const std::uint64_t seed : {200u, 203u})
+    {
+        const Trajectory trace = runAndJudge("bypass", seed, dir);
+        // Where the two cars are level, the ego is off the oncoming car's line: its left side stays
+        // right of the other car's right side (the centre-line path overlaps it by 0.1 m).
+        bool level = false;
+        for (const TrajectorySample &r : trace)
+        {
+            const Pose2 o = car.trajectory.poseAt(r.t);
+            if (std::abs(o.x - r.x) > 0.5 * (car.shape.length + sc.vehicle.length))
+                continue;
+            level = true;
+            ASSERT_LT(r.y + 0.5 * sc.vehicle.width, o.y - 0.5 * car.shape.width) << "seed " << seed << " t " << r.t;
+        }
+        EXPECT_TRUE(level) << "the cars never passed each other (seed " << seed << ")";
+    }
+}
+
+TEST(ClosedLoop, RobustnessMissedDetectionsAndLateAppearanceDoNotCollide)
+{
+    // 20 % missed detections, and the pedestrian hidden by the parked van until late: each still ends
+    // at the goal without collision (judged independently).
+    const test::TempDir dir;
+    sim::ClosedLoopConfig missed;
+    missed.missProbability = 0.2;
+    runAndJudge("cross", 7, dir, missed);
+    sim::ClosedLoopConfig occluded;
+    occluded.occlusion = true;
+    runAndJudge("pedestrian", 9, dir, occluded);
+}
+
+TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)
+{
+    Scenario sc = loadScenario(scenarioFile("bypass"));
+    sim::CarState car;
+    car.pose = sc.start.pose;
+    // An exact (no uncertainty) oncoming box at 2.5 m/s on the ego's own line.
+    MovingObstacle o = sc.movingObstacles.front();
+    o.trajectory = ScriptedTrajectory({{0.0, {40.0, 0.0, M_PI}}, {20.0, {-10.0, 0.0, M_PI}}});
+    const timing::ObstacleList moving{std::make_shared<timing::ScriptedObstaclePrediction>(o)};
+    sim::CorridorParams params;
+    const std::vector<StaticObstacle> corridor = sim::motionCorridor(moving, car, sc, params);
+    ASSERT_FALSE(corridor.empty());
+    const RectangleCorners ego = orientedRectangle(car.pose, sc.vehicle.length, sc.vehicle.width);
+    const RectangleCorners goal = orientedRectangle(sc.goal.pose, sc.vehicle.length, sc.vehicle.width);
+    const double egoR = 0.5 * std::hypot(sc.vehicle.length, sc.vehicle.width);
+    for (const StaticObstacle &s : corridor)
+    {
+        const auto *poly = std::get_if<PolygonObstacle>(&s);
+        ASSERT_NE(poly, nullptr);
+        EXPECT_FALSE(rectangleIntersectsPolygon(ego, poly->vertices));
+        EXPECT_FALSE(rectangleIntersectsPolygon(goal, poly->vertices));
+        Eigen::Vector2d c = Eigen::Vector2d::Zero();
+        for (const auto &v : poly->vertices)
+            c += v / static_cast<double>(poly->vertices.size());
+        // The piece's time on the script (x = 40 - 2.5 t) lies in the ego's arrival window there.
+        const double tau = (40.0 - c.x()) / 2.5;
+        const double side =
+            std::max((poly->vertices[0] - poly->vertices[1]).norm(), (poly->vertices[1] - poly->vertices[2]).norm());
+        const double grow = 0.5 * (side - o.shape.length);
+        EXPECT_GT(grow, 0.4); // at least the two shapes' covering-circle overhangs (0.26 + 0.22 m)
+        const double halfDiag = 0.5 * std::hypot(o.shape.length, o.shape.width) + grow;
+        const double gap = std::max(0.0, c.norm() - egoR - halfDiag);
+        EXPECT_GE(tau + 1e-6, sim::earliestArrival(gap, 0.0, sc.vehicle.maxAccel, sc.vehicle.maxSpeed) - params.slack);
+        EXPECT_LE(tau - 1e-6, gap / params.slowSpeed + params.slack);
+    }
+    // Closed form of the arrival time: 1 m/s^2 from rest to 3 m/s (4.5 m in 3 s), then cruising.
+    EXPECT_NEAR(sim::earliestArrival(2.0, 0.0, 1.0, 3.0), 2.0, 1e-12);
+    EXPECT_NEAR(sim::earliestArrival(10.5, 0.0, 1.0, 3.0), 5.0, 1e-12);
+    EXPECT_NEAR(sim::earliestArrival(6.0, 3.0, 1.0, 3.0), 2.0, 1e-12);
 }
 
 TEST(SimulateCli, BadInputExitsTwoAndWritesNothing)
