@@ -4,13 +4,18 @@ namespace lastmile
 {
     double normalizeAngle(double angle)
     {
+        if (angle > -M_PI && angle <= M_PI)
+            return angle; // the common case; std::remainder is slow and returns the same value here
         double a = std::remainder(angle, 2.0 * M_PI); // in [-pi, pi]
         if (a <= -M_PI)
             a += 2.0 * M_PI;
         return a;
     }
 
-    double angleDifference(double to, double from) { return normalizeAngle(to - from); }
+    double angleDifference(double to, double from)
+    {
+        return normalizeAngle(to - from);
+    }
 
     Pose2 compose(const Pose2 &base, const Pose2 &local)
     {

@@ -148,19 +148,29 @@ namespace lastmile
             }
         }
 
-        /** A query sphere at z = 0; built per query so that concurrent queries share nothing mutable. */
-        static Object query(const Eigen::Vector2d &centre, double radius)
+        /**
+         * A query sphere at z = 0. One per thread, reused (allocating a shape and an object per query
+         * cost ~10 % of planning), so that concurrent queries still share nothing mutable.
+         */
+        static Object &query(const Eigen::Vector2d &centre, double radius)
         {
-            fcl::Transform3d tf = fcl::Transform3d::Identity();
-            tf.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
-            return Object(std::make_shared<fcl::Sphered>(radius), tf);
+            thread_local const auto sphere = std::make_shared<fcl::Sphered>(1.0);
+            thread_local Object object(sphere);
+            if (sphere->radius != radius)
+            {
+                sphere->radius = radius;
+                sphere->computeLocalAABB();
+            }
+            object.setTranslation(Eigen::Vector3d(centre.x(), centre.y(), 0.0));
+            object.computeAABB();
+            return object;
         }
 
         bool collides(const Eigen::Vector2d &centre, double radius) const
         {
             if (objects.empty())
                 return false;
-            Object q = query(centre, radius);
+            Object &q = query(centre, radius);
             fcl::DefaultCollisionData<double> data; // stops at the first contact
             manager.collide(&q, &data, fcl::DefaultCollisionFunction<double>);
             return data.result.isCollision();
@@ -170,7 +180,7 @@ namespace lastmile
         {
             if (objects.empty())
                 return std::numeric_limits<double>::infinity();
-            Object q = query(centre, radius);
+            Object &q = query(centre, radius);
             fcl::DefaultDistanceData<double> data;
             // Unsigned: FCL 0.7's penetration depth for convex pieces (EPA) can trip an internal assertion,
             // and the depth into one piece is not the depth into the union anyway. Overlap reports -1.
@@ -232,10 +242,11 @@ namespace lastmile
     {
         if (!isFinite(pose))
             return false;
-        for (int i = 0; i < footprint_.circleCount(); ++i)
+        // One cos/sin per pose for all circles (this is the planner's innermost loop).
+        const Eigen::Vector2d centre(pose.x, pose.y), axis(std::cos(pose.theta), std::sin(pose.theta));
+        for (double offset : footprint_.offsets())
         {
-            Circle c = footprint_.circleAt(pose, i);
-            c.radius = radius;
+            const Circle c{centre + offset * axis, radius};
             if (boundsDistance(c) < 0.0 || !isCircleFree(c))
                 return false;
         }
@@ -291,14 +302,38 @@ namespace lastmile
         const auto n = static_cast<std::size_t>(intervals);
         const double step = length / intervals;
 
+        // Poses are computed on demand, in the order the bisection visits them: a colliding motion is
+        // usually rejected after a few of them.
         std::vector<Pose2> poses(n + 1);
-        for (std::size_t i = 0; i <= n; ++i)
+        std::vector<char> computed(n + 1, 0);
+        const auto poseOf = [&](std::size_t i) -> const Pose2 &
         {
-            poses[i] = poseAt(i == n ? length : step * static_cast<double>(i));
-            if (!isFinite(poses[i]))
+            if (!computed[i])
+            {
+                poses[i] = poseAt(i == n ? length : step * static_cast<double>(i));
+                computed[i] = 1;
+            }
+            return poses[i];
+        };
+        const double radius = footprint_.radius() + margin;
+        const auto free = [&](std::size_t i) { return isFinite(poseOf(i)) && circlesValid(poses[i], radius); };
+        if (!free(0) || !free(n))
+            return false;
+        // Bisection order: far-apart samples first, so that a colliding motion is rejected early.
+        std::vector<std::pair<std::size_t, std::size_t>> queue{{0, n}};
+        for (std::size_t head = 0; head < queue.size(); ++head)
+        {
+            const auto [lo, hi] = queue[head];
+            if (hi - lo < 2)
+                continue;
+            const std::size_t mid = lo + (hi - lo) / 2;
+            if (!free(mid))
                 return false;
+            queue.emplace_back(lo, mid);
+            queue.emplace_back(mid, hi);
         }
-        // The spacing is exact only if s is arc length and |kappa| <= maxCurvature: catch gross misuse.
+        // Every sample was visited. The spacing is exact only if s is arc length and |kappa| <=
+        // maxCurvature: catch gross misuse (checked for accepted motions, where it matters).
         const double slack = 1.0 + 1e-6;
         for (std::size_t i = 1; i <= n; ++i)
         {
@@ -310,23 +345,6 @@ namespace lastmile
             if (turned > maxCurvature * step * slack + 1e-9)
                 throw std::invalid_argument("CollisionWorld::isMotionValid: the curve turns faster than "
                                             "maxCurvature between samples");
-        }
-
-        const double radius = footprint_.radius() + margin;
-        if (!circlesValid(poses.front(), radius) || !circlesValid(poses.back(), radius))
-            return false;
-        // Bisection order: far-apart samples first, so that a colliding motion is rejected early.
-        std::vector<std::pair<std::size_t, std::size_t>> queue{{0, n}};
-        for (std::size_t head = 0; head < queue.size(); ++head)
-        {
-            const auto [lo, hi] = queue[head];
-            if (hi - lo < 2)
-                continue;
-            const std::size_t mid = lo + (hi - lo) / 2;
-            if (!circlesValid(poses[mid], radius))
-                return false;
-            queue.emplace_back(lo, mid);
-            queue.emplace_back(mid, hi);
         }
         return true;
     }

@@ -43,6 +43,12 @@ namespace lastmile
         /** Rejection tries to keep an ellipse sample inside the position bounds. */
         constexpr int MAX_SAMPLE_TRIES = 10;
 
+        /** |(x, y)| without std::hypot's overflow care (slow; planar coordinates here never overflow). */
+        inline double planarNorm(double x, double y)
+        {
+            return std::sqrt(x * x + y * y);
+        }
+
         void requireFinite(double v, double lo, double hi, const char *what)
         {
             if (!std::isfinite(v) || v < lo || v > hi)
@@ -173,6 +179,13 @@ namespace lastmile
         const VehicleParams &lv = library_->vehicle();
         if (lv.length != v.length || lv.maxCurvature != v.maxCurvature || lv.maxCurvatureRate != v.maxCurvatureRate)
             throw ompl::Exception(getName(), "the curve library was made for another vehicle");
+        entryEndCos_.resize(library_->size());
+        entryEndSin_.resize(library_->size());
+        for (std::size_t i = 0; i < library_->size(); ++i)
+        {
+            entryEndCos_[i] = std::cos(library_->entry(i).dtheta);
+            entryEndSin_[i] = std::sin(library_->entry(i).dtheta);
+        }
         const auto dist = [this](const Motion *a, const Motion *b) { return motionDistance(a, b); };
         if (!tStart_)
             tStart_ = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<Motion *>>();
@@ -185,7 +198,7 @@ namespace lastmile
     double CurveBiRRT::motionDistance(const Motion *a, const Motion *b) const
     {
         // Euclidean in the plane: a metric (GNAT needs one), cheap; heading is handled by extend/connect.
-        return std::hypot(a->node.pose.x - b->node.pose.x, a->node.pose.y - b->node.pose.y);
+        return planarNorm(a->node.pose.x - b->node.pose.x, a->node.pose.y - b->node.pose.y);
     }
 
     void CurveBiRRT::freeMemory()
@@ -290,7 +303,7 @@ namespace lastmile
         const Pose2 rel = relativePose(frame.pose, Pose2{target.x(), target.y(), 0.0});
         const double rMax = range_ > 0.0 ? std::min(range_, lib.config().maxRadius) : lib.config().maxRadius;
         const double r =
-            std::clamp(std::hypot(rel.x, rel.y), lib.config().minRadius, std::max(lib.config().minRadius, rMax));
+            std::clamp(planarNorm(rel.x, rel.y), lib.config().minRadius, std::max(lib.config().minRadius, rMax));
         const double beta = std::atan2(rel.y, rel.x);
         const int level = lib.nearestCurvatureLevel(frame.kappa);
         const bool onGrid = lib.exactCurvatureLevel(frame.kappa) >= 0;
@@ -315,7 +328,7 @@ namespace lastmile
                 near->exhausted = true;
                 return nullptr;
             }
-            near->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            markUsed(near, best);
             const CurveEntry &e = lib.entry(best);
             CubicCurvatureCurve curve = e.curve();
             if (!onGrid)
@@ -369,7 +382,7 @@ namespace lastmile
             if (isUsed(near, i))
                 continue;
             const CurveEntry &e = lib.entry(i);
-            const double d = std::hypot(e.dx - aim.x(), e.dy - aim.y());
+            const double d = planarNorm(e.dx - aim.x(), e.dy - aim.y());
             if (d < bestDistance)
             {
                 bestDistance = d;
@@ -379,9 +392,26 @@ namespace lastmile
         return best;
     }
 
+    Pose2 CurveBiRRT::relativeToEntryEnd(std::size_t entry, const Pose2 &target) const
+    {
+        // relativePose(end pose of the entry, target) with the end heading's cos/sin cached (hot loops).
+        const CurveEntry &e = library_->entry(entry);
+        const double c = entryEndCos_[entry], s = entryEndSin_[entry];
+        const double dx = target.x - e.dx, dy = target.y - e.dy;
+        return {c * dx + s * dy, -s * dx + c * dy, angleDifference(target.theta, e.dtheta)};
+    }
+
     bool CurveBiRRT::isUsed(const Motion *m, std::size_t entry)
     {
-        return std::find(m->usedEntries.begin(), m->usedEntries.end(), entry) != m->usedEntries.end();
+        const std::size_t word = entry / 64;
+        return word < m->usedEntries.size() && ((m->usedEntries[word] >> (entry % 64)) & 1U) != 0;
+    }
+
+    void CurveBiRRT::markUsed(Motion *m, std::size_t entry) const
+    {
+        if (m->usedEntries.empty())
+            m->usedEntries.assign((library_->size() + 63) / 64, 0);
+        m->usedEntries[entry / 64] |= std::uint64_t{1} << (entry % 64);
     }
 
     CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end)
@@ -431,7 +461,7 @@ namespace lastmile
                     continue;
                 const PathNode frame = m->tag == GOAL_TREE_TAG ? flipped(m->node) : m->node;
                 const Pose2 rel = relativePose(frame.pose, query_.node.pose);
-                const double cost = std::hypot(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
+                const double cost = planarNorm(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
                 if (cost < bestCost)
                 {
                     bestCost = cost;
@@ -463,7 +493,7 @@ namespace lastmile
     {
         const VehicleParams &v = space_->vehicle();
         const Pose2 rel = relativePose(from.pose, to.pose);
-        const double d = std::hypot(rel.x, rel.y);
+        const double d = planarNorm(rel.x, rel.y);
         const double dtheta = std::abs(normalizeAngle(rel.theta));
         // Rough conditions (necessary ones only): the target ahead, a heading change and a bearing that
         // a curve at most maxLength long can turn through, and a curvature change the rate limit allows.
@@ -539,8 +569,8 @@ namespace lastmile
                     if (isUsed(m, i))
                         continue;
                     const CurveEntry &e = lib.entry(i);
-                    const Pose2 rel = relativePose(Pose2{e.dx, e.dy, e.dtheta}, relY);
-                    const double dE = std::hypot(rel.x, rel.y);
+                    const Pose2 rel = relativeToEntryEnd(i, relY);
+                    const double dE = planarNorm(rel.x, rel.y);
                     if (dE < lib.config().minRadius || dE > connectionRadius_)
                         continue;
                     const double bE = std::atan2(rel.y, rel.x);
@@ -557,7 +587,7 @@ namespace lastmile
             }
             if (best == lib.size())
                 continue;
-            m->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            markUsed(m, best);
             const CurveEntry &e = lib.entry(best);
             PathNode E = curveEnd(X, e.curve());
             E.kappa = e.kappaF;
@@ -583,7 +613,7 @@ namespace lastmile
         // needs half the turning, which makes far more pairs connectable than one curve.
         const VehicleParams &v = space_->vehicle();
         const Pose2 rel = relativePose(X.pose, Y.pose);
-        const double d = std::hypot(rel.x, rel.y);
+        const double d = planarNorm(rel.x, rel.y);
         if (d < 1.0 || d >= 2.0 * v.length * 0.95)
             return false;
         const double bearing = std::atan2(rel.y, rel.x);
@@ -634,8 +664,8 @@ namespace lastmile
             if (isUsed(c, i))
                 continue;
             const CurveEntry &e = lib.entry(i);
-            const Pose2 rel = relativePose(Pose2{e.dx, e.dy, e.dtheta}, relTo);
-            const double d = std::hypot(rel.x, rel.y);
+            const Pose2 rel = relativeToEntryEnd(i, relTo);
+            const double d = planarNorm(rel.x, rel.y);
             const double b = std::atan2(rel.y, rel.x);
             const double turn =
                 d > 1e-6 ? std::abs(CurveLibrary::naturalHeading(e.kappaF, to.kappa, d, b) - normalizeAngle(rel.theta))
@@ -668,7 +698,7 @@ namespace lastmile
         for (Motion *cand : nbrs)
         {
             const Pose2 rel = relativePose(X.pose, frameOf(cand).pose);
-            const double cost = std::hypot(rel.x, rel.y) +
+            const double cost = planarNorm(rel.x, rel.y) +
                                 turnRadius * (std::abs(std::atan2(rel.y, rel.x)) + std::abs(normalizeAngle(rel.theta)));
             if (cost < bestCost)
             {
@@ -697,7 +727,7 @@ namespace lastmile
             const std::size_t best = steerEntry(c, from, Y);
             if (best == library_->size())
                 return false;
-            c->usedEntries.push_back(static_cast<std::uint32_t>(best));
+            markUsed(c, best);
             const CurveEntry &e = library_->entry(best);
             PathNode end = curveEnd(from, e.curve());
             end.kappa = e.kappaF;

@@ -136,7 +136,7 @@ namespace lastmile
              * tree this -> parent (starting at node). Unused for roots.
              */
             CubicCurvatureCurve curve;
-            std::vector<std::uint32_t> usedEntries; ///< library entries already tried from this node
+            std::vector<std::uint64_t> usedEntries; ///< bit set of the library entries already tried from this node
             bool exhausted{false};                  ///< every curve of its level tried: skipped as nearest node
             int tag{START_TREE_TAG};
         };
@@ -152,6 +152,8 @@ namespace lastmile
         /** \brief The unused entry of curvature \e level ending nearest \e aim (node frame); size() when none. */
         std::size_t nearestLevelEntry(const Motion *near, int level, const Eigen::Vector2d &aim) const;
         static bool isUsed(const Motion *m, std::size_t entry);
+        void markUsed(Motion *m, std::size_t entry) const;
+        Pose2 relativeToEntryEnd(std::size_t entry, const Pose2 &target) const;
         /** \brief Try connections from the new node \e m to the other tree; true when the trees are joined. */
         bool connect(Motion *m, Tree &other);
         /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
@@ -205,6 +207,9 @@ namespace lastmile
         bool useMixture_{true};
         std::string tableFile_;
         unsigned int seed_{0};
+
+        std::vector<double> entryEndCos_; ///< cos of each library entry's end heading
+        std::vector<double> entryEndSin_;
 
         std::vector<Sample> samples_;
         std::vector<CurveSegment> solution_;
