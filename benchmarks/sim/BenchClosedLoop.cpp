@@ -96,11 +96,23 @@ namespace
     }
 
     /** CPU time of the calling thread: with wall time it shows how much of a run waited for a core. */
-    double threadCpuSeconds()
+    double cpuSeconds(clockid_t clock)
     {
         timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        clock_gettime(clock, &ts);
         return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+
+    double threadCpuSeconds()
+    {
+        return cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    }
+
+    std::string formatNumber(double v)
+    {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f", v);
+        return buf;
     }
 
     struct Job
@@ -258,6 +270,10 @@ int main(int argc, char **argv)
     for (std::thread &t : threads)
         t.join();
     const double wall = elapsed();
+    // The whole process (workers and the driver's background replans) against the cores asked for.
+    const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    const int used = std::min<int>(jobs, static_cast<int>(work.size()));
+    const double cpuShareOverall = wall > 0.0 ? processCpu / (wall * used) : 0.0;
     std::fprintf(stderr, "\n");
 
     // Summaries in set, then scenario order.
@@ -274,7 +290,9 @@ int main(int argc, char **argv)
     std::ostringstream extra;
     extra << "\"first_seed\": " << firstSeed << ", \"seeds\": " << seeds << ", \"robust_seeds\": " << robustSeeds
           << ", \"jobs\": " << jobs << ", \"runs\": " << work.size() << ", \"wall_time_s\": " << formatRoundTrip(wall)
-          << ", \"hardware_threads\": " << std::thread::hardware_concurrency();
+          << ", \"hardware_threads\": " << std::thread::hardware_concurrency()
+          << ", \"process_cpu_s\": " << formatRoundTrip(processCpu)
+          << ", \"cpu_share_overall\": " << formatRoundTrip(cpuShareOverall);
     std::ostringstream title;
     title << "Closed loop (Fig. 9), seeds: ";
     for (std::size_t k = 0; k < sets.size(); ++k)
@@ -292,6 +310,10 @@ int main(int argc, char **argv)
     }
     std::cout << sim::summaryMarkdown(summaries) << "\n"
               << work.size() << " runs in " << duration(wall) << " wall time with --jobs " << jobs << " ("
-              << std::thread::hardware_concurrency() << " hardware threads); summary in " << outDir << "\n";
+              << std::thread::hardware_concurrency() << " hardware threads), process CPU " << duration(processCpu)
+              << " = " << formatNumber(cpuShareOverall) << " of the " << used
+              << " cores asked for (CPU share per row: the simulating thread only, without background replans); "
+                 "summary in "
+              << outDir << "\n";
     return 0;
 }

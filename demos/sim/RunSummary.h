@@ -20,7 +20,7 @@ namespace lastmile::sim
         int replans{0};
         std::vector<double> cycleMs; ///< planning time of every cycle
         double wallSeconds{0.0};     ///< wall time of the simulation (set by the caller; 0: not measured)
-        double cpuSeconds{0.0};      ///< CPU time of the simulating thread (set by the caller)
+        double cpuSeconds{0.0};      ///< CPU time of the simulating thread, background replans not included
     };
 
     /**
