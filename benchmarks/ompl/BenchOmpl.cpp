@@ -4,6 +4,7 @@
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
 //              [--long-time S] [--seed N] [--scenarios DIR] [--headings 90,80,..|none]
 //              [--extra-worlds corridor_90,parking_lot,grid_map|none]
+//              [--groups lastmile,reedsshepp,dubins,reference]
 //
 // Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
 // into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
@@ -71,6 +72,13 @@ namespace
         unsigned int seed{42};
         std::vector<int> headings{90, 80, 70, 60, 50, 40, 30, 20, 10, 0};
         std::vector<std::string> extraWorlds{"corridor_90", "parking_lot", "grid_map"};
+        /** Planner groups to run, each writing its own log: scripts/benchmark_ompl.sh runs one per process. */
+        std::vector<std::string> groups{"lastmile", "reedsshepp", "dubins", "reference"};
+
+        bool hasGroup(const std::string &group) const
+        {
+            return std::find(groups.begin(), groups.end(), group) != groups.end();
+        }
     };
 
     /** Comma-separated items of \e value ("none": no items). */
@@ -254,6 +262,7 @@ namespace
             opt.outDir + "/" + ex.name + (ex.hasHeading ? "_h" + std::to_string(ex.headingDifferenceDeg) : "");
         const Scenario first = ex.world(0);
 
+        if (opt.hasGroup("lastmile"))
         { // lastmile: CurveBiRRT with GMM and with random sampling
             auto ctx = makeContext(ex, Family::LASTMILE);
             auto ss = lastmile::makeScenarioSetup(first);
@@ -272,6 +281,8 @@ namespace
         }
         for (Family family : {Family::REEDS_SHEPP, Family::DUBINS})
         {
+            if (!opt.hasGroup(family == Family::DUBINS ? "dubins" : "reedsshepp"))
+                continue;
             auto ctx = makeContext(ex, family);
             auto ss = makeSe2Setup(first, *ctx, false);
             auto p = std::make_shared<og::RRTConnect>(ss->getSpaceInformation());
@@ -279,7 +290,7 @@ namespace
             runBenchmark(*ss, ctx, ex, {p}, opt.time, ex.runs,
                          tag + (family == Family::DUBINS ? "_dubins.log" : "_reedsshepp.log"));
         }
-        if (ex.refRuns > 0)
+        if (ex.refRuns > 0 && opt.hasGroup("reference"))
         {
             auto ctx = makeContext(ex, Family::DUBINS);
             auto ss = makeSe2Setup(first, *ctx, true);
@@ -380,6 +391,14 @@ namespace
             }
             else if (a == "--extra-worlds")
                 opt.extraWorlds = splitList(v);
+            else if (a == "--groups")
+            {
+                opt.groups = splitList(v);
+                for (const std::string &g : opt.groups)
+                    if (g != "lastmile" && g != "reedsshepp" && g != "dubins" && g != "reference")
+                        throw std::invalid_argument(
+                            "--groups takes lastmile, reedsshepp, dubins, reference or none, got '" + g + "'");
+            }
             else if (a == "--seed")
                 opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
             else
@@ -405,7 +424,8 @@ int main(int argc, char **argv)
         std::cerr
             << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
                "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n"
-               "                  [--headings 90,80,...|none] [--extra-worlds corridor_90,parking_lot,grid_map|none]\n";
+               "                  [--headings 90,80,...|none] [--extra-worlds corridor_90,parking_lot,grid_map|none]\n"
+               "                  [--groups lastmile,reedsshepp,dubins,reference|none]\n";
         return *e.what() ? 2 : 0;
     }
     ompl::RNG::setSeed(opt.seed);
