@@ -57,7 +57,9 @@ namespace lastmile::timing
 
     SegmentResidual::SegmentResidual(const SegmentResidualSpec &spec, const AugmentedLagrangianState *al,
                                      std::size_t index)
-        : spec_(spec), al_(al), index_(index)
+        : spec_(spec), al_(al), index_(index), sqrtAccelWeight_(std::sqrt(spec.accelWeight)),
+          sqrtTimeWeight_(std::sqrt(2.0 * spec.timeWeight)), invSpeed_(1.0 / spec.maxSpeed),
+          invAccel_(1.0 / spec.maxAccel)
     {
         set_num_residuals(residualCount(spec.last));
         mutable_parameter_block_sizes()->assign({2, spec.last ? 1 : 2});
@@ -65,65 +67,74 @@ namespace lastmile::timing
 
     bool SegmentResidual::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
     {
+        // The same constraints as segmentConstraints() (tested against it), written out for speed: Ceres
+        // evaluates every segment about twice per iteration.
         const double t0 = parameters[0][0], v0 = parameters[0][1];
         const double t1 = parameters[1][0], v1 = spec_.last ? 0.0 : parameters[1][1];
         const double dt = t1 - t0;
         if (!(dt > MIN_SEGMENT_DURATION))
             return false;
-        const bool wantJacobian = jacobians && (jacobians[0] || jacobians[1]);
-        double g[10], dg[10][4], scale[10];
-        const int constraints = segmentConstraints(spec_, t0, v0, t1, v1, g, wantJacobian ? dg : nullptr, scale);
-
-        // Objective: sqrt(w_a) (a_start, a_end); a = +-(g + amax) of rows 2 and 4.
-        double grad[7][4];
-        const double sa = std::sqrt(spec_.accelWeight);
-        residuals[0] = sa * (g[2] + spec_.maxAccel);
-        residuals[1] = sa * (g[4] + spec_.maxAccel);
-        if (wantJacobian)
-            for (int k = 0; k < 4; ++k)
-            {
-                grad[0][k] = sa * dg[2][k];
-                grad[1][k] = sa * dg[4][k];
-            }
-
-        // One residual per pair of opposite bounds (constraints 2p and 2p + 1): sqrt(rho) times the
-        // norm of their positive shifted parts, so its square is exactly the two penalty terms.
-        const double rho = al_->rho, sr = std::sqrt(rho);
+        const double inv = 1.0 / dt, ds = spec_.ds;
+        const double c = 3.0 * ds * inv - v0 - v1;
+        const double as = 2.0 * (c - v0) * inv, ae = 2.0 * (v1 - c) * inv;
+        const double rho = al_->rho, sr = std::sqrt(rho), invRho = 1.0 / rho;
         const double *lambda = al_->lambda.data() + index_;
-        for (int pair = 0; 2 * pair < constraints; ++pair)
+
+        // Objective: sqrt(w_a) (a_start, a_end).
+        const double sa = sqrtAccelWeight_;
+        residuals[0] = sa * as;
+        residuals[1] = sa * ae;
+
+        // One residual per pair of opposite bounds lo: (floor - x) / s <= 0 and hi: (x - top) / s <= 0:
+        // sqrt(rho) times the norm of their positive shifted parts, so its square is exactly the two
+        // penalty terms. Both are rarely active at once; then the norm keeps the value exact.
+        // kLo, kHi: their multipliers (segmentConstraints() order). Returns d(residual)/dx.
+        auto pair = [&](int row, int kLo, int kHi, double x, double floor, double top, double invScale)
         {
-            const int lo = 2 * pair, hi = lo + 1, row = 2 + pair;
-            const double p = std::max(0.0, g[lo] / scale[lo] + lambda[lo] / rho);
-            const double q = std::max(0.0, g[hi] / scale[hi] + lambda[hi] / rho);
-            // Opposite bounds are rarely both active; then the norm keeps the value exact.
+            const double p = std::max(0.0, (floor - x) * invScale + lambda[kLo] * invRho);
+            const double q = std::max(0.0, (x - top) * invScale + lambda[kHi] * invRho);
             const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
             residuals[row] = sr * norm;
-            if (!wantJacobian)
-                continue;
-            if (norm == 0.0)
-                std::fill(grad[row], grad[row] + 4, 0.0);
-            else
-            {
-                const double wp = sr * p / (norm * scale[lo]), wq = sr * q / (norm * scale[hi]);
-                for (int j = 0; j < 4; ++j)
-                    grad[row][j] = wp * dg[lo][j] + wq * dg[hi][j];
-            }
-        }
+            return norm > 0.0 ? sr * (q - p) / norm * invScale : 0.0;
+        };
+        const double floor = spec_.speedFloor, vmax = spec_.maxSpeed, amax = spec_.maxAccel;
+        const double fc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
+        const double fas = pair(3, 3, 2, as, -amax, amax, invAccel_);
+        const double fae = pair(4, 5, 4, ae, -amax, amax, invAccel_);
+        const double fw = pair(5, 6, 7, t1, spec_.windowLower, spec_.windowUpper, 1.0);
+        double fv = 0.0;
         if (spec_.last)
-        {
-            const double st = std::sqrt(2.0 * spec_.timeWeight);
-            residuals[6] = st * (t1 - spec_.startTime);
-            if (wantJacobian)
-            {
-                grad[6][0] = grad[6][1] = grad[6][3] = 0.0;
-                grad[6][2] = st;
-            }
-        }
+            residuals[6] = sqrtTimeWeight_ * (t1 - spec_.startTime);
+        else
+            fv = pair(6, 8, 9, v1, floor, vmax, invSpeed_);
 
-        if (!wantJacobian)
+        if (!jacobians || (!jacobians[0] && !jacobians[1]))
             return true;
+        // Gradients of (c, as, ae) with respect to (t0, v0, t1, v1).
+        const double dcDt = -3.0 * ds * inv * inv;
+        const double dasDt = (2.0 * dcDt - as) * inv, daeDt = (-2.0 * dcDt - ae) * inv;
+        const double gc[4] = {-dcDt, -1.0, dcDt, -1.0};
+        const double gas[4] = {-dasDt, -4.0 * inv, dasDt, -2.0 * inv};
+        const double gae[4] = {-daeDt, 2.0 * inv, daeDt, 4.0 * inv};
+        double grad[7][4];
+        for (int j = 0; j < 4; ++j)
+        {
+            grad[0][j] = sa * gas[j];
+            grad[1][j] = sa * gae[j];
+            grad[2][j] = fc * gc[j];
+            grad[3][j] = fas * gas[j];
+            grad[4][j] = fae * gae[j];
+            grad[5][j] = 0.0;
+            grad[6][j] = 0.0;
+        }
+        grad[5][2] = fw;
+        if (spec_.last)
+            grad[6][2] = sqrtTimeWeight_;
+        else
+            grad[6][3] = fv;
+
         // Row-major blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}) or (t_{i+1}).
-        const int rows = num_residuals();
+        const int rows = 7;
         if (jacobians[0])
             for (int r = 0; r < rows; ++r)
             {

@@ -57,9 +57,14 @@ namespace lastmile::timing
         o.logging_type = ceres::SILENT;
         o.minimizer_progress_to_stdout = false;
         o.num_threads = 1;
-        o.function_tolerance = options_.innerFunctionTolerance;
+        o.function_tolerance = options_.firstFunctionTolerance;
         o.gradient_tolerance = 1e-12;
         o.parameter_tolerance = 1e-12;
+        // Levenberg-Marquardt's damping is diag(J^T J) already, which makes the step invariant to column
+        // scaling: Jacobi scaling only cost time (same iterates on 11 of 12 benchmark sizes, -8 %).
+        o.jacobi_scaling = false;
+        // With bounds Ceres line-searches along the projected step; bisection needs no gradients there.
+        o.line_search_interpolation_type = ceres::BISECTION;
         return o;
     }
 
@@ -102,7 +107,7 @@ namespace lastmile::timing
         ceres::Problem::Options problemOptions;
         problemOptions.enable_fast_removal = false;
         ceres::Problem problem(problemOptions);
-        builder.build(problem, x, al);
+        builder.build(problem, x, al, options_.speedBoundAbove * limits.maxSpeed);
         ceres::Solver::Options solverOpts = solverOptions(data.nodeCount());
 
         // A point is accepted when its violation of the shrunk limits is below half the margin: it then
@@ -131,8 +136,9 @@ namespace lastmile::timing
                 bestCost = cost;
                 bestX = x;
             }
+            // Not at the first subproblem: there previousCost is the start's, which an unmoved point repeats.
             const bool feasible = violation <= options_.feasibilityTolerance;
-            if (feasible && std::abs(cost - previousCost) <= options_.costTolerance * std::max(1.0, cost))
+            if (outer > 0 && feasible && std::abs(cost - previousCost) <= options_.costTolerance * std::max(1.0, cost))
             {
                 out.converged = true;
                 break;
@@ -143,6 +149,8 @@ namespace lastmile::timing
             previousCost = cost;
             // Later subproblems start next to their solution: a few warm iterations suffice (inexact AL).
             solverOpts.max_num_iterations = options_.warmInnerIterations;
+            solverOpts.function_tolerance = std::max(options_.innerFunctionTolerance,
+                                                     solverOpts.function_tolerance * options_.functionToleranceDecay);
         }
         split(bestX, out.t, out.v);
         out.cost = bestCost;

@@ -41,8 +41,8 @@ namespace lastmile::timing
         return s;
     }
 
-    void TimingProblemBuilder::build(ceres::Problem &problem, std::vector<double> &x,
-                                     AugmentedLagrangianState &al) const
+    void TimingProblemBuilder::build(ceres::Problem &problem, std::vector<double> &x, AugmentedLagrangianState &al,
+                                     double speedBoundAbove) const
     {
         const std::size_t n = data_.nodeCount();
         al.lambda.assign(constraintCount(), 0.0);
@@ -51,6 +51,8 @@ namespace lastmile::timing
             const SegmentResidualSpec s = spec(i);
             // The last node's block is t_{n-1} alone: v_{n-1} = 0 stays in x but is no variable.
             problem.AddParameterBlock(&x[2 * i + 2], s.last ? 1 : 2);
+            if (!s.last && x[2 * i + 3] > speedBoundAbove)
+                problem.SetParameterLowerBound(&x[2 * i + 2], 1, speedFloor_);
             problem.AddResidualBlock(new SegmentResidual(s, &al, i * CONSTRAINTS_PER_SEGMENT), nullptr, &x[2 * i],
                                      &x[2 * i + 2]);
         }

@@ -91,5 +91,6 @@ namespace lastmile::timing
         SegmentResidualSpec spec_;
         const AugmentedLagrangianState *al_;
         std::size_t index_;
+        double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invAccel_; ///< precomputed once per segment
     };
 } // namespace lastmile::timing

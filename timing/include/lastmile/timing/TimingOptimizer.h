@@ -21,13 +21,25 @@ namespace lastmile::timing
         bool stopAtFirstConverged{true};
         double penaltyGrowth{10.0}; ///< rho *= growth when the violation does not drop 4x
         double maxPenalty{1e9};
-        double violationReduction{0.25};   ///< rho grows unless the violation falls below this fraction of the last
-        double feasibilityTolerance{1e-8}; ///< normalised violation at which the outer loop may stop
-        double costTolerance{1e-9};        ///< relative cost change at which the outer loop may stop
+        double violationReduction{0.25}; ///< rho grows unless the violation falls below this fraction of the last
+        /** Normalised violation at which the outer loop may stop (the acceptance threshold, half the margin). */
+        double feasibilityTolerance{5e-7};
+        double costTolerance{1e-6}; ///< relative cost change at which the outer loop may stop
         /** Relative margin by which the solver stays inside the true limits (so rounding cannot break them). */
         double limitMargin{1e-6};
-        /** Ceres' function tolerance of each subproblem solve. */
+        /**
+         * Ceres' function tolerance of the first subproblem; each later one is \e functionToleranceDecay
+         * times tighter, down to \e innerFunctionTolerance (inexact augmented Lagrangian: early
+         * subproblems only steer the multipliers, so solving them exactly is wasted work).
+         */
+        double firstFunctionTolerance{1e-6};
+        double functionToleranceDecay{0.1};
         double innerFunctionTolerance{1e-10};
+        /**
+         * Node speeds that start above this fraction of vmax get their lower limit as a Ceres bound
+         * (the rest keep it as a penalty); see TimingProblemBuilder::build(). Infinity: no bounds.
+         */
+        double speedBoundAbove{0.05};
         /** Up to this many nodes DENSE_NORMAL_CHOLESKY, above SPARSE_NORMAL_CHOLESKY. */
         int denseNodeLimit{10};
         ceres::SparseLinearAlgebraLibraryType sparseLibrary{ceres::SUITE_SPARSE};

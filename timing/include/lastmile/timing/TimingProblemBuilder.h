@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include <ceres/problem.h>
@@ -31,8 +32,18 @@ namespace lastmile::timing
         /**
          * \brief Add every residual block to \e problem over \e x = (t_0, v_0, t_1, v_1, ...) (size 2n,
          * which must outlive the problem); sizes \e al's multipliers.
+         *
+         * A node speed that starts above \e speedBoundAbove (m/s) also gets its lower limit as a Ceres
+         * bound. Why: from the search's timing the first Gauss-Newton steps drive some speeds far
+         * negative (the inactive penalty is invisible to the model); Ceres rejects them and shrinks
+         * its trust region by 2, 4, 8, ... then regrows it by at most 3x per step, which cost ~20
+         * iterations per subproblem. With a bound Ceres projects the step and line-searches along it
+         * instead. A speed that starts near zero (the car stops there) keeps only the penalty:
+         * projected steps along an active bound make Levenberg-Marquardt crawl (measured: radius
+         * shrinking on accepted steps, 12 % worse costs on the reference instances).
          */
-        void build(ceres::Problem &problem, std::vector<double> &x, AugmentedLagrangianState &al) const;
+        void build(ceres::Problem &problem, std::vector<double> &x, AugmentedLagrangianState &al,
+                   double speedBoundAbove = std::numeric_limits<double>::infinity()) const;
 
         /**
          * \brief Values g (<= 0 when satisfied, in s, m/s or m/s^2) of all inequality constraints at x, in
