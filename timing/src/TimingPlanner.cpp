@@ -152,22 +152,9 @@ namespace lastmile::timing
         result.searchCost = timingCost(data, found.t, found.v);
         result.intervalSequence = found.sequence;
 
-        const TimingCheck searchCheck = verifyTiming(data, found.t, found.v);
-        if (!searchCheck.ok)
-        {
-            // Should not happen (the search is feasible by construction); never return a bad timing.
-            result.status = TimingStatus::NoSafeTiming;
-            result.blockingNode = -1;
-            result.message = "internal: the search's timing failed verification: " + searchCheck.reason;
-            return result;
-        }
-
-        result.status = TimingStatus::FeasibleFallback;
-        result.timestamps = found.t;
-        result.speeds = found.v;
-        result.cost = result.searchCost;
-        result.maxViolation = searchCheck.maxViolation;
-        result.message = "optimisation disabled: layered-search timing";
+        // The search's timing is verified only when it is returned (the optimised one, when accepted, is
+        // verified on its own), which saves one full check per plan().
+        std::string fallbackReason = "optimisation disabled: layered-search timing";
         if (options_.optimize)
         {
             const TimingOptimizer optimizer(options_.optimizer);
@@ -187,9 +174,27 @@ namespace lastmile::timing
                 result.message = opt.converged ? "optimised" : "optimised (iteration limit reached; verified)";
             }
             else
-                result.message =
+                fallbackReason =
                     check.ok ? "optimiser did not improve on the search; layered-search timing"
                              : "optimiser result failed verification (" + check.reason + "); layered-search timing";
+        }
+        if (result.status != TimingStatus::Optimal)
+        {
+            const TimingCheck searchCheck = verifyTiming(data, found.t, found.v);
+            if (!searchCheck.ok)
+            {
+                // Should not happen (the search is feasible by construction); never return a bad timing.
+                result.status = TimingStatus::NoSafeTiming;
+                result.blockingNode = -1;
+                result.message = "internal: the search's timing failed verification: " + searchCheck.reason;
+                return result;
+            }
+            result.status = TimingStatus::FeasibleFallback;
+            result.timestamps = found.t;
+            result.speeds = found.v;
+            result.cost = result.searchCost;
+            result.maxViolation = searchCheck.maxViolation;
+            result.message = fallbackReason;
         }
         const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
         result.trajectory = sampleTrajectory(path, geometry ? geometry : linear, result.timestamps, result.speeds,

@@ -15,8 +15,12 @@ namespace lastmile::timing
         int maxOuterIterations{20};  ///< multiplier updates
         int maxInnerIterations{40};  ///< Ceres iterations of the first subproblem
         int warmInnerIterations{40}; ///< Ceres iterations of each later (warm-started) subproblem
-        /** rho_0 of each run; every run starts from the given timing and the best accepted result wins. */
-        std::vector<double> initialPenalties{1.0, 100.0};
+        /**
+         * rho_0 of each run; every run starts from the given timing and the best accepted result wins.
+         * 3 (was 1): fewer weak-penalty subproblems (50 / 5: 57 -> 47 iterations, same costs); 10 lost
+         * cost at 20 nodes / 10 obstacles.
+         */
+        std::vector<double> initialPenalties{3.0, 100.0};
         /** Skip the remaining start penalties once a run converged (within the outer-iteration limit). */
         bool stopAtFirstConverged{true};
         double penaltyGrowth{10.0}; ///< rho *= growth when the violation does not drop 4x
