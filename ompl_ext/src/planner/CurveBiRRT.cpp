@@ -40,8 +40,8 @@ namespace lastmile
         constexpr int STEER_STEPS = 4;
         /** Other-tree nodes (Euclidean nearest) among which the steering connection picks its target. */
         constexpr std::size_t STEER_CANDIDATES = 8;
-        /** Rejection tries to keep an ellipse sample inside the position bounds. */
-        constexpr int MAX_SAMPLE_TRIES = 10;
+        /** Rejection tries to keep an ellipse sample inside the bounds and where the middle circle fits. */
+        constexpr int MAX_SAMPLE_TRIES = 50;
 
         /** |(x, y)| without std::hypot's overflow care (slow; planar coordinates here never overflow). */
         inline double planarNorm(double x, double y)
@@ -268,11 +268,16 @@ namespace lastmile
         else
         {
             const ob::RealVectorBounds &b = space_->getBounds();
+            const CollisionWorld *world = validator_->world();
             for (int i = 0; i < MAX_SAMPLE_TRIES; ++i)
             {
                 s.point = ellipse_->sample(rng_);
-                if (s.point.x() >= b.low[0] && s.point.x() <= b.high[0] && s.point.y() >= b.low[1] &&
-                    s.point.y() <= b.high[1])
+                if (s.point.x() < b.low[0] || s.point.x() > b.high[0] || s.point.y() < b.low[1] ||
+                    s.point.y() > b.high[1])
+                    continue;
+                // A point where not even the car's middle circle fits is no place to grow towards: in a
+                // corridor or a parking lot most of the ellipse is wall.
+                if (!world || world->isCircleFree(Circle{s.point, world->footprint().radius()}))
                     break;
             }
         }

@@ -9,6 +9,7 @@
 
 #include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
+#include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
@@ -223,4 +224,31 @@ TEST(CurveBiRRT, PlannerDataHasBothTreesAndProgressProperties)
     r.planner->clear();
     EXPECT_EQ(r.planner->nodeCount(), 0u);
     EXPECT_TRUE(r.planner->samples().empty());
+}
+
+TEST(CurveBiRRT, EllipseSamplesLieWhereTheMiddleCircleFits)
+{
+    // Oracle: exact point-to-disk distance. A sample is redrawn (up to 50 times) when it is out of bounds
+    // or the car's middle circle would overlap a disk; about half of the ellipse is out of bounds or
+    // blocked here, so 50 failed draws in a row have probability ~1e-15 per sample: a blocked ellipse
+    // sample means the rejection is not working.
+    const double radius = CircleFootprint(4.0, 1.8).radius();
+    std::size_t checked = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed)
+    {
+        const Scenario sc = makeDiskWorld(seed);
+        const PlanRun r = plan(sc, seed, 0.3, "random");
+        for (const CurveBiRRT::Sample &s : r.planner->samples())
+        {
+            ASSERT_FALSE(s.fromMixture);
+            for (const StaticObstacle &o : sc.staticObstacles)
+            {
+                const auto &d = std::get<DiskObstacle>(o);
+                EXPECT_GE((s.point - d.centre).norm(), d.radius + radius)
+                    << "seed " << seed << ", sample " << s.point.transpose();
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 50U);
 }
