@@ -4,7 +4,7 @@
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
 //              [--long-time S] [--seed N] [--scenarios DIR] [--headings 90,80,..|none]
 //              [--extra-worlds corridor_90,parking_lot,grid_map|none]
-//              [--groups lastmile,reedsshepp,dubins,reference]
+//              [--groups lastmile,reedsshepp,dubins,reference] [--param NAME=VALUE ...]
 //
 // Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
 // into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
@@ -74,6 +74,8 @@ namespace
         std::vector<std::string> extraWorlds{"corridor_90", "parking_lot", "grid_map"};
         /** Planner groups to run, each writing its own log: scripts/benchmark_ompl.sh runs one per process. */
         std::vector<std::string> groups{"lastmile", "reedsshepp", "dubins", "reference"};
+        /** CurveBiRRT parameters (its declared OMPL parameters, e.g. gmm_probability=0.5) for both modes. */
+        std::vector<std::pair<std::string, std::string>> params;
 
         bool hasGroup(const std::string &group) const
         {
@@ -273,6 +275,10 @@ namespace
             for (const char *mode : {"gmm", "random"})
             {
                 auto p = std::make_shared<lastmile::CurveBiRRT>(si);
+                for (const auto &[name, value] : opt.params)
+                    if (!p->params().setParam(name, value))
+                        throw std::invalid_argument("--param " + name + "=" + value +
+                                                    ": not a CurveBiRRT parameter or a bad value");
                 p->setSampling(mode);
                 p->setName(std::string("CurveBiRRT_") + mode);
                 planners.push_back(p);
@@ -391,6 +397,13 @@ namespace
             }
             else if (a == "--extra-worlds")
                 opt.extraWorlds = splitList(v);
+            else if (a == "--param")
+            {
+                const std::size_t eq = v.find('=');
+                if (eq == std::string::npos || eq == 0)
+                    throw std::invalid_argument("--param needs NAME=VALUE, got '" + v + "'");
+                opt.params.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+            }
             else if (a == "--groups")
             {
                 opt.groups = splitList(v);
@@ -425,11 +438,22 @@ int main(int argc, char **argv)
             << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
                "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n"
                "                  [--headings 90,80,...|none] [--extra-worlds corridor_90,parking_lot,grid_map|none]\n"
-               "                  [--groups lastmile,reedsshepp,dubins,reference|none]\n";
+               "                  [--groups lastmile,reedsshepp,dubins,reference|none] [--param NAME=VALUE ...]\n";
         return *e.what() ? 2 : 0;
     }
     ompl::RNG::setSeed(opt.seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    { // a usage error, before any log is written
+        const auto probeSetup = lastmile::makeScenarioSetup(lastmile::makeDiskWorld(1));
+        lastmile::CurveBiRRT probe(probeSetup->getSpaceInformation());
+        for (const auto &[name, value] : opt.params)
+            if (!probe.params().setParam(name, value))
+            {
+                std::cerr << "bench_ompl: --param " << name << "=" << value
+                          << ": not a CurveBiRRT parameter or a bad value\n";
+                return 2;
+            }
+    }
     try
     {
         std::filesystem::create_directories(opt.outDir);
