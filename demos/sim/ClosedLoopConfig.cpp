@@ -33,8 +33,8 @@ namespace lastmile::sim
             return "uncertaintyInflation must be >= 0";
         if (!nonNegative(replanTimer))
             return "replanTimer must be >= 0";
-        if (!positive(initialPlanTime) || !positive(replanPlanTime))
-            return "initialPlanTime and replanPlanTime must be positive";
+        if (!positive(initialPlanTime) || !positive(replanPlanTime) || !positive(standingPlanTime))
+            return "initialPlanTime, replanPlanTime and standingPlanTime must be positive";
         if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation))
             return "stoppedSpeed and stoppedInflation must be >= 0";
         if (!positive(keepHorizon))
@@ -51,6 +51,13 @@ namespace lastmile::sim
             return "corridor.slowSpeed must be positive";
         if (!nonNegative(corridor.slack) || !nonNegative(corridor.margin))
             return "corridor.slack and corridor.margin must be >= 0";
+        if (!positive(phantom.speed) || !positive(phantom.length) || !positive(phantom.width) ||
+            !positive(phantom.step) || !nonNegative(phantom.maxShift) || !nonNegative(phantom.margin))
+            return "phantom: speed, length, width and step must be positive, maxShift and margin >= 0";
+        if (!positive(partialReplanDistance))
+            return "partialReplanDistance must be positive";
+        if (!positive(creepDistance))
+            return "creepDistance must be positive";
         if (!nonNegative(startupDelay))
             return "startupDelay must be >= 0";
         if (!(missProbability >= 0.0 && missProbability < 1.0))

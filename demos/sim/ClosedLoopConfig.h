@@ -3,6 +3,7 @@
 #include <string>
 
 #include "sim/MotionCorridor.h"
+#include "sim/OcclusionPhantom.h"
 
 namespace lastmile::sim
 {
@@ -40,13 +41,19 @@ namespace lastmile::sim
         /** Planning time of a replanned path inside a cycle, s: with its timing (~10-30 ms) the cycle
             stays under 100 ms. */
         double replanPlanTime{0.08};
+        /** Planning time of a replan while the car stands (and its motion keeps it standing that long),
+            s: the search runs in the background over several cycles, from the standing pose. */
+        double standingPlanTime{0.25};
         /** A replan while the current path still has a safe timing is adopted only if it arrives this
             much earlier, s. */
         double replanGain{1.0};
+        /** A replan without a safe timing is taken this far (then a stop) when the current path has none
+            either and that short motion with its stop is safe, m. */
+        double partialReplanDistance{10.0};
         /** A failed corridor-triggered replan is retried after this, s, then after twice as long each
             time up to replanBackoffMax (the planning runs in the background, between cycles). */
         double replanRetry{0.5};
-        double replanBackoffMax{4.0};
+        double replanBackoffMax{8.0};
         /** A confirmed track slower than this is treated as a static obstacle when replanning, m/s. */
         double stoppedSpeed{0.3};
         /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
@@ -63,6 +70,11 @@ namespace lastmile::sim
             appears late). Off by default: in Wait the passage walls hide the oncoming car until the
             ego is inside the passage, where it can no longer wait. */
         bool occlusion{false};
+        /** With occlusion: the car assumed to come out of the unseen part of the path (OcclusionPhantom.h). */
+        PhantomParams phantom;
+        /** With a phantom and the car waiting, it creeps this far ahead (and stops) when that is safe, m:
+            moving up is what lets it see past the occlusion. */
+        double creepDistance{2.0};
         /** Multiplies the scenario's sensing.position_noise_std (robustness runs). */
         double noiseScale{1.0};
 

@@ -3,23 +3,37 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <stdexcept>
 #include <variant>
 
 #include <ompl/base/PlannerStatus.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "sim/CappedPrediction.h"
 #include "sim/MotionCorridor.h"
+#include "sim/OcclusionPhantom.h"
 
 namespace lastmile::sim
 {
     namespace
     {
+        /** A planning budget in CPU time is also stopped after this many times it in wall time. */
+        constexpr double WALL_CAP = 10.0;
+
+        double threadCpuSeconds()
+        {
+            timespec ts{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+            return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+        }
+
         /** Junctions closer than this ahead of the car are dropped: the timing needs no tiny segment. */
         constexpr double MIN_SEGMENT = 0.05;
 
@@ -58,8 +72,10 @@ namespace lastmile::sim
 
     ClosedLoopDriver::ClosedLoopDriver(Scenario scenario, const ClosedLoopConfig &config, std::uint64_t seed)
         : scenario_(std::move(scenario)), config_(config), seed_(seed),
-          timer_(scenario_.vehicle, timingOptions(config)), tracker_(trackerConfig(scenario_, config))
+          timer_(scenario_.vehicle, timingOptions(config)), tracker_(trackerConfig(scenario_, config)),
+          visibility_({}, timing::DetectorConfig())
     {
+        visibility_.setOccluders(scenario_.staticObstacles);
         const std::string why = config_.validate();
         if (!why.empty())
             throw std::invalid_argument("closed-loop config: " + why);
@@ -76,7 +92,19 @@ namespace lastmile::sim
             auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
             planner->setSeed(seed);
             ss->setup();
-            if (ss->solve(timeLimit) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            // The budget is this thread's CPU time, not wall time: on a loaded machine (the tests, the
+            // benchmark's threads) a wall-time budget left the search a fraction of its iterations and
+            // the same seed found a path or not depending on the load. A wall-time cap stops it anyway.
+            const double cpu0 = threadCpuSeconds();
+            const auto wall0 = std::chrono::steady_clock::now();
+            const ompl::base::PlannerTerminationCondition ptc(
+                [cpu0, wall0, timeLimit]
+                {
+                    return threadCpuSeconds() - cpu0 >= timeLimit ||
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >=
+                               WALL_CAP * timeLimit;
+                });
+            if (ss->solve(ptc) != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 return false;
             segments = planner->solutionSegments();
             return !segments.empty();
@@ -128,9 +156,18 @@ namespace lastmile::sim
     }
 
     bool ClosedLoopDriver::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
-                                         PlannedMotion &out) const
+                                         PlannedMotion &out, double untilS) const
     {
-        const GeometricPath junctions = segmentNodes(segments);
+        GeometricPath junctions = segmentNodes(segments);
+        if (untilS < junctions.back().s - MIN_SEGMENT)
+        {
+            // Timed only up to untilS, where the car stops (the creep of the occlusion handling).
+            while (junctions.size() > 1 && junctions.back().s >= untilS - MIN_SEGMENT)
+                junctions.pop_back();
+            PathNode stop = pathStateAt(segments, untilS);
+            stop.s = untilS;
+            junctions.push_back(stop);
+        }
         GeometricPath path;
         PathNode here = pathStateAt(segments, car.pathS);
         here.s = car.pathS;
@@ -255,19 +292,23 @@ namespace lastmile::sim
         return problem;
     }
 
-    void ClosedLoopDriver::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor)
+    void ClosedLoopDriver::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
+                                        double limit)
     {
         pendingStart_ = from;
-        pending_ = std::async(
-            std::launch::async,
-            [problem = replanProblem(from, corridor), limit = config_.replanPlanTime, seed = nextPlannerSeed()]
-            {
-                const auto t0 = std::chrono::steady_clock::now();
-                ReplanResult r;
-                r.found = planPath(problem, limit, seed, r.segments);
-                r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                return r;
-            });
+        // Collected at the first cycle after the planning time has passed in simulated time too.
+        pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
+        pending_ =
+            std::async(std::launch::async,
+                       [problem = replanProblem(from, corridor), limit, seed = nextPlannerSeed()]
+                       {
+                           const auto t0 = std::chrono::steady_clock::now();
+                           ReplanResult r;
+                           r.found = planPath(problem, limit, seed, r.segments);
+                           r.ms =
+                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                           return r;
+                       });
     }
 
     CycleRecord ClosedLoopDriver::cycle(double t, const CarState &now, const std::vector<timing::DetectionScan> &scans)
@@ -298,29 +339,60 @@ namespace lastmile::sim
                 config_.corridor.horizon > 0.0 ? motionCorridor(movingTracks(), car, scenario_, config_.corridor)
                                                : std::vector<StaticObstacle>{};
             std::vector<CurveSegment> segments;
-            if (car.v <= 0.0 && replans() == 0 && pathEntersCorridor(motion_.segments(), car.pathS, corridor) &&
-                planPath(replanProblem(car, corridor), config_.initialPlanTime, nextPlannerSeed(), segments))
+            if (car.v <= 0.0 && replans() == 0 && pathEntersCorridor(motion_.segments(), car.pathS, corridor))
             {
-                paths_.front() = segments;
-                motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});
+                // The full corridor (uncertainty included) can close a road; then the light one.
+                CorridorParams light = config_.corridor;
+                light.uncertaintyScale = 0.0;
+                if (planPath(replanProblem(car, corridor), config_.standingPlanTime, nextPlannerSeed(), segments) ||
+                    planPath(replanProblem(car, motionCorridor(movingTracks(), car, scenario_, light)),
+                             config_.standingPlanTime, nextPlannerSeed(), segments))
+                {
+                    paths_.front() = segments;
+                    motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});
+                }
             }
             const auto p1 = std::chrono::steady_clock::now();
             initialPlanningMs_ += std::chrono::duration<double, std::milli>(p1 - p0).count();
             t0 += p1 - p0;
         }
         car.pathS = motion_.stateAt(t).pathS; // changed only when the drive-off check replaced the path
+        if (config_.occlusion)
+        {
+            // What the sensor cannot see of the path ahead may hold a car coming the other way.
+            const std::optional<MovingObstacle> phantom =
+                occlusionPhantom(motion_.segments(), car.pathS, t, Eigen::Vector2d(car.pose.x, car.pose.y), visibility_,
+                                 scenario_, config_.phantom);
+            if (phantom)
+                predictions_.push_back(std::make_shared<CappedPrediction>(
+                    std::make_shared<timing::ScriptedObstaclePrediction>(*phantom), t, config_.uncertaintyInflation));
+            rec.phantom = phantom.has_value();
+        }
         PlannedMotion next;
-        const bool timed = timeRemaining(motion_.segments(), car, next);
+        bool timed = timeRemaining(motion_.segments(), car, next);
+        if (rec.phantom && (!timed || next.stateAt(t + 1.0).pathS < car.pathS + 0.1))
+        {
+            // Waiting for the phantom (or no safe timing at all) where the view is blocked: the phantom
+            // comes back every cycle until the car sees more, so the car creeps a little forward when
+            // that short move and the stop after it are safe.
+            PlannedMotion creep;
+            if (timeRemaining(motion_.segments(), car, creep, car.pathS + config_.creepDistance) &&
+                motionClear(creep, t))
+            {
+                next = std::move(creep);
+                timed = true;
+            }
+        }
         if (timed)
             failingSince_ = -1.0;
         else if (failingSince_ < 0.0)
             failingSince_ = t;
 
-        // The path replan launched last cycle ran in the background from where the car is now (the
-        // motion was not changed since). Waiting for it is not this cycle's work: it is planning time
-        // between the cycles, reported as replanMs.
+        // A path replan launched earlier ran in the background from where the car is now, unless the
+        // motion changed since (then it does not join and is dropped). Waiting for it is not this
+        // cycle's work: it is planning time between the cycles, reported as replanMs.
         bool replanned = false;
-        if (pending_.valid())
+        if (pending_.valid() && t + 1e-9 >= pendingDue_)
         {
             const auto w0 = std::chrono::steady_clock::now();
             const ReplanResult r = pending_.get();
@@ -339,17 +411,26 @@ namespace lastmile::sim
                 // new one arrives clearly earlier (a slower detour is not taken).
                 replanned = timeRemaining(r.segments, start, candidate) &&
                             (!timed || candidate.endTime() < next.endTime() - config_.replanGain);
+                // With no safe timing on either path, the new one is still taken for its first
+                // partialReplanDistance, stopping there, when that and standing there are safe: it
+                // gets the car out of a place where standing is not (Bypass: the oncoming car's line).
+                if (!replanned && !timed &&
+                    timeRemaining(r.segments, start, candidate, start.pathS + config_.partialReplanDistance) &&
+                    motionClear(candidate, t))
+                    replanned = true;
             }
             if (replanned)
             {
                 paths_.push_back(r.segments);
                 next = std::move(candidate);
                 failingSince_ = -1.0;
+                failedReplans_ = 0;
                 corridorBackoff_ = config_.replanRetry;
                 nextCorridorAttempt_ = t + config_.replanTimer;
             }
             else
             {
+                ++failedReplans_;
                 if (!timed)
                     failingSince_ = t; // a failed replan restarts the timer
                 nextCorridorAttempt_ = t + corridorBackoff_;
@@ -388,12 +469,22 @@ namespace lastmile::sim
             motion_ = motion_.braking(car, scenario_.vehicle.maxAccel);
             rec.outcome = CycleOutcome::Braking;
         }
-        if (launch)
+        if (launch && !pending_.valid())
         {
-            // From where this cycle's motion puts the car at the next cycle, when the result is used.
             rec.replanAttempted = true;
-            CarState from = motion_.stateAt(t + config_.cycle);
-            launchReplan(from, corridor);
+            if (failedReplans_ % 2 == 1 && config_.corridor.horizon > 0.0)
+            {
+                // Every other attempt after a failure: the light corridor (see the drive-off check).
+                CorridorParams light = config_.corridor;
+                light.uncertaintyScale = 0.0;
+                corridor = motionCorridor(movingTracks(), car, scenario_, light);
+            }
+            const CarState here = motion_.stateAt(t);
+            const CarState later = motion_.stateAt(t + config_.standingPlanTime + config_.cycle);
+            if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
+                launchReplan(here, corridor, t, config_.standingPlanTime); // standing: time to plan
+            else // from where this cycle's motion puts the car at the next cycle, when it is collected
+                launchReplan(motion_.stateAt(t + config_.cycle), corridor, t, config_.replanPlanTime);
         }
         rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         return rec;

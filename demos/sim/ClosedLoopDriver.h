@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <future>
 #include <string>
@@ -9,6 +10,7 @@
 #include "lastmile/timing/ObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
 #include "lastmile/timing/tracking/Detection.h"
+#include "lastmile/timing/tracking/Detector.h"
 #include "lastmile/timing/tracking/MultiTargetTracker.h"
 #include "sim/ClosedLoopConfig.h"
 #include "sim/PlannedMotion.h"
@@ -36,6 +38,7 @@ namespace lastmile::sim
         double planningMs{0.0};      ///< wall time of the cycle's tracking, timing and replanning
         int tracks{0};               ///< confirmed tracks
         bool replanAttempted{false}; ///< a path replan was launched (it runs until the next cycle)
+        bool phantom{false};         ///< an occlusion phantom was among the predictions (occlusion only)
         double replanMs{0.0};        ///< wall time of the background replan collected in this cycle
     };
 
@@ -75,7 +78,8 @@ namespace lastmile::sim
     private:
         timing::ObstacleList cappedPredictions() const;
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
-        bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out) const;
+        bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
+                           double untilS = HUGE_VAL) const;
         bool motionClear(const PlannedMotion &motion, double t) const;
         /** Confirmed tracks faster than stoppedSpeed, as capped predictions. */
         timing::ObstacleList movingTracks() const;
@@ -84,7 +88,7 @@ namespace lastmile::sim
         /** The replan problem from \e from: stopped tracks and \e corridor as static obstacles. */
         Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
         /** Starts planning from \e from in the background; collected by the next cycle. */
-        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor);
+        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
         static bool planPath(const Scenario &problem, double timeLimit, unsigned int seed,
                              std::vector<CurveSegment> &segments);
         unsigned int nextPlannerSeed();
@@ -101,6 +105,7 @@ namespace lastmile::sim
         std::uint64_t seed_;
         timing::TimingPlanner timer_;
         timing::MultiTargetTracker tracker_;
+        timing::Detector visibility_; ///< no obstacles: its occlusion test only
         timing::ObstacleList predictions_;
         PlannedMotion motion_;
         std::vector<std::vector<CurveSegment>> paths_;
@@ -112,5 +117,8 @@ namespace lastmile::sim
         bool driveOffChecked_{false};       ///< the first path was checked against the corridor at drive-off
         std::future<ReplanResult> pending_; ///< the replan running in the background, if any
         CarState pendingStart_;
+        double pendingDue_{0.0};
+        int failedReplans_{
+            0}; ///< since the last adopted replan ///< the cycle time from which the pending replan is collected
     };
 } // namespace lastmile::sim

@@ -91,7 +91,7 @@ namespace lastmile::sim
             const double speed = std::hypot(b.x - a.x, b.y - a.y);
             const double extent =
                 (shape.type == ObstacleShape::Type::Disk ? 2.0 * shape.radius : std::min(shape.length, shape.width)) +
-                2.0 * (baseGrow + p->uncertaintyRadius(car.t));
+                2.0 * (baseGrow + params.uncertaintyScale * p->uncertaintyRadius(car.t));
             const double step = std::clamp(0.5 * extent / std::max(speed, 1e-6), 0.05, 0.5);
             const int samples = static_cast<int>(std::ceil(params.horizon / step));
             for (int k = 0; k <= samples; ++k)
@@ -99,7 +99,7 @@ namespace lastmile::sim
                 const double tau = std::min(k * step, params.horizon);
                 const double t = car.t + tau;
                 const Pose2 pose = p->poseAt(t);
-                const double grow = baseGrow + p->uncertaintyRadius(t);
+                const double grow = baseGrow + params.uncertaintyScale * p->uncertaintyRadius(t);
                 const double gap =
                     (Eigen::Vector2d(pose.x, pose.y) - egoAt).norm() - egoRadius - (boundingRadius(shape) + grow);
                 const double early = earliestArrival(gap, car.v, veh.maxAccel, veh.maxSpeed) - params.slack;

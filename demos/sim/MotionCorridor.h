@@ -22,6 +22,9 @@ namespace lastmile::sim
         double slack{1.0};
         /** Extra growth of each footprint beyond the timing's own covering-circle reach, m. */
         double margin{0.1};
+        /** Multiplies the predictions' uncertainty radius in the growth (1; 0 for the light corridor
+            a replan falls back to when the full one left no path). */
+        double uncertaintyScale{1.0};
     };
 
     /** \brief Appends \e shape at \e pose grown by \e grow on every side (a disk or a box polygon). */

@@ -15,7 +15,9 @@
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
+#include "lastmile/timing/tracking/Detector.h"
 #include "sim/MotionCorridor.h"
+#include "sim/OcclusionPhantom.h"
 #include "sim/RunFolder.h"
 #include "sim/Simulator.h"
 
@@ -202,10 +204,11 @@ TEST(ClosedLoop, BypassKeepsOffTheOncomingCarsLineAndReachesTheGoal)
     }
 }
 
-TEST(ClosedLoop, RobustnessMissedDetectionsAndLateAppearanceDoNotCollide)
+TEST(ClosedLoop, RobustnessMissedDetectionsNoiseAndOcclusionDoNotCollide)
 {
-    // 20 % missed detections, and the pedestrian hidden by the parked van until late: each still ends
-    // at the goal without collision (judged independently).
+    // 20 % missed detections, the pedestrian hidden by the parked van and Wait's oncoming car hidden by
+    // the walls until late, 3x the noise: each still ends at the goal without collision (judged
+    // independently).
     const test::TempDir dir;
     sim::ClosedLoopConfig missed;
     missed.missProbability = 0.2;
@@ -213,6 +216,10 @@ TEST(ClosedLoop, RobustnessMissedDetectionsAndLateAppearanceDoNotCollide)
     sim::ClosedLoopConfig occluded;
     occluded.occlusion = true;
     runAndJudge("pedestrian", 9, dir, occluded);
+    runAndJudge("wait", 9, dir, occluded); // the walls hide the oncoming car: phantom and creep
+    sim::ClosedLoopConfig noisy;
+    noisy.noiseScale = 3.0;
+    runAndJudge("pedestrian", 8, dir, noisy);
 }
 
 TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)
@@ -279,4 +286,48 @@ TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
             EXPECT_TRUE(std::filesystem::exists(out + "/" + run + "/" + f)) << run << "/" << f;
     const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
     EXPECT_EQ(m["seed"].get<int>(), 4);
+}
+
+TEST(OcclusionPhantom, StartsAtTheFirstHiddenPathPointAndDrivesBackClearOfWalls)
+{
+    Scenario sc;
+    sc.bounds = {-5.0, -10.0, 60.0, 10.0};
+    const std::vector<CurveSegment> path{{PathNode{{0.0, 0.0, 0.0}, 0.0, 0.0}, CubicCurvatureCurve(0, 0, 0, 0, 40.0)}};
+    const Eigen::Vector2d sensor(0.0, -3.0);
+    timing::Detector visibility({}, timing::DetectorConfig());
+    sim::PhantomParams params;
+    EXPECT_FALSE(sim::occlusionPhantom(path, 0.0, 5.0, sensor, visibility, sc, params)) << "nothing hides the path";
+
+    // A wall beside the path: x in [10, 14], y in [-2.5, -1].
+    PolygonObstacle wall;
+    wall.vertices = {{10.0, -2.5}, {14.0, -2.5}, {14.0, -1.0}, {10.0, -1.0}};
+    sc.staticObstacles.push_back(wall);
+    visibility.setOccluders(sc.staticObstacles);
+    const auto phantom = sim::occlusionPhantom(path, 0.0, 5.0, sensor, visibility, sc, params);
+    ASSERT_TRUE(phantom.has_value());
+    // Brute force: the first sampled path point whose sight line crosses a wall edge.
+    double firstHidden = -1.0;
+    for (double x = params.step; x <= 40.0 && firstHidden < 0.0; x += params.step)
+        for (std::size_t i = 0; i < 4; ++i)
+            if (segmentsIntersect(sensor, {x, 0.0}, wall.vertices[i], wall.vertices[(i + 1) % 4]))
+                firstHidden = x;
+    ASSERT_GT(firstHidden, 0.0);
+    const std::vector<Waypoint> &w = phantom->trajectory.waypoints();
+    ASSERT_GE(w.size(), 2u);
+    EXPECT_NEAR(w.front().pose.x, firstHidden, 1e-9);
+    EXPECT_NEAR(w.front().t, 5.0, 1e-12);
+    EXPECT_NEAR(w.back().pose.x, 0.0, 1e-9); // ends at the ego's place...
+    EXPECT_GE(w.back().pose.y, 0.0);         // ...on its right, i.e. the ego's left
+    for (std::size_t i = 1; i < w.size(); ++i)
+    {
+        const double d = std::hypot(w[i].pose.x - w[i - 1].pose.x, w[i].pose.y - w[i - 1].pose.y);
+        EXPECT_NEAR(d / (w[i].t - w[i - 1].t), params.speed, 1e-6 + 1e-3 / (w[i].t - w[i - 1].t));
+        EXPECT_LT(w[i].pose.x, w[i - 1].pose.x); // towards the ego
+        EXPECT_NEAR(std::abs(angleDifference(w[i].pose.theta, M_PI)), 0.0, 1e-9);
+    }
+    for (const Waypoint &p : w)
+    {
+        EXPECT_LE(p.pose.y, params.maxShift + 1e-9);
+        EXPECT_FALSE(rectangleHitsStaticObstacle(orientedRectangle(p.pose, params.length, params.width), sc));
+    }
 }
