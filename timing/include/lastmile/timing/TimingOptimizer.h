@@ -42,8 +42,10 @@ namespace lastmile::timing
         /**
          * Node speeds that start above this fraction of vmax get their lower limit as a Ceres bound
          * (the rest keep it as a penalty); see TimingProblemBuilder::build(). Infinity: no bounds.
+         * 0.05 gave the same benchmark figures but changed a closed-loop robustness run (3x noise) from
+         * safe to a collision; 0.5 keeps the benchmark figures and that run safe.
          */
-        double speedBoundAbove{0.05};
+        double speedBoundAbove{0.5};
         /** Up to this many nodes DENSE_NORMAL_CHOLESKY, above SPARSE_NORMAL_CHOLESKY. */
         int denseNodeLimit{10};
         ceres::SparseLinearAlgebraLibraryType sparseLibrary{ceres::SUITE_SPARSE};
