@@ -5,9 +5,12 @@
 
 #include <limits>
 
+#include <ceres/problem.h>
+
 #include "TimingTestSupport.h"
 #include "lastmile/timing/ConstantVelocityPrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
+#include "lastmile/timing/TimingProblemBuilder.h"
 #include "lastmile/timing/TimingVerifier.h"
 
 using namespace lastmile;
@@ -380,4 +383,44 @@ TEST(TimingVerifier, RejectsEveryKindOfViolation)
     TimingProblemData blocked = d;
     blocked.segmentSafe[1] = {{0.0, 3.0}, {5.0, 10.0}};
     EXPECT_FALSE(verifyTiming(blocked, t, v).ok); // segment 1 spans a collision
+}
+
+// The optimiser's speed bounds: exactly the inner node speeds that start above the threshold get the
+// speed floor as a Ceres lower bound; the others (the car stops there) and the last node get none.
+TEST(TimingProblemBuilder, SpeedLowerBoundOnlyWhereTheStartIsAboveTheThreshold)
+{
+    const TimingPlanner planner(testVehicle());
+    const GeometricPath path = straightPath(7, 1.0);
+    TimingProblemData d;
+    ASSERT_TRUE(planner.buildProblem(path, {}, {}, {}, d).empty());
+    const NodeTimeBounds bounds = boundsForSequence(d, std::vector<int>(path.size() - 1, 0));
+    const MotionLimits limits = d.limits.shrunk(1e-6);
+    const TimingProblemBuilder builder(d, bounds, limits);
+    const std::vector<double> speeds{0.0, 2.0, 0.1, 1.6, 1.0, 0.0, 0.0};
+    std::vector<double> x;
+    for (std::size_t i = 0; i < path.size(); ++i)
+    {
+        x.push_back(static_cast<double>(i));
+        x.push_back(speeds[i]);
+    }
+    ceres::Problem problem;
+    AugmentedLagrangianState al;
+    const double threshold = 1.0;
+    builder.build(problem, x, al, threshold);
+    const double floor = d.limits.maxSpeed - limits.maxSpeed;
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    {
+        const double lower = problem.GetParameterLowerBound(&x[2 * i], 1);
+        if (speeds[i] > threshold)
+            EXPECT_EQ(lower, floor) << "node " << i;
+        else
+            EXPECT_EQ(lower, -std::numeric_limits<double>::max()) << "node " << i;
+        EXPECT_EQ(problem.GetParameterLowerBound(&x[2 * i], 0), -std::numeric_limits<double>::max());
+    }
+    EXPECT_EQ(problem.GetParameterLowerBound(&x[2 * (path.size() - 1)], 0), -std::numeric_limits<double>::max());
+    // Without a threshold nothing is bounded.
+    ceres::Problem plain;
+    builder.build(plain, x, al);
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+        EXPECT_EQ(plain.GetParameterLowerBound(&x[2 * i], 1), -std::numeric_limits<double>::max());
 }
