@@ -40,6 +40,8 @@ namespace lastmile
         constexpr int STEER_STEPS = 4;
         /** Other-tree nodes (Euclidean nearest) among which the steering connection picks its target. */
         constexpr std::size_t STEER_CANDIDATES = 8;
+        /** Factor by which the sampling ellipse's semi-major axis grows when the trees stall. */
+        constexpr double ELLIPSE_GROWTH_FACTOR = 1.25;
         /** Rejection tries to keep an ellipse sample inside the bounds and where the middle circle fits. */
         constexpr int MAX_SAMPLE_TRIES = 50;
 
@@ -77,6 +79,8 @@ namespace lastmile
                              &CurveBiRRT::getConnectionRadius, "0.1:0.1:20.");
         declareParam<double>("connection_max_angle", this, &CurveBiRRT::setConnectionMaxAngle,
                              &CurveBiRRT::getConnectionMaxAngle, "0.05:0.05:3.14");
+        declareParam<unsigned int>("ellipse_growth_iterations", this, &CurveBiRRT::setEllipseGrowthIterations,
+                                   &CurveBiRRT::getEllipseGrowthIterations, "0:100:100000");
         declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
         declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
         declareParam<unsigned int>("seed", this, &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
@@ -120,6 +124,11 @@ namespace lastmile
         if (!(e > 0.0 && e < 1.0))
             throw std::invalid_argument("CurveBiRRT: eccentricity must be in (0, 1), got " + std::to_string(e));
         eccentricity_ = e;
+    }
+
+    void CurveBiRRT::setEllipseGrowthIterations(unsigned int iterations)
+    {
+        ellipseGrowthIterations_ = iterations;
     }
 
     void CurveBiRRT::setConnectionRadius(double r)
@@ -283,6 +292,19 @@ namespace lastmile
         }
         samples_.push_back(s);
         return s.point;
+    }
+
+    void CurveBiRRT::growEllipse()
+    {
+        // The ellipse is a guess of where the path lies, not an informed set (no path is known yet): when
+        // the trees stall inside it (a U-turn wider than the ellipse, a way round outside it), it grows
+        // until it covers the whole bounds, which keeps the sampling complete.
+        const ob::RealVectorBounds &b = space_->getBounds();
+        const double diagonal = std::hypot(b.high[0] - b.low[0], b.high[1] - b.low[1]);
+        if (ellipse_->semiMinor() >= diagonal)
+            return;
+        ellipse_ = std::make_unique<EllipseSampler>(ellipseFoci_[0], ellipseFoci_[1], eccentricity_,
+                                                    ELLIPSE_GROWTH_FACTOR * ellipse_->semiMajor());
     }
 
     void CurveBiRRT::rebuildMixtureCentres()
@@ -886,10 +908,13 @@ namespace lastmile
                 for (const Motion *m : goals)
                     if (!m->parent && !g0)
                         g0 = m;
-                ellipse_ = std::make_unique<EllipseSampler>(Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
-                                                            Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y),
-                                                            eccentricity_, 2.0 * space_->vehicle().length);
+                ellipseFoci_ = {Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
+                                Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y)};
+                ellipse_ = std::make_unique<EllipseSampler>(ellipseFoci_[0], ellipseFoci_[1], eccentricity_,
+                                                            2.0 * space_->vehicle().length);
             }
+            else if (ellipseGrowthIterations_ > 0 && iterations_ % ellipseGrowthIterations_ == 0)
+                growEllipse();
             ++iterations_;
             // Grow the smaller tree (measured better than alternating): a tree boxed in by obstacles,
             // whose extensions mostly fail, keeps getting turns to find its way out.

@@ -12,6 +12,7 @@
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
 using namespace lastmile;
@@ -251,4 +252,46 @@ TEST(CurveBiRRT, EllipseSamplesLieWhereTheMiddleCircleFits)
         }
     }
     EXPECT_GT(checked, 50U);
+}
+
+TEST(CurveBiRRT, SamplingEllipseGrowsToTheBoundsWhenTheTreesStall)
+{
+    // Start and goal 9 m apart in a large empty world, the goal walled in: the initial ellipse (semi-major
+    // axis max(c / e, 2 L) = 8 m) would be sampled forever; with growth every 100 iterations the samples
+    // must reach far outside it. Oracle: EllipseSampler::contains on the initial ellipse.
+    Scenario sc = makeDiskWorld(1);
+    sc.staticObstacles.clear();
+    sc.bounds = {-60.0, -60.0, 60.0, 60.0};
+    sc.start.pose = {0.0, 0.0, 0.0};
+    sc.goal.pose = {9.0, 0.0, 0.0};
+    // Four walls enclose the goal: unsolvable.
+    const double walls[4][4] = {{5, -5, 6, 5}, {13, -5, 14, 5}, {5, 4, 14, 5}, {5, -5, 14, -4}};
+    for (const auto &w : walls)
+    {
+        PolygonObstacle wall;
+        wall.vertices = {{w[0], w[1]}, {w[2], w[1]}, {w[2], w[3]}, {w[0], w[3]}};
+        sc.staticObstacles.emplace_back(std::move(wall));
+    }
+    const EllipseSampler initial({0.0, 0.0}, {9.0, 0.0}, 0.6, 8.0);
+    for (const unsigned growth : {0U, 100U})
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        auto ss = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(3);
+        ASSERT_TRUE(planner->params().setParam("ellipse_growth_iterations", std::to_string(growth)));
+        EXPECT_EQ(planner->getEllipseGrowthIterations(), growth);
+        ASSERT_EQ(ss->solve(0.3), ob::PlannerStatus::TIMEOUT);
+        std::size_t outside = 0, farOutside = 0;
+        for (const CurveBiRRT::Sample &s : planner->samples())
+            if (!s.fromMixture && !initial.contains(s.point))
+            {
+                ++outside;
+                farOutside += s.point.norm() > 30.0 ? 1 : 0;
+            }
+        if (growth == 0)
+            EXPECT_EQ(outside, 0U) << "the paper's fixed ellipse";
+        else
+            EXPECT_GT(farOutside, 10U) << "of " << planner->samples().size() << " samples";
+    }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -91,6 +92,12 @@ namespace lastmile
         /** \brief Eccentricity in (0, 1) of the uniform sampling ellipse (smaller: larger region). */
         void setEccentricity(double e);
         double getEccentricity() const { return eccentricity_; }
+        /**
+         * \brief Iterations without a solution after which the sampling ellipse grows by 1.25 (semi-major
+         * axis), repeatedly, until it covers the bounds; 0: never (the paper's fixed ellipse).
+         */
+        void setEllipseGrowthIterations(unsigned int iterations);
+        unsigned int getEllipseGrowthIterations() const { return ellipseGrowthIterations_; }
         /** \brief Radius within which nodes of the other tree are connection candidates, m. */
         void setConnectionRadius(double r);
         double getConnectionRadius() const { return connectionRadius_; }
@@ -184,6 +191,7 @@ namespace lastmile
         Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
         void updateClosestPair(Motion *m, Tree &other);
         void rebuildMixtureCentres();
+        void growEllipse();
         void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link);
         double motionDistance(const Motion *a, const Motion *b) const;
 
@@ -194,6 +202,7 @@ namespace lastmile
         Tree tGoal_;
         ompl::RNG rng_;
         std::unique_ptr<EllipseSampler> ellipse_;
+        std::array<Eigen::Vector2d, 2> ellipseFoci_; ///< start and goal root positions
         std::unique_ptr<GaussianMixtureSampler> mixture_;
         Motion query_; ///< reused for nearest-neighbour queries of a sample point
 
@@ -202,6 +211,7 @@ namespace lastmile
         double mixtureProbability_{0.25};
         double mixtureSigma_{1.0};
         double eccentricity_{0.6};
+        unsigned int ellipseGrowthIterations_{1000};
         double connectionRadius_{8.0};
         double connectionMaxAngle_{1.0};
         bool useMixture_{true};
