@@ -122,6 +122,27 @@ TEST(MinimumTraversalTime, MatchesFineTimeSteppingOfTheBangBangProfile)
     EXPECT_TRUE(std::isinf(minimumTraversalTime(0.0, 0.0, lim)));
 }
 
+namespace
+{
+    /** A random segment (vmax 3, amax 1; the last segment every third trial), ds in [dsMin, dsMin + dsRange]. */
+    SegmentResidualSpec randomSpec(std::mt19937 &rng, int trial, double dsMin, double dsRange, double weightMin)
+    {
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        SegmentResidualSpec spec;
+        spec.ds = dsMin + dsRange * u(rng);
+        spec.accelWeight = weightMin + u(rng);
+        spec.speedFloor = 1e-6;
+        spec.maxSpeed = 3.0;
+        spec.maxAccel = 1.0;
+        spec.windowLower = 1.0 + u(rng);
+        spec.windowUpper = spec.windowLower + 2.0 * u(rng);
+        spec.last = trial % 3 == 0;
+        spec.startTime = 0.0;
+        spec.timeWeight = 0.01 + u(rng);
+        return spec;
+    }
+} // namespace
+
 // The analytic Jacobian of the per-segment Ceres residual against central finite differences,
 // with some penalties active and some not (kinks are avoided by skipping points next to them).
 TEST(SegmentResidual, AnalyticJacobianMatchesFiniteDifferences)
@@ -131,17 +152,7 @@ TEST(SegmentResidual, AnalyticJacobianMatchesFiniteDifferences)
     int checked = 0;
     for (int trial = 0; trial < 400; ++trial)
     {
-        SegmentResidualSpec spec;
-        spec.ds = 0.5 + u(rng);
-        spec.accelWeight = 0.05 + u(rng);
-        spec.speedFloor = 1e-6;
-        spec.maxSpeed = 3.0;
-        spec.maxAccel = 1.0;
-        spec.windowLower = 1.0 + u(rng);
-        spec.windowUpper = spec.windowLower + 2.0 * u(rng);
-        spec.last = trial % 3 == 0;
-        spec.startTime = 0.0;
-        spec.timeWeight = 0.01 + u(rng);
+        const SegmentResidualSpec spec = randomSpec(rng, trial, 0.5, 1.0, 0.05);
         AugmentedLagrangianState al;
         al.rho = 0.5 + 50.0 * u(rng);
         al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
@@ -210,16 +221,7 @@ TEST(SegmentResidual, SquaredResidualsAreTheAugmentedLagrangianTerms)
     int bothActive = 0;
     for (int trial = 0; trial < 400; ++trial)
     {
-        SegmentResidualSpec spec;
-        spec.ds = 0.2 + 2.0 * u(rng);
-        spec.accelWeight = 0.01 + u(rng);
-        spec.speedFloor = 1e-6;
-        spec.maxSpeed = 3.0;
-        spec.maxAccel = 1.0;
-        spec.windowLower = 1.0 + u(rng);
-        spec.windowUpper = spec.windowLower + 2.0 * u(rng);
-        spec.last = trial % 3 == 0;
-        spec.timeWeight = 0.01 + u(rng);
+        const SegmentResidualSpec spec = randomSpec(rng, trial, 0.2, 2.0, 0.01);
         AugmentedLagrangianState al;
         al.rho = 0.2 + 20.0 * u(rng);
         al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
