@@ -16,7 +16,7 @@ namespace lastmile::viz
     } // namespace
 
     SvgCanvas::SvgCanvas(double xmin, double ymin, double xmax, double ymax, double pixelWidth)
-      : xmin_(xmin), ymax_(ymax), width_(pixelWidth)
+        : xmin_(xmin), ymax_(ymax), width_(pixelWidth)
     {
         if (!(xmax > xmin) || !(ymax > ymin) || !(pixelWidth > 0.0))
             throw std::invalid_argument("SvgCanvas: empty world box");
@@ -24,8 +24,14 @@ namespace lastmile::viz
         height_ = (ymax - ymin) * scale_;
     }
 
-    double SvgCanvas::px(double x) const { return (x - xmin_) * scale_; }
-    double SvgCanvas::py(double y) const { return (ymax_ - y) * scale_; }
+    double SvgCanvas::px(double x) const
+    {
+        return (x - xmin_) * scale_;
+    }
+    double SvgCanvas::py(double y) const
+    {
+        return (ymax_ - y) * scale_;
+    }
 
     std::string SvgCanvas::points(const std::vector<Eigen::Vector2d> &pts) const
     {
@@ -63,19 +69,21 @@ namespace lastmile::viz
                  "' height='" + num((ymax - ymin) * scale_) + "' " + style + "/>\n";
     }
 
-    void SvgCanvas::text(const Eigen::Vector2d &at, const std::string &content, double sizePx,
-                         const std::string &style)
+    void SvgCanvas::text(const Eigen::Vector2d &at, const std::string &content, double sizePx, const std::string &style)
     {
         body_ += "<text x='" + num(px(at.x())) + "' y='" + num(py(at.y())) + "' font-family='sans-serif' font-size='" +
                  num(sizePx) + "' " + style + ">" + escapeXml(content) + "</text>\n";
     }
 
-    void SvgCanvas::raw(const std::string &markup) { body_ += markup + "\n"; }
+    void SvgCanvas::raw(const std::string &markup)
+    {
+        body_ += markup + "\n";
+    }
 
     std::string SvgCanvas::str() const
     {
-        return "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" +
-               num(width_) + "' height='" + num(height_) + "' viewBox='0 0 " + num(width_) + " " + num(height_) +
+        return "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" + num(width_) +
+               "' height='" + num(height_) + "' viewBox='0 0 " + num(width_) + " " + num(height_) +
                "'>\n<rect width='100%' height='100%' fill='white'/>\n" + body_ + "</svg>\n";
     }
 
@@ -86,12 +94,23 @@ namespace lastmile::viz
         {
             switch (c)
             {
-                case '&': out += "&amp;"; break;
-                case '<': out += "&lt;"; break;
-                case '>': out += "&gt;"; break;
-                case '\'': out += "&apos;"; break;
-                case '"': out += "&quot;"; break;
-                default: out += c;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
             }
         }
         return out;

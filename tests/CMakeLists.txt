@@ -17,3 +17,10 @@ if(NOT LASTMILE_SANITIZE)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/RunPackageTest.cmake)
     set_tests_properties(package.find_package_outside_project PROPERTIES LABELS "package" TIMEOUT 900)
 endif()
+
+# Style: every C++ source is what clang-format makes of it with the checked-in .clang-format.
+find_program(LASTMILE_CLANG_FORMAT clang-format)
+if(LASTMILE_CLANG_FORMAT AND NOT LASTMILE_SANITIZE)
+    add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+    set_tests_properties(style.clang_format PROPERTIES LABELS "style")
+endif()

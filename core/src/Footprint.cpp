@@ -6,7 +6,7 @@
 namespace lastmile
 {
     CircleFootprint::CircleFootprint(double length, double width)
-      : length_(length), width_(width), radius_(circleRadius(length, width))
+        : length_(length), width_(width), radius_(circleRadius(length, width))
     {
         if (length / width < THREE_CIRCLE_ASPECT)
             offsets_ = {0.0};
@@ -38,7 +38,10 @@ namespace lastmile
         return circles;
     }
 
-    double CircleFootprint::boundingRadius() const { return std::abs(offsets_.back()) + radius_; }
+    double CircleFootprint::boundingRadius() const
+    {
+        return std::abs(offsets_.back()) + radius_;
+    }
 
     std::array<Eigen::Vector2d, 4> CircleFootprint::rectangleCorners(const Pose2 &pose) const
     {

@@ -45,15 +45,14 @@ int main()
     }
 
     const lastmile::timing::TimingPlanner timing(sc.vehicle);
-    const lastmile::timing::TimingResult timed =
-        timing.plan(lastmile::segmentNodes(segments), {}, {},
-                    [&segments](double s) { return lastmile::pathStateAt(segments, s); });
+    const lastmile::timing::TimingResult timed = timing.plan(
+        lastmile::segmentNodes(segments), {}, {}, [&segments](double s) { return lastmile::pathStateAt(segments, s); });
     if (!timed.ok() || !(timed.timestamps.back() >= timed.minimumTime - 1e-9))
     {
         std::fprintf(stderr, "timing failed: %s\n", timed.message.c_str());
         return 1;
     }
-    std::printf("outside project: path %.2f m, timed %.2f s (minimum %.2f s): ok\n", length,
-                timed.timestamps.back(), timed.minimumTime);
+    std::printf("outside project: path %.2f m, timed %.2f s (minimum %.2f s): ok\n", length, timed.timestamps.back(),
+                timed.minimumTime);
     return 0;
 }
