@@ -56,6 +56,10 @@ namespace lastmile::sim
             return "phantom: speed, length, width and step must be positive, maxShift and margin >= 0";
         if (!positive(partialReplanDistance))
             return "partialReplanDistance must be positive";
+        if (!positive(escapePlanTime))
+            return "escapePlanTime must be positive";
+        if (!nonNegative(escapeGain))
+            return "escapeGain must be >= 0";
         if (!positive(creepDistance))
             return "creepDistance must be positive";
         if (!nonNegative(startupDelay))

@@ -50,6 +50,14 @@ namespace lastmile::sim
         /** A replan without a safe timing is taken this far (then a stop) when the current path has none
             either and that short motion with its stop is safe, m. */
         double partialReplanDistance{10.0};
+        /** Planning time of an escape replan, s: timing fails and even standing where the car is (or
+            where braking stops it) is not clear of the predictions, so a track is predicted to sweep
+            that place. Such a replan is launched every time the previous one is collected, without
+            the backoff, while the car stands. */
+        double escapePlanTime{0.5};
+        /** An escape (a motion that is not provably clear) replaces braking or standing only when its
+            predicted minimum clearance is larger by this, m. */
+        double escapeGain{0.05};
         /** A failed corridor-triggered replan is retried after this, s, then after twice as long each
             time up to replanBackoffMax (the planning runs in the background, between cycles). */
         double replanRetry{0.5};

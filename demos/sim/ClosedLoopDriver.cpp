@@ -66,6 +66,8 @@ namespace lastmile::sim
             return "replanned";
         case CycleOutcome::Warmup:
             return "warmup";
+        case CycleOutcome::Escaping:
+            return "escaping";
         }
         return "?";
     }
@@ -156,7 +158,7 @@ namespace lastmile::sim
     }
 
     bool ClosedLoopDriver::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
-                                         PlannedMotion &out, double untilS) const
+                                         PlannedMotion &out, double untilS, bool obstacleFree) const
     {
         GeometricPath junctions = segmentNodes(segments);
         if (untilS < junctions.back().s - MIN_SEGMENT)
@@ -191,18 +193,18 @@ namespace lastmile::sim
         start.time = car.t;
         start.speed = std::clamp(car.v, 0.0, scenario_.vehicle.maxSpeed);
         start.acceleration = std::clamp(car.a, -scenario_.vehicle.maxAccel, scenario_.vehicle.maxAccel);
-        const timing::TimingResult r =
-            timer_.plan(path, start, predictions_, [&segments](double s) { return pathStateAt(segments, s); });
+        const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
+                                                   [&segments](double s) { return pathStateAt(segments, s); });
         if (!r.ok())
             return false;
         out = PlannedMotion::fromTrajectory(segments, r.trajectory, path.front().s);
         return !out.empty();
     }
 
-    bool ClosedLoopDriver::motionClear(const PlannedMotion &motion, double t) const
+    double ClosedLoopDriver::predictedClearance(const PlannedMotion &motion, double t, double stopBelow) const
     {
         if (motion.empty())
-            return true;
+            return HUGE_VAL;
         const CircleFootprint car(scenario_.vehicle.length, scenario_.vehicle.width);
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
@@ -217,6 +219,7 @@ namespace lastmile::sim
         const double end = t + config_.timingHorizon;
         std::vector<double> offsets;
         double r = 0.0;
+        double least = HUGE_VAL;
         for (double tau = t; tau <= end + 1e-9; tau += STEP)
         {
             const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
@@ -230,12 +233,37 @@ namespace lastmile::sim
                 {
                     const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
                     for (const Circle &k : circles)
-                        if ((k.centre - c).norm() <= k.radius + reach)
-                            return false;
+                        least = std::min(least, (k.centre - c).norm() - k.radius - reach);
+                    if (least <= stopBelow)
+                        return least;
                 }
             }
         }
-        return true;
+        return least;
+    }
+
+    bool ClosedLoopDriver::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start, double baseline,
+                                      PlannedMotion &out) const
+    {
+        // Timed without obstacles (no safe timing exists), stopping at a few distances along the new
+        // path: the one whose predicted clearance is largest is the best way out of the swept region.
+        double best = baseline + config_.escapeGain;
+        bool found = false;
+        for (const double fraction : {0.5, 1.0, 1.5, 2.0})
+        {
+            PlannedMotion candidate;
+            if (!timeRemaining(segments, start, candidate, start.pathS + fraction * config_.partialReplanDistance,
+                               true))
+                continue;
+            const double clearance = predictedClearance(candidate, start.t);
+            if (clearance > best)
+            {
+                best = clearance;
+                out = std::move(candidate);
+                found = true;
+            }
+        }
+        return found;
     }
 
     timing::ObstacleList ClosedLoopDriver::movingTracks() const
@@ -387,6 +415,20 @@ namespace lastmile::sim
             failingSince_ = -1.0;
         else if (failingSince_ < 0.0)
             failingSince_ = t;
+        // Standing is not automatically safe: when no safe timing exists and braking to a stop here is
+        // not clear either (a track is predicted to sweep this place), the loop escapes: replans at
+        // once with a larger budget and takes the motion with the largest predicted clearance.
+        PlannedMotion brake;
+        double brakeClearance = HUGE_VAL;
+        if (!timed)
+        {
+            brake = motion_.braking(car, scenario_.vehicle.maxAccel);
+            brakeClearance = predictedClearance(brake, t);
+        }
+        const bool escaping = !timed && brakeClearance <= 0.0;
+        double keepClearance = HUGE_VAL;
+        if (escaping)
+            keepClearance = predictedClearance(motion_, t);
 
         // A path replan launched earlier ran in the background from where the car is now, unless the
         // motion changed since (then it does not join and is dropped). Waiting for it is not this
@@ -418,6 +460,12 @@ namespace lastmile::sim
                     timeRemaining(r.segments, start, candidate, start.pathS + config_.partialReplanDistance) &&
                     motionClear(candidate, t))
                     replanned = true;
+                if (!replanned && escaping &&
+                    bestEscape(r.segments, start, std::max(brakeClearance, keepClearance), candidate))
+                {
+                    replanned = true;
+                    rec.escape = true;
+                }
             }
             if (replanned)
             {
@@ -449,24 +497,26 @@ namespace lastmile::sim
             const bool timerDue = !timed && t - failingSince_ >= config_.replanTimer - 1e-9;
             const bool corridorDue =
                 t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), car.pathS, corridor);
-            launch = timerDue || corridorDue;
+            launch = timerDue || corridorDue || escaping;
         }
 
         if (replanned)
         {
             motion_ = std::move(next);
-            rec.outcome = CycleOutcome::Replanned;
+            rec.outcome = rec.escape ? CycleOutcome::Escaping : CycleOutcome::Replanned;
         }
         else if (timed)
         {
             motion_ = std::move(next);
             rec.outcome = CycleOutcome::Timed;
         }
-        else if (motionClear(motion_, t))
+        else if (escaping ? keepClearance > 0.0 : motionClear(motion_, t))
             rec.outcome = CycleOutcome::Kept;
+        else if (escaping && keepClearance > brakeClearance + config_.escapeGain)
+            rec.outcome = CycleOutcome::Escaping; // an escape under way: braking would stop it in the way
         else
         {
-            motion_ = motion_.braking(car, scenario_.vehicle.maxAccel);
+            motion_ = std::move(brake);
             rec.outcome = CycleOutcome::Braking;
         }
         if (launch && !pending_.valid())
@@ -480,9 +530,10 @@ namespace lastmile::sim
                 corridor = motionCorridor(movingTracks(), car, scenario_, light);
             }
             const CarState here = motion_.stateAt(t);
-            const CarState later = motion_.stateAt(t + config_.standingPlanTime + config_.cycle);
+            const double standingTime = escaping ? config_.escapePlanTime : config_.standingPlanTime;
+            const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
             if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
-                launchReplan(here, corridor, t, config_.standingPlanTime); // standing: time to plan
+                launchReplan(here, corridor, t, standingTime); // standing: time to plan
             else // from where this cycle's motion puts the car at the next cycle, when it is collected
                 launchReplan(motion_.stateAt(t + config_.cycle), corridor, t, config_.replanPlanTime);
         }

@@ -25,9 +25,10 @@ namespace lastmile::sim
         Braking,   ///< timing failed and the last trajectory is not clear: braking to a stop along the path
         Replanned, ///< the replan timer ran out: a new path from the current state, timed safely
         Warmup,    ///< standing at the start while the tracker confirms its first tracks
+        Escaping,  ///< no safe timing and standing is not clear either: the motion with the largest predicted clearance
     };
 
-    /** \brief "timed", "kept", "braking", "replanned". */
+    /** \brief "timed", "kept", "braking", "replanned", "warmup", "escaping". */
     const char *toString(CycleOutcome outcome);
 
     /** \brief The record of one cycle. */
@@ -40,6 +41,7 @@ namespace lastmile::sim
         bool replanAttempted{false}; ///< a path replan was launched (it runs until the next cycle)
         bool phantom{false};         ///< an occlusion phantom was among the predictions (occlusion only)
         double replanMs{0.0};        ///< wall time of the background replan collected in this cycle
+        bool escape{false};          ///< an escape replan (not provably clear, but clearer than standing) was adopted
     };
 
     /**
@@ -79,8 +81,19 @@ namespace lastmile::sim
         timing::ObstacleList cappedPredictions() const;
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
         bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
-                           double untilS = HUGE_VAL) const;
-        bool motionClear(const PlannedMotion &motion, double t) const;
+                           double untilS = HUGE_VAL, bool obstacleFree = false) const;
+        /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs the
+            predictions' circles grown by their uncertainty and half a sample of travel) from \e t over
+            the timing horizon; the scan stops once it is <= \e stopBelow. */
+        double predictedClearance(const PlannedMotion &motion, double t, double stopBelow = -HUGE_VAL) const;
+        bool motionClear(const PlannedMotion &motion, double t) const
+        {
+            return predictedClearance(motion, t, 0.0) > 0.0;
+        }
+        /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
+            distances), if its predicted clearance beats \e baseline by escapeGain. */
+        bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start, double baseline,
+                        PlannedMotion &out) const;
         /** Confirmed tracks faster than stoppedSpeed, as capped predictions. */
         timing::ObstacleList movingTracks() const;
         bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
