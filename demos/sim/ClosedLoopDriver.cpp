@@ -201,7 +201,8 @@ namespace lastmile::sim
         return !out.empty();
     }
 
-    double ClosedLoopDriver::predictedClearance(const PlannedMotion &motion, double t, double stopBelow) const
+    double ClosedLoopDriver::predictedClearance(const PlannedMotion &motion, double t,
+                                                const timing::ObstacleList &obstacles, double stopBelow) const
     {
         if (motion.empty())
             return HUGE_VAL;
@@ -224,7 +225,7 @@ namespace lastmile::sim
         {
             const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
             const std::vector<Circle> circles = car.circlesAt(s.pose);
-            for (const auto &p : predictions_)
+            for (const auto &p : obstacles)
             {
                 p->coveringCircles(offsets, r);
                 const Pose2 o = p->poseAt(tau);
@@ -242,8 +243,8 @@ namespace lastmile::sim
         return least;
     }
 
-    bool ClosedLoopDriver::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start, double baseline,
-                                      PlannedMotion &out) const
+    bool ClosedLoopDriver::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
+                                      const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const
     {
         // Timed without obstacles (no safe timing exists), stopping at a few distances along the new
         // path: the one whose predicted clearance is largest is the best way out of the swept region.
@@ -255,7 +256,7 @@ namespace lastmile::sim
             if (!timeRemaining(segments, start, candidate, start.pathS + fraction * config_.partialReplanDistance,
                                true))
                 continue;
-            const double clearance = predictedClearance(candidate, start.t);
+            const double clearance = predictedClearance(candidate, start.t, threats);
             if (clearance > best)
             {
                 best = clearance;
@@ -418,17 +419,21 @@ namespace lastmile::sim
         // Standing is not automatically safe: when no safe timing exists and braking to a stop here is
         // not clear either (a track is predicted to sweep this place), the loop escapes: replans at
         // once with a larger budget and takes the motion with the largest predicted clearance.
+        // Only moving tracks count as sweeping: a stopped one's drifting prediction is no reason to
+        // leave (the replan treats it as static and goes round it).
         PlannedMotion brake;
         double brakeClearance = HUGE_VAL;
+        timing::ObstacleList threats;
         if (!timed)
         {
             brake = motion_.braking(car, scenario_.vehicle.maxAccel);
-            brakeClearance = predictedClearance(brake, t);
+            threats = movingTracks();
+            brakeClearance = predictedClearance(brake, t, threats);
         }
         const bool escaping = !timed && brakeClearance <= 0.0;
         double keepClearance = HUGE_VAL;
         if (escaping)
-            keepClearance = predictedClearance(motion_, t);
+            keepClearance = predictedClearance(motion_, t, threats);
 
         // A path replan launched earlier ran in the background from where the car is now, unless the
         // motion changed since (then it does not join and is dropped). Waiting for it is not this
@@ -461,7 +466,7 @@ namespace lastmile::sim
                     motionClear(candidate, t))
                     replanned = true;
                 if (!replanned && escaping &&
-                    bestEscape(r.segments, start, std::max(brakeClearance, keepClearance), candidate))
+                    bestEscape(r.segments, start, threats, std::max(brakeClearance, keepClearance), candidate))
                 {
                     replanned = true;
                     rec.escape = true;
@@ -510,7 +515,7 @@ namespace lastmile::sim
             motion_ = std::move(next);
             rec.outcome = CycleOutcome::Timed;
         }
-        else if (escaping ? keepClearance > 0.0 : motionClear(motion_, t))
+        else if (motionClear(motion_, t))
             rec.outcome = CycleOutcome::Kept;
         else if (escaping && keepClearance > brakeClearance + config_.escapeGain)
             rec.outcome = CycleOutcome::Escaping; // an escape under way: braking would stop it in the way

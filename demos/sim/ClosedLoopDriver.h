@@ -82,18 +82,19 @@ namespace lastmile::sim
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
         bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
                            double untilS = HUGE_VAL, bool obstacleFree = false) const;
-        /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs the
-            predictions' circles grown by their uncertainty and half a sample of travel) from \e t over
+        /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs
+            \e obstacles' circles grown by their uncertainty and half a sample of travel) from \e t over
             the timing horizon; the scan stops once it is <= \e stopBelow. */
-        double predictedClearance(const PlannedMotion &motion, double t, double stopBelow = -HUGE_VAL) const;
+        double predictedClearance(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
+                                  double stopBelow = -HUGE_VAL) const;
         bool motionClear(const PlannedMotion &motion, double t) const
         {
-            return predictedClearance(motion, t, 0.0) > 0.0;
+            return predictedClearance(motion, t, predictions_, 0.0) > 0.0;
         }
         /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
-            distances), if its predicted clearance beats \e baseline by escapeGain. */
-        bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start, double baseline,
-                        PlannedMotion &out) const;
+            distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
+        bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
+                        const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const;
         /** Confirmed tracks faster than stoppedSpeed, as capped predictions. */
         timing::ObstacleList movingTracks() const;
         bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,

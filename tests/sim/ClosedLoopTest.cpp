@@ -77,12 +77,16 @@ namespace
         return minD;
     }
 
-    /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace. */
+    /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace
+        (and the simulation in \e result). */
     Trajectory runAndJudge(const std::string &name, std::uint64_t seed, const test::TempDir &dir,
-                           const sim::ClosedLoopConfig &config = sim::ClosedLoopConfig())
+                           const sim::ClosedLoopConfig &config = sim::ClosedLoopConfig(),
+                           sim::SimulationResult *result = nullptr)
     {
         const Scenario sc = loadScenario(scenarioFile(name));
         const sim::SimulationResult res = sim::simulate(sc, config, seed);
+        if (result)
+            *result = res;
         EXPECT_TRUE(res.planned) << name << " seed " << seed << ": no first path";
         EXPECT_GT(res.cycles.size(), 10u) << name << " seed " << seed;
         const std::string folder = dir.file(name + "_" + std::to_string(seed));
@@ -202,6 +206,27 @@ TEST(ClosedLoop, BypassKeepsOffTheOncomingCarsLineAndReachesTheGoal)
         }
         EXPECT_TRUE(level) << "the cars never passed each other (seed " << seed << ")";
     }
+}
+
+TEST(ClosedLoop, BypassEscapesWhereStandingWouldBeSweptByTheOncomingCar)
+{
+    // Seeds where the ego, with no safe timing, used to stand near the centre line and be hit: standing
+    // is not safe there, so the loop must move out of the oncoming car's swept region (judged
+    // independently), and does so by escaping at least once in one of them.
+    const test::TempDir dir;
+    bool escaped = false;
+    sim::ClosedLoopConfig noisy;
+    noisy.noiseScale = 3.0;
+    for (const auto &[seed, config] :
+         {std::pair{std::uint64_t{1}, sim::ClosedLoopConfig()}, std::pair{std::uint64_t{21}, sim::ClosedLoopConfig()},
+          std::pair{std::uint64_t{200}, noisy}})
+    {
+        sim::SimulationResult res;
+        runAndJudge("bypass", seed, dir, config, &res);
+        for (const sim::CycleRecord &c : res.cycles)
+            escaped = escaped || c.outcome == sim::CycleOutcome::Escaping;
+    }
+    EXPECT_TRUE(escaped) << "none of the seeds needed an escape: the test no longer covers it";
 }
 
 TEST(ClosedLoop, RobustnessMissedDetectionsNoiseAndOcclusionDoNotCollide)
