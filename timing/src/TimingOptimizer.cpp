@@ -148,9 +148,11 @@ namespace lastmile::timing
             previousViolation = std::max(violation, 0.0);
             previousCost = cost;
             // Later subproblems start next to their solution: a few warm iterations suffice (inexact AL).
+            // Each is solved as exactly as the multipliers deserve: to the square of this violation.
             solverOpts.max_num_iterations = options_.warmInnerIterations;
-            solverOpts.function_tolerance = std::max(options_.innerFunctionTolerance,
-                                                     solverOpts.function_tolerance * options_.functionToleranceDecay);
+            solverOpts.function_tolerance =
+                std::clamp(previousViolation * previousViolation, options_.innerFunctionTolerance,
+                           options_.firstFunctionTolerance);
         }
         split(bestX, out.t, out.v);
         out.cost = bestCost;

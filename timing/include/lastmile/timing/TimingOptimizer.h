@@ -32,12 +32,13 @@ namespace lastmile::timing
         /** Relative margin by which the solver stays inside the true limits (so rounding cannot break them). */
         double limitMargin{1e-6};
         /**
-         * Ceres' function tolerance of the first subproblem; each later one is \e functionToleranceDecay
-         * times tighter, down to \e innerFunctionTolerance (inexact augmented Lagrangian: early
-         * subproblems only steer the multipliers, so solving them exactly is wasted work).
+         * Ceres' function tolerance of the first subproblem; each later one is the square of the
+         * normalised violation the previous subproblem left, clamped to [\e innerFunctionTolerance,
+         * \e firstFunctionTolerance] (inexact augmented Lagrangian: while the constraints are far from
+         * met the multipliers are far from right, so solving their subproblem exactly is wasted work).
+         * Was a fixed 10x tightening per outer iteration: 50 / 5 47 -> 39 LM iterations, same costs.
          */
         double firstFunctionTolerance{1e-6};
-        double functionToleranceDecay{0.1};
         double innerFunctionTolerance{1e-10};
         /**
          * Node speeds that start above this fraction of vmax get their lower limit as a Ceres bound
