@@ -106,15 +106,22 @@ namespace lastmile::timing
                 }
                 else
                 {
-                    targets.push_back(reach.begin);
-                    targets.push_back(reach.end);
+                    // The current speed and the reachable extremes are often grid levels too: each target
+                    // is expanded once (a repeated one would offer the same arrivals again).
+                    auto target = [&](double u)
+                    {
+                        if (std::find(targets.begin(), targets.end(), u) == targets.end())
+                            targets.push_back(u);
+                    };
+                    target(reach.begin);
+                    target(reach.end);
                     if (reach.contains(lab.v))
-                        targets.push_back(lab.v);
+                        target(lab.v);
                     for (int k = 0; k < L; ++k)
                     {
                         const double u = vmax * k / (L - 1);
                         if (reach.contains(u))
-                            targets.push_back(u);
+                            target(u);
                     }
                 }
                 for (double v1 : targets)

@@ -109,10 +109,14 @@ namespace lastmile::timing
         x.push(sigma / (3.0 * ds), (vmax + sigma) / (3.0 * ds));
         const double B = 2.0 * v0 + v1; // a_start = 2x (3 ds x - B)
         const double C = v0 + 2.0 * v1; // a_end = 2x (C - 3 ds x)
+        // Cut by each acceleration bound in turn; once nothing is left, the rest cannot add anything.
         x = intersect(x, quadraticSet(ds, B, -amax, true));
-        x = intersect(x, quadraticSet(ds, B, amax, false));
-        x = intersect(x, quadraticSet(ds, C, amax, false));
-        x = intersect(x, quadraticSet(ds, C, -amax, true));
+        if (x.count > 0)
+            x = intersect(x, quadraticSet(ds, C, -amax, true));
+        if (x.count > 0)
+            x = intersect(x, quadraticSet(ds, B, amax, false));
+        if (x.count > 0)
+            x = intersect(x, quadraticSet(ds, C, amax, false));
         int count = 0;
         for (int k = x.count; k-- > 0;)
         {
