@@ -35,8 +35,8 @@ namespace lastmile::sim
             return "replanTimer must be >= 0";
         if (!positive(initialPlanTime) || !positive(replanPlanTime) || !positive(standingPlanTime))
             return "initialPlanTime, replanPlanTime and standingPlanTime must be positive";
-        if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation))
-            return "stoppedSpeed and stoppedInflation must be >= 0";
+        if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation) || !nonNegative(stoppedDriveOffClearance))
+            return "stoppedSpeed, stoppedInflation and stoppedDriveOffClearance must be >= 0";
         if (!positive(keepHorizon))
             return "keepHorizon must be positive";
         if (!nonNegative(corridorTrackAge))

@@ -66,6 +66,10 @@ namespace lastmile::sim
         double stoppedSpeed{0.3};
         /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
         double stoppedInflation{0.5};
+        /** A stopped car may drive off along its length, either way (a box's reported heading is known
+            only up to a half turn): its static stand-in is longer by this at each end, m, so a replan
+            does not pass just in front of it. Left out where it would cover the car or the goal. */
+        double stoppedDriveOffClearance{5.0};
         /** The moving tracks' predicted swept corridor added as static obstacles to a path replan
             (MotionCorridor.h); horizon 0 switches it off. */
         CorridorParams corridor;

@@ -310,13 +310,28 @@ namespace lastmile::sim
         problem.start.pose = from.pose;
         problem.start.kappa = std::clamp(from.kappa, -scenario_.vehicle.maxCurvature, scenario_.vehicle.maxCurvature);
         problem.start.v = std::clamp(from.v, 0.0, scenario_.vehicle.maxSpeed);
-        // Tracked obstacles that have stopped become static: the new path goes round them. The moving
-        // ones add their predicted swept corridor where the ego could meet them (MotionCorridor.h), so
-        // the new path keeps out of their way instead of re-finding the path the timing failed on.
+        // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
+        // along their length): the new path goes round them. The moving ones add their predicted swept
+        // corridor where the ego could meet them (MotionCorridor.h), so the new path keeps out of their
+        // way instead of re-finding the path the timing failed on.
+        const RectangleCorners ego = orientedRectangle(from.pose, scenario_.vehicle.length, scenario_.vehicle.width);
+        const RectangleCorners goal =
+            orientedRectangle(scenario_.goal.pose, scenario_.vehicle.length, scenario_.vehicle.width);
         for (const timing::Track *track : tracker_.confirmedTracks())
-            if (track->filter.velocity().norm() < config_.stoppedSpeed)
-                appendFootprintObstacle(problem.staticObstacles, track->shape,
-                                        tracker_.prediction(*track).poseAt(from.t), config_.stoppedInflation);
+        {
+            if (track->filter.velocity().norm() >= config_.stoppedSpeed)
+                continue;
+            const Pose2 pose = tracker_.prediction(*track).poseAt(from.t);
+            appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation,
+                                    config_.stoppedDriveOffClearance);
+            const auto *box = std::get_if<PolygonObstacle>(&problem.staticObstacles.back());
+            if (box &&
+                (rectangleIntersectsPolygon(ego, box->vertices) || rectangleIntersectsPolygon(goal, box->vertices)))
+            {
+                problem.staticObstacles.pop_back();
+                appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation);
+            }
+        }
         problem.staticObstacles.insert(problem.staticObstacles.end(), corridor.begin(), corridor.end());
         return problem;
     }

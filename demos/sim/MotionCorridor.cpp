@@ -10,7 +10,7 @@
 namespace lastmile::sim
 {
     void appendFootprintObstacle(std::vector<StaticObstacle> &out, const ObstacleShape &shape, const Pose2 &pose,
-                                 double grow)
+                                 double grow, double growEnds)
     {
         // Built in place: GCC 12 reports a false "maybe-uninitialized" for a moved-in variant temporary.
         if (shape.type == ObstacleShape::Type::Disk)
@@ -21,7 +21,8 @@ namespace lastmile::sim
         }
         else
         {
-            const RectangleCorners c = orientedRectangle(pose, shape.length + 2 * grow, shape.width + 2 * grow);
+            const RectangleCorners c =
+                orientedRectangle(pose, shape.length + 2 * (grow + growEnds), shape.width + 2 * grow);
             auto &poly = std::get<PolygonObstacle>(out.emplace_back(std::in_place_type<PolygonObstacle>));
             poly.vertices.assign(c.begin(), c.end());
         }

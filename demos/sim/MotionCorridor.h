@@ -27,9 +27,10 @@ namespace lastmile::sim
         double uncertaintyScale{1.0};
     };
 
-    /** \brief Appends \e shape at \e pose grown by \e grow on every side (a disk or a box polygon). */
+    /** \brief Appends \e shape at \e pose grown by \e grow on every side (a disk or a box polygon), a box
+        also by \e growEnds at each end of its length. */
     void appendFootprintObstacle(std::vector<StaticObstacle> &out, const ObstacleShape &shape, const Pose2 &pose,
-                                 double grow);
+                                 double grow, double growEnds = 0.0);
 
     /**
      * \brief The predicted swept corridor of moving obstacles, as static obstacles for one path replan.

@@ -177,12 +177,40 @@ TEST(ClosedLoop, WaitStaysOutOfThePassageUntilItIsClear)
     }
 }
 
-TEST(ClosedLoop, FollowAndBlockedAndPedestrianEndAtTheGoalWithoutCollision)
+TEST(ClosedLoop, FollowAndPedestrianEndAtTheGoalWithoutCollision)
 {
     const test::TempDir dir;
     runAndJudge("follow", 1, dir);
-    runAndJudge("blocked", 1, dir);
     runAndJudge("pedestrian", 2, dir);
+}
+
+TEST(ClosedLoop, BlockedDoesNotPassInFrontOfTheStoppedCarAndGoesWhenItHasLeft)
+{
+    // The car stands across the lane with its nose towards the free lane, then drives off across it:
+    // passing just in front of it is where the ego was hit (20 % missed detections, seed 302). The ego
+    // stays behind it while it stands and reaches the goal after it has left.
+    const test::TempDir dir;
+    const Scenario sc = loadScenario(scenarioFile("blocked"));
+    const MovingObstacle &car = sc.movingObstacles.front();
+    sim::ClosedLoopConfig missed;
+    missed.missProbability = 0.2;
+    for (const auto &[seed, config] :
+         {std::pair{std::uint64_t{1}, sim::ClosedLoopConfig()}, std::pair{std::uint64_t{302}, missed}})
+    {
+        const Trajectory trace = runAndJudge("blocked", seed, dir, config);
+        const Pose2 stop = car.trajectory.poseAt(10.0); // the scenario's stop: 5.33 to 13.33 s, across the lane
+        bool stood = false;
+        for (const TrajectorySample &r : trace)
+        {
+            const Pose2 now = car.trajectory.poseAt(r.t), later = car.trajectory.poseAt(r.t + 0.5);
+            if (std::hypot(now.x - stop.x, now.y - stop.y) > 1e-9 ||
+                std::hypot(later.x - stop.x, later.y - stop.y) > 1e-9)
+                continue; // not standing there (or about to leave)
+            stood = true;
+            ASSERT_LT(r.x + 0.5 * sc.vehicle.length, stop.x - 0.5 * car.shape.width) << "seed " << seed << " t " << r.t;
+        }
+        EXPECT_TRUE(stood);
+    }
 }
 
 TEST(ClosedLoop, BypassKeepsOffTheOncomingCarsLineAndReachesTheGoal)
