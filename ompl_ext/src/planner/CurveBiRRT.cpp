@@ -81,6 +81,8 @@ namespace lastmile
                              &CurveBiRRT::getConnectionMaxAngle, "0.05:0.05:3.14");
         declareParam<unsigned int>("ellipse_growth_iterations", this, &CurveBiRRT::setEllipseGrowthIterations,
                                    &CurveBiRRT::getEllipseGrowthIterations, "0:100:100000");
+        declareParam<unsigned int>("gmm_stall_iterations", this, &CurveBiRRT::setMixtureStallIterations,
+                                   &CurveBiRRT::getMixtureStallIterations, "0:100:10000");
         declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
         declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
         declareParam<unsigned int>("seed", this, &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
@@ -129,6 +131,19 @@ namespace lastmile
     void CurveBiRRT::setEllipseGrowthIterations(unsigned int iterations)
     {
         ellipseGrowthIterations_ = iterations;
+    }
+
+    void CurveBiRRT::setMixtureStallIterations(unsigned int iterations)
+    {
+        mixtureStallIterations_ = iterations;
+    }
+
+    double CurveBiRRT::effectiveMixtureProbability() const
+    {
+        if (mixtureStallIterations_ == 0)
+            return mixtureProbability_;
+        const unsigned long stalls = (iterations_.load() - lastApproach_) / mixtureStallIterations_;
+        return std::ldexp(mixtureProbability_, -static_cast<int>(std::min(stalls, 64UL)));
     }
 
     void CurveBiRRT::setConnectionRadius(double r)
@@ -245,6 +260,7 @@ namespace lastmile
         ellipse_.reset();
         mixture_.reset();
         iterations_ = 0;
+        lastApproach_ = 0;
         nodes_ = 0;
         treeDistance_ = std::numeric_limits<double>::infinity();
         if (seed_ != 0)
@@ -267,7 +283,7 @@ namespace lastmile
     {
         Sample s;
         const bool close = useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_;
-        if (close && rng_.uniform01() < mixtureProbability_)
+        if (close && rng_.uniform01() < effectiveMixtureProbability())
         {
             if (mixtureDirty_)
                 rebuildMixtureCentres();
@@ -509,6 +525,7 @@ namespace lastmile
         if (d < treeDistance_.load())
         {
             treeDistance_ = d;
+            lastApproach_ = iterations_.load();
             closestStart_ = m->tag == START_TREE_TAG ? m : o;
             closestGoal_ = m->tag == START_TREE_TAG ? o : m;
             mixtureDirty_ = true;

@@ -41,6 +41,24 @@ namespace
     }
 
     /** Independent checks of a returned path (exact rectangle, limits, continuity, ends). */
+    /** Start (0, 0, 0), goal (9, 0, 0) enclosed by four walls (unsolvable), no other obstacle. */
+    Scenario walledInGoal(const Bounds &bounds)
+    {
+        Scenario sc = makeDiskWorld(1);
+        sc.staticObstacles.clear();
+        sc.bounds = bounds;
+        sc.start.pose = {0.0, 0.0, 0.0};
+        sc.goal.pose = {9.0, 0.0, 0.0};
+        const double walls[4][4] = {{5, -5, 6, 5}, {13, -5, 14, 5}, {5, 4, 14, 5}, {5, -5, 14, -4}};
+        for (const auto &w : walls)
+        {
+            PolygonObstacle wall;
+            wall.vertices = {{w[0], w[1]}, {w[2], w[1]}, {w[2], w[3]}, {w[0], w[3]}};
+            sc.staticObstacles.emplace_back(std::move(wall));
+        }
+        return sc;
+    }
+
     void checkPath(const Scenario &sc, const std::vector<CurveSegment> &segs)
     {
         ASSERT_FALSE(segs.empty());
@@ -259,19 +277,7 @@ TEST(CurveBiRRT, SamplingEllipseGrowsToTheBoundsWhenTheTreesStall)
     // Start and goal 9 m apart in a large empty world, the goal walled in: the initial ellipse (semi-major
     // axis max(c / e, 2 L) = 8 m) would be sampled forever; with growth every 100 iterations the samples
     // must reach far outside it. Oracle: EllipseSampler::contains on the initial ellipse.
-    Scenario sc = makeDiskWorld(1);
-    sc.staticObstacles.clear();
-    sc.bounds = {-60.0, -60.0, 60.0, 60.0};
-    sc.start.pose = {0.0, 0.0, 0.0};
-    sc.goal.pose = {9.0, 0.0, 0.0};
-    // Four walls enclose the goal: unsolvable.
-    const double walls[4][4] = {{5, -5, 6, 5}, {13, -5, 14, 5}, {5, 4, 14, 5}, {5, -5, 14, -4}};
-    for (const auto &w : walls)
-    {
-        PolygonObstacle wall;
-        wall.vertices = {{w[0], w[1]}, {w[2], w[1]}, {w[2], w[3]}, {w[0], w[3]}};
-        sc.staticObstacles.emplace_back(std::move(wall));
-    }
+    const Scenario sc = walledInGoal({-60.0, -60.0, 60.0, 60.0});
     const EllipseSampler initial({0.0, 0.0}, {9.0, 0.0}, 0.6, 8.0);
     for (const unsigned growth : {0U, 100U})
     {
@@ -293,5 +299,38 @@ TEST(CurveBiRRT, SamplingEllipseGrowsToTheBoundsWhenTheTreesStall)
             EXPECT_EQ(outside, 0U) << "the paper's fixed ellipse";
         else
             EXPECT_GT(farOutside, 10U) << "of " << planner->samples().size() << " samples";
+    }
+}
+
+TEST(CurveBiRRT, MixtureProbabilityHalvesOncePerStallAndIsRestoredByClear)
+{
+    // The goal walled in 9 m from the start: the trees come within d_th (20 m here) of each other
+    // across the wall and then stop getting closer. With gmm_stall_iterations = 100 the mixture's probability must end
+    // below p_th, at p_th / 2^k; with 0 it stays p_th; clear() restores it.
+    const Scenario sc = walledInGoal({-20.0, -20.0, 30.0, 20.0});
+    for (const unsigned stall : {0U, 100U})
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        auto ss = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(5);
+        ASSERT_TRUE(planner->params().setParam("gmm_stall_iterations", std::to_string(stall)));
+        planner->setTreeDistanceThreshold(20.0); // the walls keep the trees ~8 m apart
+        EXPECT_EQ(planner->getMixtureStallIterations(), stall);
+        const double p = planner->getMixtureProbability();
+        const ob::PlannerTerminationCondition iterations([&] { return planner->iterationCount() >= 4000; });
+        ASSERT_EQ(ss->solve(iterations), ob::PlannerStatus::TIMEOUT);
+        ASSERT_LT(planner->treeDistance(), planner->getTreeDistanceThreshold()) << "the mixture was never in use";
+        const double effective = planner->effectiveMixtureProbability();
+        if (stall == 0)
+            EXPECT_EQ(effective, p);
+        else
+        {
+            ASSERT_LT(effective, p);
+            const double k = std::log2(p / effective);
+            EXPECT_EQ(k, std::round(k)) << "p_th / " << p / effective;
+        }
+        planner->clear();
+        EXPECT_EQ(planner->effectiveMixtureProbability(), p);
     }
 }

@@ -98,6 +98,15 @@ namespace lastmile
          */
         void setEllipseGrowthIterations(unsigned int iterations);
         unsigned int getEllipseGrowthIterations() const { return ellipseGrowthIterations_; }
+        /**
+         * \brief Iterations without the trees getting closer after which the mixture probability is
+         * halved, repeatedly (the mixture bets on the closest pair, which may have no feasible curve
+         * between them); the next approach restores it. 0: never (the paper's fixed p_th).
+         */
+        void setMixtureStallIterations(unsigned int iterations);
+        unsigned int getMixtureStallIterations() const { return mixtureStallIterations_; }
+        /** \brief The mixture probability in effect now: p_th halved once per stall. */
+        double effectiveMixtureProbability() const;
         /** \brief Radius within which nodes of the other tree are connection candidates, m. */
         void setConnectionRadius(double r);
         double getConnectionRadius() const { return connectionRadius_; }
@@ -212,6 +221,7 @@ namespace lastmile
         double mixtureSigma_{1.0};
         double eccentricity_{0.6};
         unsigned int ellipseGrowthIterations_{1000};
+        unsigned int mixtureStallIterations_{0};
         double connectionRadius_{8.0};
         double connectionMaxAngle_{1.0};
         bool useMixture_{true};
@@ -231,6 +241,7 @@ namespace lastmile
         Motion *linkGoal_{nullptr};
 
         std::atomic<unsigned long> iterations_{0};
+        unsigned long lastApproach_{0}; ///< iteration at which the trees last got closer
         std::atomic<unsigned long> nodes_{0};
         std::atomic<double> treeDistance_;
     };
