@@ -177,11 +177,44 @@ TEST(ClosedLoop, WaitStaysOutOfThePassageUntilItIsClear)
     }
 }
 
-TEST(ClosedLoop, FollowAndPedestrianEndAtTheGoalWithoutCollision)
+TEST(ClosedLoop, FollowKeepsBehindTheLeaderAndPedestrianEndsAtTheGoal)
 {
     const test::TempDir dir;
-    runAndJudge("follow", 1, dir);
+    const Scenario sc = loadScenario(scenarioFile("follow"));
+    const MovingObstacle &leader = sc.movingObstacles.front();
+    const Trajectory trace = runAndJudge("follow", 1, dir);
+    // No room to pass in the passage: the ego's front stays behind the leader's rear all the way.
+    for (const TrajectorySample &r : trace)
+        ASSERT_LT(r.x + 0.5 * sc.vehicle.length, leader.trajectory.poseAt(r.t).x - 0.5 * leader.shape.length)
+            << "t " << r.t;
     runAndJudge("pedestrian", 2, dir);
+}
+
+TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsBehindTheBlockerNotCollided)
+{
+    // Follow with the leader stopping in the middle of the 3.6 m passage for good: the goal cannot be
+    // reached. The car must end behind it at the time limit, without collision, at most creeping: the
+    // stopped leader's noisy velocity estimate (~0.05-0.2 m/s) lets the timing follow it at walking
+    // pace instead of standing (docs/closed-loop.md, "Measured").
+    Scenario sc = loadScenario(scenarioFile("follow"));
+    MovingObstacle &leader = sc.movingObstacles.front();
+    leader.trajectory = ScriptedTrajectory({{0.0, {10.0, 0.0, 0.0}}, {13.0, {30.0, 0.0, 0.0}}});
+    sc.timeLimit = 30.0;
+    const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), 3);
+    ASSERT_TRUE(res.planned);
+    const test::TempDir dir;
+    const std::string folder = dir.file("stuck");
+    sim::writeRunFolder(folder, sc, res);
+    const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
+    expectTraceFormat(trace);
+    bool collided = false;
+    independentMovingClearance(sc, trace, collided);
+    EXPECT_FALSE(collided);
+    EXPECT_LT(trace.back().v, 0.2);
+    EXPECT_LT(trace.back().x + 0.5 * sc.vehicle.length, 30.0 - 0.5 * leader.shape.length);
+    const nlohmann::json m = nlohmann::json::parse(readFile(folder + "/metrics.json"));
+    EXPECT_FALSE(m["reached_goal"].get<bool>());
+    EXPECT_FALSE(m["collided"].get<bool>());
 }
 
 TEST(ClosedLoop, BlockedDoesNotPassInFrontOfTheStoppedCarAndGoesWhenItHasLeft)
