@@ -37,6 +37,8 @@ namespace lastmile::sim
             return "initialPlanTime, replanPlanTime and standingPlanTime must be positive";
         if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation) || !nonNegative(stoppedDriveOffClearance))
             return "stoppedSpeed, stoppedInflation and stoppedDriveOffClearance must be >= 0";
+        if (!(stoppedReleaseSpeed >= stoppedSpeed) || !std::isfinite(stoppedReleaseSpeed))
+            return "stoppedReleaseSpeed must be finite and >= stoppedSpeed";
         if (!positive(keepHorizon))
             return "keepHorizon must be positive";
         if (!nonNegative(corridorTrackAge))

@@ -62,8 +62,12 @@ namespace lastmile::sim
             time up to replanBackoffMax (the planning runs in the background, between cycles). */
         double replanRetry{0.5};
         double replanBackoffMax{8.0};
-        /** A confirmed track slower than this is treated as a static obstacle when replanning, m/s. */
+        /** A confirmed track whose speed estimate falls below stoppedSpeed has stopped until it exceeds
+            stoppedReleaseSpeed, m/s (TrackerConfig::standingSpeed/standingReleaseSpeed): it is treated
+            as a static obstacle when replanning and predicted to stand in the timing. The hysteresis
+            keeps a stopped car's noisy estimate (up to ~0.3 m/s) from flickering it back to moving. */
         double stoppedSpeed{0.3};
+        double stoppedReleaseSpeed{0.6};
         /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
         double stoppedInflation{0.5};
         /** A stopped car may drive off along its length, either way (a box's reported heading is known

@@ -48,7 +48,11 @@ namespace lastmile::sim
         {
             SensingConfig sensing = scenario.sensing;
             sensing.positionNoiseStd *= config.noiseScale;
-            return timing::TrackerConfig::fromSensing(sensing);
+            timing::TrackerConfig tracker = timing::TrackerConfig::fromSensing(sensing);
+            // What the replan treats as static, the timing predicts to stand (no creeping on into it).
+            tracker.standingSpeed = config.stoppedSpeed;
+            tracker.standingReleaseSpeed = config.stoppedReleaseSpeed;
+            return tracker;
         }
     } // namespace
 
@@ -272,8 +276,7 @@ namespace lastmile::sim
         timing::ObstacleList moving;
         const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
         for (const timing::Track *track : tracker_.confirmedTracks())
-            if (track->filter.velocity().norm() >= config_.stoppedSpeed &&
-                tracker_.lastScanTime() - track->bornAt >= config_.corridorTrackAge)
+            if (!track->standing && tracker_.lastScanTime() - track->bornAt >= config_.corridorTrackAge)
                 moving.push_back(std::make_shared<CappedPrediction>(
                     std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(*track)), capAt,
                     config_.uncertaintyInflation));
@@ -319,7 +322,7 @@ namespace lastmile::sim
             orientedRectangle(scenario_.goal.pose, scenario_.vehicle.length, scenario_.vehicle.width);
         for (const timing::Track *track : tracker_.confirmedTracks())
         {
-            if (track->filter.velocity().norm() >= config_.stoppedSpeed)
+            if (!track->standing)
                 continue;
             const Pose2 pose = tracker_.prediction(*track).poseAt(from.t);
             appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation,

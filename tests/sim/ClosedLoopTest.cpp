@@ -190,31 +190,40 @@ TEST(ClosedLoop, FollowKeepsBehindTheLeaderAndPedestrianEndsAtTheGoal)
     runAndJudge("pedestrian", 2, dir);
 }
 
-TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsBehindTheBlockerNotCollided)
+TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsStoppedBehindTheBlockerNotCollided)
 {
     // Follow with the leader stopping in the middle of the 3.6 m passage for good: the goal cannot be
-    // reached. The car must end behind it at the time limit, without collision, at most creeping: the
-    // stopped leader's noisy velocity estimate (~0.05-0.2 m/s) lets the timing follow it at walking
-    // pace instead of standing (docs/closed-loop.md, "Measured").
+    // reached. The car must end standing behind it at the time limit, without collision. (Before the
+    // tracker predicted stopped tracks to stand, their noisy velocity estimate let the car creep on.)
     Scenario sc = loadScenario(scenarioFile("follow"));
     MovingObstacle &leader = sc.movingObstacles.front();
     leader.trajectory = ScriptedTrajectory({{0.0, {10.0, 0.0, 0.0}}, {13.0, {30.0, 0.0, 0.0}}});
-    sc.timeLimit = 30.0;
-    const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), 3);
-    ASSERT_TRUE(res.planned);
-    const test::TempDir dir;
-    const std::string folder = dir.file("stuck");
-    sim::writeRunFolder(folder, sc, res);
-    const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
-    expectTraceFormat(trace);
-    bool collided = false;
-    independentMovingClearance(sc, trace, collided);
-    EXPECT_FALSE(collided);
-    EXPECT_LT(trace.back().v, 0.2);
-    EXPECT_LT(trace.back().x + 0.5 * sc.vehicle.length, 30.0 - 0.5 * leader.shape.length);
-    const nlohmann::json m = nlohmann::json::parse(readFile(folder + "/metrics.json"));
-    EXPECT_FALSE(m["reached_goal"].get<bool>());
-    EXPECT_FALSE(m["collided"].get<bool>());
+    sc.timeLimit = 40.0;
+    for (const std::uint64_t seed : {3u, 7u})
+    {
+        const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), seed);
+        ASSERT_TRUE(res.planned);
+        const test::TempDir dir;
+        const std::string folder = dir.file("stuck");
+        sim::writeRunFolder(folder, sc, res);
+        const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
+        expectTraceFormat(trace);
+        bool collided = false;
+        independentMovingClearance(sc, trace, collided);
+        EXPECT_FALSE(collided) << "seed " << seed;
+        // Standing still for the last 10 s (not creeping), behind the leader.
+        for (const TrajectorySample &r : trace)
+            if (r.t >= sc.timeLimit - 10.0)
+            {
+                ASSERT_EQ(r.v, 0.0) << "seed " << seed << " t " << r.t;
+                ASSERT_NEAR(r.x, trace.back().x, 1e-9) << "seed " << seed << " t " << r.t;
+            }
+        EXPECT_LT(trace.back().x + 0.5 * sc.vehicle.length, 30.0 - 0.5 * leader.shape.length);
+        const nlohmann::json m = nlohmann::json::parse(readFile(folder + "/metrics.json"));
+        EXPECT_FALSE(m["reached_goal"].get<bool>());
+        EXPECT_FALSE(m["collided"].get<bool>());
+        EXPECT_TRUE(m["stopped"].get<bool>());
+    }
 }
 
 TEST(ClosedLoop, BlockedDoesNotPassInFrontOfTheStoppedCarAndGoesWhenItHasLeft)

@@ -231,6 +231,117 @@ TEST(MultiTargetTracker, PredictionsFollowTheTrackEstimate)
     }
 }
 
+// A standing car seen with 0.1 m noise gets a velocity estimate of noise. With standingSpeed its
+// prediction stands (and covers the dropped estimate with faster uncertainty growth); a car at 2 m/s
+// is predicted as before. Off by default.
+TEST(MultiTargetTracker, SlowTracksArePredictedToStandWhenAsked)
+{
+    const Detector det({scripted("parked", ObstacleShape::box(4.0, 1.8), {{{0.0, 5.0, 0.0}, {10.0, 5.0, 0.0}}}),
+                        scripted("driving", ObstacleShape::box(4.0, 1.8), {{{0.0, 0.0, 20.0}, {10.0, 20.0, 20.0}}})},
+                       DetectorConfig());
+    TrackerConfig standing;
+    standing.standingSpeed = 0.3;
+    standing.standingReleaseSpeed = 0.6;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    {
+        MultiTargetTracker plain, asked(standing);
+        std::mt19937_64 rngA(seed), rngB(seed);
+        for (int k = 0; k <= 30; ++k)
+        {
+            plain.processScan(det.detect(0.1 * k, rngA));
+            asked.processScan(det.detect(0.1 * k, rngB));
+        }
+        ASSERT_EQ(plain.confirmedTracks().size(), 2u);
+        ASSERT_EQ(asked.confirmedTracks().size(), 2u);
+        for (std::size_t i = 0; i < 2; ++i)
+        {
+            const Track &a = *plain.confirmedTracks()[i], &b = *asked.confirmedTracks()[i];
+            const ConstantVelocityPrediction pa = plain.prediction(a), pb = asked.prediction(b);
+            const double speed = b.filter.velocity().norm();
+            const Eigen::Vector2d here = b.filter.position();
+            const Pose2 later = pb.poseAt(3.0 + 10.0);
+            EXPECT_FALSE(a.standing);
+            EXPECT_EQ(b.standing, here.y() < 10.0) << "seed " << seed << ": only the parked car stands";
+            if (b.standing)
+            {
+                EXPECT_DOUBLE_EQ(later.x, here.x()) << "seed " << seed;
+                EXPECT_DOUBLE_EQ(later.y, here.y()) << "seed " << seed;
+                // The radius outgrows the plain one by the dropped speed times the look-ahead, nearly.
+                const double tau = 10.0;
+                EXPECT_GE(pb.uncertaintyRadius(3.0 + tau), pa.uncertaintyRadius(3.0 + tau) + 0.9 * speed * tau);
+                EXPECT_GE(pb.uncertaintyRadius(3.0 + tau), pa.uncertaintyRadius(3.0 + tau));
+            }
+            else
+            {
+                EXPECT_GT(speed, 1.0) << "seed " << seed; // only the driving car is fast
+                const Pose2 plainLater = pa.poseAt(3.0 + 10.0);
+                EXPECT_DOUBLE_EQ(later.x, plainLater.x);
+                EXPECT_DOUBLE_EQ(later.y, plainLater.y);
+                EXPECT_DOUBLE_EQ(pb.uncertaintyRadius(13.0), pa.uncertaintyRadius(13.0));
+            }
+        }
+        // The parked car's plain prediction drifts with its noisy velocity estimate.
+        for (const Track *t : plain.confirmedTracks())
+        {
+            if (t->filter.position().y() < 10.0)
+            {
+                EXPECT_NE(plain.prediction(*t).poseAt(13.0).x, t->filter.position().x());
+            }
+        }
+    }
+}
+
+// Hysteresis: a stopped car's speed estimate is noise up to ~0.3 m/s at 0.1 m noise. With the
+// release at 0.6 m/s it stands for the whole stop (a single threshold at 0.3 flickers back to
+// moving in some seeds), and it moves again within 3 s of driving off.
+TEST(MultiTargetTracker, AStandingTrackMovesAgainOnlyAboveTheReleaseSpeed)
+{
+    // 0-4 s at 2 m/s, 4-14 s stopped at x = 8, then driving off: 0.5 m/s for 1 s, 1.5 m/s for 1 s, 2 m/s
+    // (a jump from 0 to 2 m/s would leave the tracker's gate).
+    const Detector det({scripted("car", ObstacleShape::box(4.0, 1.8),
+                                 {{{0.0, 0.0, 0.0},
+                                   {4.0, 8.0, 0.0},
+                                   {14.0, 8.0, 0.0},
+                                   {15.0, 8.5, 0.0},
+                                   {16.0, 10.0, 0.0},
+                                   {18.0, 14.0, 0.0}}})},
+                       DetectorConfig());
+    auto flickersWhileStopped = [&](double release, std::uint64_t seed)
+    {
+        TrackerConfig c;
+        c.standingSpeed = 0.3;
+        c.standingReleaseSpeed = release;
+        MultiTargetTracker tracker(c);
+        std::mt19937_64 rng(seed);
+        bool flickered = false, movingAtTheEnd = false;
+        for (int k = 0; k <= 170; ++k)
+        {
+            const double t = 0.1 * k;
+            tracker.processScan(det.detect(t, rng));
+            if (tracker.confirmedTracks().size() != 1)
+                continue;
+            const Track &track = *tracker.confirmedTracks().front();
+            if (t > 1.0 && t < 4.0)
+            {
+                EXPECT_FALSE(track.standing) << "seed " << seed << " t " << t;
+            }
+            if (t > 6.0 && t < 14.0)
+                flickered = flickered || !track.standing;
+            if (t > 16.9)
+                movingAtTheEnd = !track.standing;
+        }
+        EXPECT_TRUE(movingAtTheEnd) << "seed " << seed << " release " << release;
+        return flickered;
+    };
+    int singleThresholdFlickers = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    {
+        EXPECT_FALSE(flickersWhileStopped(0.6, seed)) << "seed " << seed;
+        singleThresholdFlickers += flickersWhileStopped(0.0, seed) ? 1 : 0;
+    }
+    EXPECT_GT(singleThresholdFlickers, 0) << "the test needs a stop whose estimate crosses 0.3 m/s";
+}
+
 TEST(MultiTargetTracker, DiskAndBoxDetectionsAreNotAssociated)
 {
     MultiTargetTracker tracker;
@@ -279,6 +390,9 @@ TEST(MultiTargetTracker, BadInputIsRejected)
     EXPECT_THROW(MultiTargetTracker(bad([](TrackerConfig &c) { c.gateThreshold = NAN; })), std::invalid_argument);
     EXPECT_THROW(MultiTargetTracker(bad([](TrackerConfig &c) { c.maxConsecutiveMisses = 0; })), std::invalid_argument);
     EXPECT_THROW(MultiTargetTracker(bad([](TrackerConfig &c) { c.predictionHorizon = 0.0; })), std::invalid_argument);
+    EXPECT_THROW(MultiTargetTracker(bad([](TrackerConfig &c) { c.standingSpeed = -0.1; })), std::invalid_argument);
+    EXPECT_THROW(MultiTargetTracker(bad([](TrackerConfig &c) { c.standingReleaseSpeed = NAN; })),
+                 std::invalid_argument);
     SensingConfig s;
     s.positionNoiseStd = 0.25;
     EXPECT_DOUBLE_EQ(TrackerConfig::fromSensing(s).measurementStd, 0.25);

@@ -121,6 +121,14 @@ namespace lastmile::timing
             track.consecutiveMisses = 0;
             track.hitHistory |= 1u;
         }
+        for (Track &track : tracks_)
+        {
+            const double speed = track.filter.velocity().norm();
+            if (speed < config_.standingSpeed)
+                track.standing = true;
+            else if (speed > std::max(config_.standingReleaseSpeed, config_.standingSpeed))
+                track.standing = false;
+        }
         applyLifecycle();
         for (std::size_t j = 0; j < used.size(); ++j)
             if (!used[j])
@@ -187,6 +195,15 @@ namespace lastmile::timing
             }
         }
         const Eigen::Vector2d p = f.position();
+        if (track.standing)
+        {
+            // Standing: the radius k sigma grows by at least |v| per second more in the long run
+            // (k (sigmaRate + |v| / k) tau), which covers the dropped estimate.
+            const double k = config_.predictionSigmaScale;
+            const double sigmaRate = k > 0.0 ? u.sigmaRate + speed / k : u.sigmaRate;
+            return ConstantVelocityPrediction(track.shape, lastScanTime_, Pose2{p.x(), p.y(), heading},
+                                              Eigen::Vector2d::Zero(), sigma0, sigmaRate, k);
+        }
         return ConstantVelocityPrediction(track.shape, lastScanTime_, Pose2{p.x(), p.y(), heading}, v, sigma0,
                                           u.sigmaRate, config_.predictionSigmaScale);
     }

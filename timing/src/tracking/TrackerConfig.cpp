@@ -39,5 +39,8 @@ namespace lastmile::timing
              "predictionSigmaScale must be finite and >= 0");
         need(finitePositive(predictionReferenceTime), "predictionReferenceTime must be finite and > 0");
         need(finitePositive(predictionHorizon), "predictionHorizon must be finite and > 0");
+        need(standingSpeed >= 0.0 && std::isfinite(standingSpeed), "standingSpeed must be finite and >= 0");
+        need(standingReleaseSpeed >= 0.0 && std::isfinite(standingReleaseSpeed),
+             "standingReleaseSpeed must be finite and >= 0");
     }
 } // namespace lastmile::timing

@@ -46,7 +46,9 @@ namespace lastmile::timing
          * slow), uncertainty from boundPredictionUncertainty(). For a three-circle box, a heading
          * error dtheta moves the end circles by up to (l/3)|dtheta|; that is added to sigma0 in
          * quadrature with the heading's standard deviation (velocity-derived: sigma_v / speed,
-         * capped at 1 rad; reported: reportedHeadingStd).
+         * capped at 1 rad; reported: reportedHeadingStd). A standing track
+         * (Track::standing, TrackerConfig::standingSpeed) is predicted to stand: zero velocity, its
+         * speed estimate added to the uncertainty's growth rate over k.
          */
         ConstantVelocityPrediction prediction(const Track &track) const;
 

@@ -28,6 +28,9 @@ namespace lastmile::timing
         /** Hit history of the last scans, newest in bit 0 (tentative tracks' M-of-N test). */
         std::uint32_t hitHistory{0};
         int scansSinceBirth{0}; ///< scans processed since (and including) the birth scan
+        /** Predicted to stand: set when the speed estimate falls below TrackerConfig::standingSpeed,
+            cleared when it exceeds TrackerConfig::standingReleaseSpeed (hysteresis). */
+        bool standing{false};
 
         bool confirmed() const { return status == Status::Confirmed; }
     };

@@ -51,6 +51,16 @@ namespace lastmile::timing
         /** The prediction time up to which the growth law bounds the Kalman covariance, s. */
         double predictionHorizon{3.0};
 
+        /** A track whose speed estimate falls below this is predicted to stand, m/s (0: never), until
+            its estimate exceeds standingReleaseSpeed. A stopped obstacle's velocity estimate is noise
+            (0.05-0.3 m/s at 0.1 m noise); predicting it to move that way lets a car behind it creep on
+            into it, and a single threshold flickers. The dropped speed is added to the uncertainty's
+            growth, so the standing prediction still covers the estimated motion in the long run. */
+        double standingSpeed{0.0};
+        /** A standing track moves again when its speed estimate exceeds this, m/s; below standingSpeed
+            it means standingSpeed (no hysteresis). */
+        double standingReleaseSpeed{0.0};
+
         /** \brief The defaults with the scenario's noise std. */
         static TrackerConfig fromSensing(const SensingConfig &sensing);
 
