@@ -69,7 +69,7 @@ namespace
             benchmark::DoNotOptimize(search.search(d));
     }
 
-    /** The full timing: safe intervals, search, Ceres, verification, dense trajectory. */
+    /** The full timing: safe intervals, search, optimiser, verification, dense trajectory. */
     void BM_TimingOptimize(benchmark::State &state)
     {
         const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
@@ -82,21 +82,35 @@ namespace
         state.counters["tn_over_tmin"] = res.ok() ? res.timestamps.back() / res.minimumTime : 0.0;
     }
 
-    /** Only the Ceres stage, from the search's timing (what SLSQP below is compared with). */
-    void BM_CeresStage(benchmark::State &state)
+    /** Only the optimiser stage, from the search's timing (what SLSQP below is compared with). */
+    void runOptimizerStage(benchmark::State &state, SubproblemSolver solver)
     {
         const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
         TimingProblemData d;
         makePlanner().buildProblem(in.path, {}, in.obstacles, {}, d);
         const IntervalSearchResult s = LayeredIntervalSearch().search(d);
         const NodeTimeBounds b = boundsForSequence(d, s.sequence);
+        TimingOptimizerOptions options;
+        options.solver = solver;
         OptimizationOutcome o;
         for (auto _ : state)
-            benchmark::DoNotOptimize(o = TimingOptimizer().optimize(d, b, s.t, s.v));
+            benchmark::DoNotOptimize(o = TimingOptimizer(options).optimize(d, b, s.t, s.v));
         state.counters["cost"] = o.cost;
         state.counters["verified"] = verifyTiming(d, o.t, o.v).ok ? 1.0 : 0.0;
         state.counters["outer"] = o.outerIterations;
         state.counters["inner"] = o.ceresIterations;
+    }
+
+    /** The optimiser as plan() runs it: the banded Levenberg-Marquardt (SubproblemSolver::ChainLevenbergMarquardt). */
+    void BM_OptimizerStage(benchmark::State &state)
+    {
+        runOptimizerStage(state, SubproblemSolver::ChainLevenbergMarquardt);
+    }
+
+    /** The same augmented-Lagrangian loop with ceres::Solve for every subproblem (the previous optimiser). */
+    void BM_CeresStage(benchmark::State &state)
+    {
+        runOptimizerStage(state, SubproblemSolver::Ceres);
     }
 
 #ifdef LASTMILE_HAVE_NLOPT
@@ -272,6 +286,7 @@ BENCHMARK(BM_IntervalSearch)->Apply(sizes);
 BENCHMARK(BM_TimingOptimize)->Apply(sizes);
 // The target case on its own: the whole plan() for n = 50 nodes and 5 obstacles (target <= 2 ms).
 BENCHMARK(BM_TimingOptimize)->Name("BM_FullTiming_n50_m5")->Args({50, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OptimizerStage)->Apply(sizes);
 BENCHMARK(BM_CeresStage)->Apply(sizes);
 #ifdef LASTMILE_HAVE_NLOPT
 BENCHMARK(BM_SlsqpStage)->Apply(sizes);

@@ -3,12 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <limits>
 
 #include <ceres/problem.h>
 
 #include "TimingTestSupport.h"
 #include "lastmile/timing/ConstantVelocityPrediction.h"
+#include "lastmile/timing/LayeredIntervalSearch.h"
+#include "lastmile/timing/TimingOptimizer.h"
 #include "lastmile/timing/TimingPlanner.h"
 #include "lastmile/timing/TimingProblemBuilder.h"
 #include "lastmile/timing/TimingVerifier.h"
@@ -423,4 +426,52 @@ TEST(TimingProblemBuilder, SpeedLowerBoundOnlyWhereTheStartIsAboveTheThreshold)
     builder.build(plain, x, al);
     for (std::size_t i = 1; i + 1 < path.size(); ++i)
         EXPECT_EQ(plain.GetParameterLowerBound(&x[2 * i], 1), -std::numeric_limits<double>::max());
+}
+
+// The chain solver is Ceres' Levenberg-Marquardt written out for the banded problem: from the same
+// start it must take the same iterations to the same point as ceres::Solve (only the arithmetic order
+// of the linear solve differs), with and without the speed bounds (the projected line search).
+TEST(TimingOptimizer, ChainSolverReproducesCeres)
+{
+    const TimingPlanner planner(testVehicle());
+    int compared = 0, sameIterations = 0;
+    double worstCostGap = 0.0, worstTimeGap = 0.0;
+    for (unsigned seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937 rng(7000 + seed);
+        const GeometricPath path = randomPath(rng, 8 + static_cast<int>(seed % 5) * 12);
+        const ObstacleList obstacles = randomCrossings(rng, path, static_cast<int>(seed % 4));
+        StartMotion start;
+        start.speed = 0.3 * (seed % 5);
+        TimingProblemData d;
+        ASSERT_TRUE(planner.buildProblem(path, start, obstacles, {}, d).empty());
+        const IntervalSearchResult found = LayeredIntervalSearch().search(d);
+        if (!found.found)
+            continue;
+        const NodeTimeBounds bounds = boundsForSequence(d, found.sequence);
+        for (double boundAbove : {0.5, std::numeric_limits<double>::infinity()})
+        {
+            TimingOptimizerOptions chainOptions, ceresOptions;
+            chainOptions.speedBoundAbove = ceresOptions.speedBoundAbove = boundAbove;
+            ceresOptions.solver = SubproblemSolver::Ceres;
+            const OptimizationOutcome chain = TimingOptimizer(chainOptions).optimize(d, bounds, found.t, found.v);
+            const OptimizationOutcome ceres = TimingOptimizer(ceresOptions).optimize(d, bounds, found.t, found.v);
+            const std::string label = "seed " + std::to_string(seed) + ", bound above " + std::to_string(boundAbove);
+            ASSERT_EQ(chain.converged, ceres.converged) << label;
+            EXPECT_NEAR(chain.cost, ceres.cost, 1e-6 * ceres.cost) << label;
+            EXPECT_LE(chain.maxViolation, 5e-7) << label;
+            worstCostGap = std::max(worstCostGap, std::abs(chain.cost - ceres.cost) / ceres.cost);
+            for (std::size_t i = 0; i < chain.t.size(); ++i)
+                worstTimeGap = std::max(worstTimeGap, std::abs(chain.t[i] - ceres.t[i]));
+            ++compared;
+            sameIterations += chain.ceresIterations == ceres.ceresIterations ? 1 : 0;
+        }
+    }
+    RecordProperty("compared", compared);
+    RecordProperty("same_iterations", sameIterations);
+    std::printf("[chain vs ceres] %d runs, same iteration count in %d, worst cost gap %.2e (relative), worst "
+                "timestamp gap %.2e s\n",
+                compared, sameIterations, worstCostGap, worstTimeGap);
+    EXPECT_GE(compared, 60);
+    EXPECT_GE(sameIterations, compared * 9 / 10);
 }

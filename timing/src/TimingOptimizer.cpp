@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include <ceres/ceres.h>
 
@@ -34,6 +35,325 @@ namespace lastmile::timing
                 v[i] = x[2 * i + 1];
             }
         }
+
+        /**
+         * Ceres' trust-region Levenberg-Marquardt (Ceres 2.1, default trust-region options, no Jacobi
+         * scaling) for a chain of SegmentResiduals: segment i's residual depends on x[2i..2i+3] = (t_i, v_i,
+         * t_{i+1}, v_{i+1}), and the free variables are x[2..2n-2] (node 0 and v_{n-1} are fixed). Every
+         * rule that decides the iterates is Ceres': the step solves (J^T J + diag(J^T J) / radius) dx = -J^T r
+         * with the diagonal clamped to [1e-6, 1e32] and kept after a rejected step; a step is invalid when
+         * its model decrease is not positive, accepted when the decrease ratio exceeds 1e-3; the radius
+         * grows by 1 / max(1/3, 1 - (2 q - 1)^3) after an accepted step and shrinks by 2, 4, 8, ... after
+         * rejected ones; with bounds the step is projected and line-searched (Armijo, sufficient decrease
+         * 1e-4, bisection, at most 20 tries); the function tolerance ends the solve without taking the
+         * step. What differs is only the arithmetic order (banded Cholesky in the natural order instead of
+         * CHOLMOD after AMD), and nothing is allocated or re-analysed per solve.
+         */
+        class ChainLevenbergMarquardt
+        {
+        public:
+            /** \e lower: lower bound of every x entry (-infinity: none), as TimingProblemBuilder::lowerBounds(). */
+            ChainLevenbergMarquardt(std::vector<std::unique_ptr<SegmentResidual>> residuals, std::vector<double> lower)
+                : blocks_(std::move(residuals)), segments_(blocks_.size()), free_(2 * segments_ - 1),
+                  lower_(lower.begin() + 2, lower.begin() + 2 + free_), residuals_(RESIDUALS * segments_),
+                  jacobian_(RESIDUALS * 4 * segments_), gradient_(free_), columnNorm_(free_), diagonal_(free_),
+                  band_(4 * free_), step_(free_), candidate_(2 * segments_ + 2)
+            {
+                bounded_ = std::any_of(lower_.begin(), lower_.end(), [](double b) { return std::isfinite(b); });
+            }
+
+            /** Minimises half the squared residual norm from \e x (in place); returns Ceres' iteration count. */
+            int solve(std::vector<double> &x, int maxIterations, double functionTolerance)
+            {
+                double *z = x.data() + 2; // the free variables
+                project(z);
+                double cost = 0.0;
+                if (!evaluate(x.data(), cost, true))
+                    return 0;
+                double radius = 1e4, decreaseFactor = 2.0;
+                bool reuseDiagonal = false, successful = true;
+                int iteration = 0, invalidSteps = 0;
+                double zNorm = bounded_ ? norm(z) : -1.0; // Ceres sets it at iteration 0 only with bounds
+                while (true)
+                {
+                    // Ceres' checks after each finished iteration (it is then counted).
+                    if (iteration >= maxIterations || (successful && projectedGradientNorm(z) <= GRADIENT_TOLERANCE) ||
+                        radius <= 1e-32)
+                        break;
+                    ++iteration;
+                    successful = false;
+                    if (!reuseDiagonal)
+                        for (std::size_t k = 0; k < free_; ++k)
+                            diagonal_[k] = std::clamp(columnNorm_[k], 1e-6, 1e32);
+                    reuseDiagonal = true;
+                    const double modelDecrease = computeStep(radius);
+                    if (!(modelDecrease > 0.0))
+                    {
+                        if (++invalidSteps >= 5)
+                            return iteration;
+                        radius /= decreaseFactor;
+                        decreaseFactor *= 2.0;
+                        continue;
+                    }
+                    invalidSteps = 0;
+                    const double candidateCost = bounded_ ? lineSearch(x, cost) : trialCost(x, 1.0);
+                    if (distance(z, candidate_.data() + 2) <= PARAMETER_TOLERANCE * (zNorm + PARAMETER_TOLERANCE) ||
+                        std::abs(cost - candidateCost) <= functionTolerance * cost)
+                        return iteration; // Ceres stops here without taking the step or counting it
+                    const double quality =
+                        candidateCost == INFINITY ? -INFINITY : (cost - candidateCost) / modelDecrease;
+                    if (quality > 1e-3)
+                    {
+                        std::copy(candidate_.begin() + 2, candidate_.begin() + 2 + free_, z);
+                        zNorm = norm(z);
+                        if (!evaluate(x.data(), cost, true))
+                            return iteration;
+                        radius = std::min(1e16, radius / std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * quality - 1.0, 3)));
+                        decreaseFactor = 2.0;
+                        reuseDiagonal = false;
+                        successful = true;
+                    }
+                    else
+                    {
+                        radius /= decreaseFactor;
+                        decreaseFactor *= 2.0;
+                    }
+                }
+                return iteration + 1;
+            }
+
+        private:
+            static constexpr int RESIDUALS = 7; // SegmentResidual::residualCount()
+            static constexpr double GRADIENT_TOLERANCE = 1e-12, PARAMETER_TOLERANCE = 1e-12;
+
+            void project(double *z) const
+            {
+                if (bounded_)
+                    for (std::size_t k = 0; k < free_; ++k)
+                        z[k] = std::max(z[k], lower_[k]);
+            }
+
+            double norm(const double *z) const
+            {
+                double sum = 0.0;
+                for (std::size_t k = 0; k < free_; ++k)
+                    sum += z[k] * z[k];
+                return std::sqrt(sum);
+            }
+
+            double distance(const double *a, const double *b) const
+            {
+                double sum = 0.0;
+                for (std::size_t k = 0; k < free_; ++k)
+                    sum += (a[k] - b[k]) * (a[k] - b[k]);
+                return std::sqrt(sum);
+            }
+
+            /** Ceres' gradient measure |z - P(z - g)|_inf (P: projection onto the bounds). */
+            double projectedGradientNorm(const double *z) const
+            {
+                double worst = 0.0;
+                for (std::size_t k = 0; k < free_; ++k)
+                    worst = std::max(worst, std::abs(z[k] - std::max(z[k] - gradient_[k], lower_[k])));
+                return worst;
+            }
+
+            /**
+             * Cost 0.5 |r|^2 at x; with \e jacobian also the residuals, the per-segment Jacobians (7 x 4, fixed
+             * columns zero), the gradient J^T r and the squared column norms. False when a segment rejects x.
+             */
+            bool evaluate(const double *x, double &cost, bool jacobian)
+            {
+                cost = 0.0;
+                if (jacobian)
+                {
+                    std::fill(gradient_.begin(), gradient_.end(), 0.0);
+                    std::fill(columnNorm_.begin(), columnNorm_.end(), 0.0);
+                }
+                double local[RESIDUALS], jStart[2 * RESIDUALS], jEnd[2 * RESIDUALS];
+                for (std::size_t i = 0; i < segments_; ++i)
+                {
+                    const double *parameters[2] = {x + 2 * i, x + 2 * i + 2};
+                    double *r = jacobian ? &residuals_[RESIDUALS * i] : local;
+                    double *jacobians[2] = {i > 0 ? jStart : nullptr, jEnd};
+                    if (!blocks_[i]->Evaluate(parameters, r, jacobian ? jacobians : nullptr))
+                        return false;
+                    double blockCost = 0.0;
+                    for (int row = 0; row < RESIDUALS; ++row)
+                        blockCost += r[row] * r[row];
+                    cost += 0.5 * blockCost;
+                    if (!jacobian)
+                        continue;
+                    // Columns of x[2i..2i+3]; the first two are fixed for i = 0, the last one for the last segment.
+                    const bool last = i + 1 == segments_;
+                    double *J = &jacobian_[RESIDUALS * 4 * i];
+                    for (int row = 0; row < RESIDUALS; ++row)
+                    {
+                        J[4 * row + 0] = i > 0 ? jStart[2 * row] : 0.0;
+                        J[4 * row + 1] = i > 0 ? jStart[2 * row + 1] : 0.0;
+                        J[4 * row + 2] = last ? jEnd[row] : jEnd[2 * row];
+                        J[4 * row + 3] = last ? 0.0 : jEnd[2 * row + 1];
+                    }
+                    for (int c = 0; c < 4; ++c)
+                    {
+                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - 2 + c;
+                        if (k < 0 || k >= static_cast<std::ptrdiff_t>(free_))
+                            continue;
+                        double g = 0.0, sq = 0.0;
+                        for (int row = 0; row < RESIDUALS; ++row)
+                        {
+                            g += J[4 * row + c] * r[row];
+                            sq += J[4 * row + c] * J[4 * row + c];
+                        }
+                        gradient_[static_cast<std::size_t>(k)] += g;
+                        columnNorm_[static_cast<std::size_t>(k)] += sq;
+                    }
+                }
+                return std::isfinite(cost);
+            }
+
+            /**
+             * step_ = -(J^T J + diagonal_ / radius)^{-1} J^T r by banded Cholesky (half-bandwidth 3); returns
+             * the model decrease -(J dx).(r + J dx / 2), or NaN when the factorisation fails.
+             */
+            double computeStep(double radius)
+            {
+                // band_[4 k + d] = A(k, k + d) of the damped normal matrix, d = 0..3.
+                std::fill(band_.begin(), band_.end(), 0.0);
+                for (std::size_t i = 0; i < segments_; ++i)
+                {
+                    const double *J = &jacobian_[RESIDUALS * 4 * i];
+                    for (int a = 0; a < 4; ++a)
+                    {
+                        const std::ptrdiff_t ka = static_cast<std::ptrdiff_t>(2 * i) - 2 + a;
+                        if (ka < 0 || ka >= static_cast<std::ptrdiff_t>(free_))
+                            continue;
+                        for (int b = a; b < 4; ++b)
+                        {
+                            if (ka + (b - a) >= static_cast<std::ptrdiff_t>(free_))
+                                continue;
+                            double sum = 0.0;
+                            for (int row = 0; row < RESIDUALS; ++row)
+                                sum += J[4 * row + a] * J[4 * row + b];
+                            band_[4 * static_cast<std::size_t>(ka) + static_cast<std::size_t>(b - a)] += sum;
+                        }
+                    }
+                }
+                for (std::size_t k = 0; k < free_; ++k)
+                    band_[4 * k] += diagonal_[k] / radius;
+                // In place: band_[4 k + d] becomes L(k + d, k) (L lower triangular, A = L L^T).
+                for (std::size_t k = 0; k < free_; ++k)
+                {
+                    double pivot = band_[4 * k];
+                    for (std::size_t j = k >= 3 ? k - 3 : 0; j < k; ++j)
+                        pivot -= band_[4 * j + (k - j)] * band_[4 * j + (k - j)];
+                    if (!(pivot > 0.0) || !std::isfinite(pivot))
+                        return NAN;
+                    const double lkk = std::sqrt(pivot);
+                    band_[4 * k] = lkk;
+                    for (std::size_t d = 1; d < 4 && k + d < free_; ++d)
+                    {
+                        // L(k + d, k) = (A(k, k + d) - sum_j L(k + d, j) L(k, j)) / L(k, k), j < k.
+                        double sum = band_[4 * k + d];
+                        for (std::size_t j = k + d >= 3 ? k + d - 3 : 0; j < k; ++j)
+                            sum -= band_[4 * j + (k + d - j)] * band_[4 * j + (k - j)];
+                        band_[4 * k + d] = sum / lkk;
+                    }
+                }
+                // Forward (L y = g) and back (L^T dx = y) substitution; step_ = -dx.
+                for (std::size_t k = 0; k < free_; ++k)
+                {
+                    double sum = gradient_[k];
+                    for (std::size_t j = k >= 3 ? k - 3 : 0; j < k; ++j)
+                        sum -= band_[4 * j + (k - j)] * step_[j];
+                    step_[k] = sum / band_[4 * k];
+                }
+                for (std::size_t k = free_; k-- > 0;)
+                {
+                    double sum = step_[k];
+                    for (std::size_t d = 1; d < 4 && k + d < free_; ++d)
+                        sum -= band_[4 * k + d] * step_[k + d];
+                    step_[k] = sum / band_[4 * k];
+                }
+                double decrease = 0.0;
+                for (std::size_t k = 0; k < free_; ++k)
+                {
+                    if (!std::isfinite(step_[k]))
+                        return NAN;
+                    step_[k] = -step_[k];
+                }
+                for (std::size_t i = 0; i < segments_; ++i)
+                {
+                    const double *J = &jacobian_[RESIDUALS * 4 * i];
+                    const double *r = &residuals_[RESIDUALS * i];
+                    double dz[4];
+                    for (int c = 0; c < 4; ++c)
+                    {
+                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - 2 + c;
+                        dz[c] =
+                            k < 0 || k >= static_cast<std::ptrdiff_t>(free_) ? 0.0 : step_[static_cast<std::size_t>(k)];
+                    }
+                    for (int row = 0; row < RESIDUALS; ++row)
+                    {
+                        const double m = J[4 * row] * dz[0] + J[4 * row + 1] * dz[1] + J[4 * row + 2] * dz[2] +
+                                         J[4 * row + 3] * dz[3];
+                        decrease -= m * (r[row] + 0.5 * m);
+                    }
+                }
+                return decrease;
+            }
+
+            /** Cost at P(x + alpha step) (written to candidate_), or infinity when it cannot be evaluated. */
+            double trialCost(const std::vector<double> &x, double alpha)
+            {
+                std::copy(x.begin(), x.end(), candidate_.begin());
+                double *c = candidate_.data() + 2;
+                for (std::size_t k = 0; k < free_; ++k)
+                    c[k] = std::max(c[k] + alpha * step_[k], lower_[k]);
+                double cost = 0.0;
+                return evaluate(candidate_.data(), cost, false) ? cost : INFINITY;
+            }
+
+            /**
+             * Ceres' projected Armijo line search along step_ from alpha = 1, halving; scales step_ by the
+             * accepted alpha (unchanged when none is) and leaves the candidate P(x + step_) in candidate_.
+             */
+            double lineSearch(const std::vector<double> &x, double cost)
+            {
+                double slope = 0.0, stepMax = 0.0;
+                for (std::size_t k = 0; k < free_; ++k)
+                {
+                    slope += gradient_[k] * step_[k];
+                    stepMax = std::max(stepMax, std::abs(step_[k]));
+                }
+                double alpha = 1.0;
+                const double fullCost = trialCost(x, 1.0);
+                double value = fullCost;
+                for (int tries = 1; !(value <= cost + 1e-4 * slope * alpha); ++tries)
+                {
+                    const double next = 0.5 * alpha;
+                    if (tries >= 20 || next * stepMax < 1e-9)
+                    {
+                        // No sufficient decrease: Ceres keeps the full (projected) step.
+                        if (alpha != 1.0)
+                            trialCost(x, 1.0);
+                        return fullCost;
+                    }
+                    alpha = next;
+                    value = trialCost(x, alpha);
+                }
+                if (alpha != 1.0)
+                    for (std::size_t k = 0; k < free_; ++k)
+                        step_[k] *= alpha;
+                return value;
+            }
+
+            std::vector<std::unique_ptr<SegmentResidual>> blocks_;
+            std::size_t segments_, free_;
+            std::vector<double> lower_;
+            bool bounded_{false};
+            std::vector<double> residuals_, jacobian_, gradient_, columnNorm_, diagonal_, band_, step_, candidate_;
+        };
 
         /** Largest g / scale (unit-free violation; <= 0 when feasible). */
         double normalisedViolation(const std::vector<double> &g, const std::vector<double> &scale)
@@ -104,10 +424,19 @@ namespace lastmile::timing
         al.rho = rho0;
         std::vector<double> x = interleave(t, v);
 
-        ceres::Problem::Options problemOptions;
-        problemOptions.enable_fast_removal = false;
-        ceres::Problem problem(problemOptions);
-        builder.build(problem, x, al, options_.speedBoundAbove * limits.maxSpeed);
+        // Either solver is set up once and re-solved from where the previous subproblem ended (the
+        // multipliers and rho are read through &al).
+        const double speedBoundAbove = options_.speedBoundAbove * limits.maxSpeed;
+        std::unique_ptr<ceres::Problem> problem;
+        std::unique_ptr<ChainLevenbergMarquardt> chain;
+        if (options_.solver == SubproblemSolver::Ceres)
+        {
+            problem = std::make_unique<ceres::Problem>();
+            builder.build(*problem, x, al, speedBoundAbove);
+        }
+        else
+            chain = std::make_unique<ChainLevenbergMarquardt>(builder.residuals(al),
+                                                              builder.lowerBounds(x, speedBoundAbove));
         ceres::Solver::Options solverOpts = solverOptions(data.nodeCount());
 
         // A point is accepted when its violation of the shrunk limits is below half the margin: it then
@@ -119,9 +448,14 @@ namespace lastmile::timing
         double previousViolation = 1e300, previousCost = bestCost;
         for (int outer = 0; outer < options_.maxOuterIterations; ++outer)
         {
-            ceres::Solver::Summary summary;
-            ceres::Solve(solverOpts, &problem, &summary);
-            out.ceresIterations += static_cast<int>(summary.iterations.size());
+            if (chain)
+                out.ceresIterations += chain->solve(x, solverOpts.max_num_iterations, solverOpts.function_tolerance);
+            else
+            {
+                ceres::Solver::Summary summary;
+                ceres::Solve(solverOpts, problem.get(), &summary);
+                out.ceresIterations += static_cast<int>(summary.iterations.size());
+            }
             out.outerIterations = outer + 1;
 
             builder.evaluateConstraints(x, g, scale);

@@ -1,6 +1,8 @@
 #include "lastmile/timing/TimingProblemBuilder.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace lastmile::timing
 {
@@ -45,18 +47,39 @@ namespace lastmile::timing
                                      double speedBoundAbove) const
     {
         const std::size_t n = data_.nodeCount();
-        al.lambda.assign(constraintCount(), 0.0);
+        const std::vector<double> lower = lowerBounds(x, speedBoundAbove);
+        std::vector<std::unique_ptr<SegmentResidual>> blocks = residuals(al);
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
-            const SegmentResidualSpec s = spec(i);
             // The last node's block is t_{n-1} alone: v_{n-1} = 0 stays in x but is no variable.
-            problem.AddParameterBlock(&x[2 * i + 2], s.last ? 1 : 2);
-            if (!s.last && x[2 * i + 3] > speedBoundAbove)
-                problem.SetParameterLowerBound(&x[2 * i + 2], 1, speedFloor_);
-            problem.AddResidualBlock(new SegmentResidual(s, &al, i * CONSTRAINTS_PER_SEGMENT), nullptr, &x[2 * i],
-                                     &x[2 * i + 2]);
+            const bool last = i + 2 == n;
+            problem.AddParameterBlock(&x[2 * i + 2], last ? 1 : 2);
+            if (!last && std::isfinite(lower[2 * i + 3]))
+                problem.SetParameterLowerBound(&x[2 * i + 2], 1, lower[2 * i + 3]);
+            problem.AddResidualBlock(blocks[i].release(), nullptr, &x[2 * i], &x[2 * i + 2]);
         }
         problem.SetParameterBlockConstant(&x[0]);
+    }
+
+    std::vector<std::unique_ptr<SegmentResidual>> TimingProblemBuilder::residuals(AugmentedLagrangianState &al) const
+    {
+        const std::size_t n = data_.nodeCount();
+        al.lambda.assign(constraintCount(), 0.0);
+        std::vector<std::unique_ptr<SegmentResidual>> blocks;
+        blocks.reserve(n - 1);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            blocks.push_back(std::make_unique<SegmentResidual>(spec(i), &al, i * CONSTRAINTS_PER_SEGMENT));
+        return blocks;
+    }
+
+    std::vector<double> TimingProblemBuilder::lowerBounds(const std::vector<double> &x, double speedBoundAbove) const
+    {
+        const std::size_t n = data_.nodeCount();
+        std::vector<double> lower(2 * n, -std::numeric_limits<double>::infinity());
+        for (std::size_t i = 1; i + 1 < n; ++i)
+            if (x[2 * i + 1] > speedBoundAbove)
+                lower[2 * i + 1] = speedFloor_;
+        return lower;
     }
 
     void TimingProblemBuilder::evaluateConstraints(const std::vector<double> &x, std::vector<double> &g,

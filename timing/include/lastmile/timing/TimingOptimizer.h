@@ -9,12 +9,27 @@
 
 namespace lastmile::timing
 {
-    /** \brief Settings of the augmented-Lagrangian Ceres solve. */
+    /** \brief What solves each augmented-Lagrangian subproblem. */
+    enum class SubproblemSolver
+    {
+        /**
+         * Ceres' Levenberg-Marquardt (same step, trust-region rule, tolerances and projected line search
+         * for the speed bounds) written out for this problem's shape: segment i's residuals couple only
+         * nodes i and i + 1, so the damped normal equations are banded (half-bandwidth 3) and a banded
+         * Cholesky solves them. Ceres' own per-Solve preprocessing (~25 us) and per-iteration machinery
+         * (~45 us at 50 nodes, 40 % of it CHOLMOD on a 97-variable system) were most of plan()'s time.
+         */
+        ChainLevenbergMarquardt,
+        Ceres ///< ceres::Solve on the Problem of TimingProblemBuilder::build() (the reference)
+    };
+
+    /** \brief Settings of the augmented-Lagrangian solve. */
     struct TimingOptimizerOptions
     {
+        SubproblemSolver solver{SubproblemSolver::ChainLevenbergMarquardt};
         int maxOuterIterations{20};  ///< multiplier updates
-        int maxInnerIterations{40};  ///< Ceres iterations of the first subproblem
-        int warmInnerIterations{40}; ///< Ceres iterations of each later (warm-started) subproblem
+        int maxInnerIterations{40};  ///< Levenberg-Marquardt iterations of the first subproblem
+        int warmInnerIterations{40}; ///< Levenberg-Marquardt iterations of each later (warm-started) subproblem
         /**
          * rho_0 of each run; every run starts from the given timing and the best accepted result wins.
          * 3 (was 1): fewer weak-penalty subproblems (50 / 5: 57 -> 47 iterations, same costs); 10 lost
@@ -41,13 +56,13 @@ namespace lastmile::timing
         double firstFunctionTolerance{1e-6};
         double innerFunctionTolerance{1e-10};
         /**
-         * Node speeds that start above this fraction of vmax get their lower limit as a Ceres bound
-         * (the rest keep it as a penalty); see TimingProblemBuilder::build(). Infinity: no bounds.
+         * Node speeds that start above this fraction of vmax get their lower limit as a bound (projected step
+         * and line search; the rest keep it as a penalty); see TimingProblemBuilder::build(). Infinity: none.
          * 0.05 gave the same benchmark figures but changed a closed-loop robustness run (3x noise) from
          * safe to a collision; 0.5 keeps the benchmark figures and that run safe.
          */
         double speedBoundAbove{0.5};
-        /** Up to this many nodes DENSE_NORMAL_CHOLESKY, above SPARSE_NORMAL_CHOLESKY. */
+        /** SubproblemSolver::Ceres only: up to this many nodes DENSE_NORMAL_CHOLESKY, above SPARSE_NORMAL_CHOLESKY. */
         int denseNodeLimit{10};
         ceres::SparseLinearAlgebraLibraryType sparseLibrary{ceres::SUITE_SPARSE};
     };
@@ -60,15 +75,16 @@ namespace lastmile::timing
         double cost{0.0};
         double maxViolation{0.0}; ///< largest normalised constraint value (<= 0 when feasible)
         int outerIterations{0};
-        int ceresIterations{0};
+        int ceresIterations{0}; ///< Levenberg-Marquardt iterations (iteration 0 of every subproblem included)
         bool converged{false};
     };
 
     /**
      * \brief Minimises w_t T^2 + w_a sum a^2 over (t, v) for a fixed interval sequence, from a feasible
-     * start (the layered search's timing): Ceres solves each augmented-Lagrangian subproblem (bounds
-     * exact, the rest as penalties), the multipliers are updated lambda <- max(0, lambda + rho g) and
-     * rho grows while the violation does not shrink. The problem is built once and re-solved.
+     * start (the layered search's timing): Levenberg-Marquardt (Ceres' or its banded copy, see
+     * SubproblemSolver) solves each augmented-Lagrangian subproblem (bounds exact, the rest as
+     * penalties), the multipliers are updated lambda <- max(0, lambda + rho g) and rho grows while the
+     * violation does not shrink. The problem is built once and re-solved.
      */
     class TimingOptimizer
     {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <ceres/problem.h>
@@ -44,6 +45,18 @@ namespace lastmile::timing
          */
         void build(ceres::Problem &problem, std::vector<double> &x, AugmentedLagrangianState &al,
                    double speedBoundAbove = std::numeric_limits<double>::infinity()) const;
+
+        /**
+         * \brief The same residuals for a solver of its own (TimingOptimizer's chain solver): segment i's
+         * SegmentResidual over x[2i..2i+3]; sizes \e al's multipliers like build().
+         */
+        std::vector<std::unique_ptr<SegmentResidual>> residuals(AugmentedLagrangianState &al) const;
+
+        /**
+         * \brief Lower bound of every entry of \e x (-infinity: none) under build()'s rule: speedFloor
+         * for the inner node speeds that start above \e speedBoundAbove.
+         */
+        std::vector<double> lowerBounds(const std::vector<double> &x, double speedBoundAbove) const;
 
         /**
          * \brief Values g (<= 0 when satisfied, in s, m/s or m/s^2) of all inequality constraints at x, in
