@@ -43,10 +43,11 @@ namespace
         return in;
     }
 
-    TimingPlanner makePlanner()
+    TimingPlanner makePlanner(SubproblemSolver solver = SubproblemSolver::Ceres)
     {
         TimingOptions o;
         o.horizon = 200.0;
+        o.optimizer.solver = solver;
         return TimingPlanner(testVehicle(), o);
     }
 
@@ -70,16 +71,28 @@ namespace
     }
 
     /** The full timing: safe intervals, search, optimiser, verification, dense trajectory. */
-    void BM_TimingOptimize(benchmark::State &state)
+    void runFullTiming(benchmark::State &state, SubproblemSolver solver)
     {
         const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-        const TimingPlanner planner = makePlanner();
+        const TimingPlanner planner = makePlanner(solver);
         TimingResult res;
         for (auto _ : state)
             benchmark::DoNotOptimize(res = planner.plan(in.path, {}, in.obstacles));
         state.counters["cost"] = res.cost;
         state.counters["optimal"] = res.status == TimingStatus::Optimal ? 1.0 : 0.0;
         state.counters["tn_over_tmin"] = res.ok() ? res.timestamps.back() / res.minimumTime : 0.0;
+    }
+
+    /** plan() with its defaults (Ceres). */
+    void BM_TimingOptimize(benchmark::State &state)
+    {
+        runFullTiming(state, SubproblemSolver::Ceres);
+    }
+
+    /** plan() with the opt-in banded Levenberg-Marquardt (SubproblemSolver::ChainLevenbergMarquardt). */
+    void BM_TimingOptimizeChain(benchmark::State &state)
+    {
+        runFullTiming(state, SubproblemSolver::ChainLevenbergMarquardt);
     }
 
     /** Only the optimiser stage, from the search's timing (what SLSQP below is compared with). */
@@ -101,16 +114,16 @@ namespace
         state.counters["inner"] = o.ceresIterations;
     }
 
-    /** The optimiser as plan() runs it: the banded Levenberg-Marquardt (SubproblemSolver::ChainLevenbergMarquardt). */
-    void BM_OptimizerStage(benchmark::State &state)
-    {
-        runOptimizerStage(state, SubproblemSolver::ChainLevenbergMarquardt);
-    }
-
-    /** The same augmented-Lagrangian loop with ceres::Solve for every subproblem (the previous optimiser). */
+    /** The optimiser as plan() runs it by default: ceres::Solve for every subproblem. */
     void BM_CeresStage(benchmark::State &state)
     {
         runOptimizerStage(state, SubproblemSolver::Ceres);
+    }
+
+    /** The same augmented-Lagrangian loop with the opt-in banded Levenberg-Marquardt. */
+    void BM_ChainStage(benchmark::State &state)
+    {
+        runOptimizerStage(state, SubproblemSolver::ChainLevenbergMarquardt);
     }
 
 #ifdef LASTMILE_HAVE_NLOPT
@@ -284,10 +297,13 @@ namespace
 BENCHMARK(BM_SafeIntervals)->Apply(sizes);
 BENCHMARK(BM_IntervalSearch)->Apply(sizes);
 BENCHMARK(BM_TimingOptimize)->Apply(sizes);
-// The target case on its own: the whole plan() for n = 50 nodes and 5 obstacles (target <= 2 ms).
+BENCHMARK(BM_TimingOptimizeChain)->Apply(sizes);
+// The target case on its own: the whole plan() for n = 50 nodes and 5 obstacles (target <= 2 ms),
+// with the default (Ceres) and with the opt-in chain solver.
 BENCHMARK(BM_TimingOptimize)->Name("BM_FullTiming_n50_m5")->Args({50, 5})->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_OptimizerStage)->Apply(sizes);
+BENCHMARK(BM_TimingOptimizeChain)->Name("BM_FullTiming_n50_m5_chain")->Args({50, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CeresStage)->Apply(sizes);
+BENCHMARK(BM_ChainStage)->Apply(sizes);
 #ifdef LASTMILE_HAVE_NLOPT
 BENCHMARK(BM_SlsqpStage)->Apply(sizes);
 #endif

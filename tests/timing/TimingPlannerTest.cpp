@@ -453,6 +453,7 @@ TEST(TimingOptimizer, ChainSolverReproducesCeres)
         {
             TimingOptimizerOptions chainOptions, ceresOptions;
             chainOptions.speedBoundAbove = ceresOptions.speedBoundAbove = boundAbove;
+            chainOptions.solver = SubproblemSolver::ChainLevenbergMarquardt;
             ceresOptions.solver = SubproblemSolver::Ceres;
             const OptimizationOutcome chain = TimingOptimizer(chainOptions).optimize(d, bounds, found.t, found.v);
             const OptimizationOutcome ceres = TimingOptimizer(ceresOptions).optimize(d, bounds, found.t, found.v);

@@ -12,21 +12,23 @@ namespace lastmile::timing
     /** \brief What solves each augmented-Lagrangian subproblem. */
     enum class SubproblemSolver
     {
+        Ceres, ///< ceres::Solve on the Problem of TimingProblemBuilder::build() (the default)
         /**
          * Ceres' Levenberg-Marquardt (same step, trust-region rule, tolerances and projected line search
          * for the speed bounds) written out for this problem's shape: segment i's residuals couple only
          * nodes i and i + 1, so the damped normal equations are banded (half-bandwidth 3) and a banded
          * Cholesky solves them. Ceres' own per-Solve preprocessing (~25 us) and per-iteration machinery
          * (~45 us at 50 nodes, 40 % of it CHOLMOD on a 97-variable system) were most of plan()'s time.
+         * Opt-in: same iterates as Ceres up to rounding, about 3x faster overall (docs/timing.md).
          */
-        ChainLevenbergMarquardt,
-        Ceres ///< ceres::Solve on the Problem of TimingProblemBuilder::build() (the reference)
+        ChainLevenbergMarquardt
     };
 
     /** \brief Settings of the augmented-Lagrangian solve. */
     struct TimingOptimizerOptions
     {
-        SubproblemSolver solver{SubproblemSolver::ChainLevenbergMarquardt};
+        /** Ceres by default (the project's optimiser); ChainLevenbergMarquardt where plan() time matters. */
+        SubproblemSolver solver{SubproblemSolver::Ceres};
         int maxOuterIterations{20};  ///< multiplier updates
         int maxInnerIterations{40};  ///< Levenberg-Marquardt iterations of the first subproblem
         int warmInnerIterations{40}; ///< Levenberg-Marquardt iterations of each later (warm-started) subproblem
