@@ -1,10 +1,13 @@
 // CurveBiRRT on the paper's random disk worlds: success rate within a time limit and solve times.
 // One benchmark iteration plans every seed once; the figures are counters (success rate, median
-// and 90th-percentile time of the solved runs, median nodes and path length).
+// and 90th-percentile time of the solved runs, median nodes and path length); the unsolved seeds are
+// listed on stderr.
 //
 //   bench_planner --benchmark_filter=DiskWorld   (200 seeds x 1 s limit: about a minute)
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -31,12 +34,14 @@ namespace
         const double timeLimit = static_cast<double>(state.range(1)) / 1000.0;
         std::vector<double> times, nodes, lengths;
         int solved = 0;
+        std::string unsolved; // listed on stderr: which worlds fail matters more than how many
         for (auto _ : state)
         {
             times.clear();
             nodes.clear();
             lengths.clear();
             solved = 0;
+            unsolved.clear();
             for (int seed = 1; seed <= seeds; ++seed)
             {
                 const lastmile::Scenario sc = lastmile::makeDiskWorld(static_cast<std::uint64_t>(seed));
@@ -49,13 +54,17 @@ namespace
                 const bool ok = ss->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
                 const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 if (!ok)
+                {
+                    unsolved += " " + std::to_string(seed);
                     continue;
+                }
                 ++solved;
                 times.push_back(dt);
                 nodes.push_back(static_cast<double>(planner->nodeCount()));
                 lengths.push_back(lastmile::totalLength(planner->solutionSegments()));
             }
         }
+        std::fprintf(stderr, "%s: unsolved seeds:%s\n", sampling, unsolved.empty() ? " none" : unsolved.c_str());
         state.counters["success_rate"] = static_cast<double>(solved) / seeds;
         state.counters["median_time_ms"] = 1000.0 * quantile(times, 0.5);
         state.counters["p90_time_ms"] = 1000.0 * quantile(times, 0.9);
