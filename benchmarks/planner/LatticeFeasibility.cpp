@@ -160,8 +160,7 @@ namespace
                 return "isValid failed at the end of edge " + std::to_string(i);
             path.append(st);
         }
-        // distanceGoal() is 0 exactly on the region; OMPL 1.5's isSatisfied() tests distance < threshold
-        // (strictly), which PoseGoalRegion's threshold 0 never passes.
+        // distanceGoal() is 0 exactly on the region (what PoseGoalRegion::isSatisfied() also tests).
         const bool inGoal = goal.distanceGoal(st) == 0.0;
         si->freeState(st);
         if (!inGoal)

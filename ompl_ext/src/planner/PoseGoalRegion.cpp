@@ -1,6 +1,7 @@
 #include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/SpaceInformation.h>
@@ -22,7 +23,9 @@ namespace lastmile
             throw std::invalid_argument("PoseGoalRegion: heading tolerance must be a non-negative number");
         if (!isFinite(goal.pose) || !std::isfinite(goal.kappa))
             throw std::invalid_argument("PoseGoalRegion: goal pose and curvature must be finite");
-        setThreshold(0.0);
+        // distanceGoal() is exactly 0 on the region, and OMPL's isSatisfied() tests distance < threshold:
+        // the smallest positive threshold admits the region and nothing beyond it.
+        setThreshold(std::numeric_limits<double>::min());
     }
 
     double PoseGoalRegion::distanceGoal(const ompl::base::State *st) const

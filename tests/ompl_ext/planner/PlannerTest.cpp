@@ -4,6 +4,7 @@
 #include <memory>
 
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -14,6 +15,7 @@
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 
 using namespace lastmile;
 using lastmile::test::addDisk;
@@ -194,6 +196,32 @@ TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
     EXPECT_EQ(path.getStateCount(), 200u);
     EXPECT_GT(path.getStateCount(), before);
     EXPECT_TRUE(path.check());
+}
+
+// OMPL's planners ask the goal isSatisfied(), not distanceGoal(): a state on the region (the goal
+// pose, or within the tolerances at any curvature) satisfies it, one beyond a tolerance does not, and
+// the OMPL path of a solve ends in it.
+TEST(PoseGoalRegion, IsSatisfiedExactlyWithinTheTolerances)
+{
+    Scenario sc = makeDiskWorld(1);
+    sc.staticObstacles.clear();
+    sc.goal.pose = {15.0, 3.0, 0.0};
+    PlanRun r = plan(sc, 1, 1.0);
+    ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
+    const ob::GoalPtr &goal = r.ss->getProblemDefinition()->getGoal();
+    ob::ScopedState<> st(r.ss->getStateSpace());
+    const double tp = sc.goal.positionTolerance, th = sc.goal.headingTolerance;
+    auto satisfied = [&](double dx, double dtheta, double kappa)
+    {
+        CurvatureStateSpace::fromNode(
+            PathNode{{sc.goal.pose.x + dx, sc.goal.pose.y, sc.goal.pose.theta + dtheta}, kappa, 0.0}, st.get());
+        return goal->isSatisfied(st.get());
+    };
+    EXPECT_TRUE(satisfied(0.0, 0.0, 0.0));
+    EXPECT_TRUE(satisfied(0.99 * tp, 0.99 * th, 0.2));
+    EXPECT_FALSE(satisfied(1.01 * tp, 0.0, 0.0));
+    EXPECT_FALSE(satisfied(0.0, 1.01 * th, 0.0));
+    EXPECT_TRUE(goal->isSatisfied(r.ss->getSolutionPath().getStates().back()));
 }
 
 TEST(CurveBiRRT, ParamsRoundTripAndRejectBadValues)

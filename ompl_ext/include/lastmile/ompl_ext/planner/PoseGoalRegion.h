@@ -11,7 +11,8 @@ namespace lastmile
      * goal position and headings within \e headingTolerance of the goal heading, any curvature.
      *
      * distanceGoal() is max(0, position error - tolerance) + max(0, heading error - tolerance), zero
-     * exactly on the region (setThreshold(0) is applied). sampleGoal() gives the goal pose itself
+     * exactly on the region, and the threshold is the smallest positive double, so isSatisfied() holds
+     * on the region and nowhere else. sampleGoal() gives the goal pose itself
      * with curvature \e goal.kappa (0 by default: the car arrives driving straight), so a bidirectional
      * planner's goal tree is rooted exactly at the goal.
      */
