@@ -42,7 +42,15 @@ namespace
         return r;
     }
 
-    /** Independent checks of a returned path (exact rectangle, limits, continuity, ends). */
+    /** The disk world's start, bounds and vehicle without obstacles, the goal at (15, 3, 0). */
+    Scenario openWorldGoalAhead()
+    {
+        Scenario sc = makeDiskWorld(1);
+        sc.staticObstacles.clear();
+        sc.goal.pose = {15.0, 3.0, 0.0};
+        return sc;
+    }
+
     /** Start (0, 0, 0), goal (9, 0, 0) enclosed by four walls (unsolvable), no other obstacle. */
     Scenario walledInGoal(const Bounds &bounds)
     {
@@ -125,9 +133,7 @@ TEST(CurveBiRRT, DiskWorldSuccessRateAndPathsCheckedIndependently)
 
 TEST(CurveBiRRT, OffGridStartCurvatureGivesContinuousPath)
 {
-    Scenario sc = makeDiskWorld(1);
-    sc.staticObstacles.clear();
-    sc.goal.pose = {15.0, 3.0, 0.0};
+    Scenario sc = openWorldGoalAhead();
     sc.start.kappa = 0.0371; // not a table level
     int solved = 0;
     for (unsigned seed = 1; seed <= 5; ++seed)
@@ -183,9 +189,7 @@ TEST(CurveBiRRT, InvalidStartAndGoal)
 
 TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
 {
-    Scenario sc = makeDiskWorld(1);
-    sc.staticObstacles.clear();
-    sc.goal.pose = {15.0, 3.0, 0.0};
+    const Scenario sc = openWorldGoalAhead();
     PlanRun r = plan(sc, 1, 1.0);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = r.ss->getSolutionPath();
@@ -203,9 +207,7 @@ TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
 // the OMPL path of a solve ends in it.
 TEST(PoseGoalRegion, IsSatisfiedExactlyWithinTheTolerances)
 {
-    Scenario sc = makeDiskWorld(1);
-    sc.staticObstacles.clear();
-    sc.goal.pose = {15.0, 3.0, 0.0};
+    const Scenario sc = openWorldGoalAhead();
     PlanRun r = plan(sc, 1, 1.0);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
     const ob::GoalPtr &goal = r.ss->getProblemDefinition()->getGoal();
@@ -252,9 +254,7 @@ TEST(CurveBiRRT, ParamsRoundTripAndRejectBadValues)
 
 TEST(CurveBiRRT, PlannerDataHasBothTreesAndProgressProperties)
 {
-    Scenario sc = makeDiskWorld(1);
-    sc.staticObstacles.clear();
-    sc.goal.pose = {15.0, 3.0, 0.0};
+    const Scenario sc = openWorldGoalAhead();
     PlanRun r = plan(sc, 2, 1.0);
     ob::PlannerData data(r.ss->getSpaceInformation());
     r.planner->getPlannerData(data);
