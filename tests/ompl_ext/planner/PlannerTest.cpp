@@ -8,6 +8,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "../../support/PathChecks.h"
 #include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/Footprint.h"
@@ -72,41 +73,7 @@ namespace
     void checkPath(const Scenario &sc, const std::vector<CurveSegment> &segs)
     {
         ASSERT_FALSE(segs.empty());
-        const VehicleParams &v = sc.vehicle;
-        const double spacing = 0.02;
-        const GeometricPath dense = sampleSegments(segs, spacing);
-        const double rate = std::isfinite(v.maxCurvatureRate) ? v.maxCurvatureRate : 1e9;
-        for (std::size_t i = 0; i < dense.size(); ++i)
-        {
-            const PathNode &n = dense[i];
-            ASSERT_FALSE(rectangleHitsStaticObstacle(n.pose, sc)) << "collision at s = " << n.s;
-            ASSERT_TRUE(rectangleInsideBounds(orientedRectangle(n.pose, v.length, v.width), sc.bounds));
-            ASSERT_LE(std::abs(n.kappa), v.maxCurvature * (1 + 1e-9));
-            if (i > 0)
-            {
-                const double ds = n.s - dense[i - 1].s;
-                ASSERT_GT(ds, 0.0); // forward only
-                ASSERT_LE(std::abs(n.kappa - dense[i - 1].kappa), rate * ds * (1 + 1e-6) + 1e-9);
-                // Positions and headings continuous (no jump at junctions either).
-                ASSERT_LE(std::hypot(n.pose.x - dense[i - 1].pose.x, n.pose.y - dense[i - 1].pose.y), ds + 1e-6);
-            }
-        }
-        for (std::size_t i = 1; i < segs.size(); ++i)
-        {
-            const PathNode e = segs[i - 1].end();
-            EXPECT_NEAR(e.pose.x, segs[i].start.pose.x, 1e-6);
-            EXPECT_NEAR(e.pose.y, segs[i].start.pose.y, 1e-6);
-            EXPECT_NEAR(angleDifference(e.pose.theta, segs[i].start.pose.theta), 0.0, 1e-6);
-            EXPECT_NEAR(e.kappa, segs[i].start.kappa, 1e-6);
-        }
-        for (const CurveSegment &s : segs)
-            EXPECT_LT(s.curve.length(), v.length); // the timing layer relies on it
-        EXPECT_NEAR(dense.front().pose.x, sc.start.pose.x, 1e-9);
-        EXPECT_NEAR(dense.front().pose.y, sc.start.pose.y, 1e-9);
-        EXPECT_NEAR(dense.front().kappa, sc.start.kappa, 1e-9);
-        const Pose2 end = dense.back().pose;
-        EXPECT_LE(std::hypot(end.x - sc.goal.pose.x, end.y - sc.goal.pose.y), sc.goal.positionTolerance);
-        EXPECT_LE(std::abs(angleDifference(end.theta, sc.goal.pose.theta)), sc.goal.headingTolerance);
+        EXPECT_EQ(test::firstPathViolation(sc, segs), "");
     }
 } // namespace
 
