@@ -1,9 +1,12 @@
 // CurveBiRRT on the paper's random disk worlds: success rate within a time limit and solve times.
 // One benchmark iteration plans every seed once; the figures are counters (success rate, median
 // and 90th-percentile time of the solved runs, median nodes and path length); the unsolved seeds are
-// listed on stderr.
+// listed on stderr. World k is planned with planner seed k + offset: the offsets 0, 1000 and 2000 are
+// three independent draws of the planner's randomness on the same 200 worlds, so a change is judged
+// on 600 runs, not on which of the slow worlds one draw happens to finish within the limit.
 //
-//   bench_planner --benchmark_filter=DiskWorld   (200 seeds x 1 s limit: about a minute)
+//   bench_planner --benchmark_filter=DiskWorld   (3 x 200 seeds x 1 s limit per sampling mode: about
+//                                                  a minute each)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -32,6 +35,7 @@ namespace
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         const int seeds = static_cast<int>(state.range(0));
         const double timeLimit = static_cast<double>(state.range(1)) / 1000.0;
+        const auto seedOffset = static_cast<unsigned>(state.range(2));
         std::vector<double> times, nodes, lengths;
         int solved = 0;
         std::string unsolved; // listed on stderr: which worlds fail matters more than how many
@@ -47,7 +51,7 @@ namespace
                 const lastmile::Scenario sc = lastmile::makeDiskWorld(static_cast<std::uint64_t>(seed));
                 const auto ss = lastmile::makeScenarioSetup(sc);
                 auto planner = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(ss->getPlanner());
-                planner->setSeed(static_cast<unsigned>(seed));
+                planner->setSeed(static_cast<unsigned>(seed) + seedOffset);
                 planner->setSampling(sampling);
                 ss->setup(); // the curve library is generated (and cached) outside the timed solve
                 const auto t0 = std::chrono::steady_clock::now();
@@ -64,7 +68,8 @@ namespace
                 lengths.push_back(lastmile::totalLength(planner->solutionSegments()));
             }
         }
-        std::fprintf(stderr, "%s: unsolved seeds:%s\n", sampling, unsolved.empty() ? " none" : unsolved.c_str());
+        std::fprintf(stderr, "%s, planner seed offset %u: unsolved worlds:%s\n", sampling, seedOffset,
+                     unsolved.empty() ? " none" : unsolved.c_str());
         state.counters["success_rate"] = static_cast<double>(solved) / seeds;
         state.counters["median_time_ms"] = 1000.0 * quantile(times, 0.5);
         state.counters["p90_time_ms"] = 1000.0 * quantile(times, 0.9);
@@ -82,8 +87,14 @@ namespace
     }
 } // namespace
 
-// Arguments: seeds, time limit in ms.
-BENCHMARK(BM_CurveBiRRTDiskWorldGmm)->Args({200, 1000})->Iterations(1)->Unit(benchmark::kSecond);
-BENCHMARK(BM_CurveBiRRTDiskWorldRandom)->Args({200, 1000})->Iterations(1)->Unit(benchmark::kSecond);
+// Arguments: seeds, time limit in ms, planner seed offset.
+BENCHMARK(BM_CurveBiRRTDiskWorldGmm)
+    ->ArgsProduct({{200}, {1000}, {0, 1000, 2000}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+BENCHMARK(BM_CurveBiRRTDiskWorldRandom)
+    ->ArgsProduct({{200}, {1000}, {0, 1000, 2000}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();

@@ -11,6 +11,7 @@
 #include <ompl/util/Exception.h>
 
 #include "lastmile/ompl_ext/planner/CurveLibraryCache.h"
+#include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 
@@ -881,6 +882,10 @@ namespace lastmile
             OMPL_ERROR("%s: Insufficient states in sampleable goal region", getName().c_str());
             return ob::PlannerStatus::INVALID_GOAL;
         }
+        // A solve that starts without goal roots draws the region's goal list from its beginning, so
+        // that solve() after clear() roots the same goal trees (same seed, same path).
+        if (auto *region = dynamic_cast<PoseGoalRegion *>(goal); region && tGoal_->size() == 0)
+            region->restartSampling();
         if (!mixture_)
             mixture_ = std::make_unique<GaussianMixtureSampler>(mixtureSigma_);
         OMPL_INFORM("%s: Starting planning with %u states already in datastructure", getName().c_str(),

@@ -2,6 +2,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -15,6 +17,7 @@
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
+#include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 
@@ -77,7 +80,7 @@ namespace
     }
 } // namespace
 
-// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 94 % (see
+// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 97.7 % (see
 // docs/planner.md; seeds 1..30 are all solved in Release). The test measures and prints the rate on
 // 30 seeds and guards against regression at 2/3: under ASan (~3x slower, 26 / 30 measured) on a loaded
 // machine runs near the limit time out.
@@ -127,6 +130,12 @@ TEST(CurveBiRRT, SameSeedSamePath)
     for (std::size_t i = 0; i < a.planner->solutionSegments().size(); ++i)
         EXPECT_EQ(a.planner->solutionSegments()[i].start.pose.x, b.planner->solutionSegments()[i].start.pose.x);
     EXPECT_EQ(a.planner->samples().size(), b.planner->samples().size());
+    // clear() and solve again: the same goal roots, the same path.
+    a.planner->clear();
+    ASSERT_TRUE(a.ss->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(a.planner->solutionSegments().size(), b.planner->solutionSegments().size());
+    for (std::size_t i = 0; i < a.planner->solutionSegments().size(); ++i)
+        EXPECT_EQ(a.planner->solutionSegments()[i].start.pose.x, b.planner->solutionSegments()[i].start.pose.x);
 }
 
 TEST(CurveBiRRT, UnsolvableWorldTimesOutPromptly)
@@ -191,6 +200,77 @@ TEST(PoseGoalRegion, IsSatisfiedExactlyWithinTheTolerances)
     EXPECT_FALSE(satisfied(1.01 * tp, 0.0, 0.0));
     EXPECT_FALSE(satisfied(0.0, 1.01 * th, 0.0));
     EXPECT_TRUE(goal->isSatisfied(r.ss->getSolutionPath().getStates().back()));
+}
+
+// sampleGoal() walks a fixed list: the goal pose first, then curvatures +-i/L kmax, then the same at
+// 0.6 tolerances behind and ahead of the goal. Oracle: the tolerances and levels written out here.
+TEST(PoseGoalRegion, SamplesAFixedListOfDistinctRegionStates)
+{
+    const Scenario sc = openWorldGoalAhead();
+    const auto ss = makeScenarioSetup(sc);
+    const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+    PathNode g;
+    g.pose = sc.goal.pose;
+    const double tp = sc.goal.positionTolerance, kmax = sc.vehicle.maxCurvature;
+    PoseGoalRegion region(si, g, tp, sc.goal.headingTolerance);
+    ASSERT_EQ(region.maxSampleCount(), 3u * (2u * PoseGoalRegion::DEFAULT_CURVATURE_LEVELS + 1u));
+    ob::ScopedState<> st(si->getStateSpace());
+    std::vector<PathNode> drawn;
+    for (unsigned k = 0; k < region.maxSampleCount(); ++k)
+    {
+        region.sampleGoal(st.get());
+        const PathNode n = CurvatureStateSpace::toNode(st.get());
+        EXPECT_TRUE(region.isSatisfied(st.get())) << "sample " << k;
+        EXPECT_EQ(n.pose.theta, g.pose.theta);
+        // On the goal's heading line, at 0 or +-0.6 tolerances; curvature on a level i/4 kmax.
+        const double along =
+            (n.pose.x - g.pose.x) * std::cos(g.pose.theta) + (n.pose.y - g.pose.y) * std::sin(g.pose.theta);
+        const double across =
+            -(n.pose.x - g.pose.x) * std::sin(g.pose.theta) + (n.pose.y - g.pose.y) * std::cos(g.pose.theta);
+        EXPECT_NEAR(across, 0.0, 1e-12);
+        EXPECT_TRUE(std::abs(along) < 1e-12 || std::abs(std::abs(along) - 0.6 * tp) < 1e-12) << along;
+        const double level = n.kappa / kmax * 4.0;
+        EXPECT_NEAR(level, std::round(level), 1e-12);
+        EXPECT_LE(std::abs(n.kappa), kmax);
+        for (const PathNode &o : drawn)
+            EXPECT_FALSE(o.pose.x == n.pose.x && o.pose.y == n.pose.y && o.kappa == n.kappa) << "sample " << k;
+        drawn.push_back(n);
+    }
+    // The goal pose itself, arriving straight, comes first; the list then starts again.
+    EXPECT_EQ(drawn.front().pose.x, g.pose.x);
+    EXPECT_EQ(drawn.front().pose.y, g.pose.y);
+    EXPECT_EQ(drawn.front().kappa, 0.0);
+    region.sampleGoal(st.get());
+    EXPECT_EQ(CurvatureStateSpace::toNode(st.get()).kappa, drawn[0].kappa);
+    region.sampleGoal(st.get());
+    EXPECT_EQ(CurvatureStateSpace::toNode(st.get()).kappa, drawn[1].kappa);
+    region.restartSampling();
+    region.sampleGoal(st.get());
+    EXPECT_EQ(CurvatureStateSpace::toNode(st.get()).kappa, drawn[0].kappa);
+
+    PoseGoalRegion exact(si, g, tp, sc.goal.headingTolerance, 0);
+    EXPECT_EQ(exact.maxSampleCount(), 1u);
+    exact.sampleGoal(st.get());
+    exact.sampleGoal(st.get());
+    const PathNode e = CurvatureStateSpace::toNode(st.get());
+    EXPECT_EQ(e.pose.x, g.pose.x);
+    EXPECT_EQ(e.kappa, 0.0);
+    g.kappa = 1.01 * kmax;
+    EXPECT_THROW(PoseGoalRegion(si, g, tp, sc.goal.headingTolerance), std::invalid_argument);
+}
+
+// Worlds 77 and 104: the goal sits in a pocket that the car can only enter still turning. With the
+// goal tree rooted at the goal pose alone (curvature 0) no path was found in 20 s; rooted on the
+// region's list, both are solved in about 0.5 s (Release). The limit is generous for sanitizer builds.
+TEST(CurveBiRRT, PocketedGoalsAreJoinedThroughTheGoalRegion)
+{
+    for (const unsigned seed : {77u, 104u})
+    {
+        const Scenario sc = makeDiskWorld(seed);
+        const PlanRun r = plan(sc, seed, 20.0);
+        ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION) << "world " << seed;
+        checkPath(sc, r.planner->solutionSegments());
+    }
 }
 
 TEST(CurveBiRRT, ParamsRoundTripAndRejectBadValues)

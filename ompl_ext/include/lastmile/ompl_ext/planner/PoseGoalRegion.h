@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 
 #include "lastmile/core/PathNode.h"
@@ -12,28 +14,50 @@ namespace lastmile
      *
      * distanceGoal() is max(0, position error - tolerance) + max(0, heading error - tolerance), zero
      * exactly on the region, and the threshold is the smallest positive double, so isSatisfied() holds
-     * on the region and nowhere else. sampleGoal() gives the goal pose itself
-     * with curvature \e goal.kappa (0 by default: the car arrives driving straight), so a bidirectional
-     * planner's goal tree is rooted exactly at the goal.
+     * on the region and nowhere else.
+     *
+     * sampleGoal() walks a fixed list of region states, the same on every run (no randomness): first
+     * the goal pose with curvature \e goal.kappa (0 by default: the car arrives driving straight), then
+     * the goal pose with curvatures +-i/L kmax (i = 1..L, L = \e curvatureLevels), then the same
+     * 2L + 1 curvatures at the two positions 0.6 \e positionTolerance behind and ahead of the goal
+     * along its heading; after the last it starts again. A bidirectional planner (CurveBiRRT,
+     * RRTConnect) roots a goal tree at each sample it draws, so it can also finish paths that arrive
+     * turning or a little short of or beyond the goal pose, which the region allows and which a single
+     * root at curvature 0 cannot join in pocketed goals (docs/planner.md). \e curvatureLevels = 0
+     * gives the goal pose alone (maxSampleCount() 1: the car must arrive exactly as \e goal says).
      */
     class PoseGoalRegion : public ompl::base::GoalSampleableRegion
     {
     public:
-        /** \throws std::invalid_argument for negative or non-finite tolerances or a non-CurvatureStateSpace */
+        /** \brief The default number of curvature levels per sign (the default table's levels). */
+        static constexpr unsigned int DEFAULT_CURVATURE_LEVELS = 4;
+
+        /** \throws std::invalid_argument for negative or non-finite tolerances, |goal.kappa| > kmax or a
+         * non-CurvatureStateSpace */
         PoseGoalRegion(const ompl::base::SpaceInformationPtr &si, const PathNode &goal, double positionTolerance,
-                       double headingTolerance);
+                       double headingTolerance, unsigned int curvatureLevels = DEFAULT_CURVATURE_LEVELS);
 
         double distanceGoal(const ompl::base::State *st) const override;
         void sampleGoal(ompl::base::State *st) const override;
-        unsigned int maxSampleCount() const override { return 1; }
+        unsigned int maxSampleCount() const override;
+
+        /** \brief The \e k-th state of the sample list (k modulo maxSampleCount()). */
+        PathNode regionSample(unsigned int k) const;
+        /** \brief The next sampleGoal() gives the list's first state again (CurveBiRRT::clear() calls it, so
+         * that a repeated solve draws the same goal roots). */
+        void restartSampling() { nextSample_ = 0; }
 
         const PathNode &goal() const { return goal_; }
         double positionTolerance() const { return positionTolerance_; }
         double headingTolerance() const { return headingTolerance_; }
+        unsigned int curvatureLevels() const { return curvatureLevels_; }
 
     private:
         PathNode goal_;
         double positionTolerance_;
         double headingTolerance_;
+        unsigned int curvatureLevels_;
+        double maxCurvature_;
+        mutable std::atomic<unsigned int> nextSample_{0};
     };
 } // namespace lastmile
