@@ -542,13 +542,18 @@ namespace lastmile
         const double dtheta = std::abs(normalizeAngle(rel.theta));
         // Rough conditions (necessary ones only): the target ahead, a heading change and a bearing that
         // a curve at most maxLength long can turn through, and a curvature change the rate limit allows.
-        const double bearing = std::abs(std::atan2(rel.y, rel.x));
-        if (!(d > 1e-6) || d >= maxLength || bearing > connectionMaxAngle_ || dtheta > connectionMaxAngle_ ||
-            dtheta > v.maxCurvature * maxLength || bearing > v.maxCurvature * maxLength ||
-            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength)
-            return false;
         // Close pairs are only connectable when nearly aligned: |dtheta| and |bearing| scale with d.
-        if (dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d || bearing > CLOSE_TURN_FACTOR * v.maxCurvature * d)
+        // The bearing's limit is tested last, and without atan2 for a target abeam or behind: most pairs
+        // a dense tree offers fail the cheap tests (same decisions, in this order).
+        if (!(d > 1e-6) || d >= maxLength || dtheta > connectionMaxAngle_ || dtheta > v.maxCurvature * maxLength ||
+            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength ||
+            dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d)
+            return false;
+        const double bearingLimit =
+            std::min({connectionMaxAngle_, v.maxCurvature * maxLength, CLOSE_TURN_FACTOR * v.maxCurvature * d});
+        if (rel.x <= 0.0 && bearingLimit < 0.5 * M_PI) // |atan2(y, x)| >= pi/2 for x <= 0
+            return false;
+        if (std::abs(std::atan2(rel.y, rel.x)) > bearingLimit)
             return false;
         if (solves)
             ++*solves;
@@ -570,9 +575,16 @@ namespace lastmile
         // flipped(o) is, reversed, the forward connection from o to m.
         const auto frameOf = [goalSide](const Motion *x) { return goalSide ? flipped(x->node) : x->node; };
         const PathNode X = frameOf(m);
+        // Candidates, sorted by distance: the MAX_CONNECTION_CANDIDATES nearest within the two-step reach
+        // (all modes), then every node within connectionRadius_ (direct links only). Two queries, not one
+        // over the two-step radius, which in a dense tree returns thousands of nodes that are never tried.
         const double twoStepRadius = connectionRadius_ + lib.config().maxRadius;
         std::vector<Motion *> nbrs;
-        other->nearestR(m, twoStepRadius, nbrs); // sorted by distance
+        other->nearestK(m, MAX_CONNECTION_CANDIDATES, nbrs);
+        while (!nbrs.empty() && motionDistance(m, nbrs.back()) > twoStepRadius)
+            nbrs.pop_back();
+        if (nbrs.size() == MAX_CONNECTION_CANDIDATES && motionDistance(m, nbrs.back()) <= connectionRadius_)
+            other->nearestR(m, connectionRadius_, nbrs);
         const bool onGrid = lib.exactCurvatureLevel(X.kappa) >= 0;
         int solves = 0;
         CubicCurvatureCurve link;

@@ -57,13 +57,14 @@ namespace lastmile
             n.kappa = level % 2 == 1 ? magnitude : -magnitude;
         }
         // Behind first: a car still turning into the goal heading is usually short of the goal pose.
+        // Each level sits a little further along (spread over 0.2 tolerances), so no two samples share a
+        // position: OMPL's GNAT breaks ties between equidistant nodes by traversal order and memory
+        // address, and co-located goal roots made the same seed give different paths in different runs.
         const unsigned int position = k / perPosition; // 0: goal; 1: behind; 2: ahead
-        if (position > 0)
-        {
-            const double along = (position == 1 ? -0.6 : 0.6) * positionTolerance_;
-            n.pose.x += along * std::cos(goal_.pose.theta);
-            n.pose.y += along * std::sin(goal_.pose.theta);
-        }
+        const double base = position == 0 ? 0.0 : (position == 1 ? -0.6 : 0.6);
+        const double along = (base + 0.2 * static_cast<double>(level) / perPosition) * positionTolerance_;
+        n.pose.x += along * std::cos(goal_.pose.theta);
+        n.pose.y += along * std::sin(goal_.pose.theta);
         return n;
     }
 

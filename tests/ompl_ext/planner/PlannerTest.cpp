@@ -118,6 +118,22 @@ TEST(CurveBiRRT, OffGridStartCurvatureGivesContinuousPath)
     EXPECT_GE(solved, 1);
 }
 
+// Two planners in one process: each nearest-neighbour structure draws its own OMPL random seed, so
+// this also catches results that depend on its traversal order (ties between co-located nodes).
+TEST(CurveBiRRT, SameSeedSamePathInADiskWorld)
+{
+    for (const unsigned seed : {4u, 13u})
+    {
+        const Scenario sc = makeDiskWorld(seed);
+        const PlanRun a = plan(sc, seed, 5.0), b = plan(sc, seed, 5.0);
+        ASSERT_TRUE(a.status == ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_TRUE(b.status == ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_EQ(a.planner->nodeCount(), b.planner->nodeCount()) << "world " << seed;
+        EXPECT_EQ(a.planner->iterationCount(), b.planner->iterationCount()) << "world " << seed;
+        EXPECT_EQ(totalLength(a.planner->solutionSegments()), totalLength(b.planner->solutionSegments()));
+    }
+}
+
 TEST(CurveBiRRT, SameSeedSamePath)
 {
     const Scenario sc = makeDiskWorld(4);
@@ -203,7 +219,8 @@ TEST(PoseGoalRegion, IsSatisfiedExactlyWithinTheTolerances)
 }
 
 // sampleGoal() walks a fixed list: the goal pose first, then curvatures +-i/L kmax, then the same at
-// 0.6 tolerances behind and ahead of the goal. Oracle: the tolerances and levels written out here.
+// 0.6 tolerances behind and ahead of the goal, no two at one position. Oracle: the tolerances and
+// levels written out here.
 TEST(PoseGoalRegion, SamplesAFixedListOfDistinctRegionStates)
 {
     const Scenario sc = openWorldGoalAhead();
@@ -222,18 +239,21 @@ TEST(PoseGoalRegion, SamplesAFixedListOfDistinctRegionStates)
         const PathNode n = CurvatureStateSpace::toNode(st.get());
         EXPECT_TRUE(region.isSatisfied(st.get())) << "sample " << k;
         EXPECT_EQ(n.pose.theta, g.pose.theta);
-        // On the goal's heading line, at 0 or +-0.6 tolerances; curvature on a level i/4 kmax.
-        const double along =
-            (n.pose.x - g.pose.x) * std::cos(g.pose.theta) + (n.pose.y - g.pose.y) * std::sin(g.pose.theta);
-        const double across =
-            -(n.pose.x - g.pose.x) * std::sin(g.pose.theta) + (n.pose.y - g.pose.y) * std::cos(g.pose.theta);
+        // On the goal's heading line, 0, -0.6 or +0.6 tolerances from the goal plus at most 0.2 (each
+        // sample at its own position); curvature on a level i/4 kmax.
+        const double c = std::cos(g.pose.theta), sn = std::sin(g.pose.theta);
+        const double along = (n.pose.x - g.pose.x) * c + (n.pose.y - g.pose.y) * sn;
+        const double across = -(n.pose.x - g.pose.x) * sn + (n.pose.y - g.pose.y) * c;
         EXPECT_NEAR(across, 0.0, 1e-12);
-        EXPECT_TRUE(std::abs(along) < 1e-12 || std::abs(std::abs(along) - 0.6 * tp) < 1e-12) << along;
+        const double a = along / tp;
+        EXPECT_TRUE((a > -1e-12 && a < 0.2) || (a > -0.6 - 1e-12 && a < -0.4) || (a > 0.6 - 1e-12 && a < 0.8)) << a;
         const double level = n.kappa / kmax * 4.0;
         EXPECT_NEAR(level, std::round(level), 1e-12);
         EXPECT_LE(std::abs(n.kappa), kmax);
         for (const PathNode &o : drawn)
-            EXPECT_FALSE(o.pose.x == n.pose.x && o.pose.y == n.pose.y && o.kappa == n.kappa) << "sample " << k;
+            EXPECT_GT(std::hypot(o.pose.x - n.pose.x, o.pose.y - n.pose.y), 1e-3) << "sample " << k;
+        for (const PathNode &o : drawn)
+            EXPECT_FALSE(o.kappa == n.kappa && std::abs(o.pose.x - n.pose.x) < 0.1 * tp) << "sample " << k;
         drawn.push_back(n);
     }
     // The goal pose itself, arriving straight, comes first; the list then starts again.

@@ -20,11 +20,14 @@ namespace lastmile
      * the goal pose with curvature \e goal.kappa (0 by default: the car arrives driving straight), then
      * the goal pose with curvatures +-i/L kmax (i = 1..L, L = \e curvatureLevels), then the same
      * 2L + 1 curvatures at the two positions 0.6 \e positionTolerance behind and ahead of the goal
-     * along its heading; after the last it starts again. A bidirectional planner (CurveBiRRT,
-     * RRTConnect) roots a goal tree at each sample it draws, so it can also finish paths that arrive
-     * turning or a little short of or beyond the goal pose, which the region allows and which a single
-     * root at curvature 0 cannot join in pocketed goals (docs/planner.md). \e curvatureLevels = 0
-     * gives the goal pose alone (maxSampleCount() 1: the car must arrive exactly as \e goal says).
+     * along its heading; after the last it starts again. The m-th curvature of a position (m = 0 for
+     * \e goal.kappa, 2i - 1 for +i/L kmax, 2i for -i/L kmax) is moved 0.2 m / (2L + 1)
+     * \e positionTolerance further along the heading, so that no two samples share a position (planners'
+     * nearest-neighbour ties between co-located roots are broken by memory address, which would make runs differ). A
+     * bidirectional planner (CurveBiRRT, RRTConnect) roots a goal tree at each sample it draws, so it can also finish
+     * paths that arrive turning or a little short of or beyond the goal pose, which the region allows and which a
+     * single root at curvature 0 cannot join in pocketed goals (docs/planner.md). \e curvatureLevels = 0 gives the goal
+     * pose alone (maxSampleCount() 1: the car must arrive exactly as \e goal says).
      */
     class PoseGoalRegion : public ompl::base::GoalSampleableRegion
     {
