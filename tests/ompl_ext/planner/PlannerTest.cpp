@@ -80,7 +80,7 @@ namespace
     }
 } // namespace
 
-// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 97.7 % (see
+// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 98 % (see
 // docs/planner.md; seeds 1..30 are all solved in Release). The test measures and prints the rate on
 // 30 seeds and guards against regression at 2/3: under ASan (~3x slower, 26 / 30 measured) on a loaded
 // machine runs near the limit time out.
