@@ -42,7 +42,9 @@ namespace lastmile
 
     unsigned int PoseGoalRegion::maxSampleCount() const
     {
-        return curvatureLevels_ == 0 ? 1u : 3u * (2u * curvatureLevels_ + 1u);
+        // With no position tolerance the samples could not be apart, and co-located roots make
+        // planners' nearest-neighbour ties (and so their paths) depend on memory addresses.
+        return curvatureLevels_ == 0 || positionTolerance_ == 0.0 ? 1u : 3u * (2u * curvatureLevels_ + 1u);
     }
 
     PathNode PoseGoalRegion::regionSample(unsigned int k) const

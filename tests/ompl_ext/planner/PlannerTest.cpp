@@ -275,6 +275,7 @@ TEST(PoseGoalRegion, SamplesAFixedListOfDistinctRegionStates)
     const PathNode e = CurvatureStateSpace::toNode(st.get());
     EXPECT_EQ(e.pose.x, g.pose.x);
     EXPECT_EQ(e.kappa, 0.0);
+    EXPECT_EQ(PoseGoalRegion(si, g, 0.0, sc.goal.headingTolerance).maxSampleCount(), 1u);
     g.kappa = 1.01 * kmax;
     EXPECT_THROW(PoseGoalRegion(si, g, tp, sc.goal.headingTolerance), std::invalid_argument);
 }

@@ -27,7 +27,8 @@ namespace lastmile
      * bidirectional planner (CurveBiRRT, RRTConnect) roots a goal tree at each sample it draws, so it can also finish
      * paths that arrive turning or a little short of or beyond the goal pose, which the region allows and which a
      * single root at curvature 0 cannot join in pocketed goals (docs/planner.md). \e curvatureLevels = 0 gives the goal
-     * pose alone (maxSampleCount() 1: the car must arrive exactly as \e goal says).
+     * pose alone (maxSampleCount() 1: the car must arrive exactly as \e goal says), and so does
+     * \e positionTolerance = 0 (the samples could not be apart).
      */
     class PoseGoalRegion : public ompl::base::GoalSampleableRegion
     {
