@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lastmile/core/Geometry2D.h"
+
 namespace lastmile
 {
     CircleFootprint::CircleFootprint(double length, double width)
@@ -45,10 +47,6 @@ namespace lastmile
 
     std::array<Eigen::Vector2d, 4> CircleFootprint::rectangleCorners(const Pose2 &pose) const
     {
-        const Eigen::Vector2d c(pose.x, pose.y);
-        const Eigen::Vector2d u(std::cos(pose.theta), std::sin(pose.theta));
-        const Eigen::Vector2d n(-u.y(), u.x());
-        const double hl = 0.5 * length_, hw = 0.5 * width_;
-        return {c - hl * u - hw * n, c + hl * u - hw * n, c + hl * u + hw * n, c - hl * u + hw * n};
+        return orientedRectangle(pose, length_, width_);
     }
 } // namespace lastmile

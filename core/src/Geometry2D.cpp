@@ -115,8 +115,12 @@ namespace lastmile
 
     RectangleCorners orientedRectangle(const Pose2 &pose, double length, double width)
     {
-        const Eigen::Vector2d c(pose.x, pose.y);
-        const Eigen::Vector2d u(std::cos(pose.theta), std::sin(pose.theta));
+        return orientedRectangle(Eigen::Vector2d(pose.x, pose.y),
+                                 Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta)), length, width);
+    }
+
+    RectangleCorners orientedRectangle(const Eigen::Vector2d &c, const Eigen::Vector2d &u, double length, double width)
+    {
         const Eigen::Vector2d n(-u.y(), u.x());
         const double hl = 0.5 * length, hw = 0.5 * width;
         return {c - hl * u - hw * n, c + hl * u - hw * n, c + hl * u + hw * n, c - hl * u + hw * n};

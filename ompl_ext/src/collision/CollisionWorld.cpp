@@ -14,6 +14,7 @@
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision_object.h>
 
+#include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/collision/GridRectangles.h"
 #include "lastmile/ompl_ext/collision/PolygonTriangulation.h"
 
@@ -221,11 +222,21 @@ namespace lastmile
         return impl_->objects.size();
     }
 
-    double CollisionWorld::boundsDistance(const Circle &c) const
+    double CollisionWorld::boundsDistance(const Pose2 &pose) const
     {
-        return std::min({c.centre.x() - bounds_.xmin, bounds_.xmax - c.centre.x(), c.centre.y() - bounds_.ymin,
-                         bounds_.ymax - c.centre.y()}) -
-               c.radius;
+        return boundsDistance(Eigen::Vector2d(pose.x, pose.y),
+                              Eigen::Vector2d(std::cos(pose.theta), std::sin(pose.theta)));
+    }
+
+    double CollisionWorld::boundsDistance(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis) const
+    {
+        // The corners as the scenario reader computes them (orientedRectangle), so that a start or goal it
+        // accepts as touching an edge is not out by a rounding error here.
+        const RectangleCorners corners = orientedRectangle(centre, axis, footprint_.length(), footprint_.width());
+        double d = std::numeric_limits<double>::infinity();
+        for (const Eigen::Vector2d &q : corners)
+            d = std::min({d, q.x() - bounds_.xmin, bounds_.xmax - q.x(), q.y() - bounds_.ymin, bounds_.ymax - q.y()});
+        return d;
     }
 
     bool CollisionWorld::isCircleFree(const Circle &circle) const
@@ -238,43 +249,39 @@ namespace lastmile
         return impl_->distance(circle.centre, circle.radius);
     }
 
-    bool CollisionWorld::circlesValid(const Pose2 &pose, double radius) const
+    bool CollisionWorld::poseValid(const Pose2 &pose, double radius, double boundsInflation) const
     {
         if (!isFinite(pose))
             return false;
-        // One cos/sin per pose for all circles (this is the planner's innermost loop).
+        // One cos/sin per pose for the rectangle and all circles (this is the planner's innermost loop).
         const Eigen::Vector2d centre(pose.x, pose.y), axis(std::cos(pose.theta), std::sin(pose.theta));
+        if (boundsDistance(centre, axis) < boundsInflation)
+            return false;
         for (double offset : footprint_.offsets())
-        {
-            const Circle c{centre + offset * axis, radius};
-            if (boundsDistance(c) < 0.0 || !isCircleFree(c))
+            if (!isCircleFree(Circle{centre + offset * axis, radius}))
                 return false;
-        }
         return true;
     }
 
     bool CollisionWorld::isValid(const Pose2 &pose) const
     {
-        return circlesValid(pose, footprint_.radius());
+        return poseValid(pose, footprint_.radius(), 0.0);
     }
 
     bool CollisionWorld::isValid(const Pose2 &pose, double inflation) const
     {
         if (!std::isfinite(inflation) || inflation < 0.0)
             throw std::invalid_argument("CollisionWorld::isValid: inflation must be finite and >= 0");
-        return circlesValid(pose, footprint_.radius() + inflation);
+        return poseValid(pose, footprint_.radius() + inflation, inflation);
     }
 
     double CollisionWorld::clearance(const Pose2 &pose) const
     {
         if (!isFinite(pose))
             throw std::invalid_argument("CollisionWorld::clearance: pose is not finite");
-        double best = std::numeric_limits<double>::infinity();
+        double best = boundsDistance(pose);
         for (int i = 0; i < footprint_.circleCount(); ++i)
-        {
-            const Circle c = footprint_.circleAt(pose, i);
-            best = std::min({best, boundsDistance(c), obstacleDistance(c)});
-        }
+            best = std::min(best, obstacleDistance(footprint_.circleAt(pose, i)));
         return best;
     }
 
@@ -288,6 +295,14 @@ namespace lastmile
         for (double d : footprint_.offsets())
             dmax = std::max(dmax, std::abs(d));
         return 2.0 * margin / std::hypot(1.0, dmax * maxCurvature);
+    }
+
+    double CollisionWorld::cornerSpeedBound(double maxCurvature) const
+    {
+        // A body point (a, b) (along, across the heading) moves at |(1 - b kappa) u + a kappa n| per unit
+        // arc length of the reference point; over the rectangle this is largest at a corner.
+        const double k = std::abs(maxCurvature);
+        return std::hypot(1.0 + 0.5 * footprint_.width() * k, 0.5 * footprint_.length() * k);
     }
 
     bool CollisionWorld::isMotionValid(const std::function<Pose2(double)> &poseAt, double length, double maxCurvature,
@@ -316,7 +331,9 @@ namespace lastmile
             return poses[i];
         };
         const double radius = footprint_.radius() + margin;
-        const auto free = [&](std::size_t i) { return isFinite(poseOf(i)) && circlesValid(poses[i], radius); };
+        const double boundsMargin = 0.5 * spacing * cornerSpeedBound(maxCurvature);
+        const auto free = [&](std::size_t i)
+        { return isFinite(poseOf(i)) && poseValid(poses[i], radius, boundsMargin); };
         if (!free(0) || !free(n))
             return false;
         // Bisection order: far-apart samples first, so that a colliding motion is rejected early.

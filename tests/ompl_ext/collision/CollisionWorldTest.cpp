@@ -26,13 +26,6 @@ namespace
         return {x(rng), y(rng), th(rng)};
     }
 
-    std::vector<Circle> inflated(std::vector<Circle> circles, double m)
-    {
-        for (auto &c : circles)
-            c.radius += m;
-        return circles;
-    }
-
     std::vector<Eigen::Vector2d> corners(const CircleFootprint &fp, const Pose2 &pose)
     {
         const auto c = fp.rectangleCorners(pose);
@@ -61,7 +54,7 @@ TEST(CollisionWorld, FootprintCircleCounts)
     EXPECT_EQ(ped.footprint().circleCount(), 1);
     EXPECT_EQ(car.pieceCount(), 0u);
     EXPECT_TRUE(car.isValid({5, 5, 0.3}));
-    EXPECT_DOUBLE_EQ(ped.clearance({5, 5, 0.0}), 5.0 - PEDESTRIAN.radius());
+    EXPECT_DOUBLE_EQ(ped.clearance({5, 5, 0.0}), 5.0 - 0.5 * PEDESTRIAN.length()); // the rectangle to x = 0
 }
 
 TEST(CollisionWorld, IsValidMatchesExactOracleInRandomWorlds)
@@ -77,7 +70,7 @@ TEST(CollisionWorld, IsValidMatchesExactOracleInRandomWorlds)
             for (int k = 0; k < 150; ++k)
             {
                 const Pose2 pose = randomPose(rng, w.bounds);
-                const double exact = test::circlesClearance(fp->circlesAt(pose), w.bounds, w.obstacles);
+                const double exact = test::footprintClearance(*fp, pose, w.bounds, w.obstacles);
                 if (std::abs(exact) < 1e-9)
                     continue; // touching: either answer is right
                 const bool expected = exact > 0.0;
@@ -104,7 +97,7 @@ TEST(CollisionWorld, InflatedIsValidMatchesExactOracle)
         {
             const Pose2 pose = randomPose(rng, w.bounds);
             const double m = margin(rng);
-            const double exact = test::circlesClearance(inflated(CAR.circlesAt(pose), m), w.bounds, w.obstacles);
+            const double exact = test::footprintClearance(CAR, pose, w.bounds, w.obstacles, m);
             if (std::abs(exact) < 1e-9)
                 continue;
             ASSERT_EQ(world.isValid(pose, m), exact > 0.0) << "seed " << seed << " margin " << m;
@@ -128,7 +121,7 @@ TEST(CollisionWorld, ClearanceIsExactWithin1e6)
             for (int k = 0; k < 100; ++k)
             {
                 const Pose2 pose = randomPose(rng, w.bounds);
-                const double exact = test::circlesClearance(fp->circlesAt(pose), w.bounds, w.obstacles);
+                const double exact = test::footprintClearance(*fp, pose, w.bounds, w.obstacles);
                 const double got = world.clearance(pose);
                 if (exact > 1e-9)
                 {
@@ -172,11 +165,50 @@ TEST(CollisionWorld, ObstacleDistanceOfSingleCirclesIsExact)
         }
         else
             EXPECT_LE(world.obstacleDistance(c), 1e-9);
-        EXPECT_DOUBLE_EQ(world.boundsDistance(c), test::circleBoundsDistance(c, w.bounds));
     }
     EXPECT_GT(checked, 500);
     const CollisionWorld empty(w.bounds, {}, PEDESTRIAN);
     EXPECT_EQ(empty.obstacleDistance({Eigen::Vector2d(1, 1), 0.3}), std::numeric_limits<double>::infinity());
+}
+
+TEST(CollisionWorld, BoundsAreCheckedWithTheExactRectangle)
+{
+    // The scenario format's rule: the rectangle inside the closed bounds box, touching allowed. The rear
+    // circle of this pose sticks 0.45 m out of the box although the rectangle only touches two edges.
+    const CollisionWorld world({0, 0, 20, 20}, {}, CAR);
+    const Pose2 corner{2.0, 0.9, 0.0};
+    ASSERT_LT(CAR.circleAt(corner, 0).centre.x() - CAR.radius(), -0.4);
+    EXPECT_TRUE(world.isValid(corner));
+    EXPECT_DOUBLE_EQ(world.boundsDistance(corner), 0.0);
+    EXPECT_DOUBLE_EQ(world.clearance(corner), 0.0);
+    EXPECT_FALSE(world.isValid({2.0, 0.899, 0.0}));
+    EXPECT_NEAR(world.clearance({2.0, 0.899, 0.0}), -0.001, 1e-12);
+    EXPECT_FALSE(world.isValid(corner, 0.01)); // inflation keeps the rectangle that far inside
+    EXPECT_TRUE(world.isValid({2.02, 0.92, 0.0}, 0.01));
+    // Rotated by 90 degrees the car's length runs along y.
+    EXPECT_TRUE(world.isValid({0.9 + 1e-9, 2.0 + 1e-9, M_PI / 2}));
+    EXPECT_FALSE(world.isValid({0.9 + 1e-9, 1.999, M_PI / 2}));
+    EXPECT_NEAR(world.clearance({5.0, 10.0, 0.0}), 3.0, 1e-12); // 2 m half length from x = 5
+    // Against the test's own corner arithmetic, for random poses and both footprints.
+    std::mt19937 rng(5);
+    const Bounds b{-3.0, 1.0, 7.0, 12.0};
+    int outside = 0;
+    for (const auto *fp : {&CAR, &PEDESTRIAN})
+    {
+        const CollisionWorld w(b, {}, *fp);
+        for (int k = 0; k < 2000; ++k)
+        {
+            const Pose2 pose = randomPose(rng, b);
+            const double exact = test::rectangleBoundsDistance(*fp, pose, b);
+            ASSERT_NEAR(w.boundsDistance(pose), exact, 1e-12);
+            if (std::abs(exact) > 1e-9)
+            {
+                ASSERT_EQ(w.isValid(pose), exact > 0.0);
+            }
+            outside += exact < 0.0;
+        }
+    }
+    EXPECT_GT(outside, 400);
 }
 
 TEST(CollisionWorld, CircleWhollyInsideLargePolygonOrGridBlockCollides)

@@ -86,20 +86,31 @@ namespace lastmile::test
         return d - c.radius;
     }
 
-    inline double circleBoundsDistance(const Circle &c, const Bounds &b)
+    /** Signed distance of the footprint's exact rectangle at \e pose to the bounds edges (< 0: it sticks out). */
+    inline double rectangleBoundsDistance(const CircleFootprint &fp, const Pose2 &pose, const Bounds &b)
     {
-        return std::min({c.centre.x() - b.xmin, b.xmax - c.centre.x(), c.centre.y() - b.ymin, b.ymax - c.centre.y()}) -
-               c.radius;
+        const Eigen::Vector2d p(pose.x, pose.y), u(std::cos(pose.theta), std::sin(pose.theta)), n(-u.y(), u.x());
+        double d = std::numeric_limits<double>::infinity();
+        for (double along : {-0.5, 0.5})
+            for (double across : {-0.5, 0.5})
+            {
+                const Eigen::Vector2d q = p + along * fp.length() * u + across * fp.width() * n;
+                d = std::min({d, q.x() - b.xmin, b.xmax - q.x(), q.y() - b.ymin, b.ymax - q.y()});
+            }
+        return d;
     }
 
-    /** Oracle clearance of circles: exact when positive. */
-    inline double circlesClearance(const std::vector<Circle> &circles, const Bounds &b,
-                                   const std::vector<StaticObstacle> &obstacles)
+    /**
+     * Oracle clearance of a pose: the circles, radii grown by \e inflation, against the obstacles, and the
+     * exact rectangle, to be kept \e inflation inside, against the bounds. Exact when positive.
+     */
+    inline double footprintClearance(const CircleFootprint &fp, const Pose2 &pose, const Bounds &b,
+                                     const std::vector<StaticObstacle> &obstacles, double inflation = 0.0)
     {
-        double d = std::numeric_limits<double>::infinity();
-        for (const auto &c : circles)
+        double d = rectangleBoundsDistance(fp, pose, b) - inflation;
+        for (Circle c : fp.circlesAt(pose))
         {
-            d = std::min(d, circleBoundsDistance(c, b));
+            c.radius += inflation;
             for (const auto &o : obstacles)
                 d = std::min(d, circleObstacleDistance(c, o));
         }

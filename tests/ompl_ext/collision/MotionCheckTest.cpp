@@ -57,14 +57,14 @@ namespace
         std::vector<Eigen::Vector2d> xy_;
     };
 
-    /** Smallest exact clearance of the unit-less (no margin) circles along the curve, sampled every 1 mm. */
+    /** Smallest exact clearance of the footprint (no margin) along the curve, sampled every 1 mm. */
     double denseClearance(const TestCurve &curve, const CircleFootprint &fp, const Bounds &b,
                           const std::vector<StaticObstacle> &obstacles)
     {
         double worst = std::numeric_limits<double>::infinity();
         const int n = static_cast<int>(std::ceil(curve.length() / 1e-3));
         for (int i = 0; i <= n; ++i)
-            worst = std::min(worst, test::circlesClearance(fp.circlesAt(curve(curve.length() * i / n)), b, obstacles));
+            worst = std::min(worst, test::footprintClearance(fp, curve(curve.length() * i / n), b, obstacles));
         return worst;
     }
 
@@ -173,6 +173,51 @@ TEST(MotionCheck, FreeVerdictIsNeverWrongOnRandomCurves)
     EXPECT_GT(rejected, 150);
     EXPECT_GT(closePasses, 20); // motions accepted although they pass within 10 cm
     EXPECT_GT(naiveMissed, 10);
+}
+
+TEST(MotionCheck, NoRectangleCornerLeavesTheBoundsBetweenSamples)
+{
+    // The bounds edge x = xmax is put at the rectangle's farthest reach along the curve (found by
+    // sampling every 1 mm) plus a gap: up to 0.1 mm out in half the cases, up to 15 cm clear in the others.
+    const double kmax = 0.25, margin = CollisionWorld::DEFAULT_MOTION_MARGIN;
+    int free = 0, closePasses = 0, rejected = 0, samplesAloneMissed = 0;
+    for (unsigned seed = 0; seed < 1000; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const CircleFootprint fp = seed % 4 == 3 ? CircleFootprint(0.6, 0.5) : CircleFootprint(4.0, 1.8);
+        std::uniform_real_distribution<double> k(-kmax, kmax), len(0.3, 4.0), th(-M_PI, M_PI), out(-1e-4, 0.0),
+            clear(0.0, 0.15);
+        const TestCurve curve({0.0, 0.0, th(rng)}, k(rng), k(rng), len(rng));
+        const double reach = 30.0 - denseClearance(curve, fp, {-1e3, -1e3, 30, 1e3}, {}); // x = 30 is nearest
+        ASSERT_LT(reach, 10.0);
+        const Bounds b{-30, -30, reach + (seed % 2 ? out(rng) : clear(rng)), 30};
+        const CollisionWorld world(b, {}, fp);
+        const bool verdict = world.isMotionValid(curve, curve.length(), kmax, margin);
+        const double dense = denseClearance(curve, fp, b, {});
+        if (verdict)
+        {
+            ASSERT_GE(dense, 0.0) << "seed " << seed << ": the motion check let a corner out of the bounds";
+            ++free;
+            closePasses += dense < 0.1;
+        }
+        else
+            ++rejected;
+        // Control: the same samples checked without keeping the rectangle inside by the corner margin
+        // miss corners that leave the bounds between two samples.
+        const double n = std::ceil(curve.length() / world.motionCheckSpacing(margin, kmax));
+        bool samplesAlone = true;
+        for (int i = 0; i <= static_cast<int>(n); ++i)
+            samplesAlone = samplesAlone && world.isValid(curve(curve.length() * i / n));
+        samplesAloneMissed += samplesAlone && dense < 0.0;
+    }
+    RecordProperty("accepted", free);
+    RecordProperty("rejected", rejected);
+    RecordProperty("accepted_within_10cm", closePasses);
+    RecordProperty("samples_alone_missed", samplesAloneMissed);
+    EXPECT_GT(free, 200);
+    EXPECT_GT(rejected, 500);
+    EXPECT_GT(closePasses, 100); // accepted although a corner passes within 10 cm of the edge
+    EXPECT_GT(samplesAloneMissed, 10);
 }
 
 TEST(MotionCheck, ObstacleBetweenSamplesIsCaught)

@@ -64,6 +64,10 @@ namespace lastmile
     /** \brief The corners of the length x width rectangle centred on \e pose, counter-clockwise. */
     RectangleCorners orientedRectangle(const Pose2 &pose, double length, double width);
 
+    /** \brief orientedRectangle() for a pose given as its centre and unit heading vector \e axis. */
+    RectangleCorners orientedRectangle(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis, double length,
+                                       double width);
+
     /** \brief True when closed segments [a0, a1] and [b0, b1] share a point (touching counts). */
     bool segmentsIntersect(const Eigen::Vector2d &a0, const Eigen::Vector2d &a1, const Eigen::Vector2d &b0,
                            const Eigen::Vector2d &b1);

@@ -22,8 +22,10 @@ namespace lastmile
      * z = 0. Since every piece is a vertical extrusion containing z = 0, sphere-versus-piece tests are
      * exactly the planar circle-versus-shape tests.
      *
-     * The bounds are handled analytically: a pose is in bounds when every circle lies inside the bounds
-     * box. This is conservative: the circles stick out of the exact rectangle.
+     * The bounds are handled analytically with the exact rectangle: a pose is in bounds when the
+     * rectangle lies inside the closed bounds box (touching an edge is inside), as the scenario format
+     * requires of the start and the goal. The circles, which stick out of the rectangle, are only
+     * checked against the obstacles.
      *
      * All queries are const and safe to call concurrently from several threads (each query builds its
      * own FCL query object; the tree is only read).
@@ -58,21 +60,24 @@ namespace lastmile
         /** \brief Number of FCL pieces (spheres, triangle prisms, boxes) the obstacles became. */
         std::size_t pieceCount() const;
 
-        /** \brief True when every circle is inside the bounds and touches no obstacle. False for non-finite poses. */
+        /**
+         * \brief True when the exact rectangle is inside the bounds and no circle overlaps an obstacle.
+         * False for non-finite poses.
+         */
         bool isValid(const Pose2 &pose) const;
 
         /**
-         * \brief isValid() with every circle's radius grown by \e inflation (m, finite, >= 0; otherwise
-         * std::invalid_argument).
+         * \brief isValid() with every circle's radius grown by \e inflation and the rectangle kept at least
+         * \e inflation inside the bounds (m, finite, >= 0; otherwise std::invalid_argument).
          */
         bool isValid(const Pose2 &pose, double inflation) const;
 
         /**
-         * \brief Signed clearance of the footprint circles at \e pose, m: the smallest distance from a
-         * circle to an obstacle or to the bounds' edges.
+         * \brief Signed clearance of the footprint at \e pose, m: the smallest distance from a circle to an
+         * obstacle, or from the exact rectangle to the bounds' edges.
          *
          * Exact (to about 1e-9 m) when positive; > 0 implies isValid() and an invalid pose gives <= 0:
-         * minus the largest protrusion when a circle sticks out of the bounds, else 0 when a circle
+         * minus the largest protrusion when the rectangle sticks out of the bounds, else 0 when a circle
          * overlaps an obstacle. No depth into obstacles is given: FCL 0.7's penetration depth for convex
          * pieces is not robust (its EPA can fail an assertion), and the depth into one piece (a triangle,
          * a box) is not the depth into their union. Throws std::invalid_argument for a non-finite pose.
@@ -88,8 +93,11 @@ namespace lastmile
          */
         double obstacleDistance(const Circle &circle) const;
 
-        /** \brief Signed distance from \e circle to the nearest bounds edge: negative when it sticks out. */
-        double boundsDistance(const Circle &circle) const;
+        /**
+         * \brief Signed distance from the exact rectangle at \e pose to the nearest bounds edge, m: negative
+         * when it sticks out (by that much), 0 when it touches an edge.
+         */
+        double boundsDistance(const Pose2 &pose) const;
 
         /**
          * \brief Largest arc-length spacing of pose samples such that, along any curve with |kappa| <=
@@ -100,6 +108,8 @@ namespace lastmile
          * length (u, n the unit heading and normal), so every intermediate centre is within half a
          * spacing times that speed of a sample's centre, and its circle lies inside that sample's
          * inflated circle. Throws std::invalid_argument unless margin > 0 and maxCurvature >= 0, finite.
+         * (The rectangle's corners move faster, up to cornerSpeedBound(); isMotionValid() keeps it
+         * correspondingly farther inside the bounds.)
          */
         double motionCheckSpacing(double margin, double maxCurvature) const;
 
@@ -110,18 +120,29 @@ namespace lastmile
          * Samples s = 0, length / n, ..., length with the smallest n making the spacing at most
          * motionCheckSpacing(margin, maxCurvature), each checked with isValid(pose, margin): true proves
          * every pose of the motion valid (no missed collisions); the price is that a motion passing
-         * closer than \e margin to an obstacle is rejected. Samples are checked ends first, then by
-         * bisection, to reject early. Throws std::invalid_argument for a negative or non-finite length,
+         * closer than \e margin to an obstacle is rejected. Against the bounds each sample's rectangle must
+         * be 0.5 spacing cornerSpeedBound(maxCurvature) inside them (at least \e margin): no point of the
+         * rectangle moves farther than that between a sample and the pose halfway to the next. Samples are checked ends
+         * first, then by bisection, to reject early. Throws std::invalid_argument for a negative or non-finite length,
          * and when consecutive samples move farther than the spacing or turn more than maxCurvature
          * allows (the curve breaks the precondition that makes the check exact).
          */
         bool isMotionValid(const std::function<Pose2(double)> &poseAt, double length, double maxCurvature,
                            double margin = DEFAULT_MOTION_MARGIN) const;
 
+        /**
+         * \brief Largest speed of a point of the exact rectangle per unit arc length of the reference point
+         * on a curve with |kappa| <= \e maxCurvature: sqrt((1 + w kmax / 2)^2 + (l kmax / 2)^2), a corner's.
+         */
+        double cornerSpeedBound(double maxCurvature) const;
+
     private:
         struct Impl;
 
-        bool circlesValid(const Pose2 &pose, double radius) const;
+        /** boundsDistance() of the rectangle centred at \e centre with unit heading \e axis. */
+        double boundsDistance(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis) const;
+        /** Circles of \e radius free of obstacles, rectangle at least \e boundsInflation inside the bounds. */
+        bool poseValid(const Pose2 &pose, double radius, double boundsInflation) const;
 
         CircleFootprint footprint_;
         Bounds bounds_;
