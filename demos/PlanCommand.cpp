@@ -257,11 +257,9 @@ namespace lastmile::cli
         }
         if (done)
         {
-            // Table curves end exactly on +-kmax; evaluating them can overshoot it by rounding (1e-16),
-            // which a strict checker of the file would report.
-            const double kmax = scenario.vehicle.maxCurvature;
-            for (TrajectorySample &row : traj)
-                row.kappa = std::clamp(row.kappa, -kmax, kmax);
+            // Table curves end exactly on +-kmax and the fastest profile runs at +-amax; their evaluation
+            // can overshoot by rounding (1e-16..1e-11), which a strict checker of the file would report.
+            snapRoundingToLimits(traj, scenario.vehicle);
             writeTrajectoryCsv(outPath, traj);
         }
 
@@ -273,8 +271,8 @@ namespace lastmile::cli
         if (timedAgainstObstacles && !done)
             json << ",\"blocking_node\":" << timed.blockingNode;
         if (solved)
-            json << ",\"path_length\":" << formatRoundTrip(totalLength(segments))
-                 << ",\"max_curvature\":" << formatRoundTrip(maxAbsCurvature(segments));
+            json << ",\"path_length\":" << formatRoundTrip(totalLength(segments)) << ",\"max_curvature\":"
+                 << formatRoundTrip(snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature));
         if (done)
             json << ",\"duration\":" << formatRoundTrip(traj.back().t);
         json << "}";

@@ -1,5 +1,6 @@
 #include "lastmile/core/Trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -10,6 +11,23 @@
 namespace lastmile
 {
     const char *const TRAJECTORY_CSV_HEADER = "t,x,y,theta,kappa,s,v,a";
+
+    double snapToLimit(double value, double limit)
+    {
+        const double excess = std::abs(value) - limit;
+        return excess > 0.0 && excess <= LIMIT_ROUNDING_TOLERANCE * std::max(limit, 1.0) ? std::copysign(limit, value)
+                                                                                         : value;
+    }
+
+    void snapRoundingToLimits(Trajectory &trajectory, const VehicleParams &vehicle)
+    {
+        for (TrajectorySample &row : trajectory)
+        {
+            row.kappa = snapToLimit(row.kappa, vehicle.maxCurvature);
+            row.a = snapToLimit(row.a, vehicle.maxAccel);
+            row.v = row.v < 0.0 ? snapToLimit(row.v, 0.0) : snapToLimit(row.v, vehicle.maxSpeed);
+        }
+    }
 
     std::string formatTrajectoryCsv(const Trajectory &trajectory)
     {

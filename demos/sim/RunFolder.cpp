@@ -251,7 +251,9 @@ namespace lastmile::sim
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result)
     {
         std::filesystem::create_directories(dir);
-        writeTrajectoryCsv(dir + "/trace.csv", result.trace);
+        Trajectory trace = result.trace;
+        snapRoundingToLimits(trace, scenario.vehicle);
+        writeTrajectoryCsv(dir + "/trace.csv", trace);
         writeFileAtomically(dir + "/obstacles.csv", obstaclesCsv(result));
         writeFileAtomically(dir + "/metrics.json", metricsJson(scenario, result));
         writeFileAtomically(dir + "/run.svg", runSvg(scenario, result));

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -95,4 +96,27 @@ TEST(TrajectoryCsv, MalformedFilesAreRejectedWithTheLine)
     }
     EXPECT_THROW(readTrajectoryCsv(dir.file("missing.csv")), std::runtime_error);
     EXPECT_EQ(readTrajectoryCsv(dir.write("ok.csv", good)).size(), 1u);
+}
+
+TEST(TrajectoryLimits, RoundingBeyondALimitIsSnappedOntoItAndRealExcessIsKept)
+{
+    EXPECT_EQ(snapToLimit(1.0000000000000002, 1.0), 1.0);
+    EXPECT_EQ(snapToLimit(-0.2500000000000005, 0.25), -0.25);
+    EXPECT_EQ(snapToLimit(1.0 + 1e-6, 1.0), 1.0 + 1e-6); // a real violation stays visible
+    EXPECT_EQ(snapToLimit(0.7, 1.0), 0.7);
+    EXPECT_EQ(snapToLimit(-1e-17, 0.0), 0.0);
+    EXPECT_TRUE(std::isnan(snapToLimit(NAN, 1.0)));
+    VehicleParams v;
+    Trajectory t(2);
+    t[0].kappa = std::nextafter(v.maxCurvature, 1.0);
+    t[0].a = -std::nextafter(v.maxAccel, 2.0 * v.maxAccel);
+    t[0].v = std::nextafter(v.maxSpeed, 2.0 * v.maxSpeed);
+    t[1].v = -1e-18;
+    t[1].a = 2.0 * v.maxAccel;
+    snapRoundingToLimits(t, v);
+    EXPECT_EQ(t[0].kappa, v.maxCurvature);
+    EXPECT_EQ(t[0].a, -v.maxAccel);
+    EXPECT_EQ(t[0].v, v.maxSpeed);
+    EXPECT_EQ(t[1].v, 0.0);
+    EXPECT_EQ(t[1].a, 2.0 * v.maxAccel);
 }

@@ -38,9 +38,18 @@ TEST(PlanCli, ShippedScenariosWriteValidTrajectories)
             lastmile::cli::runPlan({scenario(name), "--out", out.string(), "--svg", svg.string(), "--time-limit", "3"});
         ASSERT_EQ(rc, 0) << name;
         const lastmile::Trajectory t = lastmile::readTrajectoryCsv(out.string());
+        const lastmile::VehicleParams v = lastmile::loadScenario(scenario(name)).vehicle;
         ASSERT_GT(t.size(), 2u);
         EXPECT_EQ(t.front().t, 0.0);
         EXPECT_EQ(t.back().v, 0.0);
+        for (const lastmile::TrajectorySample &r : t)
+        {
+            // Exactly within the limits, as a strict checker of the file reads them (no tolerance).
+            ASSERT_LE(std::abs(r.kappa), v.maxCurvature) << name << " t " << r.t;
+            ASSERT_LE(std::abs(r.a), v.maxAccel) << name << " t " << r.t;
+            ASSERT_GE(r.v, 0.0) << name << " t " << r.t;
+            ASSERT_LE(r.v, v.maxSpeed) << name << " t " << r.t;
+        }
         for (std::size_t i = 1; i < t.size(); ++i)
         {
             ASSERT_GT(t[i].t, t[i - 1].t);
@@ -98,7 +107,7 @@ TEST(PlanCli, DynamicScenariosAreTimedSafelyOrRefused)
             const TrajectorySample &r = traj[i];
             ASSERT_LE(r.v, v.maxSpeed + 1e-6) << name;
             ASSERT_GE(r.v, -1e-9) << name;
-            ASSERT_LE(std::abs(r.a), v.maxAccel + 1e-6) << name;
+            ASSERT_LE(std::abs(r.a), v.maxAccel) << name;
             ASSERT_LE(std::abs(r.kappa), v.maxCurvature) << name;
             ASSERT_FALSE(rectangleHitsStaticObstacle(Pose2{r.x, r.y, r.theta}, sc)) << name << " t=" << r.t;
             if (i == 0)

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "lastmile/core/VehicleParams.h"
+
 namespace lastmile
 {
     /** \brief One row of the trajectory format: "t,x,y,theta,kappa,s,v,a". */
@@ -19,6 +21,22 @@ namespace lastmile
     };
 
     using Trajectory = std::vector<TrajectorySample>;
+
+    /** \brief Relative excess over a limit that snapToLimit() treats as rounding. */
+    constexpr double LIMIT_ROUNDING_TOLERANCE = 1e-9;
+
+    /**
+     * \brief \e value, or +-\e limit when |value| exceeds \e limit >= 0 by at most LIMIT_ROUNDING_TOLERANCE
+     * relative (a value computed on a limit, e.g. a curve ending on kmax or dv / dt of a full-acceleration
+     * stretch, can overshoot it by rounding). A larger excess is returned unchanged, for checks to find.
+     */
+    double snapToLimit(double value, double limit);
+
+    /**
+     * \brief snapToLimit() on every row: kappa to max_curvature, a to max_accel, v to [0, max_speed]; so that
+     * a strict checker of the written file sees the limits the trajectory was built to.
+     */
+    void snapRoundingToLimits(Trajectory &trajectory, const VehicleParams &vehicle);
 
     /** \brief The exact header line of trajectory files. */
     extern const char *const TRAJECTORY_CSV_HEADER;
