@@ -52,8 +52,9 @@ namespace lastmile::sim
         if (knots_.empty() || segments_.empty())
             return out;
         double s = knots_.front().s, v = 0.0, a = 0.0;
-        if (t <= knots_.front().t)
+        if (t < knots_.front().t)
         {
+            // Held at the first knot until the motion begins: no acceleration yet.
             s = knots_.front().s;
             v = knots_.size() == 1 ? 0.0 : knots_.front().v;
         }
@@ -63,6 +64,8 @@ namespace lastmile::sim
         }
         else
         {
+            // A knot's own time belongs to the piece that starts there (t == the first knot's time
+            // included): the state at a knot carries the acceleration driven from then on.
             const auto it = std::upper_bound(knots_.begin(), knots_.end(), t,
                                              [](double time, const MotionKnot &k) { return time < k.t; });
             const MotionKnot &p = *(it - 1), &q = *it;

@@ -46,7 +46,12 @@ namespace lastmile::sim
         /** \brief Braking at \e decel from \e state to a stop along the same path (rows <= \e dt apart). */
         PlannedMotion braking(const CarState &state, double decel, double dt = 0.05) const;
 
-        /** \brief The state at time \e t (clamped to the first knot; standing after the last). */
+        /**
+         * \brief The state at time \e t (held at the first knot before it; standing from the last on).
+         *
+         * At a knot's time (the first included) a is that of the piece starting there: the
+         * acceleration the car drives with from \e t on.
+         */
         CarState stateAt(double t) const;
 
         bool empty() const { return knots_.empty(); }

@@ -190,6 +190,42 @@ TEST(ClosedLoop, FollowKeepsBehindTheLeaderAndPedestrianEndsAtTheGoal)
     runAndJudge("pedestrian", 2, dir);
 }
 
+TEST(ClosedLoop, TraceAccelerationIsTheOneDrivenAndAgreesWithTheSpeed)
+{
+    // trace.csv's a is the acceleration the car drives with from the row's time on (docs/formats.md),
+    // also at the 10 Hz re-timing rows, where a new motion begins. Between rows the motion's
+    // acceleration is linear in time except where it jumps (a path node, a re-timing), so dv/dt lies
+    // between the two rows' a, up to half a step's change of a on either side when a node falls
+    // inside. Rows that end at a re-timing are not judged: the acceleration the old motion ended
+    // with is not written (the new one starts with its own).
+    const sim::ClosedLoopConfig config;
+    const auto atCycle = [&config](double t) { return std::abs(std::remainder(t, config.cycle)) < 1e-6; };
+    for (const char *name : {"follow", "wait"})
+    {
+        const test::TempDir dir;
+        const Trajectory trace = runAndJudge(name, 7, dir, config);
+        int reTimingRows = 0;
+        for (std::size_t k = 1; k + 2 < trace.size(); ++k)
+        {
+            const TrajectorySample &p = trace[k - 1], &r = trace[k], &q = trace[k + 1], &n = trace[k + 2];
+            if (r.v > 0.0 && q.v != r.v)
+            {
+                EXPECT_NE(r.a, 0.0) << name << ": moving at t = " << r.t << " (v " << r.v << " -> " << q.v << ")";
+            }
+            if (atCycle(r.t) && r.v > 0.0)
+                ++reTimingRows;
+            if (atCycle(q.t))
+                continue;
+            const double dvdt = (q.v - r.v) / (q.t - r.t);
+            const double left = atCycle(r.t) ? std::abs(q.a - r.a) : std::abs(r.a - p.a);
+            const double slack = 1e-9 + 0.5 * (left + std::abs(n.a - q.a));
+            EXPECT_GE(dvdt, std::min(r.a, q.a) - slack) << name << ": t = " << r.t << " a " << r.a << ", " << q.a;
+            EXPECT_LE(dvdt, std::max(r.a, q.a) + slack) << name << ": t = " << r.t << " a " << r.a << ", " << q.a;
+        }
+        EXPECT_GT(reTimingRows, 100) << name; // the check covered many re-timings while moving
+    }
+}
+
 TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsStoppedBehindTheBlockerNotCollided)
 {
     // Follow with the leader stopping in the middle of the 3.6 m passage for good: the goal cannot be

@@ -53,6 +53,13 @@ TEST(PlannedMotion, HermiteKnotsReproduceConstantAccelerationExactly)
         EXPECT_NEAR(s.pose.x, s.pathS, 1e-6); // the straight path along +x
         EXPECT_NEAR(s.pose.y, 0.0, 1e-9);
     }
+    // At a knot's time (the first included) the state carries the acceleration driven from then on.
+    for (std::size_t k = 0; k + 1 < knots.size(); ++k)
+    {
+        const CarState s = m.stateAt(knots[k].t);
+        EXPECT_NEAR(s.v, knots[k].v, 1e-12) << "knot " << k;
+        EXPECT_NEAR(s.a, acc, 1e-7) << "knot " << k;
+    }
     // After the last knot the car stands where it ended.
     const CarState after = m.stateAt(knots.back().t + 5.0);
     EXPECT_DOUBLE_EQ(after.pathS, knots.back().s);
@@ -75,6 +82,7 @@ TEST(PlannedMotion, BrakingStopsAfterTheClosedFormDistance)
             {
                 const CarState s = brake.stateAt(1.0 + tau);
                 EXPECT_NEAR(s.v, v - decel * tau, 1e-9);
+                EXPECT_NEAR(s.a, -decel, 1e-7) << "v " << v << " tau " << tau; // from the first instant on
                 EXPECT_NEAR(s.pathS, at.pathS + v * tau - 0.5 * decel * tau * tau, 1e-9);
             }
         }
