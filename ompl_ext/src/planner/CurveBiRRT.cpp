@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -263,14 +264,31 @@ namespace lastmile
         iterations_ = 0;
         lastApproach_ = 0;
         nodes_ = 0;
+        motionsCreated_ = 0;
         treeDistance_ = std::numeric_limits<double>::infinity();
         if (seed_ != 0)
             rng_.setLocalSeed(seed_);
     }
 
-    CurveBiRRT::Motion *CurveBiRRT::addRoot(Tree &tree, const ob::State *state, int tag)
+    CurveBiRRT::Motion *CurveBiRRT::newMotion()
     {
         auto *m = new Motion();
+        m->id = motionsCreated_++;
+        return m;
+    }
+
+    std::vector<CurveBiRRT::Motion *> CurveBiRRT::motionsInCreationOrder(const Tree &tree)
+    {
+        std::vector<Motion *> motions;
+        if (tree)
+            tree->list(motions);
+        std::sort(motions.begin(), motions.end(), [](const Motion *a, const Motion *b) { return a->id < b->id; });
+        return motions;
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::addRoot(Tree &tree, const ob::State *state, int tag)
+    {
+        auto *m = newMotion();
         m->state = si_->cloneState(state);
         m->node = CurvatureStateSpace::toNode(state);
         m->node.pose.theta = normalizeAngle(m->node.pose.theta);
@@ -461,7 +479,7 @@ namespace lastmile
     CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end)
     {
         const bool goalSide = parent->tag == GOAL_TREE_TAG;
-        auto *m = new Motion();
+        auto *m = newMotion();
         m->tag = parent->tag;
         m->parent = parent;
         if (goalSide)
@@ -824,7 +842,7 @@ namespace lastmile
         Motion *from = a;
         for (int k = 1; k < pieces; ++k)
         {
-            auto *mid = new Motion();
+            auto *mid = newMotion();
             mid->tag = START_TREE_TAG;
             mid->parent = from;
             mid->curve = forward.subCurve((k - 1) * step, k * step);
@@ -903,12 +921,19 @@ namespace lastmile
         OMPL_INFORM("%s: Starting planning with %u states already in datastructure", getName().c_str(),
                     static_cast<unsigned>(tStart_->size() + tGoal_->size()));
 
+        // Without goal roots, wait for goal samples only while new ones may come: every sample of a goal
+        // with a fixed list (PoseGoalRegion) drawn and invalid is INVALID_GOAL at once, not after the time
+        // limit; a GoalLazySamples that is still sampling is waited for, as OMPL's planners do.
+        const auto *lazy = dynamic_cast<const ob::GoalLazySamples *>(goal);
+        const ob::PlannerTerminationCondition goalWait = ob::plannerOrTerminationCondition(
+            ptc, ob::PlannerTerminationCondition(
+                     [this, lazy] { return !pis_.haveMoreGoalStates() && !(lazy && lazy->isSampling()); }));
         bool solved = false;
         while (!ptc)
         {
             if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
             {
-                const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(ptc) : pis_.nextGoal();
+                const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(goalWait) : pis_.nextGoal();
                 if (st)
                 {
                     Motion *root = addRoot(tGoal_, st, GOAL_TREE_TAG);
@@ -931,15 +956,12 @@ namespace lastmile
             }
             if (!ellipse_)
             {
-                std::vector<Motion *> roots;
-                tStart_->list(roots);
-                std::vector<Motion *> goals;
-                tGoal_->list(goals);
+                // The first start and goal roots (creation order: a tree's own list order is not reproducible).
                 const Motion *s0 = nullptr, *g0 = nullptr;
-                for (const Motion *m : roots)
+                for (const Motion *m : motionsInCreationOrder(tStart_))
                     if (!m->parent && !s0)
                         s0 = m;
-                for (const Motion *m : goals)
+                for (const Motion *m : motionsInCreationOrder(tGoal_))
                     if (!m->parent && !g0)
                         g0 = m;
                 ellipseFoci_ = {Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
@@ -980,12 +1002,7 @@ namespace lastmile
     std::vector<CurveSegment> CurveBiRRT::treeEdges(int tag) const
     {
         std::vector<CurveSegment> out;
-        const Tree &tree = tag == START_TREE_TAG ? tStart_ : tGoal_;
-        if (!tree)
-            return out;
-        std::vector<Motion *> motions;
-        tree->list(motions);
-        for (const Motion *m : motions)
+        for (const Motion *m : motionsInCreationOrder(tag == START_TREE_TAG ? tStart_ : tGoal_))
         {
             if (!m->parent)
                 continue;
@@ -997,10 +1014,7 @@ namespace lastmile
     void CurveBiRRT::getPlannerData(ob::PlannerData &data) const
     {
         ob::Planner::getPlannerData(data);
-        std::vector<Motion *> motions;
-        if (tStart_)
-            tStart_->list(motions);
-        for (const Motion *m : motions)
+        for (const Motion *m : motionsInCreationOrder(tStart_))
         {
             const ob::PlannerDataVertex v(m->state, START_TREE_TAG);
             if (!m->parent)
@@ -1008,10 +1022,7 @@ namespace lastmile
             else
                 data.addEdge(ob::PlannerDataVertex(m->parent->state, START_TREE_TAG), v);
         }
-        motions.clear();
-        if (tGoal_)
-            tGoal_->list(motions);
-        for (const Motion *m : motions)
+        for (const Motion *m : motionsInCreationOrder(tGoal_))
         {
             const ob::PlannerDataVertex v(m->state, GOAL_TREE_TAG);
             if (!m->parent)

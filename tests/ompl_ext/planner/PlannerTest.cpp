@@ -131,6 +131,23 @@ TEST(CurveBiRRT, SameSeedSamePathInADiskWorld)
         EXPECT_EQ(a.planner->nodeCount(), b.planner->nodeCount()) << "world " << seed;
         EXPECT_EQ(a.planner->iterationCount(), b.planner->iterationCount()) << "world " << seed;
         EXPECT_EQ(totalLength(a.planner->solutionSegments()), totalLength(b.planner->solutionSegments()));
+        // The trees come out in the same order too (pictures, PlannerData), not in the structures' own.
+        for (const int tag : {CurveBiRRT::START_TREE_TAG, CurveBiRRT::GOAL_TREE_TAG})
+        {
+            const auto ea = a.planner->treeEdges(tag), eb = b.planner->treeEdges(tag);
+            ASSERT_EQ(ea.size(), eb.size());
+            for (std::size_t i = 0; i < ea.size(); ++i)
+                ASSERT_EQ(ea[i].start.pose.x, eb[i].start.pose.x)
+                    << "world " << seed << " tree " << tag << " edge " << i;
+        }
+        ob::PlannerData da(a.ss->getSpaceInformation()), db(b.ss->getSpaceInformation());
+        a.planner->getPlannerData(da);
+        b.planner->getPlannerData(db);
+        ASSERT_EQ(da.numVertices(), db.numVertices());
+        for (unsigned i = 0; i < da.numVertices(); ++i)
+            ASSERT_EQ(CurvatureStateSpace::toNode(da.getVertex(i).getState()).pose.x,
+                      CurvatureStateSpace::toNode(db.getVertex(i).getState()).pose.x)
+                << "world " << seed << " vertex " << i;
     }
 }
 
@@ -177,6 +194,11 @@ TEST(CurveBiRRT, InvalidStartAndGoal)
     sc = makeDiskWorld(1);
     addDisk(sc, 20.0, 20.0, 1.0);
     EXPECT_TRUE(plan(sc, 1, 0.2).status == ob::PlannerStatus::INVALID_GOAL);
+    // Every state of the goal's fixed sample list is in collision: said at once, not after the limit
+    // (OMPL's PlannerInputStates would wait for more goal samples until the time is up).
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_TRUE(plan(sc, 1, 30.0).status == ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
 }
 
 TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)

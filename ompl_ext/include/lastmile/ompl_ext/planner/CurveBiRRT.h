@@ -155,10 +155,19 @@ namespace lastmile
             std::vector<std::uint64_t> usedEntries; ///< bit set of the library entries already tried from this node
             bool exhausted{false};                  ///< every curve of its level tried: skipped as nearest node
             int tag{START_TREE_TAG};
+            unsigned long id{0}; ///< creation order since clear()
         };
         using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
 
         void freeMemory();
+        /** \brief A new motion with the next creation id. */
+        Motion *newMotion();
+        /**
+         * \brief The tree's motions in creation order: NearestNeighbors::list() follows the structure's
+         * layout, which depends on its own unseeded randomness, so pictures and PlannerData would differ
+         * between runs of the same seed.
+         */
+        static std::vector<Motion *> motionsInCreationOrder(const Tree &tree);
         Motion *addRoot(Tree &tree, const ompl::base::State *state, int tag);
         Eigen::Vector2d drawSample();
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
@@ -243,6 +252,7 @@ namespace lastmile
         std::atomic<unsigned long> iterations_{0};
         unsigned long lastApproach_{0}; ///< iteration at which the trees last got closer
         std::atomic<unsigned long> nodes_{0};
+        unsigned long motionsCreated_{0};
         std::atomic<double> treeDistance_;
     };
 } // namespace lastmile
