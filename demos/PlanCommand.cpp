@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <boost/program_options.hpp>
@@ -16,6 +17,8 @@
 #include "TimingSvg.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/FileUtil.h"
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/MovingObstacle.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
@@ -134,6 +137,57 @@ namespace lastmile::cli
                                 [&segments](double s) { return pathStateAt(segments, s); });
         }
 
+        /** One path search: the scenario's SimpleSetup with CurveBiRRT, solved within the time limit. */
+        struct PathSearch
+        {
+            ompl::geometric::SimpleSetupPtr ss;
+            std::shared_ptr<CurveBiRRT> planner;
+            ompl::base::PlannerStatus status;
+            double ms{0.0};
+        };
+
+        PathSearch searchPath(const Scenario &scenario, unsigned int seed, const std::string &sampling,
+                              double timeLimit)
+        {
+            PathSearch r;
+            r.ss = makeScenarioSetup(scenario);
+            r.planner = std::dynamic_pointer_cast<CurveBiRRT>(r.ss->getPlanner());
+            r.planner->setSeed(seed);
+            r.planner->setSampling(sampling);
+            r.ss->setup();
+            const auto t0 = std::chrono::steady_clock::now();
+            r.status = r.ss->solve(timeLimit);
+            r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            return r;
+        }
+
+        /** Duration of the pieces whose swept footprints keep the detour path out of the obstacles' way, s. */
+        constexpr double SWEEP_PIECE_S = 0.5;
+        /** Swept pieces closer than this to the start or goal rectangle are left out, m. */
+        constexpr double SWEEP_START_GOAL_CLEARANCE = 1.0;
+
+        /**
+         * The scenario with the regions its moving obstacles sweep within the horizon added as static
+         * polygons, except pieces near the start or goal (which every path must leave or reach; the
+         * timing decides when). A path planned in it keeps out of the obstacles' way where it can.
+         */
+        Scenario withSweptRegionsAsStatic(const Scenario &scenario)
+        {
+            Scenario out = scenario;
+            const double grow = 2.0 * SWEEP_START_GOAL_CLEARANCE;
+            const RectangleCorners keep[] = {
+                orientedRectangle(scenario.start.pose, scenario.vehicle.length + grow, scenario.vehicle.width + grow),
+                orientedRectangle(scenario.goal.pose, scenario.vehicle.length + grow, scenario.vehicle.width + grow)};
+            for (const MovingObstacle &o : scenario.movingObstacles)
+                for (std::vector<Eigen::Vector2d> &piece :
+                     sweptFootprints(o, 0.0, std::max(0.0, scenario.timeLimit), SWEEP_PIECE_S))
+                    if (piece.size() >= 3 && !rectangleIntersectsPolygon(keep[0], piece) &&
+                        !rectangleIntersectsPolygon(keep[1], piece))
+                        out.staticObstacles.emplace_back(std::in_place_type<PolygonObstacle>,
+                                                         PolygonObstacle{std::move(piece)});
+            return out;
+        }
+
         double maxAbsCurvature(const std::vector<CurveSegment> &segments)
         {
             double k = 0.0;
@@ -153,7 +207,9 @@ namespace lastmile::cli
             "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
             "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
             "or, when the scenario has moving obstacles, with the safe-interval timing\n"
-            "against their scripted trajectories (open loop; status \"no_safe_timing\" if none).\n"
+            "against their scripted trajectories (open loop). If that path cannot be timed\n"
+            "safely, one more is planned around the regions the obstacles sweep (JSON\n"
+            "\"path_replanned\": true); status \"no_safe_timing\" if neither can be timed.\n"
             "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
             "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
             "\"timeout\", \"invalid_start\", \"invalid_goal\" or \"no_safe_timing\"; nothing written);\n"
@@ -197,14 +253,9 @@ namespace lastmile::cli
         }
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const auto ss = makeScenarioSetup(scenario);
-        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
-        planner->setSeed(seed);
-        planner->setSampling(sampling);
-        ss->setup();
-        const auto t0 = std::chrono::steady_clock::now();
-        const ompl::base::PlannerStatus status = ss->solve(timeLimit);
-        const double planMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        PathSearch search = searchPath(scenario, seed, sampling, timeLimit);
+        const ompl::base::PlannerStatus status = search.status;
+        double planMs = search.ms;
 
         const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
         std::string statusName = "timeout";
@@ -214,7 +265,7 @@ namespace lastmile::cli
             statusName = "invalid_goal";
         else if (solved)
             statusName = "solved";
-        const std::vector<CurveSegment> &segments = planner->solutionSegments();
+        std::vector<CurveSegment> segments = search.planner->solutionSegments();
         if (status == ompl::base::PlannerStatus::INVALID_START)
             std::fprintf(stderr,
                          "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
@@ -225,10 +276,30 @@ namespace lastmile::cli
         // scripted moving obstacles (known in advance: open loop) otherwise.
         Trajectory traj;
         timing::TimingResult timed;
+        std::optional<Scenario> pictured; // set when the path was planned again around the swept regions
         const bool timedAgainstObstacles = solved && !scenario.movingObstacles.empty();
         if (timedAgainstObstacles)
         {
             timed = timePath(scenario, segments);
+            if (!timed.ok())
+            {
+                // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
+                // for the closed loop's replanning); kept only if it can be timed safely.
+                Scenario around = withSweptRegionsAsStatic(scenario);
+                PathSearch detour = searchPath(around, seed, sampling, timeLimit);
+                planMs += detour.ms;
+                if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                {
+                    timing::TimingResult retimed = timePath(scenario, detour.planner->solutionSegments());
+                    if (retimed.ok())
+                    {
+                        search = std::move(detour);
+                        segments = search.planner->solutionSegments();
+                        timed = std::move(retimed);
+                        pictured = std::move(around);
+                    }
+                }
+            }
             if (!timed.ok())
             {
                 statusName = "no_safe_timing";
@@ -248,8 +319,8 @@ namespace lastmile::cli
 
         if (!svgPath.empty())
         {
-            writeFileAtomically(
-                svgPath, viz::renderPlanSvg(scenario, *planner, solved ? segments : std::vector<CurveSegment>{}));
+            writeFileAtomically(svgPath, viz::renderPlanSvg(pictured ? *pictured : scenario, *search.planner,
+                                                            solved ? segments : std::vector<CurveSegment>{}));
             if (timedAgainstObstacles)
                 writeFileAtomically(timingSvgPath(svgPath),
                                     viz::drawTimingSvg(timed, segmentNodes(segments),
@@ -265,9 +336,11 @@ namespace lastmile::cli
 
         std::ostringstream json;
         json << "{\"status\":\"" << statusName << "\",\"planning_ms\":" << formatRoundTrip(planMs)
-             << ",\"nodes\":" << planner->nodeCount() << ",\"iterations\":" << planner->iterationCount();
+             << ",\"nodes\":" << search.planner->nodeCount() << ",\"iterations\":" << search.planner->iterationCount();
         if (timedAgainstObstacles)
             json << ",\"timing\":\"" << timing::toString(timed.status) << "\"";
+        if (pictured)
+            json << ",\"path_replanned\":true";
         if (timedAgainstObstacles && !done)
             json << ",\"blocking_node\":" << timed.blockingNode;
         if (solved)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lastmile/core/Geometry2D.h"
+
 namespace lastmile
 {
     ScriptedTrajectory::ScriptedTrajectory(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints))
@@ -47,5 +49,44 @@ namespace lastmile
         const Waypoint &b = *next;
         const Waypoint &a = *(next - 1);
         return Eigen::Vector2d(b.pose.x - a.pose.x, b.pose.y - a.pose.y) / (b.t - a.t);
+    }
+
+    std::vector<Eigen::Vector2d> footprintPolygon(const ObstacleShape &shape, const Pose2 &pose)
+    {
+        if (shape.type == ObstacleShape::Type::Box)
+        {
+            const RectangleCorners r = orientedRectangle(pose, shape.length, shape.width);
+            return {r.begin(), r.end()};
+        }
+        constexpr int SIDES = 16;
+        const double apothemToVertex = 1.0 / std::cos(M_PI / SIDES);
+        std::vector<Eigen::Vector2d> polygon;
+        for (int i = 0; i < SIDES; ++i)
+        {
+            const double a = 2.0 * M_PI * i / SIDES;
+            polygon.emplace_back(pose.x + shape.radius * apothemToVertex * std::cos(a),
+                                 pose.y + shape.radius * apothemToVertex * std::sin(a));
+        }
+        return polygon;
+    }
+
+    std::vector<std::vector<Eigen::Vector2d>> sweptFootprints(const MovingObstacle &obstacle, double t0, double t1,
+                                                              double pieceDuration)
+    {
+        if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0 || !std::isfinite(pieceDuration) ||
+            !(pieceDuration > 0.0))
+            throw std::invalid_argument("sweptFootprints: need finite t0 <= t1 and a positive piece duration");
+        const int pieces = std::max(1, static_cast<int>(std::ceil((t1 - t0) / pieceDuration)));
+        std::vector<std::vector<Eigen::Vector2d>> out;
+        for (int i = 0; i < pieces; ++i)
+        {
+            const double ta = t0 + (t1 - t0) * i / pieces, tb = t0 + (t1 - t0) * (i + 1) / pieces;
+            std::vector<Eigen::Vector2d> points;
+            for (const double t : {ta, 0.5 * (ta + tb), tb})
+                for (const Eigen::Vector2d &p : footprintPolygon(obstacle.shape, obstacle.trajectory.poseAt(t)))
+                    points.push_back(p);
+            out.push_back(convexHull(std::move(points)));
+        }
+        return out;
     }
 } // namespace lastmile

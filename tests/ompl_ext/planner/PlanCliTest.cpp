@@ -1,7 +1,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -86,12 +88,17 @@ TEST(PlanCli, DynamicScenariosAreTimedSafelyOrRefused)
     using namespace lastmile;
     const fs::path dir = tempDir();
     int written = 0;
-    for (const std::string name : {"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"})
+    // Bypass with three seeds: seeds 1, 2 and 3 plan paths on the centre line, which the oncoming car
+    // sweeps, and are timed only after the path is planned again around its swept region.
+    const std::pair<std::string, int> runs[] = {{"cross", 1},  {"overtake", 1}, {"bypass", 1},
+                                                {"bypass", 2}, {"bypass", 3},   {"follow", 1},
+                                                {"wait", 1},   {"blocked", 1},  {"pedestrian", 1}};
+    for (const auto &[name, seed] : runs)
     {
         const std::string file = scenario("dynamic/" + name);
         const Scenario sc = loadScenario(file);
-        const fs::path out = dir / (name + ".csv");
-        const int rc = cli::runPlan({file, "--out", out.string(), "--time-limit", "3"});
+        const fs::path out = dir / (name + std::to_string(seed) + ".csv");
+        const int rc = cli::runPlan({file, "--out", out.string(), "--time-limit", "3", "--seed", std::to_string(seed)});
         ASSERT_TRUE(rc == 0 || rc == 1) << name;
         if (rc == 1)
         {
@@ -127,8 +134,7 @@ TEST(PlanCli, DynamicScenariosAreTimedSafelyOrRefused)
             }
         }
     }
-    // Most of them must be timed (bypass may fail open loop: its one path can run into the oncoming car).
-    EXPECT_GE(written, 5);
+    EXPECT_EQ(written, static_cast<int>(std::size(runs)));
     fs::remove_all(dir);
 }
 
