@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -80,8 +81,11 @@ namespace lastmile::cli
             return out;
         }
 
-        /** Insert rows so that consecutive rows are at most \e maxDt apart (constant acceleration in between). */
-        Trajectory refineInTime(const Trajectory &in, double maxDt)
+        /**
+         * Insert rows so that consecutive rows are at most \e maxDt apart (constant acceleration in
+         * between), their poses and curvatures from the path itself (\e pathAt(s)), not interpolated.
+         */
+        Trajectory refineInTime(const Trajectory &in, double maxDt, const std::function<PathNode(double)> &pathAt)
         {
             Trajectory out;
             for (std::size_t i = 0; i < in.size(); ++i)
@@ -93,17 +97,16 @@ namespace lastmile::cli
                     const int n = static_cast<int>(std::ceil(dt / maxDt));
                     for (int k = 1; k < n; ++k)
                     {
-                        const double tau = dt * k / n, u = tau / dt;
+                        const double tau = dt * k / n;
                         TrajectorySample r = p;
                         r.t = p.t + tau;
                         r.v = p.v + p.a * tau;
-                        const double ds = p.v * tau + 0.5 * p.a * tau * tau;
-                        const double f = q.s > p.s ? ds / (q.s - p.s) : u;
-                        r.x = p.x + f * (q.x - p.x);
-                        r.y = p.y + f * (q.y - p.y);
-                        r.theta = normalizeAngle(p.theta + f * angleDifference(q.theta, p.theta));
-                        r.kappa = p.kappa + f * (q.kappa - p.kappa);
-                        r.s = p.s + ds;
+                        r.s = std::min(q.s, p.s + p.v * tau + 0.5 * p.a * tau * tau);
+                        const PathNode at = pathAt(r.s);
+                        r.x = at.pose.x;
+                        r.y = at.pose.y;
+                        r.theta = normalizeAngle(at.pose.theta);
+                        r.kappa = at.kappa;
                         out.push_back(r);
                     }
                 }
@@ -313,7 +316,7 @@ namespace lastmile::cli
             const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
             traj = refineInTime(timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
                                             scenario.vehicle.maxAccel),
-                                ROW_SPACING_S);
+                                ROW_SPACING_S, [&segments](double s) { return pathStateAt(segments, s); });
         }
         const bool done = !traj.empty();
 

@@ -58,6 +58,13 @@ TEST(PlanCli, ShippedScenariosWriteValidTrajectories)
             ASSERT_LE(t[i].t - t[i - 1].t, 0.1 + 1e-9);
             ASSERT_LE(t[i].s - t[i - 1].s, 0.1 + 1e-9);
             ASSERT_GE(t[i].s, t[i - 1].s);
+            // Rows lie on the path: the heading turns by the mean curvature times the distance (trapezoid
+            // rule, exact to ~1e-6 at this spacing; rows interpolated between path samples were 3e-5 off).
+            const double ds = t[i].s - t[i - 1].s;
+            ASSERT_NEAR(lastmile::angleDifference(t[i].theta, t[i - 1].theta), 0.5 * (t[i].kappa + t[i - 1].kappa) * ds,
+                        1e-5)
+                << name << " t " << t[i].t;
+            ASSERT_NEAR(std::hypot(t[i].x - t[i - 1].x, t[i].y - t[i - 1].y), ds, 1e-5) << name << " t " << t[i].t;
         }
         EXPECT_TRUE(fs::exists(svg));
     }
