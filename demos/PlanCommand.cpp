@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -203,7 +204,7 @@ namespace lastmile::cli
     int runPlan(const std::vector<std::string> &args)
     {
         std::string scenarioPath, outPath, svgPath, sampling = "gmm";
-        unsigned int seed = 1;
+        long long seedArg = 1; // read signed: boost would wrap "-1" into an unsigned seed
         double timeLimit = 2.0;
         po::options_description desc(
             "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
@@ -221,7 +222,7 @@ namespace lastmile::cli
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
                                                                               "picture of trees, samples and path")(
-            "seed", po::value(&seed)->default_value(1), "planner seed (and disk world seed)")(
+            "seed", po::value(&seedArg)->default_value(1), "planner seed (and disk world seed), 0..4294967295")(
             "time-limit", po::value(&timeLimit)->default_value(2.0),
             "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random");
         po::positional_options_description pos;
@@ -239,6 +240,12 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile plan: --time-limit must be a positive number\n");
             return EXIT_BAD_INPUT;
         }
+        if (seedArg < 0 || seedArg > static_cast<long long>(std::numeric_limits<unsigned int>::max()))
+        {
+            std::fprintf(stderr, "lastmile plan: --seed must be an integer in 0..4294967295, got %lld\n", seedArg);
+            return EXIT_BAD_INPUT;
+        }
+        const auto seed = static_cast<unsigned int>(seedArg);
         if (sampling != "gmm" && sampling != "random")
         {
             std::fprintf(stderr, "lastmile plan: --sampling must be gmm or random, got '%s'\n", sampling.c_str());

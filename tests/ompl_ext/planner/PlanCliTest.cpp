@@ -156,6 +156,8 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing)
     EXPECT_EQ(lastmile::cli::runPlan({(dir / "missing.json").string(), "--out", out.string()}), 2);
     EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90")}), 2); // no --out
     EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90"), "--out", out.string(), "--sampling", "x"}), 2);
+    for (const char *seed : {"-1", "4294967296", "x"})
+        EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90"), "--out", out.string(), "--seed", seed}), 2) << seed;
     EXPECT_FALSE(fs::exists(out));
     fs::remove_all(dir);
 }
