@@ -231,3 +231,21 @@ TEST(SafeIntervals, SafeIntervalsAreTheComplementWithinTheHorizon)
         }
     }
 }
+
+// Waypoints 1e-300 s apart (a jump): the speed's square overflows; the contact times must still be
+// right, not NaN (which made a start far from the obstacle "in collision at the start time").
+TEST(SafeIntervals, AJumpBetweenWaypointsAFewUlpsApartIsHandled)
+{
+    const CircleFootprint car(4.0, 1.8);
+    const auto jumper = std::make_shared<ScriptedObstaclePrediction>(
+        makeObstacle(ObstacleShape::box(6.0, 2.2), {{0.0, {20.0, 14.0, 0.0}}, {1e-300, {20.0, -14.0, 0.0}}}));
+    const SafeIntervalCalculator calc(car, horizon(0.0, 10.0));
+    EXPECT_TRUE(calc.collisionIntervals(car.circlesAt({0.0, 0.0, 0.0}), *jumper).empty()); // far from both
+    const IntervalList there = calc.collisionIntervals(car.circlesAt({20.0, -14.0, 0.0}), *jumper);
+    ASSERT_EQ(there.size(), 1u); // where it lands: from the jump to the horizon
+    EXPECT_LE(there[0].begin, 1e-9);
+    EXPECT_GE(there[0].end, 10.0);
+    const IntervalList before = calc.collisionIntervals(car.circlesAt({20.0, 14.0, 0.0}), *jumper);
+    ASSERT_EQ(before.size(), 1u); // where it starts: only at the very beginning
+    EXPECT_LE(before[0].end, 1e-6);
+}

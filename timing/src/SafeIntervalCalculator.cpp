@@ -36,7 +36,15 @@ namespace lastmile::timing
             const double C = d0.squaredNorm() - D * D;
             if (!(T > 0.0))
                 return C <= 0.0 ? TimeInterval{wa, wb} : none;
-            const Eigen::Vector2d w = (c1 - c0) / T;
+            Eigen::Vector2d w = (c1 - c0) / T;
+            double scale = 1.0; // roots are times, or fractions of the piece (below) to be scaled by T
+            if (!std::isfinite(w.squaredNorm()))
+            {
+                // A piece of a few ulps of duration (waypoints 1e-300 s apart): the speed's square
+                // overflows, so solve in the fraction u = (t - wa) / T instead.
+                w = c1 - c0;
+                scale = T;
+            }
             const double A = w.squaredNorm();
             const double B = d0.dot(w);
             if (A <= 1e-18)
@@ -47,7 +55,7 @@ namespace lastmile::timing
             const double sq = std::sqrt(disc);
             // Pad the roots outward by a few ulps-worth so rounding never shortens a collision.
             const double pad = 1e-9 * (1.0 + T);
-            const double r0 = (-B - sq) / A - pad, r1 = (-B + sq) / A + pad;
+            const double r0 = (-B - sq) / A * scale - pad, r1 = (-B + sq) / A * scale + pad;
             const double lo = std::max(0.0, r0), hi = std::min(T, r1);
             if (lo > hi)
                 return none;
