@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -84,9 +83,9 @@ namespace lastmile::cli
 
         /**
          * Insert rows so that consecutive rows are at most \e maxDt apart (constant acceleration in
-         * between), their poses and curvatures from the path itself (\e pathAt(s)), not interpolated.
+         * between), their poses and curvatures from the path \e segments at their arc length, not interpolated.
          */
-        Trajectory refineInTime(const Trajectory &in, double maxDt, const std::function<PathNode(double)> &pathAt)
+        Trajectory refineInTime(const Trajectory &in, double maxDt, const std::vector<CurveSegment> &segments)
         {
             Trajectory out;
             for (std::size_t i = 0; i < in.size(); ++i)
@@ -103,7 +102,7 @@ namespace lastmile::cli
                         r.t = p.t + tau;
                         r.v = p.v + p.a * tau;
                         r.s = std::min(q.s, p.s + p.v * tau + 0.5 * p.a * tau * tau);
-                        const PathNode at = pathAt(r.s);
+                        const PathNode at = pathStateAt(segments, r.s);
                         r.x = at.pose.x;
                         r.y = at.pose.y;
                         r.theta = normalizeAngle(at.pose.theta);
@@ -323,7 +322,7 @@ namespace lastmile::cli
             const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
             traj = refineInTime(timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
                                             scenario.vehicle.maxAccel),
-                                ROW_SPACING_S, [&segments](double s) { return pathStateAt(segments, s); });
+                                ROW_SPACING_S, segments);
         }
         const bool done = !traj.empty();
 
