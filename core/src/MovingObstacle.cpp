@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 
 namespace lastmile
@@ -51,23 +52,21 @@ namespace lastmile
         return Eigen::Vector2d(b.pose.x - a.pose.x, b.pose.y - a.pose.y) / (b.t - a.t);
     }
 
-    std::vector<Eigen::Vector2d> footprintPolygon(const ObstacleShape &shape, const Pose2 &pose)
+    std::vector<Eigen::Vector2d> coveringPolygon(const ObstacleShape &shape, const Pose2 &pose)
     {
+        std::vector<Circle> circles{{Eigen::Vector2d(pose.x, pose.y), shape.radius}};
         if (shape.type == ObstacleShape::Type::Box)
-        {
-            const RectangleCorners r = orientedRectangle(pose, shape.length, shape.width);
-            return {r.begin(), r.end()};
-        }
+            circles = CircleFootprint(shape.length, shape.width).circlesAt(pose);
         constexpr int SIDES = 16;
         const double apothemToVertex = 1.0 / std::cos(M_PI / SIDES);
-        std::vector<Eigen::Vector2d> polygon;
-        for (int i = 0; i < SIDES; ++i)
-        {
-            const double a = 2.0 * M_PI * i / SIDES;
-            polygon.emplace_back(pose.x + shape.radius * apothemToVertex * std::cos(a),
-                                 pose.y + shape.radius * apothemToVertex * std::sin(a));
-        }
-        return polygon;
+        std::vector<Eigen::Vector2d> points;
+        for (const Circle &c : circles)
+            for (int i = 0; i < SIDES; ++i)
+            {
+                const double a = 2.0 * M_PI * i / SIDES;
+                points.push_back(c.centre + c.radius * apothemToVertex * Eigen::Vector2d(std::cos(a), std::sin(a)));
+            }
+        return convexHull(std::move(points));
     }
 
     std::vector<std::vector<Eigen::Vector2d>> sweptFootprints(const MovingObstacle &obstacle, double t0, double t1,
@@ -83,9 +82,11 @@ namespace lastmile
             const double ta = t0 + (t1 - t0) * i / pieces, tb = t0 + (t1 - t0) * (i + 1) / pieces;
             std::vector<Eigen::Vector2d> points;
             for (const double t : {ta, 0.5 * (ta + tb), tb})
-                for (const Eigen::Vector2d &p : footprintPolygon(obstacle.shape, obstacle.trajectory.poseAt(t)))
+                for (const Eigen::Vector2d &p : coveringPolygon(obstacle.shape, obstacle.trajectory.poseAt(t)))
                     points.push_back(p);
-            out.push_back(convexHull(std::move(points)));
+            std::vector<Eigen::Vector2d> hull = convexHull(std::move(points));
+            if (out.empty() || hull != out.back())
+                out.push_back(std::move(hull));
         }
         return out;
     }
