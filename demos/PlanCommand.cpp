@@ -18,8 +18,6 @@
 #include "TimingSvg.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/FileUtil.h"
-#include "lastmile/core/Geometry2D.h"
-#include "lastmile/core/MovingObstacle.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
@@ -27,6 +25,7 @@
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
+#include "sim/MotionCorridor.h"
 
 namespace po = boost::program_options;
 
@@ -125,11 +124,18 @@ namespace lastmile::cli
         }
 
         /** The path timed against the scenario's scripted moving obstacles (timing library). */
-        timing::TimingResult timePath(const Scenario &scenario, const std::vector<CurveSegment> &segments)
+        /** The scenario's moving obstacles as the timing sees them: their scripts, known in advance. */
+        timing::ObstacleList scriptedPredictions(const Scenario &scenario)
         {
             timing::ObstacleList obstacles;
             for (const MovingObstacle &o : scenario.movingObstacles)
                 obstacles.push_back(std::make_shared<timing::ScriptedObstaclePrediction>(o));
+            return obstacles;
+        }
+
+        timing::TimingResult timePath(const Scenario &scenario, const std::vector<CurveSegment> &segments)
+        {
+            const timing::ObstacleList obstacles = scriptedPredictions(scenario);
             timing::TimingOptions options;
             options.horizon = scenario.timeLimit;
             options.nodeIntervals = true; // the Fig. 7 picture (--svg) shows them
@@ -164,30 +170,23 @@ namespace lastmile::cli
             return r;
         }
 
-        /** Duration of the pieces whose swept footprints keep the detour path out of the obstacles' way, s. */
-        constexpr double SWEEP_PIECE_S = 0.5;
-        /** Swept pieces closer than this to the start or goal rectangle are left out, m. */
-        constexpr double SWEEP_START_GOAL_CLEARANCE = 1.0;
-
         /**
-         * The scenario with the regions its moving obstacles sweep within the horizon added as static
-         * polygons, except pieces near the start or goal (which every path must leave or reach; the
-         * timing decides when). A path planned in it keeps out of the obstacles' way where it can.
+         * The scenario with the closed loop's replan corridor added as static obstacles: where the
+         * scripted obstacles sweep within the horizon while the car, starting at rest or start.v, could
+         * meet them, grown by the timing's covering-circle overhang, never over the start or the goal
+         * (sim::motionCorridor). A path planned in it keeps out of the obstacles' way where it can.
          */
-        Scenario withSweptRegionsAsStatic(const Scenario &scenario)
+        Scenario withMotionCorridor(const Scenario &scenario)
         {
+            sim::CarState car;
+            car.pose = scenario.start.pose;
+            car.kappa = scenario.start.kappa;
+            car.v = std::max(0.0, scenario.start.v);
+            sim::CorridorParams params;
+            params.horizon = scenario.timeLimit;
             Scenario out = scenario;
-            const double grow = 2.0 * SWEEP_START_GOAL_CLEARANCE;
-            const RectangleCorners keep[] = {
-                orientedRectangle(scenario.start.pose, scenario.vehicle.length + grow, scenario.vehicle.width + grow),
-                orientedRectangle(scenario.goal.pose, scenario.vehicle.length + grow, scenario.vehicle.width + grow)};
-            for (const MovingObstacle &o : scenario.movingObstacles)
-                for (std::vector<Eigen::Vector2d> &piece :
-                     sweptFootprints(o, 0.0, std::max(0.0, scenario.timeLimit), SWEEP_PIECE_S))
-                    if (piece.size() >= 3 && !rectangleIntersectsPolygon(keep[0], piece) &&
-                        !rectangleIntersectsPolygon(keep[1], piece))
-                        out.staticObstacles.emplace_back(std::in_place_type<PolygonObstacle>,
-                                                         PolygonObstacle{std::move(piece)});
+            for (StaticObstacle &o : sim::motionCorridor(scriptedPredictions(scenario), car, scenario, params))
+                out.staticObstacles.push_back(std::move(o));
             return out;
         }
 
@@ -285,7 +284,7 @@ namespace lastmile::cli
         // scripted moving obstacles (known in advance: open loop) otherwise.
         Trajectory traj;
         timing::TimingResult timed;
-        std::optional<Scenario> pictured; // set when the path was planned again around the swept regions
+        std::optional<Scenario> pictured; // set when the path was planned again around the corridor
         const bool timedAgainstObstacles = solved && !scenario.movingObstacles.empty();
         if (timedAgainstObstacles)
         {
@@ -294,7 +293,7 @@ namespace lastmile::cli
             {
                 // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
                 // for the closed loop's replanning); kept only if it can be timed safely.
-                Scenario around = withSweptRegionsAsStatic(scenario);
+                Scenario around = withMotionCorridor(scenario);
                 PathSearch detour = searchPath(around, seed, sampling, timeLimit);
                 planMs += detour.ms;
                 if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)

@@ -113,33 +113,6 @@ namespace lastmile
         }
     } // namespace
 
-    std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points)
-    {
-        std::sort(points.begin(), points.end(),
-                  [](const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-                  { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-        points.erase(std::unique(points.begin(), points.end()), points.end());
-        if (points.size() < 3)
-            return points;
-        // Lower hull left to right, then upper hull right to left; a vertex that does not turn left is dropped.
-        std::vector<Eigen::Vector2d> hull(2 * points.size());
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < points.size(); ++i)
-        {
-            while (k >= 2 && orient2(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
-                --k;
-            hull[k++] = points[i];
-        }
-        for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;)
-        {
-            while (k >= lower && orient2(hull[k - 2], hull[k - 1], points[i]) <= 0.0)
-                --k;
-            hull[k++] = points[i];
-        }
-        hull.resize(k - 1); // the last vertex repeats the first
-        return hull;
-    }
-
     RectangleCorners orientedRectangle(const Pose2 &pose, double length, double width)
     {
         return orientedRectangle(Eigen::Vector2d(pose.x, pose.y),

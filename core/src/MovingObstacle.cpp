@@ -4,9 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lastmile/core/Footprint.h"
-#include "lastmile/core/Geometry2D.h"
-
 namespace lastmile
 {
     ScriptedTrajectory::ScriptedTrajectory(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints))
@@ -50,44 +47,5 @@ namespace lastmile
         const Waypoint &b = *next;
         const Waypoint &a = *(next - 1);
         return Eigen::Vector2d(b.pose.x - a.pose.x, b.pose.y - a.pose.y) / (b.t - a.t);
-    }
-
-    std::vector<Eigen::Vector2d> coveringPolygon(const ObstacleShape &shape, const Pose2 &pose)
-    {
-        std::vector<Circle> circles{{Eigen::Vector2d(pose.x, pose.y), shape.radius}};
-        if (shape.type == ObstacleShape::Type::Box)
-            circles = CircleFootprint(shape.length, shape.width).circlesAt(pose);
-        constexpr int SIDES = 16;
-        const double apothemToVertex = 1.0 / std::cos(M_PI / SIDES);
-        std::vector<Eigen::Vector2d> points;
-        for (const Circle &c : circles)
-            for (int i = 0; i < SIDES; ++i)
-            {
-                const double a = 2.0 * M_PI * i / SIDES;
-                points.push_back(c.centre + c.radius * apothemToVertex * Eigen::Vector2d(std::cos(a), std::sin(a)));
-            }
-        return convexHull(std::move(points));
-    }
-
-    std::vector<std::vector<Eigen::Vector2d>> sweptFootprints(const MovingObstacle &obstacle, double t0, double t1,
-                                                              double pieceDuration)
-    {
-        if (!std::isfinite(t0) || !std::isfinite(t1) || t1 < t0 || !std::isfinite(pieceDuration) ||
-            !(pieceDuration > 0.0))
-            throw std::invalid_argument("sweptFootprints: need finite t0 <= t1 and a positive piece duration");
-        const int pieces = std::max(1, static_cast<int>(std::ceil((t1 - t0) / pieceDuration)));
-        std::vector<std::vector<Eigen::Vector2d>> out;
-        for (int i = 0; i < pieces; ++i)
-        {
-            const double ta = t0 + (t1 - t0) * i / pieces, tb = t0 + (t1 - t0) * (i + 1) / pieces;
-            std::vector<Eigen::Vector2d> points;
-            for (const double t : {ta, 0.5 * (ta + tb), tb})
-                for (const Eigen::Vector2d &p : coveringPolygon(obstacle.shape, obstacle.trajectory.poseAt(t)))
-                    points.push_back(p);
-            std::vector<Eigen::Vector2d> hull = convexHull(std::move(points));
-            if (out.empty() || hull != out.back())
-                out.push_back(std::move(hull));
-        }
-        return out;
     }
 } // namespace lastmile

@@ -486,35 +486,3 @@ TEST(Geometry2D, GridCellBordersAndFarRectangles)
     // No obstacles at all: infinite clearance.
     EXPECT_TRUE(std::isinf(rectangleStaticClearance(orientedRectangle({0, 0, 0}, 1, 1), Scenario{})));
 }
-
-TEST(ConvexHull, KeepsTheExtremePointsCounterClockwiseAndContainsAllOthers)
-{
-    // Closed form: a square's corners, with interior points, edge midpoints and repeats.
-    const std::vector<Eigen::Vector2d> square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-    std::vector<Eigen::Vector2d> pts = {{1, 1}, {2, 0}, {1, 0}, {0, 2}, {0, 0}, {2, 2}, {2, 1}, {0, 0}, {0.5, 1.5}};
-    const auto hull = lastmile::convexHull(pts);
-    ASSERT_EQ(hull.size(), 4u);
-    for (const auto &c : square)
-        EXPECT_NE(std::find(hull.begin(), hull.end(), c), hull.end());
-    EXPECT_EQ(lastmile::convexHull({{0, 0}, {1, 1}, {2, 2}}).size(), 2u); // collinear: no polygon
-    EXPECT_EQ(lastmile::convexHull({}).size(), 0u);
-    // Random clouds: counter-clockwise strictly convex, vertices from the input, every point inside.
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-5.0, 5.0);
-    for (int trial = 0; trial < 200; ++trial)
-    {
-        std::vector<Eigen::Vector2d> cloud(3 + trial % 40);
-        for (auto &p : cloud)
-            p = {u(rng), u(rng)};
-        const auto h = lastmile::convexHull(cloud);
-        ASSERT_GE(h.size(), 3u);
-        for (std::size_t i = 0; i < h.size(); ++i)
-        {
-            ASSERT_GT(lastmile::orient2(h[i], h[(i + 1) % h.size()], h[(i + 2) % h.size()]), 0.0);
-            ASSERT_NE(std::find(cloud.begin(), cloud.end(), h[i]), cloud.end());
-        }
-        for (const auto &p : cloud)
-            for (std::size_t i = 0; i < h.size(); ++i)
-                ASSERT_GE(lastmile::orient2(h[i], h[(i + 1) % h.size()], p), -1e-12);
-    }
-}

@@ -1,13 +1,9 @@
 #include <cmath>
-#include <limits>
 #include <random>
 #include <stdexcept>
-#include <string>
 
 #include <gtest/gtest.h>
 
-#include "lastmile/core/Footprint.h"
-#include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/MovingObstacle.h"
 
 using namespace lastmile;
@@ -105,51 +101,4 @@ TEST(ScriptedTrajectory, NonFiniteInputIsAnErrorNotACrash)
     EXPECT_EQ(tr.poseAt(-INFINITY).x, 0.0);
     EXPECT_THROW(ScriptedTrajectory(std::vector<Waypoint>{{std::nan(""), {}}}), std::invalid_argument);
     EXPECT_THROW(ScriptedTrajectory({{0.0, {}}, {1.0, {INFINITY, 0.0, 0.0}}}), std::invalid_argument);
-}
-
-TEST(SweptFootprints, CoverTheObstacleAtEveryTime)
-{
-    // A box driving east, then turning north, then standing; a disk on the same route. Oracle: the
-    // covering circles (the box's three, the disk) every 2 ms, 32 points of each rim, against the
-    // union of the pieces: how far a point lies outside all of them (0 inside or on one).
-    MovingObstacle box{"car", ObstacleShape::box(4.5, 1.9),
-                       ScriptedTrajectory({{0.0, {0, 0, 0}}, {4.0, {10, 0, 0}}, {6.0, {12, 4, M_PI / 2}}})};
-    MovingObstacle disk{"ped", ObstacleShape::disk(0.4), box.trajectory};
-    for (const MovingObstacle *o : {&box, &disk})
-    {
-        const auto pieces = sweptFootprints(*o, 0.0, 7.0, 0.5);
-        ASSERT_EQ(pieces.size(), 13u); // 14 pieces of 0.5 s; the last two (standing) are one
-        double outsideStraight = 0.0, outsideTurning = 0.0;
-        for (int k = 0; k <= 3500; ++k)
-        {
-            const Pose2 p = o->trajectory.poseAt(k * 2e-3);
-            std::vector<Circle> circles{{Eigen::Vector2d(p.x, p.y), o->shape.radius}};
-            if (o->shape.type == ObstacleShape::Type::Box)
-                circles = CircleFootprint(o->shape.length, o->shape.width).circlesAt(p);
-            for (const Circle &c : circles)
-                for (int i = 0; i < 32; ++i)
-                {
-                    const Eigen::Vector2d q =
-                        c.centre + c.radius * Eigen::Vector2d(std::cos(i * M_PI / 16), std::sin(i * M_PI / 16));
-                    double outside = std::numeric_limits<double>::infinity();
-                    for (const auto &piece : pieces)
-                        outside =
-                            std::min(outside, pointInPolygon(q, piece) ? 0.0 : pointPolygonBoundaryDistance(q, piece));
-                    double &worst =
-                        (k <= 2000 || o->shape.type == ObstacleShape::Type::Disk) ? outsideStraight : outsideTurning;
-                    worst = std::max(worst, outside);
-                }
-        }
-        // Translating (and any disk): an exact cover. A box turning 22.5 degrees per piece bulges out of
-        // the hull of three poses by at most rho (1 - cos(5.6 deg)), rho <= 2.7 m: 1.3 cm (measured 0.4 cm).
-        EXPECT_LE(outsideStraight, 1e-9) << o->id;
-        EXPECT_LE(outsideTurning, 0.013) << o->id;
-        RecordProperty(o->id + "_turning_outside_m", std::to_string(outsideTurning));
-    }
-    // Standing the whole time: one piece.
-    const MovingObstacle parked{"parked", ObstacleShape::box(4.5, 1.9),
-                                ScriptedTrajectory(std::vector<Waypoint>{{3.0, {20, 0, 0}}})};
-    EXPECT_EQ(sweptFootprints(parked, 0.0, 60.0, 0.5).size(), 1u);
-    EXPECT_THROW(sweptFootprints(box, 1.0, 0.0, 0.5), std::invalid_argument);
-    EXPECT_THROW(sweptFootprints(box, 0.0, 1.0, 0.0), std::invalid_argument);
 }

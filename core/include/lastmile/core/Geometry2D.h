@@ -64,12 +64,6 @@ namespace lastmile
     /** \brief The corners of the length x width rectangle centred on \e pose, counter-clockwise. */
     RectangleCorners orientedRectangle(const Pose2 &pose, double length, double width);
 
-    /**
-     * \brief The convex hull of \e points, counter-clockwise, without repeated or collinear vertices
-     * (Andrew's monotone chain). Fewer than 3 vertices when the points are all on one line.
-     */
-    std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
-
     /** \brief orientedRectangle() for a pose given as its centre and unit heading vector \e axis. */
     RectangleCorners orientedRectangle(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis, double length,
                                        double width);

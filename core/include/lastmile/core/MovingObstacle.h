@@ -68,23 +68,4 @@ namespace lastmile
         ObstacleShape shape;
         ScriptedTrajectory trajectory;
     };
-
-    /**
-     * \brief A convex polygon containing the circles that cover \e shape at \e pose in the paper's model (a
-     * disk itself; a box its CircleFootprint circles, which the timing's safe intervals use), each circle
-     * as its circumscribed 16-gon.
-     */
-    std::vector<Eigen::Vector2d> coveringPolygon(const ObstacleShape &shape, const Pose2 &pose);
-
-    /**
-     * \brief Convex polygons covering where \e obstacle is during [t0, t1] (t0 <= t1): one per piece of at
-     * most \e pieceDuration > 0 s, the convex hull of its coveringPolygon() at the piece's two ends and
-     * middle; a piece equal to the one before (the obstacle stands) is left out. A cover where it moves
-     * without turning (a translating convex shape sweeps the hull of its end shapes); where it turns, it
-     * bulges out of the hull by about rho (1 - cos(dtheta / 4)) (rho the distance from the centre, dtheta
-     * the turn per piece: about a centimetre for a car turning 22.5 degrees). Throws std::invalid_argument
-     * for non-finite or reversed times or a non-positive piece duration.
-     */
-    std::vector<std::vector<Eigen::Vector2d>> sweptFootprints(const MovingObstacle &obstacle, double t0, double t1,
-                                                              double pieceDuration);
 } // namespace lastmile
