@@ -6,6 +6,12 @@ namespace lastmile
     {
         if (angle > -M_PI && angle <= M_PI)
             return angle; // the common case; std::remainder is slow and returns the same value here
+        // One turn off (a heading plus or minus pi, a difference of two headings): the nearest multiple
+        // of 2 pi is +-2 pi, and the subtraction is exact (Sterbenz), so this is remainder's value.
+        if (angle > M_PI && angle < 2.5 * M_PI)
+            return angle - 2.0 * M_PI;
+        if (angle <= -M_PI && angle > -2.5 * M_PI)
+            return angle + 2.0 * M_PI;
         double a = std::remainder(angle, 2.0 * M_PI); // in [-pi, pi]
         if (a <= -M_PI)
             a += 2.0 * M_PI;

@@ -28,6 +28,27 @@ TEST(Pose2, NormalizeAngleEdgeCases)
     EXPECT_GT(normalizeAngle(std::nextafter(-M_PI, 0.0)), -M_PI);
 }
 
+// One turn off (a heading plus pi, a difference of two headings) normalizeAngle subtracts 2 pi instead
+// of calling std::remainder: it must give remainder's value bit for bit (planner decisions depend on it).
+TEST(Pose2, NormalizeAngleOneTurnOffIsRemaindersValueExactly)
+{
+    const auto reference = [](double a)
+    {
+        double r = std::remainder(a, 2.0 * M_PI);
+        return r <= -M_PI ? r + 2.0 * M_PI : r;
+    };
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> oneTurn(-2.6 * M_PI, 2.6 * M_PI);
+    for (int i = 0; i < 200000; ++i)
+    {
+        const double a = oneTurn(rng);
+        ASSERT_EQ(normalizeAngle(a), reference(a)) << a;
+    }
+    for (const double edge : {M_PI, -M_PI, 2.5 * M_PI, -2.5 * M_PI, 2.0 * M_PI, -2.0 * M_PI})
+        for (const double a : {std::nextafter(edge, -10.0), edge, std::nextafter(edge, 10.0)})
+            EXPECT_EQ(normalizeAngle(a), reference(a)) << a;
+}
+
 TEST(Pose2, NormalizeAngleRangeAndEquivalenceOverManyAngles)
 {
     std::mt19937_64 rng(1);

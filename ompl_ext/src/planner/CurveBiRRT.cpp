@@ -555,17 +555,19 @@ namespace lastmile
                                int *solves) const
     {
         const VehicleParams &v = space_->vehicle();
-        const Pose2 rel = relativePose(from.pose, to.pose);
-        const double d = planarNorm(rel.x, rel.y);
-        const double dtheta = std::abs(normalizeAngle(rel.theta));
         // Rough conditions (necessary ones only): the target ahead, a heading change and a bearing that
         // a curve at most maxLength long can turn through, and a curvature change the rate limit allows.
         // Close pairs are only connectable when nearly aligned: |dtheta| and |bearing| scale with d.
-        // The bearing's limit is tested last, and without atan2 for a target abeam or behind: most pairs
-        // a dense tree offers fail the cheap tests (same decisions, in this order).
-        if (!(d > 1e-6) || d >= maxLength || dtheta > connectionMaxAngle_ || dtheta > v.maxCurvature * maxLength ||
-            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength ||
-            dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d)
+        // The tests that need no rotation come first (most pairs a dense tree offers fail them, and the
+        // frame's sincos was a tenth of the planner's time); the bearing's limit is tested last, and
+        // without atan2 for a target abeam or behind (same decisions in any order: no side effects).
+        const double dtheta = std::abs(angleDifference(to.pose.theta, from.pose.theta));
+        if (dtheta > connectionMaxAngle_ || dtheta > v.maxCurvature * maxLength ||
+            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength)
+            return false;
+        const Pose2 rel = relativePose(from.pose, to.pose);
+        const double d = planarNorm(rel.x, rel.y);
+        if (!(d > 1e-6) || d >= maxLength || dtheta > CLOSE_TURN_FACTOR * v.maxCurvature * d)
             return false;
         const double bearingLimit =
             std::min({connectionMaxAngle_, v.maxCurvature * maxLength, CLOSE_TURN_FACTOR * v.maxCurvature * d});
