@@ -197,8 +197,16 @@ namespace lastmile
         if (!space_)
             throw ompl::Exception(getName(), "needs a lastmile::CurvatureStateSpace");
         validator_ = std::dynamic_pointer_cast<CurveMotionValidator>(si_->getMotionValidator());
+        // A motion validator of the user's own is kept and asked for every edge too (after the curve checks),
+        // so that the returned path passes PathGeometric::check() with it.
+        userMotionValidator_ = validator_ ? nullptr : si_->getMotionValidator();
         if (!validator_)
+        {
             validator_ = std::make_shared<CurveMotionValidator>(si_);
+            OMPL_INFORM("%s: the motion validator is not a CurveMotionValidator: edges are checked along their "
+                        "curves and then with it",
+                        getName().c_str());
+        }
         const VehicleParams &v = space_->vehicle();
         if (!library_)
             library_ = sharedCurveLibrary(v, tableFile_);
@@ -495,13 +503,19 @@ namespace lastmile
         const PathNode &edgeStart = goalSide ? m->node : parent->node;
         m->state = si_->allocState();
         CurvatureStateSpace::fromNode(m->node, m->state);
-        if (!si_->isValid(m->state) || !validator_->checkCurve(edgeStart, m->curve))
+        if (!si_->isValid(m->state) || !validator_->checkEdge(edgeStart, m->curve) ||
+            !userAcceptsEdge(goalSide ? m : parent, goalSide ? parent : m))
         {
             si_->freeState(m->state);
             delete m;
             return nullptr;
         }
         return m;
+    }
+
+    bool CurveBiRRT::userAcceptsEdge(const Motion *from, const Motion *to) const
+    {
+        return !userMotionValidator_ || userMotionValidator_->checkMotion(from->state, to->state);
     }
 
     CurveBiRRT::Motion *CurveBiRRT::nearestForward(Tree &tree, const Eigen::Vector2d &target)
@@ -835,15 +849,19 @@ namespace lastmile
         Motion *a = m->tag == START_TREE_TAG ? m : o;
         Motion *b = m->tag == START_TREE_TAG ? o : m;
         const CubicCurvatureCurve forward = m->tag == START_TREE_TAG ? link : link.reversed();
-        if (!validator_->checkCurve(a->node, forward))
+        if (!validator_->checkEdge(a->node, forward))
             return false;
         // Equal pieces, each shorter than PIECE_FRACTION of the car: the timing layer relies on short edges.
+        // The pieces' states are path vertices: each must pass the validity checker (and a user's motion
+        // validator each piece) before any joins the tree.
         const double maxPiece = PIECE_FRACTION * space_->vehicle().length;
         const int pieces = static_cast<int>(std::floor(forward.length() / maxPiece)) + 1;
         const double step = forward.length() / pieces;
-        Motion *from = a;
-        for (int k = 1; k < pieces; ++k)
+        std::vector<Motion *> mids;
+        bool valid = true;
+        for (int k = 1; k < pieces && valid; ++k)
         {
+            Motion *from = mids.empty() ? a : mids.back();
             auto *mid = newMotion();
             mid->tag = START_TREE_TAG;
             mid->parent = from;
@@ -852,11 +870,25 @@ namespace lastmile
             mid->node.s = 0.0;
             mid->state = si_->allocState();
             CurvatureStateSpace::fromNode(mid->node, mid->state);
+            mids.push_back(mid);
+            valid = si_->isValid(mid->state) && userAcceptsEdge(from, mid);
+        }
+        Motion *last = mids.empty() ? a : mids.back();
+        if (!valid || !userAcceptsEdge(last, b))
+        {
+            for (Motion *mid : mids)
+            {
+                si_->freeState(mid->state);
+                delete mid;
+            }
+            return false;
+        }
+        for (Motion *mid : mids)
+        {
             tStart_->add(mid);
             ++nodes_;
-            from = mid;
         }
-        buildSolution(from, b, pieces == 1 ? forward : forward.subCurve((pieces - 1) * step, forward.length()));
+        buildSolution(last, b, pieces == 1 ? forward : forward.subCurve((pieces - 1) * step, forward.length()));
         return true;
     }
 

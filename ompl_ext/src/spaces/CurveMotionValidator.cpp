@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <typeinfo>
 
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
 
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
@@ -64,6 +66,18 @@ namespace lastmile
                curve.maxAbsCurvatureRate() <= v.maxCurvatureRate * (1.0 + LIMIT_TOLERANCE);
     }
 
+    bool CurveMotionValidator::checkerAddsRules() const
+    {
+        // The world's motion check proves exactly what a plain FootprintValidityChecker on the same world
+        // accepts. Any other checker (a subclass with rules of its own, another world, a user's class)
+        // is asked for the sampled states too, so that si->isValid() holds along every accepted motion.
+        const ob::StateValidityChecker *checker = si_->getStateValidityChecker().get();
+        if (!checker || typeid(*checker) == typeid(ob::AllValidStateValidityChecker))
+            return false;
+        const auto *footprint = dynamic_cast<const FootprintValidityChecker *>(checker);
+        return !(footprint && typeid(*checker) == typeid(FootprintValidityChecker) && &footprint->world() == world());
+    }
+
     bool CurveMotionValidator::collisionFree(const PathNode &start, const CubicCurvatureCurve &curve) const
     {
         if (const CollisionWorld *w = world())
@@ -71,7 +85,10 @@ namespace lastmile
             const auto poseAt = [&](double s) { return advanceAlongCurve(start, curve, s).pose; };
             // A hair above the exact maximum so the world's precondition check never trips on rounding.
             const double kBound = curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12;
-            return w->isMotionValid(poseAt, curve.length(), kBound, margin_);
+            if (!w->isMotionValid(poseAt, curve.length(), kBound, margin_))
+                return false;
+            if (!checkerAddsRules())
+                return true;
         }
         return firstInvalid(start, curve) < 0.0;
     }
@@ -79,9 +96,13 @@ namespace lastmile
     double CurveMotionValidator::firstInvalid(const PathNode &start, const CubicCurvatureCurve &curve) const
     {
         const CollisionWorld *w = world();
+        const bool askChecker = !w || checkerAddsRules();
         double spacing = fallbackSpacing_;
         if (w)
-            spacing = w->motionCheckSpacing(margin_, curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12);
+        {
+            const double proven = w->motionCheckSpacing(margin_, curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12);
+            spacing = askChecker ? std::min(spacing, proven) : proven;
+        }
         const int n = std::max(1, static_cast<int>(std::ceil(curve.length() / spacing)));
         ob::State *state = si_->allocState();
         double bad = -1.0;
@@ -89,10 +110,8 @@ namespace lastmile
         {
             const double s = curve.length() * i / n;
             const PathNode node = advanceAlongCurve(start, curve, s);
-            bool ok;
-            if (w)
-                ok = w->isValid(node.pose, margin_);
-            else
+            bool ok = !w || w->isValid(node.pose, margin_);
+            if (ok && askChecker)
             {
                 CurvatureStateSpace::fromNode(node, state);
                 ok = si_->isValid(state);
@@ -117,6 +136,17 @@ namespace lastmile
         const bool inBounds = si_->satisfiesBounds(end);
         si_->freeState(end);
         return inBounds && collisionFree(start, curve);
+    }
+
+    bool CurveMotionValidator::checkEdge(const PathNode &start, const CubicCurvatureCurve &curve) const
+    {
+        // Counted like checkMotion(), so OMPL's benchmark statistics (valid segment fraction) see the planner's checks.
+        const bool ok = checkCurve(start, curve);
+        if (ok)
+            ++valid_;
+        else
+            ++invalid_;
+        return ok;
     }
 
     bool CurveMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const

@@ -15,11 +15,14 @@
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
+#include "lastmile/ompl_ext/collision/CollisionWorld.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 using namespace lastmile;
 using lastmile::test::addDisk;
@@ -214,6 +217,108 @@ TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
     EXPECT_EQ(path.getStateCount(), 200u);
     EXPECT_GT(path.getStateCount(), before);
     EXPECT_TRUE(path.check());
+}
+
+namespace
+{
+    /** A rule of the user's that the obstacle world does not know: no car centre in 7 < x < 9, y < 6. */
+    bool inVirtualWall(const ob::State *s)
+    {
+        const auto *c = s->as<CurvatureStateSpace::StateType>();
+        return c->getX() > 7.0 && c->getX() < 9.0 && c->getY() < 6.0;
+    }
+
+    /** A user's validity checker: the footprint checks plus the virtual wall. */
+    struct WallValidityChecker : FootprintValidityChecker
+    {
+        using FootprintValidityChecker::FootprintValidityChecker;
+        bool isValid(const ob::State *s) const override
+        {
+            return !inVirtualWall(s) && FootprintValidityChecker::isValid(s);
+        }
+    };
+
+    /** A user's motion validator: lastmile's checks plus "no motion ends in the virtual wall". */
+    struct WallMotionValidator : ob::MotionValidator
+    {
+        explicit WallMotionValidator(const ob::SpaceInformationPtr &si)
+            : ob::MotionValidator(si), inner(std::make_shared<CurveMotionValidator>(si))
+        {
+        }
+        bool checkMotion(const ob::State *a, const ob::State *b) const override
+        {
+            ++calls;
+            return !inVirtualWall(b) && inner->checkMotion(a, b);
+        }
+        bool checkMotion(const ob::State *a, const ob::State *b, std::pair<ob::State *, double> &last) const override
+        {
+            ++calls;
+            return !inVirtualWall(b) && inner->checkMotion(a, b, last);
+        }
+        std::shared_ptr<CurveMotionValidator> inner;
+        mutable unsigned long calls{0};
+    };
+
+    /** Open world, start (0, 0, 0), goal (15, 3, 0): the straight way runs through the virtual wall. */
+    Scenario virtualWallWorld()
+    {
+        Scenario sc = openWorldGoalAhead();
+        sc.goal.pose = {15.0, 3.0, 0.0};
+        return sc;
+    }
+} // namespace
+
+// A user's checker with rules of its own (here a FootprintValidityChecker subclass) is asked for the
+// states along every edge and for every path vertex, not bypassed by the world's own motion check:
+// without that the path ran through the wall and check() failed. Oracle: the user's checker on 2000
+// states of OMPL's own interpolation of the path.
+TEST(CurveBiRRT, HonoursAUsersValidityCheckerAlongEveryEdge)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario sc = virtualWallWorld();
+    auto ss = makeScenarioSetup(sc);
+    const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+    si->setStateValidityChecker(std::make_shared<WallValidityChecker>(si, std::make_shared<const CollisionWorld>(sc)));
+    std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner())->setSeed(3);
+    ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ompl::geometric::PathGeometric path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    path.interpolate(2000);
+    std::size_t inWall = 0;
+    for (const ob::State *s : path.getStates())
+        inWall += inVirtualWall(s) ? 1 : 0;
+    EXPECT_EQ(inWall, 0u);
+}
+
+// A motion validator of the user's own is kept (not replaced by the planner's) and asked for every edge,
+// so the returned path passes PathGeometric::check() with it.
+TEST(CurveBiRRT, HonoursAUsersMotionValidatorForEveryEdge)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario sc = virtualWallWorld();
+    auto ss = makeScenarioSetup(sc);
+    const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+    auto validator = std::make_shared<WallMotionValidator>(si);
+    si->setMotionValidator(validator);
+    std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner())->setSeed(3);
+    ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(validator->calls, 0u);
+    ompl::geometric::PathGeometric path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    for (const ob::State *s : path.getStates())
+        EXPECT_FALSE(inVirtualWall(s));
+}
+
+// OMPL's Benchmark logs the motion validator's valid/invalid counts ("valid segment fraction"): the
+// planner's own edge checks are counted there.
+TEST(CurveBiRRT, EdgeChecksAreCountedByTheMotionValidator)
+{
+    const Scenario sc = makeDiskWorld(3);
+    PlanRun r = plan(sc, 3, 2.0);
+    ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
+    const ob::MotionValidatorPtr &mv = r.ss->getSpaceInformation()->getMotionValidator();
+    EXPECT_GT(mv->getValidMotionCount(), r.planner->nodeCount() / 2);
+    EXPECT_GT(mv->getInvalidMotionCount(), 0u);
 }
 
 // OMPL's planners ask the goal isSatisfied(), not distanceGoal(): a state on the region (the goal

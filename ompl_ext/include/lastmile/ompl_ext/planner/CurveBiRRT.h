@@ -205,6 +205,8 @@ namespace lastmile
         /** \brief The child of \e parent reached by \e curve (in the parent's driving frame) ending at \e end; nullptr
          * when invalid. */
         Motion *makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end);
+        /** \brief True without a user's motion validator, else its verdict on the motion \e from -> \e to. */
+        bool userAcceptsEdge(const Motion *from, const Motion *to) const;
         /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
         Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
         void updateClosestPair(Motion *m, Tree &other);
@@ -215,6 +217,8 @@ namespace lastmile
 
         const CurvatureStateSpace *space_{nullptr};
         std::shared_ptr<CurveMotionValidator> validator_;
+        ompl::base::MotionValidatorPtr
+            userMotionValidator_; ///< the SpaceInformation's, when not a CurveMotionValidator
         std::shared_ptr<const CurveLibrary> library_;
         Tree tStart_;
         Tree tGoal_;

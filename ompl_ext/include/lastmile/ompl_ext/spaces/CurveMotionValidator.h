@@ -24,7 +24,10 @@ namespace lastmile
      * CollisionWorld::isMotionValid() at the world's proven spacing for the curve's own max |kappa|,
      * so a valid answer is a proof (at the price of rejecting motions closer than \e margin to an
      * obstacle). Without one, states are checked with the SpaceInformation's validity checker every
-     * fallbackSpacing() metres (a resolution, not a proof).
+     * fallbackSpacing() metres (a resolution, not a proof). When the SpaceInformation's checker is not a
+     * plain FootprintValidityChecker on the same world (a subclass adding rules, a user's checker), the
+     * world's proof is kept and every sample (at the finer of the two spacings) must also pass
+     * si->isValid(), so a motion accepted here never holds a state the user's checker rejects at those samples.
      */
     class CurveMotionValidator : public ompl::base::MotionValidator
     {
@@ -54,6 +57,14 @@ namespace lastmile
          * to satisfy the space's bounds. This is what the planner calls for its edges.
          */
         bool checkCurve(const PathNode &start, const CubicCurvatureCurve &curve) const;
+        /** \brief checkCurve(), counted in getValidMotionCount() / getInvalidMotionCount() as checkMotion() is. */
+        bool checkEdge(const PathNode &start, const CubicCurvatureCurve &curve) const;
+        /**
+         * \brief True when the SpaceInformation's validity checker may reject states the world accepts
+         * (anything but a plain FootprintValidityChecker on world(), or OMPL's all-valid checker): then
+         * every sample along a motion is also passed to si->isValid().
+         */
+        bool checkerAddsRules() const;
 
         /** \brief The world used for checks, or nullptr (then the fallback is used). */
         const CollisionWorld *world() const;
