@@ -87,7 +87,7 @@ namespace lastmile::viz
         std::snprintf(legend, sizeof(legend),
                       "<text x='10' y='20' font-size='14' font-family='sans-serif' fill='#222'>%s: %lu nodes, %zu "
                       "samples, sampling %s%s</text>",
-                      escapeXml(scenario.name).c_str(), planner.nodeCount(), planner.samples().size(),
+                      escapeXml(scenario.name).c_str(), planner.nodeCount(), planner.sampleCount(),
                       planner.getSampling().c_str(), solution.empty() ? ", no path" : "");
         c.raw(legend);
         return c.str();

@@ -32,6 +32,10 @@ namespace lastmile
         constexpr double TWO_STEP_MAX_SCORE = 0.3;
         /** Nearest nodes of the other tree that the two-curve connection modes are tried on. */
         constexpr std::size_t MAX_CONNECTION_CANDIDATES = 12;
+        // Below these no pair of nodes is ever connectable (the planner could only time out), so they are
+        // rejected like any out-of-range value; they are the lower ends of the declared range suggestions.
+        constexpr double MIN_CONNECTION_RADIUS = 0.1;
+        constexpr double MIN_CONNECTION_ANGLE = 0.05;
         /** Curves tried per extension before the iteration gives up (the first is the paper's choice). */
         constexpr int EXTEND_ATTEMPTS = 3;
         /** A direct connection curve may be this many connection radii long (then it is split). */
@@ -51,6 +55,20 @@ namespace lastmile
         inline double planarNorm(double x, double y)
         {
             return std::sqrt(x * x + y * y);
+        }
+
+        /** \brief \e text as an unsigned int: decimal digits only (surrounding blanks allowed), at most UINT_MAX. */
+        unsigned int parseWholeNumber(const std::string &text, const std::string &what)
+        {
+            const std::size_t first = text.find_first_not_of(" \t");
+            const std::size_t last = text.find_last_not_of(" \t");
+            const std::string digits = first == std::string::npos ? "" : text.substr(first, last - first + 1);
+            if (digits.empty() || digits.size() > 10 || digits.find_first_not_of("0123456789") != std::string::npos ||
+                std::stoull(digits) > std::numeric_limits<unsigned int>::max())
+                throw std::invalid_argument("CurveBiRRT: " + what + " must be a whole number in [0, " +
+                                            std::to_string(std::numeric_limits<unsigned int>::max()) + "], got \"" +
+                                            text + "\"");
+            return static_cast<unsigned int>(std::stoull(digits));
         }
 
         void requireFinite(double v, double lo, double hi, const char *what)
@@ -81,17 +99,28 @@ namespace lastmile
                              &CurveBiRRT::getConnectionRadius, "0.1:0.1:20.");
         declareParam<double>("connection_max_angle", this, &CurveBiRRT::setConnectionMaxAngle,
                              &CurveBiRRT::getConnectionMaxAngle, "0.05:0.05:3.14");
-        declareParam<unsigned int>("ellipse_growth_iterations", this, &CurveBiRRT::setEllipseGrowthIterations,
-                                   &CurveBiRRT::getEllipseGrowthIterations, "0:100:100000");
-        declareParam<unsigned int>("gmm_stall_iterations", this, &CurveBiRRT::setMixtureStallIterations,
-                                   &CurveBiRRT::getMixtureStallIterations, "0:100:10000");
+        // Whole-number parameters are parsed here, not by OMPL's conversion, which wraps "-1" to 4294967295
+        // and truncates "4.7" to 4 without a word: a value that is not a whole number in range is rejected.
+        declareUnsignedParam("ellipse_growth_iterations", &CurveBiRRT::setEllipseGrowthIterations,
+                             &CurveBiRRT::getEllipseGrowthIterations, "0:100:100000");
+        declareUnsignedParam("gmm_stall_iterations", &CurveBiRRT::setMixtureStallIterations,
+                             &CurveBiRRT::getMixtureStallIterations, "0:100:10000");
         declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
         declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
-        declareParam<unsigned int>("seed", this, &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
+        declareUnsignedParam("seed", &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
 
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount()); });
         addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodeCount()); });
         addPlannerProgressProperty("tree distance REAL", [this] { return ompl::toString(treeDistance()); });
+    }
+
+    void CurveBiRRT::declareUnsignedParam(const std::string &name, void (CurveBiRRT::*setter)(unsigned int),
+                                          unsigned int (CurveBiRRT::*getter)() const, const std::string &range)
+    {
+        params().declareParam<std::string>(
+            name, [this, name, setter](const std::string &text) { (this->*setter)(parseWholeNumber(text, name)); },
+            [this, getter] { return std::to_string((this->*getter)()); });
+        params()[name].setRangeSuggestion(range);
     }
 
     CurveBiRRT::~CurveBiRRT()
@@ -121,6 +150,8 @@ namespace lastmile
     {
         requireFinite(sigma, 1e-6, 1e6, "gmm_sigma");
         mixtureSigma_ = sigma;
+        mixture_.reset(); // rebuilt by the next solve
+        mixtureDirty_ = true;
     }
 
     void CurveBiRRT::setEccentricity(double e)
@@ -128,6 +159,7 @@ namespace lastmile
         if (!(e > 0.0 && e < 1.0))
             throw std::invalid_argument("CurveBiRRT: eccentricity must be in (0, 1), got " + std::to_string(e));
         eccentricity_ = e;
+        ellipse_.reset(); // rebuilt (unit growth) by the next solve: a change takes effect without clear()
     }
 
     void CurveBiRRT::setEllipseGrowthIterations(unsigned int iterations)
@@ -150,13 +182,13 @@ namespace lastmile
 
     void CurveBiRRT::setConnectionRadius(double r)
     {
-        requireFinite(r, 1e-6, 1e6, "connection_radius");
+        requireFinite(r, MIN_CONNECTION_RADIUS, 1e6, "connection_radius");
         connectionRadius_ = r;
     }
 
     void CurveBiRRT::setConnectionMaxAngle(double a)
     {
-        requireFinite(a, 0.0, M_PI, "connection_max_angle");
+        requireFinite(a, MIN_CONNECTION_ANGLE, M_PI, "connection_max_angle");
         connectionMaxAngle_ = a;
     }
 
@@ -209,7 +241,16 @@ namespace lastmile
         }
         const VehicleParams &v = space_->vehicle();
         if (!library_)
-            library_ = sharedCurveLibrary(v, tableFile_);
+        {
+            try
+            {
+                library_ = sharedCurveLibrary(v, tableFile_);
+            }
+            catch (const std::exception &e) // an application that plans with OMPL catches ompl::Exception
+            {
+                throw ompl::Exception(getName(), std::string("table_file: ") + e.what());
+            }
+        }
         const VehicleParams &lv = library_->vehicle();
         if (lv.length != v.length || lv.maxCurvature != v.maxCurvature || lv.maxCurvatureRate != v.maxCurvatureRate)
             throw ompl::Exception(getName(), "the curve library was made for another vehicle");
@@ -264,7 +305,7 @@ namespace lastmile
         samples_.clear();
         solution_.clear();
         closestStart_ = closestGoal_ = nullptr;
-        linkStart_ = linkGoal_ = nullptr;
+        links_.clear();
         mixtureDirty_ = true;
         mixtureCentres_.clear();
         ellipse_.reset();
@@ -920,8 +961,7 @@ namespace lastmile
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
         for (const Motion *m : chain)
             path->append(m->state);
-        linkStart_ = startSide;
-        linkGoal_ = goalSide;
+        links_.emplace_back(startSide, goalSide);
         pdef_->addSolutionPath(path, false, 0.0, getName());
     }
 
@@ -1064,9 +1104,9 @@ namespace lastmile
             else // driving direction: from this node towards its parent (and the goal)
                 data.addEdge(v, ob::PlannerDataVertex(m->parent->state, GOAL_TREE_TAG));
         }
-        if (linkStart_ && linkGoal_)
-            data.addEdge(ob::PlannerDataVertex(linkStart_->state, START_TREE_TAG),
-                         ob::PlannerDataVertex(linkGoal_->state, GOAL_TREE_TAG));
+        for (const auto &[startSide, goalSide] : links_) // every solution's link, not only the last one
+            data.addEdge(ob::PlannerDataVertex(startSide->state, START_TREE_TAG),
+                         ob::PlannerDataVertex(goalSide->state, GOAL_TREE_TAG));
         data.properties["iterations INTEGER"] = std::to_string(iterationCount());
         data.properties["nodes INTEGER"] = std::to_string(nodeCount());
         data.properties["tree distance REAL"] = ompl::toString(treeDistance());

@@ -9,6 +9,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 
 #include "../../support/PathChecks.h"
 #include "../../support/TestWorlds.h"
@@ -445,6 +446,96 @@ TEST(CurveBiRRT, ParamsRoundTripAndRejectBadValues)
     EXPECT_FALSE(p->params().setParams({{"sampling", "bogus"}}));
     EXPECT_FALSE(p->params().setParams({{"eccentricity", "1.5"}}));
     EXPECT_EQ(p->params()["sampling"].getValue(), "random");
+}
+
+// OMPL's own conversion wraps "-1" to 4294967295 and truncates "4.7" to 4 and reports success; the
+// planner's whole-number parameters reject anything but a whole number in range, and the connection
+// parameters values at which no pair is ever connectable.
+TEST(CurveBiRRT, WholeNumberAndConnectionParamsRejectValuesThatWouldMisbehave)
+{
+    const Scenario sc = makeDiskWorld(1);
+    auto ss = makeScenarioSetup(sc);
+    auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    ob::ParamSet &params = planner->params();
+    for (const char *name : {"seed", "ellipse_growth_iterations", "gmm_stall_iterations"})
+    {
+        ASSERT_TRUE(params.hasParam(name));
+        EXPECT_TRUE(params.setParam(name, "7")) << name;
+        EXPECT_EQ(params[name].getValue(), "7") << name;
+        EXPECT_TRUE(params.setParam(name, " 12 ")) << name;
+        EXPECT_EQ(params[name].getValue(), "12") << name;
+        for (const char *bad : {"-1", "-5", "4.7", "1.5", "abc", "", "99999999999", "4294967296", "1e3", "0x10"})
+        {
+            EXPECT_FALSE(params.setParam(name, bad)) << name << " = '" << bad << "'";
+            EXPECT_EQ(params[name].getValue(), "12") << name << " after '" << bad << "'";
+        }
+        EXPECT_FALSE(params[name].getRangeSuggestion().empty()) << name;
+    }
+    EXPECT_TRUE(params.setParam("seed", "4294967295"));
+    EXPECT_EQ(planner->getSeed(), 4294967295u);
+    EXPECT_FALSE(params.setParam("connection_max_angle", "0"));
+    EXPECT_FALSE(params.setParam("connection_radius", "1e-6"));
+    EXPECT_TRUE(params.setParam("connection_max_angle", "0.05"));
+    EXPECT_TRUE(params.setParam("connection_radius", "0.1"));
+}
+
+// A table file that cannot be written (or read) is reported as an ompl::Exception from setup(), which an
+// application that plans with OMPL catches, not as another exception type from the first solve().
+TEST(CurveBiRRT, UnusableTableFileIsAnOmplException)
+{
+    const Scenario sc = makeDiskWorld(1);
+    auto ss = makeScenarioSetup(sc);
+    auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    ASSERT_TRUE(planner->params().setParam("table_file", "/nonexistent-dir-of-lastmile/table.bin"));
+    EXPECT_THROW(ss->setup(), ompl::Exception);
+}
+
+// Parameters changed between two solves (without clear()) take effect in the second: the eccentricity
+// rebuilds the sampling ellipse. Oracle: EllipseSampler::contains on the first ellipse.
+TEST(CurveBiRRT, EccentricityChangedBetweenSolvesTakesEffect)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario sc = walledInGoal({-60.0, -60.0, 60.0, 60.0});
+    auto ss = makeScenarioSetup(sc);
+    auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    planner->setSeed(4);
+    planner->setEllipseGrowthIterations(0);
+    planner->setEccentricity(0.95); // semi-major axis max(4.5 / 0.95, 2 L) = 8 m
+    ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::TIMEOUT);
+    const EllipseSampler first({0.0, 0.0}, {9.0, 0.0}, 0.95, 8.0);
+    const std::size_t before = planner->sampleCount();
+    for (const CurveBiRRT::Sample &s : planner->samples())
+        ASSERT_TRUE(s.fromMixture || first.contains(s.point));
+    planner->setEccentricity(0.2); // semi-major axis 22.5 m
+    ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::TIMEOUT);
+    const std::vector<CurveBiRRT::Sample> all = planner->samples();
+    ASSERT_GT(all.size(), before);
+    std::size_t outside = 0;
+    for (std::size_t i = before; i < all.size(); ++i)
+        outside += !all[i].fromMixture && !first.contains(all[i].point) ? 1 : 0;
+    EXPECT_GT(outside, 10u) << "of " << all.size() - before << " samples of the second solve";
+}
+
+// A second solve() without clear() adds a second solution (as RRTConnect does); the planner data holds
+// the links of both, not only the last one.
+TEST(CurveBiRRT, PlannerDataHoldsTheLinkOfEverySolution)
+{
+    const Scenario sc = openWorldGoalAhead();
+    PlanRun r = plan(sc, 2, 1.0);
+    ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(r.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(r.ss->getProblemDefinition()->getSolutionCount(), 2u);
+    ob::PlannerData data(r.ss->getSpaceInformation());
+    r.planner->getPlannerData(data);
+    std::size_t crossEdges = 0;
+    for (unsigned i = 0; i < data.numVertices(); ++i)
+    {
+        std::vector<unsigned> out;
+        data.getEdges(i, out);
+        for (unsigned j : out)
+            crossEdges += data.getVertex(i).getTag() != data.getVertex(j).getTag() ? 1 : 0;
+    }
+    EXPECT_EQ(crossEdges, 2u);
 }
 
 TEST(CurveBiRRT, PlannerDataHasBothTreesAndProgressProperties)

@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -128,8 +129,11 @@ namespace lastmile
         void setCurveLibrary(std::shared_ptr<const CurveLibrary> library);
         const std::shared_ptr<const CurveLibrary> &curveLibrary() const { return library_; }
 
-        /** \brief Samples drawn since the last clear(). */
-        const std::vector<Sample> &samples() const { return samples_; }
+        /** \brief Samples drawn since the last clear() (a copy: kept in a deque, which grows without the
+         * reallocation spikes of a vector, 14 ms at 131 000 samples, that broke the 10 ms termination promise). */
+        std::vector<Sample> samples() const { return {samples_.begin(), samples_.end()}; }
+        /** \brief Number of samples drawn since the last clear(). */
+        std::size_t sampleCount() const { return samples_.size(); }
         /** \brief The edges of the last solution, in driving order (empty before a solution). */
         const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
         /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
@@ -160,6 +164,9 @@ namespace lastmile
         using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
 
         void freeMemory();
+        /** \brief Declare an unsigned parameter whose string value is parsed strictly (see parseWholeNumber). */
+        void declareUnsignedParam(const std::string &name, void (CurveBiRRT::*setter)(unsigned int),
+                                  unsigned int (CurveBiRRT::*getter)() const, const std::string &range);
         /** \brief A new motion with the next creation id. */
         Motion *newMotion();
         /**
@@ -244,14 +251,13 @@ namespace lastmile
         std::vector<double> entryEndCos_; ///< cos of each library entry's end heading
         std::vector<double> entryEndSin_;
 
-        std::vector<Sample> samples_;
+        std::deque<Sample> samples_;
         std::vector<CurveSegment> solution_;
         Motion *closestStart_{nullptr};
         Motion *closestGoal_{nullptr};
         bool mixtureDirty_{true};
         std::vector<Eigen::Vector2d> mixtureCentres_;
-        Motion *linkStart_{nullptr};
-        Motion *linkGoal_{nullptr};
+        std::vector<std::pair<Motion *, Motion *>> links_; ///< (start side, goal side) of every solution's link
 
         std::atomic<unsigned long> iterations_{0};
         unsigned long lastApproach_{0}; ///< iteration at which the trees last got closer
