@@ -7,7 +7,6 @@
 
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
@@ -35,6 +34,8 @@ namespace lastmile
         // Below these no pair of nodes is ever connectable (the planner could only time out), so they are
         // rejected like any out-of-range value; they are the lower ends of the declared range suggestions.
         constexpr double MIN_CONNECTION_RADIUS = 0.1;
+        // Cell side of the trees' planar grid, in car lengths (1 m for the default car).
+        constexpr double NEIGHBOUR_CELL_FRACTION = 0.25;
         constexpr double MIN_CONNECTION_ANGLE = 0.05;
         /** Curves tried per extension before the iteration gives up (the first is the paper's choice). */
         constexpr int EXTEND_ATTEMPTS = 3;
@@ -261,18 +262,19 @@ namespace lastmile
             entryEndCos_[i] = std::cos(library_->entry(i).dtheta);
             entryEndSin_[i] = std::sin(library_->entry(i).dtheta);
         }
-        const auto dist = [this](const Motion *a, const Motion *b) { return motionDistance(a, b); };
+        // The trees' distance is motionDistance(), the Euclidean one of the node positions: a planar grid
+        // answers exactly as GNAT did (ties aside: in creation order now), at a fraction of the cost.
+        const auto position = [](Motion *const &m) { return std::make_pair(m->node.pose.x, m->node.pose.y); };
+        const double cell = std::max(0.1, NEIGHBOUR_CELL_FRACTION * v.length);
         if (!tStart_)
-            tStart_ = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<Motion *>>();
+            tStart_ = std::make_shared<PlanarGridNearestNeighbors<Motion *>>(cell, position);
         if (!tGoal_)
-            tGoal_ = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<Motion *>>();
-        tStart_->setDistanceFunction(dist);
-        tGoal_->setDistanceFunction(dist);
+            tGoal_ = std::make_shared<PlanarGridNearestNeighbors<Motion *>>(cell, position);
     }
 
     double CurveBiRRT::motionDistance(const Motion *a, const Motion *b) const
     {
-        // Euclidean in the plane: a metric (GNAT needs one), cheap; heading is handled by extend/connect.
+        // Euclidean in the plane (what the trees' planar grid computes), cheap; heading is handled by extend/connect.
         return planarNorm(a->node.pose.x - b->node.pose.x, a->node.pose.y - b->node.pose.y);
     }
 
@@ -606,6 +608,13 @@ namespace lastmile
         }
     }
 
+    bool CurveBiRRT::turnAllowsLink(double dtheta, double dkappa, double maxLength) const
+    {
+        const VehicleParams &v = space_->vehicle();
+        return dtheta <= connectionMaxAngle_ && dtheta <= v.maxCurvature * maxLength &&
+               dkappa <= v.maxCurvatureRate * maxLength;
+    }
+
     bool CurveBiRRT::solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                                int *solves) const
     {
@@ -617,8 +626,7 @@ namespace lastmile
         // frame's sincos was a tenth of the planner's time); the bearing's limit is tested last, and
         // without atan2 for a target abeam or behind (same decisions in any order: no side effects).
         const double dtheta = std::abs(angleDifference(to.pose.theta, from.pose.theta));
-        if (dtheta > connectionMaxAngle_ || dtheta > v.maxCurvature * maxLength ||
-            std::abs(to.kappa - from.kappa) > v.maxCurvatureRate * maxLength)
+        if (!turnAllowsLink(dtheta, std::abs(to.kappa - from.kappa), maxLength))
             return false;
         const Pose2 rel = relativePose(from.pose, to.pose);
         const double d = planarNorm(rel.x, rel.y);
@@ -659,7 +667,24 @@ namespace lastmile
         while (!nbrs.empty() && motionDistance(m, nbrs.back()) > twoStepRadius)
             nbrs.pop_back();
         if (nbrs.size() == MAX_CONNECTION_CANDIDATES && motionDistance(m, nbrs.back()) <= connectionRadius_)
-            other->nearestR(m, connectionRadius_, nbrs);
+        {
+            // Beyond the nearest ones only direct links are tried, and solveLink() rejects a pair whose
+            // turn cannot be linked before anything else (and before counting a solve): such nodes are
+            // left out of the query before it sorts (same candidates in the same order otherwise; in a dense
+            // tree most of the thousands within the radius face the wrong way).
+            const double maxLength = maxLinkLength();
+            std::vector<Motion *> rest;
+            other->nearestR(
+                m, connectionRadius_, rest,
+                [&](const Motion *o)
+                {
+                    const double theta = goalSide ? normalizeAngle(o->node.pose.theta + M_PI) : o->node.pose.theta;
+                    const double dkappa = std::abs((goalSide ? -o->node.kappa : o->node.kappa) - X.kappa);
+                    return turnAllowsLink(std::abs(angleDifference(theta, X.pose.theta)), dkappa, maxLength) &&
+                           std::find(nbrs.begin(), nbrs.end(), o) == nbrs.end();
+                });
+            nbrs.insert(nbrs.end(), rest.begin(), rest.end());
+        }
         const bool onGrid = lib.exactCurvatureLevel(X.kappa) >= 0;
         int solves = 0;
         CubicCurvatureCurve link;

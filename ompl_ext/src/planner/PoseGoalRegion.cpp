@@ -60,8 +60,9 @@ namespace lastmile
         }
         // Behind first: a car still turning into the goal heading is usually short of the goal pose.
         // Each level sits a little further along (spread over 0.2 tolerances), so no two samples share a
-        // position: OMPL's GNAT breaks ties between equidistant nodes by traversal order and memory
-        // address, and co-located goal roots made the same seed give different paths in different runs.
+        // position: co-located goal roots are equidistant from everything, and a nearest-neighbour structure
+        // that breaks ties by traversal order or address (OMPL's GNAT, which the planner used before its planar
+        // grid) made the same seed give different paths in different runs.
         const unsigned int position = k / perPosition; // 0: goal; 1: behind; 2: ahead
         const double base = position == 0 ? 0.0 : (position == 1 ? -0.6 : 0.6);
         const double along = (base + 0.2 * static_cast<double>(level) / perPosition) * positionTolerance_;

@@ -17,6 +17,7 @@
 #include "lastmile/ompl_ext/curves/CurveLibrary.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/GaussianMixtureSampler.h"
+#include "lastmile/ompl_ext/planner/PlanarGridNearestNeighbors.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
 namespace lastmile
@@ -161,7 +162,7 @@ namespace lastmile
             int tag{START_TREE_TAG};
             unsigned long id{0}; ///< creation order since clear()
         };
-        using Tree = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
+        using Tree = std::shared_ptr<PlanarGridNearestNeighbors<Motion *>>;
 
         void freeMemory();
         /** \brief Declare an unsigned parameter whose string value is parsed strictly (see parseWholeNumber). */
@@ -188,6 +189,8 @@ namespace lastmile
         Pose2 relativeToEntryEnd(std::size_t entry, const Pose2 &target) const;
         /** \brief Try connections from the new node \e m to the other tree; true when the trees are joined. */
         bool connect(Motion *m, Tree &other);
+        /** \brief The rough conditions on a link's turn: heading change \e dtheta, curvature change \e dkappa. */
+        bool turnAllowsLink(double dtheta, double dkappa, double maxLength) const;
         /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
         bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                        int *solves = nullptr) const;
