@@ -73,15 +73,29 @@ namespace lastmile
 
     double CurvatureStateSpace::forwardDistanceEstimate(const PathNode &from, const PathNode &to) const
     {
+        return forwardDistanceEstimate(from, to, true);
+    }
+
+    double CurvatureStateSpace::forwardDistanceEstimate(const PathNode &from, const PathNode &to,
+                                                        bool behindPenalty) const
+    {
         const Pose2 rel = relativePose(from.pose, to.pose);
         const double d = std::hypot(rel.x, rel.y);
         const double dtheta = std::abs(normalizeAngle(rel.theta));
         const double bearing = d > 0.0 ? std::abs(std::atan2(rel.y, rel.x)) : 0.0;
         double estimate = d * (dtheta * dtheta / 5.0 + 1.0) + 2.0 * dtheta / 5.0;
-        estimate += 2.0 * std::max(0.0, bearing - M_PI / 2.0) / vehicle_.maxCurvature;
+        if (behindPenalty)
+            estimate += 2.0 * std::max(0.0, bearing - M_PI / 2.0) / vehicle_.maxCurvature;
         if (std::isfinite(vehicle_.maxCurvatureRate))
             estimate += std::abs(to.kappa - from.kappa) / vehicle_.maxCurvatureRate;
         return estimate;
+    }
+
+    bool CurvatureStateSpace::nearlyEqual(const PathNode &a, const PathNode &b)
+    {
+        return std::hypot(b.pose.x - a.pose.x, b.pose.y - a.pose.y) <= EQUAL_STATE_TOLERANCE &&
+               std::abs(normalizeAngle(b.pose.theta - a.pose.theta)) <= EQUAL_STATE_TOLERANCE &&
+               std::abs(b.kappa - a.kappa) <= EQUAL_STATE_TOLERANCE;
     }
 
     double CurvatureStateSpace::distance(const ob::State *state1, const ob::State *state2) const
@@ -90,19 +104,30 @@ namespace lastmile
         const CurveSolverResult res = connect(from, to);
         if (res.converged())
             return res.curve.length();
-        return forwardDistanceEstimate(from, to);
+        // Equal states up to rounding: the "target behind" penalty (2 (|beta| - pi/2) / kmax, 4 pi m
+        // for kmax = 0.25) would turn a 1e-12 m step back into a long way round; without it the
+        // estimate is below 2e-9 m + |dkappa| / rate, so distance() goes to 0 as the states converge.
+        return forwardDistanceEstimate(from, to, !nearlyEqual(from, to));
     }
 
     void CurvatureStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
     {
+        // The ends exactly, whatever the branch below would round them to (as OMPL's own spaces).
+        if (t <= 0.0)
+        {
+            copyState(state, from);
+            return;
+        }
+        if (t >= 1.0)
+        {
+            copyState(state, to);
+            return;
+        }
         const PathNode a = toNode(from), b = toNode(to);
         const CurveSolverResult res = connect(a, b);
         if (res.converged())
         {
-            if (t >= 1.0)
-                copyState(state, to); // exact end, not the solver's 1e-8 approximation
-            else
-                fromNode(advanceAlongCurve(a, res.curve, t * res.curve.length()), state);
+            fromNode(advanceAlongCurve(a, res.curve, t * res.curve.length()), state);
             return;
         }
         // Fallback (no forward curve): SE(2) interpolation, kappa linear.
@@ -126,8 +151,9 @@ namespace lastmile
         unsigned int flags = ~0u;
         flags &= ~STATESPACE_DISTANCE_SYMMETRIC;
         flags &= ~STATESPACE_TRIANGLE_INEQUALITY;
-        // As for OMPL's Reeds-Shepp space: between random states the connecting curve may not exist
-        // (fallback interpolation) or a re-solve from an intermediate state may pick another curve.
+        // As for OMPL's Reeds-Shepp space. The flag's end checks (t = 0, t = 1) pass; its continued
+        // interpolation does not: between random states the connecting curve may not exist (fallback
+        // interpolation) or a re-solve from an intermediate state may pick another curve.
         flags &= ~STATESPACE_INTERPOLATION;
         StateSpace::sanityChecks(zero, eps, flags);
     }

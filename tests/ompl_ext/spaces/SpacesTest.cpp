@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <ompl/control/planners/sst/SST.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
@@ -78,6 +80,79 @@ TEST(CurvatureStateSpace, OmplSanityChecksPass)
 {
     auto si = makeSi(emptyWorld());
     EXPECT_NO_THROW(si->getStateSpace()->sanityChecks());
+}
+
+// Oracle: a state displaced by e (position, heading or curvature) is at most about e away, whichever
+// way the displacement points; the "target behind" penalty alone is pi / kmax = 12.6 m here.
+TEST(CurvatureStateSpace, DistanceGoesToZeroAsStatesConverge)
+{
+    auto si = makeSi(emptyWorld());
+    ob::ScopedState<> a(si), b(si);
+    // The audit's two cases: 1e-12 m behind at heading 0 (12.566 m before), 1e-12 m in y at 0.7 (5.6 m).
+    set(a.get(), 3, 4, 0, 0);
+    set(b.get(), 3 - 1e-12, 4, 0, 0);
+    EXPECT_LE(si->distance(a.get(), b.get()), 2e-12);
+    set(a.get(), 3, 4, 0.7, 0);
+    set(b.get(), 3, 4 + 1e-12, 0.7, 0);
+    EXPECT_LE(si->distance(a.get(), b.get()), 2e-12);
+    EXPECT_LE(si->distance(b.get(), a.get()), 2e-12); // -y is behind at yaw 0.7: 2 * 0.7 / kmax = 5.6 m before
+    // Every direction in (x, y, theta, kappa) and every size from 1e-10 down to 1e-15.
+    ompl::RNG rng(11);
+    const double kmax = emptyWorld().vehicle.maxCurvature;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const double x = rng.uniformReal(0, 20), y = rng.uniformReal(0, 20), th = rng.uniformReal(-3, 3);
+        const double k = rng.uniformReal(-0.9 * kmax, 0.9 * kmax);
+        const double e = std::pow(10.0, rng.uniformReal(-15, -10));
+        const double dx = rng.gaussian01(), dy = rng.gaussian01(), dth = rng.gaussian01(), dk = rng.gaussian01();
+        const double norm = std::sqrt(dx * dx + dy * dy + dth * dth + dk * dk);
+        set(a.get(), x, y, th, k);
+        set(b.get(), x + e * dx / norm, y + e * dy / norm, th + e * dth / norm, k + e * dk / norm);
+        // Plain estimate: d + 2 |dtheta| / 5 + |dkappa| / rate (rate 0.15) <= e (1 + 0.4 + 6.7).
+        const double bound = 10.0 * e + 1e-15;
+        ASSERT_LE(si->distance(a.get(), b.get()), bound) << "pair " << i << ", e = " << e;
+        ASSERT_LE(si->distance(b.get(), a.get()), bound) << "pair " << i << ", e = " << e;
+    }
+    // Away from equality the penalty is kept: 1 cm straight behind is still a turn around.
+    set(a.get(), 3, 4, 0, 0);
+    set(b.get(), 3 - 0.01, 4, 0, 0);
+    EXPECT_GT(si->distance(a.get(), b.get()), 10.0);
+}
+
+// Oracle: OMPL's convention (and its own spaces): interpolate() at t = 0 is the first state and at t = 1
+// the second one, bit for bit; so the distance from the target to the t = 1 state is that of a state to
+// itself, 0.
+TEST(CurvatureStateSpace, InterpolateEndsAreExactlyTheEndStates)
+{
+    auto si = makeSi(emptyWorld());
+    const ob::StateSpacePtr &space = si->getStateSpace();
+    // Uniform states in the bounds (as OMPL's sampler, without touching OMPL's global seed).
+    ompl::RNG rng(5);
+    const double kmax = emptyWorld().vehicle.maxCurvature;
+    const ob::RealVectorBounds &bounds = space->as<CurvatureStateSpace>()->getBounds();
+    auto sample = [&](ob::State *s)
+    {
+        set(s, rng.uniformReal(bounds.low[0], bounds.high[0]), rng.uniformReal(bounds.low[1], bounds.high[1]),
+            rng.uniformReal(-M_PI, M_PI), rng.uniformReal(-kmax, kmax));
+    };
+    ob::ScopedState<> a(si), b(si), c(si);
+    for (int i = 0; i < 5000; ++i)
+    {
+        sample(a.get());
+        sample(b.get());
+        for (double t : {1.0, 1.5})
+        {
+            space->interpolate(a.get(), b.get(), t, c.get());
+            ASSERT_TRUE(space->equalStates(c.get(), b.get())) << "pair " << i << ", t = " << t;
+            ASSERT_EQ(si->distance(b.get(), c.get()), 0.0) << "pair " << i;
+        }
+        for (double t : {0.0, -0.5})
+        {
+            space->interpolate(a.get(), b.get(), t, c.get());
+            ASSERT_TRUE(space->equalStates(c.get(), a.get())) << "pair " << i << ", t = " << t;
+            ASSERT_EQ(si->distance(a.get(), c.get()), 0.0) << "pair " << i;
+        }
+    }
 }
 
 TEST(CurveMotionValidator, AcceptsFreeArcRejectsBlockedAndOverCurved)

@@ -21,10 +21,14 @@ namespace lastmile
      *   solver does not converge (e.g. \e to lies behind \e from) it falls back to SE(2)'s
      *   interpolation with kappa linear: such a pair is never an edge of a valid lastmile path (the
      *   motion validator rejects it), so the fallback only has to be well defined.
+     *   interpolate() at t <= 0 is \e from and at t >= 1 is \e to, exactly (copies), in both cases.
      * - distance(from, to) is that curve's arc length, so PathGeometric::length() of a lastmile path
      *   is its true driven length (each edge re-solves to the edge's own curve). When no forward curve
      *   exists, it is forwardDistanceEstimate(): the Nagy-Kelly length estimate plus a penalty for
-     *   targets behind the car, always at least the straight-line distance. The distance is therefore
+     *   targets behind the car, always at least the straight-line distance; for states equal within
+     *   EQUAL_STATE_TOLERANCE (position, wrapped heading and curvature each) the penalty is left out,
+     *   so that distance() goes to 0 as two states converge from any direction (a state 1e-12 m
+     *   behind another is 1e-12 m away, not a turn around of pi / kmax). The distance is therefore
      *   not symmetric and not a metric (isMetricSpace() is false, so OMPL's planners pick a
      *   non-metric nearest-neighbour structure); it suits nearest-neighbour search for a forward-only
      *   car because it prefers nodes that have the query in front of them. It costs one curve solve
@@ -85,6 +89,13 @@ namespace lastmile
          */
         double forwardDistanceEstimate(const PathNode &from, const PathNode &to) const;
 
+        /**
+         * \brief States closer than this in position (m), wrapped heading (rad) and curvature (1/m), each,
+         * are equal for distance(): no "target behind" penalty. Far below any planner's resolution and
+         * far above the rounding of a pose composed along a curve (about 1e-15 relative).
+         */
+        static constexpr double EQUAL_STATE_TOLERANCE = 1e-9;
+
         double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
@@ -100,8 +111,11 @@ namespace lastmile
         /**
          * \brief OMPL's generic checks without those that need a metric or a symmetric distance
          * (STATESPACE_DISTANCE_SYMMETRIC, STATESPACE_TRIANGLE_INEQUALITY) and, as OMPL's Reeds-Shepp space,
-         * without STATESPACE_INTERPOLATION (continued interpolation between random states may switch
-         * between the fallback and a curve).
+         * without STATESPACE_INTERPOLATION. Of that flag's checks, the ends (t = 0 gives the first state,
+         * t = 1 the second, distance 0) hold and are tested; the third, continued interpolation
+         * (interpolate(mid, b, 0.5) == interpolate(a, b, 0.75)), does not: between random states the
+         * connecting curve may not exist (fallback interpolation) or a re-solve from the intermediate
+         * state may pick another curve.
          */
         void sanityChecks() const override;
 
@@ -116,6 +130,11 @@ namespace lastmile
         static void fromNode(const PathNode &node, ompl::base::State *state);
 
     private:
+        /** \brief forwardDistanceEstimate(), with or without the "target behind" penalty. */
+        double forwardDistanceEstimate(const PathNode &from, const PathNode &to, bool behindPenalty) const;
+        /** \brief True when \e a and \e b are within EQUAL_STATE_TOLERANCE in position, heading and curvature. */
+        static bool nearlyEqual(const PathNode &a, const PathNode &b);
+
         VehicleParams vehicle_;
         CurveSolver solver_;
     };
