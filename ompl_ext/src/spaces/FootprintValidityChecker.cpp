@@ -1,6 +1,8 @@
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/base/SpaceInformation.h>
@@ -30,11 +32,16 @@ namespace lastmile
         specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
     }
 
+    bool FootprintValidityChecker::curvatureValid(double kappa) const
+    {
+        // A relative tolerance: curvature levels and solver results land on the limit up to rounding.
+        return std::abs(kappa) <= maxCurvature_ * (1.0 + 1e-9); // false for NaN
+    }
+
     bool FootprintValidityChecker::isValid(const ompl::base::State *state) const
     {
         const auto *s = state->as<CurvatureStateSpace::StateType>();
-        // A relative tolerance: curvature levels and solver results land on the limit up to rounding.
-        if (!(std::abs(s->getKappa()) <= maxCurvature_ * (1.0 + 1e-9)))
+        if (!curvatureValid(s->getKappa()))
             return false;
         return world_->isValid(s->pose());
     }
@@ -47,9 +54,12 @@ namespace lastmile
 
     double FootprintValidityChecker::clearance(const ompl::base::State *state) const
     {
-        const Pose2 pose = state->as<CurvatureStateSpace::StateType>()->pose();
+        const auto *s = state->as<CurvatureStateSpace::StateType>();
+        const Pose2 pose = s->pose();
         if (!isFinite(pose))
             return -std::numeric_limits<double>::infinity();
-        return world_->clearance(pose);
+        const double c = world_->clearance(pose);
+        // An invalid curvature makes the state invalid wherever the footprint is: nothing to clear.
+        return curvatureValid(s->getKappa()) ? c : std::min(c, 0.0);
     }
 } // namespace lastmile

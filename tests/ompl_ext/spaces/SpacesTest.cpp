@@ -187,6 +187,47 @@ TEST(FootprintValidityChecker, CurvatureLimitAndClearance)
     EXPECT_NEAR(si->getStateValidityChecker()->clearance(a.get()), world->clearance(Pose2{0, 0, 0}), 1e-12);
 }
 
+// Oracle: OMPL's clearance is the distance to the nearest invalid state, so an invalid state has none
+// (<= 0) even where its footprint is free (the world's clearance is 3 m there).
+TEST(FootprintValidityChecker, InvalidStatesReportNoClearance)
+{
+    std::shared_ptr<const CollisionWorld> world;
+    Scenario sc = emptyWorld();
+    addDisk(sc, 10.0, 0.0, 1.0);
+    auto si = makeSi(sc, &world);
+    const ob::StateValidityCheckerPtr &checker = si->getStateValidityChecker();
+    ob::ScopedState<> a(si);
+    ASSERT_GE(world->clearance(Pose2{0, 0, 0}), 3.0); // to the bounds' edge
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    for (double k : {0.3, -0.3, nan, inf})
+    {
+        set(a.get(), 0, 0, 0, 0);
+        a->as<CurvatureStateSpace::StateType>()->setKappa(k);
+        double dist = 1.0;
+        EXPECT_FALSE(checker->isValid(a.get(), dist)) << k;
+        EXPECT_EQ(dist, 0.0) << k;
+        EXPECT_EQ(checker->clearance(a.get()), 0.0) << k;
+    }
+    // Colliding footprint and over-curved: the world's (non-positive) clearance, not 0.
+    set(a.get(), 8.0, 0.0, 0.0, 0.3);
+    double dist = 1.0;
+    EXPECT_FALSE(checker->isValid(a.get(), dist));
+    EXPECT_EQ(dist, world->clearance(Pose2{8.0, 0.0, 0.0}));
+    EXPECT_LE(dist, 0.0);
+    // Non-finite position: -inf (there is no footprint to measure).
+    for (double x : {nan, inf})
+    {
+        set(a.get(), 0, 0, 0, 0);
+        a->as<CurvatureStateSpace::StateType>()->setX(x);
+        EXPECT_FALSE(checker->isValid(a.get(), dist));
+        EXPECT_EQ(dist, -inf);
+    }
+    // A valid state: the world's clearance.
+    set(a.get(), 0, 0, 0, 0.25);
+    EXPECT_TRUE(checker->isValid(a.get(), dist));
+    EXPECT_EQ(dist, world->clearance(Pose2{0, 0, 0}));
+}
+
 TEST(CurveStatePropagator, ZeroControlDrivesTheArc)
 {
     const Scenario sc = emptyWorld();
