@@ -1,6 +1,7 @@
 #include "lastmile/ompl_ext/spaces/CurveStatePropagator.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -10,6 +11,22 @@
 
 namespace lastmile
 {
+    namespace
+    {
+        /** \brief Relative tolerance of the limits, as CurveMotionValidator's. */
+        constexpr double LIMIT_TOLERANCE = 1e-6;
+
+        void setInvalid(ompl::base::State *state)
+        {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            auto *s = state->as<CurvatureStateSpace::StateType>();
+            s->setX(nan);
+            s->setY(nan);
+            s->setYaw(nan);
+            s->setKappa(nan);
+        }
+    } // namespace
+
     CurveStatePropagator::CurveStatePropagator(const ompl::control::SpaceInformationPtr &si)
         : ompl::control::StatePropagator(si)
     {
@@ -26,13 +43,48 @@ namespace lastmile
     {
         const double *u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
         const PathNode start = CurvatureStateSpace::toNode(state);
-        if (!(duration > 0.0) || !std::isfinite(duration) || !std::isfinite(u[0]) || !std::isfinite(u[1]) ||
-            !std::isfinite(u[2]) || !std::isfinite(start.kappa))
+        // Not a motion: an invalid state rather than a copy of the start (see the class documentation).
+        if (!(duration >= 0.0) || !std::isfinite(duration) || !std::isfinite(u[0]) || !std::isfinite(u[1]) ||
+            !std::isfinite(u[2]) || !isFinite(start.pose) || !std::isfinite(start.kappa))
+        {
+            setInvalid(result);
+            return;
+        }
+        if (duration == 0.0)
         {
             si_->copyState(result, state);
             return;
         }
         const CubicCurvatureCurve curve(start.kappa, u[0], u[1], u[2], duration);
+        const VehicleParams &vehicle = si_->getStateSpace()->as<CurvatureStateSpace>()->vehicle();
+        // Exact maxima over the step; the negated <= also rejects an inf or NaN maximum (overflowing controls).
+        if (!(curve.maxAbsCurvatureRate() <= vehicle.maxCurvatureRate * (1.0 + LIMIT_TOLERANCE)) ||
+            !(curve.maxAbsCurvature() <= vehicle.maxCurvature * (1.0 + LIMIT_TOLERANCE)))
+        {
+            setInvalid(result);
+            return;
+        }
         CurvatureStateSpace::fromNode(curveEnd(start, curve), result);
+    }
+
+    ompl::base::RealVectorBounds CurveStatePropagator::rateLimitedControlBounds(const VehicleParams &vehicle,
+                                                                                double stepSize)
+    {
+        if (!std::isfinite(stepSize) || !(stepSize > 0.0))
+            throw std::invalid_argument("CurveStatePropagator::rateLimitedControlBounds: step size must be positive "
+                                        "and finite");
+        const double r = vehicle.maxCurvatureRate;
+        if (!std::isfinite(r) || !(r > 0.0))
+            throw std::invalid_argument("CurveStatePropagator::rateLimitedControlBounds: the vehicle's "
+                                        "max_curvature_rate must be positive and finite");
+        const double h = stepSize;
+        const double limits[3] = {r / 3.0, r / (6.0 * h), r / (9.0 * h * h)};
+        ompl::base::RealVectorBounds bounds(3);
+        for (unsigned int i = 0; i < 3; ++i)
+        {
+            bounds.setLow(i, -limits[i]);
+            bounds.setHigh(i, limits[i]);
+        }
+        return bounds;
     }
 } // namespace lastmile

@@ -252,6 +252,150 @@ TEST(CurveStatePropagator, ZeroControlDrivesTheArc)
     si->freeControl(u);
 }
 
+namespace
+{
+    /** \brief An empty disk world's control SpaceInformation with a FootprintValidityChecker and the propagator. */
+    struct ControlSetup
+    {
+        std::shared_ptr<CurvatureStateSpace> space;
+        ompl::control::SpaceInformationPtr si;
+        std::shared_ptr<CurveStatePropagator> prop;
+        ompl::control::Control *control{nullptr};
+
+        ControlSetup()
+        {
+            const Scenario sc = emptyWorld();
+            space = std::make_shared<CurvatureStateSpace>(sc.vehicle);
+            space->setBounds(sc.bounds);
+            auto cspace = std::make_shared<ompl::control::RealVectorControlSpace>(space, 3);
+            si = std::make_shared<ompl::control::SpaceInformation>(space, cspace);
+            si->setStateValidityChecker(
+                std::make_shared<FootprintValidityChecker>(si, std::make_shared<const CollisionWorld>(sc)));
+            prop = std::make_shared<CurveStatePropagator>(si);
+            control = si->allocControl();
+        }
+        ~ControlSetup() { si->freeControl(control); }
+        ControlSetup(const ControlSetup &) = delete;
+        ControlSetup &operator=(const ControlSetup &) = delete;
+
+        void setControl(double a, double b, double c)
+        {
+            double *v = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+            v[0] = a;
+            v[1] = b;
+            v[2] = c;
+        }
+    };
+
+    bool allNan(const ob::State *state)
+    {
+        const auto *s = state->as<CurvatureStateSpace::StateType>();
+        return std::isnan(s->getX()) && std::isnan(s->getY()) && std::isnan(s->getYaw()) && std::isnan(s->getKappa());
+    }
+} // namespace
+
+// Oracle: a control or duration that is not a number is not a motion; the validity checker must reject
+// the result (a copy of the valid start would pass as a motion that went nowhere).
+TEST(CurveStatePropagator, NonFiniteControlsAndDurationsGiveAnInvalidState)
+{
+    ControlSetup cs;
+    ob::ScopedState<> start(cs.space), result(cs.space);
+    set(start.get(), 10, 10, 0.3, 0.05);
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    const double bad[][4] = {{nan, 0, 0, 1.0},  {0, nan, 0, 1.0}, {0, 0, nan, 1.0}, {inf, 0, 0, 1.0},
+                             {0, -inf, 0, 1.0}, {0, 0, 0, nan},   {0, 0, 0, inf},   {0, 0, 0, -1.0}};
+    for (const auto &row : bad)
+    {
+        cs.setControl(row[0], row[1], row[2]);
+        set(result.get(), 10, 10, 0.3, 0.05);
+        cs.prop->propagate(start.get(), cs.control, row[3], result.get());
+        EXPECT_FALSE(cs.si->isValid(result.get())) << row[0] << " " << row[1] << " " << row[2] << " d " << row[3];
+        EXPECT_TRUE(allNan(result.get()));
+    }
+    // A non-finite start state is not driven either.
+    ob::ScopedState<> broken(cs.space);
+    set(broken.get(), 10, 10, 0.3, 0.0);
+    broken->as<CurvatureStateSpace::StateType>()->setKappa(nan);
+    cs.setControl(0, 0, 0);
+    cs.prop->propagate(broken.get(), cs.control, 1.0, result.get());
+    EXPECT_TRUE(allNan(result.get()));
+    // Zero duration: 0 m driven, the start itself.
+    cs.prop->propagate(start.get(), cs.control, 0.0, result.get());
+    EXPECT_TRUE(cs.space->equalStates(result.get(), start.get()));
+    EXPECT_TRUE(cs.si->isValid(result.get()));
+}
+
+// Oracle: hand-made polynomials whose limits are exceeded only inside the step, with valid ends.
+// (1) kappa' = k (6 s^2 - 6 s + 1) on [0, 1] (the shifted Legendre polynomial): |kappa'| = k at both ends,
+// integral 0, so kappa(1) = kappa(0); k = 0.3 > rate 0.15. (2) kappa = 0.2 + 0.1 s - 0.0125 s^2 on
+// [0, 8]: kappa(8) = 0.2, |kappa'| <= 0.1, but kappa(4) = 0.4 > kmax = 0.25.
+TEST(CurveStatePropagator, RejectsAStepBeyondTheLimitsInsideIt)
+{
+    ControlSetup cs;
+    ASSERT_EQ(cs.space->vehicle().maxCurvatureRate, 0.15);
+    ASSERT_EQ(cs.space->vehicle().maxCurvature, 0.25);
+    ob::ScopedState<> start(cs.space), result(cs.space);
+    set(start.get(), 10, 10, 0.0, 0.0);
+    const double k = 0.3;
+    cs.setControl(k, -3 * k, 2 * k);
+    cs.prop->propagate(start.get(), cs.control, 1.0, result.get());
+    EXPECT_TRUE(allNan(result.get()));
+    EXPECT_FALSE(cs.si->isValid(result.get()));
+    // The same shape at half the rate is drivable and ends at kappa(1) = 0, straight on almost.
+    cs.setControl(k / 2, -3 * k / 2, k);
+    cs.prop->propagate(start.get(), cs.control, 1.0, result.get());
+    EXPECT_TRUE(cs.si->isValid(result.get()));
+    EXPECT_NEAR(result->as<CurvatureStateSpace::StateType>()->getKappa(), 0.0, 1e-15);
+    EXPECT_NEAR(result->as<CurvatureStateSpace::StateType>()->getX(), 11.0, 1e-3);
+
+    set(start.get(), 6, 10, 0.0, 0.2);
+    cs.setControl(0.1, -0.0125, 0.0);
+    cs.prop->propagate(start.get(), cs.control, 8.0, result.get());
+    EXPECT_TRUE(allNan(result.get()));
+    EXPECT_FALSE(cs.si->isValid(result.get()));
+    // A short step of the same control stays below kmax: kappa(0.4) = 0.2 + 0.04 - 0.002 = 0.238.
+    cs.prop->propagate(start.get(), cs.control, 0.4, result.get());
+    EXPECT_TRUE(cs.si->isValid(result.get()));
+    EXPECT_NEAR(result->as<CurvatureStateSpace::StateType>()->getKappa(), 0.2 + 0.04 - 0.0125 * 0.16, 1e-12);
+}
+
+// Oracle: dkappa/ds = a + 2 b s + 3 c s^2 evaluated on a fine grid of each step.
+TEST(CurveStatePropagator, RateLimitedControlBoundsKeepEveryStepWithinTheRate)
+{
+    ControlSetup cs;
+    const double r = cs.space->vehicle().maxCurvatureRate, h = 0.5;
+    const ob::RealVectorBounds bounds = CurveStatePropagator::rateLimitedControlBounds(cs.space->vehicle(), h);
+    ASSERT_EQ(bounds.low.size(), 3u);
+    auto maxRate = [h](double a, double b, double c)
+    {
+        double m = 0.0;
+        for (int i = 0; i <= 1000; ++i)
+        {
+            const double s = h * i / 1000.0;
+            m = std::max(m, std::abs(a + 2 * b * s + 3 * c * s * s));
+        }
+        return m;
+    };
+    // The corner with equal signs reaches the limit (the bounds are tight), no corner exceeds it.
+    EXPECT_NEAR(maxRate(bounds.high[0], bounds.high[1], bounds.high[2]), r, 1e-12);
+    ompl::RNG rng(3);
+    ob::ScopedState<> start(cs.space), result(cs.space);
+    for (int i = 0; i < 2000; ++i)
+    {
+        const double a = rng.uniformReal(bounds.low[0], bounds.high[0]);
+        const double b = rng.uniformReal(bounds.low[1], bounds.high[1]);
+        const double c = rng.uniformReal(bounds.low[2], bounds.high[2]);
+        ASSERT_LE(maxRate(a, b, c), r * (1 + 1e-12));
+        // From kappa = 0 a step changes kappa by at most r h (1/3 + 1/6 + 1/9) < kmax: always drivable.
+        set(start.get(), 10, 10, rng.uniformReal(-3, 3), 0.0);
+        cs.setControl(a, b, c);
+        cs.prop->propagate(start.get(), cs.control, h, result.get());
+        ASSERT_FALSE(allNan(result.get())) << a << " " << b << " " << c;
+    }
+    EXPECT_THROW(CurveStatePropagator::rateLimitedControlBounds(cs.space->vehicle(), 0.0), std::invalid_argument);
+    EXPECT_THROW(CurveStatePropagator::rateLimitedControlBounds(VehicleParams{}, h), std::invalid_argument);
+}
+
 TEST(CurveStatePropagator, SstReachesAGoalAheadOnAnEmptyWorld)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
