@@ -37,8 +37,12 @@ namespace lastmile::timing
         for (std::size_t i = n - 1; i-- > 0;)
             remaining[i] = remaining[i + 1] + data.segmentLengths[i];
 
+        // The start speed is given, not chosen: it may lie above the margin-shrunk limit (a car cruising at
+        // max speed). The first segment then allows speeds up to it; every later one keeps the shrunk limit.
+        MotionLimits startLimits = limits;
+        startLimits.maxSpeed = std::max(limits.maxSpeed, data.startSpeed);
         std::vector<std::vector<Label>> layers(n);
-        if (data.startSpeed > limits.maxSpeed ||
+        if (data.startSpeed > data.limits.maxSpeed ||
             data.startSpeed * data.startSpeed > 2.0 * limits.maxAccel * remaining[0])
         {
             result.blockingNode = static_cast<int>(n - 1);
@@ -127,7 +131,8 @@ namespace lastmile::timing
                 for (double v1 : targets)
                 {
                     TimeInterval durations[MAX_DURATION_INTERVALS];
-                    const int durationCount = feasibleDurations(ds, lab.v, v1, limits, durations);
+                    const int durationCount =
+                        feasibleDurations(ds, lab.v, v1, i == 0 ? startLimits : limits, durations);
                     if (durationCount == 0)
                         continue;
                     const double tFast = lab.t + durations[0].begin;

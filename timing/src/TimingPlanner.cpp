@@ -9,6 +9,51 @@
 
 namespace lastmile::timing
 {
+    namespace
+    {
+        /** Above this many covering circles the swept segments would take minutes and gigabytes. */
+        constexpr double MAX_COVER_CIRCLES = 2e6;
+        /** Relative slack of the arc-length checks (paths sampled from curves round their s). */
+        constexpr double ARC_LENGTH_TOLERANCE = 1e-6;
+
+        /** Whether a segment of arc length \e arc and chord \e chord fits a curve with |kappa| <= \e k. */
+        bool arcFitsChord(double arc, double chord, double k)
+        {
+            // Any curve is at least as long as its chord; with |kappa| <= k it is at most as much longer
+            // as a circular arc of curvature k (chord 2 sin(k L / 2) / k, for k L <= 2 pi).
+            if (chord > arc * (1.0 + ARC_LENGTH_TOLERANCE) + 1e-9)
+                return false;
+            if (k * arc >= 2.0 * M_PI)
+                return true;
+            const double shortest = k > 0.0 ? 2.0 * std::sin(0.5 * k * arc) / k : arc;
+            return chord >= shortest * (1.0 - ARC_LENGTH_TOLERANCE) - 1e-9;
+        }
+
+        /** An empty string when \e o's prediction over [ta, tb] is usable, else what is wrong with it. */
+        std::string validatePrediction(const ObstaclePrediction &o, double ta, double tb)
+        {
+            std::vector<double> offsets;
+            double radius = 0.0;
+            o.coveringCircles(offsets, radius);
+            if (!std::isfinite(radius) || !(radius > 0.0))
+                return "its shape's covering radius is not a positive number";
+            for (double d : offsets)
+                if (!std::isfinite(d))
+                    return "its shape's covering circles are not finite";
+            const std::vector<MotionSegment> pieces = o.segments(ta, tb);
+            if (pieces.empty())
+                return "its prediction has no motion pieces within the horizon";
+            for (const MotionSegment &m : pieces)
+                if (!std::isfinite(m.t0) || !std::isfinite(m.t1) || !(m.t1 >= m.t0) || !isFinite(m.pose0) ||
+                    !isFinite(m.pose1))
+                    return "a motion piece has non-finite or backward times or poses";
+            for (const double t : {ta, tb})
+                if (!(o.uncertaintyRadius(t) >= 0.0) || !std::isfinite(o.uncertaintyRadius(t)))
+                    return "its uncertainty radius is not a finite number >= 0";
+            return {};
+        }
+    } // namespace
+
     const char *toString(TimingStatus status)
     {
         switch (status)
@@ -59,8 +104,10 @@ namespace lastmile::timing
             return "vehicle max speed must be positive and finite";
         if (!positive(vehicle_.maxAccel))
             return "vehicle max acceleration must be positive and finite";
-        if (!(vehicle_.maxCurvature >= 0.0))
-            return "vehicle max curvature must be >= 0";
+        if (!(vehicle_.maxCurvature >= 0.0) || !std::isfinite(vehicle_.maxCurvature))
+            return "vehicle max curvature must be finite and >= 0";
+        if (!std::isfinite(options_.curvatureBound))
+            return "curvature bound must be finite (negative: the vehicle's max curvature)";
         if (!positive(options_.horizon))
             return "horizon must be positive and finite";
         if (!positive(options_.sweepInflation) || !positive(options_.bisectionTolerance))
@@ -69,18 +116,67 @@ namespace lastmile::timing
             return "acceleration weight scale must be finite and >= 0";
         if (!positive(options_.sampleTimeStep) || !positive(options_.sampleDistanceStep))
             return "sampling steps must be positive and finite";
+        const std::string optionsError = validateSolverOptions();
+        if (!optionsError.empty())
+            return optionsError;
         const std::string pathError = validatePath(path);
         if (!pathError.empty())
             return pathError;
+        // The positions must agree with the arc lengths: a path whose s steps are shorter than the
+        // distances between its nodes would be timed at speeds the car does not drive.
+        const double k = options_.curvatureBound >= 0.0 ? options_.curvatureBound : vehicle_.maxCurvature;
+        double maxOffset = 0.0;
+        for (double d : footprint_->offsets())
+            maxOffset = std::max(maxOffset, std::abs(d));
+        double coverCircles = 0.0;
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        {
+            const double arc = path[i + 1].s - path[i].s;
+            const double chord = std::hypot(path[i + 1].pose.x - path[i].pose.x, path[i + 1].pose.y - path[i].pose.y);
+            if (!arcFitsChord(arc, chord, k))
+                return "segment " + std::to_string(i) + " (nodes " + std::to_string(i) + "-" + std::to_string(i + 1) +
+                       "): arc length " + std::to_string(arc) + " m does not fit the distance between the nodes, " +
+                       std::to_string(chord) + " m, for a curve with |kappa| <= " + std::to_string(k) + " 1/m";
+            coverCircles += std::ceil(arc * (1.0 + maxOffset * k) / (2.0 * options_.sweepInflation)) *
+                            static_cast<double>(footprint_->circleCount());
+        }
+        if (coverCircles > MAX_COVER_CIRCLES)
+            return "the path needs " + std::to_string(coverCircles) + " covering circles at sweep inflation " +
+                   std::to_string(options_.sweepInflation) + " m (more than " + std::to_string(MAX_COVER_CIRCLES) +
+                   "): shorten it or raise the sweep inflation";
         if (!std::isfinite(start.time) || !std::isfinite(start.speed) || !std::isfinite(start.acceleration))
             return "start time, speed and acceleration must be finite";
         if (start.speed < 0.0 || start.speed > vehicle_.maxSpeed)
             return "start speed must lie in [0, max speed]";
         if (std::abs(start.acceleration) > vehicle_.maxAccel)
             return "start acceleration exceeds the acceleration limit";
-        for (std::size_t k = 0; k < obstacles.size(); ++k)
-            if (!obstacles[k])
-                return "obstacle " + std::to_string(k) + " is null";
+        for (std::size_t j = 0; j < obstacles.size(); ++j)
+        {
+            if (!obstacles[j])
+                return "obstacle " + std::to_string(j) + " is null";
+            const std::string obstacleError =
+                validatePrediction(*obstacles[j], start.time, start.time + options_.horizon);
+            if (!obstacleError.empty())
+                return "obstacle " + std::to_string(j) + ": " + obstacleError;
+        }
+        return {};
+    }
+
+    std::string TimingPlanner::validateSolverOptions() const
+    {
+        const TimingOptimizerOptions &o = options_.optimizer;
+        if (o.initialPenalties.empty())
+            return "optimizer options: initialPenalties must not be empty";
+        for (double rho : o.initialPenalties)
+            if (!std::isfinite(rho) || !(rho > 0.0))
+                return "optimizer options: initial penalties must be positive and finite";
+        const auto margin = [](double m) { return std::isfinite(m) && m >= 0.0 && m < 0.1; };
+        if (!margin(o.limitMargin) || !margin(options_.search.limitMargin))
+            return "optimizer and search limit margins must lie in [0, 0.1)";
+        if (!(o.feasibilityTolerance >= 0.0) || !std::isfinite(o.feasibilityTolerance))
+            return "optimizer options: feasibilityTolerance must be finite and >= 0";
+        if (options_.search.speedLevels < 3)
+            return "search options: speedLevels must be at least 3 (rest, cruise and one in between)";
         return {};
     }
 
@@ -100,12 +196,33 @@ namespace lastmile::timing
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
             data.segmentLengths.push_back(path[i + 1].s - path[i].s);
         data.minimumTime = minimumTraversalTime(path.back().s - path.front().s, start.speed, data.limits);
-        data.segmentSafe = safeIntervalCalculator(start.time).segmentSafeIntervals(path, geometry, obstacles);
+        // The safe intervals are the expensive part: not built when the goal is out of reach anyway.
+        if (std::isfinite(data.minimumTime) && data.startTime + data.minimumTime <= data.horizonEnd)
+            data.segmentSafe = safeIntervalCalculator(start.time).segmentSafeIntervals(path, geometry, obstacles);
+        else
+            data.segmentSafe.assign(path.size() - 1, IntervalList{}); // no safe time: nothing can be timed
         return {};
     }
 
     TimingResult TimingPlanner::plan(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles,
                                      const PathGeometry &geometry) const
+    {
+        // A prediction or geometry of the caller's may throw (a shape rejecting its sizes): reported, not passed on.
+        try
+        {
+            return planChecked(path, start, obstacles, geometry);
+        }
+        catch (const std::exception &e)
+        {
+            TimingResult result;
+            result.status = TimingStatus::InvalidInput;
+            result.message = std::string("an obstacle prediction or the path geometry failed: ") + e.what();
+            return result;
+        }
+    }
+
+    TimingResult TimingPlanner::planChecked(const GeometricPath &path, const StartMotion &start,
+                                            const ObstacleList &obstacles, const PathGeometry &geometry) const
     {
         TimingResult result;
         TimingProblemData data;
@@ -142,7 +259,7 @@ namespace lastmile::timing
         {
             result.status = TimingStatus::NoSafeTiming;
             result.blockingNode = found.blockingNode;
-            result.message = found.blockingNode == 0 ? "the start pose is in collision at the start time"
+            result.message = found.blockingNode == 0 ? startBlockedMessage(path, start, obstacles)
                                                      : "no safe, dynamically feasible timing reaches node " +
                                                            std::to_string(found.blockingNode) + " within the horizon";
             return result;
@@ -199,7 +316,30 @@ namespace lastmile::timing
         const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
         result.trajectory = sampleTrajectory(path, geometry ? geometry : linear, result.timestamps, result.speeds,
                                              options_.sampleTimeStep, options_.sampleDistanceStep);
+        for (const lastmile::TrajectorySample &row : result.trajectory)
+            if (!std::isfinite(row.x) || !std::isfinite(row.y) || !std::isfinite(row.theta) ||
+                !std::isfinite(row.kappa))
+            {
+                // Only a caller geometry can produce this (the linear one is finite for a finite path).
+                TimingResult bad;
+                bad.status = TimingStatus::InvalidInput;
+                bad.message =
+                    "the path geometry returned a non-finite pose or curvature at s = " + std::to_string(row.s) + " m";
+                return bad;
+            }
         return result;
+    }
+
+    std::string TimingPlanner::startBlockedMessage(const GeometricPath &path, const StartMotion &start,
+                                                   const ObstacleList &obstacles) const
+    {
+        const std::vector<IntervalList> node =
+            safeIntervalCalculator(start.time).nodeSafeIntervals(GeometricPath{path.front()}, obstacles);
+        if (node.empty() || findInterval(node.front(), start.time) < 0)
+            return "the start pose is in collision at the start time";
+        return "the start pose is free at the start time, but the first segment (nodes 0-1) is not: the car cannot "
+               "leave the start then, and this model does not wait before the first segment (a wait is spread over "
+               "a segment): start the path a little further back, or plan again later";
     }
 
     lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,

@@ -34,9 +34,9 @@ namespace lastmile
         // Below these no pair of nodes is ever connectable (the planner could only time out), so they are
         // rejected like any out-of-range value; they are the lower ends of the declared range suggestions.
         constexpr double MIN_CONNECTION_RADIUS = 0.1;
-        // Cell side of the trees' planar grid, in car lengths (1 m for the default car).
-        constexpr double NEIGHBOUR_CELL_FRACTION = 0.25;
         constexpr double MIN_CONNECTION_ANGLE = 0.05;
+        /** Cell side of the trees' planar grid, in car lengths (1 m for the default car). */
+        constexpr double NEIGHBOUR_CELL_FRACTION = 0.25;
         /** Curves tried per extension before the iteration gives up (the first is the paper's choice). */
         constexpr int EXTEND_ATTEMPTS = 3;
         /** A direct connection curve may be this many connection radii long (then it is split). */

@@ -75,6 +75,12 @@ namespace lastmile::timing
 
     private:
         std::string validate(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles) const;
+        std::string validateSolverOptions() const;
+        TimingResult planChecked(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles,
+                                 const PathGeometry &geometry) const;
+        /** \brief Why the search found nothing from node 0: the start pose itself, or only its first segment. */
+        std::string startBlockedMessage(const GeometricPath &path, const StartMotion &start,
+                                        const ObstacleList &obstacles) const;
 
         VehicleParams vehicle_;
         std::optional<CircleFootprint> footprint_; ///< empty when the vehicle's size is invalid
