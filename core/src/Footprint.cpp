@@ -1,5 +1,6 @@
 #include "lastmile/core/Footprint.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -29,6 +30,14 @@ namespace lastmile
     {
         const double d = offsets_[static_cast<std::size_t>(i)];
         return {Eigen::Vector2d(pose.x + d * std::cos(pose.theta), pose.y + d * std::sin(pose.theta)), radius_};
+    }
+
+    double CircleFootprint::maxAbsOffset() const
+    {
+        double m = 0.0;
+        for (double d : offsets_)
+            m = std::max(m, std::abs(d));
+        return m;
     }
 
     std::vector<Circle> CircleFootprint::circlesAt(const Pose2 &pose) const

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -84,4 +85,15 @@ TEST(CircleFootprint, RectangleCornersAreCounterClockwiseAndMatchGeometry)
     EXPECT_NEAR(polygonSignedArea2(c), 2.0 * 4.0 * 1.8, 1e-9); // positive: counter-clockwise
     EXPECT_NEAR((c[1] - c[0]).norm(), 4.0, 1e-12);
     EXPECT_NEAR((c[2] - c[1]).norm(), 1.8, 1e-12);
+}
+
+TEST(CircleFootprint, MaxAbsOffsetIsTheFarthestCircleCentre)
+{
+    const CircleFootprint car(4.0, 1.8); // three circles at -L/3, 0, L/3
+    EXPECT_DOUBLE_EQ(car.maxAbsOffset(), 4.0 / 3.0);
+    double brute = 0.0;
+    for (double d : car.offsets())
+        brute = std::max(brute, std::abs(d));
+    EXPECT_EQ(car.maxAbsOffset(), brute);
+    EXPECT_EQ(CircleFootprint(1.0, 1.0).maxAbsOffset(), 0.0); // one circle at the centre
 }

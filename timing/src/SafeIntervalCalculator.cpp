@@ -232,11 +232,8 @@ namespace lastmile::timing
     std::vector<Circle> SafeIntervalCalculator::segmentCover(const PathGeometry &geometry, double sa, double sb,
                                                              double positionRate, double headingRate) const
     {
-        double maxOffset = 0.0;
-        for (double d : car_.offsets())
-            maxOffset = std::max(maxOffset, std::abs(d));
         const double length = sb - sa;
-        const double growth = positionRate + maxOffset * headingRate; // |d centre / ds| bound
+        const double growth = positionRate + car_.maxAbsOffset() * headingRate; // |d centre / ds| bound
         const int pieces =
             std::max(1, static_cast<int>(std::ceil(length * growth / (2.0 * std::max(1e-3, options_.sweepInflation)))));
         std::vector<Circle> cover;

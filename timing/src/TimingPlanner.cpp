@@ -48,7 +48,7 @@ namespace lastmile::timing
                     !isFinite(m.pose1))
                     return "a motion piece has non-finite or backward times or poses";
             for (const double t : {ta, tb})
-                if (!(o.uncertaintyRadius(t) >= 0.0) || !std::isfinite(o.uncertaintyRadius(t)))
+                if (const double u = o.uncertaintyRadius(t); !(u >= 0.0) || !std::isfinite(u))
                     return "its uncertainty radius is not a finite number >= 0";
             return {};
         }
@@ -83,13 +83,18 @@ namespace lastmile::timing
         }
     }
 
+    double TimingPlanner::curvatureBound() const
+    {
+        return options_.curvatureBound >= 0.0 ? options_.curvatureBound : vehicle_.maxCurvature;
+    }
+
     SafeIntervalCalculator TimingPlanner::safeIntervalCalculator(double startTime) const
     {
         SafeIntervalOptions o;
         o.horizonStart = startTime;
         o.horizonEnd = startTime + options_.horizon;
         o.sweepInflation = options_.sweepInflation;
-        o.curvatureBound = options_.curvatureBound >= 0.0 ? options_.curvatureBound : vehicle_.maxCurvature;
+        o.curvatureBound = curvatureBound();
         o.bisectionTolerance = options_.bisectionTolerance;
         return SafeIntervalCalculator(footprint_ ? *footprint_ : CircleFootprint(1.0, 1.0), o);
     }
@@ -124,10 +129,8 @@ namespace lastmile::timing
             return pathError;
         // The positions must agree with the arc lengths: a path whose s steps are shorter than the
         // distances between its nodes would be timed at speeds the car does not drive.
-        const double k = options_.curvatureBound >= 0.0 ? options_.curvatureBound : vehicle_.maxCurvature;
-        double maxOffset = 0.0;
-        for (double d : footprint_->offsets())
-            maxOffset = std::max(maxOffset, std::abs(d));
+        const double k = curvatureBound();
+        const double maxOffset = footprint_->maxAbsOffset();
         double coverCircles = 0.0;
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {

@@ -291,10 +291,7 @@ namespace lastmile
             throw std::invalid_argument("CollisionWorld::motionCheckSpacing: margin must be finite and > 0");
         if (!std::isfinite(maxCurvature) || maxCurvature < 0.0)
             throw std::invalid_argument("CollisionWorld::motionCheckSpacing: maxCurvature must be finite and >= 0");
-        double dmax = 0.0;
-        for (double d : footprint_.offsets())
-            dmax = std::max(dmax, std::abs(d));
-        return 2.0 * margin / std::hypot(1.0, dmax * maxCurvature);
+        return 2.0 * margin / std::hypot(1.0, footprint_.maxAbsOffset() * maxCurvature);
     }
 
     double CollisionWorld::cornerSpeedBound(double maxCurvature) const

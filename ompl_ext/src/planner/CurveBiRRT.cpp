@@ -64,12 +64,14 @@ namespace lastmile
             const std::size_t first = text.find_first_not_of(" \t");
             const std::size_t last = text.find_last_not_of(" \t");
             const std::string digits = first == std::string::npos ? "" : text.substr(first, last - first + 1);
-            if (digits.empty() || digits.size() > 10 || digits.find_first_not_of("0123456789") != std::string::npos ||
-                std::stoull(digits) > std::numeric_limits<unsigned int>::max())
+            const bool digitsOnly =
+                !digits.empty() && digits.size() <= 10 && digits.find_first_not_of("0123456789") == std::string::npos;
+            const unsigned long long value = digitsOnly ? std::stoull(digits) : 0;
+            if (!digitsOnly || value > std::numeric_limits<unsigned int>::max())
                 throw std::invalid_argument("CurveBiRRT: " + what + " must be a whole number in [0, " +
                                             std::to_string(std::numeric_limits<unsigned int>::max()) + "], got \"" +
                                             text + "\"");
-            return static_cast<unsigned int>(std::stoull(digits));
+            return static_cast<unsigned int>(value);
         }
 
         void requireFinite(double v, double lo, double hi, const char *what)

@@ -18,9 +18,6 @@ namespace lastmile
 {
     namespace
     {
-        /** Relative slack on the curvature and curvature-rate limits of a re-solved curve. */
-        constexpr double LIMIT_TOLERANCE = 1e-6;
-
         const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si)
         {
             const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
@@ -57,13 +54,7 @@ namespace lastmile
 
     bool CurveMotionValidator::withinLimits(const CubicCurvatureCurve &curve) const
     {
-        const VehicleParams &v = space_->vehicle();
-        // Relative tolerance for curves that touch a limit exactly (the library's extreme levels). It is
-        // 1e-6, not 1e-9: checkMotion() re-solves the curve between two states, and on a short piece (a
-        // path interpolated every few centimetres) the solver's 1e-8 m end tolerance moves the curvature
-        // by up to ~1e-8 / length^2.
-        return curve.maxAbsCurvature() <= v.maxCurvature * (1.0 + LIMIT_TOLERANCE) &&
-               curve.maxAbsCurvatureRate() <= v.maxCurvatureRate * (1.0 + LIMIT_TOLERANCE);
+        return curveWithinLimits(curve, space_->vehicle());
     }
 
     bool CurveMotionValidator::checkerAddsRules() const

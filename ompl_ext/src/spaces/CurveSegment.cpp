@@ -76,4 +76,10 @@ namespace lastmile
             nodes.push_back(segments.back().end());
         return nodes;
     }
+
+    bool curveWithinLimits(const CubicCurvatureCurve &curve, const VehicleParams &vehicle)
+    {
+        return curve.maxAbsCurvature() <= vehicle.maxCurvature * (1.0 + CURVE_LIMIT_TOLERANCE) &&
+               curve.maxAbsCurvatureRate() <= vehicle.maxCurvatureRate * (1.0 + CURVE_LIMIT_TOLERANCE);
+    }
 } // namespace lastmile

@@ -13,9 +13,6 @@ namespace lastmile
 {
     namespace
     {
-        /** \brief Relative tolerance of the limits, as CurveMotionValidator's. */
-        constexpr double LIMIT_TOLERANCE = 1e-6;
-
         void setInvalid(ompl::base::State *state)
         {
             const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -57,9 +54,8 @@ namespace lastmile
         }
         const CubicCurvatureCurve curve(start.kappa, u[0], u[1], u[2], duration);
         const VehicleParams &vehicle = si_->getStateSpace()->as<CurvatureStateSpace>()->vehicle();
-        // Exact maxima over the step; the negated <= also rejects an inf or NaN maximum (overflowing controls).
-        if (!(curve.maxAbsCurvatureRate() <= vehicle.maxCurvatureRate * (1.0 + LIMIT_TOLERANCE)) ||
-            !(curve.maxAbsCurvature() <= vehicle.maxCurvature * (1.0 + LIMIT_TOLERANCE)))
+        // Exact maxima over the step (an inf or NaN maximum, from overflowing controls, fails too).
+        if (!curveWithinLimits(curve, vehicle))
         {
             setInvalid(result);
             return;

@@ -45,6 +45,8 @@ namespace lastmile
 
         /** \brief Offsets of the circle centres along the heading, m. */
         const std::vector<double> &offsets() const { return offsets_; }
+        /** \brief The largest |offset|: how far a circle centre lies from the pose centre, m. */
+        double maxAbsOffset() const;
 
         /** \brief The covering circles at \e pose. */
         std::vector<Circle> circlesAt(const Pose2 &pose) const;

@@ -76,6 +76,8 @@ namespace lastmile::timing
     private:
         std::string validate(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles) const;
         std::string validateSolverOptions() const;
+        /** \brief The curvature bound of the path between nodes: TimingOptions::curvatureBound, or the vehicle's. */
+        double curvatureBound() const;
         TimingResult planChecked(const GeometricPath &path, const StartMotion &start, const ObstacleList &obstacles,
                                  const PathGeometry &geometry) const;
         /** \brief Why the search found nothing from node 0: the start pose itself, or only its first segment. */

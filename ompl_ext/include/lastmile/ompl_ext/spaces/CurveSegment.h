@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "lastmile/core/PathNode.h"
+#include "lastmile/core/VehicleParams.h"
 #include "lastmile/ompl_ext/curves/CubicCurvatureCurve.h"
 
 namespace lastmile
@@ -52,6 +53,18 @@ namespace lastmile
 
     /** \brief The junction nodes of consecutive segments: every segment's start, then the last end. */
     GeometricPath segmentNodes(const std::vector<CurveSegment> &segments);
+
+    /** \brief Relative slack of curveWithinLimits() (see there). */
+    constexpr double CURVE_LIMIT_TOLERANCE = 1e-6;
+
+    /**
+     * \brief True when \e curve keeps |kappa| <= max_curvature and |dkappa/ds| <= max_curvature_rate over its
+     * whole length, each with CURVE_LIMIT_TOLERANCE relative slack (false for a NaN maximum). The slack
+     * is for curves that touch a limit exactly (the library's extreme levels): 1e-6, not 1e-9, because a
+     * curve re-solved between two states on a short piece (a path interpolated every few centimetres)
+     * moves its curvature by up to ~1e-8 / length^2 through the solver's 1e-8 m end tolerance.
+     */
+    bool curveWithinLimits(const CubicCurvatureCurve &curve, const VehicleParams &vehicle);
 
     /** \brief Sum of the segments' arc lengths, m. */
     double totalLength(const std::vector<CurveSegment> &segments);
