@@ -5,8 +5,13 @@
 # The find_package() runs in a function's scope: the installed lastmileConfig.cmake includes this
 # file, and a project that found OMPL itself must keep its OMPL_* variables as they were (OMPL's
 # config appends to OMPL_LIBRARIES on every call, and the Boost filter below is ours alone).
+# Without OMPL no target is made: the project's CMakeLists stops with an error then, the installed
+# package reports its ompl_ext component not found.
 function(_lastmile_add_ompl_target)
-    find_package(ompl 1.5 REQUIRED)
+    find_package(ompl 1.5 QUIET)
+    if(NOT OMPL_FOUND)
+        return()
+    endif()
     set(libraries ${OMPL_LIBRARIES})
     # libompl.so links Boost itself; the named dev symlinks may be absent.
     list(FILTER libraries EXCLUDE REGEX "libboost_[a-z_]+\\.so$")

@@ -1,5 +1,6 @@
 # Installs the built lastmile into a scratch prefix, then configures, builds and runs an outside
-# project that only knows find_package(lastmile). Run by CTest with -P.
+# project that only knows find_package(lastmile), and a timing-only one that must not need OMPL or
+# FCL. Run by CTest with -P.
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
@@ -19,3 +20,8 @@ run_step("configure outside project" ${CMAKE_COMMAND} -S "${PACKAGE_TEST_SOURCE}
          -B "${WORK_DIR}/build" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run_step("build outside project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build" -j2)
 run_step("run outside project" "${WORK_DIR}/build/outside_app")
+# The timing component alone, with OMPL and FCL unfindable.
+run_step("configure timing-only project" ${CMAKE_COMMAND} -S "${PACKAGE_TEST_SOURCE}/timing_only_project"
+         -B "${WORK_DIR}/build_timing" -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run_step("build timing-only project" ${CMAKE_COMMAND} --build "${WORK_DIR}/build_timing" -j2)
+run_step("run timing-only project" "${WORK_DIR}/build_timing/timing_only_app")
