@@ -21,6 +21,7 @@
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
@@ -153,10 +154,15 @@ namespace lastmile::cli
             std::shared_ptr<CurveBiRRT> planner;
             ompl::base::PlannerStatus status;
             double ms{0.0};
+            std::vector<CurveSegment> segments; ///< the planner's path, shortcut when asked
+            double rawLength{0.0};              ///< the planner's path length before the shortcut, m
+            double shortcutMs{0.0};
         };
 
+        /** CurveBiRRT on \e scenario; with \e shortcut its path is shortened by CurvePathShortcutter (which
+         * gets \e timeLimit too; deterministic unless that runs out). */
         PathSearch searchPath(const Scenario &scenario, unsigned int seed, const std::string &sampling,
-                              double timeLimit)
+                              double timeLimit, bool shortcut)
         {
             PathSearch r;
             r.ss = makeScenarioSetup(scenario);
@@ -167,6 +173,15 @@ namespace lastmile::cli
             const auto t0 = std::chrono::steady_clock::now();
             r.status = r.ss->solve(timeLimit);
             r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            r.segments = r.planner->solutionSegments();
+            r.rawLength = totalLength(r.segments);
+            if (shortcut && r.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            {
+                const auto t1 = std::chrono::steady_clock::now();
+                r.segments = CurvePathShortcutter(r.ss->getSpaceInformation())
+                                 .shortcut(r.segments, ompl::base::timedPlannerTerminationCondition(timeLimit));
+                r.shortcutMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+            }
             return r;
         }
 
@@ -202,6 +217,7 @@ namespace lastmile::cli
     int runPlan(const std::vector<std::string> &args)
     {
         std::string scenarioPath, outPath, svgPath, sampling = "gmm";
+        bool shortcut = false;
         long long seedArg = 1; // read signed: boost would wrap "-1" into an unsigned seed
         double timeLimit = 2.0;
         po::options_description desc(
@@ -222,7 +238,10 @@ namespace lastmile::cli
                                                                               "picture of trees, samples and path")(
             "seed", po::value(&seedArg)->default_value(1), "planner seed (and disk world seed), 0..4294967295")(
             "time-limit", po::value(&timeLimit)->default_value(2.0),
-            "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random");
+            "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random")(
+            "shortcut", po::bool_switch(&shortcut),
+            "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
+            "JSON raw_path_length: before)");
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -261,7 +280,7 @@ namespace lastmile::cli
         }
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        PathSearch search = searchPath(scenario, seed, sampling, timeLimit);
+        PathSearch search = searchPath(scenario, seed, sampling, timeLimit, shortcut);
         const ompl::base::PlannerStatus status = search.status;
         double planMs = search.ms;
 
@@ -273,7 +292,7 @@ namespace lastmile::cli
             statusName = "invalid_goal";
         else if (solved)
             statusName = "solved";
-        std::vector<CurveSegment> segments = search.planner->solutionSegments();
+        std::vector<CurveSegment> segments = search.segments;
         if (status == ompl::base::PlannerStatus::INVALID_START)
             std::fprintf(stderr,
                          "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
@@ -294,15 +313,15 @@ namespace lastmile::cli
                 // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
                 // for the closed loop's replanning); kept only if it can be timed safely.
                 Scenario around = withMotionCorridor(scenario);
-                PathSearch detour = searchPath(around, seed, sampling, timeLimit);
+                PathSearch detour = searchPath(around, seed, sampling, timeLimit, shortcut);
                 planMs += detour.ms;
                 if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
-                    timing::TimingResult retimed = timePath(scenario, detour.planner->solutionSegments());
+                    timing::TimingResult retimed = timePath(scenario, detour.segments);
                     if (retimed.ok())
                     {
                         search = std::move(detour);
-                        segments = search.planner->solutionSegments();
+                        segments = search.segments;
                         timed = std::move(retimed);
                         pictured = std::move(around);
                     }
@@ -354,6 +373,9 @@ namespace lastmile::cli
         if (solved)
             json << ",\"path_length\":" << formatRoundTrip(totalLength(segments)) << ",\"max_curvature\":"
                  << formatRoundTrip(snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature));
+        if (solved && shortcut)
+            json << ",\"raw_path_length\":" << formatRoundTrip(search.rawLength)
+                 << ",\"shortcut_ms\":" << formatRoundTrip(search.shortcutMs);
         if (done)
             json << ",\"duration\":" << formatRoundTrip(traj.back().t);
         json << "}";

@@ -5,5 +5,6 @@ target_sources(lastmile_ompl_ext PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/GaussianMixtureSampler.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/PoseGoalRegion.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRT.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathShortcutter.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ScenarioSetup.cpp
 )

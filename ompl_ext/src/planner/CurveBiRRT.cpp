@@ -922,19 +922,18 @@ namespace lastmile
         // Equal pieces, each shorter than PIECE_FRACTION of the car: the timing layer relies on short edges.
         // The pieces' states are path vertices: each must pass the validity checker (and a user's motion
         // validator each piece) before any joins the tree.
-        const double maxPiece = PIECE_FRACTION * space_->vehicle().length;
-        const int pieces = static_cast<int>(std::floor(forward.length() / maxPiece)) + 1;
-        const double step = forward.length() / pieces;
+        const std::vector<CurveSegment> pieces =
+            splitCurve(a->node, forward, PIECE_FRACTION * space_->vehicle().length);
         std::vector<Motion *> mids;
         bool valid = true;
-        for (int k = 1; k < pieces && valid; ++k)
+        for (std::size_t k = 1; k < pieces.size() && valid; ++k)
         {
             Motion *from = mids.empty() ? a : mids.back();
             auto *mid = newMotion();
             mid->tag = START_TREE_TAG;
             mid->parent = from;
-            mid->curve = forward.subCurve((k - 1) * step, k * step);
-            mid->node = curveEnd(from->node, mid->curve);
+            mid->curve = pieces[k - 1].curve;
+            mid->node = pieces[k].start;
             mid->node.s = 0.0;
             mid->state = si_->allocState();
             CurvatureStateSpace::fromNode(mid->node, mid->state);
@@ -956,7 +955,7 @@ namespace lastmile
             tStart_->add(mid);
             ++nodes_;
         }
-        buildSolution(last, b, pieces == 1 ? forward : forward.subCurve((pieces - 1) * step, forward.length()));
+        buildSolution(last, b, pieces.back().curve);
         return true;
     }
 

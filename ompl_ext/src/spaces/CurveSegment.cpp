@@ -49,6 +49,28 @@ namespace lastmile
         return out;
     }
 
+    std::vector<CurveSegment> splitCurve(const PathNode &start, const CubicCurvatureCurve &curve, double maxPieceLength)
+    {
+        if (!std::isfinite(maxPieceLength) || !(maxPieceLength > 0.0))
+            throw std::invalid_argument("splitCurve: maxPieceLength must be a positive finite number");
+        const double length = curve.length();
+        const int pieces = static_cast<int>(std::floor(length / maxPieceLength)) + 1;
+        if (pieces == 1)
+            return {CurveSegment{start, curve}};
+        const double step = length / pieces;
+        std::vector<CurveSegment> out;
+        out.reserve(static_cast<std::size_t>(pieces));
+        PathNode from = start;
+        for (int k = 1; k <= pieces; ++k)
+        {
+            // The last piece ends at the curve's own length, not at pieces * step (rounding).
+            CurveSegment piece{from, curve.subCurve((k - 1) * step, k < pieces ? k * step : length)};
+            from = piece.end();
+            out.push_back(std::move(piece));
+        }
+        return out;
+    }
+
     double totalLength(const std::vector<CurveSegment> &segments)
     {
         double sum = 0.0;

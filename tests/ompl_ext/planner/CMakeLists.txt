@@ -1,5 +1,5 @@
 lastmile_add_gtest(NAME test_planner
-    SOURCES PlannerTest.cpp PlanarGridNearestNeighborsTest.cpp
+    SOURCES PlannerTest.cpp PlanarGridNearestNeighborsTest.cpp CurvePathShortcutterTest.cpp
     LIBS lastmile::ompl_ext
     LABELS ompl_ext planner)
 if(TARGET lastmile_commands)

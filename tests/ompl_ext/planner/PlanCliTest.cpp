@@ -71,6 +71,40 @@ TEST(PlanCli, ShippedScenariosWriteValidTrajectories)
     fs::remove_all(dir);
 }
 
+// --shortcut: the same search, its path shortened; the file is still valid (exact rectangle vs the
+// static obstacles at every row, limits) and the path is never longer.
+TEST(PlanCli, ShortcutWritesAValidTrajectoryThatIsNeverLonger)
+{
+    const fs::path dir = tempDir();
+    double rawSum = 0.0, shortSum = 0.0;
+    for (const std::string name : {"corridor_90", "parking_lot", "grid_map", "disk_world"})
+    {
+        const fs::path raw = dir / (name + "_raw.csv"), cut = dir / (name + "_cut.csv");
+        const std::vector<std::string> args = {scenario(name), "--time-limit", "3", "--seed", "2"};
+        std::vector<std::string> rawArgs = args, cutArgs = args;
+        rawArgs.insert(rawArgs.end(), {"--out", raw.string()});
+        cutArgs.insert(cutArgs.end(), {"--out", cut.string(), "--shortcut"});
+        const int rc = lastmile::cli::runPlan(rawArgs);
+        ASSERT_EQ(lastmile::cli::runPlan(cutArgs), rc) << name;
+        if (rc != 0)
+            continue;
+        const lastmile::Scenario sc = lastmile::loadScenario(scenario(name));
+        const lastmile::Trajectory a = lastmile::readTrajectoryCsv(raw.string());
+        const lastmile::Trajectory b = lastmile::readTrajectoryCsv(cut.string());
+        EXPECT_LE(b.back().s, a.back().s + 1e-9) << name;
+        rawSum += a.back().s;
+        shortSum += b.back().s;
+        for (const lastmile::TrajectorySample &r : b)
+        {
+            ASSERT_FALSE(lastmile::rectangleHitsStaticObstacle({r.x, r.y, r.theta}, sc)) << name << " s " << r.s;
+            ASSERT_LE(std::abs(r.kappa), sc.vehicle.maxCurvature) << name;
+            ASSERT_LE(std::abs(r.a), sc.vehicle.maxAccel) << name;
+        }
+    }
+    EXPECT_LT(shortSum, rawSum);
+    fs::remove_all(dir);
+}
+
 namespace
 {
     /** Does the ego rectangle at \e ego hit moving obstacle \e o at time \e t (exact geometry)? */

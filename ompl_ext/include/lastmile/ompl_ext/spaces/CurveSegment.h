@@ -66,6 +66,15 @@ namespace lastmile
      */
     bool curveWithinLimits(const CubicCurvatureCurve &curve, const VehicleParams &vehicle);
 
+    /**
+     * \brief \e curve driven from \e start, cut into the fewest equal pieces shorter than \e maxPieceLength
+     * (CubicCurvatureCurve::subCurve, exact): each piece starts where the previous one ends, s counted on
+     * from start.s. One piece, \e curve itself, when it is already shorter.
+     * \throws std::invalid_argument when maxPieceLength is not a positive finite number
+     */
+    std::vector<CurveSegment> splitCurve(const PathNode &start, const CubicCurvatureCurve &curve,
+                                         double maxPieceLength);
+
     /** \brief Sum of the segments' arc lengths, m. */
     double totalLength(const std::vector<CurveSegment> &segments);
 } // namespace lastmile

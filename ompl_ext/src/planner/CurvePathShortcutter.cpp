@@ -1,0 +1,130 @@
+#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
+
+#include <cmath>
+
+#include <ompl/util/Exception.h>
+
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+
+namespace ob = ompl::base;
+
+namespace lastmile
+{
+    namespace
+    {
+        constexpr double DEFAULT_SHORTCUT_CAR_LENGTHS = 15.0; // 60 m for the default car
+        constexpr double DEFAULT_PIECE_FRACTION = 0.75;       // as CurveBiRRT's split connections
+        /** A replacement must save more than this (m): rounding-level gains would only churn the path. */
+        constexpr double MIN_SAVING = 1e-6;
+    } // namespace
+
+    CurvePathShortcutter::CurvePathShortcutter(const ob::SpaceInformationPtr &si)
+        : si_(si), space_(dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()))
+    {
+        if (!space_)
+            throw ompl::Exception("CurvePathShortcutter", "needs a lastmile::CurvatureStateSpace");
+        curveValidator_ = std::dynamic_pointer_cast<CurveMotionValidator>(si_->getMotionValidator());
+        if (!curveValidator_)
+        {
+            // As CurveBiRRT: the curve checks first, then the application's validator on every piece.
+            userMotionValidator_ = si_->getMotionValidator();
+            curveValidator_ = std::make_shared<CurveMotionValidator>(si_);
+        }
+        maxShortcutLength_ = DEFAULT_SHORTCUT_CAR_LENGTHS * space_->vehicle().length;
+        maxPieceLength_ = DEFAULT_PIECE_FRACTION * space_->vehicle().length;
+    }
+
+    void CurvePathShortcutter::setMaxShortcutLength(double length)
+    {
+        if (!std::isfinite(length) || !(length > 0.0))
+            throw ompl::Exception("CurvePathShortcutter", "max shortcut length must be a positive finite number");
+        maxShortcutLength_ = length;
+    }
+
+    void CurvePathShortcutter::setMaxPieceLength(double length)
+    {
+        if (!std::isfinite(length) || !(length > 0.0))
+            throw ompl::Exception("CurvePathShortcutter", "max piece length must be a positive finite number");
+        maxPieceLength_ = length;
+    }
+
+    std::vector<CurveSegment> CurvePathShortcutter::shortcut(const std::vector<CurveSegment> &segments,
+                                                             const ob::PlannerTerminationCondition &ptc) const
+    {
+        std::vector<CurveSegment> path = segments;
+        for (unsigned int pass = 0; pass < passes_ && !ptc(); ++pass)
+            if (!shortcutOnce(path, ptc))
+                break;
+        return path;
+    }
+
+    bool CurvePathShortcutter::shortcutOnce(std::vector<CurveSegment> &segments,
+                                            const ob::PlannerTerminationCondition &ptc) const
+    {
+        const std::size_t n = segments.size();
+        if (n < 2)
+            return false;
+        // Vertex k is segment k's start (k < n) or the path's end (k = n); along[k] its arc length.
+        std::vector<double> along(n + 1, 0.0);
+        for (std::size_t k = 0; k < n; ++k)
+            along[k + 1] = along[k] + segments[k].curve.length();
+        const auto vertex = [&](std::size_t k) { return k < n ? segments[k].start : segments[n - 1].end(); };
+
+        std::vector<CurveSegment> out;
+        std::vector<CurveSegment> pieces;
+        bool changed = false;
+        std::size_t i = 0;
+        while (i < n)
+        {
+            std::size_t reach = i + 1;
+            while (reach < n && along[reach + 1] - along[i] <= maxShortcutLength_)
+                ++reach;
+            std::size_t joined = i + 1;
+            for (std::size_t j = reach; j >= i + 2 && !ptc(); --j)
+                if (replacement(vertex(i), vertex(j), along[j] - along[i], pieces))
+                {
+                    joined = j;
+                    break;
+                }
+            if (joined == i + 1)
+                out.push_back(segments[i]);
+            else
+            {
+                out.insert(out.end(), pieces.begin(), pieces.end());
+                changed = true;
+            }
+            i = joined;
+        }
+        // Arc lengths counted on from the path's start, as CurveBiRRT's segments are.
+        double s = segments.front().start.s;
+        for (CurveSegment &seg : out)
+        {
+            seg.start.s = s;
+            s += seg.curve.length();
+        }
+        segments = std::move(out);
+        return changed;
+    }
+
+    bool CurvePathShortcutter::replacement(const PathNode &from, const PathNode &to, double stretch,
+                                           std::vector<CurveSegment> &pieces) const
+    {
+        const CurveSolverResult res = space_->connect(from, to);
+        if (!res.feasible() || !(res.curve.length() < stretch - MIN_SAVING))
+            return false;
+        if (!curveValidator_->checkCurve(from, res.curve))
+            return false;
+        pieces = splitCurve(from, res.curve, maxPieceLength_);
+        ob::ScopedState<> a(si_), b(si_);
+        for (std::size_t k = 0; k < pieces.size(); ++k)
+        {
+            CurvatureStateSpace::fromNode(pieces[k].start, a.get());
+            CurvatureStateSpace::fromNode(k + 1 < pieces.size() ? pieces[k + 1].start : to, b.get());
+            if ((k > 0 && !si_->isValid(a.get())) ||
+                (userMotionValidator_ && !userMotionValidator_->checkMotion(a.get(), b.get())))
+                return false;
+        }
+        return true;
+    }
+} // namespace lastmile

@@ -1,0 +1,202 @@
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include "../../support/PathChecks.h"
+#include "../../support/TestWorlds.h"
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+
+using namespace lastmile;
+namespace ob = ompl::base;
+
+namespace
+{
+    /** An empty 50 x 20 m world, start (0, 0, 0), goal (30, 0, 0). */
+    Scenario openWorld()
+    {
+        Scenario sc = makeDiskWorld(1);
+        sc.staticObstacles.clear();
+        sc.bounds = {-10.0, -10.0, 40.0, 10.0};
+        sc.start.pose = {0.0, 0.0, 0.0};
+        sc.goal.pose = {30.0, 0.0, 0.0};
+        return sc;
+    }
+
+    /**
+     * A hand-made detour A -> B -> C through (15, 3) with heading 0 there, each leg the curve between the
+     * states (two lane changes of 3 m over 15 m: |kappa| <= 0.08, rate <= 0.011, within the limits), split.
+     */
+    std::vector<CurveSegment> detour(const CurvatureStateSpace &space, double maxPiece)
+    {
+        PathNode a, b, c;
+        b.pose = {15.0, 3.0, 0.0};
+        c.pose = {30.0, 0.0, 0.0};
+        std::vector<CurveSegment> path = splitCurve(a, space.connect(a, b).curve, maxPiece);
+        for (const CurveSegment &piece : splitCurve(b, space.connect(b, c).curve, maxPiece))
+            path.push_back(piece);
+        double s = 0.0;
+        for (CurveSegment &seg : path)
+        {
+            seg.start.s = s;
+            s += seg.curve.length();
+        }
+        return path;
+    }
+
+    const CurvatureStateSpace &spaceOf(const ompl::geometric::SimpleSetup &ss)
+    {
+        return *std::dynamic_pointer_cast<CurvatureStateSpace>(ss.getStateSpace());
+    }
+
+    /** A validator of the application's own that accepts no motion at all. */
+    class RejectEverything : public ob::MotionValidator
+    {
+    public:
+        using ob::MotionValidator::MotionValidator;
+        bool checkMotion(const ob::State *, const ob::State *) const override { return false; }
+        bool checkMotion(const ob::State *, const ob::State *, std::pair<ob::State *, double> &) const override
+        {
+            return false;
+        }
+    };
+} // namespace
+
+TEST(CurvePathShortcutter, DetourInAnEmptyWorldBecomesTheStraightLine)
+{
+    const Scenario sc = openWorld();
+    const auto ss = makeScenarioSetup(sc);
+    const CurvePathShortcutter shortcutter(ss->getSpaceInformation());
+    const std::vector<CurveSegment> in = detour(spaceOf(*ss), shortcutter.getMaxPieceLength());
+    ASSERT_EQ(test::firstPathViolation(sc, in), "");
+    ASSERT_GT(totalLength(in), 30.5);
+    const std::vector<CurveSegment> out = shortcutter.shortcut(in);
+    // Closed form: between two collinear states at curvature 0 the only curve is the 30 m chord.
+    EXPECT_NEAR(totalLength(out), 30.0, 1e-6);
+    for (const PathNode &n : sampleSegments(out, 0.05))
+    {
+        EXPECT_NEAR(n.pose.y, 0.0, 1e-6);
+        EXPECT_NEAR(n.kappa, 0.0, 1e-6);
+    }
+    // The fewest equal pieces shorter than 3 m.
+    EXPECT_EQ(out.size(), static_cast<std::size_t>(std::floor(totalLength(out) / 3.0)) + 1);
+    for (const CurveSegment &piece : out)
+        EXPECT_NEAR(piece.curve.length(), totalLength(out) / static_cast<double>(out.size()), 1e-9);
+    EXPECT_EQ(test::firstPathViolation(sc, out), "");
+}
+
+TEST(CurvePathShortcutter, KeepsOutOfObstaclesTheStraightLineWouldHit)
+{
+    Scenario sc = openWorld();
+    test::addDisk(sc, 15.0, 0.0, 1.0);
+    const auto ss = makeScenarioSetup(sc);
+    const CurvePathShortcutter shortcutter(ss->getSpaceInformation());
+    const std::vector<CurveSegment> in = detour(spaceOf(*ss), shortcutter.getMaxPieceLength());
+    ASSERT_EQ(test::firstPathViolation(sc, in), "");
+    const std::vector<CurveSegment> out = shortcutter.shortcut(in);
+    EXPECT_EQ(test::firstPathViolation(sc, out), "");
+    EXPECT_LE(totalLength(out), totalLength(in));
+    EXPECT_GT(totalLength(out), 30.1); // it still goes round the disk (the chord would hit it)
+}
+
+// With pieces as long as the whole curve no piece vertex lands near the disk: only the check along
+// the curve keeps the chord out.
+TEST(CurvePathShortcutter, ChecksAlongTheCurveNotOnlyAtPieceVertices)
+{
+    Scenario sc = openWorld();
+    test::addDisk(sc, 15.0, 0.0, 1.0);
+    const auto ss = makeScenarioSetup(sc);
+    CurvePathShortcutter shortcutter(ss->getSpaceInformation());
+    shortcutter.setMaxPieceLength(100.0);
+    const std::vector<CurveSegment> out = shortcutter.shortcut(detour(spaceOf(*ss), 3.0));
+    EXPECT_GT(totalLength(out), 30.1);
+    for (const PathNode &n : sampleSegments(out, 0.02))
+        ASSERT_FALSE(rectangleHitsStaticObstacle(n.pose, sc)) << "at s = " << n.s;
+}
+
+TEST(CurvePathShortcutter, AsksTheApplicationsMotionValidatorAndHonoursTheTerminationCondition)
+{
+    const Scenario sc = openWorld();
+    const auto ss = makeScenarioSetup(sc);
+    const std::vector<CurveSegment> in = detour(spaceOf(*ss), 3.0);
+    {
+        const CurvePathShortcutter expired(ss->getSpaceInformation());
+        const std::vector<CurveSegment> out =
+            expired.shortcut(in, ob::PlannerTerminationCondition([] { return true; }));
+        ASSERT_EQ(out.size(), in.size());
+        EXPECT_EQ(totalLength(out), totalLength(in));
+    }
+    ss->getSpaceInformation()->setMotionValidator(std::make_shared<RejectEverything>(ss->getSpaceInformation()));
+    const CurvePathShortcutter strict(ss->getSpaceInformation());
+    const std::vector<CurveSegment> out = strict.shortcut(in);
+    ASSERT_EQ(out.size(), in.size());
+    for (std::size_t i = 0; i < in.size(); ++i)
+        EXPECT_EQ(out[i].curve.length(), in[i].curve.length());
+}
+
+TEST(CurvePathShortcutter, RejectsBadSettingsAndOtherSpaces)
+{
+    const auto ss = makeScenarioSetup(openWorld());
+    CurvePathShortcutter s(ss->getSpaceInformation());
+    EXPECT_THROW(s.setMaxShortcutLength(0.0), ompl::Exception);
+    EXPECT_THROW(s.setMaxShortcutLength(NAN), ompl::Exception);
+    EXPECT_THROW(s.setMaxPieceLength(-1.0), ompl::Exception);
+    EXPECT_THROW(s.setMaxPieceLength(INFINITY), ompl::Exception);
+    auto se2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(2));
+    EXPECT_THROW(CurvePathShortcutter{se2}, ompl::Exception);
+}
+
+// Property over disk worlds: every shortened path passes the independent checks (exact rectangle every
+// 2 cm, limits, curvature continuity, forward, edges shorter than the car, start, goal region), is
+// never longer, starts exactly where the planner's did and ends where it ended, and is the same when
+// computed twice; and the shortcut does shorten most paths.
+TEST(CurvePathShortcutter, DiskWorldPathsStayValidAndGetShorter)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    int solved = 0, shorter = 0;
+    double rawSum = 0.0, outSum = 0.0;
+    for (unsigned seed = 1; seed <= 20; ++seed)
+    {
+        const Scenario sc = makeDiskWorld(seed);
+        const auto ss = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(seed);
+        if (ss->solve(2.0) != ob::PlannerStatus::EXACT_SOLUTION)
+            continue;
+        ++solved;
+        const std::vector<CurveSegment> &in = planner->solutionSegments();
+        const CurvePathShortcutter shortcutter(ss->getSpaceInformation());
+        const std::vector<CurveSegment> out = shortcutter.shortcut(in);
+        SCOPED_TRACE("disk world " + std::to_string(seed));
+        ASSERT_FALSE(out.empty());
+        EXPECT_EQ(test::firstPathViolation(sc, out), "");
+        EXPECT_LE(totalLength(out), totalLength(in) + 1e-12);
+        EXPECT_EQ(out.front().start.pose.x, in.front().start.pose.x);
+        EXPECT_EQ(out.front().start.pose.y, in.front().start.pose.y);
+        EXPECT_EQ(out.front().start.kappa, in.front().start.kappa);
+        const PathNode a = out.back().end(), b = in.back().end();
+        EXPECT_LT(std::hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y), 1e-6);
+        EXPECT_NEAR(a.kappa, b.kappa, 1e-9);
+        const std::vector<CurveSegment> again = shortcutter.shortcut(in);
+        ASSERT_EQ(again.size(), out.size());
+        for (std::size_t i = 0; i < out.size(); ++i)
+            EXPECT_EQ(again[i].curve.length(), out[i].curve.length());
+        shorter += totalLength(out) < totalLength(in) - 0.1 ? 1 : 0;
+        rawSum += totalLength(in);
+        outSum += totalLength(out);
+    }
+    std::printf("shortcut: %d of %d paths shorter by > 0.1 m, total length %.1f -> %.1f m\n", shorter, solved, rawSum,
+                outSum);
+    ASSERT_GE(solved, 15);
+    EXPECT_GE(shorter, solved * 3 / 4);
+    EXPECT_LT(outSum, 0.97 * rawSum);
+}
