@@ -92,6 +92,8 @@ namespace lastmile::cli
             "noise-scale", po::value(&config.noiseScale)->default_value(1.0),
             "robustness: multiplies position_noise_std")("occlusion", po::bool_switch(&config.occlusion),
                                                          "robustness: static obstacles block the sensor's view")(
+            "shortcut", po::bool_switch(&config.shortcutPaths),
+            "shorten every planned path (CurvePathShortcutter) before it is timed")(
             "png", po::bool_switch(&png), "also write PNG pictures (rsvg-convert)");
         po::positional_options_description pos;
         pos.add("scenario", 1);

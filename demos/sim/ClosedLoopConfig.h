@@ -93,6 +93,9 @@ namespace lastmile::sim
         double creepDistance{2.0};
         /** Multiplies the scenario's sensing.position_noise_std (robustness runs). */
         double noiseScale{1.0};
+        /** Every planned path is shortened by CurvePathShortcutter (within the same planning budget)
+            before it is timed. Off by default: the paper's paths are the trees'. */
+        bool shortcutPaths{false};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;

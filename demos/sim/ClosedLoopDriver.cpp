@@ -14,6 +14,7 @@
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "sim/CappedPrediction.h"
@@ -89,7 +90,7 @@ namespace lastmile::sim
         corridorBackoff_ = config_.replanRetry;
     }
 
-    bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit, unsigned int seed,
+    bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit, unsigned int seed, bool shortcut,
                                     std::vector<CurveSegment> &segments)
     {
         try
@@ -113,6 +114,8 @@ namespace lastmile::sim
             if (ss->solve(ptc) != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 return false;
             segments = planner->solutionSegments();
+            if (shortcut && !segments.empty())
+                segments = CurvePathShortcutter(ss->getSpaceInformation()).shortcut(segments, ptc);
             return !segments.empty();
         }
         catch (const std::exception &)
@@ -132,7 +135,8 @@ namespace lastmile::sim
     {
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<CurveSegment> segments;
-        const bool found = planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), segments);
+        const bool found =
+            planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments);
         bool ok = false;
         if (found)
         {
@@ -345,17 +349,16 @@ namespace lastmile::sim
         pendingStart_ = from;
         // Collected at the first cycle after the planning time has passed in simulated time too.
         pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
-        pending_ =
-            std::async(std::launch::async,
-                       [problem = replanProblem(from, corridor), limit, seed = nextPlannerSeed()]
-                       {
-                           const auto t0 = std::chrono::steady_clock::now();
-                           ReplanResult r;
-                           r.found = planPath(problem, limit, seed, r.segments);
-                           r.ms =
-                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                           return r;
-                       });
+        pending_ = std::async(
+            std::launch::async,
+            [problem = replanProblem(from, corridor), limit, seed = nextPlannerSeed(), shortcut = config_.shortcutPaths]
+            {
+                const auto t0 = std::chrono::steady_clock::now();
+                ReplanResult r;
+                r.found = planPath(problem, limit, seed, shortcut, r.segments);
+                r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                return r;
+            });
     }
 
     CycleRecord ClosedLoopDriver::cycle(double t, const CarState &now, const std::vector<timing::DetectionScan> &scans)
@@ -391,9 +394,10 @@ namespace lastmile::sim
                 // The full corridor (uncertainty included) can close a road; then the light one.
                 CorridorParams light = config_.corridor;
                 light.uncertaintyScale = 0.0;
-                if (planPath(replanProblem(car, corridor), config_.standingPlanTime, nextPlannerSeed(), segments) ||
+                if (planPath(replanProblem(car, corridor), config_.standingPlanTime, nextPlannerSeed(),
+                             config_.shortcutPaths, segments) ||
                     planPath(replanProblem(car, motionCorridor(movingTracks(), car, scenario_, light)),
-                             config_.standingPlanTime, nextPlannerSeed(), segments))
+                             config_.standingPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments))
                 {
                     paths_.front() = segments;
                     motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});

@@ -103,7 +103,8 @@ namespace lastmile::sim
         Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
         /** Starts planning from \e from in the background; collected by the next cycle. */
         void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
-        static bool planPath(const Scenario &problem, double timeLimit, unsigned int seed,
+        /** CurveBiRRT within \e timeLimit of CPU time; with \e shortcut its path is shortened in what is left. */
+        static bool planPath(const Scenario &problem, double timeLimit, unsigned int seed, bool shortcut,
                              std::vector<CurveSegment> &segments);
         unsigned int nextPlannerSeed();
 

@@ -72,6 +72,8 @@ namespace lastmile::sim
             add("noise" + viz::formatNumber("%g", config.noiseScale) + "x");
         if (config.occlusion != defaults.occlusion)
             add("occlusion");
+        if (config.shortcutPaths != defaults.shortcutPaths)
+            add("shortcut");
         return name.empty() ? "nominal" : name;
     }
 
