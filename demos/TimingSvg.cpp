@@ -12,7 +12,12 @@ namespace lastmile::viz
     {
         const std::size_t n = path.size();
         const bool timed = result.timestamps.size() == n && n >= 2;
-        double tStart = timed ? result.timestamps.front() : 0.0;
+        // A car at rest may wait at the start: the timing then begins at the start time (its first row),
+        // before timestamps[0], the departure.
+        const double tBegin = timed && !result.trajectory.empty()
+                                  ? std::min(result.trajectory.front().t, result.timestamps.front())
+                                  : (timed ? result.timestamps.front() : 0.0);
+        double tStart = tBegin;
         double tEnd = timed ? result.timestamps.back() : 10.0;
         for (const timing::IntervalList &list : result.nodeSafeIntervals)
             if (!list.empty())
@@ -64,6 +69,8 @@ namespace lastmile::viz
         if (result.searchTimestamps.size() == n)
         {
             std::vector<Eigen::Vector2d> pts;
+            if (timed && tBegin < result.searchTimestamps.front()) // the search's wait at node 0
+                pts.push_back(nodes.at(tBegin, 0.0));
             for (std::size_t i = 0; i < n; ++i)
                 pts.push_back(nodes.at(result.searchTimestamps[i], static_cast<double>(i)));
             c.polyline(pts, "stroke='#888' stroke-width='1.5' stroke-dasharray='4,3'");
@@ -74,6 +81,9 @@ namespace lastmile::viz
             for (std::size_t i = 0; i < n; ++i)
                 pts.push_back(nodes.at(result.timestamps[i], static_cast<double>(i)));
             c.polyline(pts, "stroke='#1f5fbf' stroke-width='2'");
+            // The wait at the start pose, from the start time to the departure timestamps[0].
+            if (tBegin < result.timestamps.front())
+                c.line(nodes.at(tBegin, 0.0), pts.front(), "class='wait' stroke='#1f5fbf' stroke-width='3'");
             for (const Eigen::Vector2d &p : pts)
                 c.circle(p, 0.45, "class='timestamp' fill='#1f5fbf' stroke='white' stroke-width='0.5'");
         }

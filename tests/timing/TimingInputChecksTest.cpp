@@ -210,7 +210,9 @@ TEST(TimingInputChecks, NonFiniteCallerGeometryIsInvalidInput)
 }
 
 // "The start pose is in collision" was reported when only the first segment is blocked; the start pose
-// itself free. The message now says which (the model cannot wait before its first segment).
+// itself free. The message now says which. (Since the car at rest can wait at the start, the stationary
+// case of this test is timed, departing after the disk has gone; the message is checked for a moving
+// start, which cannot wait, and for a wait that the start pose's own safe interval cuts short.)
 TEST(TimingInputChecks, StartBlockedMessageSaysWhetherTheStartPoseIsFree)
 {
     const VehicleParams car = testVehicle();
@@ -218,13 +220,30 @@ TEST(TimingInputChecks, StartBlockedMessageSaysWhetherTheStartPoseIsFree)
     const GeometricPath path = straightPath(21, 1.0);
     // A disk ahead of the front bumper until 3 s, then gone: the start pose is free throughout.
     const double front = 0.5 * car.length;
-    const ObstacleList ahead{std::make_shared<ScriptedObstaclePrediction>(makeObstacle(
+    const auto aheadDisk = std::make_shared<ScriptedObstaclePrediction>(makeObstacle(
         ObstacleShape::disk(0.5),
-        {{0.0, {front + 1.3, 0.0, 0.0}}, {3.0, {front + 1.3, 0.0, 0.0}}, {3.01, {front + 1.3, 50.0, 0.0}}}))};
-    const TimingResult r = planner.plan(path, {}, ahead);
+        {{0.0, {front + 1.3, 0.0, 0.0}}, {3.0, {front + 1.3, 0.0, 0.0}}, {3.01, {front + 1.3, 50.0, 0.0}}}));
+    const ObstacleList ahead{aheadDisk};
+    StartMotion moving;
+    moving.speed = 0.5;
+    const TimingResult r = planner.plan(path, moving, ahead);
     ASSERT_EQ(r.status, TimingStatus::NoSafeTiming) << r.message;
     EXPECT_EQ(r.blockingNode, 0);
     EXPECT_NE(r.message.find("start pose is free"), std::string::npos) << r.message;
+    // At rest the car waits for the disk to go.
+    const TimingResult waited = planner.plan(path, {}, ahead);
+    ASSERT_TRUE(waited.ok()) << waited.message;
+    EXPECT_GE(waited.departureTime, 3.0);
+    // ... unless the start pose is hit (from 2 s) before the first segment opens (3 s).
+    const ObstacleList hitFromBehind{
+        aheadDisk,
+        std::make_shared<ScriptedObstaclePrediction>(makeObstacle(
+            ObstacleShape::disk(0.5), {{0.0, {-12.0, 0.0, 0.0}}, {2.0, {-1.5, 0.0, 0.0}}, {2.2, {-1.5, 30.0, 0.0}}}))};
+    const TimingResult cut = planner.plan(path, {}, hitFromBehind);
+    ASSERT_EQ(cut.status, TimingStatus::NoSafeTiming) << cut.message;
+    EXPECT_EQ(cut.blockingNode, 0);
+    EXPECT_NE(cut.message.find("start pose is free"), std::string::npos) << cut.message;
+    EXPECT_NE(cut.message.find("waiting at the start does not help"), std::string::npos) << cut.message;
     // A disk on the start pose: the old message, and it is true.
     const ObstacleList onStart{
         std::make_shared<ScriptedObstaclePrediction>(makeObstacle(ObstacleShape::disk(1.0), {{0.0, {0.0, 0.0, 0.0}}}))};

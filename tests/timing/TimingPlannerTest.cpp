@@ -9,7 +9,6 @@
 #include <ceres/problem.h>
 
 #include "TimingTestSupport.h"
-#include "lastmile/timing/ConstantVelocityPrediction.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
 #include "lastmile/timing/TimingOptimizer.h"
 #include "lastmile/timing/TimingPlanner.h"
@@ -22,40 +21,13 @@ using namespace lastmile::timing::test;
 
 namespace
 {
-    ObstacleList randomCrossings(std::mt19937 &rng, const GeometricPath &path, int count)
-    {
-        ObstacleList list;
-        std::uniform_int_distribution<int> node(std::min(6, static_cast<int>(path.size()) - 2),
-                                                static_cast<int>(path.size()) - 2);
-        std::uniform_real_distribution<double> tc(2.0, 9.0), speed(0.8, 2.0), r(0.3, 0.8), pick(0.0, 1.0);
-        for (int k = 0; k < count; ++k)
-        {
-            const int at = node(rng);
-            const double p = pick(rng);
-            if (p < 0.6)
-                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::disk(r(rng))));
-            else if (p < 0.85)
-                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::box(4.0, 1.8)));
-            else
-            {
-                // A tracked pedestrian heading for the path with growing uncertainty.
-                const Pose2 &q = path[static_cast<std::size_t>(at)].pose;
-                const double t = tc(rng), v = speed(rng);
-                const Eigen::Vector2d n(-std::sin(q.theta), std::cos(q.theta));
-                const Pose2 start{q.x - n.x() * v * t, q.y - n.y() * v * t, 0.0};
-                list.push_back(std::make_shared<ConstantVelocityPrediction>(ObstacleShape::disk(0.3), 0.0, start, v * n,
-                                                                            0.05, 0.05, 2.0));
-            }
-        }
-        return list;
-    }
-
     /** Dense 10 ms simulation of the timed motion against the obstacles' exact shapes. */
     void expectCollisionFree(const GeometricPath &path, const TimingResult &res, const ObstacleList &obstacles,
                              const VehicleParams &car, const std::string &label)
     {
         const PathGeometry g = linearPathGeometry(path);
-        const double t0 = res.timestamps.front(), t1 = res.timestamps.back();
+        // From the start time: a car at rest may wait at the start pose until timestamps[0].
+        const double t0 = res.startTime, t1 = res.timestamps.back();
         for (double t = t0; t <= t1 + 1e-12; t += 0.01)
         {
             const Pose2 pose = poseAtTime(path, g, res.timestamps, res.speeds, t);
@@ -69,7 +41,9 @@ namespace
     {
         const Trajectory &tr = res.trajectory;
         ASSERT_GE(tr.size(), 2u) << label;
-        EXPECT_DOUBLE_EQ(tr.front().t, res.timestamps.front());
+        EXPECT_DOUBLE_EQ(tr.front().t, res.startTime);
+        EXPECT_EQ(res.departureTime, res.timestamps.front());
+        EXPECT_GE(res.departureTime, res.startTime);
         EXPECT_NEAR(tr.back().t, res.timestamps.back(), 1e-12);
         for (std::size_t k = 0; k < tr.size(); ++k)
         {

@@ -109,6 +109,23 @@ TEST(TimingSvg, DrawsAWellFormedFigureWithOneMarkerPerNode)
     EXPECT_EQ(countOf(svg, "class='chosen'"), path.size() - 1);
     EXPECT_GT(countOf(svg, "class='collision'"), 0u);
     EXPECT_EQ(countOf(svg, "stroke-dasharray='6,4'"), 3u); // vmax and +-amax
+    EXPECT_EQ(countOf(svg, "class='wait'"), 0u);           // it departs at the start time
+}
+
+TEST(TimingSvg, AWaitAtTheStartIsALineAtNodeZero)
+{
+    const GeometricPath path = straightPath(14, 1.0);
+    // A disk crossing the first segment (not the start pose) until about 3.2 s: the car waits at the start.
+    const ObstacleList obstacles{crossingObstacle(path, 3, 2.0, 1.0, ObstacleShape::disk(0.3))};
+    TimingOptions options;
+    options.nodeIntervals = true;
+    const TimingResult res = TimingPlanner(testVehicle(), options).plan(path, {}, obstacles);
+    ASSERT_TRUE(res.ok()) << res.message;
+    ASSERT_GT(res.departureTime, res.startTime);
+    const std::string svg = viz::drawTimingSvg(res, path, {testVehicle().maxSpeed, testVehicle().maxAccel});
+    EXPECT_EQ(xmlProblem(svg), "");
+    EXPECT_EQ(countOf(svg, "class='wait'"), 1u);
+    EXPECT_EQ(countOf(svg, "class='timestamp'"), path.size());
 }
 
 TEST(TimingSvg, ResultWithoutTimingStillDraws)

@@ -14,6 +14,8 @@
 #include "lastmile/core/MovingObstacle.h"
 #include "lastmile/core/PathNode.h"
 #include "lastmile/core/VehicleParams.h"
+#include "lastmile/timing/ConstantVelocityPrediction.h"
+#include "lastmile/timing/ObstaclePrediction.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/SegmentMotion.h"
 
@@ -85,6 +87,39 @@ namespace lastmile::timing::test
         const double t0 = tc - reach / speed, t1 = tc + reach / speed;
         return std::make_shared<ScriptedObstaclePrediction>(
             makeObstacle(shape, {{t0, {a.x(), a.y(), heading}}, {t1, {b.x(), b.y(), heading}}}));
+    }
+
+    /**
+     * \e count random obstacles crossing \e path at nodes from \e firstNode (at most n - 2) to n - 2 at
+     * times in [tcMin, tcMax]: 60 % disks, 25 % boxes, 15 % tracked pedestrians with growing uncertainty.
+     */
+    inline ObstacleList randomCrossings(std::mt19937 &rng, const GeometricPath &path, int count, int firstNode = 6,
+                                        double tcMin = 2.0, double tcMax = 9.0)
+    {
+        ObstacleList list;
+        std::uniform_int_distribution<int> node(std::min(firstNode, static_cast<int>(path.size()) - 2),
+                                                static_cast<int>(path.size()) - 2);
+        std::uniform_real_distribution<double> tc(tcMin, tcMax), speed(0.8, 2.0), r(0.3, 0.8), pick(0.0, 1.0);
+        for (int k = 0; k < count; ++k)
+        {
+            const int at = node(rng);
+            const double p = pick(rng);
+            if (p < 0.6)
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::disk(r(rng))));
+            else if (p < 0.85)
+                list.push_back(crossingObstacle(path, at, tc(rng), speed(rng), ObstacleShape::box(4.0, 1.8)));
+            else
+            {
+                // A tracked pedestrian heading for the path with growing uncertainty.
+                const Pose2 &q = path[static_cast<std::size_t>(at)].pose;
+                const double t = tc(rng), v = speed(rng);
+                const Eigen::Vector2d n(-std::sin(q.theta), std::cos(q.theta));
+                const Pose2 start{q.x - n.x() * v * t, q.y - n.y() * v * t, 0.0};
+                list.push_back(std::make_shared<ConstantVelocityPrediction>(ObstacleShape::disk(0.3), 0.0, start, v * n,
+                                                                            0.05, 0.05, 2.0));
+            }
+        }
+        return list;
     }
 
     /** Exact: does the car rectangle at \e pose overlap the closed disk (centre, r)? */

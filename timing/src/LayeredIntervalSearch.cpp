@@ -48,12 +48,29 @@ namespace lastmile::timing
             result.blockingNode = static_cast<int>(n - 1);
             return result;
         }
-        if (findInterval(data.segmentSafe[0], data.startTime) < 0)
+        if (findInterval(data.segmentSafe[0], data.startTime) >= 0)
+            layers[0].push_back({data.startTime, data.startSpeed, -1});
+        // A car at rest may stand at the start pose and leave when a later safe interval of segment 0
+        // opens (one that lets it pass where the earlier ones are blocked or too short).
+        if (options_.waitAtStart && data.startSpeed == 0.0)
+        {
+            const double latest = data.latestDeparture();
+            int offered = 0;
+            for (const TimeInterval &K : data.segmentSafe[0])
+            {
+                if (K.begin <= data.startTime)
+                    continue;
+                if (K.begin > latest || offered == MAX_START_DEPARTURES)
+                    break;
+                layers[0].push_back({K.begin, 0.0, -1});
+                ++offered;
+            }
+        }
+        if (layers[0].empty())
         {
             result.blockingNode = 0;
             return result;
         }
-        layers[0].push_back({data.startTime, data.startSpeed, -1});
 
         std::vector<double> targets;
         std::vector<int> bucket; // reused across layers

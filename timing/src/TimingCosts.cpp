@@ -5,6 +5,25 @@
 
 namespace lastmile::timing
 {
+    namespace
+    {
+        /**
+         * One residual for a pair of opposite bounds lo: (floor - x) / s <= 0 and hi: (x - top) / s <= 0
+         * with multipliers \e lambdaLo, \e lambdaHi: sqrt(rho) times the norm of their positive shifted
+         * parts, so its square is exactly the two penalty terms. Both are rarely active at once; then the
+         * norm keeps the value exact. Writes the residual, returns d(residual)/dx.
+         */
+        inline double penaltyPair(double x, double floor, double top, double invScale, double lambdaLo, double lambdaHi,
+                                  double sr, double invRho, double &residual)
+        {
+            const double p = std::max(0.0, (floor - x) * invScale + lambdaLo * invRho);
+            const double q = std::max(0.0, (x - top) * invScale + lambdaHi * invRho);
+            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
+            residual = sr * norm;
+            return norm > 0.0 ? sr * (q - p) / norm * invScale : 0.0;
+        }
+    } // namespace
+
     int segmentConstraints(const SegmentResidualSpec &spec, double t0, double v0, double t1, double v1, double g[10],
                            double (*dg)[4], double scale[10])
     {
@@ -85,18 +104,10 @@ namespace lastmile::timing
         residuals[0] = sa * as;
         residuals[1] = sa * ae;
 
-        // One residual per pair of opposite bounds lo: (floor - x) / s <= 0 and hi: (x - top) / s <= 0:
-        // sqrt(rho) times the norm of their positive shifted parts, so its square is exactly the two
-        // penalty terms. Both are rarely active at once; then the norm keeps the value exact.
-        // kLo, kHi: their multipliers (segmentConstraints() order). Returns d(residual)/dx.
+        // One residual per pair of opposite bounds (penaltyPair); kLo, kHi: their multipliers
+        // (segmentConstraints() order). Returns d(residual)/dx.
         auto pair = [&](int row, int kLo, int kHi, double x, double floor, double top, double invScale)
-        {
-            const double p = std::max(0.0, (floor - x) * invScale + lambda[kLo] * invRho);
-            const double q = std::max(0.0, (x - top) * invScale + lambda[kHi] * invRho);
-            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
-            residuals[row] = sr * norm;
-            return norm > 0.0 ? sr * (q - p) / norm * invScale : 0.0;
-        };
+        { return penaltyPair(x, floor, top, invScale, lambda[kLo], lambda[kHi], sr, invRho, residuals[row]); };
         const double floor = spec_.speedFloor, vmax = spec_.maxSpeed, amax = spec_.maxAccel;
         const double fc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
         const double fas = pair(3, 3, 2, as, -amax, amax, invAccel_);
@@ -147,6 +158,26 @@ namespace lastmile::timing
             for (int r = 0; r < rows; ++r)
                 for (int j = 0; j < width; ++j)
                     jacobians[1][width * r + j] = grad[r][2 + j];
+        }
+        return true;
+    }
+
+    DepartureWindowResidual::DepartureWindowResidual(double windowLower, double windowUpper,
+                                                     const AugmentedLagrangianState *al, std::size_t index)
+        : windowLower_(windowLower), windowUpper_(windowUpper), al_(al), index_(index)
+    {
+    }
+
+    bool DepartureWindowResidual::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
+    {
+        const double rho = al_->rho;
+        const double *lambda = al_->lambda.data() + index_;
+        const double d = penaltyPair(parameters[0][0], windowLower_, windowUpper_, 1.0, lambda[0], lambda[1],
+                                     std::sqrt(rho), 1.0 / rho, residuals[0]);
+        if (jacobians && jacobians[0])
+        {
+            jacobians[0][0] = d;
+            jacobians[0][1] = 0.0; // v_0 is no variable
         }
         return true;
     }

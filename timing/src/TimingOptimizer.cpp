@@ -39,7 +39,9 @@ namespace lastmile::timing
         /**
          * Ceres' trust-region Levenberg-Marquardt (Ceres 2.1, default trust-region options, no Jacobi
          * scaling) for a chain of SegmentResiduals: segment i's residual depends on x[2i..2i+3] = (t_i, v_i,
-         * t_{i+1}, v_{i+1}), and the free variables are x[2..2n-2] (node 0 and v_{n-1} are fixed). Every
+         * t_{i+1}, v_{i+1}), and the free variables are x[2..2n-2] (node 0 and v_{n-1} are fixed), or
+         * x[0..2n-2] when the car waits at the start: then t_0 is free too, with its departure window's
+         * residual, and v_0 = 0 stays in the band with a zero Jacobian column (its step is exactly 0). Every
          * rule that decides the iterates is Ceres': the step solves (J^T J + diag(J^T J) / radius) dx = -J^T r
          * with the diagonal clamped to [1e-6, 1e32] and kept after a rejected step; a step is invalid when
          * its model decrease is not positive, accepted when the decrease ratio exceeds 1e-3; the radius
@@ -52,10 +54,15 @@ namespace lastmile::timing
         class ChainLevenbergMarquardt
         {
         public:
-            /** \e lower: lower bound of every x entry (-infinity: none), as TimingProblemBuilder::lowerBounds(). */
-            ChainLevenbergMarquardt(std::vector<std::unique_ptr<SegmentResidual>> residuals, std::vector<double> lower)
-                : blocks_(std::move(residuals)), segments_(blocks_.size()), free_(2 * segments_ - 1),
-                  lower_(lower.begin() + 2, lower.begin() + 2 + free_), residuals_(RESIDUALS * segments_),
+            /**
+             * \e lower: lower bound of every x entry (-infinity: none), as TimingProblemBuilder::lowerBounds();
+             * \e departure: the departure window's residual when t_0 is free (null: node 0 is fixed).
+             */
+            ChainLevenbergMarquardt(std::vector<std::unique_ptr<SegmentResidual>> residuals, std::vector<double> lower,
+                                    std::unique_ptr<DepartureWindowResidual> departure)
+                : blocks_(std::move(residuals)), departure_(std::move(departure)), segments_(blocks_.size()),
+                  offset_(departure_ ? 0 : 2), free_(2 * segments_ + 1 - offset_),
+                  lower_(lower.begin() + offset_, lower.begin() + offset_ + free_), residuals_(RESIDUALS * segments_),
                   jacobian_(RESIDUALS * 4 * segments_), gradient_(free_), columnNorm_(free_), diagonal_(free_),
                   band_(4 * free_), step_(free_), candidate_(2 * segments_ + 2)
             {
@@ -65,7 +72,7 @@ namespace lastmile::timing
             /** Minimises half the squared residual norm from \e x (in place); returns Ceres' iteration count. */
             int solve(std::vector<double> &x, int maxIterations, double functionTolerance)
             {
-                double *z = x.data() + 2; // the free variables
+                double *z = x.data() + offset_; // the free variables
                 project(z);
                 double cost = 0.0;
                 if (!evaluate(x.data(), cost, true))
@@ -97,14 +104,15 @@ namespace lastmile::timing
                     }
                     invalidSteps = 0;
                     const double candidateCost = bounded_ ? lineSearch(x, cost) : trialCost(x, 1.0);
-                    if (distance(z, candidate_.data() + 2) <= PARAMETER_TOLERANCE * (zNorm + PARAMETER_TOLERANCE) ||
+                    if (distance(z, candidate_.data() + offset_) <=
+                            PARAMETER_TOLERANCE * (zNorm + PARAMETER_TOLERANCE) ||
                         std::abs(cost - candidateCost) <= functionTolerance * cost)
                         return iteration; // Ceres stops here without taking the step or counting it
                     const double quality =
                         candidateCost == INFINITY ? -INFINITY : (cost - candidateCost) / modelDecrease;
                     if (quality > 1e-3)
                     {
-                        std::copy(candidate_.begin() + 2, candidate_.begin() + 2 + free_, z);
+                        std::copy(candidate_.begin() + offset_, candidate_.begin() + offset_ + free_, z);
                         zNorm = norm(z);
                         if (!evaluate(x.data(), cost, true))
                             return iteration;
@@ -175,7 +183,7 @@ namespace lastmile::timing
                 {
                     const double *parameters[2] = {x + 2 * i, x + 2 * i + 2};
                     double *r = jacobian ? &residuals_[RESIDUALS * i] : local;
-                    double *jacobians[2] = {i > 0 ? jStart : nullptr, jEnd};
+                    double *jacobians[2] = {i > 0 || departure_ ? jStart : nullptr, jEnd};
                     if (!blocks_[i]->Evaluate(parameters, r, jacobian ? jacobians : nullptr))
                         return false;
                     double blockCost = 0.0;
@@ -184,19 +192,20 @@ namespace lastmile::timing
                     cost += 0.5 * blockCost;
                     if (!jacobian)
                         continue;
-                    // Columns of x[2i..2i+3]; the first two are fixed for i = 0, the last one for the last segment.
+                    // Columns of x[2i..2i+3]; the first two are fixed for i = 0 (t_0 is free when the car waits),
+                    // the last one for the last segment.
                     const bool last = i + 1 == segments_;
                     double *J = &jacobian_[RESIDUALS * 4 * i];
                     for (int row = 0; row < RESIDUALS; ++row)
                     {
-                        J[4 * row + 0] = i > 0 ? jStart[2 * row] : 0.0;
+                        J[4 * row + 0] = i > 0 || departure_ ? jStart[2 * row] : 0.0;
                         J[4 * row + 1] = i > 0 ? jStart[2 * row + 1] : 0.0;
                         J[4 * row + 2] = last ? jEnd[row] : jEnd[2 * row];
                         J[4 * row + 3] = last ? 0.0 : jEnd[2 * row + 1];
                     }
                     for (int c = 0; c < 4; ++c)
                     {
-                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - 2 + c;
+                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - offset_ + c;
                         if (k < 0 || k >= static_cast<std::ptrdiff_t>(free_))
                             continue;
                         double g = 0.0, sq = 0.0;
@@ -207,6 +216,21 @@ namespace lastmile::timing
                         }
                         gradient_[static_cast<std::size_t>(k)] += g;
                         columnNorm_[static_cast<std::size_t>(k)] += sq;
+                    }
+                }
+                if (departure_)
+                {
+                    const double *parameters[1] = {x};
+                    double jRow[2], r = 0.0;
+                    double *jacobians[1] = {jRow};
+                    departure_->Evaluate(parameters, &r, jacobian ? jacobians : nullptr);
+                    cost += 0.5 * r * r;
+                    if (jacobian)
+                    {
+                        departureResidual_ = r;
+                        departureJacobian_ = jRow[0];
+                        gradient_[0] += jRow[0] * r;
+                        columnNorm_[0] += jRow[0] * jRow[0];
                     }
                 }
                 return std::isfinite(cost);
@@ -225,7 +249,7 @@ namespace lastmile::timing
                     const double *J = &jacobian_[RESIDUALS * 4 * i];
                     for (int a = 0; a < 4; ++a)
                     {
-                        const std::ptrdiff_t ka = static_cast<std::ptrdiff_t>(2 * i) - 2 + a;
+                        const std::ptrdiff_t ka = static_cast<std::ptrdiff_t>(2 * i) - offset_ + a;
                         if (ka < 0 || ka >= static_cast<std::ptrdiff_t>(free_))
                             continue;
                         for (int b = a; b < 4; ++b)
@@ -239,6 +263,8 @@ namespace lastmile::timing
                         }
                     }
                 }
+                if (departure_) // its one row touches t_0 (free variable 0) only
+                    band_[0] += departureJacobian_ * departureJacobian_;
                 for (std::size_t k = 0; k < free_; ++k)
                     band_[4 * k] += diagonal_[k] / radius;
                 // In place: band_[4 k + d] becomes L(k + d, k) (L lower triangular, A = L L^T).
@@ -289,7 +315,7 @@ namespace lastmile::timing
                     double dz[4];
                     for (int c = 0; c < 4; ++c)
                     {
-                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - 2 + c;
+                        const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * i) - offset_ + c;
                         dz[c] =
                             k < 0 || k >= static_cast<std::ptrdiff_t>(free_) ? 0.0 : step_[static_cast<std::size_t>(k)];
                     }
@@ -300,6 +326,11 @@ namespace lastmile::timing
                         decrease -= m * (r[row] + 0.5 * m);
                     }
                 }
+                if (departure_)
+                {
+                    const double m = departureJacobian_ * step_[0];
+                    decrease -= m * (departureResidual_ + 0.5 * m);
+                }
                 return decrease;
             }
 
@@ -307,7 +338,7 @@ namespace lastmile::timing
             double trialCost(const std::vector<double> &x, double alpha)
             {
                 std::copy(x.begin(), x.end(), candidate_.begin());
-                double *c = candidate_.data() + 2;
+                double *c = candidate_.data() + offset_;
                 for (std::size_t k = 0; k < free_; ++k)
                     c[k] = std::max(c[k] + alpha * step_[k], lower_[k]);
                 double cost = 0.0;
@@ -349,7 +380,11 @@ namespace lastmile::timing
             }
 
             std::vector<std::unique_ptr<SegmentResidual>> blocks_;
-            std::size_t segments_, free_;
+            std::unique_ptr<DepartureWindowResidual> departure_;
+            std::size_t segments_;
+            std::ptrdiff_t offset_; ///< x index of the first free variable: 2, or 0 when t_0 is free
+            std::size_t free_;
+            double departureResidual_{0.0}, departureJacobian_{0.0}; ///< the departure row at the current point
             std::vector<double> lower_;
             bool bounded_{false};
             std::vector<double> residuals_, jacobian_, gradient_, columnNorm_, diagonal_, band_, step_, candidate_;
@@ -419,7 +454,9 @@ namespace lastmile::timing
     {
         OptimizationOutcome out;
         const MotionLimits limits = data.limits.shrunk(options_.limitMargin);
-        TimingProblemBuilder builder(data, bounds, limits);
+        // A search timing that departs after the start time waits there: only then is t_0 a variable
+        // (otherwise the problem is exactly the one without a wait).
+        TimingProblemBuilder builder(data, bounds, limits, true, t[0] > data.startTime);
         AugmentedLagrangianState al;
         al.rho = rho0;
         std::vector<double> x = interleave(t, v);
@@ -435,8 +472,8 @@ namespace lastmile::timing
             builder.build(*problem, x, al, speedBoundAbove);
         }
         else
-            chain = std::make_unique<ChainLevenbergMarquardt>(builder.residuals(al),
-                                                              builder.lowerBounds(x, speedBoundAbove));
+            chain = std::make_unique<ChainLevenbergMarquardt>(
+                builder.residuals(al), builder.lowerBounds(x, speedBoundAbove), builder.departureResidual(al));
         ceres::Solver::Options solverOpts = solverOptions(data.nodeCount());
 
         // A point is accepted when its violation of the shrunk limits is below half the margin: it then

@@ -204,6 +204,12 @@ namespace lastmile::timing
             data.segmentSafe = safeIntervalCalculator(start.time).segmentSafeIntervals(path, geometry, obstacles);
         else
             data.segmentSafe.assign(path.size() - 1, IntervalList{}); // no safe time: nothing can be timed
+        // A car at rest may wait at the start pose for segment 0 to open: its intervals are needed only
+        // when segment 0 does open after the start time (the search then offers later departures).
+        const IntervalList &first = data.segmentSafe.front();
+        if (data.startSpeed == 0.0 && options_.search.waitAtStart &&
+            std::any_of(first.begin(), first.end(), [&](const TimeInterval &K) { return K.begin > data.startTime; }))
+            data.startPoseSafe = startPoseSafeIntervals(path, start, obstacles);
         return {};
     }
 
@@ -236,6 +242,7 @@ namespace lastmile::timing
             result.message = error;
             return result;
         }
+        result.startTime = result.departureTime = start.time; // (a NaN start time is invalid input: not copied)
         const std::size_t n = path.size();
         result.minimumTime = data.minimumTime;
         result.segmentSafeIntervals = data.segmentSafe;
@@ -257,12 +264,22 @@ namespace lastmile::timing
         }
 
         const LayeredIntervalSearch search(options_.search);
-        const IntervalSearchResult found = search.search(data);
+        IntervalSearchResult found = search.search(data);
+        if (!found.found && !data.startPoseSafe.empty())
+        {
+            // The later departures' arrivals may have displaced (being earlier) one that would have got
+            // through: the search without them is the one before the wait existed, so nothing it timed is lost.
+            IntervalSearchOptions noWait = options_.search;
+            noWait.waitAtStart = false;
+            IntervalSearchResult plain = LayeredIntervalSearch(noWait).search(data);
+            if (plain.found)
+                found = std::move(plain);
+        }
         if (!found.found)
         {
             result.status = TimingStatus::NoSafeTiming;
             result.blockingNode = found.blockingNode;
-            result.message = found.blockingNode == 0 ? startBlockedMessage(path, start, obstacles)
+            result.message = found.blockingNode == 0 ? startBlockedMessage(path, start, obstacles, data)
                                                      : "no safe, dynamically feasible timing reaches node " +
                                                            std::to_string(found.blockingNode) + " within the horizon";
             return result;
@@ -316,9 +333,10 @@ namespace lastmile::timing
             result.maxViolation = searchCheck.maxViolation;
             result.message = fallbackReason;
         }
+        result.departureTime = result.timestamps.front();
         const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
         result.trajectory = sampleTrajectory(path, geometry ? geometry : linear, result.timestamps, result.speeds,
-                                             options_.sampleTimeStep, options_.sampleDistanceStep);
+                                             options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
         for (const lastmile::TrajectorySample &row : result.trajectory)
             if (!std::isfinite(row.x) || !std::isfinite(row.y) || !std::isfinite(row.theta) ||
                 !std::isfinite(row.kappa))
@@ -333,21 +351,37 @@ namespace lastmile::timing
         return result;
     }
 
-    std::string TimingPlanner::startBlockedMessage(const GeometricPath &path, const StartMotion &start,
-                                                   const ObstacleList &obstacles) const
+    IntervalList TimingPlanner::startPoseSafeIntervals(const GeometricPath &path, const StartMotion &start,
+                                                       const ObstacleList &obstacles) const
     {
         const std::vector<IntervalList> node =
             safeIntervalCalculator(start.time).nodeSafeIntervals(GeometricPath{path.front()}, obstacles);
-        if (node.empty() || findInterval(node.front(), start.time) < 0)
+        return node.empty() ? IntervalList{} : node.front();
+    }
+
+    std::string TimingPlanner::startBlockedMessage(const GeometricPath &path, const StartMotion &start,
+                                                   const ObstacleList &obstacles, const TimingProblemData &data) const
+    {
+        const IntervalList pose =
+            data.startPoseSafe.empty() ? startPoseSafeIntervals(path, start, obstacles) : data.startPoseSafe;
+        const int k = findInterval(pose, start.time);
+        if (k < 0)
             return "the start pose is in collision at the start time";
-        return "the start pose is free at the start time, but the first segment (nodes 0-1) is not: the car cannot "
-               "leave the start then, and this model does not wait before the first segment (a wait is spread over "
-               "a segment): start the path a little further back, or plan again later";
+        if (start.speed > 0.0)
+            return "the start pose is free at the start time, but the first segment (nodes 0-1) is not: the car cannot "
+                   "leave the start then, and a moving car cannot wait there: plan again later";
+        if (!options_.search.waitAtStart)
+            return "the start pose is free at the start time, but the first segment (nodes 0-1) is not, and waiting at "
+                   "the start is switched off (IntervalSearchOptions::waitAtStart): plan again later";
+        return "the start pose is free at the start time, but the first segment (nodes 0-1) is not, and it does not "
+               "open again before the start pose's safe interval ends at t = " +
+               std::to_string(pose[static_cast<std::size_t>(k)].end) +
+               " s (within the horizon): waiting at the start does not help; plan again later";
     }
 
     lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,
                                           const std::vector<double> &t, const std::vector<double> &v, double timeStep,
-                                          double distanceStep)
+                                          double distanceStep, double startTime)
     {
         lastmile::Trajectory rows;
         if (path.size() < 2 || t.size() != path.size() || v.size() != path.size())
@@ -359,6 +393,13 @@ namespace lastmile::timing
             rows.push_back(
                 {time, node.pose.x, node.pose.y, normalizeAngle(node.pose.theta), node.kappa, sAbs - s0, speed, accel});
         };
+        if (startTime < t[0]) // the wait at the start pose: at rest, rows as far apart as elsewhere
+        {
+            const double wait = t[0] - startTime;
+            const int k = static_cast<int>(std::min(std::max(1.0, std::ceil(wait / timeStep)), 1e6));
+            for (int j = 0; j < k; ++j)
+                row(startTime + wait * j / k, s0, 0.0, 0.0);
+        }
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
             const SegmentMotion m{path[i + 1].s - path[i].s, t[i + 1] - t[i], v[i], v[i + 1]};

@@ -4,14 +4,17 @@
 #include <cmath>
 #include <limits>
 
+#include <ceres/manifold.h>
+
 namespace lastmile::timing
 {
     TimingProblemBuilder::TimingProblemBuilder(const TimingProblemData &data, const NodeTimeBounds &bounds,
-                                               const MotionLimits &limits, bool shrinkWindows)
+                                               const MotionLimits &limits, bool shrinkWindows, bool variableDeparture)
         : data_(data), bounds_(bounds), limits_(limits),
           // Speeds are kept this far above 0 (the same margin as below vmax) so rounding never makes
           // a control speed negative.
-          speedFloor_(data.limits.maxSpeed - limits.maxSpeed), shrinkWindows_(shrinkWindows)
+          speedFloor_(data.limits.maxSpeed - limits.maxSpeed), shrinkWindows_(shrinkWindows),
+          variableDeparture_(variableDeparture)
     {
     }
 
@@ -49,6 +52,9 @@ namespace lastmile::timing
         const std::size_t n = data_.nodeCount();
         const std::vector<double> lower = lowerBounds(x, speedBoundAbove);
         std::vector<std::unique_ptr<SegmentResidual>> blocks = residuals(al);
+        // A waiting car's departure t_0 is free; its speed v_0 = 0 is held by the manifold.
+        if (variableDeparture_)
+            problem.AddParameterBlock(&x[0], 2, new ceres::SubsetManifold(2, {1}));
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             // The last node's block is t_{n-1} alone: v_{n-1} = 0 stays in x but is no variable.
@@ -58,7 +64,19 @@ namespace lastmile::timing
                 problem.SetParameterLowerBound(&x[2 * i + 2], 1, lower[2 * i + 3]);
             problem.AddResidualBlock(blocks[i].release(), nullptr, &x[2 * i], &x[2 * i + 2]);
         }
-        problem.SetParameterBlockConstant(&x[0]);
+        if (variableDeparture_)
+            problem.AddResidualBlock(departureResidual(al).release(), nullptr, &x[0]);
+        else
+            problem.SetParameterBlockConstant(&x[0]);
+    }
+
+    std::unique_ptr<DepartureWindowResidual>
+    TimingProblemBuilder::departureResidual(const AugmentedLagrangianState &al) const
+    {
+        if (!variableDeparture_)
+            return nullptr;
+        return std::make_unique<DepartureWindowResidual>(windowLower(0), windowUpper(0), &al,
+                                                         (data_.nodeCount() - 1) * CONSTRAINTS_PER_SEGMENT);
     }
 
     std::vector<std::unique_ptr<SegmentResidual>> TimingProblemBuilder::residuals(AugmentedLagrangianState &al) const
@@ -91,5 +109,11 @@ namespace lastmile::timing
         for (std::size_t i = 0; i + 1 < n; ++i)
             segmentConstraints(spec(i), x[2 * i], x[2 * i + 1], x[2 * i + 2], x[2 * i + 3],
                                &g[i * CONSTRAINTS_PER_SEGMENT], nullptr, &scale[i * CONSTRAINTS_PER_SEGMENT]);
+        if (variableDeparture_) // after the segments' (scale 1 s, as above)
+        {
+            const std::size_t k = (n - 1) * CONSTRAINTS_PER_SEGMENT;
+            g[k] = windowLower(0) - x[0];
+            g[k + 1] = x[0] - windowUpper(0);
+        }
     }
 } // namespace lastmile::timing

@@ -10,6 +10,14 @@ namespace lastmile::timing
         return accelerationWeightScale / (std::max(1.0, n - 2.0) * limits.maxAccel * limits.maxAccel);
     }
 
+    double TimingProblemData::latestDeparture() const
+    {
+        if (startSpeed != 0.0)
+            return startTime; // a moving car cannot stop instantly
+        const int k = findInterval(startPoseSafe, startTime);
+        return k < 0 ? startTime : std::min(horizonEnd, startPoseSafe[static_cast<std::size_t>(k)].end);
+    }
+
     NodeTimeBounds boundsForSequence(const TimingProblemData &data, const std::vector<int> &sequence)
     {
         const std::size_t n = data.nodeCount();
@@ -25,6 +33,7 @@ namespace lastmile::timing
                 b.upper[node] = std::min(b.upper[node], J.end);
             }
         }
+        b.upper[0] = std::min(b.upper[0], data.latestDeparture());
         return b;
     }
 

@@ -34,8 +34,18 @@ namespace lastmile::timing
             }
         const double vmax = data.limits.maxSpeed, amax = data.limits.maxAccel;
         const char *const onSegment = " on segment ";
-        fail(std::abs(t[0] - data.startTime), "first timestamp is not the start time");
         fail(std::abs(v[0] - data.startSpeed), "first speed is not the start speed");
+        // t_0 is the departure: the start time, or later for a car at rest that stands at the start pose
+        // meanwhile, which must then be safe over [startTime, t_0] (inside one of its safe intervals).
+        fail(data.startTime - t[0], "departure before the start time");
+        if (t[0] > data.startTime)
+        {
+            fail(data.startSpeed == 0.0 ? 0.0 : INFINITY, "a moving car waits at the start");
+            double inside = INFINITY;
+            for (const TimeInterval &J : data.startPoseSafe)
+                inside = std::min(inside, std::max({0.0, J.begin - data.startTime, t[0] - J.end}));
+            fail(inside, "the wait at the start leaves the start pose's safe intervals");
+        }
         fail(std::abs(v[n - 1]), "the car does not arrive at rest");
         fail(t[n - 1] - data.horizonEnd, "arrival after the horizon");
         for (std::size_t i = 0; i + 1 < n; ++i)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <ceres/cost_function.h>
+#include <ceres/sized_cost_function.h>
 
 namespace lastmile::timing
 {
@@ -23,6 +24,13 @@ namespace lastmile::timing
      * lower, <= window upper; v_{i+1} >= floor, <= vmax (the last two unused on the last segment).
      */
     constexpr std::size_t CONSTRAINTS_PER_SEGMENT = 10;
+
+    /**
+     * \brief Constraints of a variable departure (a car that waits at the start), after the segments'
+     * in multiplier order: t_0 >= departure window lower, t_0 <= departure window upper (the latest
+     * departure: the start pose's safe interval ends).
+     */
+    constexpr std::size_t DEPARTURE_CONSTRAINTS = 2;
 
     /** \brief Control speed and end accelerations of the Hermite segment (see SegmentMotion). */
     template <typename T>
@@ -45,7 +53,7 @@ namespace lastmile::timing
         double windowLower{0.0}; ///< s, window of t_{i+1}
         double windowUpper{0.0}; ///< s
         bool last{false};        ///< true: v_{i+1} = 0 is fixed and the residual carries the time cost
-        double startTime{0.0};   ///< s, for the time cost (last only)
+        double startTime{0.0};   ///< s, for the time cost (last only); the wait at the start counts
         double timeWeight{0.0};  ///< w_t (last only)
     };
 
@@ -63,7 +71,7 @@ namespace lastmile::timing
      * cost sqrt(w_a) (a_start, a_end), the augmented-Lagrangian penalties
      * sqrt(rho) max(0, g + lambda / rho) of the segment's speed and acceleration limits and of node
      * i + 1's window and speed range (two opposite bounds per residual, see residualCount()), and on
-     * the last segment the time cost sqrt(2 w_t) (t_{n-1} - t_0).
+     * the last segment the time cost sqrt(2 w_t) (t_{n-1} - startTime).
      *
      * Parameter blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}), or (t_{i+1}) alone on the last segment.
      * One block per segment (instead of one per term) keeps Ceres' per-block overhead small, and
@@ -92,5 +100,26 @@ namespace lastmile::timing
         const AugmentedLagrangianState *al_;
         std::size_t index_;
         double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invAccel_; ///< precomputed once per segment
+    };
+
+    /**
+     * \brief The departure window of a car that waits at the start, windowLower <= t_0 <= windowUpper,
+     * as one augmented-Lagrangian residual of the pair form SegmentResidual uses (multipliers
+     * \e index, \e index + 1 of \e al, in s). Parameter block: node 0's (t_0, v_0); v_0 is held at 0
+     * by the solver (its derivative here is 0).
+     */
+    class DepartureWindowResidual : public ceres::SizedCostFunction<1, 2>
+    {
+    public:
+        /** \e al must outlive the residual. */
+        DepartureWindowResidual(double windowLower, double windowUpper, const AugmentedLagrangianState *al,
+                                std::size_t index);
+
+        bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override;
+
+    private:
+        double windowLower_, windowUpper_;
+        const AugmentedLagrangianState *al_;
+        std::size_t index_;
     };
 } // namespace lastmile::timing

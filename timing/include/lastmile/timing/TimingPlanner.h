@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,7 +47,8 @@ namespace lastmile::timing
     /**
      * \brief Times a geometric path against predicted obstacles: safe intervals per segment, the
      * layered interval search, the Ceres optimisation, an independent verification and the dense
-     * trajectory. Never returns a timing that breaks a constraint; bad input gives a status.
+     * trajectory. Never returns a timing that breaks a constraint; bad input gives a status. A car
+     * that starts at rest may wait at the start pose before its first segment (departureTime).
      */
     class TimingPlanner
     {
@@ -82,7 +84,10 @@ namespace lastmile::timing
                                  const PathGeometry &geometry) const;
         /** \brief Why the search found nothing from node 0: the start pose itself, or only its first segment. */
         std::string startBlockedMessage(const GeometricPath &path, const StartMotion &start,
-                                        const ObstacleList &obstacles) const;
+                                        const ObstacleList &obstacles, const TimingProblemData &data) const;
+        /** \brief Safe intervals of the start pose (node 0's footprint standing there) from the start time. */
+        IntervalList startPoseSafeIntervals(const GeometricPath &path, const StartMotion &start,
+                                            const ObstacleList &obstacles) const;
 
         VehicleParams vehicle_;
         std::optional<CircleFootprint> footprint_; ///< empty when the vehicle's size is invalid
@@ -92,8 +97,11 @@ namespace lastmile::timing
     /**
      * \brief The dense trajectory of a timing: rows at most \e timeStep and \e distanceStep apart
      * (also while creeping), poses from \e geometry at s_0 + s(t), s measured from the first node.
+     * With \e startTime < t[0] (a car that waits at the start until its departure t[0]) it begins with
+     * rest rows at the first node from \e startTime (NaN, the default: from t[0]).
      */
     lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,
                                           const std::vector<double> &t, const std::vector<double> &v,
-                                          double timeStep = 0.1, double distanceStep = 0.1);
+                                          double timeStep = 0.1, double distanceStep = 0.1,
+                                          double startTime = std::numeric_limits<double>::quiet_NaN());
 } // namespace lastmile::timing

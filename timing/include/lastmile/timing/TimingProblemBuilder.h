@@ -13,9 +13,10 @@ namespace lastmile::timing
 {
     /**
      * \brief Builds the Ceres problem of one interval sequence: parameter blocks (t_i, v_i) per node
-     * (node 0 constant, the last node's block is t_{n-1} alone since v_{n-1} = 0), and one
-     * SegmentResidual per segment carrying its objective terms and every inequality constraint as
-     * an augmented-Lagrangian penalty. Ceres' parameter bounds are not used: they are enforced by
+     * (node 0 constant unless the car waits at the start; the last node's block is t_{n-1} alone
+     * since v_{n-1} = 0), and one SegmentResidual per segment carrying its objective terms and every
+     * inequality constraint as an augmented-Lagrangian penalty (plus the departure window's residual
+     * when the car waits at the start). Ceres' parameter bounds are not used: they are enforced by
      * projecting the trust-region step, which stalled with many active speed bounds. The windows
      * are shrunk by a small margin so that the tiny AL violations stay inside the true ones.
      */
@@ -25,10 +26,12 @@ namespace lastmile::timing
         /**
          * \e limits are what the problem enforces: the true limits shrunk by a small margin, since the
          * augmented Lagrangian's iterates may violate slightly; \e shrinkWindows likewise shrinks the
-         * windows by WINDOW_MARGIN.
+         * windows by WINDOW_MARGIN. With \e variableDeparture (a car at rest that the search lets wait at
+         * the start) t_0 is a variable too, in node 0's window of \e bounds (the departure window), and
+         * v_0 stays 0; without, node 0 is constant and the problem is exactly the one without a wait.
          */
         TimingProblemBuilder(const TimingProblemData &data, const NodeTimeBounds &bounds, const MotionLimits &limits,
-                             bool shrinkWindows = true);
+                             bool shrinkWindows = true, bool variableDeparture = false);
 
         /**
          * \brief Add every residual block to \e problem over \e x = (t_0, v_0, t_1, v_1, ...) (size 2n,
@@ -53,6 +56,12 @@ namespace lastmile::timing
         std::vector<std::unique_ptr<SegmentResidual>> residuals(AugmentedLagrangianState &al) const;
 
         /**
+         * \brief The departure window's residual over x[0..1] (its multipliers follow the segments');
+         * null without a variable departure.
+         */
+        std::unique_ptr<DepartureWindowResidual> departureResidual(const AugmentedLagrangianState &al) const;
+
+        /**
          * \brief Lower bound of every entry of \e x (-infinity: none) under build()'s rule: speedFloor
          * for the inner node speeds that start above \e speedBoundAbove.
          */
@@ -65,8 +74,14 @@ namespace lastmile::timing
         void evaluateConstraints(const std::vector<double> &x, std::vector<double> &g,
                                  std::vector<double> &scale) const;
 
-        /** \brief Number of multipliers: CONSTRAINTS_PER_SEGMENT per segment. */
-        std::size_t constraintCount() const { return (data_.nodeCount() - 1) * CONSTRAINTS_PER_SEGMENT; }
+        /** \brief Number of multipliers: CONSTRAINTS_PER_SEGMENT per segment (+ DEPARTURE_CONSTRAINTS). */
+        std::size_t constraintCount() const
+        {
+            return (data_.nodeCount() - 1) * CONSTRAINTS_PER_SEGMENT + (variableDeparture_ ? DEPARTURE_CONSTRAINTS : 0);
+        }
+
+        /** \brief Whether t_0 is a variable (the car waits at the start). */
+        bool variableDeparture() const { return variableDeparture_; }
 
         /** \brief Window margin, s: the windows the problem enforces are the chosen ones shrunk by this. */
         static constexpr double WINDOW_MARGIN = 1e-6;
@@ -81,5 +96,6 @@ namespace lastmile::timing
         MotionLimits limits_;
         double speedFloor_;
         bool shrinkWindows_;
+        bool variableDeparture_;
     };
 } // namespace lastmile::timing

@@ -11,8 +11,10 @@ namespace lastmile::timing
      * \brief The timing problem in the form the search, the optimiser and the verifier share:
      * segment lengths, every segment's safe intervals, the start state and the limits.
      *
-     * Node i has timestamp t_i and speed v_i; t_0 = startTime and v_0 = startSpeed are given and the
-     * car arrives at rest at the last node (v_{n-1} = 0). Segment i joins nodes i and i + 1.
+     * Node i has timestamp t_i and speed v_i; v_0 = startSpeed is given and the car arrives at rest at
+     * the last node (v_{n-1} = 0). Segment i joins nodes i and i + 1. t_0 is the departure time: the
+     * start time, or, for a car at rest, any later time up to latestDeparture(): the car then stands at
+     * the start pose from startTime to t_0 (the wait counts in the time cost, which runs from startTime).
      */
     struct TimingProblemData
     {
@@ -25,12 +27,24 @@ namespace lastmile::timing
         double minimumTime{0.0};               ///< obstacle-free minimum traversal time, s
         /** Multiplies the paper's w_a (1 = the paper; small values make the objective time-only). */
         double accelerationWeightScale{1.0};
+        /**
+         * Safe intervals of the start pose (node 0's footprint, standing): where a car at rest may wait
+         * before segment 0. TimingPlanner::buildProblem fills them only when the start speed is 0 and
+         * segment 0 opens again after the start time (otherwise a wait cannot help); empty: no wait.
+         */
+        IntervalList startPoseSafe;
 
         std::size_t nodeCount() const { return segmentLengths.size() + 1; }
         /** \brief The paper's w_t = 1 / t_min^2. */
         double timeWeight() const { return 1.0 / (minimumTime * minimumTime); }
         /** \brief The paper's w_a = 1 / ((n - 2) a_max^2) (n - 2 clamped to >= 1), times accelerationWeightScale. */
         double accelerationWeight() const;
+        /**
+         * \brief Latest departure time t_0: the end of the start pose's safe interval that contains
+         * startTime (at most horizonEnd); startTime when the car cannot wait (it is moving, or
+         * startPoseSafe is empty or does not contain startTime).
+         */
+        double latestDeparture() const;
     };
 
     /** \brief Per node: the time window allowed by the chosen interval sequence. */
@@ -42,12 +56,13 @@ namespace lastmile::timing
 
     /**
      * \brief The node windows implied by choosing interval \e sequence[i] of every segment i:
-     * t_i in J_{i-1} and in J_i, so [t_i, t_{i+1}] lies in J_i.
+     * t_i in J_{i-1} and in J_i, so [t_i, t_{i+1}] lies in J_i. Node 0's window is the departure's:
+     * [max(startTime, J_0 begin), min(J_0 end, latestDeparture())].
      */
     NodeTimeBounds boundsForSequence(const TimingProblemData &data, const std::vector<int> &sequence);
 
     /**
-     * \brief The objective w_t (t_{n-1} - t_0)^2 + w_a sum_i (a_start,i^2 + a_end,i^2) / 2 (each segment's
+     * \brief The objective w_t (t_{n-1} - startTime)^2 + w_a sum_i (a_start,i^2 + a_end,i^2) / 2 (each segment's
      * two end accelerations stand for the paper's node acceleration a_i).
      */
     double timingCost(const TimingProblemData &data, const std::vector<double> &t, const std::vector<double> &v);

@@ -27,14 +27,28 @@ namespace lastmile::timing
         std::string message;
         int blockingNode{-1}; ///< NoSafeTiming: the first node that cannot be reached safely
 
-        std::vector<double> timestamps;    ///< per node, s
-        std::vector<double> speeds;        ///< per node, m/s
+        /**
+         * Per node, s: when the car is at node i, leaving it (arriving at the last). timestamps[0] is the
+         * departure time (departureTime): the start time, unless the car, at rest, waits at the start
+         * pose first; the start time is then trajectory.front().t. (timestamps, speeds) stay a complete
+         * timing of the path: segment i is driven from timestamps[i] to timestamps[i + 1].
+         */
+        std::vector<double> timestamps;
+        std::vector<double> speeds; ///< per node, m/s
+        /**
+         * When the car leaves the start pose, s (= timestamps[0] when a timing was returned): the start
+         * time, or later when a car at rest waits there first (it stands still from the start time until
+         * then; only at rest: a moving car departs at the start time).
+         */
+        double departureTime{0.0};
+        double startTime{0.0};             ///< StartMotion::time, s (the time cost runs from it, a wait included)
         std::vector<int> intervalSequence; ///< per segment: the chosen safe interval
-        lastmile::Trajectory trajectory;   ///< dense rows, <= 0.1 s and <= 0.1 m apart
+        /** Dense rows, <= 0.1 s and <= 0.1 m apart, from the start time (at rest at the start pose while it waits). */
+        lastmile::Trajectory trajectory;
 
         std::vector<IntervalList> nodeSafeIntervals;    ///< per node (for pictures; TimingOptions::nodeIntervals)
         std::vector<IntervalList> segmentSafeIntervals; ///< per segment (the constraints)
-        std::vector<double> searchTimestamps;           ///< the layered search's timing
+        std::vector<double> searchTimestamps;           ///< the layered search's timing ([0]: its departure)
         std::vector<double> searchSpeeds;
 
         double cost{0.0};        ///< objective of the returned timing

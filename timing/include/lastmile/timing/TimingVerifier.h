@@ -17,9 +17,11 @@ namespace lastmile::timing
 
     /**
      * \brief Independent check of a timing against every hard constraint with the TRUE limits:
-     * start time and speed, rest at the goal, strictly increasing times, [t_i, t_{i+1}] inside one
-     * safe interval of segment i, arrival within the horizon, the segment's sufficient speed and
-     * acceleration limits, and the speed and acceleration sampled densely (64 points per segment).
+     * start speed, departure t_0 not before the start time (later only for a car at rest, whose
+     * start pose must then be safe over [startTime, t_0]: inside one interval of startPoseSafe),
+     * rest at the goal, strictly increasing times, [t_i, t_{i+1}] inside one safe interval of
+     * segment i, arrival within the horizon, the segment's sufficient speed and acceleration
+     * limits, and the speed and acceleration sampled densely (64 points per segment).
      */
     TimingCheck verifyTiming(const TimingProblemData &data, const std::vector<double> &t, const std::vector<double> &v,
                              double tolerance = 1e-9);
