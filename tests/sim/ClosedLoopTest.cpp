@@ -1,6 +1,7 @@
 // Closed-loop runs on shipped dynamic scenarios, judged independently from the written run folder:
 // trace.csv and the scenario's scripted obstacles, exact rectangle/disk geometry at every 10 ms row.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -351,6 +352,22 @@ TEST(ClosedLoop, RobustnessMissedDetectionsNoiseAndOcclusionDoNotCollide)
     sim::ClosedLoopConfig noisy;
     noisy.noiseScale = 3.0;
     runAndJudge("pedestrian", 8, dir, noisy);
+}
+
+TEST(ClosedLoop, ShortcutPathsStillYieldAndReachTheGoal)
+{
+    // simulate --shortcut: every planned path shortened (CurvePathShortcutter) before it is timed; judged
+    // independently as every other run, and it drives no longer a way than without.
+    const test::TempDir dir;
+    sim::ClosedLoopConfig shortcut;
+    shortcut.shortcutPaths = true;
+    sim::SimulationResult with, without;
+    runAndJudge("cross", 42, dir, shortcut, &with);
+    runAndJudge("bypass", 3, dir, shortcut);
+    const Scenario sc = loadScenario(scenarioFile("cross"));
+    without = sim::simulate(sc, sim::ClosedLoopConfig(), 42);
+    EXPECT_LE(with.pathLength, without.pathLength + 1e-9);
+    std::printf("cross seed 42: driven %.2f m with --shortcut, %.2f m without\n", with.pathLength, without.pathLength);
 }
 
 TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)
