@@ -81,7 +81,9 @@ namespace lastmile::cli
             "(box plots of total time and path length). --png also renders every picture to PNG\n"
             "(needs rsvg-convert, Debian package librsvg2-bin). Without a scenario: the Cross scenario.\n"
             "Prints one JSON line per run. Exit 0 every run ended without collision (goal reached or\n"
-            "stopped); 1 a run collided; 2 bad input (nothing written).\n\n"
+            "stopped); 1 a run collided or had no first path (JSON \"status\": invalid_start,\n"
+            "invalid_goal, timeout, no_safe_timing; a moving car then brakes along its start\n"
+            "curvature); 2 bad input (nothing written; sensing.rate_hz at most 1000).\n\n"
             "options");
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outDir), "run folder to write (required)")(
@@ -115,6 +117,19 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile simulate: --seed must be a non-negative integer\n");
             return EXIT_BAD_INPUT;
         }
+        // The robustness options by their command-line names (config.validate() names the fields).
+        if (!(config.missProbability >= 0.0 && config.missProbability < 1.0))
+        {
+            std::fprintf(stderr, "lastmile simulate: --miss-probability must be in [0, 1), got %g\n",
+                         config.missProbability);
+            return EXIT_BAD_INPUT;
+        }
+        if (!(config.noiseScale >= 0.0) || !std::isfinite(config.noiseScale))
+        {
+            std::fprintf(stderr, "lastmile simulate: --noise-scale must be a finite number >= 0, got %g\n",
+                         config.noiseScale);
+            return EXIT_BAD_INPUT;
+        }
         const std::string why = config.validate();
         if (!why.empty())
         {
@@ -137,8 +152,38 @@ namespace lastmile::cli
             return EXIT_BAD_INPUT;
         }
         const std::uint64_t seed0 = vm.count("seed") ? static_cast<std::uint64_t>(seedArg) : scenario.sensing.seed;
+        if (scenario.sensing.rateHz > sim::MAX_SENSING_RATE_HZ)
+        {
+            // The format allows any positive rate; the simulator scans at most once per millisecond (a
+            // huge rate made it run for ever).
+            std::fprintf(stderr, "lastmile simulate: %s: sensing.rate_hz: %g Hz is above the simulator's %g Hz\n",
+                         scenarioPath.empty() ? LASTMILE_DEFAULT_SIM_SCENARIO : scenarioPath.c_str(),
+                         scenario.sensing.rateHz, sim::MAX_SENSING_RATE_HZ);
+            return EXIT_BAD_INPUT;
+        }
+        // Every folder and file the runs will write: a conflict found after some runs would leave them
+        // written (docs/formats.md section 4: bad input writes nothing).
+        for (int k = 0; k < runs; ++k)
+        {
+            const std::string problem = sim::runFolderProblem(runFolder(outDir, k, runs));
+            if (!problem.empty())
+            {
+                std::fprintf(stderr, "lastmile simulate: --out: %s\n", problem.c_str());
+                return EXIT_BAD_INPUT;
+            }
+        }
+        if (runs > 1)
+        {
+            const std::string problem =
+                sim::runFolderProblem(outDir, {"summary.json", "summary.csv", "summary.svg", "runs.csv"});
+            if (!problem.empty())
+            {
+                std::fprintf(stderr, "lastmile simulate: --out: %s\n", problem.c_str());
+                return EXIT_BAD_INPUT;
+            }
+        }
 
-        bool anyCollision = false, pngOk = true;
+        bool anyCollision = false, anyUnplanned = false, pngOk = true;
         const std::string set = sim::robustnessSetName(config);
         std::vector<sim::RunRecord> records;
         for (int k = 0; k < runs; ++k)
@@ -151,9 +196,17 @@ namespace lastmile::cli
             if (runs > 1)
                 records.push_back(sim::makeRunRecord(scenario.name, set, r));
             anyCollision = anyCollision || r.collided;
+            if (!r.planned)
+            {
+                anyUnplanned = true;
+                std::fprintf(stderr, "lastmile simulate: run %d: no first path (%s)%s\n", k, r.initialFailure.c_str(),
+                             scenario.start.v > 0.0 ? ": the car braked along its start curvature" : "");
+            }
             std::ostringstream line;
-            line << "{\"run\":" << k << ",\"seed\":" << r.seed
-                 << ",\"reached_goal\":" << (r.reachedGoal ? "true" : "false")
+            line << "{\"run\":" << k << ",\"seed\":" << r.seed;
+            if (!r.planned)
+                line << ",\"status\":\"" << r.initialFailure << "\"";
+            line << ",\"reached_goal\":" << (r.reachedGoal ? "true" : "false")
                  << ",\"collided\":" << (r.collided ? "true" : "false")
                  << ",\"total_time\":" << formatRoundTrip(r.totalTime) << ",\"replans\":" << r.replans
                  << ",\"planning_ms_max\":" << formatRoundTrip(r.planningMsMax) << "}";
@@ -174,6 +227,6 @@ namespace lastmile::cli
         }
         if (!pngOk)
             return EXIT_NOT_DONE;
-        return anyCollision ? EXIT_NOT_DONE : EXIT_DONE;
+        return anyCollision || anyUnplanned ? EXIT_NOT_DONE : EXIT_DONE;
     }
 } // namespace lastmile::cli

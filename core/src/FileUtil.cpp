@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,9 @@ namespace lastmile
 
     std::string readFile(const std::string &path)
     {
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec))
+            throw std::runtime_error("cannot read '" + path + "': it is a directory");
         std::ifstream in(path, std::ios::binary);
         if (!in)
             throw std::runtime_error("cannot read '" + path + "': no such file or not readable");

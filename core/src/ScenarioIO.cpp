@@ -585,7 +585,11 @@ namespace lastmile
         }
         catch (const std::exception &)
         {
-            throw ScenarioError(path, "", "cannot read the file (missing or not readable)");
+            std::error_code ec;
+            throw ScenarioError(path, "",
+                                std::filesystem::is_directory(path, ec)
+                                    ? "is a directory, not a scenario file"
+                                    : "cannot read the file (missing or not readable)");
         }
         return parseScenario(text, path, std::filesystem::path(path).parent_path().string());
     }

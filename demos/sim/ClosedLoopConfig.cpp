@@ -68,8 +68,8 @@ namespace lastmile::sim
             return "startupDelay must be >= 0";
         if (!(missProbability >= 0.0 && missProbability < 1.0))
             return "missProbability must be in [0, 1)";
-        if (!nonNegative(noiseScale))
-            return "noiseScale must be >= 0";
+        if (!nonNegative(noiseScale) || !std::isfinite(noiseScale))
+            return "noiseScale must be finite and >= 0";
         return {};
     }
 } // namespace lastmile::sim

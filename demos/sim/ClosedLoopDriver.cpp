@@ -86,13 +86,17 @@ namespace lastmile::sim
         const std::string why = config_.validate();
         if (!why.empty())
             throw std::invalid_argument("closed-loop config: " + why);
-        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        // The planner's own errors (a replan whose goal a stopped track covers, say) are part of normal
+        // closed-loop operation; a first path that cannot be planned is reported by initialFailure().
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         corridorBackoff_ = config_.replanRetry;
     }
 
     bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit, unsigned int seed, bool shortcut,
-                                    std::vector<CurveSegment> &segments)
+                                    std::vector<CurveSegment> &segments, ompl::base::PlannerStatus *status)
     {
+        if (status)
+            *status = ompl::base::PlannerStatus::ABORT;
         try
         {
             const auto ss = makeScenarioSetup(problem);
@@ -111,7 +115,10 @@ namespace lastmile::sim
                            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >=
                                WALL_CAP * timeLimit;
                 });
-            if (ss->solve(ptc) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            const ompl::base::PlannerStatus solved = ss->solve(ptc);
+            if (status)
+                *status = solved;
+            if (solved != ompl::base::PlannerStatus::EXACT_SOLUTION)
                 return false;
             segments = planner->solutionSegments();
             if (shortcut && !segments.empty())
@@ -135,8 +142,9 @@ namespace lastmile::sim
     {
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<CurveSegment> segments;
+        ompl::base::PlannerStatus status;
         const bool found =
-            planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments);
+            planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments, &status);
         bool ok = false;
         if (found)
         {
@@ -151,7 +159,17 @@ namespace lastmile::sim
             ok = car.v <= 0.0 ? true : timeRemaining(segments, car, motion_);
             if (ok)
                 paths_.push_back(segments);
+            else
+                initialFailure_ = "no_safe_timing";
         }
+        else if (status == ompl::base::PlannerStatus::INVALID_START)
+            initialFailure_ = "invalid_start";
+        else if (status == ompl::base::PlannerStatus::INVALID_GOAL)
+            initialFailure_ = "invalid_goal";
+        else if (status == ompl::base::PlannerStatus::TIMEOUT)
+            initialFailure_ = "timeout";
+        else
+            initialFailure_ = "no_path"; // the problem could not be set up
         initialPlanningMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         return ok;
     }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/PlannerStatus.h>
+
 #include "lastmile/core/Scenario.h"
 #include "lastmile/timing/ObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
@@ -73,6 +75,13 @@ namespace lastmile::sim
         const std::vector<std::vector<CurveSegment>> &paths() const { return paths_; }
         int replans() const { return static_cast<int>(paths_.size()) - 1; }
         double initialPlanningMs() const { return initialPlanningMs_; }
+        /**
+         * \brief Why initialize() returned false: "invalid_start" (start in collision, out of bounds or
+         * |kappa| > kmax), "invalid_goal", "timeout" (no path within initialPlanTime), "no_safe_timing"
+         * (a path, but a moving start cannot be timed on it) or "no_path" (the planning problem could not
+         * be set up); empty after a success.
+         */
+        const std::string &initialFailure() const { return initialFailure_; }
         const timing::MultiTargetTracker &tracker() const { return tracker_; }
         /** \brief The predictions used by the last cycle. */
         const timing::ObstacleList &predictions() const { return predictions_; }
@@ -103,9 +112,10 @@ namespace lastmile::sim
         Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
         /** Starts planning from \e from in the background; collected by the next cycle. */
         void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
-        /** CurveBiRRT within \e timeLimit of CPU time; with \e shortcut its path is shortened in what is left. */
+        /** CurveBiRRT within \e timeLimit of CPU time; with \e shortcut its path is shortened in what is left.
+            \e status (if given) gets the planner's status (ABORT when the problem could not be set up). */
         static bool planPath(const Scenario &problem, double timeLimit, unsigned int seed, bool shortcut,
-                             std::vector<CurveSegment> &segments);
+                             std::vector<CurveSegment> &segments, ompl::base::PlannerStatus *status = nullptr);
         unsigned int nextPlannerSeed();
 
         struct ReplanResult
@@ -126,6 +136,7 @@ namespace lastmile::sim
         std::vector<std::vector<CurveSegment>> paths_;
         double failingSince_{-1.0}; ///< < 0: timing did not fail in the last cycle
         double initialPlanningMs_{0.0};
+        std::string initialFailure_;
         int planAttempts_{0};
         double nextCorridorAttempt_{0.0};   ///< no corridor-triggered replan before this time
         double corridorBackoff_{0.0};       ///< wait after the next failed attempt, s (set from the config)

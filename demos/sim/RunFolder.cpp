@@ -248,17 +248,57 @@ namespace lastmile::sim
         return viz::drawProfileSvg(r.trace, scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel, title.str());
     }
 
+    const std::vector<std::string> &runFolderFiles()
+    {
+        static const std::vector<std::string> files{"trace.csv",  "obstacles.csv", "metrics.json", "run.svg",
+                                                    "cycles.csv", "speed.svg",     "profile.svg"};
+        return files;
+    }
+
+    std::string runFolderProblem(const std::string &dir, const std::vector<std::string> &files)
+    {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+            return "'" + dir + "' exists and is not a directory";
+        for (const std::string &f : files)
+            if (fs::is_directory(dir + "/" + f, ec))
+                return "'" + dir + "/" + f + "' is a directory";
+        return {};
+    }
+
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result)
     {
-        std::filesystem::create_directories(dir);
+        namespace fs = std::filesystem;
         Trajectory trace = result.trace;
         snapRoundingToLimits(trace, scenario.vehicle);
-        writeTrajectoryCsv(dir + "/trace.csv", trace);
-        writeFileAtomically(dir + "/obstacles.csv", obstaclesCsv(result));
-        writeFileAtomically(dir + "/metrics.json", metricsJson(scenario, result));
-        writeFileAtomically(dir + "/run.svg", runSvg(scenario, result));
-        writeFileAtomically(dir + "/cycles.csv", cyclesCsv(result));
-        writeFileAtomically(dir + "/speed.svg", speedMapSvg(scenario, result));
-        writeFileAtomically(dir + "/profile.svg", profileSvg(scenario, result));
+        // Every content first: a failure to build one writes nothing.
+        const std::vector<std::string> contents{
+            formatTrajectoryCsv(trace),  obstaclesCsv(result), metricsJson(scenario, result),
+            runSvg(scenario, result),    cyclesCsv(result),    speedMapSvg(scenario, result),
+            profileSvg(scenario, result)};
+        const std::string problem = runFolderProblem(dir);
+        if (!problem.empty())
+            throw std::runtime_error("cannot write the run folder: " + problem);
+        std::error_code ec;
+        const bool created = !fs::exists(dir, ec) && fs::create_directories(dir);
+        const std::vector<std::string> &files = runFolderFiles();
+        std::size_t written = 0;
+        try
+        {
+            for (; written < files.size(); ++written)
+                if (written == 0)
+                    writeTrajectoryCsv(dir + "/" + files[0], trace); // checks the numbers are finite
+                else
+                    writeFileAtomically(dir + "/" + files[written], contents[written]);
+        }
+        catch (...)
+        {
+            for (std::size_t k = 0; k < written; ++k)
+                fs::remove(dir + "/" + files[k], ec);
+            if (created)
+                fs::remove(dir, ec);
+            throw;
+        }
     }
 } // namespace lastmile::sim

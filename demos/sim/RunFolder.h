@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lastmile/core/Scenario.h"
 #include "sim/Simulator.h"
@@ -36,9 +37,21 @@ namespace lastmile::sim
     /** \brief Speed and acceleration of the driven trace against time with the vehicle's limits dashed. */
     std::string profileSvg(const Scenario &scenario, const SimulationResult &result);
 
+    /** \brief The files writeRunFolder() writes, in its order. */
+    const std::vector<std::string> &runFolderFiles();
+
+    /**
+     * \brief Why \e dir cannot take a run folder (it exists and is not a directory, or one of
+     * \e files exists there as a directory), or empty. Checked before simulating, so that such a run
+     * writes nothing.
+     */
+    std::string runFolderProblem(const std::string &dir, const std::vector<std::string> &files = runFolderFiles());
+
     /**
      * \brief Write trace.csv, obstacles.csv, metrics.json, cycles.csv and the pictures run.svg, speed.svg
-     * and profile.svg into \e dir (created).
+     * and profile.svg into \e dir (created). All or nothing: when a file cannot be written, those
+     * written before are removed again (and \e dir if this call created it).
+     * \throws std::runtime_error naming the file
      */
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result);
 } // namespace lastmile::sim

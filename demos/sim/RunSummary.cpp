@@ -228,8 +228,11 @@ namespace lastmile::sim
               << r.collided << "," << r.stopped << "," << formatRoundTrip(r.totalTime) << ","
               << formatRoundTrip(r.pathLength) << "," << formatRoundTrip(r.minClearance) << "," << r.replans << ","
               << r.cycleMs.size() << "," << (std::isfinite(p99) ? formatRoundTrip(p99) : "") << ","
-              << (std::isfinite(mx) ? formatRoundTrip(mx) : "") << "," << formatRoundTrip(r.wallSeconds) << ","
-              << formatRoundTrip(r.cpuSeconds) << "\n";
+              << (std::isfinite(mx) ? formatRoundTrip(mx) : "")
+              << ","
+              // 0 means not measured (lastmile simulate does not time its runs): an empty field, not a 0 s run.
+              << (r.wallSeconds > 0.0 ? formatRoundTrip(r.wallSeconds) : "") << ","
+              << (r.wallSeconds > 0.0 ? formatRoundTrip(r.cpuSeconds) : "") << "\n";
         }
         return o.str();
     }

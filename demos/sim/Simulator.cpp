@@ -21,6 +21,33 @@ namespace lastmile::sim
             return polygonPolygonDistance(car, orientedRectangle(pose, o.shape.length, o.shape.width));
         }
 
+        /**
+         * Without a first path: the car brakes at max_accel along its start curvature (a circular arc,
+         * a straight line at curvature 0) until it stands; a car at rest just stands.
+         */
+        CarState emergencyStop(const Scenario &scenario, double t)
+        {
+            const double v0 = std::clamp(scenario.start.v, 0.0, scenario.vehicle.maxSpeed);
+            const double amax = scenario.vehicle.maxAccel, stopTime = v0 / amax;
+            const double tau = std::min(t, stopTime);
+            const double s = v0 * tau - 0.5 * amax * tau * tau;
+            const double k =
+                std::clamp(scenario.start.kappa, -scenario.vehicle.maxCurvature, scenario.vehicle.maxCurvature);
+            const Pose2 &p0 = scenario.start.pose;
+            CarState car;
+            car.t = t;
+            car.kappa = k;
+            car.pathS = s;
+            car.v = t < stopTime ? v0 - amax * t : 0.0;
+            car.a = t < stopTime ? -amax : 0.0;
+            // Exact arc; its chord form sin(ks/2)/(k/2) tends to s as k -> 0.
+            const double half = 0.5 * k * s;
+            const double chord = std::abs(half) < 1e-9 ? s : std::sin(half) / (0.5 * k);
+            car.pose = {p0.x + chord * std::cos(p0.theta + half), p0.y + chord * std::sin(p0.theta + half),
+                        p0.theta + k * s};
+            return car;
+        }
+
         double percentile(std::vector<double> v, double q)
         {
             if (v.empty())
@@ -36,6 +63,8 @@ namespace lastmile::sim
         const std::string why = config.validate();
         if (!why.empty())
             throw std::invalid_argument("closed-loop config: " + why);
+        if (!(scenario.sensing.rateHz > 0.0 && scenario.sensing.rateHz <= MAX_SENSING_RATE_HZ))
+            throw std::invalid_argument("sensing.rate_hz must be in (0, 1000] for the simulator");
         SimulationResult res;
         res.seed = seed;
         const double inf = std::numeric_limits<double>::infinity();
@@ -44,6 +73,7 @@ namespace lastmile::sim
 
         ClosedLoopDriver driver(scenario, config, seed);
         res.planned = driver.initialize();
+        res.initialFailure = driver.initialFailure();
         res.initialPlanningMs = driver.initialPlanningMs();
 
         timing::DetectorConfig sensorConfig;
@@ -101,9 +131,8 @@ namespace lastmile::sim
             }
             else
             {
-                car.t = t;
-                car.pose = scenario.start.pose;
-                car.kappa = scenario.start.kappa;
+                car = emergencyStop(scenario, t);
+                drivenS = car.pathS;
             }
 
             TrajectorySample row;
@@ -114,7 +143,12 @@ namespace lastmile::sim
             row.kappa = std::clamp(car.kappa, -veh.maxCurvature, veh.maxCurvature);
             row.s = drivenS;
             row.v = car.v;
-            row.a = car.a;
+            // The motion's acceleration comes from speed differences over its knots; over the last
+            // few micrometres of a stop that rounding reaches ~5e-6 relative beyond max_accel (the driven
+            // speeds never do). Within 1e-4 it is reported at the limit; a larger excess is kept.
+            row.a = std::abs(car.a) > veh.maxAccel && std::abs(car.a) <= veh.maxAccel * (1.0 + 1e-4)
+                        ? std::copysign(veh.maxAccel, car.a)
+                        : car.a;
             res.trace.push_back(row);
 
             const RectangleCorners rect = orientedRectangle(car.pose, veh.length, veh.width);
@@ -138,7 +172,7 @@ namespace lastmile::sim
                 res.collisionTime = t;
             }
             res.totalTime = t;
-            if (res.collided || !res.planned)
+            if (res.collided || (!res.planned && car.v <= 0.0))
                 break;
             const double toGoal = std::hypot(car.pose.x - scenario.goal.pose.x, car.pose.y - scenario.goal.pose.y);
             const double turn = std::abs(angleDifference(car.pose.theta, scenario.goal.pose.theta));

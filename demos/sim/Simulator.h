@@ -21,9 +21,14 @@ namespace lastmile::sim
     };
 
     /** \brief Everything a closed-loop run produced. */
+    /** \brief Highest sensing.rate_hz the simulator takes: one scan per millisecond (the format allows any > 0). */
+    constexpr double MAX_SENSING_RATE_HZ = 1000.0;
+
     struct SimulationResult
     {
-        bool planned{false}; ///< a first path was found
+        bool planned{false}; ///< a first path was found (and, for a moving start, timed)
+        /** Why not: ClosedLoopDriver::initialFailure(); the car then brakes along its start curvature. */
+        std::string initialFailure;
         bool reachedGoal{false};
         bool collided{false};
         bool stopped{false}; ///< standing still at the end
@@ -49,7 +54,9 @@ namespace lastmile::sim
      * moving obstacles follow their scripts, the sensor (Detector, occluded by the static obstacles)
      * reports noisy detections at sensing.rate_hz from \e seed, and every simulation step (10 ms) judges
      * collision of the exact car rectangle against the exact obstacle boxes/disks and the static
-     * obstacles. Ends at the goal (within its tolerances, standing), at a collision or at time_limit.
+     * obstacles. Ends at the goal (within its tolerances, standing), at a collision or at time_limit;
+     * without a first path, once the car stands (it brakes at max_accel along its start curvature).
      */
+    /** \throws std::invalid_argument for a bad config or a sensing rate above MAX_SENSING_RATE_HZ */
     SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed);
 } // namespace lastmile::sim

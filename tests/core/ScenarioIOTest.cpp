@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "TestTempDir.h"
+#include "lastmile/core/FileUtil.h"
 #include "lastmile/core/PgmImage.h"
 #include "lastmile/core/ScenarioIO.h"
 
@@ -295,6 +296,23 @@ TEST(ScenarioIO, RejectsInvalidJson)
             EXPECT_NE(e.reason().find("not valid JSON"), std::string::npos);
         }
     }
+}
+
+// A folder given as the scenario was reported as "not valid JSON ... unexpected end of input".
+TEST(ScenarioIO, ADirectoryIsReportedAsSuch)
+{
+    const test::TempDir dir;
+    try
+    {
+        loadScenario(dir.path());
+        ADD_FAILURE() << "accepted a directory";
+    }
+    catch (const ScenarioError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(dir.path()), std::string::npos);
+        EXPECT_NE(e.reason().find("is a directory"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(readFile(dir.path()), std::runtime_error);
 }
 
 TEST(ScenarioIO, RejectsWrongFormat)

@@ -32,10 +32,12 @@ namespace
     }
 
     /** The trajectory-format rules of docs/formats.md section 2, checked on the file's rows. */
-    void expectTraceFormat(const Trajectory &trace)
+    void expectTraceFormat(const Trajectory &trace, const VehicleParams &vehicle)
     {
         ASSERT_FALSE(trace.empty());
         EXPECT_EQ(trace.front().t, 0.0);
+        for (const TrajectorySample &r : trace) // as a strict checker of the file reads it: no tolerance
+            ASSERT_LE(std::abs(r.a), vehicle.maxAccel) << "t " << r.t;
         for (std::size_t i = 1; i < trace.size(); ++i)
         {
             const TrajectorySample &p = trace[i - 1], &q = trace[i];
@@ -94,7 +96,7 @@ namespace
         sim::writeRunFolder(folder, sc, res);
 
         const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
-        expectTraceFormat(trace);
+        expectTraceFormat(trace, sc.vehicle);
         bool collided = false;
         const double clearance = independentMovingClearance(sc, trace, collided);
         EXPECT_FALSE(collided) << name << " seed " << seed;
@@ -244,7 +246,7 @@ TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsStoppedBehindTheBlockerNotCo
         const std::string folder = dir.file("stuck");
         sim::writeRunFolder(folder, sc, res);
         const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
-        expectTraceFormat(trace);
+        expectTraceFormat(trace, sc.vehicle);
         bool collided = false;
         independentMovingClearance(sc, trace, collided);
         EXPECT_FALSE(collided) << "seed " << seed;
@@ -423,6 +425,89 @@ TEST(SimulateCli, BadInputExitsTwoAndWritesNothing)
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+namespace
+{
+    /** The pedestrian scenario with \e edit applied to its JSON, written to \e dir. */
+    template <class Edit>
+    std::string editedPedestrian(const test::TempDir &dir, const std::string &name, Edit edit)
+    {
+        nlohmann::json j = nlohmann::json::parse(readFile(scenarioFile("pedestrian")));
+        edit(j);
+        return dir.write(name, j.dump());
+    }
+
+    const nlohmann::json ROAD_WALL = {{"type", "polygon"}, {"vertices", {{4.5, -4}, {5.5, -4}, {5.5, 4}, {4.5, 4}}}};
+} // namespace
+
+// No first path (audit 2026-12-17: reported "stopped" at t = 0 with v = 0 and exit 0, even for a car at
+// 3 m/s 2.5 m before a wall): exit 1; a moving car brakes at max_accel along its start curvature and
+// is judged like any run (here it cannot stop before the wall: 4.5 m needed); a car at rest stays.
+TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
+{
+    const test::TempDir dir;
+    const std::string walled = editedPedestrian(dir, "walled.json",
+                                                [](nlohmann::json &j)
+                                                {
+                                                    j["start"]["v"] = 3.0;
+                                                    j["static_obstacles"].push_back(ROAD_WALL);
+                                                });
+    const std::string out = dir.file("walled");
+    EXPECT_EQ(cli::runSimulate({walled, "--out", out}), cli::EXIT_NOT_DONE);
+    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/metrics.json"));
+    EXPECT_FALSE(m["planned"].get<bool>());
+    EXPECT_TRUE(m["collided"].get<bool>());
+    const Trajectory trace = readTrajectoryCsv(out + "/trace.csv");
+    ASSERT_GT(trace.size(), 10u);
+    for (const TrajectorySample &r : trace)
+    {
+        EXPECT_NEAR(r.v, 3.0 - r.t, 1e-9); // braking at 1 m/s^2 from 3 m/s
+        EXPECT_NEAR(r.x, 3.0 * r.t - 0.5 * r.t * r.t, 1e-9);
+        EXPECT_EQ(r.y, -2.0);
+        EXPECT_EQ(r.a, -1.0);
+    }
+    // The front bumper (x + 2) reaches the wall at x = 4.5 when 3 t - t^2 / 2 = 2.5.
+    const double hit = 3.0 - std::sqrt(9.0 - 5.0);
+    EXPECT_NEAR(m["collision_time"].get<double>(), hit, 0.011);
+
+    const std::string goalInWall = editedPedestrian(dir, "goal.json",
+                                                    [](nlohmann::json &j)
+                                                    {
+                                                        j["goal"]["x"] = 5.0;
+                                                        j["static_obstacles"].push_back(ROAD_WALL);
+                                                    });
+    const std::string out2 = dir.file("goal");
+    EXPECT_EQ(cli::runSimulate({goalInWall, "--out", out2}), cli::EXIT_NOT_DONE);
+    const Trajectory standing = readTrajectoryCsv(out2 + "/trace.csv");
+    ASSERT_EQ(standing.size(), 1u);
+    EXPECT_EQ(standing.front().v, 0.0);
+}
+
+// Bad input found by the audit, each of which ran or wrote before: a sensing rate the simulator
+// cannot scan at (1e300 Hz ran for ever), robustness options named by their flags, an output path
+// that would leave a half-written run folder.
+TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
+{
+    const test::TempDir dir;
+    const std::string fast =
+        editedPedestrian(dir, "fast.json", [](nlohmann::json &j) { j["sensing"]["rate_hz"] = 1e300; });
+    EXPECT_EQ(cli::runSimulate({fast, "--out", dir.file("fast")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("fast")));
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
+              cli::EXIT_BAD_INPUT);
+    EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory
+
+    const std::string one = dir.file("one");
+    std::filesystem::create_directories(one + "/metrics.json");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", one}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(one + "/trace.csv"));
+
+    const std::string several = dir.file("several");
+    std::filesystem::create_directories(several);
+    dir.write("several/run_001", "");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", several, "--runs", "3"}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(several + "/run_000"));
+}
+
 TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
 {
     const test::TempDir dir;
@@ -434,6 +519,13 @@ TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
             EXPECT_TRUE(std::filesystem::exists(out + "/" + run + "/" + f)) << run << "/" << f;
     const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
     EXPECT_EQ(m["seed"].get<int>(), 4);
+    // runs.csv: simulate does not time its runs, so wall_s and cpu_s are empty (they were written as 0).
+    std::istringstream runs(readFile(out + "/runs.csv"));
+    std::string header, row;
+    std::getline(runs, header);
+    ASSERT_EQ(header.substr(header.size() - 12), "wall_s,cpu_s");
+    while (std::getline(runs, row))
+        EXPECT_EQ(row.substr(row.size() - 2), ",,") << row;
 }
 
 TEST(OcclusionPhantom, StartsAtTheFirstHiddenPathPointAndDrivesBackClearOfWalls)
