@@ -146,6 +146,9 @@ TEST(TimingInputChecks, BadSolverOptionsAreInvalidInput)
     o.optimizer.feasibilityTolerance = -1.0;
     EXPECT_EQ(statusWith(o), TimingStatus::InvalidInput);
     o = TimingOptions();
+    o.optimizer.gradientTolerance = NaN;
+    EXPECT_EQ(statusWith(o), TimingStatus::InvalidInput);
+    o = TimingOptions();
     o.search.speedLevels = 2; // gave "no safe timing" on a free path
     EXPECT_EQ(statusWith(o), TimingStatus::InvalidInput);
     o.search.speedLevels = 3;

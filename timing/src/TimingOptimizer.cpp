@@ -70,7 +70,7 @@ namespace lastmile::timing
             }
 
             /** Minimises half the squared residual norm from \e x (in place); returns Ceres' iteration count. */
-            int solve(std::vector<double> &x, int maxIterations, double functionTolerance)
+            int solve(std::vector<double> &x, int maxIterations, double functionTolerance, double gradientTolerance)
             {
                 double *z = x.data() + offset_; // the free variables
                 project(z);
@@ -84,7 +84,7 @@ namespace lastmile::timing
                 while (true)
                 {
                     // Ceres' checks after each finished iteration (it is then counted).
-                    if (iteration >= maxIterations || (successful && projectedGradientNorm(z) <= GRADIENT_TOLERANCE) ||
+                    if (iteration >= maxIterations || (successful && projectedGradientNorm(z) <= gradientTolerance) ||
                         radius <= 1e-32)
                         break;
                     ++iteration;
@@ -132,7 +132,7 @@ namespace lastmile::timing
 
         private:
             static constexpr int RESIDUALS = 7; // SegmentResidual::residualCount()
-            static constexpr double GRADIENT_TOLERANCE = 1e-12, PARAMETER_TOLERANCE = 1e-12;
+            static constexpr double PARAMETER_TOLERANCE = 1e-12;
 
             void project(double *z) const
             {
@@ -413,7 +413,7 @@ namespace lastmile::timing
         o.minimizer_progress_to_stdout = false;
         o.num_threads = 1;
         o.function_tolerance = options_.firstFunctionTolerance;
-        o.gradient_tolerance = 1e-12;
+        o.gradient_tolerance = options_.gradientTolerance;
         o.parameter_tolerance = 1e-12;
         // Levenberg-Marquardt's damping is diag(J^T J) already, which makes the step invariant to column
         // scaling: Jacobi scaling only cost time (same iterates on 11 of 12 benchmark sizes, -8 %).
@@ -486,7 +486,8 @@ namespace lastmile::timing
         for (int outer = 0; outer < options_.maxOuterIterations; ++outer)
         {
             if (chain)
-                out.ceresIterations += chain->solve(x, solverOpts.max_num_iterations, solverOpts.function_tolerance);
+                out.ceresIterations += chain->solve(x, solverOpts.max_num_iterations, solverOpts.function_tolerance,
+                                                    solverOpts.gradient_tolerance);
             else
             {
                 ceres::Solver::Summary summary;

@@ -178,6 +178,8 @@ namespace lastmile::timing
             return "optimizer and search limit margins must lie in [0, 0.1)";
         if (!(o.feasibilityTolerance >= 0.0) || !std::isfinite(o.feasibilityTolerance))
             return "optimizer options: feasibilityTolerance must be finite and >= 0";
+        if (!(o.gradientTolerance >= 0.0) || !std::isfinite(o.gradientTolerance))
+            return "optimizer options: gradientTolerance must be finite and >= 0";
         if (options_.search.speedLevels < 3)
             return "search options: speedLevels must be at least 3 (rest, cruise and one in between)";
         return {};

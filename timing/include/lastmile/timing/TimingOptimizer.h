@@ -58,6 +58,15 @@ namespace lastmile::timing
         double firstFunctionTolerance{1e-6};
         double innerFunctionTolerance{1e-10};
         /**
+         * Ceres' gradient tolerance of every subproblem (max-norm of the projected gradient of the
+         * penalised cost), in both subproblem solvers. A subproblem that ends on it ends before computing
+         * a step, while the function tolerance ends it after computing and evaluating one that is then
+         * discarded. 1e-4 (2026-12-17; was 1e-12, i.e. never): LM iterations over the 12 benchmark sizes
+         * 649 -> 576; over 1500 random plan() instances the same statuses and costs within +5.3e-6
+         * relative (median +1.4e-8).
+         */
+        double gradientTolerance{1e-4};
+        /**
          * Node speeds that start above this fraction of vmax get their lower limit as a bound (projected step
          * and line search; the rest keep it as a penalty); see TimingProblemBuilder::build(). Infinity: none.
          * 0.05 gave the same benchmark figures but changed a closed-loop robustness run (3x noise) from
