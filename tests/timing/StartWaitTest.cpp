@@ -40,16 +40,10 @@ namespace
         EXPECT_EQ(res.trajectory.front().t, res.startTime) << label;
         EXPECT_EQ(res.departureTime, res.timestamps.front()) << label;
         EXPECT_GE(res.departureTime, res.startTime) << label;
-        const PathGeometry g = linearPathGeometry(path);
         const std::vector<double> &t = res.timestamps;
-        for (double time = res.startTime; time <= t.back() + 1e-12; time += 1e-3)
-        {
-            const Pose2 pose = time <= t.front() ? path.front().pose : poseAtTime(path, g, t, res.speeds, time);
-            for (std::size_t k = 0; k < obstacles.size(); ++k)
-                ASSERT_FALSE(carMeetsObstacle(pose, car, *obstacles[k], time))
-                    << label << ": collision with obstacle " << k << " at t = " << time << " (departure "
-                    << res.departureTime << ")";
-        }
+        const auto hit = firstCollision(path, res, obstacles, car, 1e-3);
+        ASSERT_FALSE(hit) << label << ": collision with obstacle " << hit->obstacle << " at t = " << hit->time
+                          << " (departure " << res.departureTime << ")";
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
             const SegmentMotion m{path[i + 1].s - path[i].s, t[i + 1] - t[i], res.speeds[i], res.speeds[i + 1]};

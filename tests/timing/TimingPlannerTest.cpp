@@ -25,16 +25,9 @@ namespace
     void expectCollisionFree(const GeometricPath &path, const TimingResult &res, const ObstacleList &obstacles,
                              const VehicleParams &car, const std::string &label)
     {
-        const PathGeometry g = linearPathGeometry(path);
         // From the start time: a car at rest may wait at the start pose until timestamps[0].
-        const double t0 = res.startTime, t1 = res.timestamps.back();
-        for (double t = t0; t <= t1 + 1e-12; t += 0.01)
-        {
-            const Pose2 pose = poseAtTime(path, g, res.timestamps, res.speeds, t);
-            for (std::size_t k = 0; k < obstacles.size(); ++k)
-                ASSERT_FALSE(carMeetsObstacle(pose, car, *obstacles[k], t))
-                    << label << ": collision with obstacle " << k << " at t = " << t;
-        }
+        const auto hit = firstCollision(path, res, obstacles, car, 0.01);
+        EXPECT_FALSE(hit) << label << ": collision with obstacle " << hit->obstacle << " at t = " << hit->time;
     }
 
     void expectTrajectoryWellFormed(const TimingResult &res, const VehicleParams &car, const std::string &label)

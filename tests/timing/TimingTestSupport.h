@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -16,8 +17,10 @@
 #include "lastmile/core/VehicleParams.h"
 #include "lastmile/timing/ConstantVelocityPrediction.h"
 #include "lastmile/timing/ObstaclePrediction.h"
+#include "lastmile/timing/PathGeometry.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/SegmentMotion.h"
+#include "lastmile/timing/TimingResult.h"
 
 namespace lastmile::timing::test
 {
@@ -175,5 +178,32 @@ namespace lastmile::timing::test
             ++i;
         const SegmentMotion m{path[i + 1].s - path[i].s, t[i + 1] - t[i], v[i], v[i + 1]};
         return geometry(path[i].s + m.distanceAt(std::clamp(time - t[i], 0.0, m.dt))).pose;
+    }
+
+    /** A collision found by firstCollision(): the time and the obstacle's index. */
+    struct TimedCollision
+    {
+        double time{0.0};
+        std::size_t obstacle{0};
+    };
+
+    /**
+     * Dense simulation of a timing every \e step seconds from its start time to the arrival (standing at
+     * node 0 until timestamps[0], the departure; the linear path geometry), the exact rectangle against
+     * every obstacle: the first collision, or none.
+     */
+    inline std::optional<TimedCollision> firstCollision(const GeometricPath &path, const TimingResult &res,
+                                                        const ObstacleList &obstacles, const VehicleParams &car,
+                                                        double step)
+    {
+        const PathGeometry g = linearPathGeometry(path);
+        for (double time = res.startTime; time <= res.timestamps.back() + 1e-12; time += step)
+        {
+            const Pose2 pose = poseAtTime(path, g, res.timestamps, res.speeds, time);
+            for (std::size_t k = 0; k < obstacles.size(); ++k)
+                if (carMeetsObstacle(pose, car, *obstacles[k], time))
+                    return TimedCollision{time, k};
+        }
+        return std::nullopt;
     }
 } // namespace lastmile::timing::test
