@@ -163,24 +163,15 @@ namespace lastmile::cli
         }
         // Every folder and file the runs will write: a conflict found after some runs would leave them
         // written (docs/formats.md section 4: bad input writes nothing).
-        for (int k = 0; k < runs; ++k)
+        std::string outputProblem;
+        for (int k = 0; k < runs && outputProblem.empty(); ++k)
+            outputProblem = sim::runFolderProblem(runFolder(outDir, k, runs));
+        if (runs > 1 && outputProblem.empty())
+            outputProblem = sim::runFolderProblem(outDir, {"summary.json", "summary.csv", "summary.svg", "runs.csv"});
+        if (!outputProblem.empty())
         {
-            const std::string problem = sim::runFolderProblem(runFolder(outDir, k, runs));
-            if (!problem.empty())
-            {
-                std::fprintf(stderr, "lastmile simulate: --out: %s\n", problem.c_str());
-                return EXIT_BAD_INPUT;
-            }
-        }
-        if (runs > 1)
-        {
-            const std::string problem =
-                sim::runFolderProblem(outDir, {"summary.json", "summary.csv", "summary.svg", "runs.csv"});
-            if (!problem.empty())
-            {
-                std::fprintf(stderr, "lastmile simulate: --out: %s\n", problem.c_str());
-                return EXIT_BAD_INPUT;
-            }
+            std::fprintf(stderr, "lastmile simulate: --out: %s\n", outputProblem.c_str());
+            return EXIT_BAD_INPUT;
         }
 
         bool anyCollision = false, anyUnplanned = false, pngOk = true;

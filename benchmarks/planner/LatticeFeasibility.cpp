@@ -56,9 +56,6 @@ namespace
     using namespace lastmile;
     namespace ob = ompl::base;
 
-    /** Pieces of a goal connection are shorter than this fraction of the car (as CurveBiRRT's links). */
-    constexpr double PIECE_FRACTION = 0.75;
-
     struct Options
     {
         std::vector<int> seeds;
@@ -182,7 +179,7 @@ namespace
         std::vector<CurveSegment> goalLink; // pieces of the final connection, when the goal is reached by one
         PathNode goalPose;
         goalPose.pose = gp;
-        const double maxPiece = PIECE_FRACTION * sc.vehicle.length;
+        const double maxPiece = MAX_EDGE_CAR_FRACTION * sc.vehicle.length; // as CurveBiRRT's links
 
         while (!open.empty() && goalNode < 0)
         {
@@ -202,16 +199,7 @@ namespace
                     ++res.collisionChecks;
                     if (mv->checkCurve(from, r.curve))
                     {
-                        const int pieces = static_cast<int>(std::floor(r.curve.length() / maxPiece)) + 1;
-                        const double step = r.curve.length() / pieces;
-                        PathNode at = from;
-                        for (int k = 0; k < pieces; ++k)
-                        {
-                            CurveSegment seg{
-                                at, r.curve.subCurve(k * step, k + 1 == pieces ? r.curve.length() : (k + 1) * step)};
-                            at = seg.end();
-                            goalLink.push_back(seg);
-                        }
+                        goalLink = splitCurve(from, r.curve, maxPiece);
                         goalNode = ni;
                         break;
                     }

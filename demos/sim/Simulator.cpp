@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lastmile/core/Geometry2D.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/timing/tracking/Detector.h"
 
 namespace lastmile::sim
@@ -33,18 +34,20 @@ namespace lastmile::sim
             const double s = v0 * tau - 0.5 * amax * tau * tau;
             const double k =
                 std::clamp(scenario.start.kappa, -scenario.vehicle.maxCurvature, scenario.vehicle.maxCurvature);
-            const Pose2 &p0 = scenario.start.pose;
             CarState car;
             car.t = t;
             car.kappa = k;
             car.pathS = s;
             car.v = t < stopTime ? v0 - amax * t : 0.0;
             car.a = t < stopTime ? -amax : 0.0;
-            // Exact arc; its chord form sin(ks/2)/(k/2) tends to s as k -> 0.
-            const double half = 0.5 * k * s;
-            const double chord = std::abs(half) < 1e-9 ? s : std::sin(half) / (0.5 * k);
-            car.pose = {p0.x + chord * std::cos(p0.theta + half), p0.y + chord * std::sin(p0.theta + half),
-                        p0.theta + k * s};
+            car.pose = scenario.start.pose;
+            if (s > 0.0) // the arc as a curve of constant curvature, as far as the car gets
+            {
+                PathNode from;
+                from.pose = scenario.start.pose;
+                from.kappa = k;
+                car.pose = advanceAlongCurve(from, CubicCurvatureCurve(k, 0.0, 0.0, 0.0, s), s).pose;
+            }
             return car;
         }
 

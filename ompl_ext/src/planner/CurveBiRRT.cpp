@@ -41,8 +41,6 @@ namespace lastmile
         constexpr int EXTEND_ATTEMPTS = 3;
         /** A direct connection curve may be this many connection radii long (then it is split). */
         constexpr double LINK_LENGTH_FACTOR = 1.5;
-        /** Pieces of a split connection are shorter than this fraction of the car length. */
-        constexpr double PIECE_FRACTION = 0.75;
         /** Table steps of a steering connection (the new node's tree grows towards the other node's pose). */
         constexpr int STEER_STEPS = 4;
         /** Other-tree nodes (Euclidean nearest) among which the steering connection picks its target. */
@@ -231,13 +229,11 @@ namespace lastmile
         space_ = dynamic_cast<const CurvatureStateSpace *>(si_->getStateSpace().get());
         if (!space_)
             throw ompl::Exception(getName(), "needs a lastmile::CurvatureStateSpace");
-        validator_ = std::dynamic_pointer_cast<CurveMotionValidator>(si_->getMotionValidator());
         // A motion validator of the user's own is kept and asked for every edge too (after the curve checks),
         // so that the returned path passes PathGeometric::check() with it.
-        userMotionValidator_ = validator_ ? nullptr : si_->getMotionValidator();
-        if (!validator_)
+        validator_ = curveMotionValidatorFor(si_, userMotionValidator_);
+        if (userMotionValidator_)
         {
-            validator_ = std::make_shared<CurveMotionValidator>(si_);
             OMPL_INFORM("%s: the motion validator is not a CurveMotionValidator: edges are checked along their "
                         "curves and then with it",
                         getName().c_str());
@@ -919,11 +915,11 @@ namespace lastmile
         const CubicCurvatureCurve forward = m->tag == START_TREE_TAG ? link : link.reversed();
         if (!validator_->checkEdge(a->node, forward))
             return false;
-        // Equal pieces, each shorter than PIECE_FRACTION of the car: the timing layer relies on short edges.
+        // Equal pieces, each shorter than MAX_EDGE_CAR_FRACTION of the car: the timing layer relies on short edges.
         // The pieces' states are path vertices: each must pass the validity checker (and a user's motion
         // validator each piece) before any joins the tree.
         const std::vector<CurveSegment> pieces =
-            splitCurve(a->node, forward, PIECE_FRACTION * space_->vehicle().length);
+            splitCurve(a->node, forward, MAX_EDGE_CAR_FRACTION * space_->vehicle().length);
         std::vector<Motion *> mids;
         bool valid = true;
         for (std::size_t k = 1; k < pieces.size() && valid; ++k)

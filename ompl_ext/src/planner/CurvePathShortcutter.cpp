@@ -14,7 +14,6 @@ namespace lastmile
     namespace
     {
         constexpr double DEFAULT_SHORTCUT_CAR_LENGTHS = 15.0; // 60 m for the default car
-        constexpr double DEFAULT_PIECE_FRACTION = 0.75;       // as CurveBiRRT's split connections
         /** A replacement must save more than this (m): rounding-level gains would only churn the path. */
         constexpr double MIN_SAVING = 1e-6;
     } // namespace
@@ -24,15 +23,10 @@ namespace lastmile
     {
         if (!space_)
             throw ompl::Exception("CurvePathShortcutter", "needs a lastmile::CurvatureStateSpace");
-        curveValidator_ = std::dynamic_pointer_cast<CurveMotionValidator>(si_->getMotionValidator());
-        if (!curveValidator_)
-        {
-            // As CurveBiRRT: the curve checks first, then the application's validator on every piece.
-            userMotionValidator_ = si_->getMotionValidator();
-            curveValidator_ = std::make_shared<CurveMotionValidator>(si_);
-        }
+        // As CurveBiRRT: the curve checks first, then the application's validator on every piece.
+        curveValidator_ = curveMotionValidatorFor(si_, userMotionValidator_);
         maxShortcutLength_ = DEFAULT_SHORTCUT_CAR_LENGTHS * space_->vehicle().length;
-        maxPieceLength_ = DEFAULT_PIECE_FRACTION * space_->vehicle().length;
+        maxPieceLength_ = MAX_EDGE_CAR_FRACTION * space_->vehicle().length; // as CurveBiRRT's edges
     }
 
     void CurvePathShortcutter::setMaxShortcutLength(double length)

@@ -184,4 +184,12 @@ namespace lastmile
         ++invalid_;
         return false;
     }
+
+    std::shared_ptr<CurveMotionValidator> curveMotionValidatorFor(const ompl::base::SpaceInformationPtr &si,
+                                                                  ompl::base::MotionValidatorPtr &userValidator)
+    {
+        auto curves = std::dynamic_pointer_cast<CurveMotionValidator>(si->getMotionValidator());
+        userValidator = curves ? nullptr : si->getMotionValidator();
+        return curves ? curves : std::make_shared<CurveMotionValidator>(si);
+    }
 } // namespace lastmile

@@ -83,4 +83,13 @@ namespace lastmile
         double margin_;
         double fallbackSpacing_{DEFAULT_FALLBACK_SPACING};
     };
+
+    /**
+     * \brief The validator that lastmile's planning code checks curves with: the SpaceInformation's when
+     * it is a CurveMotionValidator (\e userValidator is then null), else a new one on \e si, and the
+     * application's own motion validator in \e userValidator, to be asked for every edge too so that the
+     * path passes PathGeometric::check() with it (CurveBiRRT, CurvePathShortcutter).
+     */
+    std::shared_ptr<CurveMotionValidator> curveMotionValidatorFor(const ompl::base::SpaceInformationPtr &si,
+                                                                  ompl::base::MotionValidatorPtr &userValidator);
 } // namespace lastmile

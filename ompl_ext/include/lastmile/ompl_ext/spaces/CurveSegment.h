@@ -67,6 +67,12 @@ namespace lastmile
     bool curveWithinLimits(const CubicCurvatureCurve &curve, const VehicleParams &vehicle);
 
     /**
+     * \brief The edges of lastmile's paths are shorter than this fraction of the car length (curves are
+     * cut by splitCurve()): the timing layer relies on short edges.
+     */
+    constexpr double MAX_EDGE_CAR_FRACTION = 0.75;
+
+    /**
      * \brief \e curve driven from \e start, cut into the fewest equal pieces shorter than \e maxPieceLength
      * (CubicCurvatureCurve::subCurve, exact): each piece starts where the previous one ends, s counted on
      * from start.s. One piece, \e curve itself, when it is already shorter.
