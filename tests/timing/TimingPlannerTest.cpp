@@ -355,6 +355,52 @@ TEST(TimingVerifier, RejectsEveryKindOfViolation)
     EXPECT_FALSE(verifyTiming(blocked, t, v).ok); // segment 1 spans a collision
 }
 
+// The verifier checks a segment's limits in closed form (node and control speeds, end accelerations),
+// without sampling: that must be enough. Oracle: the motion itself, sampled at 2001 instants per
+// segment. Random first segments are followed by a constant braking to rest that keeps the limits.
+TEST(TimingVerifier, AcceptedTimingsKeepTheLimitsAtEveryInstant)
+{
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> length(0.2, 3.0), unit(0.0, 1.0);
+    const MotionLimits lim{3.0, 1.0};
+    int accepted = 0, rejected = 0;
+    for (int trial = 0; trial < 20000; ++trial)
+    {
+        const double v0 = lim.maxSpeed * unit(rng), v1 = lim.maxSpeed * (0.01 + 0.99 * unit(rng));
+        const double brake = v1 * v1 / lim.maxAccel + 0.1; // |a| = v1^2 / (2 brake) <= amax / 2
+        TimingProblemData d;
+        d.segmentLengths = {length(rng), brake};
+        d.segmentSafe = {{{0.0, 1e3}}, {{0.0, 1e3}}};
+        d.limits = lim;
+        d.startSpeed = v0;
+        d.horizonEnd = 1e3;
+        // Around the constant-acceleration duration, so that both verdicts are common.
+        const double dt0 = 2.0 * d.segmentLengths[0] / (v0 + v1) * (0.8 + 0.5 * unit(rng));
+        const std::vector<double> t{0.0, dt0, dt0 + 2.0 * brake / v1}, v{v0, v1, 0.0};
+        if (!verifyTiming(d, t, v).ok)
+        {
+            ++rejected;
+            continue;
+        }
+        ++accepted;
+        for (std::size_t i = 0; i < 2; ++i)
+        {
+            const SegmentMotion m{d.segmentLengths[i], t[i + 1] - t[i], v[i], v[i + 1]};
+            for (int k = 0; k <= 2000; ++k)
+            {
+                const double tau = m.dt * k / 2000.0, speed = m.speedAt(tau), accel = m.accelerationAt(tau);
+                ASSERT_GE(speed, -1e-9) << "trial " << trial << " segment " << i;
+                ASSERT_LE(speed, lim.maxSpeed + 1e-9) << "trial " << trial << " segment " << i;
+                ASSERT_LE(std::abs(accel), lim.maxAccel + 1e-9) << "trial " << trial << " segment " << i;
+            }
+        }
+    }
+    // Both verdicts occur often: the check is neither vacuous nor rejecting everything.
+    EXPECT_GT(accepted, 2000);
+    EXPECT_GT(rejected, 2000);
+    std::printf("[verifier] %d accepted, %d rejected of 20000 random timings\n", accepted, rejected);
+}
+
 // The optimiser's speed bounds: exactly the inner node speeds that start above the threshold get the
 // speed floor as a Ceres lower bound; the others (the car stops there) and the last node get none.
 TEST(TimingProblemBuilder, SpeedLowerBoundOnlyWhereTheStartIsAboveTheThreshold)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lastmile/timing/SegmentMotion.h"
+
 namespace lastmile::timing
 {
     namespace
@@ -12,6 +14,21 @@ namespace lastmile::timing
             double t;
             double v;
             int parent; ///< index into the previous layer
+        };
+
+        /** An end speed of a segment and the durations that reach it from a label's speed. */
+        struct Target
+        {
+            double v1;
+            TimeInterval durations[MAX_DURATION_INTERVALS];
+            int durationCount;
+        };
+
+        /** The targets [first, end) of the labels of one layer that have speed v0. */
+        struct Expansion
+        {
+            double v0;
+            std::size_t first, end;
         };
     } // namespace
 
@@ -72,8 +89,9 @@ namespace lastmile::timing
             return result;
         }
 
-        std::vector<double> targets;
-        std::vector<int> bucket; // reused across layers
+        std::vector<Target> targets;       // of every distinct label speed in the layer, reused across layers
+        std::vector<Expansion> expansions; // per distinct label speed: its range of targets
+        std::vector<int> bucket;           // reused across layers
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             const bool last = i + 2 == n;
@@ -107,6 +125,56 @@ namespace lastmile::timing
                     out[static_cast<std::size_t>(slot)] = {t1, v1, parent};
             };
 
+            // Every label of this layer with the same speed has the same end-speed targets and durations:
+            // they are computed once per distinct speed (labels in different buckets often share one).
+            expansions.clear();
+            targets.clear();
+            auto expansionFor = [&](double v0) -> const Expansion &
+            {
+                for (const Expansion &e : expansions)
+                    if (e.v0 == v0)
+                        return e;
+                Expansion e{v0, targets.size(), targets.size()};
+                TimeInterval reach = reachableEndSpeeds(ds, v0, reachLimits);
+                reach.end = std::min(reach.end, stopCap);
+                // The current speed and the reachable extremes are often grid levels too: each target is
+                // expanded once (a repeated one would offer the same arrivals again).
+                auto target = [&](double u)
+                {
+                    for (std::size_t k = e.first; k < targets.size(); ++k)
+                        if (targets[k].v1 == u)
+                            return;
+                    Target tg;
+                    tg.v1 = u;
+                    tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : limits, tg.durations);
+                    targets.push_back(tg);
+                };
+                if (!reach.empty())
+                {
+                    if (last)
+                    {
+                        if (reach.begin <= 0.0)
+                            target(0.0);
+                    }
+                    else
+                    {
+                        target(reach.begin);
+                        target(reach.end);
+                        if (reach.contains(v0))
+                            target(v0);
+                        for (int k = 0; k < L; ++k)
+                        {
+                            const double u = vmax * k / (L - 1);
+                            if (reach.contains(u))
+                                target(u);
+                        }
+                    }
+                }
+                e.end = targets.size();
+                expansions.push_back(e);
+                return expansions.back();
+            };
+
             for (std::size_t li = 0; li < layers[i].size(); ++li)
             {
                 const Label lab = layers[i][li];
@@ -115,44 +183,14 @@ namespace lastmile::timing
                     continue;
                 const TimeInterval J = here[static_cast<std::size_t>(j)];
                 const double jEnd = std::min(J.end, data.horizonEnd);
-                TimeInterval reach = reachableEndSpeeds(ds, lab.v, reachLimits);
-                reach.end = std::min(reach.end, stopCap);
-                if (reach.empty())
-                    continue;
-                targets.clear();
-                if (last)
+                const Expansion &e = expansionFor(lab.v);
+                for (std::size_t k = e.first; k < e.end; ++k)
                 {
-                    if (reach.begin <= 0.0)
-                        targets.push_back(0.0);
-                }
-                else
-                {
-                    // The current speed and the reachable extremes are often grid levels too: each target
-                    // is expanded once (a repeated one would offer the same arrivals again).
-                    auto target = [&](double u)
-                    {
-                        if (std::find(targets.begin(), targets.end(), u) == targets.end())
-                            targets.push_back(u);
-                    };
-                    target(reach.begin);
-                    target(reach.end);
-                    if (reach.contains(lab.v))
-                        target(lab.v);
-                    for (int k = 0; k < L; ++k)
-                    {
-                        const double u = vmax * k / (L - 1);
-                        if (reach.contains(u))
-                            target(u);
-                    }
-                }
-                for (double v1 : targets)
-                {
-                    TimeInterval durations[MAX_DURATION_INTERVALS];
-                    const int durationCount =
-                        feasibleDurations(ds, lab.v, v1, i == 0 ? startLimits : limits, durations);
-                    if (durationCount == 0)
+                    const Target &tg = targets[k];
+                    if (tg.durationCount == 0)
                         continue;
-                    const double tFast = lab.t + durations[0].begin;
+                    const double v1 = tg.v1;
+                    const double tFast = lab.t + tg.durations[0].begin;
                     if (tFast <= jEnd)
                         offer(tFast, v1, static_cast<int>(li));
                     if (last)
@@ -163,7 +201,7 @@ namespace lastmile::timing
                         if (K.begin <= tFast || K.begin > jEnd)
                             continue;
                         const double dt = K.begin - lab.t;
-                        if (std::any_of(durations, durations + durationCount,
+                        if (std::any_of(tg.durations, tg.durations + tg.durationCount,
                                         [dt](const TimeInterval &d) { return d.contains(dt); }))
                             offer(K.begin, v1, static_cast<int>(li));
                     }

@@ -61,18 +61,13 @@ namespace lastmile::timing
                 inside = std::min(inside, std::max({0.0, J.begin - t[i], t[i + 1] - J.end}));
             fail(inside, "segment time span leaves its safe intervals", onSegment, i);
             fail(std::max(-v[i], v[i] - vmax), "node speed out of range", " at node ", i);
+            // The speed is a quadratic Bezier in time with control values v_i, c, v_{i+1} (inside their range)
+            // and the acceleration is linear in time: their end values bound the whole segment exactly.
             const SegmentMotion m{data.segmentLengths[i], dt, v[i], v[i + 1]};
             const double c = m.controlSpeed();
             fail(std::max(-c, c - vmax), "control speed out of range", onSegment, i);
             fail(std::abs(m.startAcceleration()) - amax, "start acceleration beyond the limit", onSegment, i);
             fail(std::abs(m.endAcceleration()) - amax, "end acceleration beyond the limit", onSegment, i);
-            for (int k = 0; k <= 64; ++k)
-            {
-                const double tau = dt * k / 64.0;
-                const double s = m.speedAt(tau), a = m.accelerationAt(tau);
-                fail(std::max(-s, s - vmax), "speed out of range inside", onSegment, i);
-                fail(std::abs(a) - amax, "acceleration beyond the limit inside", onSegment, i);
-            }
         }
         check.ok = check.reason.empty();
         return check;
