@@ -303,6 +303,8 @@ namespace lastmile
         if (tGoal_)
             tGoal_->clear();
         samples_.clear();
+        sampleCount_ = 0;
+        sampleStride_ = 1;
         solution_.clear();
         closestStart_ = closestGoal_ = nullptr;
         links_.clear();
@@ -374,8 +376,23 @@ namespace lastmile
                     break;
             }
         }
-        samples_.push_back(s);
+        keepSample(s);
         return s.point;
+    }
+
+    void CurveBiRRT::keepSample(const Sample &s)
+    {
+        if (sampleCount_++ % sampleStride_ != 0)
+            return;
+        samples_.push_back(s);
+        if (samples_.size() < MAX_KEPT_SAMPLES)
+            return;
+        // Keep every other one: the kept samples are then those drawn at multiples of the doubled stride.
+        std::deque<Sample> thinned;
+        for (std::size_t k = 0; k < samples_.size(); k += 2)
+            thinned.push_back(samples_[k]);
+        samples_.swap(thinned);
+        sampleStride_ *= 2;
     }
 
     void CurveBiRRT::growEllipse()

@@ -501,19 +501,57 @@ TEST(CurveBiRRT, EccentricityChangedBetweenSolvesTakesEffect)
     planner->setSeed(4);
     planner->setEllipseGrowthIterations(0);
     planner->setEccentricity(0.95); // semi-major axis max(4.5 / 0.95, 2 L) = 8 m
-    ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::TIMEOUT);
+    // Each solve ends after a number of samples (fewer than CurveBiRRT::MAX_KEPT_SAMPLES, so all are kept).
+    auto until = [&](std::size_t samples)
+    { return ob::PlannerTerminationCondition([&planner, samples] { return planner->sampleCount() >= samples; }); };
+    ASSERT_EQ(ss->solve(until(30000)), ob::PlannerStatus::TIMEOUT);
     const EllipseSampler first({0.0, 0.0}, {9.0, 0.0}, 0.95, 8.0);
     const std::size_t before = planner->sampleCount();
     for (const CurveBiRRT::Sample &s : planner->samples())
         ASSERT_TRUE(s.fromMixture || first.contains(s.point));
     planner->setEccentricity(0.2); // semi-major axis 22.5 m
-    ASSERT_EQ(ss->solve(0.2), ob::PlannerStatus::TIMEOUT);
+    ASSERT_EQ(ss->solve(until(60000)), ob::PlannerStatus::TIMEOUT);
     const std::vector<CurveBiRRT::Sample> all = planner->samples();
     ASSERT_GT(all.size(), before);
     std::size_t outside = 0;
     for (std::size_t i = before; i < all.size(); ++i)
         outside += !all[i].fromMixture && !first.contains(all[i].point) ? 1 : 0;
     EXPECT_GT(outside, 10u) << "of " << all.size() - before << " samples of the second solve";
+}
+
+// A long solve keeps a bounded, evenly thinned subset of its samples (a 30 s solve in a world where
+// nothing can grow used to keep 22 million, 0.7 GB). Oracle: the same seed stopped before any thinning;
+// after two thinnings the kept samples are exactly its samples at multiples of 4.
+TEST(CurveBiRRT, LongSolveKeepsAnEvenlyThinnedBoundedSetOfSamples)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    Scenario sc = makeDiskWorld(1);
+    sc.staticObstacles.clear();
+    sc.bounds = {-2.05, -0.95, 2.05, 0.95}; // 5 cm around the 4 x 1.8 m car: no curve of the table fits
+    sc.start.pose = {0.0, 0.0, 0.0};
+    sc.goal.pose = {0.0, 0.0, M_PI - 1e-9}; // turned round in place: valid, unreachable
+    auto solveUntil = [&](std::size_t samples)
+    {
+        auto ss = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(11);
+        ss->solve(ob::PlannerTerminationCondition([&] { return planner->sampleCount() >= samples; }));
+        return planner;
+    };
+    const auto full = solveUntil(CurveBiRRT::MAX_KEPT_SAMPLES - 1000);
+    const std::vector<CurveBiRRT::Sample> reference = full->samples();
+    ASSERT_EQ(reference.size(), full->sampleCount()); // nothing thinned yet
+
+    const auto longer = solveUntil(2 * CurveBiRRT::MAX_KEPT_SAMPLES + 10000); // thinned at 100 000 and 200 000
+    EXPECT_GE(longer->sampleCount(), 2 * CurveBiRRT::MAX_KEPT_SAMPLES + 10000);
+    const std::vector<CurveBiRRT::Sample> kept = longer->samples();
+    EXPECT_LT(kept.size(), CurveBiRRT::MAX_KEPT_SAMPLES);
+    EXPECT_EQ(kept.size(), (longer->sampleCount() + 3) / 4);
+    for (std::size_t j = 0; 4 * j < reference.size(); ++j)
+    {
+        ASSERT_EQ(kept[j].point, reference[4 * j].point) << "kept sample " << j;
+        ASSERT_EQ(kept[j].fromMixture, reference[4 * j].fromMixture) << "kept sample " << j;
+    }
 }
 
 // A second solve() without clear() adds a second solution (as RRTConnect does); the planner data holds

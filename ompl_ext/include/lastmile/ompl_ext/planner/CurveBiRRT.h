@@ -130,11 +130,18 @@ namespace lastmile
         void setCurveLibrary(std::shared_ptr<const CurveLibrary> library);
         const std::shared_ptr<const CurveLibrary> &curveLibrary() const { return library_; }
 
-        /** \brief Samples drawn since the last clear() (a copy: kept in a deque, which grows without the
-         * reallocation spikes of a vector, 14 ms at 131 000 samples, that broke the 10 ms termination promise). */
+        /**
+         * \brief The samples drawn since the last clear(), in order, or an evenly thinned subset of them:
+         * when MAX_KEPT_SAMPLES are kept, every other one is dropped, so after k thinnings the kept ones
+         * are those drawn at multiples of 2^k (memory stays bounded in a long solve; a 30 s solve used
+         * to keep 22 million, 0.7 GB). A copy: kept in a deque, which grows without the reallocation
+         * spikes of a vector (14 ms at 131 000 samples) that broke the 10 ms termination promise.
+         */
         std::vector<Sample> samples() const { return {samples_.begin(), samples_.end()}; }
-        /** \brief Number of samples drawn since the last clear(). */
-        std::size_t sampleCount() const { return samples_.size(); }
+        /** \brief Number of samples drawn since the last clear() (all of them, kept or not). */
+        std::size_t sampleCount() const { return sampleCount_; }
+        /** \brief samples() is thinned when it reaches this many (see samples()). */
+        static constexpr std::size_t MAX_KEPT_SAMPLES = 100000;
         /** \brief The edges of the last solution, in driving order (empty before a solution). */
         const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
         /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
@@ -178,6 +185,8 @@ namespace lastmile
         static std::vector<Motion *> motionsInCreationOrder(const Tree &tree);
         Motion *addRoot(Tree &tree, const ompl::base::State *state, int tag);
         Eigen::Vector2d drawSample();
+        /** \brief Counts \e s and keeps it when it falls on the stride (bounded memory, see samples()). */
+        void keepSample(const Sample &s);
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
         Motion *extend(Motion *near, const Eigen::Vector2d &target);
         /** \brief The unused entry of \e cell whose end heading points most directly at \e rel; size() when none. */
@@ -254,7 +263,9 @@ namespace lastmile
         std::vector<double> entryEndCos_; ///< cos of each library entry's end heading
         std::vector<double> entryEndSin_;
 
-        std::deque<Sample> samples_;
+        std::deque<Sample> samples_;  ///< the samples drawn at multiples of sampleStride_
+        std::size_t sampleCount_{0};  ///< samples drawn since clear()
+        std::size_t sampleStride_{1}; ///< a power of 2
         std::vector<CurveSegment> solution_;
         Motion *closestStart_{nullptr};
         Motion *closestGoal_{nullptr};
