@@ -24,6 +24,7 @@
 #include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
+#include "lastmile/timing/MinimumTraversalTime.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
 #include "sim/MotionCorridor.h"
@@ -334,6 +335,18 @@ namespace lastmile::cli
             }
             else
                 traj = timed.trajectory;
+        }
+        else if (solved &&
+                 !std::isfinite(timing::minimumTraversalTime(totalLength(segments), std::max(0.0, scenario.start.v),
+                                                             {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel})))
+        {
+            // The fastest profile would have to start slower than the car is moving.
+            const double v0 = std::max(0.0, scenario.start.v);
+            statusName = "no_safe_timing";
+            std::fprintf(stderr,
+                         "lastmile plan: no safe timing: the car cannot stop at the goal from its start speed %g m/s "
+                         "within the path's %g m (braking at max_accel takes %g m)\n",
+                         v0, totalLength(segments), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
         }
         else if (solved)
         {

@@ -195,3 +195,38 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing)
     EXPECT_FALSE(fs::exists(out));
     fs::remove_all(dir);
 }
+
+// A moving start: the trajectory starts at the start speed, or, when the path is shorter than the
+// braking distance, there is none (exit 1, nothing written). Before, a 0.3 m path from 2 m/s was
+// written starting at 0.77 m/s, the speed from which it could still stop.
+TEST(PlanCli, MovingStartKeepsItsSpeedOrIsRefused)
+{
+    const fs::path dir = tempDir();
+    auto write = [&](const std::string &name, double goalX, double v)
+    {
+        const fs::path file = dir / (name + ".json");
+        std::FILE *f = std::fopen(file.c_str(), "w");
+        std::fprintf(
+            f,
+            "{\"format\": \"lastmile.scenario/1\", \"name\": \"%s\", \"bounds\": {\"xmin\": -20, \"ymin\": -20, "
+            "\"xmax\": 40, \"ymax\": 20}, \"vehicle\": {\"length\": 4.0, \"width\": 1.8, \"max_curvature\": 0.25, "
+            "\"max_curvature_rate\": 0.15, \"max_speed\": 3.0, \"max_accel\": 1.0}, \"start\": {\"x\": 0, \"y\": 0, "
+            "\"theta\": 0, \"v\": %.17g}, \"goal\": {\"x\": %.17g, \"y\": 0, \"theta\": 0}}",
+            name.c_str(), v, goalX);
+        std::fclose(f);
+        return file.string();
+    };
+    const fs::path out = dir / "out.csv";
+    // 20 m ahead at 3 m/s (braking takes 4.5 m).
+    ASSERT_EQ(lastmile::cli::runPlan({write("far", 20.0, 3.0), "--out", out.string()}), 0);
+    const lastmile::Trajectory t = lastmile::readTrajectoryCsv(out.string());
+    ASSERT_GT(t.size(), 2u);
+    EXPECT_EQ(t.front().v, 3.0);
+    EXPECT_EQ(t.back().v, 0.0);
+    fs::remove(out);
+    // The goal is the start pose: the planner's shortest way into the goal region is far shorter than the 2 m
+    // that braking from 2 m/s takes.
+    EXPECT_EQ(lastmile::cli::runPlan({write("here", 0.0, 2.0), "--out", out.string()}), 1);
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
+}
