@@ -61,6 +61,15 @@ namespace lastmile::sim
         }
     } // namespace
 
+    double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed)
+    {
+        const long steps =
+            std::max(std::lround(config.cycle / config.simulationStep),
+                     // 10 % below the rule's distance, so that rounding never reaches it
+                     static_cast<long>(std::ceil(maxSpeed * config.cycle / (0.9 * MAX_ROW_DISTANCE_M) - 1e-9)));
+        return config.cycle / static_cast<double>(steps);
+    }
+
     SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed)
     {
         const std::string why = config.validate();
@@ -68,6 +77,10 @@ namespace lastmile::sim
             throw std::invalid_argument("closed-loop config: " + why);
         if (!(scenario.sensing.rateHz > 0.0 && scenario.sensing.rateHz <= MAX_SENSING_RATE_HZ))
             throw std::invalid_argument("sensing.rate_hz must be in (0, 1000] for the simulator");
+        if (!(scenario.timeLimit > 0.0 && scenario.timeLimit <= MAX_TIME_LIMIT_S))
+            throw std::invalid_argument("time_limit must be in (0, 3600] s for the simulator");
+        if (!(scenario.vehicle.maxSpeed > 0.0 && scenario.vehicle.maxSpeed <= MAX_SIMULATED_SPEED))
+            throw std::invalid_argument("vehicle.max_speed must be in (0, 100] m/s for the simulator");
         SimulationResult res;
         res.seed = seed;
         const double inf = std::numeric_limits<double>::infinity();
@@ -88,7 +101,7 @@ namespace lastmile::sim
         std::mt19937_64 rng(seed);
 
         const VehicleParams &veh = scenario.vehicle;
-        const double dt = config.simulationStep;
+        const double dt = simulationStepFor(config, veh.maxSpeed);
         const long stepsPerCycle = std::lround(config.cycle / dt);
         const long lastStep = static_cast<long>(std::floor(scenario.timeLimit / dt + 1e-9));
         const double scanPeriod = 1.0 / scenario.sensing.rateHz;

@@ -20,9 +20,26 @@ namespace lastmile::sim
         Pose2 pose;
     };
 
-    /** \brief Everything a closed-loop run produced. */
     /** \brief Highest sensing.rate_hz the simulator takes: one scan per millisecond (the format allows any > 0). */
     constexpr double MAX_SENSING_RATE_HZ = 1000.0;
+    /**
+     * \brief Longest time_limit the simulator takes (the format allows any > 0): one hour, 360 000 steps of
+     * 10 ms, about 25 MB of trace (1e300 s overflowed the step count and crashed).
+     */
+    constexpr double MAX_TIME_LIMIT_S = 3600.0;
+    /** \brief Highest vehicle.max_speed the simulator takes (its step shrinks with the speed: 1 ms at this one). */
+    constexpr double MAX_SIMULATED_SPEED = 100.0;
+    /** \brief Longest distance the car may drive between two trace rows (docs/formats.md, section 2). */
+    constexpr double MAX_ROW_DISTANCE_M = 0.1;
+
+    /**
+     * \brief The simulation step for \e config and a car of \e maxSpeed: config.simulationStep, or a
+     * smaller divisor of config.cycle when the car could drive more than MAX_ROW_DISTANCE_M in one step
+     * (above 10 m/s with the default 10 ms).
+     */
+    double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed);
+
+    /** \brief Everything a closed-loop run produced. */
 
     struct SimulationResult
     {
@@ -52,11 +69,14 @@ namespace lastmile::sim
     /**
      * \brief Drives the scenario in closed loop: the car executes the driver's motion exactly, the
      * moving obstacles follow their scripts, the sensor (Detector, occluded by the static obstacles)
-     * reports noisy detections at sensing.rate_hz from \e seed, and every simulation step (10 ms) judges
+     * reports noisy detections at sensing.rate_hz from \e seed, and every simulation step (simulationStepFor()) judges
      * collision of the exact car rectangle against the exact obstacle boxes/disks and the static
      * obstacles. Ends at the goal (within its tolerances, standing), at a collision or at time_limit;
      * without a first path, once the car stands (it brakes at max_accel along its start curvature).
      */
-    /** \throws std::invalid_argument for a bad config or a sensing rate above MAX_SENSING_RATE_HZ */
+    /**
+     * \throws std::invalid_argument for a bad config, a sensing rate above MAX_SENSING_RATE_HZ, a time
+     * limit above MAX_TIME_LIMIT_S or a max speed above MAX_SIMULATED_SPEED
+     */
     SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed);
 } // namespace lastmile::sim

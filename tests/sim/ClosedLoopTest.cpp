@@ -492,6 +492,16 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
         editedPedestrian(dir, "fast.json", [](nlohmann::json &j) { j["sensing"]["rate_hz"] = 1e300; });
     EXPECT_EQ(cli::runSimulate({fast, "--out", dir.file("fast")}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(dir.file("fast")));
+    // A time limit the simulator cannot keep in memory (stress audit: 1e300 s overflowed the step count
+    // and crashed) and a speed its step cannot follow.
+    const std::string endless =
+        editedPedestrian(dir, "endless.json", [](nlohmann::json &j) { j["time_limit"] = 1e300; });
+    EXPECT_EQ(cli::runSimulate({endless, "--out", dir.file("endless")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("endless")));
+    const std::string rocket =
+        editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
+    EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
     EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
               cli::EXIT_BAD_INPUT);
     EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory
@@ -506,6 +516,31 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
     dir.write("several/run_001", "");
     EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", several, "--runs", "3"}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(several + "/run_000"));
+}
+
+// A car faster than 10 m/s: the simulation step shrinks so that trace rows stay at most 0.1 m apart
+// (stress audit: at 30 m/s the 10 ms rows were 0.3 m apart); at the paper's speeds it stays 10 ms.
+TEST(SimulateCli, FastCarsGetRowsAtMostATenthOfAMetreApart)
+{
+    const test::TempDir dir;
+    const std::string fast = editedPedestrian(dir, "fast.json",
+                                              [](nlohmann::json &j)
+                                              {
+                                                  j["vehicle"]["max_speed"] = 20.0;
+                                                  j["start"]["v"] = 15.0;
+                                                  j["time_limit"] = 5.0;
+                                              });
+    const int rc = cli::runSimulate({fast, "--out", dir.file("fast")});
+    EXPECT_TRUE(rc == cli::EXIT_DONE || rc == cli::EXIT_NOT_DONE) << rc;
+    const Trajectory trace = readTrajectoryCsv(dir.file("fast") + "/trace.csv");
+    ASSERT_GT(trace.size(), 10u);
+    EXPECT_GT(trace[1].s - trace[0].s, 0.05); // driving at > 10 m/s
+    expectTraceFormat(trace, loadScenario(fast).vehicle);
+
+    sim::ClosedLoopConfig config;
+    EXPECT_EQ(sim::simulationStepFor(config, 3.0), config.simulationStep);
+    EXPECT_EQ(sim::simulationStepFor(config, 9.0), config.simulationStep);
+    EXPECT_DOUBLE_EQ(sim::simulationStepFor(config, 20.0), 0.1 / 23.0);
 }
 
 TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
