@@ -106,6 +106,10 @@ namespace lastmile
                              &CurveBiRRT::getEllipseGrowthIterations, "0:100:100000");
         declareUnsignedParam("gmm_stall_iterations", &CurveBiRRT::setMixtureStallIterations,
                              &CurveBiRRT::getMixtureStallIterations, "0:100:10000");
+        declareParam<double>("duplicate_distance", this, &CurveBiRRT::setDuplicateDistance,
+                             &CurveBiRRT::getDuplicateDistance, "0.:0.05:2.");
+        declareParam<double>("duplicate_angle", this, &CurveBiRRT::setDuplicateAngle, &CurveBiRRT::getDuplicateAngle,
+                             "0.01:0.01:1.");
         declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
         declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
         declareUnsignedParam("seed", &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
@@ -191,6 +195,19 @@ namespace lastmile
     {
         requireFinite(a, MIN_CONNECTION_ANGLE, M_PI, "connection_max_angle");
         connectionMaxAngle_ = a;
+    }
+
+    void CurveBiRRT::setDuplicateDistance(double d)
+    {
+        requireFinite(d, 0.0, 1e6, "duplicate_distance");
+        duplicateDistance_ = d;
+    }
+
+    void CurveBiRRT::setDuplicateAngle(double a)
+    {
+        if (!(a > 0.0 && a <= M_PI))
+            throw std::invalid_argument("CurveBiRRT: duplicate_angle must be in (0, pi], got " + std::to_string(a));
+        duplicateAngle_ = a;
     }
 
     void CurveBiRRT::setSampling(const std::string &mode)
@@ -453,6 +470,8 @@ namespace lastmile
             PathNode end = curveEnd(frame, curve);
             end.kappa = e.kappaF; // exactly the level, so the next table lookup is on the grid
             end.s = 0.0;
+            if (isDuplicate(near, end))
+                continue;
             if (Motion *child = makeChild(near, curve, end))
                 return child;
         }
@@ -552,6 +571,30 @@ namespace lastmile
             return nullptr;
         }
         return m;
+    }
+
+    bool CurveBiRRT::isDuplicate(const Motion *parent, const PathNode &end)
+    {
+        if (!(duplicateDistance_ > 0.0))
+            return false;
+        // A boxed-in tree otherwise piles up near-copies of its frontier (one parent's cell curves end at the
+        // same point with slightly different headings), each of which is then extended and exhausted in turn;
+        // without them its nodes, and the iterations that "grow the smaller tree" gives it, go elsewhere.
+        const bool goalSide = parent->tag == GOAL_TREE_TAG;
+        const PathNode node = goalSide ? flipped(end) : end;
+        query_.node.pose = node.pose;
+        bool found = false;
+        std::vector<Motion *> none; // the filter answers every node false: only whether one matched is needed
+        (goalSide ? tGoal_ : tStart_)
+            ->nearestR(&query_, duplicateDistance_, none,
+                       [&](const Motion *o)
+                       {
+                           found = found ||
+                                   (std::abs(angleDifference(o->node.pose.theta, node.pose.theta)) < duplicateAngle_ &&
+                                    std::abs(o->node.kappa - node.kappa) < 1e-9);
+                           return false;
+                       });
+        return found;
     }
 
     bool CurveBiRRT::userAcceptsEdge(const Motion *from, const Motion *to) const
@@ -887,6 +930,8 @@ namespace lastmile
             PathNode end = curveEnd(from, e.curve());
             end.kappa = e.kappaF;
             end.s = 0.0;
+            if (isDuplicate(c, end))
+                return false;
             Motion *child = makeChild(c, e.curve(), end);
             if (!child)
                 return false;

@@ -648,3 +648,72 @@ TEST(CurveBiRRT, MixtureProbabilityHalvesOncePerStallAndIsRestoredByClear)
         EXPECT_EQ(planner->effectiveMixtureProbability(), p);
     }
 }
+
+// Duplicate pruning (duplicate_distance, duplicate_angle): no table step (extension or steering step)
+// ends within the tolerances of an earlier node of its tree. The trees are kept more than a connection's
+// reach apart (a full-height wall between the start's side and the walled-in goal), so every non-root
+// node is such a step. Without pruning the boxed-in goal tree piles up near-copies (the test can fail).
+TEST(CurveBiRRT, DuplicatePruningAddsNoTableStepNearAnEarlierNodeOfItsTree)
+{
+    Scenario sc = makeDiskWorld(1);
+    sc.staticObstacles.clear();
+    sc.bounds = {-40.0, -10.0, 30.0, 10.0};
+    sc.start.pose = {-30.0, 0.0, 0.0};
+    sc.goal.pose = {15.0, 0.0, 0.0};
+    // A full-height wall at x = -10 and the goal in a box 18 m x 14 m inside (x 6..24, y -7..7).
+    const double walls[5][4] = {{-10, -10, -9, 10}, {5, -8, 6, 8}, {24, -8, 25, 8}, {5, 7, 25, 8}, {5, -8, 25, -7}};
+    for (const auto &w : walls)
+    {
+        PolygonObstacle wall;
+        wall.vertices = {{w[0], w[1]}, {w[2], w[1]}, {w[2], w[3]}, {w[0], w[3]}};
+        sc.staticObstacles.emplace_back(std::move(wall));
+    }
+    for (const double distance : {0.3, 0.0})
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        auto ss = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(3);
+        ASSERT_TRUE(planner->params().setParam("duplicate_distance", std::to_string(distance)));
+        const double angle = planner->getDuplicateAngle();
+        const ob::PlannerTerminationCondition iterations([&] { return planner->iterationCount() >= 3000; });
+        ASSERT_EQ(ss->solve(iterations), ob::PlannerStatus::TIMEOUT);
+        ob::PlannerData data(ss->getSpaceInformation());
+        planner->getPlannerData(data);
+        // Vertices come in creation order per tree; roots are start or goal vertices.
+        std::vector<PathNode> nodes;
+        std::vector<int> tags;
+        int pairs = 0, near = 0;
+        for (unsigned i = 0; i < data.numVertices(); ++i)
+        {
+            const ob::PlannerDataVertex &v = data.getVertex(i);
+            const PathNode n = CurvatureStateSpace::toNode(v.getState());
+            const bool root = data.isStartVertex(i) || data.isGoalVertex(i);
+            for (std::size_t j = 0; j < nodes.size() && !root; ++j)
+            {
+                if (tags[j] != v.getTag())
+                    continue;
+                ++pairs;
+                if (std::hypot(n.pose.x - nodes[j].pose.x, n.pose.y - nodes[j].pose.y) < 0.3 &&
+                    std::abs(angleDifference(n.pose.theta, nodes[j].pose.theta)) < angle &&
+                    std::abs(n.kappa - nodes[j].kappa) < 1e-9)
+                    ++near;
+            }
+            nodes.push_back(n);
+            tags.push_back(v.getTag());
+        }
+        ASSERT_GT(pairs, 1000) << "too few nodes to tell";
+        if (distance > 0.0)
+            EXPECT_EQ(near, 0);
+        else
+            EXPECT_GT(near, 0) << "without pruning the walled-in goal tree should repeat itself";
+        EXPECT_GT(planner->treeDistance(), 11.0) << "connections would add nodes that are not table steps";
+    }
+    auto ss = makeScenarioSetup(sc);
+    auto &params = ss->getPlanner()->params();
+    EXPECT_FALSE(params.setParam("duplicate_distance", "-0.1"));
+    EXPECT_FALSE(params.setParam("duplicate_angle", "0"));
+    EXPECT_FALSE(params.setParam("duplicate_angle", "3.5"));
+    EXPECT_TRUE(params.setParam("duplicate_angle", "0.2"));
+    EXPECT_EQ(params["duplicate_angle"].getValue(), "0.2");
+}

@@ -115,6 +115,16 @@ namespace lastmile
         /** \brief Largest bearing and heading change of a connection candidate, rad. */
         void setConnectionMaxAngle(double a);
         double getConnectionMaxAngle() const { return connectionMaxAngle_; }
+        /**
+         * \brief Duplicate pruning: a table step (extension or steering step) whose end lies within this
+         * distance (m) of a node of the same tree with a heading within duplicateAngle and the same
+         * curvature is not added (it is marked tried, like a colliding one). 0: off (every valid step is added).
+         */
+        void setDuplicateDistance(double d);
+        double getDuplicateDistance() const { return duplicateDistance_; }
+        /** \brief Heading tolerance of duplicate pruning, rad (> 0). */
+        void setDuplicateAngle(double a);
+        double getDuplicateAngle() const { return duplicateAngle_; }
         /** \brief "gmm" (the paper's mixture) or "random" (ellipse only). \throws std::invalid_argument */
         void setSampling(const std::string &mode);
         std::string getSampling() const { return useMixture_ ? "gmm" : "random"; }
@@ -215,6 +225,11 @@ namespace lastmile
         /** \brief The child of \e parent reached by \e curve (in the parent's driving frame) ending at \e end; nullptr
          * when invalid. */
         Motion *makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end);
+        /**
+         * \brief True when duplicate pruning is on and a node of \e parent's tree lies within its tolerances of
+         * \e end (given in the parent's driving frame, as extend() computes it: flipped for the goal tree).
+         */
+        bool isDuplicate(const Motion *parent, const PathNode &end);
         /** \brief True without a user's motion validator, else its verdict on the motion \e from -> \e to. */
         bool userAcceptsEdge(const Motion *from, const Motion *to) const;
         /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
@@ -247,6 +262,8 @@ namespace lastmile
         unsigned int mixtureStallIterations_{0};
         double connectionRadius_{8.0};
         double connectionMaxAngle_{1.0};
+        double duplicateDistance_{0.3};
+        double duplicateAngle_{0.1};
         bool useMixture_{true};
         std::string tableFile_;
         unsigned int seed_{0};
