@@ -47,40 +47,43 @@ namespace lastmile
          * Finds the first key that appears twice in one JSON object (nlohmann keeps the last one
          * silently, which would hide a mistake just as an unknown key would), with its key path.
          */
-        class DuplicateKeyFinder
+        class DuplicateKeyFinder : public nlohmann::json_sax<json>
         {
         public:
-            bool operator()(int /*depth*/, json::parse_event_t event, json &parsed)
+            // A SAX pass (linear): nlohmann's parser callback rescans a whole array at the end of each object
+            // in it, which made 1e5 waypoints take 2 s and 1e6 about 3 minutes.
+            bool null() override { return value(); }
+            bool boolean(bool) override { return value(); }
+            bool number_integer(number_integer_t) override { return value(); }
+            bool number_unsigned(number_unsigned_t) override { return value(); }
+            bool number_float(number_float_t, const string_t &) override { return value(); }
+            bool string(string_t &) override { return value(); }
+            bool binary(binary_t &) override { return value(); }
+            bool start_object(std::size_t) override
             {
-                switch (event)
-                {
-                case json::parse_event_t::object_start:
-                    elementStarts();
-                    frames_.push_back({false, -1, "", {}});
-                    break;
-                case json::parse_event_t::array_start:
-                    elementStarts();
-                    frames_.push_back({true, -1, "", {}});
-                    break;
-                case json::parse_event_t::object_end:
-                case json::parse_event_t::array_end:
-                    if (!frames_.empty())
-                        frames_.pop_back();
-                    break;
-                case json::parse_event_t::key:
-                    if (!frames_.empty())
-                    {
-                        Frame &f = frames_.back();
-                        f.key = parsed.get<std::string>();
-                        if (!f.keys.insert(f.key).second && duplicate_.empty())
-                            duplicate_ = currentPath();
-                    }
-                    break;
-                case json::parse_event_t::value:
-                    elementStarts();
-                    break;
-                }
+                elementStarts();
+                frames_.push_back({false, -1, "", {}});
                 return true;
+            }
+            bool key(string_t &k) override
+            {
+                Frame &f = frames_.back();
+                f.key = k;
+                if (!f.keys.insert(f.key).second && duplicate_.empty())
+                    duplicate_ = currentPath();
+                return true;
+            }
+            bool end_object() override { return end(); }
+            bool start_array(std::size_t) override
+            {
+                elementStarts();
+                frames_.push_back({true, -1, "", {}});
+                return true;
+            }
+            bool end_array() override { return end(); }
+            bool parse_error(std::size_t, const std::string &, const nlohmann::detail::exception &) override
+            {
+                return false; // not reached: the text has been parsed before
             }
 
             /** Key path of the first duplicate, empty when there is none. */
@@ -94,6 +97,18 @@ namespace lastmile
                 std::string key;
                 std::set<std::string> keys;
             };
+
+            bool value()
+            {
+                elementStarts();
+                return true;
+            }
+
+            bool end()
+            {
+                frames_.pop_back();
+                return true;
+            }
 
             void elementStarts()
             {
@@ -123,17 +138,18 @@ namespace lastmile
 
             Scenario parse(const std::string &text)
             {
-                DuplicateKeyFinder finder;
                 json root;
                 try
                 {
-                    root = json::parse(text, std::ref(finder));
+                    root = json::parse(text);
                 }
                 catch (const json::exception &e)
                 {
                     // Includes numbers too large for a double (1e999): nlohmann rejects them here.
                     fail("", std::string("not valid JSON: ") + e.what());
                 }
+                DuplicateKeyFinder finder;
+                json::sax_parse(text, &finder);
                 if (!finder.duplicate().empty())
                     fail(finder.duplicate(), "duplicate key");
                 return parseRoot(root);
