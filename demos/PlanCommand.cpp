@@ -135,11 +135,27 @@ namespace lastmile::cli
             return obstacles;
         }
 
+        /** Longest --time-limit, s (a day). */
+        constexpr double MAX_TIME_LIMIT_S = 86400.0;
+
+        /**
+         * The timing horizon for \e segments: TimingOptions' default (60 s), or three times the path's minimum
+         * traversal time when that is longer, so that a slow car can still wait for the obstacles. Not the
+         * scenario's time_limit, which only the simulator reads (docs/formats.md 1.5).
+         */
+        double timingHorizon(const Scenario &scenario, const std::vector<CurveSegment> &segments)
+        {
+            const double fallback = timing::TimingOptions().horizon;
+            const double tmin = timing::minimumTraversalTime(totalLength(segments), std::max(0.0, scenario.start.v),
+                                                             {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel});
+            return std::isfinite(tmin) ? std::max(fallback, 3.0 * tmin) : fallback;
+        }
+
         timing::TimingResult timePath(const Scenario &scenario, const std::vector<CurveSegment> &segments)
         {
             const timing::ObstacleList obstacles = scriptedPredictions(scenario);
             timing::TimingOptions options;
-            options.horizon = scenario.timeLimit;
+            options.horizon = timingHorizon(scenario, segments);
             options.nodeIntervals = true; // the Fig. 7 picture (--svg) shows them
             const timing::TimingPlanner planner(scenario.vehicle, options);
             timing::StartMotion start;
@@ -192,14 +208,14 @@ namespace lastmile::cli
          * meet them, grown by the timing's covering-circle overhang, never over the start or the goal
          * (sim::motionCorridor). A path planned in it keeps out of the obstacles' way where it can.
          */
-        Scenario withMotionCorridor(const Scenario &scenario)
+        Scenario withMotionCorridor(const Scenario &scenario, double horizon)
         {
             sim::CarState car;
             car.pose = scenario.start.pose;
             car.kappa = scenario.start.kappa;
             car.v = std::max(0.0, scenario.start.v);
             sim::CorridorParams params;
-            params.horizon = scenario.timeLimit;
+            params.horizon = horizon;
             Scenario out = scenario;
             for (StaticObstacle &o : sim::motionCorridor(scriptedPredictions(scenario), car, scenario, params))
                 out.staticObstacles.push_back(std::move(o));
@@ -253,9 +269,12 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile plan: --out is required\n");
             return EXIT_BAD_INPUT;
         }
-        if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+        // At most a day: OMPL's deadline (now + limit in nanoseconds) overflows above ~9.2e9 s, and such a
+        // limit then timed out at once (stress audit).
+        if (!(timeLimit > 0.0) || !(timeLimit <= MAX_TIME_LIMIT_S))
         {
-            std::fprintf(stderr, "lastmile plan: --time-limit must be a positive number\n");
+            std::fprintf(stderr, "lastmile plan: --time-limit must be a number of seconds in (0, %g]\n",
+                         MAX_TIME_LIMIT_S);
             return EXIT_BAD_INPUT;
         }
         if (seedArg < 0 || seedArg > static_cast<long long>(std::numeric_limits<unsigned int>::max()))
@@ -313,7 +332,7 @@ namespace lastmile::cli
             {
                 // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
                 // for the closed loop's replanning); kept only if it can be timed safely.
-                Scenario around = withMotionCorridor(scenario);
+                Scenario around = withMotionCorridor(scenario, timingHorizon(scenario, segments));
                 PathSearch detour = searchPath(around, seed, sampling, timeLimit, shortcut);
                 planMs += detour.ms;
                 if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)

@@ -190,6 +190,10 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing)
     EXPECT_EQ(lastmile::cli::runPlan({(dir / "missing.json").string(), "--out", out.string()}), 2);
     EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90")}), 2); // no --out
     EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90"), "--out", out.string(), "--sampling", "x"}), 2);
+    // Beyond a day (OMPL's deadline overflowed above ~9.2e9 s and timed out at once), and not numbers.
+    for (const char *limit : {"1e10", "86401", "0", "nan", "inf"})
+        EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90"), "--out", out.string(), "--time-limit", limit}), 2)
+            << limit;
     for (const char *seed : {"-1", "4294967296", "x"})
         EXPECT_EQ(lastmile::cli::runPlan({scenario("corridor_90"), "--out", out.string(), "--seed", seed}), 2) << seed;
     EXPECT_FALSE(fs::exists(out));
