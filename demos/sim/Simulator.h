@@ -27,7 +27,7 @@ namespace lastmile::sim
      * 10 ms, about 25 MB of trace (1e300 s overflowed the step count and crashed).
      */
     constexpr double MAX_TIME_LIMIT_S = 3600.0;
-    /** \brief Highest vehicle.max_speed the simulator takes (its step shrinks with the speed: 1 ms at this one). */
+    /** \brief Highest vehicle.max_speed the simulator takes (its step shrinks with the speed: 0.9 ms at this one). */
     constexpr double MAX_SIMULATED_SPEED = 100.0;
     /** \brief Longest distance the car may drive between two trace rows (docs/formats.md, section 2). */
     constexpr double MAX_ROW_DISTANCE_M = 0.1;
@@ -35,12 +35,11 @@ namespace lastmile::sim
     /**
      * \brief The simulation step for \e config and a car of \e maxSpeed: config.simulationStep, or a
      * smaller divisor of config.cycle when the car could drive more than MAX_ROW_DISTANCE_M in one step
-     * (above 10 m/s with the default 10 ms).
+     * (above 9 m/s with the default 10 ms: the step keeps 10 % below that distance).
      */
     double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed);
 
     /** \brief Everything a closed-loop run produced. */
-
     struct SimulationResult
     {
         bool planned{false}; ///< a first path was found (and, for a moving start, timed)
