@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,12 @@ int main(int argc, char **argv)
         try
         {
             return c.run(args);
+        }
+        catch (const std::bad_alloc &)
+        {
+            // Not bad input: the machine ran out of memory for a valid one (e.g. a huge unmergeable grid).
+            std::fprintf(stderr, "lastmile %s: out of memory\n", c.name);
+            return EXIT_NOT_DONE;
         }
         catch (const std::exception &e)
         {
