@@ -152,25 +152,13 @@ namespace lastmile::cli
             return EXIT_BAD_INPUT;
         }
         const std::uint64_t seed0 = vm.count("seed") ? static_cast<std::uint64_t>(seedArg) : scenario.sensing.seed;
-        // The format allows any positive rate, time limit and speed; the simulator has its own limits: it
-        // scans at most once per millisecond (a huge rate ran for ever), keeps a run in memory step by step
-        // (1e300 s crashed) and shrinks its step so that the car drives at most 0.1 m per trace row.
-        const struct
+        // The format allows any positive rate, time limit and speed; the simulator has its own limits.
+        if (const std::string limit = sim::simulatorLimitProblem(scenario); !limit.empty())
         {
-            const char *key;
-            double value, limit;
-            const char *unit;
-        } simulatorLimits[] = {{"sensing.rate_hz", scenario.sensing.rateHz, sim::MAX_SENSING_RATE_HZ, "Hz"},
-                               {"time_limit", scenario.timeLimit, sim::MAX_TIME_LIMIT_S, "s"},
-                               {"vehicle.max_speed", scenario.vehicle.maxSpeed, sim::MAX_SIMULATED_SPEED, "m/s"}};
-        for (const auto &l : simulatorLimits)
-            if (l.value > l.limit)
-            {
-                std::fprintf(stderr, "lastmile simulate: %s: %s: %g %s is above the simulator's %g %s\n",
-                             scenarioPath.empty() ? LASTMILE_DEFAULT_SIM_SCENARIO : scenarioPath.c_str(), l.key,
-                             l.value, l.unit, l.limit, l.unit);
-                return EXIT_BAD_INPUT;
-            }
+            std::fprintf(stderr, "lastmile simulate: %s: %s\n",
+                         scenarioPath.empty() ? LASTMILE_DEFAULT_SIM_SCENARIO : scenarioPath.c_str(), limit.c_str());
+            return EXIT_BAD_INPUT;
+        }
         // Every folder and file the runs will write: a conflict found after some runs would leave them
         // written (docs/formats.md section 4: bad input writes nothing).
         std::string outputProblem;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -61,6 +62,31 @@ namespace lastmile::sim
         }
     } // namespace
 
+    std::string simulatorLimitProblem(const Scenario &scenario)
+    {
+        const struct
+        {
+            const char *key;
+            double value, limit;
+            const char *unit;
+        } limits[] = {{"sensing.rate_hz", scenario.sensing.rateHz, MAX_SENSING_RATE_HZ, "Hz"},
+                      {"time_limit", scenario.timeLimit, MAX_TIME_LIMIT_S, "s"},
+                      {"vehicle.max_speed", scenario.vehicle.maxSpeed, MAX_SIMULATED_SPEED, "m/s"}};
+        char text[160];
+        for (const auto &l : limits)
+        {
+            if (!(l.value > 0.0)) // the parser rejects these; a scenario built in code may not
+                std::snprintf(text, sizeof text, "%s: %g %s is not positive", l.key, l.value, l.unit);
+            else if (!(l.value <= l.limit))
+                std::snprintf(text, sizeof text, "%s: %g %s is above the simulator's %g %s", l.key, l.value, l.unit,
+                              l.limit, l.unit);
+            else
+                continue;
+            return text;
+        }
+        return {};
+    }
+
     double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed)
     {
         const long steps =
@@ -75,12 +101,9 @@ namespace lastmile::sim
         const std::string why = config.validate();
         if (!why.empty())
             throw std::invalid_argument("closed-loop config: " + why);
-        if (!(scenario.sensing.rateHz > 0.0 && scenario.sensing.rateHz <= MAX_SENSING_RATE_HZ))
-            throw std::invalid_argument("sensing.rate_hz must be in (0, 1000] for the simulator");
-        if (!(scenario.timeLimit > 0.0 && scenario.timeLimit <= MAX_TIME_LIMIT_S))
-            throw std::invalid_argument("time_limit must be in (0, 3600] s for the simulator");
-        if (!(scenario.vehicle.maxSpeed > 0.0 && scenario.vehicle.maxSpeed <= MAX_SIMULATED_SPEED))
-            throw std::invalid_argument("vehicle.max_speed must be in (0, 100] m/s for the simulator");
+        const std::string limit = simulatorLimitProblem(scenario);
+        if (!limit.empty())
+            throw std::invalid_argument(limit);
         SimulationResult res;
         res.seed = seed;
         const double inf = std::numeric_limits<double>::infinity();

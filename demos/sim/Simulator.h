@@ -33,6 +33,15 @@ namespace lastmile::sim
     constexpr double MAX_ROW_DISTANCE_M = 0.1;
 
     /**
+     * \brief Why the simulator cannot run \e scenario although the format allows it, or empty: a
+     * sensing.rate_hz above MAX_SENSING_RATE_HZ (a huge rate ran for ever), a time_limit above
+     * MAX_TIME_LIMIT_S (a run is kept in memory step by step; 1e300 s crashed) or a vehicle.max_speed above
+     * MAX_SIMULATED_SPEED (the step shrinks with the speed). Names the key, e.g. "time_limit: 1e+300 s is
+     * above the simulator's 3600 s".
+     */
+    std::string simulatorLimitProblem(const Scenario &scenario);
+
+    /**
      * \brief The simulation step for \e config and a car of \e maxSpeed: config.simulationStep, or a
      * smaller divisor of config.cycle when the car could drive more than MAX_ROW_DISTANCE_M in one step
      * (above 9 m/s with the default 10 ms: the step keeps 10 % below that distance).
@@ -74,8 +83,8 @@ namespace lastmile::sim
      * without a first path, once the car stands (it brakes at max_accel along its start curvature).
      */
     /**
-     * \throws std::invalid_argument for a bad config, a sensing rate above MAX_SENSING_RATE_HZ, a time
-     * limit above MAX_TIME_LIMIT_S or a max speed above MAX_SIMULATED_SPEED
+     * \throws std::invalid_argument for a bad config or a scenario beyond the simulator's limits
+     * (simulatorLimitProblem())
      */
     SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed);
 } // namespace lastmile::sim
