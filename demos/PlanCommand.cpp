@@ -138,6 +138,14 @@ namespace lastmile::cli
         /** Longest --time-limit, s (a day). */
         constexpr double MAX_TIME_LIMIT_S = 86400.0;
 
+        /** The obstacle-free minimum time to drive \e segments from start.v to rest; infinite when the car
+         * cannot stop within them. */
+        double minimumPathTime(const Scenario &scenario, const std::vector<CurveSegment> &segments)
+        {
+            return timing::minimumTraversalTime(totalLength(segments), std::max(0.0, scenario.start.v),
+                                                {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel});
+        }
+
         /**
          * The timing horizon for \e segments: TimingOptions' default (60 s), or three times the path's minimum
          * traversal time when that is longer, so that a slow car can still wait for the obstacles. Not the
@@ -146,8 +154,7 @@ namespace lastmile::cli
         double timingHorizon(const Scenario &scenario, const std::vector<CurveSegment> &segments)
         {
             const double fallback = timing::TimingOptions().horizon;
-            const double tmin = timing::minimumTraversalTime(totalLength(segments), std::max(0.0, scenario.start.v),
-                                                             {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel});
+            const double tmin = minimumPathTime(scenario, segments);
             return std::isfinite(tmin) ? std::max(fallback, 3.0 * tmin) : fallback;
         }
 
@@ -355,9 +362,7 @@ namespace lastmile::cli
             else
                 traj = timed.trajectory;
         }
-        else if (solved &&
-                 !std::isfinite(timing::minimumTraversalTime(totalLength(segments), std::max(0.0, scenario.start.v),
-                                                             {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel})))
+        else if (solved && !std::isfinite(minimumPathTime(scenario, segments)))
         {
             // The fastest profile would have to start slower than the car is moving.
             const double v0 = std::max(0.0, scenario.start.v);
