@@ -120,7 +120,7 @@ namespace
     }
     BENCHMARK(BM_Clearance)->DenseRange(0, 2);
 
-    /** A free 1 m arc of curvature 0.25 at the default margin (about 11 samples of 3 circles). */
+    /** A free 1 m arc of curvature 0.25 at the default margin (3 adaptive samples, each free at a 0.5 m inflation). */
     void BM_MotionPerMetre(benchmark::State &state)
     {
         const CollisionWorld w(Bounds{-50, -50, 50, 50}, {}, CircleFootprint(4.0, 1.8));

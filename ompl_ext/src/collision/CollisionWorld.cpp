@@ -30,6 +30,10 @@ namespace lastmile
          *  1e-12 measured ~1e-9 m. */
         constexpr double DISTANCE_TOLERANCE = 1e-12;
 
+        /** Inflations tried at a motion sample beyond the margin, m, largest first: a sample free with
+         *  inflation r proves r / L of arc on either side free (see isMotionValid()). */
+        constexpr double COVER_INFLATIONS[2] = {0.5, 0.1};
+
         using Object = fcl::CollisionObjectd;
 
         std::string obstacleLabel(std::size_t index, const char *type)
@@ -302,61 +306,90 @@ namespace lastmile
         return std::hypot(1.0 + 0.5 * footprint_.width() * k, 0.5 * footprint_.length() * k);
     }
 
+    double CollisionWorld::centreSpeedBound(double maxCurvature) const
+    {
+        return std::hypot(1.0, footprint_.maxAbsOffset() * std::abs(maxCurvature));
+    }
+
     bool CollisionWorld::isMotionValid(const std::function<Pose2(double)> &poseAt, double length, double maxCurvature,
                                        double margin) const
     {
         const double spacing = motionCheckSpacing(margin, maxCurvature);
         if (!std::isfinite(length) || length < 0.0)
             throw std::invalid_argument("CollisionWorld::isMotionValid: length must be finite and >= 0");
-        const double intervals = std::max(1.0, std::ceil(length / spacing));
-        if (intervals > 1e8)
+        if (length / spacing > 1e8)
             throw std::invalid_argument("CollisionWorld::isMotionValid: length / spacing is too large");
-        const auto n = static_cast<std::size_t>(intervals);
-        const double step = length / intervals;
 
-        // Poses are computed on demand, in the order the bisection visits them: a colliding motion is
-        // usually rejected after a few of them.
-        std::vector<Pose2> poses(n + 1);
-        std::vector<char> computed(n + 1, 0);
-        const auto poseOf = [&](std::size_t i) -> const Pose2 &
+        // A sample free with inflation r covers the arc length r / L on either side of it (L: the circles'
+        // speed bound; its rectangle is kept r Lr / L inside the bounds, Lr: the corners' speed bound).
+        // Open space is covered by a few samples free at a large inflation; only near obstacles does the
+        // spacing fall to the margin's.
+        const double centreSpeed = centreSpeedBound(maxCurvature);
+        const double boundsPerInflation = cornerSpeedBound(maxCurvature) / centreSpeed;
+        const double radius = footprint_.radius();
+        struct Sample
         {
-            if (!computed[i])
-            {
-                poses[i] = poseAt(i == n ? length : step * static_cast<double>(i));
-                computed[i] = 1;
-            }
-            return poses[i];
+            double s;
+            Pose2 pose;
+            double cover; ///< arc length proven free on either side
         };
-        const double radius = footprint_.radius() + margin;
-        const double boundsMargin = 0.5 * spacing * cornerSpeedBound(maxCurvature);
-        const auto free = [&](std::size_t i)
-        { return isFinite(poseOf(i)) && poseValid(poses[i], radius, boundsMargin); };
-        if (!free(0) || !free(n))
+        std::vector<Sample> samples;
+        const auto sampleAt = [&](double s) -> const Sample *
+        {
+            const Pose2 pose = poseAt(s);
+            if (!isFinite(pose))
+                return nullptr;
+            const auto freeAt = [&](double r) { return poseValid(pose, radius + r, r * boundsPerInflation); };
+            double inflation = 0.0;
+            if (COVER_INFLATIONS[0] > margin && freeAt(COVER_INFLATIONS[0]))
+                inflation = COVER_INFLATIONS[0];
+            else if (!freeAt(margin))
+                return nullptr;
+            else
+                inflation = COVER_INFLATIONS[1] > margin && freeAt(COVER_INFLATIONS[1]) ? COVER_INFLATIONS[1] : margin;
+            samples.push_back({s, pose, inflation / centreSpeed});
+            return &samples.back();
+        };
+        samples.reserve(16);
+        const Sample *first = sampleAt(0.0);
+        if (!first)
             return false;
-        // Bisection order: far-apart samples first, so that a colliding motion is rejected early.
-        std::vector<std::pair<std::size_t, std::size_t>> queue{{0, n}};
+        const double firstCover = first->cover;
+        const Sample *last = sampleAt(length);
+        if (!last)
+            return false;
+        // Bisection order: far-apart samples first, so that a colliding motion is rejected early. An
+        // interval is done once its end samples' covers meet; one shorter than 2 margin / L always is.
+        struct Interval
+        {
+            double lo, hi, coverLo, coverHi;
+        };
+        std::vector<Interval> queue{{0.0, length, firstCover, last->cover}};
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
-            const auto [lo, hi] = queue[head];
-            if (hi - lo < 2)
+            const Interval iv = queue[head];
+            if (iv.coverLo + iv.coverHi >= iv.hi - iv.lo)
                 continue;
-            const std::size_t mid = lo + (hi - lo) / 2;
-            if (!free(mid))
+            const double mid = 0.5 * (iv.lo + iv.hi);
+            const Sample *m = sampleAt(mid);
+            if (!m)
                 return false;
-            queue.emplace_back(lo, mid);
-            queue.emplace_back(mid, hi);
+            const double cover = m->cover;
+            queue.push_back({iv.lo, mid, iv.coverLo, cover});
+            queue.push_back({mid, iv.hi, cover, iv.coverHi});
         }
-        // Every sample was visited. The spacing is exact only if s is arc length and |kappa| <=
-        // maxCurvature: catch gross misuse (checked for accepted motions, where it matters).
+        // The covers are exact only if s is arc length and |kappa| <= maxCurvature: catch gross misuse
+        // (checked for accepted motions, where it matters) between consecutive samples.
+        std::sort(samples.begin(), samples.end(), [](const Sample &a, const Sample &b) { return a.s < b.s; });
         const double slack = 1.0 + 1e-6;
-        for (std::size_t i = 1; i <= n; ++i)
+        for (std::size_t i = 1; i < samples.size(); ++i)
         {
-            const double moved = std::hypot(poses[i].x - poses[i - 1].x, poses[i].y - poses[i - 1].y);
-            const double turned = std::abs(angleDifference(poses[i].theta, poses[i - 1].theta));
-            if (moved > step * slack + 1e-9)
+            const double ds = samples[i].s - samples[i - 1].s;
+            const Pose2 &a = samples[i - 1].pose, &b = samples[i].pose;
+            if (std::hypot(b.x - a.x, b.y - a.y) > ds * slack + 1e-9)
                 throw std::invalid_argument("CollisionWorld::isMotionValid: the curve moves farther than its arc "
                                             "length between samples (is s the arc length?)");
-            if (turned > maxCurvature * step * slack + 1e-9)
+            if (std::abs(angleDifference(b.theta, a.theta)) > maxCurvature * ds * slack + 1e-9)
                 throw std::invalid_argument("CollisionWorld::isMotionValid: the curve turns faster than "
                                             "maxCurvature between samples");
         }

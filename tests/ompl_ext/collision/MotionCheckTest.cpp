@@ -154,10 +154,15 @@ TEST(MotionCheck, FreeVerdictIsNeverWrongOnRandomCurves)
         {
             ASSERT_GT(dense, 0.0) << "seed " << seed << ": the motion check missed a collision";
             ++free;
-            closePasses += dense < 2.0 * CollisionWorld::DEFAULT_MOTION_MARGIN;
+            closePasses += dense < 0.1;
         }
         else
+        {
+            // Complete above the margin (the bounds are far): every sample passes at the margin.
+            ASSERT_LT(dense, CollisionWorld::DEFAULT_MOTION_MARGIN + 1e-3)
+                << "seed " << seed << ": a motion clear by more than the margin was rejected";
             ++rejected;
+        }
         // Control: plain checks every 0.5 m do miss collisions in these worlds.
         bool naive = true;
         for (double s = 0.0; s <= curve.length(); s += 0.5)
@@ -202,9 +207,10 @@ TEST(MotionCheck, NoRectangleCornerLeavesTheBoundsBetweenSamples)
         }
         else
             ++rejected;
-        // Control: the same samples checked without keeping the rectangle inside by the corner margin
-        // miss corners that leave the bounds between two samples.
-        const double n = std::ceil(curve.length() / world.motionCheckSpacing(margin, kmax));
+        // Control: samples at the spacing the check uses in open space (two covers of a 0.5 m inflation),
+        // checked without keeping the rectangle inside by the corner margin, miss corners that leave the
+        // bounds between two samples.
+        const double n = std::ceil(curve.length() / world.motionCheckSpacing(0.5, kmax));
         bool samplesAlone = true;
         for (int i = 0; i <= static_cast<int>(n); ++i)
             samplesAlone = samplesAlone && world.isValid(curve(curve.length() * i / n));
@@ -237,6 +243,42 @@ TEST(MotionCheck, ObstacleBetweenSamplesIsCaught)
     // And passes when the obstacle is a margin and a bit away.
     const CollisionWorld far({-10, -10, 10, 10}, {PointsObstacle{0.0, {{1.55, r + m + 1e-3}}}}, fp);
     EXPECT_TRUE(far.isMotionValid(straight, 3.0, 0.0, m));
+}
+
+TEST(MotionCheck, SamplesAreFewInOpenSpaceAndDenseOnlyNearObstacles)
+{
+    // A 3 m straight motion of the car: in open space the ends and three midpoints (covers of 0.5 m / L
+    // meet); beside a wall 1.5 cm from its circles (above the 1 cm margin) it is accepted with samples at
+    // about the margin's uniform spacing, never more than twice as many; 0.5 cm from it, rejected.
+    const CircleFootprint fp(4.0, 1.8);
+    const double r = fp.radius(), m = CollisionWorld::DEFAULT_MOTION_MARGIN;
+    int calls = 0;
+    auto straight = [&](double s)
+    {
+        ++calls;
+        return Pose2{s, 0.0, 0.0};
+    };
+    const CollisionWorld open({-20, -20, 20, 20}, {}, fp);
+    EXPECT_TRUE(open.isMotionValid(straight, 3.0, 0.0));
+    EXPECT_EQ(calls, 5);
+
+    const double uniformSamples = std::ceil(3.0 / open.motionCheckSpacing(m, 0.0)) + 1.0;
+    for (double gap : {0.015, 0.005})
+    {
+        // A wall of points 1 cm apart along y = r + gap, beyond both ends of the motion.
+        PointsObstacle wall{0.0, {}};
+        for (double x = -4.0; x <= 7.0; x += 0.01)
+            wall.points.emplace_back(x, r + gap);
+        const CollisionWorld world({-20, -20, 20, 20}, {wall}, fp);
+        calls = 0;
+        const bool verdict = world.isMotionValid(straight, 3.0, 0.0);
+        EXPECT_EQ(verdict, gap > m) << gap;
+        if (verdict)
+        {
+            EXPECT_GT(calls, 0.5 * uniformSamples) << gap;
+            EXPECT_LE(calls, 2.0 * uniformSamples) << gap;
+        }
+    }
 }
 
 TEST(MotionCheck, ZeroLengthAndBadInput)

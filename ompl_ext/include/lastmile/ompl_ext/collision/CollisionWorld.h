@@ -33,8 +33,8 @@ namespace lastmile
     class CollisionWorld
     {
     public:
-        /** \brief Default margin of motion checks, m (see motionCheckSpacing()). */
-        static constexpr double DEFAULT_MOTION_MARGIN = 0.05;
+        /** \brief Default margin of motion checks, m: the inflation every sample must pass (see isMotionValid()). */
+        static constexpr double DEFAULT_MOTION_MARGIN = 0.01;
 
         /**
          * \brief Build the world. Throws std::invalid_argument naming the offending obstacle (by index)
@@ -117,15 +117,19 @@ namespace lastmile
          * \brief Check a motion given by its poses \e poseAt(s), s in [0, \e length] the arc length of the
          * reference point, with |kappa| <= \e maxCurvature.
          *
-         * Samples s = 0, length / n, ..., length with the smallest n making the spacing at most
-         * motionCheckSpacing(margin, maxCurvature), each checked with isValid(pose, margin): true proves
-         * every pose of the motion valid (no missed collisions); the price is that a motion passing
-         * closer than \e margin to an obstacle is rejected. Against the bounds each sample's rectangle must
-         * be 0.5 spacing cornerSpeedBound(maxCurvature) inside them (at least \e margin): no point of the
-         * rectangle moves farther than that between a sample and the pose halfway to the next. Samples are checked ends
-         * first, then by bisection, to reject early. Throws std::invalid_argument for a negative or non-finite length,
-         * and when consecutive samples move farther than the spacing or turn more than maxCurvature
-         * allows (the curve breaks the precondition that makes the check exact).
+         * A sample whose circles are free with inflation r (its rectangle r cornerSpeedBound() /
+         * centreSpeedBound() inside the bounds) proves every pose within r / centreSpeedBound() of arc
+         * length on either side valid. Samples: both ends, then the midpoint of every interval whose end
+         * samples' covers do not meet, breadth first (a colliding motion is rejected early). Each sample
+         * is tried at inflation 0.5 m, else at \e margin (failing that, the motion is rejected), then
+         * 0.1 m; its cover is the largest it passed. True therefore proves every pose of the motion valid
+         * (no missed collisions); every motion whose circles stay more than \e margin from the obstacles
+         * (and the rectangle correspondingly inside the bounds) is accepted; one passing closer may be
+         * rejected. At most twice the samples of the uniform spacing motionCheckSpacing(margin,
+         * maxCurvature), far fewer in open space. Throws std::invalid_argument for a negative or
+         * non-finite length, and when consecutive samples of an accepted motion move farther than their
+         * arc-length distance or turn more than maxCurvature allows (the curve breaks the precondition
+         * that makes the check exact).
          */
         bool isMotionValid(const std::function<Pose2(double)> &poseAt, double length, double maxCurvature,
                            double margin = DEFAULT_MOTION_MARGIN) const;
@@ -135,6 +139,12 @@ namespace lastmile
          * on a curve with |kappa| <= \e maxCurvature: sqrt((1 + w kmax / 2)^2 + (l kmax / 2)^2), a corner's.
          */
         double cornerSpeedBound(double maxCurvature) const;
+
+        /**
+         * \brief Largest speed of a circle centre per unit arc length of the reference point on a curve with
+         * |kappa| <= \e maxCurvature: sqrt(1 + (d_max maxCurvature)^2), d_max the largest circle offset.
+         */
+        double centreSpeedBound(double maxCurvature) const;
 
     private:
         struct Impl;
