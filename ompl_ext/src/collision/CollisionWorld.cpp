@@ -334,29 +334,29 @@ namespace lastmile
             double cover; ///< arc length proven free on either side
         };
         std::vector<Sample> samples;
-        const auto sampleAt = [&](double s) -> const Sample *
+        samples.reserve(16);
+        // The cover of a new sample at s, or -1 when it is not free at the margin (the motion is rejected).
+        const auto sampleAt = [&](double s)
         {
             const Pose2 pose = poseAt(s);
             if (!isFinite(pose))
-                return nullptr;
+                return -1.0;
             const auto freeAt = [&](double r) { return poseValid(pose, radius + r, r * boundsPerInflation); };
-            double inflation = 0.0;
+            double inflation = margin;
             if (COVER_INFLATIONS[0] > margin && freeAt(COVER_INFLATIONS[0]))
                 inflation = COVER_INFLATIONS[0];
             else if (!freeAt(margin))
-                return nullptr;
-            else
-                inflation = COVER_INFLATIONS[1] > margin && freeAt(COVER_INFLATIONS[1]) ? COVER_INFLATIONS[1] : margin;
+                return -1.0;
+            else if (COVER_INFLATIONS[1] > margin && freeAt(COVER_INFLATIONS[1]))
+                inflation = COVER_INFLATIONS[1];
             samples.push_back({s, pose, inflation / centreSpeed});
-            return &samples.back();
+            return samples.back().cover;
         };
-        samples.reserve(16);
-        const Sample *first = sampleAt(0.0);
-        if (!first)
+        const double firstCover = sampleAt(0.0);
+        if (firstCover < 0.0)
             return false;
-        const double firstCover = first->cover;
-        const Sample *last = sampleAt(length);
-        if (!last)
+        const double lastCover = sampleAt(length);
+        if (lastCover < 0.0)
             return false;
         // Bisection order: far-apart samples first, so that a colliding motion is rejected early. An
         // interval is done once its end samples' covers meet; one shorter than 2 margin / L always is.
@@ -364,17 +364,16 @@ namespace lastmile
         {
             double lo, hi, coverLo, coverHi;
         };
-        std::vector<Interval> queue{{0.0, length, firstCover, last->cover}};
+        std::vector<Interval> queue{{0.0, length, firstCover, lastCover}};
         for (std::size_t head = 0; head < queue.size(); ++head)
         {
             const Interval iv = queue[head];
             if (iv.coverLo + iv.coverHi >= iv.hi - iv.lo)
                 continue;
             const double mid = 0.5 * (iv.lo + iv.hi);
-            const Sample *m = sampleAt(mid);
-            if (!m)
+            const double cover = sampleAt(mid);
+            if (cover < 0.0)
                 return false;
-            const double cover = m->cover;
             queue.push_back({iv.lo, mid, iv.coverLo, cover});
             queue.push_back({mid, iv.hi, cover, iv.coverHi});
         }
