@@ -87,7 +87,8 @@ namespace lastmile::timing
     bool SegmentResidual::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
     {
         // The same constraints as segmentConstraints() (tested against it), written out for speed: Ceres
-        // evaluates every segment about twice per iteration.
+        // evaluates every segment about twice per iteration. The arithmetic is penaltyPair()'s, operation
+        // for operation (bitwise the same values); the derivatives are only formed when asked for.
         const double t0 = parameters[0][0], v0 = parameters[0][1];
         const double t1 = parameters[1][0], v1 = spec_.last ? 0.0 : parameters[1][1];
         const double dt = t1 - t0;
@@ -96,7 +97,14 @@ namespace lastmile::timing
         const double inv = 1.0 / dt, ds = spec_.ds;
         const double c = 3.0 * ds * inv - v0 - v1;
         const double as = 2.0 * (c - v0) * inv, ae = 2.0 * (v1 - c) * inv;
-        const double rho = al_->rho, sr = std::sqrt(rho), invRho = 1.0 / rho;
+        const double rho = al_->rho;
+        if (rho != rho_) // sqrt and division once per penalty value, not per call
+        {
+            rho_ = rho;
+            sqrtRho_ = std::sqrt(rho);
+            invRho_ = 1.0 / rho;
+        }
+        const double sr = sqrtRho_, invRho = invRho_;
         const double *lambda = al_->lambda.data() + index_;
 
         // Objective: sqrt(w_a) (a_start, a_end).
@@ -104,60 +112,86 @@ namespace lastmile::timing
         residuals[0] = sa * as;
         residuals[1] = sa * ae;
 
-        // One residual per pair of opposite bounds (penaltyPair); kLo, kHi: their multipliers
-        // (segmentConstraints() order). Returns d(residual)/dx.
+        // One residual per pair of opposite bounds (see penaltyPair); kLo, kHi: their multipliers
+        // (segmentConstraints() order). Keeps p, q and the norm for the derivative.
+        struct Pair
+        {
+            double p, q, norm;
+        };
         auto pair = [&](int row, int kLo, int kHi, double x, double floor, double top, double invScale)
-        { return penaltyPair(x, floor, top, invScale, lambda[kLo], lambda[kHi], sr, invRho, residuals[row]); };
+        {
+            const double p = std::max(0.0, (floor - x) * invScale + lambda[kLo] * invRho);
+            const double q = std::max(0.0, (x - top) * invScale + lambda[kHi] * invRho);
+            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
+            residuals[row] = sr * norm;
+            return Pair{p, q, norm};
+        };
         const double floor = spec_.speedFloor, vmax = spec_.maxSpeed, amax = spec_.maxAccel;
-        const double fc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
-        const double fas = pair(3, 3, 2, as, -amax, amax, invAccel_);
-        const double fae = pair(4, 5, 4, ae, -amax, amax, invAccel_);
-        const double fw = pair(5, 6, 7, t1, spec_.windowLower, spec_.windowUpper, 1.0);
-        double fv = 0.0;
+        const Pair pc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
+        const Pair pas = pair(3, 3, 2, as, -amax, amax, invAccel_);
+        const Pair pae = pair(4, 5, 4, ae, -amax, amax, invAccel_);
+        const Pair pw = pair(5, 6, 7, t1, spec_.windowLower, spec_.windowUpper, 1.0);
+        Pair pv{0.0, 0.0, 0.0};
         if (spec_.last)
             residuals[6] = sqrtTimeWeight_ * (t1 - spec_.startTime);
         else
-            fv = pair(6, 8, 9, v1, floor, vmax, invSpeed_);
+            pv = pair(6, 8, 9, v1, floor, vmax, invSpeed_);
 
         if (!jacobians || (!jacobians[0] && !jacobians[1]))
             return true;
+        // d(residual)/dx of a pair, as penaltyPair() returns it.
+        auto slope = [sr](const Pair &r, double invScale)
+        { return r.norm > 0.0 ? sr * (r.q - r.p) / r.norm * invScale : 0.0; };
+        const double fc = slope(pc, invSpeed_), fas = slope(pas, invAccel_), fae = slope(pae, invAccel_);
+        const double fw = slope(pw, 1.0);
         // Gradients of (c, as, ae) with respect to (t0, v0, t1, v1).
         const double dcDt = -3.0 * ds * inv * inv;
         const double dasDt = (2.0 * dcDt - as) * inv, daeDt = (-2.0 * dcDt - ae) * inv;
         const double gc[4] = {-dcDt, -1.0, dcDt, -1.0};
         const double gas[4] = {-dasDt, -4.0 * inv, dasDt, -2.0 * inv};
         const double gae[4] = {-daeDt, 2.0 * inv, daeDt, 4.0 * inv};
-        double grad[7][4];
-        for (int j = 0; j < 4; ++j)
+        // Row-major blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}) or (t_{i+1}); rows 5 and 6 depend on
+        // t_{i+1} / v_{i+1} only.
+        if (double *J = jacobians[0])
         {
-            grad[0][j] = sa * gas[j];
-            grad[1][j] = sa * gae[j];
-            grad[2][j] = fc * gc[j];
-            grad[3][j] = fas * gas[j];
-            grad[4][j] = fae * gae[j];
-            grad[5][j] = 0.0;
-            grad[6][j] = 0.0;
-        }
-        grad[5][2] = fw;
-        if (spec_.last)
-            grad[6][2] = sqrtTimeWeight_;
-        else
-            grad[6][3] = fv;
-
-        // Row-major blocks: (t_i, v_i) and (t_{i+1}, v_{i+1}) or (t_{i+1}).
-        const int rows = 7;
-        if (jacobians[0])
-            for (int r = 0; r < rows; ++r)
+            for (int j = 0; j < 2; ++j)
             {
-                jacobians[0][2 * r] = grad[r][0];
-                jacobians[0][2 * r + 1] = grad[r][1];
+                J[0 + j] = sa * gas[j];
+                J[2 + j] = sa * gae[j];
+                J[4 + j] = fc * gc[j];
+                J[6 + j] = fas * gas[j];
+                J[8 + j] = fae * gae[j];
+                J[10 + j] = 0.0;
+                J[12 + j] = 0.0;
             }
-        if (jacobians[1])
+        }
+        if (double *J = jacobians[1])
         {
-            const int width = spec_.last ? 1 : 2;
-            for (int r = 0; r < rows; ++r)
-                for (int j = 0; j < width; ++j)
-                    jacobians[1][width * r + j] = grad[r][2 + j];
+            if (spec_.last)
+            {
+                J[0] = sa * gas[2];
+                J[1] = sa * gae[2];
+                J[2] = fc * gc[2];
+                J[3] = fas * gas[2];
+                J[4] = fae * gae[2];
+                J[5] = fw;
+                J[6] = sqrtTimeWeight_;
+            }
+            else
+            {
+                for (int j = 0; j < 2; ++j)
+                {
+                    J[0 + j] = sa * gas[2 + j];
+                    J[2 + j] = sa * gae[2 + j];
+                    J[4 + j] = fc * gc[2 + j];
+                    J[6 + j] = fas * gas[2 + j];
+                    J[8 + j] = fae * gae[2 + j];
+                }
+                J[10] = fw;
+                J[11] = 0.0;
+                J[12] = 0.0;
+                J[13] = slope(pv, invSpeed_);
+            }
         }
         return true;
     }

@@ -100,6 +100,12 @@ namespace lastmile::timing
         const AugmentedLagrangianState *al_;
         std::size_t index_;
         double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invAccel_; ///< precomputed once per segment
+        /**
+         * sqrt(rho) and 1 / rho of the last rho seen (rho changes a few times per run, Evaluate() runs
+         * thousands of times). Evaluate() updates them: not for concurrent evaluation (the optimiser
+         * solves with one thread).
+         */
+        mutable double rho_{0.0}, sqrtRho_{0.0}, invRho_{0.0};
     };
 
     /**
