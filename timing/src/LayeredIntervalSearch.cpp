@@ -13,7 +13,7 @@ namespace lastmile::timing
         {
             double t;
             double v;
-            int parent; ///< index into the previous layer
+            int parent; ///< index of the parent label (in the previous layer)
         };
 
         /** An end speed of a segment and the durations that reach it from a label's speed. */
@@ -30,6 +30,16 @@ namespace lastmile::timing
             double v0;
             std::size_t first, end;
         };
+
+        /**
+         * std::lround(x) for 0 <= x < 2^52 (the search's speed levels), without the library call: the
+         * truncation is the floor there and x - floor(x) is exact, so ties round up as lround's do.
+         */
+        inline std::size_t roundLevel(double x)
+        {
+            const auto r = static_cast<std::size_t>(x);
+            return r + (x - static_cast<double>(r) >= 0.5 ? 1 : 0);
+        }
     } // namespace
 
     LayeredIntervalSearch::LayeredIntervalSearch(const IntervalSearchOptions &options) : options_(options)
@@ -58,7 +68,11 @@ namespace lastmile::timing
         // max speed). The first segment then allows speeds up to it; every later one keeps the shrunk limit.
         MotionLimits startLimits = limits;
         startLimits.maxSpeed = std::max(limits.maxSpeed, data.startSpeed);
-        std::vector<std::vector<Label>> layers(n);
+        // All layers in one array (layer i is [layerBegin[i], layerBegin[i + 1])): one allocation instead of
+        // one growing vector per layer; parents are indices into the whole array.
+        std::vector<Label> labels;
+        labels.reserve(16 * n);
+        std::vector<std::size_t> layerBegin(n + 1, 0);
         if (data.startSpeed > data.limits.maxSpeed ||
             data.startSpeed * data.startSpeed > 2.0 * limits.maxAccel * remaining[0])
         {
@@ -66,7 +80,7 @@ namespace lastmile::timing
             return result;
         }
         if (findInterval(data.segmentSafe[0], data.startTime) >= 0)
-            layers[0].push_back({data.startTime, data.startSpeed, -1});
+            labels.push_back({data.startTime, data.startSpeed, -1});
         // A car at rest may stand at the start pose and leave when a later safe interval of segment 0
         // opens (one that lets it pass where the earlier ones are blocked or too short).
         if (options_.waitAtStart && data.startSpeed == 0.0)
@@ -79,11 +93,12 @@ namespace lastmile::timing
                     continue;
                 if (K.begin > latest || offered == MAX_START_DEPARTURES)
                     break;
-                layers[0].push_back({K.begin, 0.0, -1});
+                labels.push_back({K.begin, 0.0, -1});
                 ++offered;
             }
         }
-        if (layers[0].empty())
+        layerBegin[1] = labels.size();
+        if (labels.empty())
         {
             result.blockingNode = 0;
             return result;
@@ -92,6 +107,8 @@ namespace lastmile::timing
         std::vector<Target> targets;       // of every distinct label speed in the layer, reused across layers
         std::vector<Expansion> expansions; // per distinct label speed: its range of targets
         std::vector<int> bucket;           // reused across layers
+        targets.reserve(128);
+        expansions.reserve(32);
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             const bool last = i + 2 == n;
@@ -100,7 +117,7 @@ namespace lastmile::timing
             // Buckets of layer i + 1: (interval of segment i + 1) x speed level; the last layer has one.
             const std::size_t intervalsNext = last ? 1 : next->size();
             bucket.assign(intervalsNext * static_cast<std::size_t>(L), -1);
-            std::vector<Label> &out = layers[i + 1];
+            const std::size_t outBegin = labels.size();
             const double ds = data.segmentLengths[i];
             const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
 
@@ -114,15 +131,15 @@ namespace lastmile::timing
                         return;
                     key = static_cast<std::size_t>(k) * static_cast<std::size_t>(L);
                 }
-                key += static_cast<std::size_t>(std::lround(v1 / vmax * (L - 1)));
+                key += roundLevel(v1 / vmax * (L - 1)); // v1 >= 0
                 int &slot = bucket[key];
                 if (slot < 0)
                 {
-                    slot = static_cast<int>(out.size());
-                    out.push_back({t1, v1, parent});
+                    slot = static_cast<int>(labels.size());
+                    labels.push_back({t1, v1, parent});
                 }
-                else if (t1 < out[static_cast<std::size_t>(slot)].t)
-                    out[static_cast<std::size_t>(slot)] = {t1, v1, parent};
+                else if (t1 < labels[static_cast<std::size_t>(slot)].t)
+                    labels[static_cast<std::size_t>(slot)] = {t1, v1, parent};
             };
 
             // Every label of this layer with the same speed has the same end-speed targets and durations:
@@ -175,9 +192,9 @@ namespace lastmile::timing
                 return expansions.back();
             };
 
-            for (std::size_t li = 0; li < layers[i].size(); ++li)
+            for (std::size_t li = layerBegin[i]; li < layerBegin[i + 1]; ++li)
             {
-                const Label lab = layers[i][li];
+                const Label lab = labels[li]; // a copy: offer() appends to labels
                 const int j = findInterval(here, lab.t);
                 if (j < 0 || (sequence && j != (*sequence)[i]))
                     continue;
@@ -207,7 +224,8 @@ namespace lastmile::timing
                     }
                 }
             }
-            if (out.empty())
+            layerBegin[i + 2] = labels.size();
+            if (labels.size() == outBegin)
             {
                 result.blockingNode = static_cast<int>(i + 1);
                 return result;
@@ -215,10 +233,9 @@ namespace lastmile::timing
         }
 
         // Earliest arrival at rest at the last node, then backtrack.
-        const std::vector<Label> &goal = layers[n - 1];
-        std::size_t best = 0;
-        for (std::size_t k = 1; k < goal.size(); ++k)
-            if (goal[k].t < goal[best].t)
+        std::size_t best = layerBegin[n - 1];
+        for (std::size_t k = best + 1; k < layerBegin[n]; ++k)
+            if (labels[k].t < labels[best].t)
                 best = k;
         result.found = true;
         result.t.assign(n, 0.0);
@@ -226,7 +243,7 @@ namespace lastmile::timing
         int idx = static_cast<int>(best);
         for (std::size_t i = n; i-- > 0;)
         {
-            const Label &lab = layers[i][static_cast<std::size_t>(idx)];
+            const Label &lab = labels[static_cast<std::size_t>(idx)];
             result.t[i] = lab.t;
             result.v[i] = lab.v;
             idx = lab.parent;

@@ -4,32 +4,34 @@
 #include <cmath>
 #include <memory>
 
+#include "LinearPathNode.h"
+
 namespace lastmile::timing
 {
+    PathNode detail::linearPathNode(const GeometricPath &p, double s)
+    {
+        if (p.empty())
+            return {};
+        if (s <= p.front().s)
+            return p.front();
+        if (s >= p.back().s)
+            return p.back();
+        const auto next = std::upper_bound(p.begin(), p.end(), s, [](double v, const PathNode &n) { return v < n.s; });
+        const PathNode &b = *next;
+        const PathNode &a = *(next - 1);
+        const double u = (s - a.s) / (b.s - a.s);
+        PathNode out;
+        out.pose = {a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
+                    normalizeAngle(a.pose.theta + u * angleDifference(b.pose.theta, a.pose.theta))};
+        out.kappa = a.kappa + u * (b.kappa - a.kappa);
+        out.s = s;
+        return out;
+    }
+
     PathGeometry linearPathGeometry(const GeometricPath &path)
     {
         auto nodes = std::make_shared<const GeometricPath>(path);
-        return [nodes](double s) -> PathNode
-        {
-            const GeometricPath &p = *nodes;
-            if (p.empty())
-                return {};
-            if (s <= p.front().s)
-                return p.front();
-            if (s >= p.back().s)
-                return p.back();
-            const auto next =
-                std::upper_bound(p.begin(), p.end(), s, [](double v, const PathNode &n) { return v < n.s; });
-            const PathNode &b = *next;
-            const PathNode &a = *(next - 1);
-            const double u = (s - a.s) / (b.s - a.s);
-            PathNode out;
-            out.pose = {a.pose.x + u * (b.pose.x - a.pose.x), a.pose.y + u * (b.pose.y - a.pose.y),
-                        normalizeAngle(a.pose.theta + u * angleDifference(b.pose.theta, a.pose.theta))};
-            out.kappa = a.kappa + u * (b.kappa - a.kappa);
-            out.s = s;
-            return out;
-        };
+        return [nodes](double s) { return detail::linearPathNode(*nodes, s); };
     }
 
     std::string validatePath(const GeometricPath &path)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "LinearPathNode.h"
+
 namespace lastmile::timing
 {
     namespace
@@ -226,33 +228,43 @@ namespace lastmile::timing
         const Circle bound = boundingCircle(probe);
         for (const PreparedObstacle &p : prepared)
             collide(probe, bound, p, hits);
-        return complementWithin(mergeIntervals(std::move(hits)), options_.horizonStart, options_.horizonEnd);
+        hits = mergeIntervals(std::move(hits)); // merged in its own buffer, which hits keeps for the next call
+        return complementWithin(hits, options_.horizonStart, options_.horizonEnd);
     }
 
     std::vector<Circle> SafeIntervalCalculator::segmentCover(const PathGeometry &geometry, double sa, double sb,
                                                              double positionRate, double headingRate) const
     {
+        std::vector<Circle> cover;
+        segmentCover(geometry, sa, sb, positionRate, headingRate, cover);
+        return cover;
+    }
+
+    template <typename Geometry>
+    void SafeIntervalCalculator::segmentCover(const Geometry &geometry, double sa, double sb, double positionRate,
+                                              double headingRate, std::vector<Circle> &cover) const
+    {
         const double length = sb - sa;
         const double growth = positionRate + car_.maxAbsOffset() * headingRate; // |d centre / ds| bound
         const int pieces =
             std::max(1, static_cast<int>(std::ceil(length * growth / (2.0 * std::max(1e-3, options_.sweepInflation)))));
-        std::vector<Circle> cover;
+        cover.clear();
         cover.reserve(static_cast<std::size_t>(pieces) * car_.offsets().size());
         const double half = 0.5 * length / pieces;
         for (int k = 0; k < pieces; ++k)
         {
             const double sm = sa + (k + 0.5) * length / pieces;
             const Pose2 pose = geometry(sm).pose;
-            for (int c = 0; c < car_.circleCount(); ++c)
+            // CircleFootprint::circleAt()'s centres, with the heading's cosine and sine once per pose.
+            const double cosTheta = std::cos(pose.theta), sinTheta = std::sin(pose.theta);
+            for (const double offset : car_.offsets())
             {
-                Circle circle = car_.circleAt(pose, c);
+                Circle circle{Eigen::Vector2d(pose.x + offset * cosTheta, pose.y + offset * sinTheta), car_.radius()};
                 // Every centre of this piece is within half * (rate of that centre) of the midpoint centre.
-                const double d = std::abs(car_.offsets()[static_cast<std::size_t>(c)]);
-                circle.radius += half * (positionRate + d * headingRate);
+                circle.radius += half * (positionRate + std::abs(offset) * headingRate);
                 cover.push_back(circle);
             }
         }
-        return cover;
     }
 
     std::vector<IntervalList> SafeIntervalCalculator::nodeSafeIntervals(const GeometricPath &path,
@@ -276,13 +288,15 @@ namespace lastmile::timing
         std::vector<IntervalList> out;
         if (path.size() < 2)
             return out;
-        const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
-        const PathGeometry &g = geometry ? geometry : linear;
+        // The default geometry is called directly (no copy of the path, no std::function per pose).
+        const auto linear = [&path](double s) { return detail::linearPathNode(path, s); };
         out.reserve(path.size() - 1);
         std::vector<PreparedObstacle> prepared;
+        prepared.reserve(obstacles.size());
         for (const auto &o : obstacles)
             prepared.push_back(prepare(*o));
         IntervalList hits;
+        std::vector<Circle> cover; // reused by every segment
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
             const PathNode &a = path[i], &b = path[i + 1];
@@ -295,7 +309,11 @@ namespace lastmile::timing
                 positionRate = chord / ds;
                 headingRate = std::abs(angleDifference(b.pose.theta, a.pose.theta)) / ds;
             }
-            out.push_back(safeIntervals(segmentCover(g, a.s, b.s, positionRate, headingRate), prepared, hits));
+            if (geometry)
+                segmentCover(geometry, a.s, b.s, positionRate, headingRate, cover);
+            else
+                segmentCover(linear, a.s, b.s, positionRate, headingRate, cover);
+            out.push_back(safeIntervals(cover, prepared, hits));
         }
         return out;
     }

@@ -11,15 +11,17 @@ namespace lastmile::timing
             intervals.end());
         std::sort(intervals.begin(), intervals.end(),
                   [](const TimeInterval &a, const TimeInterval &b) { return a.begin < b.begin; });
-        IntervalList merged;
+        // Merged in place (no second list): the first \e kept entries are the merged ones.
+        std::size_t kept = 0;
         for (const TimeInterval &i : intervals)
         {
-            if (!merged.empty() && i.begin <= merged.back().end)
-                merged.back().end = std::max(merged.back().end, i.end);
+            if (kept > 0 && i.begin <= intervals[kept - 1].end)
+                intervals[kept - 1].end = std::max(intervals[kept - 1].end, i.end);
             else
-                merged.push_back(i);
+                intervals[kept++] = i;
         }
-        return merged;
+        intervals.resize(kept);
+        return intervals;
     }
 
     IntervalList complementWithin(const IntervalList &covered, double lo, double hi)

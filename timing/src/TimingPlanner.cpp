@@ -7,6 +7,8 @@
 #include "lastmile/timing/MinimumTraversalTime.h"
 #include "lastmile/timing/TimingVerifier.h"
 
+#include "LinearPathNode.h"
+
 namespace lastmile::timing
 {
     namespace
@@ -51,6 +53,61 @@ namespace lastmile::timing
                 if (const double u = o.uncertaintyRadius(t); !(u >= 0.0) || !std::isfinite(u))
                     return "its uncertainty radius is not a finite number >= 0";
             return {};
+        }
+
+        /** sampleTrajectory() for any callable geometry (plan() calls the linear one directly). */
+        template <typename Geometry>
+        lastmile::Trajectory sampleWith(const GeometricPath &path, const Geometry &geometry,
+                                        const std::vector<double> &t, const std::vector<double> &v, double timeStep,
+                                        double distanceStep, double startTime)
+        {
+            lastmile::Trajectory rows;
+            if (path.size() < 2 || t.size() != path.size() || v.size() != path.size())
+                return rows;
+            const double s0 = path.front().s;
+            auto row = [&](double time, double sAbs, double speed, double accel)
+            {
+                const PathNode node = geometry(sAbs);
+                rows.push_back({time, node.pose.x, node.pose.y, normalizeAngle(node.pose.theta), node.kappa, sAbs - s0,
+                                speed, accel});
+            };
+            int waitRows = 0;
+            if (startTime < t[0]) // the wait at the start pose: at rest, rows as far apart as elsewhere
+                waitRows = static_cast<int>(std::min(std::max(1.0, std::ceil((t[0] - startTime) / timeStep)), 1e6));
+            // Rows per segment: the speed never exceeds the largest control speed, so this many equal time
+            // steps keep rows within distanceStep as well as timeStep. Counted first to allocate once.
+            auto segmentRows = [&](const SegmentMotion &m)
+            {
+                const double peak = std::max({m.v0, m.v1, m.controlSpeed(), 0.0});
+                const double steps = std::max({1.0, std::ceil(m.dt / timeStep), std::ceil(peak * m.dt / distanceStep)});
+                return static_cast<int>(std::min(steps, 1e6));
+            };
+            auto motion = [&](std::size_t i) {
+                return SegmentMotion{path[i + 1].s - path[i].s, t[i + 1] - t[i], v[i], v[i + 1]};
+            };
+            std::size_t total = static_cast<std::size_t>(waitRows) + 1;
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                total += static_cast<std::size_t>(segmentRows(motion(i)));
+            rows.reserve(total);
+            if (waitRows > 0)
+            {
+                const double wait = t[0] - startTime;
+                for (int j = 0; j < waitRows; ++j)
+                    row(startTime + wait * j / waitRows, s0, 0.0, 0.0);
+            }
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            {
+                const SegmentMotion m = motion(i);
+                const int k = segmentRows(m);
+                for (int j = 0; j < k; ++j)
+                {
+                    const double tau = m.dt * j / k;
+                    row(t[i] + tau, path[i].s + m.distanceAt(tau), m.speedAt(tau), m.accelerationAt(tau));
+                }
+            }
+            const std::size_t last = path.size() - 1;
+            row(t[last], path[last].s, v[last], motion(last - 1).endAcceleration());
+            return rows;
         }
     } // namespace
 
@@ -336,9 +393,14 @@ namespace lastmile::timing
             result.message = fallbackReason;
         }
         result.departureTime = result.timestamps.front();
-        const PathGeometry linear = geometry ? PathGeometry() : linearPathGeometry(path);
-        result.trajectory = sampleTrajectory(path, geometry ? geometry : linear, result.timestamps, result.speeds,
-                                             options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
+        // The default geometry is called directly (no copy of the path, no std::function per row).
+        if (geometry)
+            result.trajectory = sampleTrajectory(path, geometry, result.timestamps, result.speeds,
+                                                 options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
+        else
+            result.trajectory = sampleWith(
+                path, [&path](double s) { return detail::linearPathNode(path, s); }, result.timestamps, result.speeds,
+                options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
         for (const lastmile::TrajectorySample &row : result.trajectory)
             if (!std::isfinite(row.x) || !std::isfinite(row.y) || !std::isfinite(row.theta) ||
                 !std::isfinite(row.kappa))
@@ -385,40 +447,6 @@ namespace lastmile::timing
                                           const std::vector<double> &t, const std::vector<double> &v, double timeStep,
                                           double distanceStep, double startTime)
     {
-        lastmile::Trajectory rows;
-        if (path.size() < 2 || t.size() != path.size() || v.size() != path.size())
-            return rows;
-        const double s0 = path.front().s;
-        auto row = [&](double time, double sAbs, double speed, double accel)
-        {
-            const PathNode node = geometry(sAbs);
-            rows.push_back(
-                {time, node.pose.x, node.pose.y, normalizeAngle(node.pose.theta), node.kappa, sAbs - s0, speed, accel});
-        };
-        if (startTime < t[0]) // the wait at the start pose: at rest, rows as far apart as elsewhere
-        {
-            const double wait = t[0] - startTime;
-            const int k = static_cast<int>(std::min(std::max(1.0, std::ceil(wait / timeStep)), 1e6));
-            for (int j = 0; j < k; ++j)
-                row(startTime + wait * j / k, s0, 0.0, 0.0);
-        }
-        for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        {
-            const SegmentMotion m{path[i + 1].s - path[i].s, t[i + 1] - t[i], v[i], v[i + 1]};
-            // The speed never exceeds the largest control speed, so this many equal time steps keep
-            // rows within distanceStep as well as timeStep.
-            const double peak = std::max({m.v0, m.v1, m.controlSpeed(), 0.0});
-            const double steps = std::max({1.0, std::ceil(m.dt / timeStep), std::ceil(peak * m.dt / distanceStep)});
-            const int k = static_cast<int>(std::min(steps, 1e6));
-            for (int j = 0; j < k; ++j)
-            {
-                const double tau = m.dt * j / k;
-                row(t[i] + tau, path[i].s + m.distanceAt(tau), m.speedAt(tau), m.accelerationAt(tau));
-            }
-        }
-        const std::size_t last = path.size() - 1;
-        const SegmentMotion m{path[last].s - path[last - 1].s, t[last] - t[last - 1], v[last - 1], v[last]};
-        row(t[last], path[last].s, v[last], m.endAcceleration());
-        return rows;
+        return sampleWith(path, geometry, t, v, timeStep, distanceStep, startTime);
     }
 } // namespace lastmile::timing

@@ -93,8 +93,14 @@ namespace lastmile::timing
         void collide(const std::vector<Circle> &probe, const Circle &probeBound, const PreparedObstacle &prepared,
                      IntervalList &hits) const;
 
+        /** \e hits: a scratch buffer (reused across calls). */
         IntervalList safeIntervals(const std::vector<Circle> &probe, const std::vector<PreparedObstacle> &prepared,
                                    IntervalList &hits) const;
+
+        /** segmentCover() into \e cover (cleared first) for any callable geometry (the linear one directly). */
+        template <typename Geometry>
+        void segmentCover(const Geometry &geometry, double sa, double sb, double positionRate, double headingRate,
+                          std::vector<Circle> &cover) const;
 
         void collidePiece(const std::vector<Circle> &probe, const ObstaclePrediction &obstacle,
                           const MotionSegment &piece, const std::vector<double> &offsets, double radius,
