@@ -20,6 +20,7 @@ namespace lastmile::timing
         struct Target
         {
             double v1;
+            std::size_t level; ///< v1's speed bucket, computed once per target (not per arrival)
             TimeInterval durations[MAX_DURATION_INTERVALS];
             int durationCount;
         };
@@ -121,7 +122,7 @@ namespace lastmile::timing
             const double ds = data.segmentLengths[i];
             const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
 
-            auto offer = [&](double t1, double v1, int parent)
+            auto offer = [&](double t1, double v1, std::size_t level, int parent)
             {
                 std::size_t key = 0;
                 if (!last)
@@ -131,7 +132,7 @@ namespace lastmile::timing
                         return;
                     key = static_cast<std::size_t>(k) * static_cast<std::size_t>(L);
                 }
-                key += roundLevel(v1 / vmax * (L - 1)); // v1 >= 0
+                key += level;
                 int &slot = bucket[key];
                 if (slot < 0)
                 {
@@ -163,6 +164,7 @@ namespace lastmile::timing
                             return;
                     Target tg;
                     tg.v1 = u;
+                    tg.level = roundLevel(u / vmax * (L - 1)); // u >= 0
                     tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : limits, tg.durations);
                     targets.push_back(tg);
                 };
@@ -209,7 +211,7 @@ namespace lastmile::timing
                     const double v1 = tg.v1;
                     const double tFast = lab.t + tg.durations[0].begin;
                     if (tFast <= jEnd)
-                        offer(tFast, v1, static_cast<int>(li));
+                        offer(tFast, v1, tg.level, static_cast<int>(li));
                     if (last)
                         continue;
                     // Arrive exactly when a later safe interval of the next segment opens.
@@ -220,7 +222,7 @@ namespace lastmile::timing
                         const double dt = K.begin - lab.t;
                         if (std::any_of(tg.durations, tg.durations + tg.durationCount,
                                         [dt](const TimeInterval &d) { return d.contains(dt); }))
-                            offer(K.begin, v1, static_cast<int>(li));
+                            offer(K.begin, v1, tg.level, static_cast<int>(li));
                     }
                 }
             }

@@ -42,26 +42,34 @@ namespace lastmile::timing
     {
         const double INF = std::numeric_limits<double>::infinity();
 
-        /** A sorted list of at most 4 disjoint intervals on the stack (the search calls this thousands of times). */
+        /**
+         * A sorted list of at most 4 disjoint intervals on the stack (the search calls this thousands of
+         * times); plain doubles, not TimeInterval, so that nothing is zeroed before it is written.
+         */
         struct SmallIntervals
         {
-            TimeInterval items[4];
+            double lo[4], hi[4];
             int count{0};
 
-            void push(double lo, double hi) { items[count++] = {lo, hi}; }
+            void push(double a, double b)
+            {
+                lo[count] = a;
+                hi[count] = b;
+                ++count;
+            }
         };
 
         /** Where 6 ds x^2 - 2 b x + k <= 0 (below == true) or >= 0 (below == false), for x >= 0. */
-        SmallIntervals quadraticSet(double ds, double b, double k, bool below)
+        inline void quadraticSet(double ds, double b, double k, bool below, SmallIntervals &out)
         {
-            SmallIntervals out;
+            out.count = 0;
             const double A = 6.0 * ds;
             const double disc = b * b - A * k; // quarter discriminant of A x^2 - 2 b x + k
             if (disc < 0.0)
             {
                 if (!below)
                     out.push(0.0, INF);
-                return out;
+                return;
             }
             const double sq = std::sqrt(disc);
             const double r0 = (b - sq) / A, r1 = (b + sq) / A;
@@ -69,31 +77,29 @@ namespace lastmile::timing
             {
                 if (r1 >= 0.0)
                     out.push(std::max(0.0, r0), r1);
-                return out;
+                return;
             }
             if (r0 > 0.0)
                 out.push(0.0, r0);
             out.push(std::max(0.0, r1), INF);
-            return out;
         }
 
         /** intersectIntervals() on SmallIntervals: a list of <= 3 pieces cut by one of <= 2 stays <= 4. */
-        SmallIntervals intersect(const SmallIntervals &a, const SmallIntervals &b)
+        inline void intersect(const SmallIntervals &a, const SmallIntervals &b, SmallIntervals &out)
         {
-            SmallIntervals out;
+            out.count = 0;
             int i = 0, j = 0;
             while (i < a.count && j < b.count && out.count < 4)
             {
-                const double lo = std::max(a.items[i].begin, b.items[j].begin);
-                const double hi = std::min(a.items[i].end, b.items[j].end);
+                const double lo = std::max(a.lo[i], b.lo[j]);
+                const double hi = std::min(a.hi[i], b.hi[j]);
                 if (lo <= hi)
                     out.push(lo, hi);
-                if (a.items[i].end < b.items[j].end)
+                if (a.hi[i] < b.hi[j])
                     ++i;
                 else
                     ++j;
             }
-            return out;
         }
     } // namespace
 
@@ -105,25 +111,27 @@ namespace lastmile::timing
             return 0;
         const double sigma = v0 + v1;
         // In x = 1/dt: c = 3 ds x - sigma in [0, vmax].
-        SmallIntervals x;
+        SmallIntervals x, next;
         x.push(sigma / (3.0 * ds), (vmax + sigma) / (3.0 * ds));
         const double B = 2.0 * v0 + v1; // a_start = 2x (3 ds x - B)
         const double C = v0 + 2.0 * v1; // a_end = 2x (C - 3 ds x)
-        // Cut by each acceleration bound in turn; once nothing is left, the rest cannot add anything.
-        x = intersect(x, quadraticSet(ds, B, -amax, true));
-        if (x.count > 0)
-            x = intersect(x, quadraticSet(ds, C, -amax, true));
-        if (x.count > 0)
-            x = intersect(x, quadraticSet(ds, B, amax, false));
-        if (x.count > 0)
-            x = intersect(x, quadraticSet(ds, C, amax, false));
+        // The four acceleration bounds' sets first: their square roots and divisions do not depend on each
+        // other, so they overlap (they are needed anyway for any target the search reaches), then the cuts.
+        SmallIntervals startBelow, endBelow, startAbove, endAbove;
+        quadraticSet(ds, B, -amax, true, startBelow);
+        quadraticSet(ds, C, -amax, true, endBelow);
+        quadraticSet(ds, B, amax, false, startAbove);
+        quadraticSet(ds, C, amax, false, endAbove);
+        intersect(x, startBelow, next);
+        intersect(next, endBelow, x);
+        intersect(x, startAbove, next);
+        intersect(next, endAbove, x);
         int count = 0;
         for (int k = x.count; k-- > 0;)
         {
-            const TimeInterval &it = x.items[k];
-            if (it.end <= 0.0 || count == MAX_DURATION_INTERVALS)
+            if (x.hi[k] <= 0.0 || count == MAX_DURATION_INTERVALS)
                 continue;
-            out[count++] = {1.0 / it.end, it.begin > 0.0 ? 1.0 / it.begin : INF};
+            out[count++] = {1.0 / x.hi[k], x.lo[k] > 0.0 ? 1.0 / x.lo[k] : INF};
         }
         return count;
     }
