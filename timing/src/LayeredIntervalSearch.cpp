@@ -162,11 +162,11 @@ namespace lastmile::timing
                     for (std::size_t k = e.first; k < targets.size(); ++k)
                         if (targets[k].v1 == u)
                             return;
-                    Target tg;
+                    // Filled in place (no copy of the durations just written).
+                    Target &tg = targets.emplace_back();
                     tg.v1 = u;
                     tg.level = roundLevel(u / vmax * (L - 1)); // u >= 0
                     tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : limits, tg.durations);
-                    targets.push_back(tg);
                 };
                 if (!reach.empty())
                 {

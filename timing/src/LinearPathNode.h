@@ -4,10 +4,16 @@
 // (linearPathGeometry() wraps it in a PathGeometry, which copies the path and calls through
 // std::function on every pose).
 
+#include <cstddef>
+
 #include "lastmile/core/PathNode.h"
 
 namespace lastmile::timing::detail
 {
-    /** The node of linearPathGeometry(path) at arc length \e s (the same arithmetic). */
-    PathNode linearPathNode(const GeometricPath &path, double s);
+    /**
+     * The node of linearPathGeometry(path) at arc length \e s (the same arithmetic). \e segment: where \e s
+     * probably lies (segment i joins nodes i and i + 1); used when s is inside it, which saves the binary
+     * search and finds the same nodes.
+     */
+    PathNode linearPathNode(const GeometricPath &path, double s, std::size_t segment = 0);
 } // namespace lastmile::timing::detail

@@ -8,7 +8,7 @@
 
 namespace lastmile::timing
 {
-    PathNode detail::linearPathNode(const GeometricPath &p, double s)
+    PathNode detail::linearPathNode(const GeometricPath &p, double s, std::size_t segment)
     {
         if (p.empty())
             return {};
@@ -16,7 +16,11 @@ namespace lastmile::timing
             return p.front();
         if (s >= p.back().s)
             return p.back();
-        const auto next = std::upper_bound(p.begin(), p.end(), s, [](double v, const PathNode &n) { return v < n.s; });
+        // The first node beyond s: segment + 1 when s lies in [s_segment, s_{segment+1}) (s strictly increases).
+        const auto next =
+            segment + 1 < p.size() && p[segment].s <= s && s < p[segment + 1].s
+                ? p.begin() + static_cast<std::ptrdiff_t>(segment + 1)
+                : std::upper_bound(p.begin(), p.end(), s, [](double v, const PathNode &n) { return v < n.s; });
         const PathNode &b = *next;
         const PathNode &a = *(next - 1);
         const double u = (s - a.s) / (b.s - a.s);

@@ -289,7 +289,8 @@ namespace lastmile::timing
         if (path.size() < 2)
             return out;
         // The default geometry is called directly (no copy of the path, no std::function per pose).
-        const auto linear = [&path](double s) { return detail::linearPathNode(path, s); };
+        std::size_t segment = 0; // the one being covered
+        const auto linear = [&](double s) { return detail::linearPathNode(path, s, segment); };
         out.reserve(path.size() - 1);
         std::vector<PreparedObstacle> prepared;
         prepared.reserve(obstacles.size());
@@ -299,6 +300,7 @@ namespace lastmile::timing
         std::vector<Circle> cover; // reused by every segment
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
         {
+            segment = i;
             const PathNode &a = path[i], &b = path[i + 1];
             const double ds = b.s - a.s;
             double positionRate = 1.0, headingRate = options_.curvatureBound;

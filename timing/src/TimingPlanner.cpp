@@ -304,7 +304,12 @@ namespace lastmile::timing
         result.startTime = result.departureTime = start.time; // (a NaN start time is invalid input: not copied)
         const std::size_t n = path.size();
         result.minimumTime = data.minimumTime;
-        result.segmentSafeIntervals = data.segmentSafe;
+        // The segment intervals go to the result when it is returned (moved, not copied: data needs them until then).
+        auto withIntervals = [&]()
+        {
+            result.segmentSafeIntervals = std::move(data.segmentSafe);
+            return std::move(result);
+        };
         if (options_.nodeIntervals) // picture-only data: the constraints are the segment intervals
             result.nodeSafeIntervals = safeIntervalCalculator(start.time).nodeSafeIntervals(path, obstacles);
         if (!std::isfinite(data.minimumTime))
@@ -312,14 +317,14 @@ namespace lastmile::timing
             result.status = TimingStatus::NoSafeTiming;
             result.blockingNode = static_cast<int>(n - 1);
             result.message = "the car cannot stop at the goal from its start speed within the path length";
-            return result;
+            return withIntervals();
         }
         if (data.startTime + data.minimumTime > data.horizonEnd)
         {
             result.status = TimingStatus::NoSafeTiming;
             result.blockingNode = static_cast<int>(n - 1);
             result.message = "the goal cannot be reached within the horizon even without obstacles";
-            return result;
+            return withIntervals();
         }
 
         const LayeredIntervalSearch search(options_.search);
@@ -341,7 +346,7 @@ namespace lastmile::timing
             result.message = found.blockingNode == 0 ? startBlockedMessage(path, start, obstacles, data)
                                                      : "no safe, dynamically feasible timing reaches node " +
                                                            std::to_string(found.blockingNode) + " within the horizon";
-            return result;
+            return withIntervals();
         }
         result.searchTimestamps = found.t;
         result.searchSpeeds = found.v;
@@ -383,7 +388,7 @@ namespace lastmile::timing
                 result.status = TimingStatus::NoSafeTiming;
                 result.blockingNode = -1;
                 result.message = "internal: the search's timing failed verification: " + searchCheck.reason;
-                return result;
+                return withIntervals();
             }
             result.status = TimingStatus::FeasibleFallback;
             result.timestamps = found.t;
@@ -393,14 +398,23 @@ namespace lastmile::timing
             result.message = fallbackReason;
         }
         result.departureTime = result.timestamps.front();
-        // The default geometry is called directly (no copy of the path, no std::function per row).
+        // The default geometry is called directly (no copy of the path, no std::function per row); the rows
+        // advance along the path, so the last row's segment is the hint for the next.
         if (geometry)
             result.trajectory = sampleTrajectory(path, geometry, result.timestamps, result.speeds,
                                                  options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
         else
-            result.trajectory = sampleWith(
-                path, [&path](double s) { return detail::linearPathNode(path, s); }, result.timestamps, result.speeds,
-                options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
+        {
+            std::size_t segment = 0;
+            const auto linear = [&](double s)
+            {
+                while (segment + 2 < path.size() && path[segment + 1].s <= s)
+                    ++segment;
+                return detail::linearPathNode(path, s, segment);
+            };
+            result.trajectory = sampleWith(path, linear, result.timestamps, result.speeds, options_.sampleTimeStep,
+                                           options_.sampleDistanceStep, start.time);
+        }
         for (const lastmile::TrajectorySample &row : result.trajectory)
             if (!std::isfinite(row.x) || !std::isfinite(row.y) || !std::isfinite(row.theta) ||
                 !std::isfinite(row.kappa))
@@ -412,7 +426,7 @@ namespace lastmile::timing
                     "the path geometry returned a non-finite pose or curvature at s = " + std::to_string(row.s) + " m";
                 return bad;
             }
-        return result;
+        return withIntervals();
     }
 
     IntervalList TimingPlanner::startPoseSafeIntervals(const GeometricPath &path, const StartMotion &start,

@@ -13,8 +13,8 @@ namespace lastmile::timing
         : data_(data), bounds_(bounds), limits_(limits),
           // Speeds are kept this far above 0 (the same margin as below vmax) so rounding never makes
           // a control speed negative.
-          speedFloor_(data.limits.maxSpeed - limits.maxSpeed), shrinkWindows_(shrinkWindows),
-          variableDeparture_(variableDeparture)
+          speedFloor_(data.limits.maxSpeed - limits.maxSpeed), accelWeight_(data.accelerationWeight()),
+          timeWeight_(data.timeWeight()), shrinkWindows_(shrinkWindows), variableDeparture_(variableDeparture)
     {
     }
 
@@ -34,7 +34,7 @@ namespace lastmile::timing
     {
         SegmentResidualSpec s;
         s.ds = data_.segmentLengths[i];
-        s.accelWeight = data_.accelerationWeight();
+        s.accelWeight = accelWeight_;
         s.speedFloor = speedFloor_;
         s.maxSpeed = limits_.maxSpeed;
         s.maxAccel = limits_.maxAccel;
@@ -42,7 +42,7 @@ namespace lastmile::timing
         s.windowUpper = windowUpper(i + 1);
         s.last = i + 2 == data_.nodeCount();
         s.startTime = data_.startTime;
-        s.timeWeight = data_.timeWeight();
+        s.timeWeight = timeWeight_;
         return s;
     }
 

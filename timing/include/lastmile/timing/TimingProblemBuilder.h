@@ -95,6 +95,7 @@ namespace lastmile::timing
         NodeTimeBounds bounds_;
         MotionLimits limits_;
         double speedFloor_;
+        double accelWeight_, timeWeight_; ///< w_a, w_t, computed once (spec() runs per segment and outer step)
         bool shrinkWindows_;
         bool variableDeparture_;
     };
