@@ -72,13 +72,16 @@ namespace lastmile::timing
                 return;
             }
             const double sq = std::sqrt(disc);
-            const double r0 = (b - sq) / A, r1 = (b + sq) / A;
+            const double r1 = (b + sq) / A;
             if (below)
             {
+                // max(0, (b - sq) / A) is 0 whenever b - sq <= 0 (A > 0): the division is skipped then (for
+                // the search's b >= 0 and k < 0, always), the value is the same.
                 if (r1 >= 0.0)
-                    out.push(std::max(0.0, r0), r1);
+                    out.push(b - sq <= 0.0 ? 0.0 : std::max(0.0, (b - sq) / A), r1);
                 return;
             }
+            const double r0 = (b - sq) / A;
             if (r0 > 0.0)
                 out.push(0.0, r0);
             out.push(std::max(0.0, r1), INF);

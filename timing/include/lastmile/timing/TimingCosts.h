@@ -102,8 +102,10 @@ namespace lastmile::timing
         double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invAccel_; ///< precomputed once per segment
         /**
          * sqrt(rho) and 1 / rho of the last rho seen (rho changes a few times per run, Evaluate() runs
-         * thousands of times). Evaluate() updates them: not for concurrent evaluation (the optimiser
-         * solves with one thread).
+         * thousands of times). Evaluate() updates them, so one SegmentResidual must not be evaluated by two
+         * threads at once: fine for Ceres, which evaluates a residual block from one thread at a time, as
+         * long as the residual is not shared between residual blocks of a multi-threaded solve (the
+         * builder makes one per block; the optimiser solves with one thread).
          */
         mutable double rho_{0.0}, sqrtRho_{0.0}, invRho_{0.0};
     };
