@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -282,4 +283,40 @@ TEST(SegmentResidual, RejectsNonPositiveDurations)
     EXPECT_FALSE(residual.Evaluate(params, r.data(), nullptr));
     b1[0] = 0.5;
     EXPECT_FALSE(residual.Evaluate(params, r.data(), nullptr));
+}
+
+// The residual keeps sqrt(rho) and 1 / rho of the last rho it saw: when the outer loop changes rho (or the
+// multipliers), a residual that has evaluated before must give bitwise what a fresh one gives.
+TEST(SegmentResidual, ChangingThePenaltyGivesWhatAFreshResidualGives)
+{
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const SegmentResidualSpec spec = randomSpec(rng, trial, 0.5, 1.0, 0.05);
+        AugmentedLagrangianState al;
+        al.rho = 0.5 + 50.0 * u(rng);
+        al.lambda.assign(CONSTRAINTS_PER_SEGMENT, 0.0);
+        const SegmentResidual reused(spec, &al, 0);
+        double b0[2] = {u(rng), 3.0 * u(rng)}, b1[2] = {b0[0] + 0.3 + 2.0 * u(rng), spec.last ? 0.0 : 3.0 * u(rng)};
+        const double *params[2] = {b0, b1};
+        const int rows = reused.num_residuals(), width = spec.last ? 1 : 2;
+        std::vector<double> r(static_cast<std::size_t>(rows)), j0(static_cast<std::size_t>(2 * rows)),
+            j1(static_cast<std::size_t>(width * rows));
+        double *jac[2] = {j0.data(), j1.data()};
+        ASSERT_TRUE(reused.Evaluate(params, r.data(), jac));
+        // New penalty (every few trials the same one again, or +-0) and new multipliers.
+        const double choices[4] = {al.rho, 0.0, -0.0, 0.5 + 50.0 * u(rng)};
+        al.rho = choices[trial % 4 == 0 ? 0 : (trial % 7 == 0 ? 1 + trial % 2 : 3)];
+        for (double &l : al.lambda)
+            l = u(rng) < 0.5 ? 0.0 : 2.0 * u(rng);
+        const SegmentResidual fresh(spec, &al, 0);
+        std::vector<double> ra(r.size()), rb(r.size()), ja0(j0.size()), ja1(j1.size()), jb0(j0.size()), jb1(j1.size());
+        double *jacA[2] = {ja0.data(), ja1.data()}, *jacB[2] = {jb0.data(), jb1.data()};
+        ASSERT_TRUE(reused.Evaluate(params, ra.data(), jacA));
+        ASSERT_TRUE(fresh.Evaluate(params, rb.data(), jacB));
+        auto same = [](const std::vector<double> &a, const std::vector<double> &b)
+        { return std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0; };
+        EXPECT_TRUE(same(ra, rb) && same(ja0, jb0) && same(ja1, jb1)) << "trial " << trial << ", rho " << al.rho;
+    }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lastmile::timing
 {
@@ -98,7 +99,9 @@ namespace lastmile::timing
         const double c = 3.0 * ds * inv - v0 - v1;
         const double as = 2.0 * (c - v0) * inv, ae = 2.0 * (v1 - c) * inv;
         const double rho = al_->rho;
-        if (rho != rho_) // sqrt and division once per penalty value, not per call
+        // sqrt and division once per penalty value, not per call; compared bit for bit, so that every value
+        // (+-0 and NaN included) gets exactly its own sqrt and reciprocal.
+        if (std::memcmp(&rho, &rho_, sizeof rho) != 0)
         {
             rho_ = rho;
             sqrtRho_ = std::sqrt(rho);

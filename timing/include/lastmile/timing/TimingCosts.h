@@ -107,7 +107,7 @@ namespace lastmile::timing
          * long as the residual is not shared between residual blocks of a multi-threaded solve (the
          * builder makes one per block; the optimiser solves with one thread).
          */
-        mutable double rho_{0.0}, sqrtRho_{0.0}, invRho_{0.0};
+        mutable double rho_{1.0}, sqrtRho_{1.0}, invRho_{1.0};
     };
 
     /**
