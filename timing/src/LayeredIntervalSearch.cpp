@@ -13,13 +13,14 @@ namespace lastmile::timing
         {
             double t;
             double v;
-            int parent; ///< index into the previous layer
+            int parent; ///< index of the parent label (in the previous layer)
         };
 
         /** An end speed of a segment and the durations that reach it from a label's speed. */
         struct Target
         {
             double v1;
+            std::size_t level; ///< v1's speed bucket, computed once per target (not per arrival)
             TimeInterval durations[MAX_DURATION_INTERVALS];
             int durationCount;
         };
@@ -30,6 +31,16 @@ namespace lastmile::timing
             double v0;
             std::size_t first, end;
         };
+
+        /**
+         * std::lround(x) for 0 <= x < 2^52 (the search's speed levels), without the library call: the
+         * truncation is the floor there and x - floor(x) is exact, so ties round up as lround's do.
+         */
+        inline std::size_t roundLevel(double x)
+        {
+            const auto r = static_cast<std::size_t>(x);
+            return r + (x - static_cast<double>(r) >= 0.5 ? 1 : 0);
+        }
     } // namespace
 
     LayeredIntervalSearch::LayeredIntervalSearch(const IntervalSearchOptions &options) : options_(options)
@@ -58,7 +69,11 @@ namespace lastmile::timing
         // max speed). The first segment then allows speeds up to it; every later one keeps the shrunk limit.
         MotionLimits startLimits = limits;
         startLimits.maxSpeed = std::max(limits.maxSpeed, data.startSpeed);
-        std::vector<std::vector<Label>> layers(n);
+        // All layers in one array (layer i is [layerBegin[i], layerBegin[i + 1])): one allocation instead of
+        // one growing vector per layer; parents are indices into the whole array.
+        std::vector<Label> labels;
+        labels.reserve(16 * n);
+        std::vector<std::size_t> layerBegin(n + 1, 0);
         if (data.startSpeed > data.limits.maxSpeed ||
             data.startSpeed * data.startSpeed > 2.0 * limits.maxAccel * remaining[0])
         {
@@ -66,7 +81,7 @@ namespace lastmile::timing
             return result;
         }
         if (findInterval(data.segmentSafe[0], data.startTime) >= 0)
-            layers[0].push_back({data.startTime, data.startSpeed, -1});
+            labels.push_back({data.startTime, data.startSpeed, -1});
         // A car at rest may stand at the start pose and leave when a later safe interval of segment 0
         // opens (one that lets it pass where the earlier ones are blocked or too short).
         if (options_.waitAtStart && data.startSpeed == 0.0)
@@ -79,11 +94,12 @@ namespace lastmile::timing
                     continue;
                 if (K.begin > latest || offered == MAX_START_DEPARTURES)
                     break;
-                layers[0].push_back({K.begin, 0.0, -1});
+                labels.push_back({K.begin, 0.0, -1});
                 ++offered;
             }
         }
-        if (layers[0].empty())
+        layerBegin[1] = labels.size();
+        if (labels.empty())
         {
             result.blockingNode = 0;
             return result;
@@ -92,6 +108,8 @@ namespace lastmile::timing
         std::vector<Target> targets;       // of every distinct label speed in the layer, reused across layers
         std::vector<Expansion> expansions; // per distinct label speed: its range of targets
         std::vector<int> bucket;           // reused across layers
+        targets.reserve(128);
+        expansions.reserve(32);
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             const bool last = i + 2 == n;
@@ -100,11 +118,11 @@ namespace lastmile::timing
             // Buckets of layer i + 1: (interval of segment i + 1) x speed level; the last layer has one.
             const std::size_t intervalsNext = last ? 1 : next->size();
             bucket.assign(intervalsNext * static_cast<std::size_t>(L), -1);
-            std::vector<Label> &out = layers[i + 1];
+            const std::size_t outBegin = labels.size();
             const double ds = data.segmentLengths[i];
             const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
 
-            auto offer = [&](double t1, double v1, int parent)
+            auto offer = [&](double t1, double v1, std::size_t level, int parent)
             {
                 std::size_t key = 0;
                 if (!last)
@@ -114,15 +132,15 @@ namespace lastmile::timing
                         return;
                     key = static_cast<std::size_t>(k) * static_cast<std::size_t>(L);
                 }
-                key += static_cast<std::size_t>(std::lround(v1 / vmax * (L - 1)));
+                key += level;
                 int &slot = bucket[key];
                 if (slot < 0)
                 {
-                    slot = static_cast<int>(out.size());
-                    out.push_back({t1, v1, parent});
+                    slot = static_cast<int>(labels.size());
+                    labels.push_back({t1, v1, parent});
                 }
-                else if (t1 < out[static_cast<std::size_t>(slot)].t)
-                    out[static_cast<std::size_t>(slot)] = {t1, v1, parent};
+                else if (t1 < labels[static_cast<std::size_t>(slot)].t)
+                    labels[static_cast<std::size_t>(slot)] = {t1, v1, parent};
             };
 
             // Every label of this layer with the same speed has the same end-speed targets and durations:
@@ -144,10 +162,11 @@ namespace lastmile::timing
                     for (std::size_t k = e.first; k < targets.size(); ++k)
                         if (targets[k].v1 == u)
                             return;
-                    Target tg;
+                    // Filled in place (no copy of the durations just written).
+                    Target &tg = targets.emplace_back();
                     tg.v1 = u;
+                    tg.level = roundLevel(u / vmax * (L - 1)); // u >= 0
                     tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : limits, tg.durations);
-                    targets.push_back(tg);
                 };
                 if (!reach.empty())
                 {
@@ -175,9 +194,9 @@ namespace lastmile::timing
                 return expansions.back();
             };
 
-            for (std::size_t li = 0; li < layers[i].size(); ++li)
+            for (std::size_t li = layerBegin[i]; li < layerBegin[i + 1]; ++li)
             {
-                const Label lab = layers[i][li];
+                const Label lab = labels[li]; // a copy: offer() appends to labels
                 const int j = findInterval(here, lab.t);
                 if (j < 0 || (sequence && j != (*sequence)[i]))
                     continue;
@@ -192,7 +211,7 @@ namespace lastmile::timing
                     const double v1 = tg.v1;
                     const double tFast = lab.t + tg.durations[0].begin;
                     if (tFast <= jEnd)
-                        offer(tFast, v1, static_cast<int>(li));
+                        offer(tFast, v1, tg.level, static_cast<int>(li));
                     if (last)
                         continue;
                     // Arrive exactly when a later safe interval of the next segment opens.
@@ -203,11 +222,12 @@ namespace lastmile::timing
                         const double dt = K.begin - lab.t;
                         if (std::any_of(tg.durations, tg.durations + tg.durationCount,
                                         [dt](const TimeInterval &d) { return d.contains(dt); }))
-                            offer(K.begin, v1, static_cast<int>(li));
+                            offer(K.begin, v1, tg.level, static_cast<int>(li));
                     }
                 }
             }
-            if (out.empty())
+            layerBegin[i + 2] = labels.size();
+            if (labels.size() == outBegin)
             {
                 result.blockingNode = static_cast<int>(i + 1);
                 return result;
@@ -215,10 +235,9 @@ namespace lastmile::timing
         }
 
         // Earliest arrival at rest at the last node, then backtrack.
-        const std::vector<Label> &goal = layers[n - 1];
-        std::size_t best = 0;
-        for (std::size_t k = 1; k < goal.size(); ++k)
-            if (goal[k].t < goal[best].t)
+        std::size_t best = layerBegin[n - 1];
+        for (std::size_t k = best + 1; k < layerBegin[n]; ++k)
+            if (labels[k].t < labels[best].t)
                 best = k;
         result.found = true;
         result.t.assign(n, 0.0);
@@ -226,7 +245,7 @@ namespace lastmile::timing
         int idx = static_cast<int>(best);
         for (std::size_t i = n; i-- > 0;)
         {
-            const Label &lab = layers[i][static_cast<std::size_t>(idx)];
+            const Label &lab = labels[static_cast<std::size_t>(idx)];
             result.t[i] = lab.t;
             result.v[i] = lab.v;
             idx = lab.parent;
