@@ -21,11 +21,11 @@ namespace lastmile
      *
      * Collision checking: with a CollisionWorld (given here, or taken from the SpaceInformation's
      * FootprintValidityChecker at check time) the curve is checked with
-     * CollisionWorld::isMotionValid() at the world's proven spacing for the curve's own max |kappa|,
-     * so a valid answer is a proof (at the price of rejecting motions closer than \e margin to an
-     * obstacle). Without one, states are checked with the SpaceInformation's validity checker every
-     * fallbackSpacing() metres (a resolution, not a proof). When the SpaceInformation's checker is not a
-     * plain FootprintValidityChecker on the same world (a subclass adding rules, a user's checker), the
+     * CollisionWorld::isMotionValid() (adaptive samples, each free at least at \e margin, covering the
+     * curve for its own max |kappa|), so a valid answer is a proof (at the price of rejecting some
+     * motions closer than \e margin to an obstacle). Without one, states are checked with the SpaceInformation's
+     * validity checker every fallbackSpacing() metres (a resolution, not a proof). When the SpaceInformation's checker
+     * is not a plain FootprintValidityChecker on the same world (a subclass adding rules, a user's checker), the
      * world's proof is kept and every sample (at the finer of the two spacings) must also pass
      * si->isValid(), so a motion accepted here never holds a state the user's checker rejects at those samples.
      */
