@@ -8,6 +8,26 @@ namespace lastmile::timing
 {
     namespace
     {
+        /** The positive shifted parts p, q of a pair of opposite bounds and their norm (see penaltyPair()). */
+        struct PairTerms
+        {
+            double p, q, norm;
+        };
+
+        inline PairTerms pairTerms(double x, double floor, double top, double invScale, double lambdaLo,
+                                   double lambdaHi, double invRho)
+        {
+            const double p = std::max(0.0, (floor - x) * invScale + lambdaLo * invRho);
+            const double q = std::max(0.0, (x - top) * invScale + lambdaHi * invRho);
+            return {p, q, p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q};
+        }
+
+        /** d(residual)/dx of a pair whose residual is sr * terms.norm. */
+        inline double pairSlope(const PairTerms &terms, double sr, double invScale)
+        {
+            return terms.norm > 0.0 ? sr * (terms.q - terms.p) / terms.norm * invScale : 0.0;
+        }
+
         /**
          * One residual for a pair of opposite bounds lo: (floor - x) / s <= 0 and hi: (x - top) / s <= 0
          * with multipliers \e lambdaLo, \e lambdaHi: sqrt(rho) times the norm of their positive shifted
@@ -17,11 +37,9 @@ namespace lastmile::timing
         inline double penaltyPair(double x, double floor, double top, double invScale, double lambdaLo, double lambdaHi,
                                   double sr, double invRho, double &residual)
         {
-            const double p = std::max(0.0, (floor - x) * invScale + lambdaLo * invRho);
-            const double q = std::max(0.0, (x - top) * invScale + lambdaHi * invRho);
-            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
-            residual = sr * norm;
-            return norm > 0.0 ? sr * (q - p) / norm * invScale : 0.0;
+            const PairTerms terms = pairTerms(x, floor, top, invScale, lambdaLo, lambdaHi, invRho);
+            residual = sr * terms.norm;
+            return pairSlope(terms, sr, invScale);
         }
     } // namespace
 
@@ -88,7 +106,7 @@ namespace lastmile::timing
     bool SegmentResidual::Evaluate(double const *const *parameters, double *residuals, double **jacobians) const
     {
         // The same constraints as segmentConstraints() (tested against it), written out for speed: Ceres
-        // evaluates every segment about twice per iteration. The arithmetic is penaltyPair()'s, operation
+        // evaluates every segment about twice per iteration. The pairs use penaltyPair()'s own pieces, operation
         // for operation (bitwise the same values); the derivatives are only formed when asked for.
         const double t0 = parameters[0][0], v0 = parameters[0][1];
         const double t1 = parameters[1][0], v1 = spec_.last ? 0.0 : parameters[1][1];
@@ -115,26 +133,20 @@ namespace lastmile::timing
         residuals[0] = sa * as;
         residuals[1] = sa * ae;
 
-        // One residual per pair of opposite bounds (see penaltyPair); kLo, kHi: their multipliers
-        // (segmentConstraints() order). Keeps p, q and the norm for the derivative.
-        struct Pair
-        {
-            double p, q, norm;
-        };
+        // One residual per pair of opposite bounds (penaltyPair() without its slope, which is only formed
+        // when Jacobians are asked for); kLo, kHi: their multipliers (segmentConstraints() order).
         auto pair = [&](int row, int kLo, int kHi, double x, double floor, double top, double invScale)
         {
-            const double p = std::max(0.0, (floor - x) * invScale + lambda[kLo] * invRho);
-            const double q = std::max(0.0, (x - top) * invScale + lambda[kHi] * invRho);
-            const double norm = p > 0.0 && q > 0.0 ? std::hypot(p, q) : p + q;
-            residuals[row] = sr * norm;
-            return Pair{p, q, norm};
+            const PairTerms terms = pairTerms(x, floor, top, invScale, lambda[kLo], lambda[kHi], invRho);
+            residuals[row] = sr * terms.norm;
+            return terms;
         };
         const double floor = spec_.speedFloor, vmax = spec_.maxSpeed, amax = spec_.maxAccel;
-        const Pair pc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
-        const Pair pas = pair(3, 3, 2, as, -amax, amax, invAccel_);
-        const Pair pae = pair(4, 5, 4, ae, -amax, amax, invAccel_);
-        const Pair pw = pair(5, 6, 7, t1, spec_.windowLower, spec_.windowUpper, 1.0);
-        Pair pv{0.0, 0.0, 0.0};
+        const PairTerms pc = pair(2, 0, 1, c, floor, vmax, invSpeed_);
+        const PairTerms pas = pair(3, 3, 2, as, -amax, amax, invAccel_);
+        const PairTerms pae = pair(4, 5, 4, ae, -amax, amax, invAccel_);
+        const PairTerms pw = pair(5, 6, 7, t1, spec_.windowLower, spec_.windowUpper, 1.0);
+        PairTerms pv{0.0, 0.0, 0.0};
         if (spec_.last)
             residuals[6] = sqrtTimeWeight_ * (t1 - spec_.startTime);
         else
@@ -142,9 +154,7 @@ namespace lastmile::timing
 
         if (!jacobians || (!jacobians[0] && !jacobians[1]))
             return true;
-        // d(residual)/dx of a pair, as penaltyPair() returns it.
-        auto slope = [sr](const Pair &r, double invScale)
-        { return r.norm > 0.0 ? sr * (r.q - r.p) / r.norm * invScale : 0.0; };
+        auto slope = [sr](const PairTerms &terms, double invScale) { return pairSlope(terms, sr, invScale); };
         const double fc = slope(pc, invSpeed_), fas = slope(pas, invAccel_), fae = slope(pae, invAccel_);
         const double fw = slope(pw, 1.0);
         // Gradients of (c, as, ae) with respect to (t0, v0, t1, v1).
