@@ -295,7 +295,7 @@ namespace lastmile
             throw std::invalid_argument("CollisionWorld::motionCheckSpacing: margin must be finite and > 0");
         if (!std::isfinite(maxCurvature) || maxCurvature < 0.0)
             throw std::invalid_argument("CollisionWorld::motionCheckSpacing: maxCurvature must be finite and >= 0");
-        return 2.0 * margin / std::hypot(1.0, footprint_.maxAbsOffset() * maxCurvature);
+        return 2.0 * margin / centreSpeedBound(maxCurvature);
     }
 
     double CollisionWorld::cornerSpeedBound(double maxCurvature) const
