@@ -1,5 +1,12 @@
 include(LastmileTesting)
 
+# The independent trajectory judge the component tests share, and its own tests.
+add_library(lastmile_test_support STATIC support/TrajectoryJudge.cpp)
+target_include_directories(lastmile_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(lastmile_test_support PUBLIC lastmile::core)
+lastmile_set_warnings(lastmile_test_support)
+lastmile_add_gtest(NAME test_support SOURCES support/TrajectoryJudgeTest.cpp LIBS lastmile_test_support LABELS support)
+
 # Each component's tests live in their own folder.
 foreach(dir core ompl_ext timing cli benchmark sim)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
