@@ -432,20 +432,24 @@ namespace lastmile::test
             if (std::isfinite(v.maxCurvatureRate) &&
                 std::abs(q.kappa - p.kappa) > v.maxCurvatureRate * ds * (1.0 + tol) + 1e-12)
                 return "curvature rate above max_curvature_rate" + at(q);
-            const double dtheta = wrapAngle(q.theta - p.theta);
-            if (std::abs(dtheta) > v.maxCurvature * ds * (1.0 + tol) + o.continuityTolerance)
+            const double dtheta = wrapAngle(q.theta - p.theta), c = o.roundingTolerance;
+            if (std::abs(dtheta) > v.maxCurvature * ds * (1.0 + tol) + c)
                 return "heading turns faster than max_curvature allows" + at(q);
             if (!o.checkContinuity)
                 return "";
+            // Bounds that hold for every curve of arc length ds between the rows with |kappa| <= kmax and
+            // |dkappa/ds| <= R (see the header); with R unbounded only the curvature bounds apply.
+            const double kmax = v.maxCurvature, rate = v.maxCurvatureRate;
             const Point chord(q.x - p.x, q.y - p.y);
-            const double c = o.continuityTolerance;
-            if (std::abs(chord.norm() - ds) > c)
+            if (chord.norm() > ds + c || chord.norm() < ds - 0.5 * ds * std::pow(kmax * ds, 2) - c)
                 return "position jump: moved " + std::to_string(chord.norm()) + " m for ds = " + std::to_string(ds) +
                        at(q);
             const double mid = p.theta + 0.5 * dtheta;
-            if (std::abs(cross(Point(std::cos(mid), std::sin(mid)), chord)) > c)
+            const double sideways =
+                std::min(1.5 * kmax * ds * ds, std::isfinite(rate) ? 1.01 * rate * std::pow(ds, 3) / 12.0 : INF);
+            if (std::abs(cross(Point(std::cos(mid), std::sin(mid)), chord)) > sideways + c)
                 return "moved sideways to the heading" + at(q);
-            if (std::abs(dtheta - 0.5 * (p.kappa + q.kappa) * ds) > c)
+            if (std::isfinite(rate) && std::abs(dtheta - 0.5 * (p.kappa + q.kappa) * ds) > 0.25 * rate * ds * ds + c)
                 return "heading change does not match the curvature" + at(q);
             return "";
         }

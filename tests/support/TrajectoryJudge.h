@@ -21,12 +21,14 @@ namespace lastmile::test
         /** Relative excess over a limit (speed, acceleration, curvature, curvature rate) taken as rounding. */
         double limitTolerance{1e-9};
         /**
-         * Continuity between consecutive rows, m: the chord length against the arc length s, the chord's
-         * sideways offset from the mean heading, and the heading change against the mean curvature times
-         * the arc length (rad). The arc of any curve with these limits stays well inside it for rows
-         * 0.1 m apart (the cubic-curvature curves: below 1e-5).
+         * Absolute slack for rounding in the continuity checks, m and rad. The checks themselves are bounds
+         * that every curve of arc length ds between two rows with |kappa| <= kmax and |dkappa/ds| <= R
+         * keeps: the chord is at most ds and at least ds (1 - (kmax ds)^2 / 2); it leaves the mean heading
+         * sideways by at most min(1.5 kmax ds^2, R ds^3 / 12); the heading change is the mean curvature
+         * times ds within R ds^2 / 4 (the last two need a bounded R). A teleport or heading jump of a
+         * millimetre or a milliradian at rows 0.1 m apart breaks them.
          */
-        double continuityTolerance{1e-5};
+        double roundingTolerance{1e-9};
         /** Rows at most this far apart (the format: 0.1 s and 0.1 m). */
         double maxRowTimeStep{0.1};
         double maxRowDistanceStep{0.1};

@@ -5,6 +5,6 @@ lastmile_add_gtest(NAME test_planner
 if(TARGET lastmile_commands)
     lastmile_add_gtest(NAME test_plan_cli
         SOURCES PlanCliTest.cpp
-        LIBS lastmile_commands
+        LIBS lastmile_commands lastmile_test_support
         LABELS ompl_ext planner cli)
 endif()

@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "Commands.h"
+#include "TrajectoryJudge.h"
+#include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
@@ -29,153 +31,122 @@ namespace
     }
 } // namespace
 
-// corridor_90, parking_lot and grid_map must be solved; disk_world is reported (see docs/planner.md).
-TEST(PlanCli, ShippedScenariosWriteValidTrajectories)
+namespace
+{
+    /**
+     * Every run below solves in well under 0.1 s; the time limit is only a guard against a hang, so a
+     * run's result depends on its seed alone (the search stops at its first solution).
+     */
+    const char *const HANG_GUARD_S = "60";
+
+    /**
+     * The independent judge on a written file: collision-free (exact rectangle, proven between rows),
+     * within the limits, continuous, from the start to rest in the goal region. Controls: the same rows
+     * with a 5 cm disk 1 cm into the car's front-left corner at the middle row are caught, as a static
+     * disk and as a moving one that is there only at that row's time.
+     */
+    void expectJudgedValid(const lastmile::Scenario &sc, const fs::path &csv, const std::string &label)
+    {
+        using namespace lastmile;
+        const Trajectory t = readTrajectoryCsv(csv.string());
+        ASSERT_GT(t.size(), 2u) << label;
+        EXPECT_EQ(test::firstTrajectoryViolation(sc, t), "") << label;
+        const TrajectorySample &m = t[t.size() / 2];
+        const Eigen::Vector2d u(std::cos(m.theta), std::sin(m.theta)), n(-u.y(), u.x());
+        const Eigen::Vector2d corner =
+            Eigen::Vector2d(m.x, m.y) + 0.5 * sc.vehicle.length * u + 0.5 * sc.vehicle.width * n;
+        const Eigen::Vector2d probe = corner + 0.04 * (u + n).normalized();
+        Scenario clipped = sc;
+        clipped.staticObstacles.emplace_back(DiskObstacle{probe, 0.05});
+        EXPECT_NE(test::firstTrajectoryViolation(clipped, t).find("static obstacle"), std::string::npos)
+            << label << ": the static control was not caught";
+        MovingObstacle passer;
+        passer.id = "probe";
+        passer.shape = ObstacleShape::disk(0.05);
+        passer.trajectory = ScriptedTrajectory(std::vector<Waypoint>{{m.t - 1.0, {probe.x() + 1e3, probe.y(), 0.0}},
+                                                                     {m.t, {probe.x(), probe.y(), 0.0}},
+                                                                     {m.t + 1.0, {probe.x() - 1e3, probe.y(), 0.0}}});
+        clipped = sc;
+        clipped.movingObstacles.push_back(passer);
+        EXPECT_NE(test::firstTrajectoryViolation(clipped, t).find("moving obstacle 'probe'"), std::string::npos)
+            << label << ": the moving control was not caught";
+    }
+} // namespace
+
+// The shipped static scenarios (seeds 1 and 2) and the random disk worlds 1..10 (no scenario file) are
+// all solved, and every written trajectory passes the judge.
+TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
 {
     const fs::path dir = tempDir();
-    for (const std::string name : {"corridor_90", "parking_lot", "grid_map"})
+    for (const std::string name : {"corridor_90", "parking_lot", "grid_map", "disk_world"})
+        for (const char *seed : {"1", "2"})
+        {
+            const std::string label = name + " seed " + seed;
+            const fs::path out = dir / (name + seed + ".csv"), svg = dir / (name + seed + ".svg");
+            const int rc = lastmile::cli::runPlan({scenario(name), "--out", out.string(), "--svg", svg.string(),
+                                                   "--seed", seed, "--time-limit", HANG_GUARD_S});
+            ASSERT_EQ(rc, 0) << label;
+            expectJudgedValid(lastmile::loadScenario(scenario(name)), out, label);
+            EXPECT_TRUE(fs::exists(svg)) << label;
+        }
+    for (unsigned world = 1; world <= 10; ++world)
     {
-        const fs::path out = dir / (name + ".csv"), svg = dir / (name + ".svg");
-        const int rc =
-            lastmile::cli::runPlan({scenario(name), "--out", out.string(), "--svg", svg.string(), "--time-limit", "3"});
-        ASSERT_EQ(rc, 0) << name;
-        const lastmile::Trajectory t = lastmile::readTrajectoryCsv(out.string());
-        const lastmile::VehicleParams v = lastmile::loadScenario(scenario(name)).vehicle;
-        ASSERT_GT(t.size(), 2u);
-        EXPECT_EQ(t.front().t, 0.0);
-        EXPECT_EQ(t.back().v, 0.0);
-        for (const lastmile::TrajectorySample &r : t)
-        {
-            // Exactly within the limits, as a strict checker of the file reads them (no tolerance).
-            ASSERT_LE(std::abs(r.kappa), v.maxCurvature) << name << " t " << r.t;
-            ASSERT_LE(std::abs(r.a), v.maxAccel) << name << " t " << r.t;
-            ASSERT_GE(r.v, 0.0) << name << " t " << r.t;
-            ASSERT_LE(r.v, v.maxSpeed) << name << " t " << r.t;
-        }
-        for (std::size_t i = 1; i < t.size(); ++i)
-        {
-            ASSERT_GT(t[i].t, t[i - 1].t);
-            ASSERT_LE(t[i].t - t[i - 1].t, 0.1 + 1e-9);
-            ASSERT_LE(t[i].s - t[i - 1].s, 0.1 + 1e-9);
-            ASSERT_GE(t[i].s, t[i - 1].s);
-            // Rows lie on the path: the heading turns by the mean curvature times the distance (trapezoid
-            // rule, exact to ~1e-6 at this spacing; rows interpolated between path samples were 3e-5 off).
-            const double ds = t[i].s - t[i - 1].s;
-            ASSERT_NEAR(lastmile::angleDifference(t[i].theta, t[i - 1].theta), 0.5 * (t[i].kappa + t[i - 1].kappa) * ds,
-                        1e-5)
-                << name << " t " << t[i].t;
-            ASSERT_NEAR(std::hypot(t[i].x - t[i - 1].x, t[i].y - t[i - 1].y), ds, 1e-5) << name << " t " << t[i].t;
-        }
-        EXPECT_TRUE(fs::exists(svg));
+        const fs::path out = dir / ("disks" + std::to_string(world) + ".csv");
+        ASSERT_EQ(lastmile::cli::runPlan(
+                      {"--out", out.string(), "--seed", std::to_string(world), "--time-limit", HANG_GUARD_S}),
+                  0)
+            << "disk world " << world;
+        expectJudgedValid(lastmile::makeDiskWorld(world), out, "disk world " + std::to_string(world));
     }
     fs::remove_all(dir);
 }
 
-// --shortcut: the same search, its path shortened; the file is still valid (exact rectangle vs the
-// static obstacles at every row, limits) and the path is never longer.
-TEST(PlanCli, ShortcutWritesAValidTrajectoryThatIsNeverLonger)
+// --shortcut: the same search, its path shortened; every shipped scenario is solved both ways, the
+// shortened file passes the judge and is never longer, and it is shorter in total.
+TEST(PlanCli, ShortcutWritesAJudgedTrajectoryThatIsNeverLonger)
 {
     const fs::path dir = tempDir();
     double rawSum = 0.0, shortSum = 0.0;
     for (const std::string name : {"corridor_90", "parking_lot", "grid_map", "disk_world"})
     {
         const fs::path raw = dir / (name + "_raw.csv"), cut = dir / (name + "_cut.csv");
-        const std::vector<std::string> args = {scenario(name), "--time-limit", "3", "--seed", "2"};
+        const std::vector<std::string> args = {scenario(name), "--time-limit", HANG_GUARD_S, "--seed", "2"};
         std::vector<std::string> rawArgs = args, cutArgs = args;
         rawArgs.insert(rawArgs.end(), {"--out", raw.string()});
         cutArgs.insert(cutArgs.end(), {"--out", cut.string(), "--shortcut"});
-        const int rc = lastmile::cli::runPlan(rawArgs);
-        ASSERT_EQ(lastmile::cli::runPlan(cutArgs), rc) << name;
-        if (rc != 0)
-            continue;
+        ASSERT_EQ(lastmile::cli::runPlan(rawArgs), 0) << name;
+        ASSERT_EQ(lastmile::cli::runPlan(cutArgs), 0) << name;
         const lastmile::Scenario sc = lastmile::loadScenario(scenario(name));
         const lastmile::Trajectory a = lastmile::readTrajectoryCsv(raw.string());
         const lastmile::Trajectory b = lastmile::readTrajectoryCsv(cut.string());
         EXPECT_LE(b.back().s, a.back().s + 1e-9) << name;
         rawSum += a.back().s;
         shortSum += b.back().s;
-        for (const lastmile::TrajectorySample &r : b)
-        {
-            ASSERT_FALSE(lastmile::rectangleHitsStaticObstacle({r.x, r.y, r.theta}, sc)) << name << " s " << r.s;
-            ASSERT_LE(std::abs(r.kappa), sc.vehicle.maxCurvature) << name;
-            ASSERT_LE(std::abs(r.a), sc.vehicle.maxAccel) << name;
-        }
+        expectJudgedValid(sc, cut, name + " --shortcut");
     }
     EXPECT_LT(shortSum, rawSum);
     fs::remove_all(dir);
 }
 
-namespace
-{
-    /** Does the ego rectangle at \e ego hit moving obstacle \e o at time \e t (exact geometry)? */
-    bool hitsMovingObstacle(const lastmile::Scenario &sc, const lastmile::Pose2 &ego, const lastmile::MovingObstacle &o,
-                            double t)
-    {
-        using namespace lastmile;
-        const RectangleCorners car = orientedRectangle(ego, sc.vehicle.length, sc.vehicle.width);
-        const Pose2 p = o.trajectory.poseAt(t);
-        if (o.shape.type == ObstacleShape::Type::Disk)
-            return rectangleIntersectsDisk(car, Eigen::Vector2d(p.x, p.y), o.shape.radius);
-        return rectanglesIntersect(car, orientedRectangle(p, o.shape.length, o.shape.width));
-    }
-} // namespace
-
-// Open loop against the scripted obstacles: every written trajectory is checked independently, at its
-// rows and every 10 ms between them (ego pose interpolated between rows <= 0.1 s and 0.1 m apart),
-// against the exact obstacle rectangles and disks, the static obstacles and the motion limits. A
-// scenario may end without a trajectory only with status "no_safe_timing" (exit 1).
-TEST(PlanCli, DynamicScenariosAreTimedSafelyOrRefused)
+// Open loop against the scripted obstacles: every dynamic scenario is timed safely with seeds 1, 2 and
+// 3, and the judge proves each written trajectory clear of the moving obstacles' exact boxes and disks
+// (and the static obstacles, the limits, the goal). Bypass: seeds 1, 2 and 3 first plan paths on the
+// centre line, which the oncoming car sweeps; they are timed only after the path is planned again
+// around its swept region.
+TEST(PlanCli, DynamicScenariosAreTimedSafely)
 {
     using namespace lastmile;
     const fs::path dir = tempDir();
-    int written = 0;
-    // Bypass with three seeds: seeds 1, 2 and 3 plan paths on the centre line, which the oncoming car
-    // sweeps, and are timed only after the path is planned again around its swept region.
-    const std::pair<std::string, int> runs[] = {{"cross", 1},  {"overtake", 1}, {"bypass", 1},
-                                                {"bypass", 2}, {"bypass", 3},   {"follow", 1},
-                                                {"wait", 1},   {"blocked", 1},  {"pedestrian", 1}};
-    for (const auto &[name, seed] : runs)
-    {
-        const std::string file = scenario("dynamic/" + name);
-        const Scenario sc = loadScenario(file);
-        const fs::path out = dir / (name + std::to_string(seed) + ".csv");
-        const int rc = cli::runPlan({file, "--out", out.string(), "--time-limit", "3", "--seed", std::to_string(seed)});
-        ASSERT_TRUE(rc == 0 || rc == 1) << name;
-        if (rc == 1)
+    for (const std::string name : {"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"})
+        for (const char *seed : {"1", "2", "3"})
         {
-            EXPECT_FALSE(fs::exists(out)) << name;
-            continue;
+            const std::string file = scenario("dynamic/" + name), label = name + " seed " + seed;
+            const fs::path out = dir / (name + seed + ".csv");
+            ASSERT_EQ(cli::runPlan({file, "--out", out.string(), "--time-limit", HANG_GUARD_S, "--seed", seed}), 0)
+                << label;
+            const Scenario sc = loadScenario(file);
+            expectJudgedValid(sc, out, label);
         }
-        ++written;
-        const Trajectory traj = readTrajectoryCsv(out.string());
-        ASSERT_GT(traj.size(), 2u);
-        const VehicleParams &v = sc.vehicle;
-        for (std::size_t i = 0; i < traj.size(); ++i)
-        {
-            const TrajectorySample &r = traj[i];
-            ASSERT_LE(r.v, v.maxSpeed + 1e-6) << name;
-            ASSERT_GE(r.v, -1e-9) << name;
-            ASSERT_LE(std::abs(r.a), v.maxAccel) << name;
-            ASSERT_LE(std::abs(r.kappa), v.maxCurvature) << name;
-            ASSERT_FALSE(rectangleHitsStaticObstacle(Pose2{r.x, r.y, r.theta}, sc)) << name << " t=" << r.t;
-            if (i == 0)
-                continue;
-            const TrajectorySample &q = traj[i - 1];
-            ASSERT_LE(r.t - q.t, 0.1 + 1e-9);
-            ASSERT_LE(r.s - q.s, 0.1 + 1e-9);
-            const int steps = static_cast<int>(std::ceil((r.t - q.t) / 0.01));
-            for (int k = 0; k <= steps; ++k)
-            {
-                const double f = static_cast<double>(k) / steps;
-                const Pose2 ego{q.x + f * (r.x - q.x), q.y + f * (r.y - q.y),
-                                q.theta + f * angleDifference(r.theta, q.theta)};
-                for (const MovingObstacle &o : sc.movingObstacles)
-                    ASSERT_FALSE(hitsMovingObstacle(sc, ego, o, q.t + f * (r.t - q.t)))
-                        << name << ": hits " << o.id << " at t = " << q.t + f * (r.t - q.t);
-            }
-        }
-    }
-    EXPECT_EQ(written, static_cast<int>(std::size(runs)));
     fs::remove_all(dir);
 }
 
@@ -222,15 +193,18 @@ TEST(PlanCli, MovingStartKeepsItsSpeedOrIsRefused)
     };
     const fs::path out = dir / "out.csv";
     // 20 m ahead at 3 m/s (braking takes 4.5 m).
-    ASSERT_EQ(lastmile::cli::runPlan({write("far", 20.0, 3.0), "--out", out.string()}), 0);
+    const std::string far = write("far", 20.0, 3.0);
+    ASSERT_EQ(lastmile::cli::runPlan({far, "--out", out.string(), "--time-limit", HANG_GUARD_S}), 0);
     const lastmile::Trajectory t = lastmile::readTrajectoryCsv(out.string());
     ASSERT_GT(t.size(), 2u);
+    expectJudgedValid(lastmile::loadScenario(far), out, "far");
     EXPECT_EQ(t.front().v, 3.0);
     EXPECT_EQ(t.back().v, 0.0);
     fs::remove(out);
     // The goal is the start pose: the planner's shortest way into the goal region is far shorter than the 2 m
     // that braking from 2 m/s takes.
-    EXPECT_EQ(lastmile::cli::runPlan({write("here", 0.0, 2.0), "--out", out.string()}), 1);
+    EXPECT_EQ(lastmile::cli::runPlan({write("here", 0.0, 2.0), "--out", out.string(), "--time-limit", HANG_GUARD_S}),
+              1);
     EXPECT_FALSE(fs::exists(out));
     fs::remove_all(dir);
 }
