@@ -524,6 +524,27 @@ namespace lastmile::test
         return d;
     }
 
+    Scenario withCornerProbe(const Scenario &scenario, const TrajectorySample &row, bool moving)
+    {
+        const Point u(std::cos(row.theta), std::sin(row.theta)), n(-u.y(), u.x());
+        const Point corner = Point(row.x, row.y) + 0.5 * scenario.vehicle.length * u + 0.5 * scenario.vehicle.width * n;
+        const Point probe = corner + 0.04 * (u + n).normalized();
+        Scenario out = scenario;
+        if (!moving)
+        {
+            out.staticObstacles.emplace_back(DiskObstacle{probe, 0.05});
+            return out;
+        }
+        MovingObstacle passer;
+        passer.id = "probe";
+        passer.shape = ObstacleShape::disk(0.05);
+        passer.trajectory = ScriptedTrajectory(std::vector<Waypoint>{{row.t - 1.0, {probe.x() + 1e3, probe.y(), 0.0}},
+                                                                     {row.t, {probe.x(), probe.y(), 0.0}},
+                                                                     {row.t + 1.0, {probe.x() - 1e3, probe.y(), 0.0}}});
+        out.movingObstacles.push_back(passer);
+        return out;
+    }
+
     std::vector<MovingObstacle> movingObstaclesFromCsv(const std::string &path, const Scenario &scenario)
     {
         std::ifstream in(path);

@@ -68,6 +68,13 @@ namespace lastmile::test
     double minimumRowClearance(const Scenario &scenario, const Trajectory &trajectory);
 
     /**
+     * \brief A control for the judge: \e scenario plus a 5 cm disk 1 cm into the car's front-left corner at
+     * row \e row, a static one, or (\e moving) one that is there only at the row's time (a kilometre away
+     * a second before and after). The judge must find it on any trajectory through that row.
+     */
+    Scenario withCornerProbe(const Scenario &scenario, const TrajectorySample &row, bool moving);
+
+    /**
      * \brief The moving obstacles of a closed-loop run folder's obstacles.csv ("t,id,x,y,theta", every
      * obstacle at every step), as waypoint scripts with the shapes of \e scenario's obstacles of the same
      * id: so that a driven trace.csv can be judged against where the obstacles really were.

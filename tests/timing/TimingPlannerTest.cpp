@@ -9,6 +9,7 @@
 #include <ceres/problem.h>
 
 #include "TimingTestSupport.h"
+#include "TrajectoryJudge.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
 #include "lastmile/timing/TimingOptimizer.h"
 #include "lastmile/timing/TimingPlanner.h"
@@ -70,6 +71,122 @@ namespace
         v[n - 1] = 0.0;
         for (std::size_t i = 0; i + 1 < n; ++i)
             t[i + 1] = t[i] + 2.0 * (path[i + 1].s - path[i].s) / (v[i] + v[i + 1]);
+    }
+} // namespace
+
+namespace
+{
+    /** A path of circular arcs, each of its own curvature: nodes, and the exact pose at any s. */
+    struct ArcPath
+    {
+        GeometricPath nodes;
+        PathGeometry geometry;
+    };
+
+    /** The pose at arc length \e ds along the circle of curvature \e k from \e from. */
+    PathNode alongArc(const PathNode &from, double k, double ds)
+    {
+        PathNode n;
+        const double th = from.pose.theta;
+        if (std::abs(k) < 1e-12)
+            n.pose = {from.pose.x + ds * std::cos(th), from.pose.y + ds * std::sin(th), th};
+        else
+            n.pose = {from.pose.x + (std::sin(th + k * ds) - std::sin(th)) / k,
+                      from.pose.y - (std::cos(th + k * ds) - std::cos(th)) / k, th + k * ds};
+        n.kappa = k;
+        n.s = from.s + ds;
+        return n;
+    }
+
+    /** Nodes joined by arcs of the given lengths and curvatures (node kappa: its outgoing arc's). */
+    ArcPath arcPath(const std::vector<double> &lengths, const std::vector<double> &curvatures)
+    {
+        auto nodes = std::make_shared<GeometricPath>();
+        PathNode n;
+        n.kappa = curvatures.front();
+        nodes->push_back(n);
+        for (std::size_t i = 0; i < lengths.size(); ++i)
+        {
+            n = alongArc(n, curvatures[i], lengths[i]);
+            n.kappa = curvatures[std::min(i + 1, curvatures.size() - 1)];
+            nodes->push_back(n);
+        }
+        PathGeometry geometry = [nodes, curvatures](double s)
+        {
+            const GeometricPath &p = *nodes;
+            s = std::clamp(s, 0.0, p.back().s);
+            std::size_t i = 0;
+            while (i + 2 < p.size() && s > p[i + 1].s)
+                ++i;
+            return alongArc(p[i], curvatures[i], s - p[i].s);
+        };
+        return {*nodes, geometry};
+    }
+
+    /** \e n nodes 0.8..1.4 m apart on arcs of curvature in [-0.2, 0.2] (the car's limit is 0.25). */
+    ArcPath randomArcPath(std::mt19937 &rng, int n)
+    {
+        std::uniform_real_distribution<double> len(0.8, 1.4), k(-0.2, 0.2);
+        std::vector<double> lengths, curvatures;
+        for (int i = 1; i < n; ++i)
+        {
+            lengths.push_back(len(rng));
+            curvatures.push_back(k(rng));
+        }
+        return arcPath(lengths, curvatures);
+    }
+
+    /**
+     * \e count scripted obstacles crossing the path perpendicularly at nodes 6..n-2 at times in [2, 9] s:
+     * disks (60 %) and car-sized boxes; as the scenario's ground truth (the judge reads these).
+     */
+    std::vector<MovingObstacle> scriptedCrossings(std::mt19937 &rng, const GeometricPath &path, int count)
+    {
+        std::uniform_int_distribution<int> node(std::min(6, static_cast<int>(path.size()) - 2),
+                                                static_cast<int>(path.size()) - 2);
+        std::uniform_real_distribution<double> tc(2.0, 9.0), speed(0.8, 2.0), r(0.3, 0.8), pick(0.0, 1.0);
+        std::vector<MovingObstacle> out;
+        for (int k = 0; k < count; ++k)
+        {
+            const Pose2 &p = path[static_cast<std::size_t>(node(rng))].pose;
+            const double t = tc(rng), v = speed(rng), reach = 12.0;
+            const ObstacleShape shape = pick(rng) < 0.6 ? ObstacleShape::disk(r(rng)) : ObstacleShape::box(4.0, 1.8);
+            const Eigen::Vector2d n(-std::sin(p.theta), std::cos(p.theta)), c(p.x, p.y);
+            const Eigen::Vector2d a = c - reach * n, b = c + reach * n;
+            const double heading = std::atan2(n.y(), n.x());
+            MovingObstacle o = makeObstacle(
+                shape, {{t - reach / v, {a.x(), a.y(), heading}}, {t + reach / v, {b.x(), b.y(), heading}}});
+            o.id = "crossing " + std::to_string(k);
+            out.push_back(o);
+        }
+        return out;
+    }
+
+    ObstacleList predictionsOf(const std::vector<MovingObstacle> &obstacles)
+    {
+        ObstacleList list;
+        for (const MovingObstacle &o : obstacles)
+            list.push_back(std::make_shared<ScriptedObstaclePrediction>(o));
+        return list;
+    }
+
+    /**
+     * The scenario the judge reads for a timed path: the vehicle, the path's first node at the start
+     * speed, its last node as the goal (1 mm, 1 mrad), the moving obstacles, no bounds to speak of.
+     */
+    Scenario judgedScenario(const GeometricPath &path, double startSpeed, const std::vector<MovingObstacle> &moving)
+    {
+        Scenario sc;
+        sc.vehicle = testVehicle();
+        sc.bounds = {-1e3, -1e3, 1e3, 1e3};
+        sc.start.pose = path.front().pose;
+        sc.start.kappa = path.front().kappa;
+        sc.start.v = startSpeed;
+        sc.goal.pose = path.back().pose;
+        sc.goal.positionTolerance = 1e-3;
+        sc.goal.headingTolerance = 1e-3;
+        sc.movingObstacles = moving;
+        return sc;
     }
 } // namespace
 
@@ -166,10 +283,34 @@ TEST(TimingPlanner, OutputMotionIsCollisionFreeUnderDenseExactSimulation)
         expectTrajectoryWellFormed(res, car, label);
         EXPECT_LE(res.cost, res.searchCost + 1e-12);
     }
-    RecordProperty("solved", solved);
-    RecordProperty("optimal", optimal);
-    EXPECT_GE(solved, 40);
-    EXPECT_GE(optimal, solved - 2);
+    // Every one of the 60 instances is solved, and optimally (none falls back to the search's timing).
+    EXPECT_EQ(solved, 60);
+    EXPECT_EQ(optimal, 60);
+}
+
+// Curved paths (exact arcs, passed as the caller geometry) against scripted crossings: every instance
+// is timed optimally and the judge proves the written rows clear of the obstacles' exact disks and
+// boxes between rows, within the limits, continuous, from the start speed to rest at the last node.
+// Control per instance: the same rows with a disk 1 cm into the front-left corner at the middle row.
+TEST(TimingPlanner, CurvedPathsPassTheJudgeAgainstScriptedCrossings)
+{
+    const VehicleParams car = testVehicle();
+    const TimingPlanner planner(car);
+    for (unsigned seed = 0; seed < 40; ++seed)
+    {
+        std::mt19937 rng(5000 + seed);
+        const ArcPath path = randomArcPath(rng, 15 + static_cast<int>(seed % 3) * 5);
+        const std::vector<MovingObstacle> moving = scriptedCrossings(rng, path.nodes, 1 + static_cast<int>(seed % 4));
+        StartMotion start;
+        start.speed = 0.2 * (seed % 6);
+        const TimingResult res = planner.plan(path.nodes, start, predictionsOf(moving), path.geometry);
+        const std::string label = "seed " + std::to_string(seed);
+        ASSERT_EQ(res.status, TimingStatus::Optimal) << label << ": " << res.message;
+        const Scenario sc = judgedScenario(path.nodes, start.speed, moving);
+        EXPECT_EQ(lastmile::test::firstTrajectoryViolation(sc, res.trajectory), "") << label;
+        const Scenario clipped = lastmile::test::withCornerProbe(sc, res.trajectory[res.trajectory.size() / 2], false);
+        EXPECT_NE(lastmile::test::firstTrajectoryViolation(clipped, res.trajectory), "") << label << ": control";
+    }
 }
 
 TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
@@ -178,11 +319,13 @@ TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
     const TimingPlanner planner(car);
     const GeometricPath path = straightPath(21, 1.0);
     // Stands across node 12 until t = 8, then drives off sideways.
-    ObstacleList obstacles{std::make_shared<ScriptedObstaclePrediction>(
-        makeObstacle(ObstacleShape::box(4.0, 1.8), {{8.0, {12.0, 0.0, 1.5708}}, {14.0, {12.0, 12.0, 1.5708}}}))};
+    const MovingObstacle box =
+        makeObstacle(ObstacleShape::box(4.0, 1.8), {{8.0, {12.0, 0.0, 1.5708}}, {14.0, {12.0, 12.0, 1.5708}}});
+    const ObstacleList obstacles{std::make_shared<ScriptedObstaclePrediction>(box)};
     const TimingResult res = planner.plan(path, {}, obstacles);
     ASSERT_TRUE(res.ok()) << res.message;
     expectCollisionFree(path, res, obstacles, car, "wait");
+    EXPECT_EQ(lastmile::test::firstTrajectoryViolation(judgedScenario(path, 0.0, {box}), res.trajectory), "");
     expectTrajectoryWellFormed(res, car, "wait");
     // Unobstructed the car would be at node 12 after about 5.3 s; it must yield until the box has left.
     EXPECT_GT(res.timestamps[12], 8.0);
@@ -217,11 +360,20 @@ TEST(TimingPlanner, NodeIntervalsOnlyWhenAsked)
     EXPECT_EQ(a.status, b.status);
 }
 
+// Every timing that is safe with all obstacles is safe with fewer, so the optimum with fewer is never
+// above it. The planner's cost with one obstacle more is never lower than its cost without it by more
+// than the optimiser's stopping rule (TimingOptimizerOptions::costTolerance, relative): on these 40
+// instances the largest decrease is 9e-8. Control: timing the fewer-obstacle instances with the search
+// alone (not optimised) does give lower costs with more obstacles, which the check reports.
 TEST(TimingPlanner, AddingAnObstacleNeverLowersTheOptimum)
 {
     const VehicleParams car = testVehicle();
     const TimingPlanner planner(car);
-    int compared = 0, lowered = 0;
+    TimingOptions searchOnly;
+    searchOnly.optimize = false;
+    const TimingPlanner unoptimised(car, searchOnly);
+    const double tolerance = TimingOptimizerOptions().costTolerance;
+    int controlLowered = 0;
     for (unsigned seed = 0; seed < 40; ++seed)
     {
         std::mt19937 rng(3000 + seed);
@@ -230,40 +382,52 @@ TEST(TimingPlanner, AddingAnObstacleNeverLowersTheOptimum)
         const ObstacleList fewer(all.begin(), all.end() - 1);
         const TimingResult a = planner.plan(path, {}, fewer);
         const TimingResult b = planner.plan(path, {}, all);
-        if (!a.ok() || !b.ok())
-        {
-            EXPECT_FALSE(b.ok() && !a.ok()) << "more obstacles solved, fewer did not: seed " << seed;
-            continue;
-        }
-        ++compared;
-        if (b.cost < a.cost * (1.0 - 1e-6))
-            ++lowered;
+        const std::string label = "seed " + std::to_string(seed);
+        ASSERT_TRUE(a.ok()) << label << ": " << a.message;
+        ASSERT_TRUE(b.ok()) << label << ": " << b.message;
+        TimingProblemData fewerProblem;
+        ASSERT_TRUE(planner.buildProblem(path, {}, fewer, {}, fewerProblem).empty());
+        EXPECT_TRUE(verifyTiming(fewerProblem, b.timestamps, b.speeds).ok)
+            << label << ": safe with more, not with fewer";
+        EXPECT_GE(b.cost, a.cost * (1.0 - tolerance)) << label;
+        const TimingResult control = unoptimised.plan(path, {}, fewer);
+        ASSERT_TRUE(control.ok()) << label;
+        controlLowered += b.cost < control.cost * (1.0 - tolerance) ? 1 : 0;
     }
-    // The interval choice is a heuristic (see LayeredIntervalSearch): count the instances where more
-    // obstacles gave a lower cost, i.e. where the sequence chosen with fewer obstacles was not optimal.
-    RecordProperty("lowered", lowered);
-    RecordProperty("compared", compared);
-    EXPECT_GE(compared, 25);
-    EXPECT_LE(lowered, compared / 20);
+    EXPECT_GT(controlLowered, 0) << "the check never fires, even against an unoptimised timing";
 }
 
+// A path on a circle of radius 5 m with nodes 3 m apart: between nodes the chords run up to 22 cm
+// inside the arc. A disk parked inside the curve, beside the middle of a segment, is clear of the car
+// driving the arc (the geometry given) but not of a car driving the chords (the default geometry): the
+// planner must time the arc (rows on the arc, judged clear of the disk) and refuse the chords. A planner
+// that ignored the caller's geometry would refuse both.
 TEST(TimingPlanner, CallerGeometryIsUsed)
 {
     const VehicleParams car = testVehicle();
     const TimingPlanner planner(car);
-    int solved = 0;
-    for (unsigned seed = 0; seed < 10; ++seed)
+    const double k = 0.2, radius = 1.0 / k;
+    const ArcPath path = arcPath(std::vector<double>(6, 3.0), std::vector<double>(6, k));
+    // Beside the middle of segment 2 (arc angle 7.5 m x k), 3.6 m from the circle's centre (0, 5): the
+    // arc's covering circles (1.12 m + 0.1 m sweep inflation) reach in to 3.78 m, the chords' to 3.56 m.
+    const double phi = 7.5 * k;
+    const Eigen::Vector2d centre(0.0, radius), out(std::sin(phi), -std::cos(phi));
+    const Eigen::Vector2d at = centre + 3.6 * out;
+    const MovingObstacle parked = makeObstacle(ObstacleShape::disk(0.03), {{0.0, {at.x(), at.y(), 0.0}}});
+    const ObstacleList obstacles{std::make_shared<ScriptedObstaclePrediction>(parked)};
+
+    const TimingResult onArc = planner.plan(path.nodes, {}, obstacles, path.geometry);
+    ASSERT_TRUE(onArc.ok()) << onArc.message;
+    for (const TrajectorySample &r : onArc.trajectory)
     {
-        std::mt19937 rng(77 + seed);
-        const GeometricPath path = randomPath(rng, 14);
-        const ObstacleList obstacles = randomCrossings(rng, path, 2);
-        const TimingResult res = planner.plan(path, {}, obstacles, linearPathGeometry(path));
-        if (!res.ok())
-            continue;
-        ++solved;
-        expectCollisionFree(path, res, obstacles, car, "geometry seed " + std::to_string(seed));
+        const PathNode exact = path.geometry(r.s);
+        ASSERT_LT(std::hypot(r.x - exact.pose.x, r.y - exact.pose.y), 1e-9) << "row at s = " << r.s;
     }
-    EXPECT_GE(solved, 5);
+    EXPECT_EQ(lastmile::test::firstTrajectoryViolation(judgedScenario(path.nodes, 0.0, {parked}), onArc.trajectory),
+              "");
+
+    const TimingResult onChords = planner.plan(path.nodes, {}, obstacles);
+    EXPECT_EQ(onChords.status, TimingStatus::NoSafeTiming) << "the chords pass the disk";
 }
 
 TEST(TimingPlannerBadInput, ClearStatusesNeverACrash)

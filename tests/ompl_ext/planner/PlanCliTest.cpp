@@ -52,23 +52,11 @@ namespace
         ASSERT_GT(t.size(), 2u) << label;
         EXPECT_EQ(test::firstTrajectoryViolation(sc, t), "") << label;
         const TrajectorySample &m = t[t.size() / 2];
-        const Eigen::Vector2d u(std::cos(m.theta), std::sin(m.theta)), n(-u.y(), u.x());
-        const Eigen::Vector2d corner =
-            Eigen::Vector2d(m.x, m.y) + 0.5 * sc.vehicle.length * u + 0.5 * sc.vehicle.width * n;
-        const Eigen::Vector2d probe = corner + 0.04 * (u + n).normalized();
-        Scenario clipped = sc;
-        clipped.staticObstacles.emplace_back(DiskObstacle{probe, 0.05});
-        EXPECT_NE(test::firstTrajectoryViolation(clipped, t).find("static obstacle"), std::string::npos)
+        EXPECT_NE(test::firstTrajectoryViolation(test::withCornerProbe(sc, m, false), t).find("static obstacle"),
+                  std::string::npos)
             << label << ": the static control was not caught";
-        MovingObstacle passer;
-        passer.id = "probe";
-        passer.shape = ObstacleShape::disk(0.05);
-        passer.trajectory = ScriptedTrajectory(std::vector<Waypoint>{{m.t - 1.0, {probe.x() + 1e3, probe.y(), 0.0}},
-                                                                     {m.t, {probe.x(), probe.y(), 0.0}},
-                                                                     {m.t + 1.0, {probe.x() - 1e3, probe.y(), 0.0}}});
-        clipped = sc;
-        clipped.movingObstacles.push_back(passer);
-        EXPECT_NE(test::firstTrajectoryViolation(clipped, t).find("moving obstacle 'probe'"), std::string::npos)
+        EXPECT_NE(test::firstTrajectoryViolation(test::withCornerProbe(sc, m, true), t).find("moving obstacle 'probe'"),
+                  std::string::npos)
             << label << ": the moving control was not caught";
     }
 } // namespace
