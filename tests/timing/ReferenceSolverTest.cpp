@@ -172,6 +172,7 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
     const TimingPlanner planner(car, options);
     std::vector<double> gaps, dpRawGaps;
     int instances = 0, worseSequence = 0, plannerMissed = 0, multiSequence = 0;
+    int searchAboveBound = 0; // control: the search's own timing, before the optimiser
     double worstViolation = 0.0;
     for (unsigned seed = 0; seed < 2000 && instances < 200; ++seed)
     {
@@ -209,7 +210,10 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
         }
         if (!res.ok())
         {
-            ++plannerMissed; // the heuristic search found no sequence although one exists
+            // The layered search is a heuristic: it could miss a sequence that exists. On these instances
+            // it never does.
+            ++plannerMissed;
+            ADD_FAILURE() << "no safe timing, but a reference found one: seed " << seed << ": " << res.message;
             continue;
         }
         ++instances;
@@ -218,6 +222,7 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
         worstViolation = std::max(worstViolation, check.maxViolation);
         EXPECT_TRUE(check.ok) << check.reason;
         gaps.push_back((res.cost - reference) / reference);
+        searchAboveBound += (res.searchCost - reference) / reference > 0.05 ? 1 : 0;
         if (gaps.back() > 0.01)
             std::printf("[reference] seed %u gap %.3f %% planner %.6f (search %.6f, %s) brute %.6f dp %.6f\n", seed,
                         100 * gaps.back(), res.cost, res.searchCost, res.message.c_str(), brute, dpRaw);
@@ -239,8 +244,12 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
     RecordProperty("max_gap_percent", std::to_string(100 * worst));
     RecordProperty("worse_sequence", worseSequence);
     RecordProperty("planner_missed", plannerMissed);
+    EXPECT_EQ(plannerMissed, 0);
+    EXPECT_EQ(worseSequence, 0); // the brute force over sequences never beats the planner's choice by 0.1 %
     EXPECT_LE(median, 0.01);
     EXPECT_LE(worst, 0.05);
     EXPECT_LE(worstViolation, 1e-6);
     EXPECT_GT(multiSequence, 20); // the instances do exercise the interval choice
+    // Control: a planner that returned the search's timing unoptimised would break the 5 % bound.
+    EXPECT_GT(searchAboveBound, 0);
 }
