@@ -116,22 +116,52 @@ TEST(MotionCheck, SpacingFormula)
     EXPECT_THROW(car.motionCheckSpacing(NAN, 0.25), std::invalid_argument);
 }
 
-TEST(MotionCheck, CentreSpeedBoundHoldsOnCurves)
+// The motion check's spacing rests on centreSpeedBound() (how fast a circle centre moves per unit arc
+// length of the reference point) and its bounds margin on cornerSpeedBound(). Oracle: finite differences
+// of the circle centres and the rectangle's corners along test curves with |kappa| <= kmax (integrated
+// here): none moves faster than the bound, and the fastest comes within 0.1 % of it (the bound is
+// tight, reached at |kappa| = kmax). Control: the bound with the circle offset or the car's size halved
+// is exceeded.
+TEST(MotionCheck, CentreAndCornerSpeedBoundsHoldOnCurvesAndAreTight)
 {
-    // The spacing rests on |d c / ds| = sqrt(1 + d^2 kappa^2) for a circle at offset d: check by finite differences.
-    std::mt19937 rng(4);
-    std::uniform_real_distribution<double> k(-0.25, 0.25), s(0.0, 5.0);
-    const double d = 4.0 / 3.0;
-    for (int trial = 0; trial < 200; ++trial)
+    const double kmax = 0.25, h = 1e-3;
+    for (const CircleFootprint &fp : {CircleFootprint(4.0, 1.8), CircleFootprint(0.6, 0.5)})
     {
-        const double k0 = k(rng), k1 = k(rng);
-        const TestCurve curve({0, 0, 0}, k0, k1, 5.0);
-        const double s0 = std::min(s(rng), 4.99), h = 1e-3;
-        const Pose2 a = curve(s0), b = curve(s0 + h);
-        const Eigen::Vector2d ca(a.x + d * std::cos(a.theta), a.y + d * std::sin(a.theta));
-        const Eigen::Vector2d cb(b.x + d * std::cos(b.theta), b.y + d * std::sin(b.theta));
-        const double kappa = k0 + (k1 - k0) * (s0 + 0.5 * h) / 5.0;
-        EXPECT_NEAR((cb - ca).norm() / h, std::hypot(1.0, d * kappa), 1e-5);
+        const CollisionWorld world({-50, -50, 50, 50}, {}, fp);
+        const double centreBound = world.centreSpeedBound(kmax), cornerBound = world.cornerSpeedBound(kmax);
+        std::mt19937 rng(4);
+        std::uniform_real_distribution<double> k(-kmax, kmax), s(0.0, 4.99);
+        double centreFastest = 0.0, cornerFastest = 0.0;
+        for (int trial = 0; trial < 300; ++trial)
+        {
+            // Every tenth curve at the limit curvature, where the bounds are reached.
+            const double k0 = trial % 10 == 0 ? (trial % 20 == 0 ? kmax : -kmax) : k(rng);
+            const double k1 = trial % 10 == 0 ? k0 : k(rng);
+            const TestCurve curve({0, 0, 0}, k0, k1, 5.0);
+            const double s0 = s(rng);
+            const Pose2 a = curve(s0), b = curve(s0 + h);
+            const auto bodyPoint = [](const Pose2 &p, double along, double across)
+            {
+                return Eigen::Vector2d(p.x + along * std::cos(p.theta) - across * std::sin(p.theta),
+                                       p.y + along * std::sin(p.theta) + across * std::cos(p.theta));
+            };
+            for (const double d : fp.offsets())
+                centreFastest = std::max(centreFastest, (bodyPoint(b, d, 0.0) - bodyPoint(a, d, 0.0)).norm() / h);
+            for (const double along : {-0.5 * fp.length(), 0.5 * fp.length()})
+                for (const double across : {-0.5 * fp.width(), 0.5 * fp.width()})
+                    cornerFastest =
+                        std::max(cornerFastest, (bodyPoint(b, along, across) - bodyPoint(a, along, across)).norm() / h);
+        }
+        SCOPED_TRACE("footprint " + std::to_string(fp.length()) + " x " + std::to_string(fp.width()));
+        EXPECT_LE(centreFastest, centreBound * (1.0 + 1e-5));
+        EXPECT_GE(centreFastest, centreBound * (1.0 - 1e-3));
+        EXPECT_LE(cornerFastest, cornerBound * (1.0 + 1e-5));
+        EXPECT_GE(cornerFastest, cornerBound * (1.0 - 1e-3));
+        if (fp.maxAbsOffset() > 0.0) // one circle at the reference point moves at 1 whatever the curvature
+        {
+            EXPECT_GT(centreFastest, std::hypot(1.0, 0.5 * fp.maxAbsOffset() * kmax) * (1.0 + 1e-3));
+        }
+        EXPECT_GT(cornerFastest, std::hypot(1.0 + 0.25 * fp.width() * kmax, 0.25 * fp.length() * kmax) * (1.0 + 1e-3));
     }
 }
 

@@ -194,16 +194,41 @@ TEST(CurveLibrary, LevelEntriesAreExactlyTheEntriesOfThatLevel)
     EXPECT_EQ(total, lib.size());
 }
 
+// Without a curvature-rate limit the library keeps curves that turn their curvature faster than the
+// default car's 0.15 1/m^2 and spans wider azimuths. Oracle: the library of the same grid for the rate-
+// limited car, built alongside (a generator that ignored the missing limit would give exactly that one,
+// and this test would fail): more entries, some above the rate (brute force over the curves, none in
+// the limited library), every azimuth span containing the limited one's, |kappa| <= kmax throughout.
 TEST(CurveLibrary, UnboundedRateVehicleGivesMoreCurves)
 {
-    VehicleParams v = defaultCar();
-    v.maxCurvatureRate = std::numeric_limits<double>::infinity();
-    CurveLibraryConfig c = CurveLibraryConfig::defaultsFor(v);
+    const VehicleParams limited = defaultCar();
+    VehicleParams free = limited;
+    free.maxCurvatureRate = std::numeric_limits<double>::infinity();
+    CurveLibraryConfig c = CurveLibraryConfig::defaultsFor(limited);
     c.azimuthCount = 5;
-    const CurveLibrary lib = CurveLibrary::generate(v, c);
-    EXPECT_GT(lib.size(), 1000u);
-    for (const CurveEntry &e : lib.entries())
-        ASSERT_LE(e.curve().maxAbsCurvature(), v.maxCurvature * (1 + 1e-9) + 1e-9);
+    const CurveLibrary a = CurveLibrary::generate(free, c), b = CurveLibrary::generate(limited, c);
+    EXPECT_GT(a.size(), b.size());
+    const auto aboveRate = [&](const CurveLibrary &lib)
+    {
+        std::size_t n = 0;
+        for (const CurveEntry &e : lib.entries())
+        {
+            EXPECT_LE(e.curve().maxAbsCurvature(), free.maxCurvature * (1 + 1e-9) + 1e-9);
+            n += e.curve().maxAbsCurvatureRate() > limited.maxCurvatureRate * (1 + 1e-6) ? 1 : 0;
+        }
+        return n;
+    };
+    EXPECT_GT(aboveRate(a), 0u);
+    EXPECT_EQ(aboveRate(b), 0u);
+    for (int level = 0; level < c.curvatureLevelCount; ++level)
+        for (int ring = 0; ring < c.radiusCount; ++ring)
+        {
+            double aLo, aHi, bLo, bHi;
+            a.azimuthRange(level, ring, aLo, aHi);
+            b.azimuthRange(level, ring, bLo, bHi);
+            EXPECT_LE(aLo, bLo) << "level " << level << " ring " << ring;
+            EXPECT_GE(aHi, bHi) << "level " << level << " ring " << ring;
+        }
 }
 
 TEST(CurveLibrary, BadVehicleOrConfigNamesTheField)
