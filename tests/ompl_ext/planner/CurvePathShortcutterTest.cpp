@@ -158,7 +158,8 @@ TEST(CurvePathShortcutter, RejectsBadSettingsAndOtherSpaces)
 // Property over disk worlds: every shortened path passes the independent checks (exact rectangle every
 // 2 cm, limits, curvature continuity, forward, edges shorter than the car, start, goal region), is
 // never longer, starts exactly where the planner's did and ends where it ended, and is the same when
-// computed twice; and the shortcut does shorten most paths.
+// computed twice; and the shortcut does shorten every path. Disk worlds 1..20 are all solved within an
+// iteration budget (so the paths depend on the seed alone).
 TEST(CurvePathShortcutter, DiskWorldPathsStayValidAndGetShorter)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -170,8 +171,8 @@ TEST(CurvePathShortcutter, DiskWorldPathsStayValidAndGetShorter)
         const auto ss = makeScenarioSetup(sc);
         auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
         planner->setSeed(seed);
-        if (ss->solve(2.0) != ob::PlannerStatus::EXACT_SOLUTION)
-            continue;
+        const ob::PlannerTerminationCondition budget([&planner] { return planner->iterationCount() >= 20000; });
+        ASSERT_EQ(ss->solve(budget), ob::PlannerStatus::EXACT_SOLUTION) << "disk world " << seed;
         ++solved;
         const std::vector<CurveSegment> &in = planner->solutionSegments();
         const CurvePathShortcutter shortcutter(ss->getSpaceInformation());
@@ -190,13 +191,20 @@ TEST(CurvePathShortcutter, DiskWorldPathsStayValidAndGetShorter)
         ASSERT_EQ(again.size(), out.size());
         for (std::size_t i = 0; i < out.size(); ++i)
             EXPECT_EQ(again[i].curve.length(), out[i].curve.length());
+        // Every path gets shorter, by more than 0.1 m except world 20's (45.60 -> 45.52 m).
+        EXPECT_LT(totalLength(out), totalLength(in) - (seed == 20 ? 0.05 : 0.1));
         shorter += totalLength(out) < totalLength(in) - 0.1 ? 1 : 0;
+        // Control: with no time to work the shortcutter returns the path unchanged, which the check above
+        // would report.
+        const std::vector<CurveSegment> untouched =
+            shortcutter.shortcut(in, ob::PlannerTerminationCondition([] { return true; }));
+        EXPECT_EQ(totalLength(untouched), totalLength(in));
         rawSum += totalLength(in);
         outSum += totalLength(out);
     }
     std::printf("shortcut: %d of %d paths shorter by > 0.1 m, total length %.1f -> %.1f m\n", shorter, solved, rawSum,
                 outSum);
-    ASSERT_GE(solved, 15);
-    EXPECT_GE(shorter, solved * 3 / 4);
-    EXPECT_LT(outSum, 0.97 * rawSum);
+    EXPECT_EQ(solved, 20);
+    EXPECT_EQ(shorter, 19);
+    EXPECT_LT(outSum, 0.97 * rawSum); // 977.0 -> 922.8 m
 }

@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -38,7 +37,20 @@ namespace
         ob::PlannerStatus status;
     };
 
-    PlanRun plan(const Scenario &sc, unsigned seed, double time, const std::string &sampling = "gmm")
+    /**
+     * Solves run to an iteration budget, never to a time limit, so that a result depends on the seed alone.
+     * 20 000 iterations: the disk worlds 1..30 need at most 4 221 (world 4).
+     */
+    constexpr unsigned long ITERATION_BUDGET = 20000;
+
+    /** Ends a solve once \e planner has run \e n iterations since its last clear(). */
+    ob::PlannerTerminationCondition afterIterations(const std::shared_ptr<CurveBiRRT> &planner, unsigned long n)
+    {
+        return ob::PlannerTerminationCondition([planner, n] { return planner->iterationCount() >= n; });
+    }
+
+    PlanRun plan(const Scenario &sc, unsigned seed, unsigned long iterations = ITERATION_BUDGET,
+                 const std::string &sampling = "gmm")
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         PlanRun r;
@@ -46,7 +58,7 @@ namespace
         r.planner = std::dynamic_pointer_cast<CurveBiRRT>(r.ss->getPlanner());
         r.planner->setSeed(seed);
         r.planner->setSampling(sampling);
-        r.status = r.ss->solve(time);
+        r.status = r.ss->solve(afterIterations(r.planner, iterations));
         return r;
     }
 
@@ -84,42 +96,37 @@ namespace
     }
 } // namespace
 
-// The issue asks >= 99 % of 200 seeds within 1 s; this planner reaches about 98 % (see
-// docs/planner.md; seeds 1..30 are all solved in Release). The test measures and prints the rate on
-// 30 seeds and guards against regression at 2/3: under ASan (~3x slower, 26 / 30 measured) on a loaded
-// machine runs near the limit time out.
-TEST(CurveBiRRT, DiskWorldSuccessRateAndPathsCheckedIndependently)
+// Disk worlds 1..30, each planned with its own seed: every one is solved within the iteration budget
+// and its path passes the independent checks. (The success rate within a time limit is a speed
+// figure: bench_planner --benchmark_filter=DiskWorld measures it.)
+TEST(CurveBiRRT, DiskWorldsAreSolvedAndPathsCheckedIndependently)
 {
-    int solved = 0;
-    const int n = 30;
-    for (int seed = 1; seed <= n; ++seed)
+    for (int seed = 1; seed <= 30; ++seed)
     {
         const Scenario sc = makeDiskWorld(static_cast<std::uint64_t>(seed));
-        const PlanRun r = plan(sc, static_cast<unsigned>(seed), 1.0);
-        if (r.status != ob::PlannerStatus::EXACT_SOLUTION)
-            continue;
-        ++solved;
-        checkPath(sc, r.planner->solutionSegments());
+        const PlanRun r = plan(sc, static_cast<unsigned>(seed));
+        ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << "disk world " << seed;
+        const std::vector<CurveSegment> &path = r.planner->solutionSegments();
+        checkPath(sc, path);
+        // Control: a 5 cm disk put on the path's middle vertex is found by the same checks.
+        Scenario blocked = sc;
+        const Pose2 &middle = path[path.size() / 2].start.pose;
+        addDisk(blocked, middle.x, middle.y, 0.05);
+        EXPECT_NE(test::firstPathViolation(blocked, path).find("collision"), std::string::npos)
+            << "disk world " << seed;
     }
-    std::printf("CurveBiRRT disk worlds: %d / %d solved within 1 s\n", solved, n);
-    EXPECT_GE(solved, 2 * n / 3);
 }
 
 TEST(CurveBiRRT, OffGridStartCurvatureGivesContinuousPath)
 {
     Scenario sc = openWorldGoalAhead();
     sc.start.kappa = 0.0371; // not a table level
-    int solved = 0;
     for (unsigned seed = 1; seed <= 5; ++seed)
     {
-        const PlanRun r = plan(sc, seed, 1.0);
-        if (r.status == ob::PlannerStatus::EXACT_SOLUTION)
-        {
-            ++solved;
-            checkPath(sc, r.planner->solutionSegments());
-        }
+        const PlanRun r = plan(sc, seed);
+        ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+        checkPath(sc, r.planner->solutionSegments());
     }
-    EXPECT_GE(solved, 1);
 }
 
 // Two planners in one process: each nearest-neighbour structure draws its own OMPL random seed, so
@@ -129,7 +136,7 @@ TEST(CurveBiRRT, SameSeedSamePathInADiskWorld)
     for (const unsigned seed : {4u, 13u})
     {
         const Scenario sc = makeDiskWorld(seed);
-        const PlanRun a = plan(sc, seed, 5.0), b = plan(sc, seed, 5.0);
+        const PlanRun a = plan(sc, seed), b = plan(sc, seed);
         ASSERT_TRUE(a.status == ob::PlannerStatus::EXACT_SOLUTION);
         ASSERT_TRUE(b.status == ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_EQ(a.planner->nodeCount(), b.planner->nodeCount()) << "world " << seed;
@@ -161,7 +168,7 @@ TEST(CurveBiRRT, SameSeedSamePath)
     Scenario easy = sc;
     easy.staticObstacles.clear();
     easy.goal.pose = {15.0, 3.0, 0.0};
-    const PlanRun a = plan(easy, 9, 1.0), b = plan(easy, 9, 1.0);
+    const PlanRun a = plan(easy, 9), b = plan(easy, 9);
     ASSERT_EQ(a.status.asString(), b.status.asString());
     ASSERT_EQ(a.planner->solutionSegments().size(), b.planner->solutionSegments().size());
     for (std::size_t i = 0; i < a.planner->solutionSegments().size(); ++i)
@@ -169,13 +176,15 @@ TEST(CurveBiRRT, SameSeedSamePath)
     EXPECT_EQ(a.planner->samples().size(), b.planner->samples().size());
     // clear() and solve again: the same goal roots, the same path.
     a.planner->clear();
-    ASSERT_TRUE(a.ss->solve(1.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(a.ss->solve(afterIterations(a.planner, ITERATION_BUDGET)) == ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_EQ(a.planner->solutionSegments().size(), b.planner->solutionSegments().size());
     for (std::size_t i = 0; i < a.planner->solutionSegments().size(); ++i)
         EXPECT_EQ(a.planner->solutionSegments()[i].start.pose.x, b.planner->solutionSegments()[i].start.pose.x);
 }
 
-TEST(CurveBiRRT, UnsolvableWorldTimesOutPromptly)
+// An unsolvable world ends when the termination condition says so: after exactly the budget's
+// iterations, without a path.
+TEST(CurveBiRRT, UnsolvableWorldStopsAtTheTerminationCondition)
 {
     Scenario sc = makeDiskWorld(1);
     sc.staticObstacles.clear();
@@ -183,32 +192,30 @@ TEST(CurveBiRRT, UnsolvableWorldTimesOutPromptly)
     PolygonObstacle wall;
     wall.vertices = {{-5, 9}, {25, 9}, {25, 10}, {-5, 10}};
     sc.staticObstacles.emplace_back(std::move(wall));
-    const auto t0 = std::chrono::steady_clock::now();
-    const PlanRun r = plan(sc, 1, 0.3);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const PlanRun r = plan(sc, 1, 3000);
     EXPECT_TRUE(r.status == ob::PlannerStatus::TIMEOUT);
-    EXPECT_LT(dt, 0.3 + 0.5); // generous: not a speed test, a "does it stop" test
+    EXPECT_EQ(r.planner->iterationCount(), 3000u);
+    EXPECT_TRUE(r.planner->solutionSegments().empty());
 }
 
 TEST(CurveBiRRT, InvalidStartAndGoal)
 {
     Scenario sc = makeDiskWorld(1);
     addDisk(sc, 0.0, 0.0, 1.0);
-    EXPECT_TRUE(plan(sc, 1, 0.2).status == ob::PlannerStatus::INVALID_START);
+    EXPECT_TRUE(plan(sc, 1).status == ob::PlannerStatus::INVALID_START);
     sc = makeDiskWorld(1);
     addDisk(sc, 20.0, 20.0, 1.0);
-    EXPECT_TRUE(plan(sc, 1, 0.2).status == ob::PlannerStatus::INVALID_GOAL);
-    // Every state of the goal's fixed sample list is in collision: said at once, not after the limit
-    // (OMPL's PlannerInputStates would wait for more goal samples until the time is up).
-    const auto t0 = std::chrono::steady_clock::now();
-    EXPECT_TRUE(plan(sc, 1, 30.0).status == ob::PlannerStatus::INVALID_GOAL);
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+    // Every state of the goal's fixed sample list is in collision: said at once, before any iteration
+    // (OMPL's PlannerInputStates would wait for more goal samples until the budget is spent).
+    const PlanRun r = plan(sc, 1);
+    EXPECT_TRUE(r.status == ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(r.planner->iterationCount(), 0u);
 }
 
 TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
 {
     const Scenario sc = openWorldGoalAhead();
-    PlanRun r = plan(sc, 1, 1.0);
+    PlanRun r = plan(sc, 1);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = r.ss->getSolutionPath();
     EXPECT_TRUE(path.check());
@@ -281,7 +288,8 @@ TEST(CurveBiRRT, HonoursAUsersValidityCheckerAlongEveryEdge)
     const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
     si->setStateValidityChecker(std::make_shared<WallValidityChecker>(si, std::make_shared<const CollisionWorld>(sc)));
     std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner())->setSeed(3);
-    ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ss->solve(afterIterations(std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner()), ITERATION_BUDGET)),
+              ob::PlannerStatus::EXACT_SOLUTION);
     ompl::geometric::PathGeometric path = ss->getSolutionPath();
     EXPECT_TRUE(path.check());
     path.interpolate(2000);
@@ -302,7 +310,8 @@ TEST(CurveBiRRT, HonoursAUsersMotionValidatorForEveryEdge)
     auto validator = std::make_shared<WallMotionValidator>(si);
     si->setMotionValidator(validator);
     std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner())->setSeed(3);
-    ASSERT_EQ(ss->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(ss->solve(afterIterations(std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner()), ITERATION_BUDGET)),
+              ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_GT(validator->calls, 0u);
     ompl::geometric::PathGeometric path = ss->getSolutionPath();
     EXPECT_TRUE(path.check());
@@ -315,7 +324,7 @@ TEST(CurveBiRRT, HonoursAUsersMotionValidatorForEveryEdge)
 TEST(CurveBiRRT, EdgeChecksAreCountedByTheMotionValidator)
 {
     const Scenario sc = makeDiskWorld(3);
-    PlanRun r = plan(sc, 3, 2.0);
+    PlanRun r = plan(sc, 3);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
     const ob::MotionValidatorPtr &mv = r.ss->getSpaceInformation()->getMotionValidator();
     EXPECT_GT(mv->getValidMotionCount(), r.planner->nodeCount() / 2);
@@ -328,7 +337,7 @@ TEST(CurveBiRRT, EdgeChecksAreCountedByTheMotionValidator)
 TEST(PoseGoalRegion, IsSatisfiedExactlyWithinTheTolerances)
 {
     const Scenario sc = openWorldGoalAhead();
-    PlanRun r = plan(sc, 1, 1.0);
+    PlanRun r = plan(sc, 1);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
     const ob::GoalPtr &goal = r.ss->getProblemDefinition()->getGoal();
     ob::ScopedState<> st(r.ss->getStateSpace());
@@ -410,13 +419,13 @@ TEST(PoseGoalRegion, SamplesAFixedListOfDistinctRegionStates)
 
 // Worlds 77 and 104: the goal sits in a pocket that the car can only enter still turning. With the
 // goal tree rooted at the goal pose alone (curvature 0) no path was found in 20 s; rooted on the
-// region's list, both are solved in about 0.5 s (Release). The limit is generous for sanitizer builds.
+// region's list, both are solved within the iteration budget.
 TEST(CurveBiRRT, PocketedGoalsAreJoinedThroughTheGoalRegion)
 {
     for (const unsigned seed : {77u, 104u})
     {
         const Scenario sc = makeDiskWorld(seed);
-        const PlanRun r = plan(sc, seed, 20.0);
+        const PlanRun r = plan(sc, seed);
         ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION) << "world " << seed;
         checkPath(sc, r.planner->solutionSegments());
     }
@@ -559,9 +568,10 @@ TEST(CurveBiRRT, LongSolveKeepsAnEvenlyThinnedBoundedSetOfSamples)
 TEST(CurveBiRRT, PlannerDataHoldsTheLinkOfEverySolution)
 {
     const Scenario sc = openWorldGoalAhead();
-    PlanRun r = plan(sc, 2, 1.0);
+    PlanRun r = plan(sc, 2);
     ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
-    ASSERT_EQ(r.ss->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(r.ss->solve(afterIterations(r.planner, r.planner->iterationCount() + ITERATION_BUDGET)),
+              ob::PlannerStatus::EXACT_SOLUTION);
     ASSERT_EQ(r.ss->getProblemDefinition()->getSolutionCount(), 2u);
     ob::PlannerData data(r.ss->getSpaceInformation());
     r.planner->getPlannerData(data);
@@ -579,7 +589,7 @@ TEST(CurveBiRRT, PlannerDataHoldsTheLinkOfEverySolution)
 TEST(CurveBiRRT, PlannerDataHasBothTreesAndProgressProperties)
 {
     const Scenario sc = openWorldGoalAhead();
-    PlanRun r = plan(sc, 2, 1.0);
+    PlanRun r = plan(sc, 2);
     ob::PlannerData data(r.ss->getSpaceInformation());
     r.planner->getPlannerData(data);
     EXPECT_EQ(data.numStartVertices(), 1u);
@@ -608,7 +618,7 @@ TEST(CurveBiRRT, EllipseSamplesLieWhereTheMiddleCircleFits)
     for (unsigned seed = 1; seed <= 5; ++seed)
     {
         const Scenario sc = makeDiskWorld(seed);
-        const PlanRun r = plan(sc, seed, 0.3, "random");
+        const PlanRun r = plan(sc, seed, ITERATION_BUDGET, "random");
         for (const CurveBiRRT::Sample &s : r.planner->samples())
         {
             ASSERT_FALSE(s.fromMixture);
@@ -639,7 +649,7 @@ TEST(CurveBiRRT, SamplingEllipseGrowsToTheBoundsWhenTheTreesStall)
         planner->setSeed(3);
         ASSERT_TRUE(planner->params().setParam("ellipse_growth_iterations", std::to_string(growth)));
         EXPECT_EQ(planner->getEllipseGrowthIterations(), growth);
-        ASSERT_EQ(ss->solve(0.3), ob::PlannerStatus::TIMEOUT);
+        ASSERT_EQ(ss->solve(afterIterations(planner, 3000)), ob::PlannerStatus::TIMEOUT);
         std::size_t outside = 0, farOutside = 0;
         for (const CurveBiRRT::Sample &s : planner->samples())
             if (!s.fromMixture && !initial.contains(s.point))
