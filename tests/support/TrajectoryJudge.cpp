@@ -524,6 +524,22 @@ namespace lastmile::test
         return d;
     }
 
+    Scenario scenarioForPath(const GeometricPath &path, const VehicleParams &vehicle, double startSpeed,
+                             const std::vector<MovingObstacle> &moving)
+    {
+        Scenario sc;
+        sc.vehicle = vehicle;
+        sc.bounds = {-1e3, -1e3, 1e3, 1e3};
+        sc.start.pose = path.front().pose;
+        sc.start.kappa = path.front().kappa;
+        sc.start.v = startSpeed;
+        sc.goal.pose = path.back().pose;
+        sc.goal.positionTolerance = 1e-3;
+        sc.goal.headingTolerance = 1e-3;
+        sc.movingObstacles = moving;
+        return sc;
+    }
+
     Scenario withCornerProbe(const Scenario &scenario, const TrajectorySample &row, bool moving)
     {
         const Point u(std::cos(row.theta), std::sin(row.theta)), n(-u.y(), u.x());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lastmile/core/MovingObstacle.h"
+#include "lastmile/core/PathNode.h"
 #include "lastmile/core/Scenario.h"
 #include "lastmile/core/Trajectory.h"
 
@@ -66,6 +67,14 @@ namespace lastmile::test
      * reports and for controls that place an obstacle at a known distance.
      */
     double minimumRowClearance(const Scenario &scenario, const Trajectory &trajectory);
+
+    /**
+     * \brief The scenario to judge a timed \e path in: \e vehicle, the path's first node (its curvature)
+     * at \e startSpeed as the start, its last node as the goal (1 mm, 1 mrad: a timing ends exactly
+     * there), the \e moving obstacles, bounds a kilometre out.
+     */
+    Scenario scenarioForPath(const GeometricPath &path, const VehicleParams &vehicle, double startSpeed,
+                             const std::vector<MovingObstacle> &moving = {});
 
     /**
      * \brief A control for the judge: \e scenario plus a 5 cm disk 1 cm into the car's front-left corner at

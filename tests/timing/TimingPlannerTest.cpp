@@ -170,23 +170,26 @@ namespace
         return list;
     }
 
-    /**
-     * The scenario the judge reads for a timed path: the vehicle, the path's first node at the start
-     * speed, its last node as the goal (1 mm, 1 mrad), the moving obstacles, no bounds to speak of.
-     */
     Scenario judgedScenario(const GeometricPath &path, double startSpeed, const std::vector<MovingObstacle> &moving)
     {
-        Scenario sc;
-        sc.vehicle = testVehicle();
-        sc.bounds = {-1e3, -1e3, 1e3, 1e3};
-        sc.start.pose = path.front().pose;
-        sc.start.kappa = path.front().kappa;
-        sc.start.v = startSpeed;
-        sc.goal.pose = path.back().pose;
-        sc.goal.positionTolerance = 1e-3;
-        sc.goal.headingTolerance = 1e-3;
-        sc.movingObstacles = moving;
-        return sc;
+        return lastmile::test::scenarioForPath(path, testVehicle(), startSpeed, moving);
+    }
+
+    /**
+     * The judge on a timing of a path whose nodes are joined by chords (the default geometry, the
+     * curvature interpolated on its own, so rows are not continuous in the judge's sense): the limits,
+     * the row spacing, the start and the goal; collisions are checked by expectCollisionFree().
+     */
+    void expectJudgedLimits(const GeometricPath &path, const StartMotion &start, const TimingResult &res,
+                            const std::string &label)
+    {
+        lastmile::test::JudgeOptions options;
+        options.checkContinuity = false;
+        options.startTime = start.time;
+        EXPECT_EQ(
+            lastmile::test::firstTrajectoryViolation(judgedScenario(path, start.speed, {}), res.trajectory, options),
+            "")
+            << label;
     }
 } // namespace
 
@@ -210,6 +213,7 @@ TEST(TimingPlanner, NoObstaclesTimeOnlyObjectiveReachesTheMinimumTraversalTime)
         EXPECT_GE(tn, res.minimumTime * (1.0 - 1e-9)) << seed; // nothing beats the bang-bang profile
         EXPECT_LE(tn, res.minimumTime * 1.02) << seed;
         expectTrajectoryWellFormed(res, car, "seed " + std::to_string(seed));
+        expectJudgedLimits(path, start, res, "seed " + std::to_string(seed));
     }
     RecordProperty("worst_tn_over_tmin_percent", std::to_string(100.0 * worst));
 }
@@ -281,6 +285,7 @@ TEST(TimingPlanner, OutputMotionIsCollisionFreeUnderDenseExactSimulation)
         const std::string label = "seed " + std::to_string(seed);
         expectCollisionFree(path, res, obstacles, car, label);
         expectTrajectoryWellFormed(res, car, label);
+        expectJudgedLimits(path, start, res, label);
         EXPECT_LE(res.cost, res.searchCost + 1e-12);
     }
     // Every one of the 60 instances is solved, and optimally (none falls back to the search's timing).
