@@ -175,6 +175,31 @@ TEST(TrajectoryJudge, StaticObstacleClippingACornerBy1cmIsCaught)
         }
 }
 
+// The judge looks only at occupied cells that border free ones, plus the cell under the car's centre:
+// a drive wholly inside a 40 x 10 m occupied block (never near its border) is still in collision, and a
+// block 1 cm beyond the last pose's front bumper is clear.
+TEST(TrajectoryJudge, CarInsideAnOccupiedBlockOfGridCellsIsCaught)
+{
+    const Trajectory t = drive(straight(), 20.0, 3.0, 1.0);
+    for (const bool inside : {true, false})
+    {
+        Scenario sc = worldFor(t);
+        OccupancyGridObstacle g;
+        g.resolution = 0.1;
+        g.cols = 400;
+        g.rows = 100;
+        g.occupied.assign(400 * 100, 1);
+        g.origin =
+            inside ? Eigen::Vector2d(-10.0, -5.0) : Eigen::Vector2d(t.back().x + 0.5 * sc.vehicle.length + 0.01, -5.0);
+        sc.staticObstacles.emplace_back(g);
+        const std::string verdict = firstTrajectoryViolation(sc, t);
+        if (inside)
+            EXPECT_TRUE(contains(verdict, "static obstacle 0")) << verdict;
+        else
+            EXPECT_EQ(verdict, "");
+    }
+}
+
 // A fast disk crosses just ahead of the car while it waits: at every row it is more than 3 cm away, so
 // only the proof between rows sees it clip the front edge by 1 cm (a judge that checks the rows alone,
 // tried by hand, passes it). The control 1 cm farther passes.
