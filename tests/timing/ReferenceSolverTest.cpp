@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "TimingTestSupport.h"
+#include "TrajectoryJudge.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
 #include "lastmile/timing/TimingOptimizer.h"
 #include "lastmile/timing/TimingPlanner.h"
@@ -218,6 +219,12 @@ TEST(ReferenceSolvers, CeresMatchesDynamicProgrammingAndBruteForceOn200Instances
         }
         ++instances;
         multiSequence += feasibleSequences > 1 ? 1 : 0;
+        lastmile::test::JudgeOptions chords; // the default geometry joins the nodes by chords
+        chords.checkContinuity = false;
+        EXPECT_EQ(lastmile::test::firstTrajectoryViolation(lastmile::test::scenarioForPath(path, car, start.speed),
+                                                           res.trajectory, chords),
+                  "")
+            << "seed " << seed;
         const TimingCheck check = verifyTiming(d, res.timestamps, res.speeds);
         worstViolation = std::max(worstViolation, check.maxViolation);
         EXPECT_TRUE(check.ok) << check.reason;

@@ -110,6 +110,7 @@ TEST(PlanCli, ShortcutWritesAJudgedTrajectoryThatIsNeverLonger)
         EXPECT_LE(b.back().s, a.back().s + 1e-9) << name;
         rawSum += a.back().s;
         shortSum += b.back().s;
+        expectJudgedValid(sc, raw, name);
         expectJudgedValid(sc, cut, name + " --shortcut");
     }
     EXPECT_LT(shortSum, rawSum);
