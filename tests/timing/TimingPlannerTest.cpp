@@ -648,6 +648,12 @@ TEST(TimingOptimizer, ChainSolverReproducesCeres)
                 worstTimeGap = std::max(worstTimeGap, std::abs(chain.t[i] - ceres.t[i]));
             ++compared;
             sameIterations += chain.ceresIterations == ceres.ceresIterations ? 1 : 0;
+            // One run differs: seed 3 without the speed bounds, where the linear solves' rounding sends
+            // the two along different paths to the same point (636 and 655 iterations).
+            if (!(seed == 3 && std::isinf(boundAbove)))
+            {
+                EXPECT_EQ(chain.ceresIterations, ceres.ceresIterations) << label;
+            }
         }
     }
     RecordProperty("compared", compared);
@@ -655,6 +661,5 @@ TEST(TimingOptimizer, ChainSolverReproducesCeres)
     std::printf("[chain vs ceres] %d runs, same iteration count in %d, worst cost gap %.2e (relative), worst "
                 "timestamp gap %.2e s\n",
                 compared, sameIterations, worstCostGap, worstTimeGap);
-    EXPECT_GE(compared, 60);
-    EXPECT_GE(sameIterations, compared * 9 / 10);
+    EXPECT_EQ(compared, 80); // every instance has a sequence to optimise, with and without the bounds
 }
