@@ -1,9 +1,6 @@
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iterator>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,7 +8,6 @@
 #include "Commands.h"
 #include "TrajectoryJudge.h"
 #include "lastmile/core/DiskWorld.h"
-#include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
 
@@ -29,10 +25,7 @@ namespace
     {
         return std::string(LASTMILE_SOURCE_DIR) + "/scenarios/" + name + ".json";
     }
-} // namespace
 
-namespace
-{
     /**
      * Every run below solves in well under 0.1 s; the time limit is only a guard against a hang, so a
      * run's result depends on its seed alone (the search stops at its first solution).
