@@ -1,5 +1,6 @@
 // End-to-end properties of TimingPlanner: the obstacle-free optimum, invariances, monotonicity in
-// the obstacle set, dense (10 ms) exact-geometry simulation of the output motion, and bad input.
+// the obstacle set, dense (10 ms) exact-geometry simulation of the output motion, the trajectory judge
+// (tests/support) on curved paths against scripted obstacles, the caller's geometry, and bad input.
 
 #include <gtest/gtest.h>
 
