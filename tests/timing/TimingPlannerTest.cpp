@@ -288,6 +288,12 @@ TEST(TimingPlanner, OutputMotionIsCollisionFreeUnderDenseExactSimulation)
         expectTrajectoryWellFormed(res, car, label);
         expectJudgedLimits(path, start, res, label);
         EXPECT_LE(res.cost, res.searchCost + 1e-12);
+        // Control: the same simulation finds a small disk parked forever on the middle node.
+        ObstacleList probed = obstacles;
+        const Pose2 &middle = path[path.size() / 2].pose;
+        probed.push_back(std::make_shared<ScriptedObstaclePrediction>(
+            makeObstacle(ObstacleShape::disk(0.05), {{0.0, {middle.x, middle.y, 0.0}}})));
+        EXPECT_TRUE(firstCollision(path, res, probed, car, 0.01)) << label << ": control";
     }
     // Every one of the 60 instances is solved, and optimally (none falls back to the search's timing).
     EXPECT_EQ(solved, 60);
@@ -331,7 +337,13 @@ TEST(TimingPlanner, WaitsForAParkedObstacleThatLeaves)
     const TimingResult res = planner.plan(path, {}, obstacles);
     ASSERT_TRUE(res.ok()) << res.message;
     expectCollisionFree(path, res, obstacles, car, "wait");
-    EXPECT_EQ(lastmile::test::firstTrajectoryViolation(judgedScenario(path, 0.0, {box}), res.trajectory), "");
+    const Scenario judged = judgedScenario(path, 0.0, {box});
+    EXPECT_EQ(lastmile::test::firstTrajectoryViolation(judged, res.trajectory), "");
+    // Control: the box leaving 2 s later (its script shifted) is met, at rest or on the way.
+    Scenario later = judged;
+    later.movingObstacles[0].trajectory =
+        ScriptedTrajectory(std::vector<Waypoint>{{10.0, {12.0, 0.0, 1.5708}}, {16.0, {12.0, 12.0, 1.5708}}});
+    EXPECT_NE(lastmile::test::firstTrajectoryViolation(later, res.trajectory), "");
     expectTrajectoryWellFormed(res, car, "wait");
     // Unobstructed the car would be at node 12 after about 5.3 s; it must yield until the box has left.
     EXPECT_GT(res.timestamps[12], 8.0);
