@@ -3,3 +3,7 @@ foreach(part curves collision spaces planner)
         add_subdirectory(${part})
     endif()
 endforeach()
+lastmile_add_gtest(NAME test_planner_fingerprint
+    SOURCES planner/PlannerFingerprintTest.cpp
+    LIBS lastmile::ompl_ext
+    LABELS ompl_ext planner)

@@ -9,3 +9,4 @@ endif()
 if(TARGET lastmile_viz) # the Fig. 7 picture lives in demos/
     lastmile_add_gtest(NAME timing_svg_tests SOURCES TimingSvgTest.cpp LIBS lastmile::timing lastmile_viz LABELS timing)
 endif()
+lastmile_add_gtest(NAME chain_solver_tests SOURCES ChainSolverTest.cpp LIBS lastmile::timing LABELS timing)
