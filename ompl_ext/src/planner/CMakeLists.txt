@@ -4,6 +4,9 @@ target_sources(lastmile_ompl_ext PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/EllipseSampler.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/GaussianMixtureSampler.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/PoseGoalRegion.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRTSampler.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveEntrySelector.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/TreeConnector.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRT.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathShortcutter.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ScenarioSetup.cpp

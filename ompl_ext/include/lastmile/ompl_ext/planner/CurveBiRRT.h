@@ -1,22 +1,21 @@
 #pragma once
 
-#include <array>
 #include <atomic>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "lastmile/core/PathNode.h"
 #include "lastmile/ompl_ext/curves/CurveLibrary.h"
-#include "lastmile/ompl_ext/planner/EllipseSampler.h"
-#include "lastmile/ompl_ext/planner/GaussianMixtureSampler.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRTSampler.h"
+#include "lastmile/ompl_ext/planner/CurveEntrySelector.h"
 #include "lastmile/ompl_ext/planner/PlanarGridNearestNeighbors.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
@@ -24,8 +23,11 @@ namespace lastmile
 {
     class CurvatureStateSpace;
     class CurveMotionValidator;
+    class TreeConnector;
 
     /**
+     * @anchor gCurveBiRRT
+     * @par Short description
      * \brief The paper's modified bi-RRT (its Algorithms 1-3) as an OMPL planner, for a
      * CurvatureStateSpace: every edge is a cubic-curvature curve, the path is driven forward only
      * and its curvature is continuous everywhere.
@@ -54,16 +56,25 @@ namespace lastmile
      * path. With seed 0 it is a default ompl::RNG, drawn from OMPL's global seed
      * (ompl::RNG::setSeed()), reproducible only when the program creates its OMPL objects in the
      * same order.
+     *
+     * The parts: CurveBiRRTSampler draws the samples, CurveEntrySelector chooses the table curves and
+     * TreeConnector joins the trees; this class owns the trees and runs the loop.
+     *
+     * Errors: the parameter setters throw std::invalid_argument for a value out of range, setup() throws
+     * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
+     * vehicle), and solve() never throws for the problem: it logs with OMPL_ERROR and returns the
+     * PlannerStatus (UNRECOGNIZED_GOAL_TYPE, INVALID_START, INVALID_GOAL, TIMEOUT, EXACT_SOLUTION).
+     *
+     * @par External documentation
+     * Y. Chen, H. Ye and M. Liu, Hierarchical Trajectory Planning for Autonomous Driving in Low-speed
+     * Driving Scenarios Based on RRT and Optimization (Algorithms 1-3: the modified bi-RRT, the Gaussian
+     * mixture sampling, the curve extension and connection).
      */
     class CurveBiRRT : public ompl::base::Planner
     {
     public:
         /** \brief A sample drawn during solve(), kept for pictures. */
-        struct Sample
-        {
-            Eigen::Vector2d point;
-            bool fromMixture{false}; ///< drawn from the Gaussian mixture (else the ellipse)
-        };
+        using Sample = CurveBiRRTSampler::Sample;
 
         /** \brief Tags of the two trees in getPlannerData(). */
         static constexpr int START_TREE_TAG = 1;
@@ -147,11 +158,11 @@ namespace lastmile
          * to keep 22 million, 0.7 GB). A copy: kept in a deque, which grows without the reallocation
          * spikes of a vector (14 ms at 131 000 samples) that broke the 10 ms termination promise.
          */
-        std::vector<Sample> samples() const { return {samples_.begin(), samples_.end()}; }
+        std::vector<Sample> samples() const { return {sampler_.samples().begin(), sampler_.samples().end()}; }
         /** \brief Number of samples drawn since the last clear() (all of them, kept or not). */
-        std::size_t sampleCount() const { return sampleCount_; }
+        std::size_t sampleCount() const { return sampler_.sampleCount(); }
         /** \brief samples() is thinned when it reaches this many (see samples()). */
-        static constexpr std::size_t MAX_KEPT_SAMPLES = 100000;
+        static constexpr std::size_t MAX_KEPT_SAMPLES = CurveBiRRTSampler::MAX_KEPT_SAMPLES;
         /** \brief The edges of the last solution, in driving order (empty before a solution). */
         const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
         /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
@@ -163,6 +174,8 @@ namespace lastmile
         double treeDistance() const { return treeDistance_.load(); }
 
     protected:
+        friend class TreeConnector; // grows the trees through makeChild() and finishLink()
+
         /** \brief A tree node: its state, the edge that reaches it and the table curves used from it. */
         struct Motion
         {
@@ -174,17 +187,29 @@ namespace lastmile
              * tree this -> parent (starting at node). Unused for roots.
              */
             CubicCurvatureCurve curve;
-            std::vector<std::uint64_t> usedEntries; ///< bit set of the library entries already tried from this node
-            bool exhausted{false};                  ///< every curve of its level tried: skipped as nearest node
+            CurveEntrySelector::UsedEntries usedEntries; ///< the library entries already tried from this node
+            bool exhausted{false};                       ///< every curve of its level tried: skipped as nearest node
             int tag{START_TREE_TAG};
             unsigned long id{0}; ///< creation order since clear()
         };
         using Tree = std::shared_ptr<PlanarGridNearestNeighbors<Motion *>>;
 
+        /** \brief What adding a goal root in solve() came to. */
+        enum class GoalRootStep
+        {
+            Continue,   ///< a root was added, or none was due: grow the trees
+            Joined,     ///< the new root joined the trees
+            TimedOut,   ///< no goal root yet, and the time is up while more may come
+            NoValidGoal ///< no goal root, and none can come
+        };
+
         void freeMemory();
         /** \brief Declare an unsigned parameter whose string value is parsed strictly (see parseWholeNumber). */
         void declareUnsignedParam(const std::string &name, void (CurveBiRRT::*setter)(unsigned int),
                                   unsigned int (CurveBiRRT::*getter)() const, const std::string &range);
+        /** \brief Loads the library unless one is set and checks it against the space's vehicle. \throws
+         * ompl::Exception */
+        void loadCurveLibrary();
         /** \brief A new motion with the next creation id. */
         Motion *newMotion();
         /**
@@ -194,38 +219,26 @@ namespace lastmile
          */
         static std::vector<Motion *> motionsInCreationOrder(const Tree &tree);
         Motion *addRoot(Tree &tree, const ompl::base::State *state, int tag);
+        /** \brief The start roots added and the goal checked: UNKNOWN when solving may go on, else why not. */
+        ompl::base::PlannerStatus startSolve(ompl::base::GoalSampleableRegion *goal);
+        /** \brief Adds a goal root when due (none yet, or fewer goal samples than half the goal tree). */
+        GoalRootStep addGoalRootIfDue(const ompl::base::PlannerTerminationCondition &ptc,
+                                      const ompl::base::PlannerTerminationCondition &goalWait);
+        /** \brief The sampling ellipse between the first start and goal roots, or its growth when the trees stall. */
+        void updateSamplingEllipse();
+        /** \brief One iteration: sample, extend the smaller tree, connect; true when the trees are joined. */
+        bool growSmallerTree();
+        /** \brief A sample from the mixture or the ellipse (see the class description). */
         Eigen::Vector2d drawSample();
-        /** \brief Counts \e s and keeps it when it falls on the stride (bounded memory, see samples()). */
-        void keepSample(const Sample &s);
+        /** \brief The mixture's centres: the nodes of start -> ... -> closest pair -> ... -> goal. */
+        std::vector<Eigen::Vector2d> potentiallyShortestPath() const;
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
         Motion *extend(Motion *near, const Eigen::Vector2d &target);
-        /** \brief The unused entry of \e cell whose end heading points most directly at \e rel; size() when none. */
-        std::size_t bestCellEntry(const Motion *near, const CurveEntryRange &cell, const Pose2 &rel) const;
-        /** \brief The unused entry of curvature \e level ending nearest \e aim (node frame); size() when none. */
-        std::size_t nearestLevelEntry(const Motion *near, int level, const Eigen::Vector2d &aim) const;
-        static bool isUsed(const Motion *m, std::size_t entry);
-        void markUsed(Motion *m, std::size_t entry) const;
-        Pose2 relativeToEntryEnd(std::size_t entry, const Pose2 &target) const;
-        /** \brief Try connections from the new node \e m to the other tree; true when the trees are joined. */
-        bool connect(Motion *m, Tree &other);
-        /** \brief The rough conditions on a link's turn: heading change \e dtheta, curvature change \e dkappa. */
-        bool turnAllowsLink(double dtheta, double dkappa, double maxLength) const;
-        /** \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible. */
-        bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
-                       int *solves = nullptr) const;
         /**
-         * \brief Steering connection: grow m's tree up to STEER_STEPS table curves towards the pose of the
-         * best-placed nearby node of \e other, trying the direct link after each step; true when joined.
+         * \brief The curve of library entry \e entry from \e frame (near's driving frame): the table's on the
+         * grid, else solved online from frame's curvature; false when that has no feasible curve.
          */
-        bool steerConnect(Motion *m, Tree &other);
-        /** \brief Grow m's tree up to STEER_STEPS table curves towards o's pose, trying the link after each. */
-        bool steerTowards(Motion *m, Motion *o);
-        /** \brief The unused entry from \e c (driving frame \e from) whose end is best placed for a curve to \e to. */
-        std::size_t steerEntry(const Motion *c, const PathNode &from, const PathNode &to) const;
-        /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
-        double maxLinkLength() const;
-        /** \brief Connect through a free intermediate state near the middle of X and Y (two solved curves). */
-        bool connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y);
+        bool extensionCurve(const PathNode &frame, std::size_t entry, bool onGrid, CubicCurvatureCurve &curve) const;
         /**
          * \brief Check the link (solved in m's driving frame) between m and o and, when valid, split it into
          * pieces shorter than the car (new start-tree nodes) and record the solution.
@@ -244,8 +257,6 @@ namespace lastmile
         /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
         Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
         void updateClosestPair(Motion *m, Tree &other);
-        void rebuildMixtureCentres();
-        void growEllipse();
         void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link);
         double motionDistance(const Motion *a, const Motion *b) const;
 
@@ -257,9 +268,9 @@ namespace lastmile
         Tree tStart_;
         Tree tGoal_;
         ompl::RNG rng_;
-        std::unique_ptr<EllipseSampler> ellipse_;
-        std::array<Eigen::Vector2d, 2> ellipseFoci_; ///< start and goal root positions
-        std::unique_ptr<GaussianMixtureSampler> mixture_;
+        CurveBiRRTSampler sampler_;
+        std::unique_ptr<CurveEntrySelector> entries_; ///< made by setup() for the library
+        std::unique_ptr<TreeConnector> connector_;
         Motion query_; ///< reused for nearest-neighbour queries of a sample point
 
         double range_{0.0};
@@ -277,17 +288,9 @@ namespace lastmile
         std::string tableFile_;
         unsigned int seed_{0};
 
-        std::vector<double> entryEndCos_; ///< cos of each library entry's end heading
-        std::vector<double> entryEndSin_;
-
-        std::deque<Sample> samples_;  ///< the samples drawn at multiples of sampleStride_
-        std::size_t sampleCount_{0};  ///< samples drawn since clear()
-        std::size_t sampleStride_{1}; ///< a power of 2
         std::vector<CurveSegment> solution_;
         Motion *closestStart_{nullptr};
         Motion *closestGoal_{nullptr};
-        bool mixtureDirty_{true};
-        std::vector<Eigen::Vector2d> mixtureCentres_;
         std::vector<std::pair<Motion *, Motion *>> links_; ///< (start side, goal side) of every solution's link
 
         std::atomic<unsigned long> iterations_{0};

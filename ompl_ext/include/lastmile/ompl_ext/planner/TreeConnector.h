@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "lastmile/core/PathNode.h"
+#include "lastmile/ompl_ext/curves/CubicCurvatureCurve.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+
+namespace lastmile
+{
+    /**
+     * \brief The ways CurveBiRRT joins its two trees after a new node m: from m to the other tree's nodes
+     * within the connection radius (nearest first, at most MAX_CONNECTION_ATTEMPTS boundary-value
+     * solves), a direct curve solved online; for the nearest candidates also two curves through a free
+     * state near the chord's middle, and a table curve followed by a solved one; and when none joins, a
+     * steering connection (RRT-Connect's "connect" for a car): m's tree grows a few table curves towards
+     * the pose of the best-placed nearby node of the other tree, trying the direct curve after each.
+     *
+     * Every curve is solved in m's driving frame (flipped for the goal tree, where a curve from
+     * flipped(m) to flipped(o) is, reversed, the forward curve from o to m). The trees grow through
+     * the planner (CurveBiRRT::makeChild(), CurveBiRRT::finishLink(), which checks the joining curve
+     * and records the solution).
+     *
+     * Errors: none is thrown; each way returns true when it joined the trees, false otherwise
+     * (nothing fits, a curve is infeasible or invalid).
+     */
+    class TreeConnector
+    {
+    public:
+        using Motion = CurveBiRRT::Motion;
+        using Tree = CurveBiRRT::Tree;
+
+        /** \e planner must outlive the connector (the planner owns it). */
+        explicit TreeConnector(CurveBiRRT &planner) : planner_(planner) {}
+
+        /** \brief Direct, mid-state and two-step connections from the new node \e m to \e other. */
+        bool connect(Motion *m, Tree &other);
+        /** \brief The steering connection from \e m towards the best-placed of other's nodes near it. */
+        bool steerConnect(Motion *m, Tree &other);
+
+        /** \brief The rough conditions on a link's turn: heading change \e dtheta, curvature change \e dkappa. */
+        bool turnAllowsLink(double dtheta, double dkappa, double maxLength) const;
+        /**
+         * \brief The connecting curve from \e from to \e to when the rough conditions hold and it is feasible
+         * and shorter than \e maxLength; counts a solve in \e solves (when not null).
+         */
+        bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
+                       int *solves = nullptr) const;
+        /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
+        double maxLinkLength() const;
+
+    private:
+        /** \brief \e x's node in the driving frame of \e m's tree (flipped for the goal tree). */
+        static PathNode frameOf(const Motion *m, const Motion *x);
+        /**
+         * \brief other's nodes to try, nearest first: the MAX_CONNECTION_CANDIDATES nearest within the
+         * two-step reach (all ways), then the rest within the connection radius whose turn allows a link
+         * (direct curves only).
+         */
+        std::vector<Motion *> connectionCandidates(Motion *m, Tree &other, const PathNode &X) const;
+        /** \brief One curve X -> Y when o lies within the connection radius. */
+        bool connectDirectly(Motion *m, Motion *o, const PathNode &X, const PathNode &Y, int &solves);
+        /** \brief Two curves X -> M -> Y through a free state M near the middle of the chord. */
+        bool connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y);
+        /** \brief A table curve from X whose end is well placed for a solved curve to Y, then that curve. */
+        bool connectInTwoSteps(Motion *m, Motion *o, const PathNode &X, const PathNode &Y, int &solves);
+        /** \brief Grow m's tree up to STEER_STEPS table curves towards o's pose, trying the link after each. */
+        bool steerTowards(Motion *m, Motion *o);
+        /** \brief m's tree grows by \e child (already checked): added, counted. */
+        void addToOwnTree(Motion *child);
+
+        CurveBiRRT &planner_;
+    };
+} // namespace lastmile

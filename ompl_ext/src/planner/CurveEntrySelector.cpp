@@ -1,0 +1,129 @@
+#include "lastmile/ompl_ext/planner/CurveEntrySelector.h"
+
+#include <cmath>
+#include <limits>
+
+#include "PlanarNorm.h"
+#include "lastmile/core/Pose2.h"
+#include "lastmile/ompl_ext/planner/BestByScore.h"
+
+namespace lastmile
+{
+    namespace
+    {
+        /** Weight of the tie-break towards ending straighter (such nodes extend in more directions). */
+        constexpr double STRAIGHTER_END_WEIGHT = 1e-3;
+        /** Weight of the bearing of the target from a two-step curve's end in that curve's score. */
+        constexpr double TWO_STEP_BEARING_WEIGHT = 0.5;
+        /** Below this distance (m) a steering step's end is at the target: only the heading change counts. */
+        constexpr double STEER_AT_TARGET = 1e-6;
+        constexpr double REJECTED = std::numeric_limits<double>::infinity();
+    } // namespace
+
+    CurveEntrySelector::CurveEntrySelector(std::shared_ptr<const CurveLibrary> library)
+        : library_(std::move(library)), turnRadius_(1.0 / library_->vehicle().maxCurvature),
+          maxCurvature_(library_->vehicle().maxCurvature), entryEndCos_(library_->size()),
+          entryEndSin_(library_->size())
+    {
+        for (std::size_t i = 0; i < library_->size(); ++i)
+        {
+            entryEndCos_[i] = std::cos(library_->entry(i).dtheta);
+            entryEndSin_[i] = std::sin(library_->entry(i).dtheta);
+        }
+    }
+
+    bool CurveEntrySelector::isUsed(const UsedEntries &used, std::size_t entry)
+    {
+        const std::size_t word = entry / 64;
+        return word < used.size() && ((used[word] >> (entry % 64)) & 1U) != 0;
+    }
+
+    void CurveEntrySelector::markUsed(UsedEntries &used, std::size_t entry) const
+    {
+        if (used.empty())
+            used.assign((library_->size() + 63) / 64, 0);
+        used[entry / 64] |= std::uint64_t{1} << (entry % 64);
+    }
+
+    std::size_t CurveEntrySelector::bestCellEntry(const UsedEntries &used, const CurveEntryRange &cell,
+                                                  const Pose2 &rel) const
+    {
+        const auto score = [&](std::size_t i)
+        {
+            if (isUsed(used, i))
+                return REJECTED;
+            const CurveEntry &e = library_->entry(i);
+            const double dir = std::atan2(rel.y - e.dy, rel.x - e.dx);
+            return std::abs(normalizeAngle(dir - e.dtheta)) +
+                   STRAIGHTER_END_WEIGHT * std::abs(e.kappaF) / maxCurvature_;
+        };
+        return bestEntryByScore(cell, nothingChosen(none()), score).item;
+    }
+
+    std::size_t CurveEntrySelector::nearestLevelEntry(const UsedEntries &used, int level,
+                                                      const Eigen::Vector2d &aim) const
+    {
+        const auto distance = [&](std::size_t i)
+        {
+            const CurveEntry &e = library_->entry(i);
+            return isUsed(used, i) ? REJECTED : planarNorm(e.dx - aim.x(), e.dy - aim.y());
+        };
+        return bestEntryByScore(library_->levelEntries(level), nothingChosen(none()), distance).item;
+    }
+
+    std::size_t CurveEntrySelector::twoStepEntry(const UsedEntries &used, int level, const PathNode &target,
+                                                 const Pose2 &relTarget, double distance, double bearing,
+                                                 double maxEndDistance) const
+    {
+        const CurveLibrary &lib = *library_;
+        const auto score = [&](std::size_t i)
+        {
+            if (isUsed(used, i))
+                return REJECTED;
+            const CurveEntry &e = lib.entry(i);
+            const Pose2 rel = relativeToEntryEnd(i, relTarget);
+            const double dE = planarNorm(rel.x, rel.y);
+            if (dE < lib.config().minRadius || dE > maxEndDistance)
+                return REJECTED;
+            const double bE = std::atan2(rel.y, rel.x);
+            // How far the heading change differs from the natural one of a curve through both.
+            return std::abs(CurveLibrary::naturalHeading(e.kappaF, target.kappa, dE, bE) - normalizeAngle(rel.theta)) +
+                   TWO_STEP_BEARING_WEIGHT * std::abs(bE);
+        };
+        ScoredItem<std::size_t> best{none(), TWO_STEP_MAX_SCORE};
+        for (int ri = 0; ri < lib.config().radiusCount && lib.radius(ri) < distance; ++ri)
+            best = bestEntryByScore(lib.lookup(level, lib.radius(ri), bearing), best, score);
+        return best.item;
+    }
+
+    std::size_t CurveEntrySelector::steerEntry(const UsedEntries &used, const PathNode &from, const PathNode &to) const
+    {
+        // Pose distance in from's frame: near, ahead, and with the heading change a curve through both
+        // would naturally have.
+        const Pose2 relTo = relativePose(from.pose, to.pose);
+        const auto score = [&](std::size_t i)
+        {
+            if (isUsed(used, i))
+                return REJECTED;
+            const CurveEntry &e = library_->entry(i);
+            const Pose2 rel = relativeToEntryEnd(i, relTo);
+            const double d = planarNorm(rel.x, rel.y);
+            const double b = std::atan2(rel.y, rel.x);
+            const double turn =
+                d > STEER_AT_TARGET
+                    ? std::abs(CurveLibrary::naturalHeading(e.kappaF, to.kappa, d, b) - normalizeAngle(rel.theta))
+                    : std::abs(normalizeAngle(rel.theta));
+            return d + turnRadius_ * (std::abs(b) + turn);
+        };
+        const CurveEntryRange all = library_->levelEntries(library_->nearestCurvatureLevel(from.kappa));
+        return bestEntryByScore(all, nothingChosen(none()), score).item;
+    }
+
+    Pose2 CurveEntrySelector::relativeToEntryEnd(std::size_t entry, const Pose2 &target) const
+    {
+        const CurveEntry &e = library_->entry(entry);
+        const double c = entryEndCos_[entry], s = entryEndSin_[entry];
+        const double dx = target.x - e.dx, dy = target.y - e.dy;
+        return {c * dx + s * dy, -s * dx + c * dy, angleDifference(target.theta, e.dtheta)};
+    }
+} // namespace lastmile
