@@ -13,6 +13,7 @@ add_library(lastmile_timing
     src/LayeredIntervalSearch.cpp
     src/TimingCosts.cpp
     src/TimingProblemBuilder.cpp
+    src/ChainLevenbergMarquardt.cpp
     src/TimingOptimizer.cpp
     src/TimingVerifier.cpp
     src/TimingPlanner.cpp

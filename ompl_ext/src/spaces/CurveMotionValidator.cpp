@@ -26,6 +26,15 @@ namespace lastmile
                                             "CurvatureStateSpace");
             return space;
         }
+
+        /**
+         * A bound on |kappa| along \e curve a hair above its exact maximum, so that the world's precondition
+         * check (the curvature bound it is given holds) never trips on rounding.
+         */
+        double curvatureBound(const CubicCurvatureCurve &curve)
+        {
+            return curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12;
+        }
     } // namespace
 
     CurveMotionValidator::CurveMotionValidator(const ob::SpaceInformationPtr &si,
@@ -74,9 +83,7 @@ namespace lastmile
         if (const CollisionWorld *w = world())
         {
             const auto poseAt = [&](double s) { return advanceAlongCurve(start, curve, s).pose; };
-            // A hair above the exact maximum so the world's precondition check never trips on rounding.
-            const double kBound = curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12;
-            if (!w->isMotionValid(poseAt, curve.length(), kBound, margin_))
+            if (!w->isMotionValid(poseAt, curve.length(), curvatureBound(curve), margin_))
                 return false;
             if (!checkerAddsRules())
                 return true;
@@ -91,7 +98,7 @@ namespace lastmile
         double spacing = fallbackSpacing_;
         if (w)
         {
-            const double proven = w->motionCheckSpacing(margin_, curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12);
+            const double proven = w->motionCheckSpacing(margin_, curvatureBound(curve));
             spacing = askChecker ? std::min(spacing, proven) : proven;
         }
         const int n = std::max(1, static_cast<int>(std::ceil(curve.length() / spacing)));
@@ -175,8 +182,7 @@ namespace lastmile
         if (bad < 0.0)
             bad = spacingLength; // only the end (bounds or the checker) failed
         const CollisionWorld *w = world();
-        const double spacing =
-            w ? w->motionCheckSpacing(margin_, res.curve.maxAbsCurvature() * (1.0 + 1e-9) + 1e-12) : fallbackSpacing_;
+        const double spacing = w ? w->motionCheckSpacing(margin_, curvatureBound(res.curve)) : fallbackSpacing_;
         const double good = std::max(0.0, bad - spacing);
         if (lastValid.first)
             CurvatureStateSpace::fromNode(advanceAlongCurve(start, res.curve, good), lastValid.first);
