@@ -18,6 +18,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include "../support/Fingerprint.h"
 #include "TimingTestSupport.h"
 #include "lastmile/timing/ChainLevenbergMarquardt.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
@@ -30,29 +31,7 @@ using namespace lastmile::timing::test;
 
 namespace
 {
-    /** FNV-1a over the bytes of the values added. */
-    class Fingerprint
-    {
-    public:
-        void add(const void *data, std::size_t size)
-        {
-            const auto *bytes = static_cast<const unsigned char *>(data);
-            for (std::size_t i = 0; i < size; ++i)
-                hash_ = (hash_ ^ bytes[i]) * 1099511628211ULL;
-        }
-        void add(double v) { add(&v, sizeof v); }
-        void add(std::int64_t v) { add(&v, sizeof v); }
-        void add(const std::vector<double> &values)
-        {
-            add(static_cast<std::int64_t>(values.size()));
-            for (const double v : values)
-                add(v);
-        }
-        std::uint64_t value() const { return hash_; }
-
-    private:
-        std::uint64_t hash_{14695981039346656037ULL};
-    };
+    using lastmile::test::Fingerprint;
 
     struct Instance
     {
@@ -87,13 +66,13 @@ namespace
     std::uint64_t fingerprintOf(const TimingResult &r)
     {
         Fingerprint fp;
-        fp.add(static_cast<std::int64_t>(r.status));
+        fp.add(static_cast<std::uint64_t>(r.status));
         fp.add(r.timestamps);
         fp.add(r.speeds);
         for (const double v : {r.cost, r.departureTime, r.maxViolation})
             fp.add(v);
-        fp.add(static_cast<std::int64_t>(r.outerIterations));
-        fp.add(static_cast<std::int64_t>(r.ceresIterations));
+        fp.add(static_cast<std::uint64_t>(r.outerIterations));
+        fp.add(static_cast<std::uint64_t>(r.ceresIterations));
         return fp.value();
     }
 
@@ -367,8 +346,8 @@ TEST(ChainSolverPlan, MatchesCeresOnRandomInstances)
             seed, in.path.size(), ceres.departureTime > ceres.startTime ? 1 : 0, static_cast<unsigned long long>(a),
             ceres.cost, ceres.outerIterations, ceres.ceresIterations, static_cast<unsigned long long>(b), chain.cost,
             chain.outerIterations, chain.ceresIterations);
-        all.add(static_cast<std::int64_t>(a));
-        all.add(static_cast<std::int64_t>(b));
+        all.add(static_cast<std::uint64_t>(a));
+        all.add(static_cast<std::uint64_t>(b));
         EXPECT_EQ(ceres.status, chain.status) << seed;
         EXPECT_NEAR(chain.cost, ceres.cost, 1e-6 * std::max(1.0, ceres.cost)) << seed;
     }

@@ -16,6 +16,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include "../../support/Fingerprint.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
@@ -26,40 +27,24 @@ namespace ob = ompl::base;
 
 namespace
 {
-    /** FNV-1a over the bytes of the values added. */
-    class Fingerprint
-    {
-    public:
-        void add(const void *data, std::size_t size)
-        {
-            const auto *bytes = static_cast<const unsigned char *>(data);
-            for (std::size_t i = 0; i < size; ++i)
-                hash_ = (hash_ ^ bytes[i]) * 1099511628211ULL;
-        }
-        void add(double v) { add(&v, sizeof v); }
-        void add(std::uint64_t v) { add(&v, sizeof v); }
-        void add(const PathNode &n)
-        {
-            for (const double v : {n.pose.x, n.pose.y, n.pose.theta, n.kappa, n.s})
-                add(v);
-        }
-        void add(const CurveSegment &seg)
-        {
-            add(seg.start);
-            for (const double v : {seg.curve.kappa0(), seg.curve.a(), seg.curve.b(), seg.curve.c(), seg.curve.length()})
-                add(v);
-        }
-        void add(const std::vector<CurveSegment> &segs)
-        {
-            add(static_cast<std::uint64_t>(segs.size()));
-            for (const CurveSegment &seg : segs)
-                add(seg);
-        }
-        std::uint64_t value() const { return hash_; }
+    using test::Fingerprint;
 
-    private:
-        std::uint64_t hash_{14695981039346656037ULL};
-    };
+    void addNode(Fingerprint &fp, const PathNode &n)
+    {
+        for (const double v : {n.pose.x, n.pose.y, n.pose.theta, n.kappa, n.s})
+            fp.add(v);
+    }
+
+    void addSegments(Fingerprint &fp, const std::vector<CurveSegment> &segs)
+    {
+        fp.add(static_cast<std::uint64_t>(segs.size()));
+        for (const CurveSegment &seg : segs)
+        {
+            addNode(fp, seg.start);
+            for (const double v : {seg.curve.kappa0(), seg.curve.a(), seg.curve.b(), seg.curve.c(), seg.curve.length()})
+                fp.add(v);
+        }
+    }
 
     /** How a case configures the planner beyond its seed. */
     struct Variant
@@ -105,9 +90,9 @@ namespace
             fp.add(static_cast<std::uint64_t>(planner->nodeCount()));
             fp.add(static_cast<std::uint64_t>(planner->sampleCount()));
             fp.add(planner->treeDistance());
-            fp.add(planner->solutionSegments());
+            addSegments(fp, planner->solutionSegments());
             for (const int tag : {CurveBiRRT::START_TREE_TAG, CurveBiRRT::GOAL_TREE_TAG})
-                fp.add(planner->treeEdges(tag));
+                addSegments(fp, planner->treeEdges(tag));
         }
         out.hash = fp.value();
         out.iterations = planner->iterationCount();
