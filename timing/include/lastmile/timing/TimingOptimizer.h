@@ -20,6 +20,7 @@ namespace lastmile::timing
          * Cholesky solves them. Ceres' own per-Solve preprocessing (~25 us) and per-iteration machinery
          * (~45 us at 50 nodes, 40 % of it CHOLMOD on a 97-variable system) were most of plan()'s time.
          * Opt-in: same iterates as Ceres up to rounding, about 3x faster overall (docs/timing.md).
+         * The solver is the class ChainLevenbergMarquardt (ChainLevenbergMarquardt.h).
          */
         ChainLevenbergMarquardt
     };
@@ -96,6 +97,10 @@ namespace lastmile::timing
      * SubproblemSolver) solves each augmented-Lagrangian subproblem (bounds exact, the rest as
      * penalties), the multipliers are updated lambda <- max(0, lambda + rho g) and rho grows while the
      * violation does not shrink. The problem is built once and re-solved.
+     *
+     * Errors: optimize() throws nothing of its own; it reports through the OptimizationOutcome
+     * (converged, maxViolation), which TimingPlanner verifies before using it. Its input is
+     * TimingPlanner's, already checked there.
      */
     class TimingOptimizer
     {

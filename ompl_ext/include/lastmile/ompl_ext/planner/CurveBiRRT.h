@@ -32,6 +32,12 @@ namespace lastmile
      * CurvatureStateSpace: every edge is a cubic-curvature curve, the path is driven forward only
      * and its curvature is continuous everywhere.
      *
+     * @par External documentation
+     * Y. Chen, H. Ye and M. Liu, Hierarchical Trajectory Planning for Autonomous Driving in Low-speed
+     * Driving Scenarios Based on RRT and Optimization (Algorithms 1-3: the modified bi-RRT, the Gaussian
+     * mixture sampling, the curve extension and connection).
+     *
+     * @par Details
      * Loop: sample a point (uniform in an ellipse with foci start and goal, or, once the trees are
      * closer than d_th and with probability p_th, from a Gaussian mixture on the nodes of the
      * potentially shortest path start -> ... -> closest pair -> ... -> goal); take the nearest node
@@ -64,11 +70,6 @@ namespace lastmile
      * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
      * vehicle), and solve() never throws for the problem: it logs with OMPL_ERROR and returns the
      * PlannerStatus (UNRECOGNIZED_GOAL_TYPE, INVALID_START, INVALID_GOAL, TIMEOUT, EXACT_SOLUTION).
-     *
-     * @par External documentation
-     * Y. Chen, H. Ye and M. Liu, Hierarchical Trajectory Planning for Autonomous Driving in Low-speed
-     * Driving Scenarios Based on RRT and Optimization (Algorithms 1-3: the modified bi-RRT, the Gaussian
-     * mixture sampling, the curve extension and connection).
      */
     class CurveBiRRT : public ompl::base::Planner
     {
