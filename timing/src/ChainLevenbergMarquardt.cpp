@@ -90,9 +90,10 @@ namespace lastmile::timing
         return iteration + 1;
     }
 
-    ChainLevenbergMarquardt::StepResult ChainLevenbergMarquardt::iterate(std::vector<double> &x, double &cost,
-                                                                         double &zNorm, TrustRegion &region,
-                                                                         double functionTolerance, int &invalidSteps)
+    inline ChainLevenbergMarquardt::StepResult ChainLevenbergMarquardt::iterate(std::vector<double> &x, double &cost,
+                                                                                double &zNorm, TrustRegion &region,
+                                                                                double functionTolerance,
+                                                                                int &invalidSteps)
     {
         double *z = x.data() + offset_;
         if (!region.reuseDiagonal)
@@ -131,14 +132,14 @@ namespace lastmile::timing
         return StepResult::Accepted;
     }
 
-    void ChainLevenbergMarquardt::project(double *z) const
+    inline void ChainLevenbergMarquardt::project(double *z) const
     {
         if (bounded_)
             for (std::size_t k = 0; k < free_; ++k)
                 z[k] = std::max(z[k], lower_[k]);
     }
 
-    double ChainLevenbergMarquardt::norm(const double *z) const
+    inline double ChainLevenbergMarquardt::norm(const double *z) const
     {
         double sum = 0.0;
         for (std::size_t k = 0; k < free_; ++k)
@@ -146,7 +147,7 @@ namespace lastmile::timing
         return std::sqrt(sum);
     }
 
-    double ChainLevenbergMarquardt::distance(const double *a, const double *b) const
+    inline double ChainLevenbergMarquardt::distance(const double *a, const double *b) const
     {
         double sum = 0.0;
         for (std::size_t k = 0; k < free_; ++k)
@@ -154,7 +155,7 @@ namespace lastmile::timing
         return std::sqrt(sum);
     }
 
-    double ChainLevenbergMarquardt::projectedGradientNorm(const double *z) const
+    inline double ChainLevenbergMarquardt::projectedGradientNorm(const double *z) const
     {
         double worst = 0.0;
         for (std::size_t k = 0; k < free_; ++k)
@@ -162,13 +163,13 @@ namespace lastmile::timing
         return worst;
     }
 
-    std::ptrdiff_t ChainLevenbergMarquardt::freeIndex(std::size_t block, int column) const
+    inline std::ptrdiff_t ChainLevenbergMarquardt::freeIndex(std::size_t block, int column) const
     {
         const std::ptrdiff_t k = static_cast<std::ptrdiff_t>(2 * block) - offset_ + column;
         return k < 0 || k >= static_cast<std::ptrdiff_t>(free_) ? -1 : k;
     }
 
-    bool ChainLevenbergMarquardt::evaluate(const double *x, double &cost, bool jacobian)
+    inline bool ChainLevenbergMarquardt::evaluate(const double *x, double &cost, bool jacobian)
     {
         cost = 0.0;
         if (jacobian)
@@ -184,7 +185,7 @@ namespace lastmile::timing
         return std::isfinite(cost);
     }
 
-    bool ChainLevenbergMarquardt::evaluateBlock(std::size_t i, const double *x, double &cost, bool jacobian)
+    inline bool ChainLevenbergMarquardt::evaluateBlock(std::size_t i, const double *x, double &cost, bool jacobian)
     {
         double local[RESIDUALS], jStart[2 * RESIDUALS], jEnd[2 * RESIDUALS];
         const double *parameters[2] = {x + 2 * i, x + 2 * i + 2};
@@ -226,7 +227,7 @@ namespace lastmile::timing
         return true;
     }
 
-    void ChainLevenbergMarquardt::evaluateDeparture(const double *x, double &cost, bool jacobian)
+    inline void ChainLevenbergMarquardt::evaluateDeparture(const double *x, double &cost, bool jacobian)
     {
         const double *parameters[1] = {x};
         double jRow[2], r = 0.0;
@@ -249,7 +250,7 @@ namespace lastmile::timing
         return modelDecrease();
     }
 
-    void ChainLevenbergMarquardt::assembleNormalEquations(double radius)
+    inline void ChainLevenbergMarquardt::assembleNormalEquations(double radius)
     {
         std::fill(band_.begin(), band_.end(), 0.0);
         for (std::size_t i = 0; i < segments_; ++i)
@@ -260,8 +261,10 @@ namespace lastmile::timing
                 const std::ptrdiff_t ka = freeIndex(i, a);
                 if (ka < 0)
                     continue;
-                for (int b = a; b < 4 && ka + (b - a) < static_cast<std::ptrdiff_t>(free_); ++b)
+                for (int b = a; b < 4; ++b)
                 {
+                    if (ka + (b - a) >= static_cast<std::ptrdiff_t>(free_))
+                        continue;
                     double sum = 0.0;
                     for (int row = 0; row < RESIDUALS; ++row)
                         sum += J[4 * row + a] * J[4 * row + b];
@@ -275,7 +278,7 @@ namespace lastmile::timing
             band_[4 * k] += diagonal_[k] / radius;
     }
 
-    bool ChainLevenbergMarquardt::factorBand()
+    inline bool ChainLevenbergMarquardt::factorBand()
     {
         for (std::size_t k = 0; k < free_; ++k)
         {
@@ -298,7 +301,7 @@ namespace lastmile::timing
         return true;
     }
 
-    bool ChainLevenbergMarquardt::substitute()
+    inline bool ChainLevenbergMarquardt::substitute()
     {
         // Forward (L y = g) and back (L^T dx = y) substitution; step_ = -dx.
         for (std::size_t k = 0; k < free_; ++k)
@@ -324,7 +327,7 @@ namespace lastmile::timing
         return true;
     }
 
-    double ChainLevenbergMarquardt::modelDecrease() const
+    inline double ChainLevenbergMarquardt::modelDecrease() const
     {
         double decrease = 0.0;
         for (std::size_t i = 0; i < segments_; ++i)
@@ -352,7 +355,7 @@ namespace lastmile::timing
         return decrease;
     }
 
-    double ChainLevenbergMarquardt::trialCost(const std::vector<double> &x, double alpha)
+    inline double ChainLevenbergMarquardt::trialCost(const std::vector<double> &x, double alpha)
     {
         std::copy(x.begin(), x.end(), candidate_.begin());
         double *c = candidate_.data() + offset_;
@@ -362,7 +365,7 @@ namespace lastmile::timing
         return evaluate(candidate_.data(), cost, false) ? cost : INFINITY;
     }
 
-    double ChainLevenbergMarquardt::lineSearch(const std::vector<double> &x, double cost)
+    inline double ChainLevenbergMarquardt::lineSearch(const std::vector<double> &x, double cost)
     {
         double slope = 0.0, stepMax = 0.0;
         for (std::size_t k = 0; k < free_; ++k)
