@@ -220,6 +220,7 @@ namespace lastmile
     void CurveBiRRT::setCurveLibrary(std::shared_ptr<const CurveLibrary> library)
     {
         library_ = std::move(library);
+        setup_ = false; // the entry selector is made for the library by the next setup()
     }
 
     void CurveBiRRT::setup()

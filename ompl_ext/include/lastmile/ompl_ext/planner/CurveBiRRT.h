@@ -148,7 +148,8 @@ namespace lastmile
         void setSeed(unsigned int seed);
         unsigned int getSeed() const { return seed_; }
 
-        /** \brief Use this library (must be made for the space's vehicle); otherwise setup() loads one. */
+        /** \brief Use this library (must be made for the space's vehicle; setup() runs again); otherwise setup() loads
+         * one. */
         void setCurveLibrary(std::shared_ptr<const CurveLibrary> library);
         const std::shared_ptr<const CurveLibrary> &curveLibrary() const { return library_; }
 
