@@ -28,6 +28,9 @@ namespace lastmile
      * is not a plain FootprintValidityChecker on the same world (a subclass adding rules, a user's checker), the
      * world's proof is kept and every sample (at the finer of the two spacings) must also pass
      * si->isValid(), so a motion accepted here never holds a state the user's checker rejects at those samples.
+     *
+     * Errors: the constructor and setFallbackSpacing() throw std::invalid_argument for a bad argument; the
+     * checks never throw: a motion that cannot be checked (no curve, out of bounds) is invalid.
      */
     class CurveMotionValidator : public ompl::base::MotionValidator
     {
