@@ -4,12 +4,18 @@ target_include_directories(lastmile_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen lastmile::timing)
 lastmile_set_warnings(lastmile_viz)
 
+# What the commands' JSON and CSV outputs share: numbers, string escaping, CSV quoting.
+add_library(lastmile_output STATIC OutputFormat.cpp)
+target_include_directories(lastmile_output PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lastmile_output PUBLIC lastmile::core nlohmann_json::nlohmann_json)
+lastmile_set_warnings(lastmile_output)
+
 add_subdirectory(sim)
 
 # The subcommands, one *Command.cpp each, as a library the program and the CLI tests share.
 add_library(lastmile_commands STATIC CommandLine.cpp CurvesCommand.cpp PlanCommand.cpp PlanSvg.cpp SimulateCommand.cpp)
 target_include_directories(lastmile_commands PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lastmile_commands PUBLIC lastmile::ompl_ext lastmile::timing lastmile_viz lastmile_sim Boost::program_options)
+target_link_libraries(lastmile_commands PUBLIC lastmile::ompl_ext lastmile::timing lastmile_viz lastmile_sim lastmile_output Boost::program_options)
 target_compile_definitions(lastmile_commands PRIVATE LASTMILE_DEFAULT_SIM_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/dynamic/cross.json")
 lastmile_set_warnings(lastmile_commands)
 

@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <exception>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -142,7 +141,7 @@ namespace lastmile::cli
         void printHelp(const po::options_description &desc)
         {
             std::printf("usage: lastmile curves [--vehicle scenario.json] [--table in.bin] [--out table.bin]\n"
-                        "                       [--export table.csv] [--svg curves.svg]\n\n"
+                        "                       [--export table.csv] [--svg curves.svg] [--verbose]\n\n"
                         "Generate (or load) the cubic-curvature curve library for a vehicle, save it, export it as\n"
                         "CSV and draw it. With no output option it writes curves.svg.\n\n");
             std::ostringstream ss;
@@ -162,6 +161,8 @@ namespace lastmile::cli
             "out", po::value<std::string>(), "write the library (binary) to this file")(
             "export", po::value<std::string>(), "write the library as CSV with a header row")(
             "svg", po::value<std::string>(), "draw the library (like the paper's Fig. 5(b))");
+        bool verbose = false;
+        desc.add(verboseOption(verbose));
         po::variables_map vm;
         if (const auto stop = parseCommandLine("curves", args, desc, po::positional_options_description(), vm,
                                                [&desc] { printHelp(desc); }))
@@ -185,8 +186,18 @@ namespace lastmile::cli
             }
         }
 
-        // Build every output in memory first, so that bad input leaves no partial output behind.
-        std::vector<std::pair<std::string, std::string>> outputs;
+        // Every output is checked before the library is built; all replace the old files together at the end.
+        OutputSet outputs;
+        std::vector<std::pair<std::string, std::string>> named; // path, option
+        for (const char *option : {"out", "export", "svg"})
+            if (vm.count(option))
+                named.emplace_back(vm[option].as<std::string>(), std::string("--") + option);
+        if (named.empty())
+            named.emplace_back("curves.svg", "--svg");
+        for (const auto &[path, option] : named)
+            outputs.add(path, option);
+
+        const OmplMessages messages(verbose);
         try
         {
             const CurveLibrary lib = [&]
@@ -197,13 +208,10 @@ namespace lastmile::cli
                 return haveVehicle ? loadCurveLibrary(table, vehicle, CurveLibraryConfig::defaultsFor(vehicle))
                                    : loadCurveLibrary(table);
             }();
-            if (vm.count("out"))
-                outputs.emplace_back(vm["out"].as<std::string>(), serializeCurveLibrary(lib));
-            if (vm.count("export"))
-                outputs.emplace_back(vm["export"].as<std::string>(), curveLibraryCsv(lib));
-            if (vm.count("svg") || outputs.empty())
-                outputs.emplace_back(vm.count("svg") ? vm["svg"].as<std::string>() : std::string("curves.svg"),
-                                     drawLibrary(lib));
+            for (const auto &[path, option] : named)
+                outputs.write(path, option == "--out"      ? serializeCurveLibrary(lib)
+                                    : option == "--export" ? curveLibraryCsv(lib)
+                                                           : drawLibrary(lib));
             std::printf("curve library: %zu curves, %d curvature levels, r in [%g, %g] m\n", lib.size(),
                         lib.curvatureLevelCount(), lib.config().minRadius, lib.config().maxRadius);
         }
@@ -217,19 +225,9 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile curves: bad vehicle or grid: %s\n", e.what());
             return EXIT_BAD_INPUT;
         }
-        for (const auto &[path, content] : outputs)
-        {
-            try
-            {
-                writeFileAtomically(path, content);
-            }
-            catch (const std::exception &e)
-            {
-                std::fprintf(stderr, "lastmile curves: %s\n", e.what());
-                return EXIT_BAD_INPUT;
-            }
-            std::printf("wrote %s\n", path.c_str());
-        }
+        outputs.commit();
+        for (const auto &named_output : named)
+            std::printf("wrote %s\n", named_output.first.c_str());
         return EXIT_DONE;
     }
 } // namespace lastmile::cli

@@ -6,14 +6,13 @@
 #include <iostream>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include <boost/program_options.hpp>
 #include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/util/Console.h>
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "OutputFormat.h"
 #include "PlanSvg.h"
 #include "TimingSvg.h"
 #include "lastmile/core/DiskWorld.h"
@@ -28,6 +27,7 @@
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
 #include "sim/MotionCorridor.h"
+#include "sim/RunFolder.h"
 
 namespace po = boost::program_options;
 
@@ -240,9 +240,8 @@ namespace lastmile::cli
 
     int runPlan(const std::vector<std::string> &args)
     {
-        std::string scenarioPath, outPath, svgPath, sampling = "gmm";
-        bool shortcut = false;
-        long long seedArg = 1; // read signed: boost would wrap "-1" into an unsigned seed
+        std::string scenarioPath, outPath, svgPath, sampling = "gmm", seedArg = "1";
+        bool shortcut = false, verbose = false;
         double timeLimit = 2.0;
         po::options_description desc(
             "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
@@ -260,12 +259,13 @@ namespace lastmile::cli
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
                                                                               "picture of trees, samples and path")(
-            "seed", po::value(&seedArg)->default_value(1), "planner seed (and disk world seed), 0..4294967295")(
+            "seed", po::value(&seedArg)->default_value("1"), "planner seed (and disk world seed), 0..4294967295")(
             "time-limit", po::value(&timeLimit)->default_value(2.0),
             "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random")(
             "shortcut", po::bool_switch(&shortcut),
             "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
             "JSON raw_path_length: before)");
+        desc.add(verboseOption(verbose));
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -284,12 +284,14 @@ namespace lastmile::cli
                          MAX_TIME_LIMIT_S);
             return EXIT_BAD_INPUT;
         }
-        if (seedArg < 0 || seedArg > static_cast<long long>(std::numeric_limits<unsigned int>::max()))
+        std::uint64_t seedValue = 0;
+        if (const std::string why = parseSeed(seedArg, std::numeric_limits<unsigned int>::max(), seedValue);
+            !why.empty())
         {
-            std::fprintf(stderr, "lastmile plan: --seed must be an integer in 0..4294967295, got %lld\n", seedArg);
+            std::fprintf(stderr, "lastmile plan: %s\n", why.c_str());
             return EXIT_BAD_INPUT;
         }
-        const auto seed = static_cast<unsigned int>(seedArg);
+        const auto seed = static_cast<unsigned int>(seedValue);
         if (sampling != "gmm" && sampling != "random")
         {
             std::fprintf(stderr, "lastmile plan: --sampling must be gmm or random, got '%s'\n", sampling.c_str());
@@ -306,7 +308,18 @@ namespace lastmile::cli
             return EXIT_BAD_INPUT;
         }
 
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        // Every output is checked (and its temporary file made) before the search: a run that cannot
+        // write them fails at once. They replace existing files together at the end.
+        OutputSet outputs;
+        outputs.add(outPath, "--out");
+        if (!svgPath.empty())
+        {
+            outputs.add(svgPath, "--svg");
+            if (!scenario.movingObstacles.empty())
+                outputs.add(timingSvgPath(svgPath), "--svg");
+        }
+
+        const OmplMessages messages(verbose);
         PathSearch search = searchPath(scenario, seed, sampling, timeLimit, shortcut);
         const ompl::base::PlannerStatus status = search.status;
         double planMs = search.ms;
@@ -320,6 +333,8 @@ namespace lastmile::cli
         else if (solved)
             statusName = "solved";
         std::vector<CurveSegment> segments = search.segments;
+        if (statusName == "timeout")
+            std::fprintf(stderr, "lastmile plan: no path found within the time limit of %g s\n", timeLimit);
         if (status == ompl::base::PlannerStatus::INVALID_START)
             std::fprintf(stderr,
                          "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
@@ -383,40 +398,46 @@ namespace lastmile::cli
 
         if (!svgPath.empty())
         {
-            writeFileAtomically(svgPath, viz::renderPlanSvg(pictured ? *pictured : scenario, *search.planner,
-                                                            solved ? segments : std::vector<CurveSegment>{}));
+            outputs.write(svgPath, viz::renderPlanSvg(pictured ? *pictured : scenario, *search.planner,
+                                                      solved ? segments : std::vector<CurveSegment>{}));
             if (timedAgainstObstacles)
-                writeFileAtomically(timingSvgPath(svgPath),
-                                    viz::drawTimingSvg(timed, segmentNodes(segments),
-                                                       {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
+                outputs.write(timingSvgPath(svgPath),
+                              viz::drawTimingSvg(timed, segmentNodes(segments),
+                                                 {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
         }
         if (done)
         {
             // Table curves end exactly on +-kmax and the fastest profile runs at +-amax; their evaluation
             // can overshoot by rounding (1e-16..1e-11), which a strict checker of the file would report.
             snapRoundingToLimits(traj, scenario.vehicle);
-            writeTrajectoryCsv(outPath, traj);
+            outputs.write(outPath, sim::trajectoryFileContent(outPath, traj));
         }
+        outputs.commit();
 
-        std::ostringstream json;
-        json << "{\"status\":\"" << statusName << "\",\"planning_ms\":" << formatRoundTrip(planMs)
-             << ",\"nodes\":" << search.planner->nodeCount() << ",\"iterations\":" << search.planner->iterationCount();
+        nlohmann::ordered_json json;
+        json["status"] = statusName;
+        json["planning_ms"] = planMs;
+        json["nodes"] = search.planner->nodeCount();
+        json["iterations"] = search.planner->iterationCount();
         if (timedAgainstObstacles)
-            json << ",\"timing\":\"" << timing::toString(timed.status) << "\"";
+            json["timing"] = timing::toString(timed.status);
         if (pictured)
-            json << ",\"path_replanned\":true";
+            json["path_replanned"] = true;
         if (timedAgainstObstacles && !done)
-            json << ",\"blocking_node\":" << timed.blockingNode;
+            json["blocking_node"] = timed.blockingNode;
         if (solved)
-            json << ",\"path_length\":" << formatRoundTrip(totalLength(segments)) << ",\"max_curvature\":"
-                 << formatRoundTrip(snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature));
+        {
+            json["path_length"] = totalLength(segments);
+            json["max_curvature"] = snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature);
+        }
         if (solved && shortcut)
-            json << ",\"raw_path_length\":" << formatRoundTrip(search.rawLength)
-                 << ",\"shortcut_ms\":" << formatRoundTrip(search.shortcutMs);
+        {
+            json["raw_path_length"] = search.rawLength;
+            json["shortcut_ms"] = search.shortcutMs;
+        }
         if (done)
-            json << ",\"duration\":" << formatRoundTrip(traj.back().t);
-        json << "}";
-        std::printf("%s\n", json.str().c_str());
+            json["duration"] = traj.back().t;
+        std::printf("%s\n", dumpJson(json).c_str());
         return done ? EXIT_DONE : EXIT_NOT_DONE;
     }
 } // namespace lastmile::cli

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
-#include <sstream>
 
 #include <boost/program_options.hpp>
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "OutputFormat.h"
 #include "PngExport.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -65,10 +65,9 @@ namespace lastmile::cli
 
     int runSimulate(const std::vector<std::string> &args)
     {
-        std::string scenarioPath, outDir;
-        long long seedArg = -1;
+        std::string scenarioPath, outDir, seedArg;
         int runs = 1;
-        bool png = false;
+        bool png = false, verbose = false;
         sim::ClosedLoopConfig config;
         po::options_description desc(
             "lastmile simulate [SCENARIO.json] --out DIR [--seed N] [--runs K] [--png]\n\n"
@@ -97,6 +96,7 @@ namespace lastmile::cli
             "shortcut", po::bool_switch(&config.shortcutPaths),
             "shorten every planned path (CurvePathShortcutter) before it is timed")(
             "png", po::bool_switch(&png), "also write PNG pictures (rsvg-convert)");
+        desc.add(verboseOption(verbose));
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -112,11 +112,16 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile simulate: --runs must be in [1, 100000], got %d\n", runs);
             return EXIT_BAD_INPUT;
         }
-        if (vm.count("seed") && seedArg < 0)
-        {
-            std::fprintf(stderr, "lastmile simulate: --seed must be a non-negative integer\n");
-            return EXIT_BAD_INPUT;
-        }
+        std::uint64_t seedValue = 0;
+        if (vm.count("seed"))
+            if (const std::string why =
+                    parseSeed(seedArg, std::numeric_limits<std::uint64_t>::max() - (runs - 1), seedValue);
+                !why.empty())
+            {
+                std::fprintf(stderr, "lastmile simulate: %s%s\n", why.c_str(),
+                             runs > 1 ? " (run k uses seed N + k)" : "");
+                return EXIT_BAD_INPUT;
+            }
         // The robustness options by their command-line names (config.validate() names the fields).
         if (!(config.missProbability >= 0.0 && config.missProbability < 1.0))
         {
@@ -151,7 +156,7 @@ namespace lastmile::cli
             std::fprintf(stderr, "lastmile simulate: %s\n", e.what());
             return EXIT_BAD_INPUT;
         }
-        const std::uint64_t seed0 = vm.count("seed") ? static_cast<std::uint64_t>(seedArg) : scenario.sensing.seed;
+        const std::uint64_t seed0 = vm.count("seed") ? seedValue : scenario.sensing.seed;
         // The format allows any positive rate, time limit and speed; the simulator has its own limits.
         if (const std::string limit = sim::simulatorLimitProblem(scenario); !limit.empty())
         {
@@ -159,29 +164,26 @@ namespace lastmile::cli
                          scenarioPath.empty() ? LASTMILE_DEFAULT_SIM_SCENARIO : scenarioPath.c_str(), limit.c_str());
             return EXIT_BAD_INPUT;
         }
-        // Every folder and file the runs will write: a conflict found after some runs would leave them
-        // written (docs/formats.md section 4: bad input writes nothing).
-        std::string outputProblem;
-        for (int k = 0; k < runs && outputProblem.empty(); ++k)
-            outputProblem = sim::runFolderProblem(runFolder(outDir, k, runs));
-        if (runs > 1 && outputProblem.empty())
-            outputProblem = sim::runFolderProblem(outDir, {"summary.json", "summary.csv", "summary.svg", "runs.csv"});
-        if (!outputProblem.empty())
+        // Every folder and file the runs will write, checked before the first run (bad output paths
+        // write nothing); all replace the old ones together at the end.
+        OutputSet outputs;
+        for (int k = 0; k < runs; ++k)
+            sim::addRunFolder(outputs, runFolder(outDir, k, runs), "--out");
+        if (runs > 1)
         {
-            std::fprintf(stderr, "lastmile simulate: --out: %s\n", outputProblem.c_str());
-            return EXIT_BAD_INPUT;
+            for (const std::string &f : sim::summaryFiles())
+                outputs.add(outDir + "/" + f, "--out");
+            outputs.add(outDir + "/runs.csv", "--out");
         }
 
-        bool anyCollision = false, anyUnplanned = false, pngOk = true;
+        const OmplMessages messages(verbose);
+        bool anyCollision = false, anyUnplanned = false;
         const std::string set = sim::robustnessSetName(config);
         std::vector<sim::RunRecord> records;
         for (int k = 0; k < runs; ++k)
         {
             const sim::SimulationResult r = sim::simulate(scenario, config, seed0 + static_cast<std::uint64_t>(k));
-            const std::string folder = runFolder(outDir, k, runs);
-            sim::writeRunFolder(folder, scenario, r);
-            if (png)
-                pngOk = writePngs(folder, {"run", "speed", "profile"}) && pngOk;
+            sim::writeRunFolder(outputs, runFolder(outDir, k, runs), scenario, r);
             if (runs > 1)
                 records.push_back(sim::makeRunRecord(scenario.name, set, r));
             anyCollision = anyCollision || r.collided;
@@ -191,28 +193,40 @@ namespace lastmile::cli
                 std::fprintf(stderr, "lastmile simulate: run %d: no first path (%s)%s\n", k, r.initialFailure.c_str(),
                              scenario.start.v > 0.0 ? ": the car braked along its start curvature" : "");
             }
-            std::ostringstream line;
-            line << "{\"run\":" << k << ",\"seed\":" << r.seed;
+            else if (r.collided)
+                std::fprintf(stderr, "lastmile simulate: run %d: collided at t = %g s\n", k, r.collisionTime);
+            nlohmann::ordered_json line;
+            line["run"] = k;
+            line["seed"] = r.seed;
             if (!r.planned)
-                line << ",\"status\":\"" << r.initialFailure << "\"";
-            line << ",\"reached_goal\":" << (r.reachedGoal ? "true" : "false")
-                 << ",\"collided\":" << (r.collided ? "true" : "false")
-                 << ",\"total_time\":" << formatRoundTrip(r.totalTime) << ",\"replans\":" << r.replans
-                 << ",\"planning_ms_max\":" << formatRoundTrip(r.planningMsMax) << "}";
+                line["status"] = r.initialFailure;
+            line["reached_goal"] = r.reachedGoal;
+            line["collided"] = r.collided;
+            line["total_time"] = r.totalTime;
+            line["replans"] = r.replans;
+            line["planning_ms_max"] = r.planningMsMax;
             if (runs > 1)
                 progress(k + 1, runs);
-            std::printf("%s\n", line.str().c_str());
+            std::printf("%s\n", dumpJson(line).c_str());
         }
         if (runs > 1)
         {
             const std::vector<sim::RunSetSummary> summary{sim::summarizeRuns(records)};
-            sim::writeSummaryFiles(outDir, summary,
+            sim::writeSummaryFiles(outputs, outDir, summary,
                                    scenario.name + ": " + std::to_string(runs) + " runs, seeds " +
                                        std::to_string(seed0) + ".." + std::to_string(seed0 + runs - 1) + " (" + set +
                                        ")");
-            writeFileAtomically(outDir + "/runs.csv", sim::runsCsv(records));
-            if (png)
-                pngOk = writePngs(outDir, {"summary"}) && pngOk;
+            outputs.write(outDir + "/runs.csv", sim::runsCsv(records));
+        }
+        outputs.commit();
+        // The PNGs after the SVGs are in place: rsvg-convert reads them.
+        bool pngOk = true;
+        if (png)
+        {
+            for (int k = 0; k < runs && pngOk; ++k)
+                pngOk = writePngs(runFolder(outDir, k, runs), {"run", "speed", "profile"});
+            if (runs > 1 && pngOk)
+                pngOk = writePngs(outDir, {"summary"});
         }
         if (!pngOk)
             return EXIT_NOT_DONE;

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <variant>
 
+#include "OutputFormat.h"
 #include "PlotPanel.h"
 #include "ProfileSvg.h"
 #include "SvgCanvas.h"
@@ -84,28 +85,32 @@ namespace lastmile::sim
 
     std::string metricsJson(const Scenario &scenario, const SimulationResult &r)
     {
-        std::ostringstream o;
-        o << "{\n  \"scenario\": \"" << scenario.name << "\",\n  \"seed\": " << r.seed
-          << ",\n  \"planned\": " << (r.planned ? "true" : "false")
-          << ",\n  \"reached_goal\": " << (r.reachedGoal ? "true" : "false")
-          << ",\n  \"collided\": " << (r.collided ? "true" : "false")
-          << ",\n  \"stopped\": " << (r.stopped ? "true" : "false")
-          << ",\n  \"collision_time\": " << (r.collided ? jsonNumber(r.collisionTime) : "null")
-          << ",\n  \"total_time\": " << jsonNumber(r.totalTime) << ",\n  \"path_length\": " << jsonNumber(r.pathLength)
-          << ",\n  \"min_clearance\": " << jsonNumber(r.minClearance)
-          << ",\n  \"min_clearance_moving\": " << jsonNumber(r.minClearanceMoving)
-          << ",\n  \"min_clearance_static\": " << jsonNumber(r.minClearanceStatic) << ",\n  \"replans\": " << r.replans
-          << ",\n  \"cycles\": " << r.cycles.size() << ",\n  \"planning_ms_max\": " << jsonNumber(r.planningMsMax)
-          << ",\n  \"planning_ms_p99\": " << jsonNumber(r.planningMsP99)
-          << ",\n  \"initial_planning_ms\": " << jsonNumber(r.initialPlanningMs) << "\n}\n";
-        return o.str();
+        nlohmann::ordered_json j;
+        j["scenario"] = scenario.name;
+        j["seed"] = r.seed;
+        j["planned"] = r.planned;
+        j["reached_goal"] = r.reachedGoal;
+        j["collided"] = r.collided;
+        j["stopped"] = r.stopped;
+        j["collision_time"] = r.collided ? jsonNumber(r.collisionTime) : nlohmann::ordered_json(nullptr);
+        j["total_time"] = jsonNumber(r.totalTime);
+        j["path_length"] = jsonNumber(r.pathLength);
+        j["min_clearance"] = jsonNumber(r.minClearance);
+        j["min_clearance_moving"] = jsonNumber(r.minClearanceMoving);
+        j["min_clearance_static"] = jsonNumber(r.minClearanceStatic);
+        j["replans"] = r.replans;
+        j["cycles"] = r.cycles.size();
+        j["planning_ms_max"] = jsonNumber(r.planningMsMax);
+        j["planning_ms_p99"] = jsonNumber(r.planningMsP99);
+        j["initial_planning_ms"] = jsonNumber(r.initialPlanningMs);
+        return dumpJson(j, 2) + "\n";
     }
 
     std::string obstaclesCsv(const SimulationResult &r)
     {
         std::string out = "t,id,x,y,theta\n";
         for (const ObstacleRow &row : r.obstacles)
-            out += formatRoundTrip(row.t) + "," + row.id + "," + formatRoundTrip(row.pose.x) + "," +
+            out += formatRoundTrip(row.t) + "," + csvField(row.id) + "," + formatRoundTrip(row.pose.x) + "," +
                    formatRoundTrip(row.pose.y) + "," + formatRoundTrip(row.pose.theta) + "\n";
         return out;
     }
@@ -174,11 +179,6 @@ namespace lastmile::sim
               << " (trace colour: speed, blue 0 to red " << veh.maxSpeed << " m/s)";
         svg.raw("<text x='8' y='16' font-size='13' fill='#222'>" + title.str() + "</text>");
         return svg.str();
-    }
-
-    std::string jsonNumber(double v)
-    {
-        return std::isfinite(v) ? formatRoundTrip(v) : std::string("null");
     }
 
     std::string speedMapSvg(const Scenario &scenario, const SimulationResult &r)
@@ -255,50 +255,46 @@ namespace lastmile::sim
         return files;
     }
 
-    std::string runFolderProblem(const std::string &dir, const std::vector<std::string> &files)
+    std::string trajectoryFileContent(const std::string &path, const Trajectory &trajectory)
     {
-        namespace fs = std::filesystem;
-        std::error_code ec;
-        if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-            return "'" + dir + "' exists and is not a directory";
-        for (const std::string &f : files)
-            if (fs::is_directory(dir + "/" + f, ec))
-                return "'" + dir + "/" + f + "' is a directory";
-        return {};
+        for (const TrajectorySample &r : trajectory)
+            for (double v : {r.t, r.x, r.y, r.theta, r.kappa, r.s, r.v, r.a})
+                if (!std::isfinite(v))
+                    throw std::runtime_error("cannot write '" + path + "': trajectory holds a non-finite number");
+        return formatTrajectoryCsv(trajectory);
+    }
+
+    void addRunFolder(OutputSet &outputs, const std::string &dir, const std::string &option)
+    {
+        outputs.addFolder(dir, option);
+        for (const std::string &f : runFolderFiles())
+            outputs.add(dir + "/" + f, option);
+    }
+
+    void writeRunFolder(OutputSet &outputs, const std::string &dir, const Scenario &scenario,
+                        const SimulationResult &result)
+    {
+        Trajectory trace = result.trace;
+        snapRoundingToLimits(trace, scenario.vehicle);
+        const std::string tracePath = dir + "/trace.csv";
+        // Every content first: a failure to build one writes nothing.
+        const std::vector<std::string> contents{trajectoryFileContent(tracePath, trace),
+                                                obstaclesCsv(result),
+                                                metricsJson(scenario, result),
+                                                runSvg(scenario, result),
+                                                cyclesCsv(result),
+                                                speedMapSvg(scenario, result),
+                                                profileSvg(scenario, result)};
+        const std::vector<std::string> &files = runFolderFiles();
+        for (std::size_t i = 0; i < files.size(); ++i)
+            outputs.write(dir + "/" + files[i], contents[i]);
     }
 
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result)
     {
-        namespace fs = std::filesystem;
-        Trajectory trace = result.trace;
-        snapRoundingToLimits(trace, scenario.vehicle);
-        // Every content first: a failure to build one writes nothing.
-        const std::vector<std::string> contents{
-            formatTrajectoryCsv(trace),  obstaclesCsv(result), metricsJson(scenario, result),
-            runSvg(scenario, result),    cyclesCsv(result),    speedMapSvg(scenario, result),
-            profileSvg(scenario, result)};
-        const std::string problem = runFolderProblem(dir);
-        if (!problem.empty())
-            throw std::runtime_error("cannot write the run folder: " + problem);
-        std::error_code ec;
-        const bool created = !fs::exists(dir, ec) && fs::create_directories(dir);
-        const std::vector<std::string> &files = runFolderFiles();
-        std::size_t written = 0;
-        try
-        {
-            for (; written < files.size(); ++written)
-                if (written == 0)
-                    writeTrajectoryCsv(dir + "/" + files[0], trace); // checks the numbers are finite
-                else
-                    writeFileAtomically(dir + "/" + files[written], contents[written]);
-        }
-        catch (...)
-        {
-            for (std::size_t k = 0; k < written; ++k)
-                fs::remove(dir + "/" + files[k], ec);
-            if (created)
-                fs::remove(dir, ec);
-            throw;
-        }
+        OutputSet outputs;
+        addRunFolder(outputs, dir, "");
+        writeRunFolder(outputs, dir, scenario, result);
+        outputs.commit();
     }
 } // namespace lastmile::sim

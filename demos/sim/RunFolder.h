@@ -3,13 +3,17 @@
 #include <string>
 #include <vector>
 
+#include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Scenario.h"
 #include "sim/Simulator.h"
 
 namespace lastmile::sim
 {
-    /** \brief A JSON number in round-trip precision; "null" when not finite. */
-    std::string jsonNumber(double v);
+    /**
+     * \brief The trajectory file's text (docs/formats.md section 2) for \e path.
+     * \throws std::runtime_error naming \e path when a number is not finite (the reader would reject it)
+     */
+    std::string trajectoryFileContent(const std::string &path, const Trajectory &trajectory);
 
     /** \brief metrics.json of a run (docs/formats.md section 3, plus extra fields). */
     std::string metricsJson(const Scenario &scenario, const SimulationResult &result);
@@ -41,16 +45,24 @@ namespace lastmile::sim
     const std::vector<std::string> &runFolderFiles();
 
     /**
-     * \brief Why \e dir cannot take a run folder (it exists and is not a directory, or one of
-     * \e files exists there as a directory), or empty. Checked before simulating, so that such a run
-     * writes nothing.
+     * \brief Add folder \e dir (created when missing) and its runFolderFiles() to \e outputs, before
+     * simulating: a folder that cannot take them fails the run before its work.
+     * \throws OutputError naming \e option, the path and the reason
      */
-    std::string runFolderProblem(const std::string &dir, const std::vector<std::string> &files = runFolderFiles());
+    void addRunFolder(OutputSet &outputs, const std::string &dir, const std::string &option);
 
     /**
      * \brief Write trace.csv, obstacles.csv, metrics.json, cycles.csv and the pictures run.svg, speed.svg
-     * and profile.svg into \e dir (created). All or nothing: when a file cannot be written, those
-     * written before are removed again (and \e dir if this call created it).
+     * and profile.svg of \e dir (added by addRunFolder()) into \e outputs; they replace the old files
+     * when \e outputs is committed.
+     * \throws std::runtime_error naming the file
+     */
+    void writeRunFolder(OutputSet &outputs, const std::string &dir, const Scenario &scenario,
+                        const SimulationResult &result);
+
+    /**
+     * \brief The run folder \e dir (created) on its own, all or nothing: either every file is the new one
+     * or every existing file is as it was.
      * \throws std::runtime_error naming the file
      */
     void writeRunFolder(const std::string &dir, const Scenario &scenario, const SimulationResult &result);

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "BoxPlotSvg.h"
+#include "OutputFormat.h"
 #include "PlotPanel.h"
 #include "lastmile/core/FileUtil.h"
 #include "sim/RunFolder.h"
@@ -26,33 +26,53 @@ namespace lastmile::sim
             return buf;
         }
 
-        std::string jsonString(const std::string &s)
+        nlohmann::ordered_json boxJson(const viz::BoxStats &b)
         {
-            std::string out = "\"";
-            for (char c : s)
-            {
-                if (c == '"' || c == '\\')
-                    out += '\\';
-                out += c;
-            }
-            return out + "\"";
-        }
-
-        std::string boxJson(const viz::BoxStats &b)
-        {
-            std::ostringstream o;
-            o << "{\"n\": " << b.n;
+            nlohmann::ordered_json j;
+            j["n"] = b.n;
             if (b.n > 0)
             {
-                o << ", \"min\": " << jsonNumber(b.min) << ", \"q1\": " << jsonNumber(b.q1)
-                  << ", \"median\": " << jsonNumber(b.median) << ", \"q3\": " << jsonNumber(b.q3)
-                  << ", \"max\": " << jsonNumber(b.max) << ", \"whisker_low\": " << jsonNumber(b.whiskerLow)
-                  << ", \"whisker_high\": " << jsonNumber(b.whiskerHigh) << ", \"outliers\": [";
-                for (std::size_t i = 0; i < b.outliers.size(); ++i)
-                    o << (i ? ", " : "") << jsonNumber(b.outliers[i]);
-                o << "]";
+                j["min"] = jsonNumber(b.min);
+                j["q1"] = jsonNumber(b.q1);
+                j["median"] = jsonNumber(b.median);
+                j["q3"] = jsonNumber(b.q3);
+                j["max"] = jsonNumber(b.max);
+                j["whisker_low"] = jsonNumber(b.whiskerLow);
+                j["whisker_high"] = jsonNumber(b.whiskerHigh);
+                j["outliers"] = nlohmann::ordered_json::array();
+                for (double v : b.outliers)
+                    j["outliers"].push_back(jsonNumber(v));
             }
-            return o.str() + "}";
+            return j;
+        }
+
+        nlohmann::ordered_json summaryObject(const RunSetSummary &s)
+        {
+            nlohmann::ordered_json j;
+            j["set"] = s.set;
+            j["scenario"] = s.scenario;
+            j["runs"] = s.runs;
+            j["reached"] = s.reached;
+            j["stopped"] = s.stopped;
+            j["collided"] = s.collided;
+            j["other"] = s.other;
+            j["total_time_median"] = jsonNumber(s.timeMedian);
+            j["total_time_p90"] = jsonNumber(s.timeP90);
+            j["path_length_median"] = jsonNumber(s.lengthMedian);
+            j["path_length_p90"] = jsonNumber(s.lengthP90);
+            j["min_clearance"] = jsonNumber(s.minClearance);
+            j["cycles"] = s.cycles;
+            j["cycle_ms_p50"] = jsonNumber(s.cycleP50);
+            j["cycle_ms_p99"] = jsonNumber(s.cycleP99);
+            j["cycle_ms_max"] = jsonNumber(s.cycleMax);
+            j["worst_run_cycle_ms_p99"] = jsonNumber(s.worstRunCycleP99);
+            j["worst_run_seed"] = s.worstRunSeed;
+            j["replans_total"] = s.replansTotal;
+            j["replans_max"] = s.replansMax;
+            j["cpu_share"] = jsonNumber(s.cpuShare);
+            j["total_time_box"] = boxJson(s.timeBox);
+            j["path_length_box"] = boxJson(s.lengthBox);
+            return j;
         }
 
         double percent(int part, int whole)
@@ -176,8 +196,8 @@ namespace lastmile::sim
              "replans_total,replans_max,cpu_share\n";
         const auto num = [](double v) { return std::isfinite(v) ? formatRoundTrip(v) : std::string(); };
         for (const RunSetSummary &s : summaries)
-            o << s.set << "," << s.scenario << "," << s.runs << "," << s.reached << "," << s.stopped << ","
-              << s.collided << "," << s.other << "," << num(s.timeMedian) << "," << num(s.timeP90) << ","
+            o << csvField(s.set) << "," << csvField(s.scenario) << "," << s.runs << "," << s.reached << "," << s.stopped
+              << "," << s.collided << "," << s.other << "," << num(s.timeMedian) << "," << num(s.timeP90) << ","
               << num(s.lengthMedian) << "," << num(s.lengthP90) << "," << num(s.minClearance) << "," << s.cycles << ","
               << num(s.cycleP50) << "," << num(s.cycleP99) << "," << num(s.cycleMax) << "," << num(s.worstRunCycleP99)
               << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "," << num(s.cpuShare)
@@ -187,32 +207,13 @@ namespace lastmile::sim
 
     std::string summaryJson(const std::vector<RunSetSummary> &summaries, const std::string &extraJsonMembers)
     {
-        std::ostringstream o;
-        o << "{\n";
-        if (!extraJsonMembers.empty())
-            o << "  " << extraJsonMembers << ",\n";
-        o << "  \"summaries\": [";
-        for (std::size_t i = 0; i < summaries.size(); ++i)
-        {
-            const RunSetSummary &s = summaries[i];
-            o << (i ? "," : "") << "\n    {\"set\": " << jsonString(s.set)
-              << ", \"scenario\": " << jsonString(s.scenario) << ", \"runs\": " << s.runs
-              << ", \"reached\": " << s.reached << ", \"stopped\": " << s.stopped << ", \"collided\": " << s.collided
-              << ", \"other\": " << s.other << ",\n     \"total_time_median\": " << jsonNumber(s.timeMedian)
-              << ", \"total_time_p90\": " << jsonNumber(s.timeP90)
-              << ", \"path_length_median\": " << jsonNumber(s.lengthMedian)
-              << ", \"path_length_p90\": " << jsonNumber(s.lengthP90)
-              << ", \"min_clearance\": " << jsonNumber(s.minClearance) << ",\n     \"cycles\": " << s.cycles
-              << ", \"cycle_ms_p50\": " << jsonNumber(s.cycleP50) << ", \"cycle_ms_p99\": " << jsonNumber(s.cycleP99)
-              << ", \"cycle_ms_max\": " << jsonNumber(s.cycleMax)
-              << ", \"worst_run_cycle_ms_p99\": " << jsonNumber(s.worstRunCycleP99)
-              << ", \"worst_run_seed\": " << s.worstRunSeed << ", \"replans_total\": " << s.replansTotal
-              << ", \"replans_max\": " << s.replansMax << ", \"cpu_share\": " << jsonNumber(s.cpuShare)
-              << ",\n     \"total_time_box\": " << boxJson(s.timeBox)
-              << ",\n     \"path_length_box\": " << boxJson(s.lengthBox) << "}";
-        }
-        o << "\n  ]\n}\n";
-        return o.str();
+        nlohmann::ordered_json j = extraJsonMembers.empty()
+                                       ? nlohmann::ordered_json::object()
+                                       : nlohmann::ordered_json::parse("{" + extraJsonMembers + "}");
+        j["summaries"] = nlohmann::ordered_json::array();
+        for (const RunSetSummary &s : summaries)
+            j["summaries"].push_back(summaryObject(s));
+        return dumpJson(j, 2) + "\n";
     }
 
     std::string runsCsv(const std::vector<RunRecord> &records)
@@ -224,8 +225,8 @@ namespace lastmile::sim
         {
             const double mx = r.cycleMs.empty() ? NAN : *std::max_element(r.cycleMs.begin(), r.cycleMs.end());
             const double p99 = viz::nearestRankPercentile(r.cycleMs, 0.99);
-            o << r.set << "," << r.scenario << "," << r.seed << "," << r.planned << "," << r.reached << ","
-              << r.collided << "," << r.stopped << "," << formatRoundTrip(r.totalTime) << ","
+            o << csvField(r.set) << "," << csvField(r.scenario) << "," << r.seed << "," << r.planned << "," << r.reached
+              << "," << r.collided << "," << r.stopped << "," << formatRoundTrip(r.totalTime) << ","
               << formatRoundTrip(r.pathLength) << "," << formatRoundTrip(r.minClearance) << "," << r.replans << ","
               << r.cycleMs.size() << "," << (std::isfinite(p99) ? formatRoundTrip(p99) : "") << ","
               << (std::isfinite(mx) ? formatRoundTrip(mx) : "")
@@ -261,12 +262,30 @@ namespace lastmile::sim
         return viz::drawBoxPlotSvg(panels, 2, title);
     }
 
+    const std::vector<std::string> &summaryFiles()
+    {
+        static const std::vector<std::string> files{"summary.json", "summary.csv", "summary.svg"};
+        return files;
+    }
+
+    void writeSummaryFiles(OutputSet &outputs, const std::string &dir, const std::vector<RunSetSummary> &summaries,
+                           const std::string &title, const std::string &extraJsonMembers)
+    {
+        const std::vector<std::string> contents{summaryJson(summaries, extraJsonMembers), summaryCsv(summaries),
+                                                summarySvg(summaries, title)};
+        const std::vector<std::string> &files = summaryFiles();
+        for (std::size_t i = 0; i < files.size(); ++i)
+            outputs.write(dir + "/" + files[i], contents[i]);
+    }
+
     void writeSummaryFiles(const std::string &dir, const std::vector<RunSetSummary> &summaries,
                            const std::string &title, const std::string &extraJsonMembers)
     {
-        std::filesystem::create_directories(dir);
-        writeFileAtomically(dir + "/summary.json", summaryJson(summaries, extraJsonMembers));
-        writeFileAtomically(dir + "/summary.csv", summaryCsv(summaries));
-        writeFileAtomically(dir + "/summary.svg", summarySvg(summaries, title));
+        OutputSet outputs;
+        outputs.addFolder(dir, "");
+        for (const std::string &f : summaryFiles())
+            outputs.add(dir + "/" + f, "");
+        writeSummaryFiles(outputs, dir, summaries, title, extraJsonMembers);
+        outputs.commit();
     }
 } // namespace lastmile::sim

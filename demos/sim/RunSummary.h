@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "SampleStatistics.h"
+#include "lastmile/core/FileUtil.h"
 #include "sim/Simulator.h"
 
 namespace lastmile::sim
@@ -62,10 +63,13 @@ namespace lastmile::sim
     /** \brief The Markdown table: one row per summary. */
     std::string summaryMarkdown(const std::vector<RunSetSummary> &summaries);
 
-    /** \brief CSV with one row per summary (header first). */
+    /** \brief CSV with one row per summary (header first); set and scenario quoted per RFC 4180 where needed. */
     std::string summaryCsv(const std::vector<RunSetSummary> &summaries);
 
-    /** \brief JSON: {"summaries": [...]} plus the members of \e extraJsonMembers (e.g. "\"jobs\": 2"). */
+    /**
+     * \brief JSON: the members of \e extraJsonMembers (JSON object members, e.g. "\"jobs\": 2"), then
+     * "summaries": [...]. \throws nlohmann::json::parse_error when \e extraJsonMembers is not such members
+     */
     std::string summaryJson(const std::vector<RunSetSummary> &summaries, const std::string &extraJsonMembers = "");
 
     /** \brief CSV with one row per run: scenario, set, seed, outcome flags, time, length, clearance, replans, cycle
@@ -78,7 +82,14 @@ namespace lastmile::sim
      */
     std::string summarySvg(const std::vector<RunSetSummary> &summaries, const std::string &title);
 
-    /** \brief Writes DIR/summary.json, summary.csv and summary.svg (atomically). */
+    /** \brief The files writeSummaryFiles() writes: summary.json, summary.csv, summary.svg. */
+    const std::vector<std::string> &summaryFiles();
+
+    /** \brief Writes DIR/summary.json, summary.csv and summary.svg (added to \e outputs before) into \e outputs. */
+    void writeSummaryFiles(OutputSet &outputs, const std::string &dir, const std::vector<RunSetSummary> &summaries,
+                           const std::string &title, const std::string &extraJsonMembers = "");
+
+    /** \brief Writes DIR/summary.json, summary.csv and summary.svg (DIR created), all or nothing. */
     void writeSummaryFiles(const std::string &dir, const std::vector<RunSetSummary> &summaries,
                            const std::string &title, const std::string &extraJsonMembers = "");
 } // namespace lastmile::sim
