@@ -17,54 +17,21 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "CliTestFiles.h"
+
 namespace fs = std::filesystem;
 
 namespace
 {
+    using lastmile::test::slurp;
+    using lastmile::test::spit;
+    using lastmile::test::TempDir;
+
     /** \brief What one run of the program left: exit status, standard output and standard error. */
     struct Result
     {
         int status{-1};
         std::string out, err;
-    };
-
-    std::string slurp(const fs::path &path)
-    {
-        std::ifstream in(path, std::ios::binary);
-        std::ostringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
-
-    void spit(const fs::path &path, const std::string &text)
-    {
-        std::ofstream(path, std::ios::binary) << text;
-    }
-
-    /** \brief A fresh folder for one test, removed when the test ends. */
-    class TempDir
-    {
-    public:
-        TempDir()
-        {
-            const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-            path_ = fs::temp_directory_path() /
-                    ("lastmile_cli_" + std::string(info ? info->name() : "test") + "_" + std::to_string(::getpid()));
-            fs::remove_all(path_);
-            fs::create_directories(path_);
-        }
-        ~TempDir()
-        {
-            std::error_code ec;
-            fs::remove_all(path_, ec);
-        }
-        TempDir(const TempDir &) = delete;
-        TempDir &operator=(const TempDir &) = delete;
-        const fs::path &path() const { return path_; }
-        std::string operator/(const std::string &name) const { return (path_ / name).string(); }
-
-    private:
-        fs::path path_;
     };
 
     /**
