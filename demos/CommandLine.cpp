@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "Commands.h"
+#include "lastmile/core/FileUtil.h"
 
 namespace po = boost::program_options;
 
@@ -56,12 +57,23 @@ namespace lastmile::cli
         return {};
     }
 
-    po::options_description verboseOption(bool &verbose)
+    int runWritingOutputs(const char *command, const std::function<int()> &run)
     {
-        po::options_description d;
-        d.add_options()("verbose", po::bool_switch(&verbose),
-                        "show OMPL's messages (\"lastmile: warning: ...\"; hidden by default)");
-        return d;
+        try
+        {
+            return run();
+        }
+        catch (const OutputError &e)
+        {
+            std::fprintf(stderr, "lastmile %s: %s\n", command, e.what());
+            return EXIT_BAD_INPUT;
+        }
+    }
+
+    void addVerboseOption(po::options_description &options, bool &verbose)
+    {
+        options.add_options()("verbose", po::bool_switch(&verbose),
+                              "show OMPL's messages (\"lastmile: warning: ...\"; hidden by default)");
     }
 
     OmplMessages::OmplMessages(bool verbose)

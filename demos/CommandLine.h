@@ -32,8 +32,14 @@ namespace lastmile::cli
      */
     std::string parseSeed(const std::string &text, std::uint64_t max, std::uint64_t &seed);
 
-    /** \brief The --verbose switch of the commands that run OMPL code. */
-    boost::program_options::options_description verboseOption(bool &verbose);
+    /**
+     * \brief \e command's exit status from \e run, where an output that cannot be written (OutputError)
+     * becomes "lastmile <command>: --out: cannot write 'PATH': REASON" and exit status 2.
+     */
+    int runWritingOutputs(const char *command, const std::function<int()> &run);
+
+    /** \brief Add the --verbose switch (OMPL's messages, see OmplMessages) to \e options. */
+    void addVerboseOption(boost::program_options::options_description &options, bool &verbose);
 
     /**
      * \brief OMPL's messages for the life of one command: through OmplMessageHandler ("lastmile: warning:

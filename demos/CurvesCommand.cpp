@@ -150,7 +150,8 @@ namespace lastmile::cli
         }
     } // namespace
 
-    int runCurves(const std::vector<std::string> &args)
+    /** The command itself; runWritingOutputs() turns its OutputErrors into exit status 2. */
+    static int curvesCommand(const std::vector<std::string> &args)
     {
         po::options_description desc("options");
         desc.add_options()("help,h",
@@ -162,7 +163,7 @@ namespace lastmile::cli
             "export", po::value<std::string>(), "write the library as CSV with a header row")(
             "svg", po::value<std::string>(), "draw the library (like the paper's Fig. 5(b))");
         bool verbose = false;
-        desc.add(verboseOption(verbose));
+        addVerboseOption(desc, verbose);
         po::variables_map vm;
         if (const auto stop = parseCommandLine("curves", args, desc, po::positional_options_description(), vm,
                                                [&desc] { printHelp(desc); }))
@@ -229,5 +230,10 @@ namespace lastmile::cli
         for (const auto &named_output : named)
             std::printf("wrote %s\n", named_output.first.c_str());
         return EXIT_DONE;
+    }
+
+    int runCurves(const std::vector<std::string> &args)
+    {
+        return runWritingOutputs("curves", [&args] { return curvesCommand(args); });
     }
 } // namespace lastmile::cli

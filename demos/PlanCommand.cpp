@@ -238,7 +238,8 @@ namespace lastmile::cli
         }
     } // namespace
 
-    int runPlan(const std::vector<std::string> &args)
+    /** The command itself; runWritingOutputs() turns its OutputErrors into exit status 2. */
+    static int planCommand(const std::vector<std::string> &args)
     {
         std::string scenarioPath, outPath, svgPath, sampling = "gmm", seedArg = "1";
         bool shortcut = false, verbose = false;
@@ -253,8 +254,10 @@ namespace lastmile::cli
             "\"path_replanned\": true); status \"no_safe_timing\" if neither can be timed.\n"
             "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
             "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
-            "\"timeout\", \"invalid_start\", \"invalid_goal\" or \"no_safe_timing\"; nothing written);\n"
-            "2 bad input.\n\n"
+            "\"timeout\", \"invalid_start\", \"invalid_goal\" or \"no_safe_timing\", and one line\n"
+            "on standard error; no trajectory written, --svg still drawn); 2 bad input or an\n"
+            "output that cannot be written (checked before planning; nothing written).\n"
+            "All outputs replace the old files together (docs/cli.md).\n\n"
             "options");
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
@@ -265,7 +268,7 @@ namespace lastmile::cli
             "shortcut", po::bool_switch(&shortcut),
             "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
             "JSON raw_path_length: before)");
-        desc.add(verboseOption(verbose));
+        addVerboseOption(desc, verbose);
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -439,5 +442,10 @@ namespace lastmile::cli
             json["duration"] = traj.back().t;
         std::printf("%s\n", dumpJson(json).c_str());
         return done ? EXIT_DONE : EXIT_NOT_DONE;
+    }
+
+    int runPlan(const std::vector<std::string> &args)
+    {
+        return runWritingOutputs("plan", [&args] { return planCommand(args); });
     }
 } // namespace lastmile::cli

@@ -63,7 +63,8 @@ namespace lastmile::cli
         }
     } // namespace
 
-    int runSimulate(const std::vector<std::string> &args)
+    /** The command itself; runWritingOutputs() turns its OutputErrors into exit status 2. */
+    static int simulateCommand(const std::vector<std::string> &args)
     {
         std::string scenarioPath, outDir, seedArg;
         int runs = 1;
@@ -82,7 +83,9 @@ namespace lastmile::cli
             "Prints one JSON line per run. Exit 0 every run ended without collision (goal reached or\n"
             "stopped); 1 a run collided or had no first path (JSON \"status\": invalid_start,\n"
             "invalid_goal, timeout, no_safe_timing; a moving car then brakes along its start\n"
-            "curvature); 2 bad input (nothing written; sensing.rate_hz at most 1000).\n\n"
+            "curvature); 2 bad input or an output that cannot be written (checked before the first\n"
+            "run; nothing written; sensing.rate_hz at most 1000). All files replace the old ones\n"
+            "together after the last run (docs/cli.md).\n\n"
             "options");
         desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
             "out", po::value(&outDir), "run folder to write (required)")(
@@ -96,7 +99,7 @@ namespace lastmile::cli
             "shortcut", po::bool_switch(&config.shortcutPaths),
             "shorten every planned path (CurvePathShortcutter) before it is timed")(
             "png", po::bool_switch(&png), "also write PNG pictures (rsvg-convert)");
-        desc.add(verboseOption(verbose));
+        addVerboseOption(desc, verbose);
         po::positional_options_description pos;
         pos.add("scenario", 1);
         po::variables_map vm;
@@ -119,7 +122,7 @@ namespace lastmile::cli
                 !why.empty())
             {
                 std::fprintf(stderr, "lastmile simulate: %s%s\n", why.c_str(),
-                             runs > 1 ? " (run k uses seed N + k)" : "");
+                             runs > 1 ? ", as run k uses seed N + k" : "");
                 return EXIT_BAD_INPUT;
             }
         // The robustness options by their command-line names (config.validate() names the fields).
@@ -231,5 +234,10 @@ namespace lastmile::cli
         if (!pngOk)
             return EXIT_NOT_DONE;
         return anyCollision || anyUnplanned ? EXIT_NOT_DONE : EXIT_DONE;
+    }
+
+    int runSimulate(const std::vector<std::string> &args)
+    {
+        return runWritingOutputs("simulate", [&args] { return simulateCommand(args); });
     }
 } // namespace lastmile::cli

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "Commands.h"
-#include "lastmile/core/FileUtil.h"
 
 namespace lastmile::cli
 {
@@ -65,12 +64,6 @@ int main(int argc, char **argv)
             // Not bad input: the machine ran out of memory for a valid one (e.g. a huge unmergeable grid).
             std::fprintf(stderr, "lastmile %s: out of memory\n", c.name);
             return EXIT_NOT_DONE;
-        }
-        catch (const lastmile::OutputError &e)
-        {
-            // Names the option, the path and the reason: "lastmile plan: --out: cannot write 'x': ...".
-            std::fprintf(stderr, "lastmile %s: %s\n", c.name, e.what());
-            return EXIT_BAD_INPUT;
         }
         catch (const std::exception &e)
         {

@@ -22,9 +22,15 @@ namespace lastmile
         namespace fs = std::filesystem;
 
         /** "--out: cannot write 'x.csv': No such file or directory" (no option: from "cannot"). */
+        OutputError outputError(const std::string &option, const std::string &what, const std::string &path,
+                                const std::string &reason)
+        {
+            return OutputError((option.empty() ? "" : option + ": ") + what + " '" + path + "': " + reason);
+        }
+
         OutputError outputError(const std::string &option, const std::string &what, const std::string &path, int err)
         {
-            return OutputError((option.empty() ? "" : option + ": ") + what + " '" + path + "': " + std::strerror(err));
+            return outputError(option, what, path, std::string(std::strerror(err)));
         }
 
         /** The folder \e path is in, as a prefix for names in it: "" for the current folder. */
@@ -67,18 +73,22 @@ namespace lastmile
             return {};
         }
 
-        /** Why \e path cannot name a new file (as an errno value), or 0. */
-        int fileNameProblem(const std::string &path)
+        /** Why \e path cannot take a new file, or empty. Not over a device or FIFO (a rename would replace the
+         * node itself, e.g. /dev/null). */
+        std::string fileNameProblem(const std::string &path)
         {
             const fs::path p(path);
             struct stat st;
-            if (!p.has_filename() || (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)))
-                return EISDIR;
+            const bool exists = ::stat(path.c_str(), &st) == 0;
+            if (!p.has_filename() || (exists && S_ISDIR(st.st_mode)))
+                return std::strerror(EISDIR);
+            if (exists && !S_ISREG(st.st_mode))
+                return "not a regular file";
             const std::string folder = folderPrefix(path);
             const long nameMax = ::pathconf(folder.empty() ? "." : folder.c_str(), _PC_NAME_MAX);
             if (p.filename().string().size() > static_cast<std::size_t>(nameMax > 0 ? nameMax : NAME_MAX))
-                return ENAMETOOLONG;
-            return 0;
+                return std::strerror(ENAMETOOLONG);
+            return {};
         }
 
         /** Write all of \e content to the existing file \e path; 0 or the errno value. */
@@ -199,8 +209,8 @@ namespace lastmile
         for (const std::string &k : {path, key})
             if (const auto it = index_.find(k); it != index_.end())
                 throw OutputError(option + ": '" + path + "' is also the file of " + entries_[it->second].option);
-        if (const int err = fileNameProblem(path))
-            throw outputError(option, "cannot write", path, err);
+        if (const std::string why = fileNameProblem(path); !why.empty())
+            throw outputError(option, "cannot write", path, why);
         int err = 0;
         const std::string temporary = createTemporaryBeside(path, err);
         if (temporary.empty())
@@ -209,11 +219,6 @@ namespace lastmile
         if (!ec)
             index_.emplace(key, entries_.size());
         entries_.push_back({path, option, temporary, false});
-    }
-
-    bool OutputSet::contains(const std::string &path) const
-    {
-        return index_.count(path) > 0;
     }
 
     OutputSet::Entry &OutputSet::entry(const std::string &path)

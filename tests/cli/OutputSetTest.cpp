@@ -150,6 +150,9 @@ TEST(OutputSet, AddNamesOptionPathAndReason)
               "--out: cannot write '" + (dir / "missing/x.csv") + "': No such file or directory");
     EXPECT_EQ(outputErrorOf([&] { outputs.add(dir / "folder", "--svg"); }),
               "--svg: cannot write '" + (dir / "folder") + "': Is a directory");
+    // Renaming over a device would replace the node itself.
+    EXPECT_EQ(outputErrorOf([&] { outputs.add("/dev/null", "--out"); }),
+              "--out: cannot write '/dev/null': not a regular file");
     const std::string longest = dir / std::string(255, 'n'), tooLong = dir / std::string(256, 'n');
     EXPECT_EQ(outputErrorOf([&] { outputs.add(tooLong, "--out"); }),
               "--out: cannot write '" + tooLong + "': File name too long");

@@ -46,9 +46,6 @@ namespace lastmile
          */
         void addFolder(const std::string &dir, const std::string &option);
 
-        /** \brief Whether \e path was added. */
-        bool contains(const std::string &path) const;
-
         /** \brief Write \e content into the temporary file of \e path (added before). \throws OutputError */
         void write(const std::string &path, const std::string &content);
 
