@@ -2,7 +2,7 @@
 # outputs in process.
 if(TARGET lastmile)
     lastmile_add_gtest(NAME cli_output_tests SOURCES CliOutputTest.cpp
-        LIBS nlohmann_json::nlohmann_json
+        LIBS lastmile::core nlohmann_json::nlohmann_json
         LABELS cli)
     target_compile_definitions(cli_output_tests PRIVATE LASTMILE_BINARY="$<TARGET_FILE:lastmile>")
     add_dependencies(cli_output_tests lastmile)

@@ -173,18 +173,18 @@ namespace
 TEST(CliOutput, CurvesWithAnUnwritableSvgLeavesTheTableAsItWas)
 {
     const TempDir dir;
-    spit(dir / "t.bin", "the old table");
+    spit(dir.file("t.bin"), "the old table");
     const Result r = runLastmile({"curves", "--out", "t.bin", "--svg", "no_such_dir/c.svg"}, dir.path());
     EXPECT_EQ(r.status, 2);
-    EXPECT_TRUE(slurp(dir / "t.bin") == "the old table");
+    EXPECT_TRUE(slurp(dir.file("t.bin")) == "the old table");
     EXPECT_TRUE(contains(r.err, "--svg")) << r.err;
     EXPECT_TRUE(contains(r.err, "no_such_dir/c.svg")) << r.err;
     EXPECT_TRUE(contains(r.err, "No such file or directory")) << r.err;
     // Control: the same command with a writable --svg replaces the table.
     const Result ok = runLastmile({"curves", "--out", "t.bin", "--svg", "c.svg"}, dir.path());
     EXPECT_EQ(ok.status, 0) << ok.err;
-    EXPECT_TRUE(slurp(dir / "t.bin").rfind("LMCURVES", 0) == 0);
-    EXPECT_TRUE(fs::exists(dir / "c.svg"));
+    EXPECT_TRUE(slurp(dir.file("t.bin")).rfind("LMCURVES", 0) == 0);
+    EXPECT_TRUE(fs::exists(dir.file("c.svg")));
 }
 
 // `plan --out` in a missing folder, or naming an existing directory, fails before planning: no JSON
@@ -192,7 +192,7 @@ TEST(CliOutput, CurvesWithAnUnwritableSvgLeavesTheTableAsItWas)
 TEST(CliOutput, PlanWithAnUnwritableOutFailsBeforePlanning)
 {
     const TempDir dir;
-    fs::create_directory(dir / "a_dir");
+    fs::create_directory(dir.file("a_dir"));
     for (const auto &[out, reason] :
          {std::pair<std::string, std::string>{"no_such_dir/x.csv", "No such file or directory"},
           std::pair<std::string, std::string>{"a_dir", "Is a directory"}})
@@ -200,13 +200,13 @@ TEST(CliOutput, PlanWithAnUnwritableOutFailsBeforePlanning)
         const Result r = runLastmile({"plan", "--out", out, "--svg", "p.svg", "--time-limit", "1"}, dir.path());
         EXPECT_EQ(r.status, 2) << out;
         EXPECT_EQ(r.out, "") << out; // no planning, so no summary
-        EXPECT_FALSE(fs::exists(dir / "p.svg")) << out;
+        EXPECT_FALSE(fs::exists(dir.file("p.svg"))) << out;
         EXPECT_TRUE(contains(r.err, "--out")) << r.err;
         EXPECT_TRUE(contains(r.err, "'" + out + "'")) << r.err;
         EXPECT_TRUE(contains(r.err, reason)) << r.err;
         EXPECT_EQ(lineCount(r.err), 1) << r.err;
     }
-    EXPECT_TRUE(fs::is_directory(dir / "a_dir"));
+    EXPECT_TRUE(fs::is_directory(dir.file("a_dir")));
 }
 
 // A run folder write that fails half-way must not delete the files it replaced. The program used the
@@ -215,7 +215,7 @@ TEST(CliOutput, PlanWithAnUnwritableOutFailsBeforePlanning)
 TEST(CliOutput, SimulateNeverDeletesAFileItReplaced)
 {
     const TempDir dir;
-    const fs::path run = dir.path() / "run";
+    const fs::path run = fs::path(dir.path()) / "run";
     fs::create_directory(run);
     spit(run / "trace.csv", "the old trace");
     spit(run / "metrics.json", "the old metrics");
@@ -244,19 +244,19 @@ TEST(CliOutput, ScenarioNameWithQuoteCommaAndNewlineReadsBack)
     const std::string name = "cross \"quoted\", with comma\nand newline";
     nlohmann::json scenario = nlohmann::json::parse(slurp(scenarioPath("dynamic/cross")));
     scenario["name"] = name;
-    spit(dir / "named.json", scenario.dump(2));
+    spit(dir.file("named.json"), scenario.dump(2));
     const Result r = runLastmile({"simulate", "named.json", "--out", "out", "--runs", "2"}, dir.path());
     ASSERT_EQ(r.status, 0) << r.err;
     for (const std::string run : {"out/run_000/metrics.json", "out/run_001/metrics.json"})
     {
-        const nlohmann::json m = nlohmann::json::parse(slurp(dir / run));
+        const nlohmann::json m = nlohmann::json::parse(slurp(dir.file(run)));
         EXPECT_EQ(m.at("scenario"), name) << run;
     }
-    const nlohmann::json s = nlohmann::json::parse(slurp(dir / "out/summary.json"));
+    const nlohmann::json s = nlohmann::json::parse(slurp(dir.file("out/summary.json")));
     EXPECT_EQ(s.at("summaries").at(0).at("scenario"), name);
-    EXPECT_EQ(csvColumn(slurp(dir / "out/summary.csv"), "scenario"), std::vector<std::string>{name});
-    EXPECT_EQ(csvColumn(slurp(dir / "out/runs.csv"), "scenario"), (std::vector<std::string>{name, name}));
-    EXPECT_EQ(csvColumn(slurp(dir / "out/runs.csv"), "seed").size(), 2u);
+    EXPECT_EQ(csvColumn(slurp(dir.file("out/summary.csv")), "scenario"), std::vector<std::string>{name});
+    EXPECT_EQ(csvColumn(slurp(dir.file("out/runs.csv")), "scenario"), (std::vector<std::string>{name, name}));
+    EXPECT_EQ(csvColumn(slurp(dir.file("out/runs.csv")), "seed").size(), 2u);
 }
 
 // A 254-character file name is legal (NAME_MAX is 255): the temporary file must not overflow it.
@@ -268,7 +268,7 @@ TEST(CliOutput, PlanWritesA254CharacterFileName)
     ASSERT_EQ(longName.size(), 254u);
     const Result r = runLastmile({"plan", "--out", longName, "--time-limit", "5"}, dir.path());
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(slurp(dir / longName).rfind("t,x,y,theta,kappa,s,v,a\n", 0), 0u);
+    EXPECT_EQ(slurp(dir.file(longName)).rfind("t,x,y,theta,kappa,s,v,a\n", 0), 0u);
 
     const std::string tooLong = std::string(252, 'b') + ".csv";
     const Result bad = runLastmile({"plan", "--out", tooLong, "--time-limit", "5"}, dir.path());
@@ -305,7 +305,7 @@ TEST(CliOutput, SeedMessagesSayWhatIsWrong)
         EXPECT_TRUE(contains(r.err, c.seed)) << r.err;
         EXPECT_TRUE(contains(r.err, c.says)) << c.command << " " << c.seed << ": " << r.err;
         EXPECT_FALSE(contains(r.err, c.never)) << c.command << " " << c.seed << ": " << r.err;
-        EXPECT_FALSE(fs::exists(dir / "x"));
+        EXPECT_FALSE(fs::exists(dir.file("x")));
     }
     // Control: the largest plan seed is accepted.
     const Result ok = runLastmile({"plan", "--out", "x.csv", "--seed", "4294967295", "--time-limit", "5"}, dir.path());
@@ -339,11 +339,11 @@ TEST(CliOutput, OmplMessagesOnlyWithVerboseAndWithoutSourcePaths)
 TEST(CliOutput, TimeoutPrintsOneLineOnStandardError)
 {
     const TempDir dir;
-    spit(dir / "walled.json", walledOffScenario());
+    spit(dir.file("walled.json"), walledOffScenario());
     const Result r = runLastmile({"plan", "walled.json", "--out", "w.csv", "--time-limit", "0.5"}, dir.path());
     EXPECT_EQ(r.status, 1);
     EXPECT_EQ(nlohmann::json::parse(r.out).at("status"), "timeout");
     EXPECT_EQ(lineCount(r.err), 1) << r.err;
     EXPECT_TRUE(contains(r.err, "lastmile plan: no path found within the time limit of 0.5 s")) << r.err;
-    EXPECT_FALSE(fs::exists(dir / "w.csv"));
+    EXPECT_FALSE(fs::exists(dir.file("w.csv")));
 }

@@ -2,6 +2,7 @@
 // rename made to fail), the JSON and CSV text, and the OMPL message handler.
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -32,6 +33,7 @@ namespace
     class TempDir : public lastmile::test::TempDir
     {
     public:
+        std::vector<std::string> names() const { return lastmile::test::namesIn(path()); }
         std::vector<fs::path> temporaries() const
         {
             std::vector<fs::path> out;
@@ -41,6 +43,24 @@ namespace
             return out;
         }
     };
+
+    /** \brief Add each (file name in \e dir, option, content) to \e outputs and write its content. */
+    void addAndWrite(lastmile::OutputSet &outputs, const TempDir &dir,
+                     const std::vector<std::array<std::string, 3>> &files)
+    {
+        for (const auto &[name, option, content] : files)
+            outputs.add(dir.file(name), option);
+        for (const auto &[name, option, content] : files)
+            outputs.write(dir.file(name), content);
+    }
+
+    /** \brief Remove the temporary file that holds \e content (making its rename fail). */
+    void removeTemporaryHolding(const TempDir &dir, const std::string &content)
+    {
+        for (const fs::path &t : dir.temporaries())
+            if (slurp(t) == content)
+                fs::remove(t);
+    }
 
     /** \brief The message of the OutputError \e f throws ("" when it throws none). */
     template <typename F>
@@ -65,35 +85,30 @@ TEST(OutputSet, AFailedRenamePutsBackTheFilesAlreadyReplaced)
     const TempDir dir;
     for (const bool breakSecond : {false, true})
     {
-        spit(dir / "a.csv", "old a");
-        spit(dir / "b.csv", "old b");
+        spit(dir.file("a.csv"), "old a");
+        spit(dir.file("b.csv"), "old b");
         std::string error;
         {
             lastmile::OutputSet outputs;
-            outputs.add(dir / "a.csv", "--out");
-            outputs.add(dir / "b.csv", "--svg");
-            outputs.write(dir / "a.csv", "new a");
-            outputs.write(dir / "b.csv", "new b");
+            addAndWrite(outputs, dir, {{"a.csv", "--out", "new a"}, {"b.csv", "--svg", "new b"}});
             ASSERT_EQ(dir.temporaries().size(), 2u);
             if (breakSecond)
-                for (const fs::path &t : dir.temporaries())
-                    if (slurp(t) == "new b")
-                        fs::remove(t);
+                removeTemporaryHolding(dir, "new b");
             error = outputErrorOf([&] { outputs.commit(); });
         }
         if (breakSecond)
         {
-            EXPECT_NE(error.find("--svg: cannot write '" + (dir / "b.csv") + "': No such file or directory"),
+            EXPECT_NE(error.find("--svg: cannot write '" + (dir.file("b.csv")) + "': No such file or directory"),
                       std::string::npos)
                 << error;
-            EXPECT_EQ(slurp(dir / "a.csv"), "old a");
-            EXPECT_EQ(slurp(dir / "b.csv"), "old b");
+            EXPECT_EQ(slurp(dir.file("a.csv")), "old a");
+            EXPECT_EQ(slurp(dir.file("b.csv")), "old b");
         }
         else
         {
             EXPECT_EQ(error, "");
-            EXPECT_EQ(slurp(dir / "a.csv"), "new a");
-            EXPECT_EQ(slurp(dir / "b.csv"), "new b");
+            EXPECT_EQ(slurp(dir.file("a.csv")), "new a");
+            EXPECT_EQ(slurp(dir.file("b.csv")), "new b");
         }
         EXPECT_EQ(dir.names(), (std::vector<std::string>{"a.csv", "b.csv"})) << "breakSecond " << breakSecond;
     }
@@ -103,21 +118,16 @@ TEST(OutputSet, AFailedRenamePutsBackTheFilesAlreadyReplaced)
 TEST(OutputSet, AFailedRenameRemovesOnlyTheFilesItCreated)
 {
     const TempDir dir;
-    spit(dir / "old.csv", "old");
+    spit(dir.file("old.csv"), "old");
     {
         lastmile::OutputSet outputs;
-        outputs.add(dir / "old.csv", "--out");
-        outputs.add(dir / "new.svg", "--svg");
-        outputs.add(dir / "third.txt", "--export");
-        outputs.write(dir / "old.csv", "replaced");
-        outputs.write(dir / "new.svg", "created");
-        outputs.write(dir / "third.txt", "third");
-        for (const fs::path &t : dir.temporaries())
-            if (slurp(t) == "third")
-                fs::remove(t);
+        addAndWrite(
+            outputs, dir,
+            {{"old.csv", "--out", "replaced"}, {"new.svg", "--svg", "created"}, {"third.txt", "--export", "third"}});
+        removeTemporaryHolding(dir, "third");
         EXPECT_NE(outputErrorOf([&] { outputs.commit(); }), "");
     }
-    EXPECT_EQ(slurp(dir / "old.csv"), "old");
+    EXPECT_EQ(slurp(dir.file("old.csv")), "old");
     EXPECT_EQ(dir.names(), std::vector<std::string>{"old.csv"});
 }
 
@@ -125,17 +135,14 @@ TEST(OutputSet, AFailedRenameRemovesOnlyTheFilesItCreated)
 TEST(OutputSet, UncommittedLeavesNothing)
 {
     const TempDir dir;
-    spit(dir / "kept.csv", "kept");
+    spit(dir.file("kept.csv"), "kept");
     {
         lastmile::OutputSet outputs;
-        outputs.add(dir / "kept.csv", "--out");
-        outputs.addFolder(dir / "new/deeper", "--out");
-        outputs.add(dir / "new/deeper/x.csv", "--out");
-        outputs.write(dir / "kept.csv", "never");
-        outputs.write(dir / "new/deeper/x.csv", "never");
-        EXPECT_TRUE(fs::is_directory(dir / "new/deeper"));
+        outputs.addFolder(dir.file("new/deeper"), "--out");
+        addAndWrite(outputs, dir, {{"kept.csv", "--out", "never"}, {"new/deeper/x.csv", "--out", "never"}});
+        EXPECT_TRUE(fs::is_directory(dir.file("new/deeper")));
     }
-    EXPECT_EQ(slurp(dir / "kept.csv"), "kept");
+    EXPECT_EQ(slurp(dir.file("kept.csv")), "kept");
     EXPECT_EQ(dir.names(), std::vector<std::string>{"kept.csv"});
 }
 
@@ -144,20 +151,20 @@ TEST(OutputSet, UncommittedLeavesNothing)
 TEST(OutputSet, AddNamesOptionPathAndReason)
 {
     const TempDir dir;
-    fs::create_directory(dir / "folder");
+    fs::create_directory(dir.file("folder"));
     lastmile::OutputSet outputs;
-    EXPECT_EQ(outputErrorOf([&] { outputs.add(dir / "missing/x.csv", "--out"); }),
-              "--out: cannot write '" + (dir / "missing/x.csv") + "': No such file or directory");
-    EXPECT_EQ(outputErrorOf([&] { outputs.add(dir / "folder", "--svg"); }),
-              "--svg: cannot write '" + (dir / "folder") + "': Is a directory");
+    EXPECT_EQ(outputErrorOf([&] { outputs.add(dir.file("missing/x.csv"), "--out"); }),
+              "--out: cannot write '" + (dir.file("missing/x.csv")) + "': No such file or directory");
+    EXPECT_EQ(outputErrorOf([&] { outputs.add(dir.file("folder"), "--svg"); }),
+              "--svg: cannot write '" + (dir.file("folder")) + "': Is a directory");
     // Renaming over a device would replace the node itself.
     EXPECT_EQ(outputErrorOf([&] { outputs.add("/dev/null", "--out"); }),
               "--out: cannot write '/dev/null': not a regular file");
-    const std::string longest = dir / std::string(255, 'n'), tooLong = dir / std::string(256, 'n');
+    const std::string longest = dir.file(std::string(255, 'n')), tooLong = dir.file(std::string(256, 'n'));
     EXPECT_EQ(outputErrorOf([&] { outputs.add(tooLong, "--out"); }),
               "--out: cannot write '" + tooLong + "': File name too long");
     EXPECT_EQ(outputErrorOf([&] { outputs.add(longest, "--out"); }), "");
-    EXPECT_NE(outputErrorOf([&] { outputs.add(dir / "folder/../" + std::string(255, 'n'), "--svg"); })
+    EXPECT_NE(outputErrorOf([&] { outputs.add(dir.file("folder/../") + std::string(255, 'n'), "--svg"); })
                   .find("is also the file of --out"),
               std::string::npos);
     outputs.write(longest, "long");
