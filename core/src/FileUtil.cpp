@@ -128,6 +128,11 @@ namespace lastmile
             struct stat st;
             if (::lstat(path.c_str(), &st) != 0)
                 return b;
+            if (S_ISDIR(st.st_mode)) // became a directory since add(): never move it aside
+            {
+                err = EISDIR;
+                return b;
+            }
             for (int attempt = 0; attempt < 100; ++attempt)
             {
                 const std::string name = randomName(folderPrefix(path));
@@ -158,6 +163,15 @@ namespace lastmile
                 ::unlink(path.c_str());
             else
                 ::rename(backup.name.c_str(), path.c_str());
+        }
+
+        /** Give up \e backup of \e path, whose file was not replaced: a moved old file goes back, a link goes. */
+        void dropBackup(const std::string &path, const Backup &backup)
+        {
+            if (backup.moved)
+                restore(path, backup);
+            else if (!backup.name.empty())
+                ::unlink(backup.name.c_str());
         }
     } // namespace
 
@@ -253,9 +267,7 @@ namespace lastmile
                 if (err != 0)
                 {
                     for (std::size_t j = 0; j < i; ++j)
-                        if (!backups[j].name.empty())
-                            backups[j].moved ? restore(written[j]->path, backups[j])
-                                             : static_cast<void>(::unlink(backups[j].name.c_str()));
+                        dropBackup(written[j]->path, backups[j]);
                     throw outputError(written[i]->option, "cannot replace", written[i]->path, err);
                 }
             }
@@ -267,9 +279,7 @@ namespace lastmile
             for (std::size_t j = 0; j < i; ++j)
                 restore(written[j]->path, backups[j]);
             for (std::size_t j = i; j < written.size(); ++j)
-                if (!backups[j].name.empty())
-                    backups[j].moved ? restore(written[j]->path, backups[j])
-                                     : static_cast<void>(::unlink(backups[j].name.c_str()));
+                dropBackup(written[j]->path, backups[j]);
             throw outputError(written[i]->option, "cannot write", written[i]->path, err);
         }
         for (const Backup &b : backups)

@@ -131,6 +131,24 @@ TEST(OutputSet, AFailedRenameRemovesOnlyTheFilesItCreated)
     EXPECT_EQ(dir.names(), std::vector<std::string>{"old.csv"});
 }
 
+// An output that became a directory after add() is neither replaced nor moved aside; the others stay old.
+TEST(OutputSet, AnOutputThatBecameADirectoryFailsTheCommit)
+{
+    const TempDir dir;
+    spit(dir.file("a.csv"), "old a");
+    {
+        lastmile::OutputSet outputs;
+        addAndWrite(outputs, dir, {{"a.csv", "--out", "new a"}, {"b.svg", "--svg", "new b"}});
+        fs::create_directory(dir.file("b.svg"));
+        spit(dir.file("b.svg/inside"), "someone's");
+        EXPECT_EQ(outputErrorOf([&] { outputs.commit(); }),
+                  "--svg: cannot replace '" + dir.file("b.svg") + "': Is a directory");
+    }
+    EXPECT_EQ(slurp(dir.file("a.csv")), "old a");
+    EXPECT_EQ(slurp(dir.file("b.svg/inside")), "someone's");
+    EXPECT_EQ(dir.names(), (std::vector<std::string>{"a.csv", "b.svg"}));
+}
+
 // A set destroyed before commit() leaves every existing file and removes the folders it created.
 TEST(OutputSet, UncommittedLeavesNothing)
 {
