@@ -280,7 +280,7 @@ namespace lastmile::cli
             return EXIT_BAD_INPUT;
         }
         // At most a day: OMPL's deadline (now + limit in nanoseconds) overflows above ~9.2e9 s, and such a
-        // limit then timed out at once (stress audit).
+        // limit then timed out at once.
         if (!(timeLimit > 0.0) || !(timeLimit <= MAX_TIME_LIMIT_S))
         {
             std::fprintf(stderr, "lastmile plan: --time-limit must be a number of seconds in (0, %g]\n",

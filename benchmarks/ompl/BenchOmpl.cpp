@@ -1,4 +1,4 @@
-// OMPL benchmark campaign (issue 4): the paper's sampling study (Fig. 6(b)) and a comparison with
+// OMPL benchmark campaign: the paper's sampling study (Fig. 6(b)) and a comparison with
 // OMPL's car planners on the same worlds with the same three-circle validity checking.
 //
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]

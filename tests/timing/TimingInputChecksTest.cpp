@@ -1,5 +1,4 @@
-// Inputs an independent audit of the timing API found mishandled (2026-12-17): each test fails on the
-// code before the fix.
+// Inputs the timing API once mishandled: each test fails on the code before its fix.
 #include <cmath>
 #include <limits>
 #include <memory>

@@ -88,7 +88,7 @@ TEST(CurvatureStateSpace, DistanceGoesToZeroAsStatesConverge)
 {
     auto si = makeSi(emptyWorld());
     ob::ScopedState<> a(si), b(si);
-    // The audit's two cases: 1e-12 m behind at heading 0 (12.566 m before), 1e-12 m in y at 0.7 (5.6 m).
+    // Two cases that once went wrong: 1e-12 m behind at heading 0 (12.566 m before), 1e-12 m in y at 0.7 (5.6 m).
     set(a.get(), 3, 4, 0, 0);
     set(b.get(), 3 - 1e-12, 4, 0, 0);
     EXPECT_LE(si->distance(a.get(), b.get()), 2e-12);
