@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <typeinfo>
 
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
@@ -64,11 +66,13 @@ namespace lastmile
     } // namespace
 
     CurveBiRRT::CurveBiRRT(const ob::SpaceInformationPtr &si)
-        : ob::Planner(si, "CurveBiRRT"), treeDistance_(std::numeric_limits<double>::infinity())
+        : ob::Planner(si, "CurveBiRRT"), treeDistance_(std::numeric_limits<double>::infinity()),
+          bestCost_(std::numeric_limits<double>::infinity())
     {
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
         specs_.directed = true;
         specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true; // with improvement_time > 0
 
         declareParam<double>("range", this, &CurveBiRRT::setRange, &CurveBiRRT::getRange, "0.:0.25:20.");
         declareParam<double>("tree_distance_threshold", this, &CurveBiRRT::setTreeDistanceThreshold,
@@ -96,10 +100,13 @@ namespace lastmile
         declareParam<std::string>("sampling", this, &CurveBiRRT::setSampling, &CurveBiRRT::getSampling, "gmm,random");
         declareParam<std::string>("table_file", this, &CurveBiRRT::setTableFile, &CurveBiRRT::getTableFile);
         declareUnsignedParam("seed", &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
+        declareParam<double>("improvement_time", this, &CurveBiRRT::setImprovementTime, &CurveBiRRT::getImprovementTime,
+                             "0.:0.01:10.");
 
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount()); });
         addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodeCount()); });
         addPlannerProgressProperty("tree distance REAL", [this] { return ompl::toString(treeDistance()); });
+        addPlannerProgressProperty("best cost REAL", [this] { return ompl::toString(bestCost()); });
     }
 
     void CurveBiRRT::declareUnsignedParam(const std::string &name, void (CurveBiRRT::*setter)(unsigned int),
@@ -217,6 +224,13 @@ namespace lastmile
             rng_.setLocalSeed(seed_);
     }
 
+    void CurveBiRRT::setImprovementTime(double seconds)
+    {
+        if (!(seconds >= 0.0)) // infinity is allowed: improve until the termination condition
+            throw std::invalid_argument("CurveBiRRT: improvement_time must be >= 0 s, got " + std::to_string(seconds));
+        improvementTime_ = seconds;
+    }
+
     void CurveBiRRT::setCurveLibrary(std::shared_ptr<const CurveLibrary> library)
     {
         library_ = std::move(library);
@@ -311,6 +325,8 @@ namespace lastmile
         nodes_ = 0;
         motionsCreated_ = 0;
         treeDistance_ = std::numeric_limits<double>::infinity();
+        bestCost_ = std::numeric_limits<double>::infinity();
+        routes_ = 0;
         if (seed_ != 0)
             rng_.setLocalSeed(seed_);
     }
@@ -345,7 +361,9 @@ namespace lastmile
 
     Eigen::Vector2d CurveBiRRT::drawSample()
     {
-        const bool close = useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_;
+        // Once improving, the mixture would keep betting on the closest pair, which the trees have joined.
+        const bool close =
+            useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_ && !sampler_.isFocused();
         if (close && rng_.uniform01() < effectiveMixtureProbability())
             return sampler_.drawFromMixture(rng_, [this] { return potentiallyShortestPath(); });
         return sampler_.drawFromEllipse(rng_, space_->getBounds(), validator_->world());
@@ -583,14 +601,14 @@ namespace lastmile
         for (Motion *m = goalSide; m; m = m->parent)
             chain.push_back(m);
 
-        solution_.clear();
+        std::vector<CurveSegment> segments;
         double s = 0.0;
         const auto push = [&](const PathNode &from, const CubicCurvatureCurve &curve)
         {
             CurveSegment seg{from, curve};
             seg.start.s = s;
             s += curve.length();
-            solution_.push_back(seg);
+            segments.push_back(seg);
         };
         for (std::size_t i = 1; i < startCount; ++i)
             push(chain[i - 1]->node, chain[i]->curve);
@@ -602,7 +620,40 @@ namespace lastmile
         for (const Motion *m : chain)
             path->append(m->state);
         links_.emplace_back(startSide, goalSide);
+        ++routes_;
+        const ob::Cost cost = routeCost(segments, *path);
+        // Off: every join is the solution (one per solve); anytime: a candidate, kept when better.
+        if (isAnytime() && !solution_.empty() && !objective_->isCostBetterThan(cost, ob::Cost(bestCost_.load())))
+            return;
+        recordSolution(std::move(segments), path, cost);
+    }
+
+    void CurveBiRRT::recordSolution(std::vector<CurveSegment> segments,
+                                    const std::shared_ptr<ompl::geometric::PathGeometric> &path, ob::Cost cost)
+    {
+        solution_ = std::move(segments);
+        bestCost_ = cost.value();
         pdef_->addSolutionPath(path, false, 0.0, getName());
+        if (const ob::ReportIntermediateSolutionFn &report = pdef_->getIntermediateSolutionCallback())
+        {
+            const std::vector<ob::State *> &states = path->getStates();
+            report(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
+        }
+        if (isAnytime() && sampler_.hasEllipse()) // else focused when the ellipse is made
+            sampler_.focusEllipse(totalLength(solution_));
+    }
+
+    ob::Cost CurveBiRRT::routeCost(const std::vector<CurveSegment> &segments,
+                                   const ompl::geometric::PathGeometric &path) const
+    {
+        // The path length objective sums distance(), which is each edge curve's arc length: summed
+        // directly, without solving every edge again.
+        return objectiveIsLength_ ? ob::Cost(totalLength(segments)) : path.cost(objective_);
+    }
+
+    bool CurveBiRRT::objectiveSatisfied() const
+    {
+        return !solution_.empty() && objective_->isSatisfied(ob::Cost(bestCost_.load()));
     }
 
     ob::PlannerStatus CurveBiRRT::solve(const ob::PlannerTerminationCondition &ptc)
@@ -612,6 +663,9 @@ namespace lastmile
         const ob::PlannerStatus ready = startSolve(goal);
         if (ready != ob::PlannerStatus::UNKNOWN)
             return ready;
+        objective_ = pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective()
+                                                       : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+        objectiveIsLength_ = typeid(*objective_) == typeid(ob::PathLengthOptimizationObjective);
         sampler_.ensureMixture(mixtureSigma_);
         OMPL_INFORM("%s: Starting planning with %u states already in datastructure", getName().c_str(),
                     static_cast<unsigned>(tStart_->size() + tGoal_->size()));
@@ -636,10 +690,32 @@ namespace lastmile
             ++iterations_;
             solved = growSmallerTree();
         }
+        if (solved && isAnytime())
+            improveSolution(ptc);
         OMPL_INFORM("%s: Created %u states (%u start + %u goal) in %lu iterations", getName().c_str(),
                     static_cast<unsigned>(tStart_->size() + tGoal_->size()), static_cast<unsigned>(tStart_->size()),
                     static_cast<unsigned>(tGoal_->size()), iterationCount());
         return solved ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+    }
+
+    void CurveBiRRT::improveSolution(const ob::PlannerTerminationCondition &ptc)
+    {
+        const ob::PlannerTerminationCondition stop =
+            std::isinf(improvementTime_)
+                ? ptc
+                : ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(improvementTime_));
+        const unsigned long routesBefore = routes_;
+        const double firstCost = bestCost_.load();
+        while (!stop && !objectiveSatisfied())
+        {
+            // Goal roots keep coming as in the search for the first solution; a join is a candidate route.
+            addGoalRootIfDue(stop, stop);
+            updateSamplingEllipse();
+            ++iterations_;
+            growSmallerTree();
+        }
+        OMPL_INFORM("%s: %lu more routes, best cost %g (first %g)", getName().c_str(), routes_ - routesBefore,
+                    bestCost_.load(), firstCost);
     }
 
     ob::PlannerStatus CurveBiRRT::startSolve(ob::GoalSampleableRegion *goal)
@@ -707,6 +783,8 @@ namespace lastmile
         sampler_.startEllipse(Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
                               Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y), eccentricity_,
                               ELLIPSE_MIN_SEMI_MAJOR_CARS * space_->vehicle().length);
+        if (isAnytime() && !solution_.empty())
+            sampler_.focusEllipse(totalLength(solution_));
     }
 
     bool CurveBiRRT::growSmallerTree()
@@ -764,5 +842,6 @@ namespace lastmile
         data.properties["iterations INTEGER"] = std::to_string(iterationCount());
         data.properties["nodes INTEGER"] = std::to_string(nodeCount());
         data.properties["tree distance REAL"] = ompl::toString(treeDistance());
+        data.properties["best cost REAL"] = ompl::toString(bestCost());
     }
 } // namespace lastmile

@@ -25,6 +25,14 @@ namespace lastmile
         ellipseFoci_ = {f1, f2};
         eccentricity_ = eccentricity;
         ellipse_ = std::make_unique<EllipseSampler>(f1, f2, eccentricity, minSemiMajor);
+        focused_ = false;
+    }
+
+    void CurveBiRRTSampler::focusEllipse(double bestLength)
+    {
+        ellipse_ =
+            std::make_unique<EllipseSampler>(EllipseSampler::informedSet(ellipseFoci_[0], ellipseFoci_[1], bestLength));
+        focused_ = true;
     }
 
     void CurveBiRRTSampler::growEllipse(const ompl::base::RealVectorBounds &bounds)
@@ -32,8 +40,9 @@ namespace lastmile
         // The ellipse is a guess of where the path lies, not an informed set (no path is known yet): when
         // the trees stall inside it (a U-turn wider than the ellipse, a way round outside it), it grows
         // until it covers the whole bounds, which keeps the sampling complete.
+        // An informed set holds every shorter path already: growing it would only dilute the samples.
         const double diagonal = std::hypot(bounds.high[0] - bounds.low[0], bounds.high[1] - bounds.low[1]);
-        if (ellipse_->semiMinor() >= diagonal)
+        if (focused_ || ellipse_->semiMinor() >= diagonal)
             return;
         ellipse_ = std::make_unique<EllipseSampler>(ellipseFoci_[0], ellipseFoci_[1], eccentricity_,
                                                     ELLIPSE_GROWTH_FACTOR * ellipse_->semiMajor());
@@ -86,7 +95,7 @@ namespace lastmile
         samples_.clear();
         sampleCount_ = 0;
         sampleStride_ = 1;
-        ellipse_.reset();
+        resetEllipse();
         resetMixture();
     }
 

@@ -1,5 +1,6 @@
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,19 @@ namespace lastmile
         axis_ = c > 0.0 ? Eigen::Vector2d((f2 - f1) / (2.0 * c)) : Eigen::Vector2d(1.0, 0.0);
         a_ = std::max(c / eccentricity, minSemiMajor);
         b_ = std::sqrt(a_ * a_ - c * c);
+    }
+
+    EllipseSampler EllipseSampler::informedSet(const Eigen::Vector2d &f1, const Eigen::Vector2d &f2,
+                                               double transverseDiameter)
+    {
+        if (!std::isfinite(transverseDiameter) || !(transverseDiameter > 0.0))
+            throw std::invalid_argument("EllipseSampler: transverse diameter must be a positive number");
+        EllipseSampler e(f1, f2, 0.5, 0.5 * transverseDiameter);
+        // A path is never shorter than the chord; rounding may make its length a hair shorter.
+        const double c = 0.5 * (f2 - f1).norm();
+        e.a_ = std::max(0.5 * transverseDiameter, c);
+        e.b_ = std::sqrt(e.a_ * e.a_ - c * c);
+        return e;
     }
 
     Eigen::Vector2d EllipseSampler::sample(ompl::RNG &rng) const

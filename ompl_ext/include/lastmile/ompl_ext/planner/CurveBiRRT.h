@@ -7,9 +7,11 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "lastmile/core/PathNode.h"
@@ -62,6 +64,15 @@ namespace lastmile
      * path. With seed 0 it is a default ompl::RNG, drawn from OMPL's global seed
      * (ompl::RNG::setSeed()), reproducible only when the program creates its OMPL objects in the
      * same order.
+     *
+     * Anytime (opt-in, parameter improvement_time > 0): after the first solution the trees keep growing
+     * until the termination condition, the improvement time or the ProblemDefinition's optimization
+     * objective (path length when it has none) is satisfied by the best route, and the uniform samples
+     * come from the informed set of the best route (foci the first start and goal roots, transverse
+     * diameter its length; no mixture samples). Every join of the trees is a candidate route; a route
+     * better by the objective becomes the solution, goes to the ProblemDefinition (and its intermediate
+     * solution callback) and to the "best cost" progress property. Off (the default) the planner stops
+     * at the first join, as before.
      *
      * The parts: CurveBiRRTSampler draws the samples, CurveEntrySelector chooses the table curves and
      * TreeConnector joins the trees; this class owns the trees and runs the loop.
@@ -144,6 +155,15 @@ namespace lastmile
          */
         void setTableFile(const std::string &file);
         const std::string &getTableFile() const { return tableFile_; }
+        /**
+         * \brief Time (s) to keep improving after the first solution (anytime mode); 0: off, stop at the first
+         * solution; infinity: until the termination condition or the objective is satisfied.
+         * \throws std::invalid_argument for a negative or NaN value
+         */
+        void setImprovementTime(double seconds);
+        double getImprovementTime() const { return improvementTime_; }
+        /** \brief True when improvement_time > 0. */
+        bool isAnytime() const { return improvementTime_ > 0.0; }
         /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
         void setSeed(unsigned int seed);
         unsigned int getSeed() const { return seed_; }
@@ -165,10 +185,15 @@ namespace lastmile
         std::size_t sampleCount() const { return sampler_.sampleCount(); }
         /** \brief samples() is thinned when it reaches this many (see samples()). */
         static constexpr std::size_t MAX_KEPT_SAMPLES = CurveBiRRTSampler::MAX_KEPT_SAMPLES;
-        /** \brief The edges of the last solution, in driving order (empty before a solution). */
+        /** \brief The edges of the solution, in driving order (empty before a solution); anytime: the best route. */
         const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
         /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
         std::vector<CurveSegment> treeEdges(int tag) const;
+
+        /** \brief Cost of solutionSegments() by the objective (infinity before a solution). */
+        double bestCost() const { return bestCost_.load(); }
+        /** \brief Joins of the trees since the last clear(): the candidate routes (anytime: better ones were kept). */
+        unsigned long routeCount() const { return routes_; }
 
         unsigned long iterationCount() const { return iterations_.load(); }
         unsigned long nodeCount() const { return nodes_.load(); }
@@ -228,6 +253,16 @@ namespace lastmile
                                       const ompl::base::PlannerTerminationCondition &goalWait);
         /** \brief The sampling ellipse between the first start and goal roots, or its growth when the trees stall. */
         void updateSamplingEllipse();
+        /**
+         * \brief After the first solution (anytime mode): grow the trees until \e ptc, the improvement time or
+         * the objective says stop; every join is a candidate route.
+         */
+        void improveSolution(const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief True when the objective is satisfied by the best route. */
+        bool objectiveSatisfied() const;
+        /** \brief The route's cost by the objective (its arc length for the path length objective). */
+        ompl::base::Cost routeCost(const std::vector<CurveSegment> &segments,
+                                   const ompl::geometric::PathGeometric &path) const;
         /** \brief One iteration: sample, extend the smaller tree, connect; true when the trees are joined. */
         bool growSmallerTree();
         /** \brief A sample from the mixture or the ellipse (see the class description). */
@@ -259,7 +294,11 @@ namespace lastmile
         /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
         Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
         void updateClosestPair(Motion *m, Tree &other);
+        /** \brief The route through the link: the solution when it is the first, or (anytime) better. */
         void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link);
+        /** \brief Make the route the solution: ProblemDefinition, callback, best cost, informed set. */
+        void recordSolution(std::vector<CurveSegment> segments,
+                            const std::shared_ptr<ompl::geometric::PathGeometric> &path, ompl::base::Cost cost);
         double motionDistance(const Motion *a, const Motion *b) const;
 
         const CurvatureStateSpace *space_{nullptr};
@@ -289,6 +328,9 @@ namespace lastmile
         bool useMixture_{true};
         std::string tableFile_;
         unsigned int seed_{0};
+        double improvementTime_{0.0};
+        ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())
+        bool objectiveIsLength_{true};                   ///< objective_ is exactly PathLengthOptimizationObjective
 
         std::vector<CurveSegment> solution_;
         Motion *closestStart_{nullptr};
@@ -300,5 +342,7 @@ namespace lastmile
         std::atomic<unsigned long> nodes_{0};
         unsigned long motionsCreated_{0};
         std::atomic<double> treeDistance_;
+        std::atomic<double> bestCost_;
+        unsigned long routes_{0};
     };
 } // namespace lastmile

@@ -48,11 +48,22 @@ namespace lastmile
                           double minSemiMajor);
         /**
          * \brief Grow the ellipse's semi-major axis by ELLIPSE_GROWTH_FACTOR unless its semi-minor axis
-         * already spans the diagonal of \e bounds.
+         * already spans the diagonal of \e bounds or it is an informed set (see focusEllipse()).
          */
         void growEllipse(const ompl::base::RealVectorBounds &bounds);
+        /**
+         * \brief Sample the informed set of a path of length \e bestLength between the ellipse's foci from now
+         * on (EllipseSampler::informedSet()); it is not grown. Needs an ellipse.
+         */
+        void focusEllipse(double bestLength);
+        /** \brief True once focusEllipse() made the ellipse an informed set. */
+        bool isFocused() const { return focused_; }
         /** \brief Forget the ellipse (rebuilt by the next solve with the current eccentricity). */
-        void resetEllipse() { ellipse_.reset(); }
+        void resetEllipse()
+        {
+            ellipse_.reset();
+            focused_ = false;
+        }
 
         /** \brief A mixture of standard deviation \e sigma unless one exists. */
         void ensureMixture(double sigma);
@@ -84,6 +95,7 @@ namespace lastmile
         std::unique_ptr<EllipseSampler> ellipse_;
         std::array<Eigen::Vector2d, 2> ellipseFoci_; ///< start and goal root positions
         double eccentricity_{0.6};
+        bool focused_{false}; ///< the ellipse is the informed set of a known path
         std::unique_ptr<GaussianMixtureSampler> mixture_;
         bool mixtureStale_{true};
         std::deque<Sample> samples_;  ///< the samples drawn at multiples of sampleStride_

@@ -19,6 +19,15 @@ namespace lastmile
         /** \throws std::invalid_argument for e outside (0, 1), non-finite foci or minSemiMajor <= 0 */
         EllipseSampler(const Eigen::Vector2d &f1, const Eigen::Vector2d &f2, double eccentricity, double minSemiMajor);
 
+        /**
+         * \brief The informed set of a path of length \e transverseDiameter between \e f1 and \e f2: the
+         * points p with |p - f1| + |p - f2| <= transverseDiameter, where every shorter path lies
+         * (semi-major axis transverseDiameter / 2, at least the focal half-distance).
+         * \throws std::invalid_argument for non-finite foci or a diameter that is not a positive number
+         */
+        static EllipseSampler informedSet(const Eigen::Vector2d &f1, const Eigen::Vector2d &f2,
+                                          double transverseDiameter);
+
         /** \brief A point uniformly distributed in the ellipse. */
         Eigen::Vector2d sample(ompl::RNG &rng) const;
 
