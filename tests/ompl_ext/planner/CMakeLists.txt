@@ -8,3 +8,4 @@ if(TARGET lastmile_commands)
         LIBS lastmile_commands lastmile_test_support
         LABELS ompl_ext planner cli)
 endif()
+lastmile_add_gtest(NAME test_anytime_planner SOURCES AnytimeCurveBiRRTTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)

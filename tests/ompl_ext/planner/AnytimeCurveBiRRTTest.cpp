@@ -1,0 +1,241 @@
+// CurveBiRRT's anytime mode (improvement_time > 0) on iteration-bounded, seeded disk-world problems:
+// deterministic runs, no wall-clock figures. The first solution of the same seed is the oracle the
+// anytime result is compared with (it is the first candidate route, so the result is never longer);
+// the paths are checked by the independent test::firstPathViolation() and PathGeometric::check().
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "../../support/PathChecks.h"
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+
+using namespace lastmile;
+namespace ob = ompl::base;
+
+namespace
+{
+    /** Iterations of every bounded solve (the first solution takes a few hundred on these worlds). */
+    constexpr unsigned long ITERATIONS = 3000;
+
+    struct AnytimeRun
+    {
+        bool solved{false};
+        std::vector<CurveSegment> segments;
+        std::vector<double> reportedCosts; ///< the intermediate solution callback's costs, in order
+        unsigned long iterations{0};
+        unsigned long routes{0};
+        std::size_t pdefSolutions{0};
+        double pdefBestLength{0.0};
+        bool pathChecks{false};
+        double bestCost{0.0};
+    };
+
+    /**
+     * One solve of world \e world with planner seed \e seed, at most \e iterations iterations; anytime
+     * without a time limit when \e anytime; \e threshold: the path length objective's cost threshold
+     * (none: the planner's default objective).
+     */
+    AnytimeRun solveWorld(unsigned world, unsigned seed, bool anytime, unsigned long iterations = ITERATIONS,
+                          double threshold = std::numeric_limits<double>::quiet_NaN())
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto ss = makeScenarioSetup(makeDiskWorld(world));
+        const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(seed);
+        if (anytime)
+            planner->setImprovementTime(std::numeric_limits<double>::infinity());
+        if (!std::isnan(threshold))
+        {
+            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(ss->getSpaceInformation());
+            objective->setCostThreshold(ob::Cost(threshold));
+            ss->setOptimizationObjective(objective);
+        }
+        AnytimeRun run;
+        ss->setup();
+        ss->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&run](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost)
+            { run.reportedCosts.push_back(cost.value()); });
+        run.solved =
+            ss->solve(ob::PlannerTerminationCondition([&] { return planner->iterationCount() >= iterations; })) ==
+            ob::PlannerStatus::EXACT_SOLUTION;
+        run.segments = planner->solutionSegments();
+        run.iterations = planner->iterationCount();
+        run.routes = planner->routeCount();
+        run.bestCost = planner->bestCost();
+        run.pdefSolutions = ss->getProblemDefinition()->getSolutionCount();
+        if (run.solved)
+        {
+            ompl::geometric::PathGeometric path = ss->getSolutionPath();
+            run.pdefBestLength = path.length();
+            run.pathChecks = path.check();
+        }
+        return run;
+    }
+
+    /** Bit for bit: every start node and curve coefficient equal. */
+    bool sameSegments(const std::vector<CurveSegment> &a, const std::vector<CurveSegment> &b)
+    {
+        if (a.size() != b.size())
+            return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+        {
+            const PathNode &p = a[i].start, &q = b[i].start;
+            const CubicCurvatureCurve &c = a[i].curve, &d = b[i].curve;
+            if (p.pose.x != q.pose.x || p.pose.y != q.pose.y || p.pose.theta != q.pose.theta || p.kappa != q.kappa ||
+                p.s != q.s || c.kappa0() != d.kappa0() || c.a() != d.a() || c.b() != d.b() || c.c() != d.c() ||
+                c.length() != d.length())
+                return false;
+        }
+        return true;
+    }
+
+    /** Disk worlds 1-20, planner seed = world; world 4 is not solved within ITERATIONS (either mode). */
+    std::vector<unsigned> solvedWorlds()
+    {
+        std::vector<unsigned> worlds;
+        for (unsigned w = 1; w <= 20; ++w)
+            if (w != 4)
+                worlds.push_back(w);
+        return worlds;
+    }
+} // namespace
+
+// The first solution is the first candidate route, so the best one is never longer. Measured (3000
+// iterations, seed = world): shorter on 18 of these 19 worlds, equal on world 12.
+TEST(AnytimeCurveBiRRT, NeverLongerThanTheFirstSolution)
+{
+    for (const unsigned world : solvedWorlds())
+    {
+        const AnytimeRun first = solveWorld(world, world, false);
+        const AnytimeRun best = solveWorld(world, world, true);
+        ASSERT_TRUE(first.solved && best.solved) << world;
+        ASSERT_FALSE(best.reportedCosts.empty()) << world;
+        // The anytime run finds the same first route (same seed, same iterations up to it).
+        EXPECT_EQ(best.reportedCosts.front(), totalLength(first.segments)) << world;
+        EXPECT_LE(totalLength(best.segments), totalLength(first.segments)) << world;
+        EXPECT_GT(best.routes, 1u) << world; // it did keep going
+    }
+}
+
+// Worlds whose first solution is a long loop. Measured (3000 iterations, seed = world), first -> anytime:
+// world 1 100.53 -> 76.82 m (-23.6 %), 15 98.17 -> 48.39 (-50.7 %), 17 73.04 -> 34.85 (-52.3 %),
+// 36 106.11 -> 82.74 (-22.0 %), 38 54.27 -> 33.59 (-38.1 %). Asserted: at least 20 % shorter.
+TEST(AnytimeCurveBiRRT, LongLoopsBecomeShorterRoutes)
+{
+    for (const unsigned world : {1u, 15u, 17u, 36u, 38u})
+    {
+        const AnytimeRun first = solveWorld(world, world, false);
+        const AnytimeRun best = solveWorld(world, world, true);
+        ASSERT_TRUE(first.solved && best.solved) << world;
+        EXPECT_LE(totalLength(best.segments), 0.8 * totalLength(first.segments)) << world;
+    }
+}
+
+TEST(AnytimeCurveBiRRT, BestRouteIsValidAndCurvatureContinuous)
+{
+    for (const unsigned world : solvedWorlds())
+    {
+        const AnytimeRun best = solveWorld(world, world, true);
+        ASSERT_TRUE(best.solved) << world;
+        EXPECT_TRUE(best.pathChecks) << world;
+        // Dense exact car rectangle, curvature and its rate, and continuous junctions (pose and kappa).
+        EXPECT_EQ(test::firstPathViolation(makeDiskWorld(world), best.segments), "") << world;
+    }
+}
+
+// Each improvement goes to the ProblemDefinition and its callback, cheaper than the one before; the
+// ProblemDefinition's best path is the planner's solution.
+TEST(AnytimeCurveBiRRT, ImprovementsAreReportedInDecreasingCost)
+{
+    std::size_t improvements = 0;
+    for (const unsigned world : solvedWorlds())
+    {
+        const AnytimeRun best = solveWorld(world, world, true);
+        ASSERT_TRUE(best.solved) << world;
+        for (std::size_t i = 1; i < best.reportedCosts.size(); ++i)
+            EXPECT_LT(best.reportedCosts[i], best.reportedCosts[i - 1]) << world << " " << i;
+        EXPECT_EQ(best.pdefSolutions, best.reportedCosts.size()) << world;
+        EXPECT_EQ(best.reportedCosts.back(), best.bestCost) << world;
+        EXPECT_EQ(best.bestCost, totalLength(best.segments)) << world;
+        EXPECT_NEAR(best.pdefBestLength, best.bestCost, 1e-6) << world; // distance() is the arc length
+        EXPECT_LE(best.pdefSolutions, best.routes) << world;
+        improvements += best.reportedCosts.size() - 1;
+    }
+    EXPECT_GT(improvements, 0u); // the order was checked on something
+}
+
+// Control: a threshold the first solution satisfies stops the solve right after it, with the first
+// solution's route and iteration count; without one (threshold 0) the same seed keeps going.
+TEST(AnytimeCurveBiRRT, SatisfiedObjectiveStopsAtTheFirstSolution)
+{
+    for (const unsigned world : {1u, 3u, 15u})
+    {
+        const AnytimeRun first = solveWorld(world, world, false);
+        const AnytimeRun satisfied = solveWorld(world, world, true, ITERATIONS, 1e9);
+        ASSERT_TRUE(first.solved && satisfied.solved) << world;
+        EXPECT_EQ(satisfied.iterations, first.iterations) << world;
+        EXPECT_EQ(satisfied.routes, 1u) << world;
+        EXPECT_TRUE(sameSegments(satisfied.segments, first.segments)) << world;
+        const AnytimeRun never = solveWorld(world, world, true, ITERATIONS, 0.0);
+        EXPECT_EQ(never.iterations, ITERATIONS) << world;
+        EXPECT_GT(never.routes, 1u) << world;
+    }
+}
+
+// A threshold between the first and the final cost: the solve stops at the first route below it.
+TEST(AnytimeCurveBiRRT, StopsAtTheFirstRouteBelowTheThreshold)
+{
+    const AnytimeRun first = solveWorld(1, 1, false);
+    const double threshold = 0.9 * totalLength(first.segments);
+    const AnytimeRun run = solveWorld(1, 1, true, ITERATIONS, threshold);
+    ASSERT_TRUE(run.solved);
+    EXPECT_LT(run.bestCost, threshold);
+    EXPECT_LT(run.iterations, ITERATIONS);
+    for (std::size_t i = 0; i + 1 < run.reportedCosts.size(); ++i)
+        EXPECT_GE(run.reportedCosts[i], threshold) << i;
+}
+
+// Off (the default): one route, the first, reported once; bit for bit the route of an anytime run
+// stopped at its first solution. Control: an anytime run that goes on ends at another route.
+TEST(AnytimeCurveBiRRT, OffByDefaultStopsAtTheFirstSolution)
+{
+    const auto ss = makeScenarioSetup(makeDiskWorld(1));
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    EXPECT_EQ(planner->getImprovementTime(), 0.0);
+    EXPECT_FALSE(planner->isAnytime());
+    EXPECT_EQ(planner->params().getParams().at("improvement_time")->getValue(), "0");
+    for (const unsigned world : {1u, 15u, 17u})
+    {
+        const AnytimeRun off = solveWorld(world, world, false);
+        const AnytimeRun on = solveWorld(world, world, true, ITERATIONS, 1e9);
+        ASSERT_TRUE(off.solved) << world;
+        EXPECT_EQ(off.routes, 1u) << world;
+        EXPECT_EQ(off.reportedCosts.size(), 1u) << world;
+        EXPECT_LT(off.iterations, ITERATIONS) << world;
+        EXPECT_TRUE(sameSegments(off.segments, on.segments)) << world;
+        EXPECT_FALSE(sameSegments(off.segments, solveWorld(world, world, true).segments)) << world;
+    }
+}
+
+TEST(AnytimeCurveBiRRT, ImprovementTimeIsValidated)
+{
+    const auto ss = makeScenarioSetup(makeDiskWorld(1));
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    EXPECT_THROW(planner->setImprovementTime(-0.1), std::invalid_argument);
+    EXPECT_THROW(planner->setImprovementTime(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+    EXPECT_TRUE(planner->params().setParam("improvement_time", "0.05"));
+    EXPECT_EQ(planner->getImprovementTime(), 0.05);
+    EXPECT_TRUE(planner->isAnytime());
+    planner->setImprovementTime(std::numeric_limits<double>::infinity());
+    EXPECT_TRUE(planner->isAnytime());
+}
