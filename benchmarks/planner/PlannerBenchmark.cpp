@@ -7,9 +7,20 @@
 //
 //   bench_planner --benchmark_filter=DiskWorld   (3 x 200 seeds x 1 s limit per sampling mode: about
 //                                                  a minute each)
+//
+// Anytime against first solution: every world planned twice with the same planner seed and time budget,
+// once stopping at the first solution, once improving until the budget (improvement_time infinite).
+// Counters: the success rate of each, and the median and 10th percentile of the length ratio
+// anytime / first over the worlds both solved (1: no gain; the first solution is a candidate route,
+// so never above 1 for runs that reach it in both).
+//
+//   bench_planner --benchmark_filter=Anytime     (200 seeds at 10, 50 and 100 ms: about a minute)
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +41,24 @@ namespace
         return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
     }
 
+    /** World \e world's setup with the planner seeded \e plannerSeed, the curve library loaded (outside any timed
+     * solve). */
+    std::shared_ptr<ompl::geometric::SimpleSetup> diskWorldSetup(int world, unsigned plannerSeed, const char *sampling)
+    {
+        const lastmile::Scenario sc = lastmile::makeDiskWorld(static_cast<std::uint64_t>(world));
+        auto ss = lastmile::makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(plannerSeed);
+        planner->setSampling(sampling);
+        ss->setup();
+        return ss;
+    }
+
+    lastmile::CurveBiRRT &curveBiRRT(const ompl::geometric::SimpleSetup &ss)
+    {
+        return *std::dynamic_pointer_cast<lastmile::CurveBiRRT>(ss.getPlanner());
+    }
+
     void runDiskWorlds(benchmark::State &state, const char *sampling)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -48,12 +77,8 @@ namespace
             unsolved.clear();
             for (int seed = 1; seed <= seeds; ++seed)
             {
-                const lastmile::Scenario sc = lastmile::makeDiskWorld(static_cast<std::uint64_t>(seed));
-                const auto ss = lastmile::makeScenarioSetup(sc);
-                auto planner = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(ss->getPlanner());
-                planner->setSeed(static_cast<unsigned>(seed) + seedOffset);
-                planner->setSampling(sampling);
-                ss->setup(); // the curve library is generated (and cached) outside the timed solve
+                const auto ss = diskWorldSetup(seed, static_cast<unsigned>(seed) + seedOffset, sampling);
+                const lastmile::CurveBiRRT *planner = &curveBiRRT(*ss);
                 const auto t0 = std::chrono::steady_clock::now();
                 const bool ok = ss->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
                 const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -77,6 +102,45 @@ namespace
         state.counters["median_length_m"] = quantile(lengths, 0.5);
     }
 
+    /** Length of world \e world's solution within \e timeLimit s (anytime or first); NaN when unsolved. */
+    double solvedLength(int world, double timeLimit, bool anytime)
+    {
+        const auto ss = diskWorldSetup(world, static_cast<unsigned>(world), "gmm");
+        lastmile::CurveBiRRT &planner = curveBiRRT(*ss);
+        if (anytime)
+            planner.setImprovementTime(std::numeric_limits<double>::infinity());
+        if (ss->solve(timeLimit) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            return std::numeric_limits<double>::quiet_NaN();
+        return lastmile::totalLength(planner.solutionSegments());
+    }
+
+    void BM_CurveBiRRTAnytimeDiskWorld(benchmark::State &state)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        const int seeds = static_cast<int>(state.range(0));
+        const double budget = static_cast<double>(state.range(1)) / 1000.0;
+        std::vector<double> ratios;
+        int firstSolved = 0, anytimeSolved = 0;
+        for (auto _ : state)
+        {
+            ratios.clear();
+            firstSolved = anytimeSolved = 0;
+            for (int world = 1; world <= seeds; ++world)
+            {
+                const double first = solvedLength(world, budget, false);
+                const double best = solvedLength(world, budget, true);
+                firstSolved += std::isnan(first) ? 0 : 1;
+                anytimeSolved += std::isnan(best) ? 0 : 1;
+                if (!std::isnan(first) && !std::isnan(best))
+                    ratios.push_back(best / first);
+            }
+        }
+        state.counters["first_success_rate"] = static_cast<double>(firstSolved) / seeds;
+        state.counters["anytime_success_rate"] = static_cast<double>(anytimeSolved) / seeds;
+        state.counters["median_length_ratio"] = quantile(ratios, 0.5);
+        state.counters["p10_length_ratio"] = quantile(ratios, 0.1);
+    }
+
     void BM_CurveBiRRTDiskWorldGmm(benchmark::State &state)
     {
         runDiskWorlds(state, "gmm");
@@ -96,5 +160,7 @@ BENCHMARK(BM_CurveBiRRTDiskWorldRandom)
     ->ArgsProduct({{200}, {1000}, {0, 1000, 2000}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
+// Arguments: seeds, time budget in ms.
+BENCHMARK(BM_CurveBiRRTAnytimeDiskWorld)->ArgsProduct({{200}, {10, 50, 100}})->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK_MAIN();
