@@ -183,16 +183,18 @@ namespace lastmile::cli
             double shortcutMs{0.0};
         };
 
-        /** CurveBiRRT on \e scenario; with \e shortcut its path is shortened by CurvePathShortcutter (which
-         * gets \e timeLimit too; deterministic unless that runs out). */
+        /** CurveBiRRT on \e scenario, improving its first path for \e improve s (0: off); with \e shortcut its
+         * path is shortened by CurvePathShortcutter (which gets \e timeLimit too; deterministic unless that runs
+         * out). */
         PathSearch searchPath(const Scenario &scenario, unsigned int seed, const std::string &sampling,
-                              double timeLimit, bool shortcut)
+                              double timeLimit, double improve, bool shortcut)
         {
             PathSearch r;
             r.ss = makeScenarioSetup(scenario);
             r.planner = std::dynamic_pointer_cast<CurveBiRRT>(r.ss->getPlanner());
             r.planner->setSeed(seed);
             r.planner->setSampling(sampling);
+            r.planner->setImprovementTime(improve);
             r.ss->setup();
             const auto t0 = std::chrono::steady_clock::now();
             r.status = r.ss->solve(timeLimit);
@@ -243,7 +245,7 @@ namespace lastmile::cli
     {
         std::string scenarioPath, outPath, svgPath, sampling = "gmm", seedArg = "1";
         bool shortcut = false, verbose = false;
-        double timeLimit = 2.0;
+        double timeLimit = 2.0, improve = 0.0;
         po::options_description desc(
             "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
             "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
@@ -265,6 +267,9 @@ namespace lastmile::cli
             "seed", po::value(&seedArg)->default_value("1"), "planner seed (and disk world seed), 0..4294967295")(
             "time-limit", po::value(&timeLimit)->default_value(2.0),
             "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random")(
+            "improve", po::value(&improve)->default_value(0.0),
+            "after the first path, keep planning this long (s) for shorter routes\n"
+            "(CurveBiRRT's improvement_time; within --time-limit; 0: off)")(
             "shortcut", po::bool_switch(&shortcut),
             "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
             "JSON raw_path_length: before)");
@@ -285,6 +290,11 @@ namespace lastmile::cli
         {
             std::fprintf(stderr, "lastmile plan: --time-limit must be a number of seconds in (0, %g]\n",
                          MAX_TIME_LIMIT_S);
+            return EXIT_BAD_INPUT;
+        }
+        if (!(improve >= 0.0) || !(improve <= MAX_TIME_LIMIT_S))
+        {
+            std::fprintf(stderr, "lastmile plan: --improve must be a number of seconds in [0, %g]\n", MAX_TIME_LIMIT_S);
             return EXIT_BAD_INPUT;
         }
         std::uint64_t seedValue = 0;
@@ -323,7 +333,7 @@ namespace lastmile::cli
         }
 
         const OmplMessages messages(verbose);
-        PathSearch search = searchPath(scenario, seed, sampling, timeLimit, shortcut);
+        PathSearch search = searchPath(scenario, seed, sampling, timeLimit, improve, shortcut);
         const ompl::base::PlannerStatus status = search.status;
         double planMs = search.ms;
 
@@ -358,7 +368,7 @@ namespace lastmile::cli
                 // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
                 // for the closed loop's replanning); kept only if it can be timed safely.
                 Scenario around = withMotionCorridor(scenario, timingHorizon(scenario, segments));
-                PathSearch detour = searchPath(around, seed, sampling, timeLimit, shortcut);
+                PathSearch detour = searchPath(around, seed, sampling, timeLimit, improve, shortcut);
                 planMs += detour.ms;
                 if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
                 {
