@@ -361,9 +361,7 @@ namespace lastmile
 
     Eigen::Vector2d CurveBiRRT::drawSample()
     {
-        // Once improving, the mixture would keep betting on the closest pair, which the trees have joined.
-        const bool close =
-            useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_ && !sampler_.isFocused();
+        const bool close = useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_;
         if (close && rng_.uniform01() < effectiveMixtureProbability())
             return sampler_.drawFromMixture(rng_, [this] { return potentiallyShortestPath(); });
         return sampler_.drawFromEllipse(rng_, space_->getBounds(), validator_->world());

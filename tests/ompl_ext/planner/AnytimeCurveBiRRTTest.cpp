@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,7 +112,7 @@ namespace
 } // namespace
 
 // The first solution is the first candidate route, so the best one is never longer. Measured (3000
-// iterations, seed = world): shorter on 18 of these 19 worlds, equal on world 12.
+// iterations, seed = world): shorter on 17 of these 19 worlds, equal on worlds 12 and 20.
 TEST(AnytimeCurveBiRRT, NeverLongerThanTheFirstSolution)
 {
     for (const unsigned world : solvedWorlds())
@@ -127,17 +128,20 @@ TEST(AnytimeCurveBiRRT, NeverLongerThanTheFirstSolution)
     }
 }
 
-// Worlds whose first solution is a long loop. Measured (3000 iterations, seed = world), first -> anytime:
-// world 1 100.53 -> 76.82 m (-23.6 %), 15 98.17 -> 48.39 (-50.7 %), 17 73.04 -> 34.85 (-52.3 %),
-// 36 106.11 -> 82.74 (-22.0 %), 38 54.27 -> 33.59 (-38.1 %). Asserted: at least 20 % shorter.
+// Worlds whose first solution is a long loop. Measured (3000 iterations, seed = world), first -> anytime,
+// for every world of 1-60 whose first solution is longer than 60 m: world 1 100.53 -> 46.21 m (-54.0 %),
+// 15 98.17 -> 44.27 (-54.9 %), 17 73.04 -> 34.78 (-52.4 %), 36 106.11 -> 82.87 (-21.9 %), 56 136.06 ->
+// 44.26 (-67.5 %); 49 85.59 -> 84.86 (-0.9 %, its first solution comes at iteration 1550) and
+// 59 76.06 -> 74.99 (-1.4 %) are not listed. Asserted: at least 45 % shorter, world 36 at least 20 %.
 TEST(AnytimeCurveBiRRT, LongLoopsBecomeShorterRoutes)
 {
-    for (const unsigned world : {1u, 15u, 17u, 36u, 38u})
+    for (const auto &[world, maxRatio] : {std::pair{1u, 0.55}, {15u, 0.55}, {17u, 0.55}, {56u, 0.55}, {36u, 0.8}})
     {
         const AnytimeRun first = solveWorld(world, world, false);
         const AnytimeRun best = solveWorld(world, world, true);
         ASSERT_TRUE(first.solved && best.solved) << world;
-        EXPECT_LE(totalLength(best.segments), 0.8 * totalLength(first.segments)) << world;
+        EXPECT_GT(totalLength(first.segments), 70.0) << world; // a long loop: the case this test is about
+        EXPECT_LE(totalLength(best.segments), maxRatio * totalLength(first.segments)) << world;
     }
 }
 

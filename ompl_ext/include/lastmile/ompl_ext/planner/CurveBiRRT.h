@@ -67,12 +67,12 @@ namespace lastmile
      *
      * Anytime (opt-in, parameter improvement_time > 0): after the first solution the trees keep growing
      * until the termination condition, the improvement time or the ProblemDefinition's optimization
-     * objective (path length when it has none) is satisfied by the best route, and the uniform samples
+     * objective (path length when it has none) is satisfied by the best route. The ellipse samples
      * come from the informed set of the best route (foci the first start and goal roots, transverse
-     * diameter its length; no mixture samples). Every join of the trees is a candidate route; a route
-     * better by the objective becomes the solution, goes to the ProblemDefinition (and its intermediate
-     * solution callback) and to the "best cost" progress property. Off (the default) the planner stops
-     * at the first join, as before.
+     * diameter its length), the mixture's as before. Every join of the trees is a candidate route; a
+     * route better by the objective becomes the solution, goes to the ProblemDefinition (and its
+     * intermediate solution callback) and to the "best cost" progress property. Off (the default) the
+     * planner stops at the first join.
      *
      * The parts: CurveBiRRTSampler draws the samples, CurveEntrySelector chooses the table curves and
      * TreeConnector joins the trees; this class owns the trees and runs the loop.

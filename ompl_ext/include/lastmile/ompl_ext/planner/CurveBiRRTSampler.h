@@ -56,8 +56,6 @@ namespace lastmile
          * on (EllipseSampler::informedSet()); it is not grown. Needs an ellipse.
          */
         void focusEllipse(double bestLength);
-        /** \brief True once focusEllipse() made the ellipse an informed set. */
-        bool isFocused() const { return focused_; }
         /** \brief Forget the ellipse (rebuilt by the next solve with the current eccentricity). */
         void resetEllipse()
         {
