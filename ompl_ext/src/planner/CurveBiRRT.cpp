@@ -40,6 +40,8 @@ namespace lastmile
         constexpr double ELLIPSE_MIN_SEMI_MAJOR_CARS = 2.0;
         /** Curvatures within this (1/m) count as the same in duplicate pruning. */
         constexpr double DUPLICATE_CURVATURE_TOLERANCE = 1e-9;
+        /** The largest finite improvement_time, s. */
+        constexpr double MAX_IMPROVEMENT_TIME = 1e9;
 
         /** \brief \e text as an unsigned int: decimal digits only (surrounding blanks allowed), at most UINT_MAX. */
         unsigned int parseWholeNumber(const std::string &text, const std::string &what)
@@ -226,8 +228,11 @@ namespace lastmile
 
     void CurveBiRRT::setImprovementTime(double seconds)
     {
-        if (!(seconds >= 0.0)) // infinity is allowed: improve until the termination condition
-            throw std::invalid_argument("CurveBiRRT: improvement_time must be >= 0 s, got " + std::to_string(seconds));
+        // Infinity: improve until the termination condition. Finite values above MAX_IMPROVEMENT_TIME would
+        // overflow OMPL's deadline (now + time in nanoseconds) and end the improvement at once.
+        if (!(seconds >= 0.0 && (seconds <= MAX_IMPROVEMENT_TIME || std::isinf(seconds))))
+            throw std::invalid_argument("CurveBiRRT: improvement_time must be in [0, 1e9] s or infinity, got " +
+                                        std::to_string(seconds));
         improvementTime_ = seconds;
     }
 

@@ -240,6 +240,11 @@ TEST(AnytimeCurveBiRRT, ImprovementTimeIsValidated)
     EXPECT_TRUE(planner->params().setParam("improvement_time", "0.05"));
     EXPECT_EQ(planner->getImprovementTime(), 0.05);
     EXPECT_TRUE(planner->isAnytime());
-    planner->setImprovementTime(std::numeric_limits<double>::infinity());
-    EXPECT_TRUE(planner->isAnytime());
+    EXPECT_THROW(planner->setImprovementTime(1e10), std::invalid_argument);
+    planner->setImprovementTime(std::numeric_limits<double>::infinity()); // no limit of its own
+    EXPECT_TRUE(std::isinf(planner->getImprovementTime()));
+    // Out of range through the parameters: false, the value kept (above 1e9 s OMPL's deadline overflows).
+    EXPECT_FALSE(planner->params().setParam("improvement_time", "-1"));
+    EXPECT_FALSE(planner->params().setParam("improvement_time", "1e10"));
+    EXPECT_TRUE(std::isinf(planner->getImprovementTime()));
 }

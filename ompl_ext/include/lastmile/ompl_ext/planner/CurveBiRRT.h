@@ -158,7 +158,7 @@ namespace lastmile
         /**
          * \brief Time (s) to keep improving after the first solution (anytime mode); 0: off, stop at the first
          * solution; infinity: until the termination condition or the objective is satisfied.
-         * \throws std::invalid_argument for a negative or NaN value
+         * \throws std::invalid_argument for a negative, NaN or finite value above 1e9
          */
         void setImprovementTime(double seconds);
         double getImprovementTime() const { return improvementTime_; }
