@@ -2,6 +2,7 @@
 // deterministic runs, no wall-clock figures. The first solution of the same seed is the oracle the
 // anytime result is compared with (it is the first candidate route, so the result is never longer);
 // the paths are checked by the independent test::firstPathViolation() and PathGeometric::check().
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -18,6 +19,8 @@
 #include "../../support/PathChecks.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRTSampler.h"
+#include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
 using namespace lastmile;
@@ -247,4 +250,57 @@ TEST(AnytimeCurveBiRRT, ImprovementTimeIsValidated)
     EXPECT_FALSE(planner->params().setParam("improvement_time", "-1"));
     EXPECT_FALSE(planner->params().setParam("improvement_time", "1e10"));
     EXPECT_TRUE(std::isinf(planner->getImprovementTime()));
+}
+
+// The informed set of a path of length d between the foci: semi-major d / 2, semi-minor from the closed
+// form sqrt(a^2 - c^2); every sample has |p - f1| + |p - f2| <= d, and the samples reach near the rim.
+TEST(AnytimeCurveBiRRT, InformedSetHoldsEveryShorterPath)
+{
+    const Eigen::Vector2d f1(1.0, 2.0), f2(7.0, 10.0); // 10 m apart: c = 5
+    const EllipseSampler set = EllipseSampler::informedSet(f1, f2, 26.0);
+    EXPECT_DOUBLE_EQ(set.semiMajor(), 13.0);
+    EXPECT_DOUBLE_EQ(set.semiMinor(), 12.0);
+    ompl::RNG rng(5);
+    double largestSum = 0.0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const Eigen::Vector2d p = set.sample(rng);
+        const double sum = (p - f1).norm() + (p - f2).norm();
+        EXPECT_LE(sum, 26.0 + 1e-9);
+        largestSum = std::max(largestSum, sum);
+    }
+    EXPECT_GT(largestSum, 25.9); // not a smaller region
+    // A path is never shorter than the chord: a diameter below it (rounding) gives the segment itself.
+    EXPECT_DOUBLE_EQ(EllipseSampler::informedSet(f1, f2, 10.0 - 1e-12).semiMinor(), 0.0);
+    EXPECT_THROW(EllipseSampler::informedSet(f1, f2, 0.0), std::invalid_argument);
+}
+
+// Once focused on a route, the sampler's ellipse no longer grows when the trees stall (it would leave
+// the set where shorter routes lie); control: before focusing, growing widens the samples' reach.
+TEST(AnytimeCurveBiRRT, FocusedEllipseDoesNotGrow)
+{
+    const Eigen::Vector2d f1(0.0, 0.0), f2(20.0, 0.0);
+    ompl::base::RealVectorBounds bounds(2);
+    bounds.setLow(-1000.0);
+    bounds.setHigh(1000.0);
+    const auto largestFocalSum = [&](CurveBiRRTSampler &sampler)
+    {
+        ompl::RNG rng(3);
+        double largest = 0.0;
+        for (int i = 0; i < 5000; ++i)
+        {
+            const Eigen::Vector2d p = sampler.drawFromEllipse(rng, bounds, nullptr);
+            largest = std::max(largest, (p - f1).norm() + (p - f2).norm());
+        }
+        return largest;
+    };
+    CurveBiRRTSampler sampler;
+    sampler.startEllipse(f1, f2, 0.6, 1.0);
+    const double before = largestFocalSum(sampler);
+    sampler.growEllipse(bounds);
+    EXPECT_GT(largestFocalSum(sampler), 1.2 * before); // control: it grows by 1.25
+    sampler.focusEllipse(30.0);
+    for (int i = 0; i < 5; ++i)
+        sampler.growEllipse(bounds);
+    EXPECT_LE(largestFocalSum(sampler), 30.0 + 1e-9);
 }
