@@ -74,7 +74,7 @@ namespace lastmile
         specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
         specs_.directed = true;
         specs_.approximateSolutions = false;
-        specs_.optimizingPaths = true; // with improvement_time > 0
+        specs_.optimizingPaths = false; // true with improvement_time > 0
 
         declareParam<double>("range", this, &CurveBiRRT::setRange, &CurveBiRRT::getRange, "0.:0.25:20.");
         declareParam<double>("tree_distance_threshold", this, &CurveBiRRT::setTreeDistanceThreshold,
@@ -234,6 +234,7 @@ namespace lastmile
             throw std::invalid_argument("CurveBiRRT: improvement_time must be in [0, 1e9] s or infinity, got " +
                                         std::to_string(seconds));
         improvementTime_ = seconds;
+        specs_.optimizingPaths = isAnytime();
     }
 
     void CurveBiRRT::setCurveLibrary(std::shared_ptr<const CurveLibrary> library)
@@ -709,6 +710,8 @@ namespace lastmile
                 : ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(improvementTime_));
         const unsigned long routesBefore = routes_;
         const double firstCost = bestCost_.load();
+        if (sampler_.hasEllipse()) // the solution may come from a solve before anytime mode was on
+            sampler_.focusEllipse(totalLength(solution_));
         while (!stop && !objectiveSatisfied())
         {
             // Goal roots keep coming as in the search for the first solution; a join is a candidate route.

@@ -220,6 +220,7 @@ TEST(AnytimeCurveBiRRT, OffByDefaultStopsAtTheFirstSolution)
     const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
     EXPECT_EQ(planner->getImprovementTime(), 0.0);
     EXPECT_FALSE(planner->isAnytime());
+    EXPECT_FALSE(planner->getSpecs().optimizingPaths);
     EXPECT_EQ(planner->params().getParams().at("improvement_time")->getValue(), "0");
     for (const unsigned world : {1u, 15u, 17u})
     {
@@ -243,6 +244,7 @@ TEST(AnytimeCurveBiRRT, ImprovementTimeIsValidated)
     EXPECT_TRUE(planner->params().setParam("improvement_time", "0.05"));
     EXPECT_EQ(planner->getImprovementTime(), 0.05);
     EXPECT_TRUE(planner->isAnytime());
+    EXPECT_TRUE(planner->getSpecs().optimizingPaths);
     EXPECT_THROW(planner->setImprovementTime(1e10), std::invalid_argument);
     planner->setImprovementTime(std::numeric_limits<double>::infinity()); // no limit of its own
     EXPECT_TRUE(std::isinf(planner->getImprovementTime()));
@@ -303,4 +305,28 @@ TEST(AnytimeCurveBiRRT, FocusedEllipseDoesNotGrow)
     for (int i = 0; i < 5; ++i)
         sampler.growEllipse(bounds);
     EXPECT_LE(largestFocalSum(sampler), 30.0 + 1e-9);
+}
+
+// "best cost REAL", the property OMPL's Benchmark samples over time, is the solution's cost; switching
+// the mode on for a second solve improves on the first solve's route (never worse: it is kept).
+TEST(AnytimeCurveBiRRT, BestCostPropertyAndASecondSolve)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto ss = makeScenarioSetup(makeDiskWorld(1));
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    planner->setSeed(1);
+    ss->setup();
+    const auto &properties = planner->getPlannerProgressProperties();
+    ASSERT_EQ(properties.count("best cost REAL"), 1u);
+    EXPECT_EQ(properties.at("best cost REAL")(), ompl::toString(std::numeric_limits<double>::infinity()));
+    const auto untilIteration = [&](unsigned long n)
+    { return ob::PlannerTerminationCondition([&planner, n] { return planner->iterationCount() >= n; }); };
+    ASSERT_EQ(ss->solve(untilIteration(ITERATIONS)), ob::PlannerStatus::EXACT_SOLUTION);
+    const double first = totalLength(planner->solutionSegments());
+    EXPECT_EQ(properties.at("best cost REAL")(), ompl::toString(first));
+    planner->setImprovementTime(std::numeric_limits<double>::infinity());
+    ASSERT_EQ(ss->solve(untilIteration(planner->iterationCount() + ITERATIONS)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(planner->bestCost(), first);
+    EXPECT_EQ(properties.at("best cost REAL")(), ompl::toString(planner->bestCost()));
+    EXPECT_EQ(planner->bestCost(), totalLength(planner->solutionSegments()));
 }
