@@ -33,13 +33,14 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Ceres 2.0 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
+find_package(Threads REQUIRED)
 include(LastmileOmpl) # defines the imported target ompl::ompl
 if(NOT TARGET ompl::ompl)
     message(FATAL_ERROR "OMPL 1.5 was not found (Debian: libompl-dev; scripts/install-deps.sh installs it)")
 endif()
 
 add_subdirectory(core)
-foreach(dir ompl_ext timing)
+foreach(dir ompl_ext timing replanning)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
@@ -63,8 +64,9 @@ if(LASTMILE_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the exported CMake package: find_package(lastmile) gives lastmile::core,
-# lastmile::ompl_ext and lastmile::timing; find_package(lastmile COMPONENTS timing) only core and
-# timing, without OMPL or FCL (each library installs its own export, see LastmileLibrary.cmake).
+# lastmile::ompl_ext, lastmile::timing and lastmile::replanning; find_package(lastmile COMPONENTS
+# timing) only core and timing, without OMPL or FCL; COMPONENTS replanning brings the two it stands
+# on (each library installs its own export, see LastmileLibrary.cmake).
 configure_package_config_file(cmake/lastmileConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/lastmileConfig.cmake"
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastmile)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/lastmileConfigVersion.cmake"

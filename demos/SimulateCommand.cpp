@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <boost/program_options.hpp>
+#include <ompl/util/Console.h>
 
 #include "CommandLine.h"
 #include "Commands.h"
@@ -69,7 +70,7 @@ namespace lastmile::cli
         long long seedArg = -1;
         int runs = 1;
         bool png = false;
-        sim::ClosedLoopConfig config;
+        sim::SimulationConfig config;
         po::options_description desc(
             "lastmile simulate [SCENARIO.json] --out DIR [--seed N] [--runs K] [--png]\n\n"
             "Drives the scenario in closed loop: the car sees the moving obstacles only through noisy\n"
@@ -172,6 +173,9 @@ namespace lastmile::cli
             return EXIT_BAD_INPUT;
         }
 
+        // The planner's own errors (a replan whose goal a stopped track covers, say) are part of normal
+        // closed-loop operation; a first path that cannot be planned is reported as the run's status.
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         bool anyCollision = false, anyUnplanned = false, pngOk = true;
         const std::string set = sim::robustnessSetName(config);
         std::vector<sim::RunRecord> records;

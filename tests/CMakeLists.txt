@@ -1,7 +1,7 @@
 include(LastmileTesting)
 
 # Each component's tests live in their own folder.
-foreach(dir core ompl_ext timing cli benchmark sim)
+foreach(dir core ompl_ext timing cli benchmark sim replanning)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

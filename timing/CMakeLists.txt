@@ -20,7 +20,6 @@ add_library(lastmile_timing
     src/tracking/PredictionUncertainty.cpp
     src/tracking/Assignment.cpp
     src/tracking/RandomDraws.cpp
-    src/tracking/Detector.cpp
     src/tracking/TrackerConfig.cpp
     src/tracking/MultiTargetTracker.cpp
 )

@@ -37,14 +37,14 @@ namespace
     struct RobustnessSet
     {
         std::string name;
-        sim::ClosedLoopConfig config;
+        sim::SimulationConfig config;
         bool robustness{false}; ///< uses --robust-seeds
     };
 
     /** The sets by name: nominal, miss20, noise3x, occlusion. */
     bool makeSet(const std::string &name, RobustnessSet &set)
     {
-        set = RobustnessSet{name, sim::ClosedLoopConfig{}, name != "nominal"};
+        set = RobustnessSet{name, sim::SimulationConfig{}, name != "nominal"};
         if (name == "miss20")
             set.config.missProbability = 0.2;
         else if (name == "noise3x")
@@ -224,8 +224,10 @@ int main(int argc, char **argv)
                 work.push_back({i, k, static_cast<std::uint64_t>(firstSeed + s)});
 
     // The simulator is thread-safe: no globals but OMPL's seed generator (mutex-protected; every planner
-    // is seeded locally) and the curve-table cache (mutex); each run owns its driver and planner.
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    // is seeded locally) and the curve-table cache (mutex); each run owns its loop and planner. The
+    // planner's own errors (a replan whose goal a stopped track covers, say) are part of normal
+    // closed-loop operation.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     std::vector<sim::RunRecord> records(work.size());
     std::atomic<std::size_t> next{0};
     std::atomic<int> collided{0};

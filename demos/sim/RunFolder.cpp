@@ -113,7 +113,7 @@ namespace lastmile::sim
     std::string cyclesCsv(const SimulationResult &r)
     {
         std::string out = "t,outcome,planning_ms,tracks,replan_attempted\n";
-        for (const CycleRecord &c : r.cycles)
+        for (const replanning::CycleReport &c : r.cycles)
             out += formatRoundTrip(c.t) + "," + toString(c.outcome) + "," + formatRoundTrip(c.planningMs) + "," +
                    std::to_string(c.tracks) + "," + (c.replanAttempted ? "1" : "0") + "\n";
         return out;

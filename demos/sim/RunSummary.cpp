@@ -61,9 +61,9 @@ namespace lastmile::sim
         }
     } // namespace
 
-    std::string robustnessSetName(const ClosedLoopConfig &config)
+    std::string robustnessSetName(const SimulationConfig &config)
     {
-        const ClosedLoopConfig defaults;
+        const SimulationConfig defaults;
         std::string name;
         const auto add = [&name](const std::string &part) { name += (name.empty() ? "" : "+") + part; };
         if (config.missProbability != defaults.missProbability)
@@ -92,7 +92,7 @@ namespace lastmile::sim
         rec.minClearance = r.minClearance;
         rec.replans = r.replans;
         rec.cycleMs.reserve(r.cycles.size());
-        for (const CycleRecord &c : r.cycles)
+        for (const replanning::CycleReport &c : r.cycles)
             rec.cycleMs.push_back(c.planningMs);
         return rec;
     }

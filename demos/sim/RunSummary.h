@@ -27,7 +27,7 @@ namespace lastmile::sim
      * \brief Name of the robustness set of \e config: "nominal", or its departures from the defaults
      * joined by '+', e.g. "miss20", "noise3x", "occlusion", "miss20+occlusion".
      */
-    std::string robustnessSetName(const ClosedLoopConfig &config);
+    std::string robustnessSetName(const SimulationConfig &config);
 
     /** \brief The record of a run. */
     RunRecord makeRunRecord(const std::string &scenario, const std::string &set, const SimulationResult &result);

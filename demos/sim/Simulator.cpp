@@ -9,7 +9,7 @@
 
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
-#include "lastmile/timing/tracking/Detector.h"
+#include "sim/Detector.h"
 
 namespace lastmile::sim
 {
@@ -27,7 +27,7 @@ namespace lastmile::sim
          * Without a first path: the car brakes at max_accel along its start curvature (a circular arc,
          * a straight line at curvature 0) until it stands; a car at rest just stands.
          */
-        CarState emergencyStop(const Scenario &scenario, double t)
+        replanning::CarState emergencyStop(const Scenario &scenario, double t)
         {
             const double v0 = std::clamp(scenario.start.v, 0.0, scenario.vehicle.maxSpeed);
             const double amax = scenario.vehicle.maxAccel, stopTime = v0 / amax;
@@ -35,7 +35,7 @@ namespace lastmile::sim
             const double s = v0 * tau - 0.5 * amax * tau * tau;
             const double k =
                 std::clamp(scenario.start.kappa, -scenario.vehicle.maxCurvature, scenario.vehicle.maxCurvature);
-            CarState car;
+            replanning::CarState car;
             car.t = t;
             car.kappa = k;
             car.pathS = s;
@@ -52,6 +52,13 @@ namespace lastmile::sim
             return car;
         }
 
+        /** What the car's localisation reports at \e t: it executes \e trajectory exactly. */
+        replanning::EgoState localisation(const replanning::PlannedMotion &trajectory, double t)
+        {
+            const replanning::CarState car = trajectory.stateAt(t);
+            return {car.t, car.pose, car.kappa, car.v, car.a};
+        }
+
         double percentile(std::vector<double> v, double q)
         {
             if (v.empty())
@@ -61,6 +68,31 @@ namespace lastmile::sim
             return v[std::min(i, v.size() - 1)];
         }
     } // namespace
+
+    std::string SimulationConfig::validate() const
+    {
+        if (std::string why = ReplanningConfig::validate(); !why.empty())
+            return why;
+        if (!(simulationStep > 0.0) || simulationStep > 0.01 + 1e-12)
+            return "simulationStep must be in (0, 0.01] s";
+        const double ratio = cycle / simulationStep;
+        if (std::abs(ratio - std::round(ratio)) > 1e-9)
+            return "simulationStep must divide cycle";
+        if (!(missProbability >= 0.0 && missProbability < 1.0))
+            return "missProbability must be in [0, 1)";
+        if (!(noiseScale >= 0.0) || !std::isfinite(noiseScale))
+            return "noiseScale must be finite and >= 0";
+        return {};
+    }
+
+    replanning::ReplanningConfig SimulationConfig::loopConfig(const Scenario &scenario) const
+    {
+        replanning::ReplanningConfig loop = *this;
+        SensingConfig sensing = scenario.sensing;
+        sensing.positionNoiseStd *= noiseScale;
+        loop.tracker.measurementStd = timing::TrackerConfig::fromSensing(sensing).measurementStd;
+        return loop;
+    }
 
     std::string simulatorLimitProblem(const Scenario &scenario)
     {
@@ -87,7 +119,7 @@ namespace lastmile::sim
         return {};
     }
 
-    double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed)
+    double simulationStepFor(const SimulationConfig &config, double maxSpeed)
     {
         const long steps =
             std::max(std::lround(config.cycle / config.simulationStep),
@@ -96,7 +128,7 @@ namespace lastmile::sim
         return config.cycle / static_cast<double>(steps);
     }
 
-    SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed)
+    SimulationResult simulate(const Scenario &scenario, const SimulationConfig &config, std::uint64_t seed)
     {
         const std::string why = config.validate();
         if (!why.empty())
@@ -110,15 +142,15 @@ namespace lastmile::sim
         res.minClearanceMoving = inf;
         res.minClearanceStatic = inf;
 
-        ClosedLoopDriver driver(scenario, config, seed);
+        replanning::ReplanningLoop driver(scenario, config.loopConfig(scenario), seed);
         res.planned = driver.initialize();
         res.initialFailure = driver.initialFailure();
         res.initialPlanningMs = driver.initialPlanningMs();
 
-        timing::DetectorConfig sensorConfig;
+        DetectorConfig sensorConfig;
         sensorConfig.positionNoiseStd = scenario.sensing.positionNoiseStd * config.noiseScale;
         sensorConfig.missProbability = config.missProbability;
-        timing::Detector sensor(scenario.movingObstacles, sensorConfig);
+        Detector sensor(scenario.movingObstacles, sensorConfig);
         if (config.occlusion)
             sensor.setOccluders(scenario.staticObstacles);
         std::mt19937_64 rng(seed);
@@ -142,18 +174,17 @@ namespace lastmile::sim
                 for (double ts = static_cast<double>(nextScan) * scanPeriod; ts <= t + 1e-9;
                      ts = static_cast<double>(++nextScan) * scanPeriod)
                 {
-                    const CarState at = driver.motion().stateAt(ts);
+                    const replanning::CarState at = driver.trajectory().stateAt(ts);
                     scans.push_back(sensor.detect(ts, rng, Eigen::Vector2d(at.pose.x, at.pose.y)));
                 }
-                const CarState here = driver.motion().stateAt(t);
-                res.cycles.push_back(driver.cycle(t, here, scans));
+                res.cycles.push_back(driver.cycle(localisation(driver.trajectory(), t), scans));
                 cycleMs.push_back(res.cycles.back().planningMs);
             }
 
-            CarState car;
+            replanning::CarState car;
             if (res.planned)
             {
-                car = driver.motion().stateAt(t);
+                car = driver.trajectory().stateAt(t);
                 if (static_cast<int>(driver.paths().size()) != pathsSeen)
                 {
                     // A new path starts at the car: arc length restarts there.
@@ -216,7 +247,7 @@ namespace lastmile::sim
             const double toGoal = std::hypot(car.pose.x - scenario.goal.pose.x, car.pose.y - scenario.goal.pose.y);
             const double turn = std::abs(angleDifference(car.pose.theta, scenario.goal.pose.theta));
             if (toGoal <= scenario.goal.positionTolerance && turn <= scenario.goal.headingTolerance && car.v <= 1e-9 &&
-                t >= driver.motion().endTime())
+                t >= driver.trajectory().endTime())
             {
                 res.reachedGoal = true;
                 break;

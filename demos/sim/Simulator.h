@@ -7,11 +7,34 @@
 #include "lastmile/core/Pose2.h"
 #include "lastmile/core/Scenario.h"
 #include "lastmile/core/Trajectory.h"
-#include "sim/ClosedLoopConfig.h"
-#include "sim/ClosedLoopDriver.h"
+#include "lastmile/replanning/CycleReport.h"
+#include "lastmile/replanning/ReplanningConfig.h"
+#include "lastmile/replanning/ReplanningLoop.h"
 
 namespace lastmile::sim
 {
+    /**
+     * \brief A simulated closed loop's settings: the replanning loop's (occlusion also makes the static
+     * obstacles block the simulated sensor's view), the simulation step and the sensor's error model.
+     */
+    struct SimulationConfig : replanning::ReplanningConfig
+    {
+        /** Simulation step, s: the car and the obstacles move and collisions are judged every step
+            (at most 10 ms). Must divide the cycle. */
+        double simulationStep{0.01};
+        /** Probability that the simulated sensor misses an obstacle in a scan (robustness runs). */
+        double missProbability{0.0};
+        /** Multiplies the scenario's sensing.position_noise_std, for the sensor and the tracker alike
+            (robustness runs). */
+        double noiseScale{1.0};
+
+        /** \brief Empty when every value is usable, else the reason naming the field. */
+        std::string validate() const;
+
+        /** \brief The loop's settings for \e scenario: the tracker's measurement noise is the sensor's. */
+        replanning::ReplanningConfig loopConfig(const Scenario &scenario) const;
+    };
+
     /** \brief The true pose of one moving obstacle at one simulation step (a row of obstacles.csv). */
     struct ObstacleRow
     {
@@ -46,13 +69,13 @@ namespace lastmile::sim
      * smaller divisor of config.cycle when the car could drive more than MAX_ROW_DISTANCE_M in one step
      * (above 9 m/s with the default 10 ms: the step keeps 10 % below that distance).
      */
-    double simulationStepFor(const ClosedLoopConfig &config, double maxSpeed);
+    double simulationStepFor(const SimulationConfig &config, double maxSpeed);
 
     /** \brief Everything a closed-loop run produced. */
     struct SimulationResult
     {
         bool planned{false}; ///< a first path was found (and, for a moving start, timed)
-        /** Why not: ClosedLoopDriver::initialFailure(); the car then brakes along its start curvature. */
+        /** Why not: ReplanningLoop::initialFailure(); the car then brakes along its start curvature. */
         std::string initialFailure;
         bool reachedGoal{false};
         bool collided{false};
@@ -70,12 +93,12 @@ namespace lastmile::sim
         std::uint64_t seed{0};
         Trajectory trace;                   ///< the car as driven, every simulation step
         std::vector<ObstacleRow> obstacles; ///< every step
-        std::vector<CycleRecord> cycles;
+        std::vector<replanning::CycleReport> cycles;
         std::vector<std::vector<CurveSegment>> paths;
     };
 
     /**
-     * \brief Drives the scenario in closed loop: the car executes the driver's motion exactly, the
+     * \brief Drives the scenario in closed loop: the car executes the loop's trajectory exactly, the
      * moving obstacles follow their scripts, the sensor (Detector, occluded by the static obstacles)
      * reports noisy detections at sensing.rate_hz from \e seed, and every simulation step (simulationStepFor()) judges
      * collision of the exact car rectangle against the exact obstacle boxes/disks and the static
@@ -86,5 +109,5 @@ namespace lastmile::sim
      * \throws std::invalid_argument for a bad config or a scenario beyond the simulator's limits
      * (simulatorLimitProblem())
      */
-    SimulationResult simulate(const Scenario &scenario, const ClosedLoopConfig &config, std::uint64_t seed);
+    SimulationResult simulate(const Scenario &scenario, const SimulationConfig &config, std::uint64_t seed);
 } // namespace lastmile::sim

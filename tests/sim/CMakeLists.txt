@@ -1,5 +1,6 @@
+# The closed-loop harness: the simulated sensor, `lastmile simulate` and the pictures.
 lastmile_add_gtest(NAME sim_tests
-    SOURCES PlannedMotionTest.cpp ClosedLoopTest.cpp
+    SOURCES DetectorTest.cpp SimulateCliTest.cpp
     LIBS lastmile_sim lastmile_commands nlohmann_json::nlohmann_json
     LABELS sim)
 lastmile_add_gtest(NAME sim_pictures_tests SOURCES SimPicturesTest.cpp LIBS lastmile_sim lastmile_commands nlohmann_json::nlohmann_json LABELS sim)

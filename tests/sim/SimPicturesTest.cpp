@@ -321,13 +321,13 @@ TEST(ProfileSvg, PlottedValuesEqualTheTrace)
 
 TEST(RunSummary, SetNames)
 {
-    sim::ClosedLoopConfig c;
+    sim::SimulationConfig c;
     EXPECT_EQ(sim::robustnessSetName(c), "nominal");
     c.missProbability = 0.2;
     EXPECT_EQ(sim::robustnessSetName(c), "miss20");
     c.occlusion = true;
     EXPECT_EQ(sim::robustnessSetName(c), "miss20+occlusion");
-    sim::ClosedLoopConfig n;
+    sim::SimulationConfig n;
     n.noiseScale = 3.0;
     EXPECT_EQ(sim::robustnessSetName(n), "noise3x");
 }

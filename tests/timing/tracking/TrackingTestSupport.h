@@ -9,11 +9,14 @@
 #include <vector>
 
 #include "lastmile/core/MovingObstacle.h"
-#include "lastmile/timing/tracking/Detector.h"
 #include "lastmile/timing/tracking/MultiTargetTracker.h"
+#include "sim/Detector.h"
 
 namespace lastmile::timing::test
 {
+    // The detections come from the simulated sensor of the closed-loop harness.
+    using sim::Detector;
+    using sim::DetectorConfig;
 
     /** An obstacle through (t, x, y) waypoints, headings along the motion. */
     inline MovingObstacle scripted(const std::string &id, const ObstacleShape &shape,

@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include "lastmile/replanning/CappedPrediction.h"
+#include "lastmile/replanning/PlannedMotion.h"
+#include "lastmile/replanning/ReplanningConfig.h"
 #include "lastmile/timing/ConstantVelocityPrediction.h"
-#include "sim/CappedPrediction.h"
-#include "sim/ClosedLoopConfig.h"
-#include "sim/PlannedMotion.h"
 
 using namespace lastmile;
-using namespace lastmile::sim;
+using namespace lastmile::replanning;
 
 namespace
 {
@@ -107,16 +107,16 @@ TEST(CappedPrediction, RadiusIsNonDecreasingCappedAndInflated)
     EXPECT_TRUE(capped.hasUncertainty());
 }
 
-TEST(ClosedLoopConfig, DefaultsAreValidAndBadValuesAreNamed)
+TEST(ReplanningConfig, DefaultsAreValidAndBadValuesAreNamed)
 {
-    EXPECT_EQ(ClosedLoopConfig().validate(), "");
-    ClosedLoopConfig c;
-    c.simulationStep = 0.03;
-    EXPECT_NE(c.validate().find("simulationStep"), std::string::npos);
-    c = ClosedLoopConfig();
+    EXPECT_EQ(ReplanningConfig().validate(), "");
+    ReplanningConfig c;
     c.cycle = std::nan("");
     EXPECT_NE(c.validate().find("cycle"), std::string::npos);
-    c = ClosedLoopConfig();
-    c.missProbability = 1.0;
-    EXPECT_NE(c.validate().find("missProbability"), std::string::npos);
+    c = ReplanningConfig();
+    c.tracker.measurementStd = 0.0;
+    EXPECT_NE(c.validate().find("measurementStd"), std::string::npos);
+    c = ReplanningConfig();
+    c.tracker.standingReleaseSpeed = 0.1; // below standingSpeed: a stopped track would never be released
+    EXPECT_NE(c.validate().find("standingReleaseSpeed"), std::string::npos);
 }

@@ -6,7 +6,7 @@
 #include "lastmile/core/Trajectory.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     /** \brief The car's state on its path at one instant. */
     struct CarState
@@ -65,4 +65,4 @@ namespace lastmile::sim
         std::vector<CurveSegment> segments_;
         std::vector<MotionKnot> knots_;
     };
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -4,7 +4,7 @@
 
 #include "lastmile/timing/ObstaclePrediction.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     /**
      * \brief A prediction whose uncertainty radius stops growing at \e capTime and is grown by
@@ -29,4 +29,4 @@ namespace lastmile::sim
         double capRadius_;
         double inflation_;
     };
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -1,4 +1,4 @@
-#include "lastmile/timing/tracking/Detector.h"
+#include "sim/Detector.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,9 +6,10 @@
 #include <utility>
 
 #include "lastmile/core/Geometry2D.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
 #include "lastmile/timing/tracking/RandomDraws.h"
 
-namespace lastmile::timing
+namespace lastmile::sim
 {
     void DetectorConfig::validate() const
     {
@@ -34,29 +35,14 @@ namespace lastmile::timing
 
     bool Detector::occluded(const Eigen::Vector2d &sensor, const Eigen::Vector2d &target) const
     {
-        for (const StaticObstacle &s : occluders_)
-        {
-            if (const auto *disk = std::get_if<DiskObstacle>(&s))
-            {
-                if (pointSegmentDistance(disk->centre, sensor, target) < disk->radius)
-                    return true;
-            }
-            else if (const auto *poly = std::get_if<PolygonObstacle>(&s))
-            {
-                const PolygonView view(poly->vertices);
-                for (std::size_t i = 0; i < view.size(); ++i)
-                    if (segmentsIntersect(sensor, target, view[i], view.next(i)))
-                        return true;
-            }
-        }
-        return false;
+        return replanning::lineOfSightBlocked(occluders_, sensor, target);
     }
 
-    DetectionScan Detector::detect(double t, std::mt19937_64 &rng, const Eigen::Vector2d &sensor) const
+    timing::DetectionScan Detector::detect(double t, std::mt19937_64 &rng, const Eigen::Vector2d &sensor) const
     {
         if (!std::isfinite(t) || !sensor.allFinite())
             throw std::invalid_argument("detector: scan time and sensor position must be finite");
-        DetectionScan scan;
+        timing::DetectionScan scan;
         scan.t = t;
         for (const MovingObstacle &o : obstacles_)
         {
@@ -64,12 +50,12 @@ namespace lastmile::timing
             const Eigen::Vector2d centre(truth.x, truth.y);
             // The miss draw is made for every obstacle, seen or not, so that one obstacle's
             // visibility does not shift the random stream of the others.
-            const bool missed = uniform01(rng) < config_.missProbability;
-            const double nx = standardNormal(rng), ny = standardNormal(rng);
-            const double nh = o.shape.type == ObstacleShape::Type::Box ? standardNormal(rng) : 0.0;
+            const bool missed = timing::uniform01(rng) < config_.missProbability;
+            const double nx = timing::standardNormal(rng), ny = timing::standardNormal(rng);
+            const double nh = o.shape.type == ObstacleShape::Type::Box ? timing::standardNormal(rng) : 0.0;
             if (missed || (centre - sensor).norm() > config_.range || occluded(sensor, centre))
                 continue;
-            Detection d;
+            timing::Detection d;
             d.position = centre + config_.positionNoiseStd * Eigen::Vector2d(nx, ny);
             d.shape = o.shape;
             d.heading = o.shape.type == ObstacleShape::Type::Box
@@ -79,7 +65,7 @@ namespace lastmile::timing
         }
         // Fisher-Yates with platform-independent draws.
         for (std::size_t i = scan.detections.size(); i > 1; --i)
-            std::swap(scan.detections[i - 1], scan.detections[uniformIndex(rng, i)]);
+            std::swap(scan.detections[i - 1], scan.detections[timing::uniformIndex(rng, i)]);
         return scan;
     }
-} // namespace lastmile::timing
+} // namespace lastmile::sim

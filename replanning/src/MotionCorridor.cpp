@@ -1,4 +1,4 @@
-#include "sim/MotionCorridor.h"
+#include "lastmile/replanning/MotionCorridor.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     void appendFootprintObstacle(std::vector<StaticObstacle> &out, const ObstacleShape &shape, const Pose2 &pose,
                                  double grow, double growEnds)
@@ -114,4 +114,4 @@ namespace lastmile::sim
         }
         return out;
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -1,9 +1,9 @@
-#include "sim/CappedPrediction.h"
+#include "lastmile/replanning/CappedPrediction.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     CappedPrediction::CappedPrediction(std::shared_ptr<const timing::ObstaclePrediction> base, double capTime,
                                        double inflation)
@@ -18,4 +18,4 @@ namespace lastmile::sim
     {
         return std::min(base_->uncertaintyRadius(t), capRadius_) + inflation_;
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -4,12 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include "TrackingTestSupport.h"
-#include "lastmile/timing/tracking/Detector.h"
+#include "../timing/tracking/TrackingTestSupport.h"
+#include "sim/Detector.h"
 
 using namespace lastmile;
 using namespace lastmile::timing;
 using namespace lastmile::timing::test;
+using namespace lastmile::sim;
 
 namespace
 {

@@ -1,5 +1,6 @@
-// Closed-loop runs on shipped dynamic scenarios, judged independently from the written run folder:
-// trace.csv and the scenario's scripted obstacles, exact rectangle/disk geometry at every 10 ms row.
+// The replanning loop driven in the simulated closed loop on shipped dynamic scenarios, judged
+// independently from the written run folder: trace.csv and the scenario's scripted obstacles, exact
+// rectangle/disk geometry at every 10 ms row. Also its corridor and occlusion-phantom geometry.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,43 +11,25 @@
 #include <nlohmann/json.hpp>
 
 #include "../core/TestTempDir.h"
-#include "Commands.h"
+#include "../sim/TraceFormat.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
+#include "lastmile/replanning/MotionCorridor.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
-#include "lastmile/timing/tracking/Detector.h"
-#include "sim/MotionCorridor.h"
-#include "sim/OcclusionPhantom.h"
 #include "sim/RunFolder.h"
 #include "sim/Simulator.h"
 
 using namespace lastmile;
+using test::expectTraceFormat;
 
 namespace
 {
     std::string scenarioFile(const std::string &name)
     {
         return std::string(LASTMILE_SOURCE_DIR) + "/scenarios/dynamic/" + name + ".json";
-    }
-
-    /** The trajectory-format rules of docs/formats.md section 2, checked on the file's rows. */
-    void expectTraceFormat(const Trajectory &trace, const VehicleParams &vehicle)
-    {
-        ASSERT_FALSE(trace.empty());
-        EXPECT_EQ(trace.front().t, 0.0);
-        for (const TrajectorySample &r : trace) // as a strict checker of the file reads it: no tolerance
-            ASSERT_LE(std::abs(r.a), vehicle.maxAccel) << "t " << r.t;
-        for (std::size_t i = 1; i < trace.size(); ++i)
-        {
-            const TrajectorySample &p = trace[i - 1], &q = trace[i];
-            ASSERT_GT(q.t, p.t) << "row " << i;
-            ASSERT_LE(q.t - p.t, 0.1 + 1e-12) << "row " << i;
-            ASSERT_GE(q.s, p.s) << "row " << i;
-            ASSERT_LE(q.s - p.s, 0.1 + 1e-12) << "row " << i;
-            ASSERT_LE(std::hypot(q.x - p.x, q.y - p.y), q.s - p.s + 1e-6) << "row " << i; // driven, not jumped
-        }
     }
 
     /**
@@ -83,7 +66,7 @@ namespace
     /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace
         (and the simulation in \e result). */
     Trajectory runAndJudge(const std::string &name, std::uint64_t seed, const test::TempDir &dir,
-                           const sim::ClosedLoopConfig &config = sim::ClosedLoopConfig(),
+                           const sim::SimulationConfig &config = sim::SimulationConfig(),
                            sim::SimulationResult *result = nullptr)
     {
         const Scenario sc = loadScenario(scenarioFile(name));
@@ -201,7 +184,7 @@ TEST(ClosedLoop, TraceAccelerationIsTheOneDrivenAndAgreesWithTheSpeed)
     // between the two rows' a, up to half a step's change of a on either side when a node falls
     // inside. Rows that end at a re-timing are not judged: the acceleration the old motion ended
     // with is not written (the new one starts with its own).
-    const sim::ClosedLoopConfig config;
+    const sim::SimulationConfig config;
     const auto atCycle = [&config](double t) { return std::abs(std::remainder(t, config.cycle)) < 1e-6; };
     for (const char *name : {"follow", "wait"})
     {
@@ -240,7 +223,7 @@ TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsStoppedBehindTheBlockerNotCo
     sc.timeLimit = 40.0;
     for (const std::uint64_t seed : {3u, 7u})
     {
-        const sim::SimulationResult res = sim::simulate(sc, sim::ClosedLoopConfig(), seed);
+        const sim::SimulationResult res = sim::simulate(sc, sim::SimulationConfig(), seed);
         ASSERT_TRUE(res.planned);
         const test::TempDir dir;
         const std::string folder = dir.file("stuck");
@@ -273,10 +256,10 @@ TEST(ClosedLoop, BlockedDoesNotPassInFrontOfTheStoppedCarAndGoesWhenItHasLeft)
     const test::TempDir dir;
     const Scenario sc = loadScenario(scenarioFile("blocked"));
     const MovingObstacle &car = sc.movingObstacles.front();
-    sim::ClosedLoopConfig missed;
+    sim::SimulationConfig missed;
     missed.missProbability = 0.2;
     for (const auto &[seed, config] :
-         {std::pair{std::uint64_t{1}, sim::ClosedLoopConfig()}, std::pair{std::uint64_t{302}, missed}})
+         {std::pair{std::uint64_t{1}, sim::SimulationConfig()}, std::pair{std::uint64_t{302}, missed}})
     {
         const Trajectory trace = runAndJudge("blocked", seed, dir, config);
         const Pose2 stop = car.trajectory.poseAt(10.0); // the scenario's stop: 5.33 to 13.33 s, across the lane
@@ -324,16 +307,16 @@ TEST(ClosedLoop, BypassEscapesWhereStandingWouldBeSweptByTheOncomingCar)
     // independently), and does so by escaping at least once in one of them.
     const test::TempDir dir;
     bool escaped = false;
-    sim::ClosedLoopConfig noisy;
+    sim::SimulationConfig noisy;
     noisy.noiseScale = 3.0;
     for (const auto &[seed, config] :
-         {std::pair{std::uint64_t{1}, sim::ClosedLoopConfig()}, std::pair{std::uint64_t{21}, sim::ClosedLoopConfig()},
+         {std::pair{std::uint64_t{1}, sim::SimulationConfig()}, std::pair{std::uint64_t{21}, sim::SimulationConfig()},
           std::pair{std::uint64_t{200}, noisy}})
     {
         sim::SimulationResult res;
         runAndJudge("bypass", seed, dir, config, &res);
-        for (const sim::CycleRecord &c : res.cycles)
-            escaped = escaped || c.outcome == sim::CycleOutcome::Escaping;
+        for (const replanning::CycleReport &c : res.cycles)
+            escaped = escaped || c.outcome == replanning::CycleOutcome::Escaping;
     }
     EXPECT_TRUE(escaped) << "none of the seeds needed an escape: the test no longer covers it";
 }
@@ -344,14 +327,14 @@ TEST(ClosedLoop, RobustnessMissedDetectionsNoiseAndOcclusionDoNotCollide)
     // the walls until late, 3x the noise: each still ends at the goal without collision (judged
     // independently).
     const test::TempDir dir;
-    sim::ClosedLoopConfig missed;
+    sim::SimulationConfig missed;
     missed.missProbability = 0.2;
     runAndJudge("cross", 7, dir, missed);
-    sim::ClosedLoopConfig occluded;
+    sim::SimulationConfig occluded;
     occluded.occlusion = true;
     runAndJudge("pedestrian", 9, dir, occluded);
     runAndJudge("wait", 9, dir, occluded); // the walls hide the oncoming car: phantom and creep
-    sim::ClosedLoopConfig noisy;
+    sim::SimulationConfig noisy;
     noisy.noiseScale = 3.0;
     runAndJudge("pedestrian", 8, dir, noisy);
 }
@@ -361,13 +344,13 @@ TEST(ClosedLoop, ShortcutPathsStillYieldAndReachTheGoal)
     // simulate --shortcut: every planned path shortened (CurvePathShortcutter) before it is timed; judged
     // independently as every other run, and it drives no longer a way than without.
     const test::TempDir dir;
-    sim::ClosedLoopConfig shortcut;
+    sim::SimulationConfig shortcut;
     shortcut.shortcutPaths = true;
     sim::SimulationResult with, without;
     runAndJudge("cross", 42, dir, shortcut, &with);
     runAndJudge("bypass", 3, dir, shortcut);
     const Scenario sc = loadScenario(scenarioFile("cross"));
-    without = sim::simulate(sc, sim::ClosedLoopConfig(), 42);
+    without = sim::simulate(sc, sim::SimulationConfig(), 42);
     EXPECT_LE(with.pathLength, without.pathLength + 1e-9);
     std::printf("cross seed 42: driven %.2f m with --shortcut, %.2f m without\n", with.pathLength, without.pathLength);
 }
@@ -375,14 +358,14 @@ TEST(ClosedLoop, ShortcutPathsStillYieldAndReachTheGoal)
 TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)
 {
     Scenario sc = loadScenario(scenarioFile("bypass"));
-    sim::CarState car;
+    replanning::CarState car;
     car.pose = sc.start.pose;
     // An exact (no uncertainty) oncoming box at 2.5 m/s on the ego's own line.
     MovingObstacle o = sc.movingObstacles.front();
     o.trajectory = ScriptedTrajectory({{0.0, {40.0, 0.0, M_PI}}, {20.0, {-10.0, 0.0, M_PI}}});
     const timing::ObstacleList moving{std::make_shared<timing::ScriptedObstaclePrediction>(o)};
-    sim::CorridorParams params;
-    const std::vector<StaticObstacle> corridor = sim::motionCorridor(moving, car, sc, params);
+    replanning::CorridorParams params;
+    const std::vector<StaticObstacle> corridor = replanning::motionCorridor(moving, car, sc, params);
     ASSERT_FALSE(corridor.empty());
     const RectangleCorners ego = orientedRectangle(car.pose, sc.vehicle.length, sc.vehicle.width);
     const RectangleCorners goal = orientedRectangle(sc.goal.pose, sc.vehicle.length, sc.vehicle.width);
@@ -404,163 +387,14 @@ TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)
         EXPECT_GT(grow, 0.4); // at least the two shapes' covering-circle overhangs (0.26 + 0.22 m)
         const double halfDiag = 0.5 * std::hypot(o.shape.length, o.shape.width) + grow;
         const double gap = std::max(0.0, c.norm() - egoR - halfDiag);
-        EXPECT_GE(tau + 1e-6, sim::earliestArrival(gap, 0.0, sc.vehicle.maxAccel, sc.vehicle.maxSpeed) - params.slack);
+        EXPECT_GE(tau + 1e-6,
+                  replanning::earliestArrival(gap, 0.0, sc.vehicle.maxAccel, sc.vehicle.maxSpeed) - params.slack);
         EXPECT_LE(tau - 1e-6, gap / params.slowSpeed + params.slack);
     }
     // Closed form of the arrival time: 1 m/s^2 from rest to 3 m/s (4.5 m in 3 s), then cruising.
-    EXPECT_NEAR(sim::earliestArrival(2.0, 0.0, 1.0, 3.0), 2.0, 1e-12);
-    EXPECT_NEAR(sim::earliestArrival(10.5, 0.0, 1.0, 3.0), 5.0, 1e-12);
-    EXPECT_NEAR(sim::earliestArrival(6.0, 3.0, 1.0, 3.0), 2.0, 1e-12);
-}
-
-TEST(SimulateCli, BadInputExitsTwoAndWritesNothing)
-{
-    const test::TempDir dir;
-    const std::string bad = dir.write("bad.json", "{\"format\": \"lastmile.scenario/1\", \"radus\": 1}");
-    const std::string out = dir.file("out");
-    EXPECT_EQ(cli::runSimulate({bad, "--out", out}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(out));
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian")}), cli::EXIT_BAD_INPUT); // no --out
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--runs", "0"}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(out));
-}
-
-namespace
-{
-    /** The pedestrian scenario with \e edit applied to its JSON, written to \e dir. */
-    template <class Edit>
-    std::string editedPedestrian(const test::TempDir &dir, const std::string &name, Edit edit)
-    {
-        nlohmann::json j = nlohmann::json::parse(readFile(scenarioFile("pedestrian")));
-        edit(j);
-        return dir.write(name, j.dump());
-    }
-
-    const nlohmann::json ROAD_WALL = {{"type", "polygon"}, {"vertices", {{4.5, -4}, {5.5, -4}, {5.5, 4}, {4.5, 4}}}};
-} // namespace
-
-// No first path (audit 2026-12-17: reported "stopped" at t = 0 with v = 0 and exit 0, even for a car at
-// 3 m/s 2.5 m before a wall): exit 1; a moving car brakes at max_accel along its start curvature and
-// is judged like any run (here it cannot stop before the wall: 4.5 m needed); a car at rest stays.
-TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
-{
-    const test::TempDir dir;
-    const std::string walled = editedPedestrian(dir, "walled.json",
-                                                [](nlohmann::json &j)
-                                                {
-                                                    j["start"]["v"] = 3.0;
-                                                    j["static_obstacles"].push_back(ROAD_WALL);
-                                                });
-    const std::string out = dir.file("walled");
-    EXPECT_EQ(cli::runSimulate({walled, "--out", out}), cli::EXIT_NOT_DONE);
-    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/metrics.json"));
-    EXPECT_FALSE(m["planned"].get<bool>());
-    EXPECT_TRUE(m["collided"].get<bool>());
-    const Trajectory trace = readTrajectoryCsv(out + "/trace.csv");
-    ASSERT_GT(trace.size(), 10u);
-    for (const TrajectorySample &r : trace)
-    {
-        EXPECT_NEAR(r.v, 3.0 - r.t, 1e-9); // braking at 1 m/s^2 from 3 m/s
-        EXPECT_NEAR(r.x, 3.0 * r.t - 0.5 * r.t * r.t, 1e-9);
-        EXPECT_EQ(r.y, -2.0);
-        EXPECT_EQ(r.a, -1.0);
-    }
-    // The front bumper (x + 2) reaches the wall at x = 4.5 when 3 t - t^2 / 2 = 2.5.
-    const double hit = 3.0 - std::sqrt(9.0 - 5.0);
-    EXPECT_NEAR(m["collision_time"].get<double>(), hit, 0.011);
-
-    const std::string goalInWall = editedPedestrian(dir, "goal.json",
-                                                    [](nlohmann::json &j)
-                                                    {
-                                                        j["goal"]["x"] = 5.0;
-                                                        j["static_obstacles"].push_back(ROAD_WALL);
-                                                    });
-    const std::string out2 = dir.file("goal");
-    EXPECT_EQ(cli::runSimulate({goalInWall, "--out", out2}), cli::EXIT_NOT_DONE);
-    const Trajectory standing = readTrajectoryCsv(out2 + "/trace.csv");
-    ASSERT_EQ(standing.size(), 1u);
-    EXPECT_EQ(standing.front().v, 0.0);
-}
-
-// Bad input found by the audit, each of which ran or wrote before: a sensing rate the simulator
-// cannot scan at (1e300 Hz ran for ever), robustness options named by their flags, an output path
-// that would leave a half-written run folder.
-TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
-{
-    const test::TempDir dir;
-    const std::string fast =
-        editedPedestrian(dir, "fast.json", [](nlohmann::json &j) { j["sensing"]["rate_hz"] = 1e300; });
-    EXPECT_EQ(cli::runSimulate({fast, "--out", dir.file("fast")}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("fast")));
-    // A time limit the simulator cannot keep in memory (stress audit: 1e300 s overflowed the step count
-    // and crashed) and a speed its step cannot follow.
-    const std::string endless =
-        editedPedestrian(dir, "endless.json", [](nlohmann::json &j) { j["time_limit"] = 1e300; });
-    EXPECT_EQ(cli::runSimulate({endless, "--out", dir.file("endless")}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("endless")));
-    const std::string rocket =
-        editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
-    EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
-              cli::EXIT_BAD_INPUT);
-    EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory
-
-    const std::string one = dir.file("one");
-    std::filesystem::create_directories(one + "/metrics.json");
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", one}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(one + "/trace.csv"));
-
-    const std::string several = dir.file("several");
-    std::filesystem::create_directories(several);
-    dir.write("several/run_001", "");
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", several, "--runs", "3"}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(several + "/run_000"));
-}
-
-// A car faster than 10 m/s: the simulation step shrinks so that trace rows stay at most 0.1 m apart
-// (stress audit: at 30 m/s the 10 ms rows were 0.3 m apart); at the paper's speeds it stays 10 ms.
-TEST(SimulateCli, FastCarsGetRowsAtMostATenthOfAMetreApart)
-{
-    const test::TempDir dir;
-    const std::string fast = editedPedestrian(dir, "fast.json",
-                                              [](nlohmann::json &j)
-                                              {
-                                                  j["vehicle"]["max_speed"] = 20.0;
-                                                  j["start"]["v"] = 15.0;
-                                                  j["time_limit"] = 5.0;
-                                              });
-    const int rc = cli::runSimulate({fast, "--out", dir.file("fast")});
-    EXPECT_TRUE(rc == cli::EXIT_DONE || rc == cli::EXIT_NOT_DONE) << rc;
-    const Trajectory trace = readTrajectoryCsv(dir.file("fast") + "/trace.csv");
-    ASSERT_GT(trace.size(), 10u);
-    EXPECT_GT(trace[1].s - trace[0].s, 0.05); // driving at > 10 m/s
-    expectTraceFormat(trace, loadScenario(fast).vehicle);
-
-    sim::ClosedLoopConfig config;
-    EXPECT_EQ(sim::simulationStepFor(config, 3.0), config.simulationStep);
-    EXPECT_EQ(sim::simulationStepFor(config, 9.0), config.simulationStep);
-    EXPECT_DOUBLE_EQ(sim::simulationStepFor(config, 20.0), 0.1 / 23.0);
-}
-
-TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
-{
-    const test::TempDir dir;
-    const std::string out = dir.file("runs");
-    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--seed", "3", "--runs", "2"}),
-              cli::EXIT_DONE);
-    for (const char *run : {"run_000", "run_001"})
-        for (const char *f : {"trace.csv", "obstacles.csv", "metrics.json", "run.svg"})
-            EXPECT_TRUE(std::filesystem::exists(out + "/" + run + "/" + f)) << run << "/" << f;
-    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
-    EXPECT_EQ(m["seed"].get<int>(), 4);
-    // runs.csv: simulate does not time its runs, so wall_s and cpu_s are empty (they were written as 0).
-    std::istringstream runs(readFile(out + "/runs.csv"));
-    std::string header, row;
-    std::getline(runs, header);
-    ASSERT_EQ(header.substr(header.size() - 12), "wall_s,cpu_s");
-    while (std::getline(runs, row))
-        EXPECT_EQ(row.substr(row.size() - 2), ",,") << row;
+    EXPECT_NEAR(replanning::earliestArrival(2.0, 0.0, 1.0, 3.0), 2.0, 1e-12);
+    EXPECT_NEAR(replanning::earliestArrival(10.5, 0.0, 1.0, 3.0), 5.0, 1e-12);
+    EXPECT_NEAR(replanning::earliestArrival(6.0, 3.0, 1.0, 3.0), 2.0, 1e-12);
 }
 
 TEST(OcclusionPhantom, StartsAtTheFirstHiddenPathPointAndDrivesBackClearOfWalls)
@@ -569,16 +403,14 @@ TEST(OcclusionPhantom, StartsAtTheFirstHiddenPathPointAndDrivesBackClearOfWalls)
     sc.bounds = {-5.0, -10.0, 60.0, 10.0};
     const std::vector<CurveSegment> path{{PathNode{{0.0, 0.0, 0.0}, 0.0, 0.0}, CubicCurvatureCurve(0, 0, 0, 0, 40.0)}};
     const Eigen::Vector2d sensor(0.0, -3.0);
-    timing::Detector visibility({}, timing::DetectorConfig());
-    sim::PhantomParams params;
-    EXPECT_FALSE(sim::occlusionPhantom(path, 0.0, 5.0, sensor, visibility, sc, params)) << "nothing hides the path";
+    replanning::PhantomParams params;
+    EXPECT_FALSE(replanning::occlusionPhantom(path, 0.0, 5.0, sensor, sc, params)) << "nothing hides the path";
 
     // A wall beside the path: x in [10, 14], y in [-2.5, -1].
     PolygonObstacle wall;
     wall.vertices = {{10.0, -2.5}, {14.0, -2.5}, {14.0, -1.0}, {10.0, -1.0}};
     sc.staticObstacles.push_back(wall);
-    visibility.setOccluders(sc.staticObstacles);
-    const auto phantom = sim::occlusionPhantom(path, 0.0, 5.0, sensor, visibility, sc, params);
+    const auto phantom = replanning::occlusionPhantom(path, 0.0, 5.0, sensor, sc, params);
     ASSERT_TRUE(phantom.has_value());
     // Brute force: the first sampled path point whose sight line crosses a wall edge.
     double firstHidden = -1.0;

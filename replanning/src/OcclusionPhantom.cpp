@@ -1,15 +1,37 @@
-#include "sim/OcclusionPhantom.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 #include "lastmile/core/Geometry2D.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
+    bool lineOfSightBlocked(const std::vector<StaticObstacle> &occluders, const Eigen::Vector2d &sensor,
+                            const Eigen::Vector2d &target)
+    {
+        for (const StaticObstacle &s : occluders)
+        {
+            if (const auto *disk = std::get_if<DiskObstacle>(&s))
+            {
+                if (pointSegmentDistance(disk->centre, sensor, target) < disk->radius)
+                    return true;
+            }
+            else if (const auto *poly = std::get_if<PolygonObstacle>(&s))
+            {
+                const PolygonView view(poly->vertices);
+                for (std::size_t i = 0; i < view.size(); ++i)
+                    if (segmentsIntersect(sensor, target, view[i], view.next(i)))
+                        return true;
+            }
+        }
+        return false;
+    }
+
     std::optional<MovingObstacle> occlusionPhantom(const std::vector<CurveSegment> &path, double fromS, double t,
-                                                   const Eigen::Vector2d &sensor, const timing::Detector &visibility,
-                                                   const Scenario &scenario, const PhantomParams &params)
+                                                   const Eigen::Vector2d &sensor, const Scenario &scenario,
+                                                   const PhantomParams &params)
     {
         if (path.empty())
             return std::nullopt;
@@ -18,7 +40,7 @@ namespace lastmile::sim
         for (double s = fromS + params.step; s <= end + 1e-9; s += params.step)
         {
             const Pose2 p = pathStateAt(path, s).pose;
-            if (visibility.occluded(sensor, Eigen::Vector2d(p.x, p.y)))
+            if (lineOfSightBlocked(scenario.staticObstacles, sensor, Eigen::Vector2d(p.x, p.y)))
             {
                 hidden = s;
                 break;
@@ -65,4 +87,4 @@ namespace lastmile::sim
         phantom.trajectory = ScriptedTrajectory(std::move(waypoints));
         return phantom;
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -1,9 +1,9 @@
-#include "sim/PlannedMotion.h"
+#include "lastmile/replanning/PlannedMotion.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     PlannedMotion::PlannedMotion(std::vector<CurveSegment> segments, std::vector<MotionKnot> knots)
         : segments_(std::move(segments)), knots_(std::move(knots))
@@ -90,4 +90,4 @@ namespace lastmile::sim
         out.a = a;
         return out;
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -1,159 +1,102 @@
-#include "sim/ClosedLoopDriver.h"
+#include "lastmile/replanning/ReplanningLoop.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
+#include <optional>
 #include <stdexcept>
 #include <variant>
 
-#include <ompl/base/PlannerStatus.h>
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/util/Console.h>
-
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
-#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
-#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
-#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/replanning/CappedPrediction.h"
+#include "lastmile/replanning/MotionCorridor.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
-#include "sim/CappedPrediction.h"
-#include "sim/MotionCorridor.h"
-#include "sim/OcclusionPhantom.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     namespace
     {
-        /** A planning budget in CPU time is also stopped after this many times it in wall time. */
-        constexpr double WALL_CAP = 10.0;
-
-        double threadCpuSeconds()
-        {
-            timespec ts{};
-            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-            return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-        }
-
         /** Junctions closer than this ahead of the car are dropped: the timing needs no tiny segment. */
         constexpr double MIN_SEGMENT = 0.05;
 
-        timing::TimingOptions timingOptions(const ClosedLoopConfig &config)
+        double millisecondsSince(std::chrono::steady_clock::time_point start)
+        {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
+
+        timing::TimingOptions timingOptions(const ReplanningConfig &config)
         {
             timing::TimingOptions o;
             o.horizon = config.timingHorizon;
             return o;
         }
 
-        timing::TrackerConfig trackerConfig(const Scenario &scenario, const ClosedLoopConfig &config)
+        /** The static part of \e scenario: what the loop knows before it sees anything. */
+        Scenario staticPart(Scenario scenario)
         {
-            SensingConfig sensing = scenario.sensing;
-            sensing.positionNoiseStd *= config.noiseScale;
-            timing::TrackerConfig tracker = timing::TrackerConfig::fromSensing(sensing);
-            // What the replan treats as static, the timing predicts to stand (no creeping on into it).
-            tracker.standingSpeed = config.stoppedSpeed;
-            tracker.standingReleaseSpeed = config.stoppedReleaseSpeed;
-            return tracker;
+            scenario.movingObstacles.clear();
+            return scenario;
+        }
+
+        const ReplanningConfig &validated(const ReplanningConfig &config)
+        {
+            const std::string why = config.validate();
+            if (!why.empty())
+                throw std::invalid_argument("replanning config: " + why);
+            return config;
         }
     } // namespace
 
-    const char *toString(CycleOutcome outcome)
+    ReplanningLoop::ReplanningLoop(Scenario map, const ReplanningConfig &config, std::uint64_t seed,
+                                   PathPlanner planner)
+        : map_(staticPart(std::move(map))), config_(validated(config)), seed_(seed), planner_(std::move(planner)),
+          timer_(map_.vehicle, timingOptions(config_)), tracker_(config_.tracker)
     {
-        switch (outcome)
-        {
-        case CycleOutcome::Timed:
-            return "timed";
-        case CycleOutcome::Kept:
-            return "kept";
-        case CycleOutcome::Braking:
-            return "braking";
-        case CycleOutcome::Replanned:
-            return "replanned";
-        case CycleOutcome::Warmup:
-            return "warmup";
-        case CycleOutcome::Escaping:
-            return "escaping";
-        }
-        return "?";
-    }
-
-    ClosedLoopDriver::ClosedLoopDriver(Scenario scenario, const ClosedLoopConfig &config, std::uint64_t seed)
-        : scenario_(std::move(scenario)), config_(config), seed_(seed),
-          timer_(scenario_.vehicle, timingOptions(config)), tracker_(trackerConfig(scenario_, config)),
-          visibility_({}, timing::DetectorConfig())
-    {
-        visibility_.setOccluders(scenario_.staticObstacles);
-        const std::string why = config_.validate();
-        if (!why.empty())
-            throw std::invalid_argument("closed-loop config: " + why);
-        // The planner's own errors (a replan whose goal a stopped track covers, say) are part of normal
-        // closed-loop operation; a first path that cannot be planned is reported by initialFailure().
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        if (!planner_)
+            throw std::invalid_argument("replanning loop: no path planner");
         corridorBackoff_ = config_.replanRetry;
     }
 
-    bool ClosedLoopDriver::planPath(const Scenario &problem, double timeLimit, unsigned int seed, bool shortcut,
-                                    std::vector<CurveSegment> &segments, ompl::base::PlannerStatus *status)
+    ReplanningLoop::~ReplanningLoop()
     {
-        if (status)
-            *status = ompl::base::PlannerStatus::ABORT;
-        try
-        {
-            const auto ss = makeScenarioSetup(problem);
-            auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
-            planner->setSeed(seed);
-            ss->setup();
-            // The budget is this thread's CPU time, not wall time: on a loaded machine (the tests, the
-            // benchmark's threads) a wall-time budget left the search a fraction of its iterations and
-            // the same seed found a path or not depending on the load. A wall-time cap stops it anyway.
-            const double cpu0 = threadCpuSeconds();
-            const auto wall0 = std::chrono::steady_clock::now();
-            const ompl::base::PlannerTerminationCondition ptc(
-                [cpu0, wall0, timeLimit]
-                {
-                    return threadCpuSeconds() - cpu0 >= timeLimit ||
-                           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >=
-                               WALL_CAP * timeLimit;
-                });
-            const ompl::base::PlannerStatus solved = ss->solve(ptc);
-            if (status)
-                *status = solved;
-            if (solved != ompl::base::PlannerStatus::EXACT_SOLUTION)
-                return false;
-            segments = planner->solutionSegments();
-            if (shortcut && !segments.empty())
-                segments = CurvePathShortcutter(ss->getSpaceInformation()).shortcut(segments, ptc);
-            return !segments.empty();
-        }
-        catch (const std::exception &)
-        {
-            return false; // e.g. a start pose the replan problem cannot use: keep driving the old path
-        }
+        if (pending_.valid())
+            pending_.wait();
     }
 
-    unsigned int ClosedLoopDriver::nextPlannerSeed()
+    bool ReplanningLoop::planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
+                                  std::vector<CurveSegment> &segments)
+    {
+        PlannedPath path =
+            planner_({replanProblem(from, corridor), timeLimit, nextPlannerSeed(), config_.shortcutPaths});
+        if (!path.found())
+            return false;
+        segments = std::move(path.segments);
+        return true;
+    }
+
+    unsigned int ReplanningLoop::nextPlannerSeed()
     {
         // A fresh, reproducible, non-zero seed per attempt (0 would mean OMPL's global seeding).
         ++planAttempts_;
         return static_cast<unsigned int>((seed_ * 2654435761ULL + 97ULL * planAttempts_) % 4000000000ULL) + 1u;
     }
 
-    bool ClosedLoopDriver::initialize()
+    bool ReplanningLoop::initialize()
     {
         const auto t0 = std::chrono::steady_clock::now();
-        std::vector<CurveSegment> segments;
-        ompl::base::PlannerStatus status;
-        const bool found =
-            planPath(scenario_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments, &status);
+        const PlannedPath path = planner_({map_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths});
+        const std::vector<CurveSegment> &segments = path.segments;
         bool ok = false;
-        if (found)
+        if (path.found())
         {
             CarState car;
             const PathNode first = segments.front().start;
             car.pose = first.pose;
             car.kappa = first.kappa;
             car.pathS = first.s;
-            car.v = std::clamp(scenario_.start.v, 0.0, scenario_.vehicle.maxSpeed);
+            car.v = std::clamp(map_.start.v, 0.0, map_.vehicle.maxSpeed);
             motion_ = PlannedMotion(segments, {{0.0, car.pathS, 0.0}});
             // At rest the car stands until the warm-up is over; moving, it cannot wait.
             ok = car.v <= 0.0 ? true : timeRemaining(segments, car, motion_);
@@ -162,19 +105,14 @@ namespace lastmile::sim
             else
                 initialFailure_ = "no_safe_timing";
         }
-        else if (status == ompl::base::PlannerStatus::INVALID_START)
-            initialFailure_ = "invalid_start";
-        else if (status == ompl::base::PlannerStatus::INVALID_GOAL)
-            initialFailure_ = "invalid_goal";
-        else if (status == ompl::base::PlannerStatus::TIMEOUT)
-            initialFailure_ = "timeout";
         else
-            initialFailure_ = "no_path"; // the problem could not be set up
-        initialPlanningMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            initialFailure_ =
+                toString(path.status == ScenarioPlanStatus::Solved ? ScenarioPlanStatus::NoPath : path.status);
+        initialPlanningMs_ = millisecondsSince(t0);
         return ok;
     }
 
-    timing::ObstacleList ClosedLoopDriver::cappedPredictions() const
+    timing::ObstacleList ReplanningLoop::cappedPredictions() const
     {
         timing::ObstacleList out;
         const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
@@ -183,8 +121,8 @@ namespace lastmile::sim
         return out;
     }
 
-    bool ClosedLoopDriver::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
-                                         PlannedMotion &out, double untilS, bool obstacleFree) const
+    bool ReplanningLoop::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
+                                       PlannedMotion &out, double untilS, bool obstacleFree) const
     {
         GeometricPath junctions = segmentNodes(segments);
         if (untilS < junctions.back().s - MIN_SEGMENT)
@@ -217,8 +155,8 @@ namespace lastmile::sim
         }
         timing::StartMotion start;
         start.time = car.t;
-        start.speed = std::clamp(car.v, 0.0, scenario_.vehicle.maxSpeed);
-        start.acceleration = std::clamp(car.a, -scenario_.vehicle.maxAccel, scenario_.vehicle.maxAccel);
+        start.speed = std::clamp(car.v, 0.0, map_.vehicle.maxSpeed);
+        start.acceleration = std::clamp(car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
         const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
                                                    [&segments](double s) { return pathStateAt(segments, s); });
         if (!r.ok())
@@ -227,22 +165,22 @@ namespace lastmile::sim
         return !out.empty();
     }
 
-    double ClosedLoopDriver::predictedClearance(const PlannedMotion &motion, double t,
-                                                const timing::ObstacleList &obstacles, double stopBelow) const
+    double ReplanningLoop::predictedClearance(const PlannedMotion &motion, double t,
+                                              const timing::ObstacleList &obstacles, double stopBelow) const
     {
         if (motion.empty())
             return HUGE_VAL;
-        const CircleFootprint car(scenario_.vehicle.length, scenario_.vehicle.width);
+        const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
-        const double margin = scenario_.vehicle.maxSpeed * STEP / 2.0;
+        const double margin = map_.vehicle.maxSpeed * STEP / 2.0;
         // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
         // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
         // the drifting constant-velocity predictions make flicker from cycle to cycle, be settled by
         // the next cycles' re-timing; the stop after it keeps the car out of a place it cannot leave.
         const double keepUntil = t + config_.keepHorizon;
-        const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), scenario_.vehicle.maxAccel);
+        const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
         const double end = t + config_.timingHorizon;
         std::vector<double> offsets;
         double r = 0.0;
@@ -269,8 +207,8 @@ namespace lastmile::sim
         return least;
     }
 
-    bool ClosedLoopDriver::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
-                                      const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const
+    bool ReplanningLoop::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
+                                    const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const
     {
         // Timed without obstacles (no safe timing exists), stopping at a few distances along the new
         // path: the one whose predicted clearance is largest is the best way out of the swept region.
@@ -293,7 +231,7 @@ namespace lastmile::sim
         return found;
     }
 
-    timing::ObstacleList ClosedLoopDriver::movingTracks() const
+    timing::ObstacleList ReplanningLoop::movingTracks() const
     {
         timing::ObstacleList moving;
         const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
@@ -305,8 +243,8 @@ namespace lastmile::sim
         return moving;
     }
 
-    bool ClosedLoopDriver::pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
-                                              const std::vector<StaticObstacle> &corridor) const
+    bool ReplanningLoop::pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
+                                            const std::vector<StaticObstacle> &corridor) const
     {
         if (corridor.empty() || segments.empty())
             return false;
@@ -315,7 +253,7 @@ namespace lastmile::sim
         for (double s = fromS;; s = std::min(s + 0.5, end))
         {
             const RectangleCorners r =
-                orientedRectangle(pathStateAt(segments, s).pose, scenario_.vehicle.length, scenario_.vehicle.width);
+                orientedRectangle(pathStateAt(segments, s).pose, map_.vehicle.length, map_.vehicle.width);
             for (const StaticObstacle &o : corridor)
             {
                 if (const auto *d = std::get_if<DiskObstacle>(&o);
@@ -329,19 +267,18 @@ namespace lastmile::sim
         }
     }
 
-    Scenario ClosedLoopDriver::replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const
+    Scenario ReplanningLoop::replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const
     {
-        Scenario problem = scenario_;
+        Scenario problem = map_;
         problem.start.pose = from.pose;
-        problem.start.kappa = std::clamp(from.kappa, -scenario_.vehicle.maxCurvature, scenario_.vehicle.maxCurvature);
-        problem.start.v = std::clamp(from.v, 0.0, scenario_.vehicle.maxSpeed);
+        problem.start.kappa = std::clamp(from.kappa, -map_.vehicle.maxCurvature, map_.vehicle.maxCurvature);
+        problem.start.v = std::clamp(from.v, 0.0, map_.vehicle.maxSpeed);
         // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
         // along their length): the new path goes round them. The moving ones add their predicted swept
         // corridor where the ego could meet them (MotionCorridor.h), so the new path keeps out of their
         // way instead of re-finding the path the timing failed on.
-        const RectangleCorners ego = orientedRectangle(from.pose, scenario_.vehicle.length, scenario_.vehicle.width);
-        const RectangleCorners goal =
-            orientedRectangle(scenario_.goal.pose, scenario_.vehicle.length, scenario_.vehicle.width);
+        const RectangleCorners ego = orientedRectangle(from.pose, map_.vehicle.length, map_.vehicle.width);
+        const RectangleCorners goal = orientedRectangle(map_.goal.pose, map_.vehicle.length, map_.vehicle.width);
         for (const timing::Track *track : tracker_.confirmedTracks())
         {
             if (!track->standing)
@@ -361,29 +298,40 @@ namespace lastmile::sim
         return problem;
     }
 
-    void ClosedLoopDriver::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
-                                        double limit)
+    void ReplanningLoop::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
+                                      double limit)
     {
         pendingStart_ = from;
         // Collected at the first cycle after the planning time has passed in simulated time too.
         pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
         pending_ = std::async(
             std::launch::async,
-            [problem = replanProblem(from, corridor), limit, seed = nextPlannerSeed(), shortcut = config_.shortcutPaths]
+            [request = PathRequest{replanProblem(from, corridor), limit, nextPlannerSeed(), config_.shortcutPaths},
+             planner = planner_]
             {
                 const auto t0 = std::chrono::steady_clock::now();
+                PlannedPath path = planner(request);
                 ReplanResult r;
-                r.found = planPath(problem, limit, seed, shortcut, r.segments);
+                r.found = path.found();
+                if (r.found)
+                    r.segments = std::move(path.segments);
                 r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
                 return r;
             });
     }
 
-    CycleRecord ClosedLoopDriver::cycle(double t, const CarState &now, const std::vector<timing::DetectionScan> &scans)
+    CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
     {
-        CarState car = now;
+        const double t = ego.t;
+        CarState car;
+        car.t = ego.t;
+        car.pose = ego.pose;
+        car.kappa = ego.kappa;
+        car.v = ego.v;
+        car.a = ego.a;
+        car.pathS = motion_.stateAt(t).pathS;
         auto t0 = std::chrono::steady_clock::now();
-        CycleRecord rec;
+        CycleReport rec;
         rec.t = t;
         for (const timing::DetectionScan &scan : scans)
             tracker_.processScan(scan);
@@ -393,6 +341,7 @@ namespace lastmile::sim
         if (t + 1e-9 < config_.startupDelay && car.v <= 0.0 && replans() == 0)
         {
             rec.outcome = CycleOutcome::Warmup;
+            rec.reason = "standing at the start until the tracker has confirmed what it sees";
             rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
             return rec;
         }
@@ -404,7 +353,7 @@ namespace lastmile::sim
             driveOffChecked_ = true;
             const auto p0 = std::chrono::steady_clock::now();
             const std::vector<StaticObstacle> corridor =
-                config_.corridor.horizon > 0.0 ? motionCorridor(movingTracks(), car, scenario_, config_.corridor)
+                config_.corridor.horizon > 0.0 ? motionCorridor(movingTracks(), car, map_, config_.corridor)
                                                : std::vector<StaticObstacle>{};
             std::vector<CurveSegment> segments;
             if (car.v <= 0.0 && replans() == 0 && pathEntersCorridor(motion_.segments(), car.pathS, corridor))
@@ -412,10 +361,8 @@ namespace lastmile::sim
                 // The full corridor (uncertainty included) can close a road; then the light one.
                 CorridorParams light = config_.corridor;
                 light.uncertaintyScale = 0.0;
-                if (planPath(replanProblem(car, corridor), config_.standingPlanTime, nextPlannerSeed(),
-                             config_.shortcutPaths, segments) ||
-                    planPath(replanProblem(car, motionCorridor(movingTracks(), car, scenario_, light)),
-                             config_.standingPlanTime, nextPlannerSeed(), config_.shortcutPaths, segments))
+                if (planPath(car, corridor, config_.standingPlanTime, segments) ||
+                    planPath(car, motionCorridor(movingTracks(), car, map_, light), config_.standingPlanTime, segments))
                 {
                     paths_.front() = segments;
                     motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});
@@ -429,9 +376,8 @@ namespace lastmile::sim
         if (config_.occlusion)
         {
             // What the sensor cannot see of the path ahead may hold a car coming the other way.
-            const std::optional<MovingObstacle> phantom =
-                occlusionPhantom(motion_.segments(), car.pathS, t, Eigen::Vector2d(car.pose.x, car.pose.y), visibility_,
-                                 scenario_, config_.phantom);
+            const std::optional<MovingObstacle> phantom = occlusionPhantom(
+                motion_.segments(), car.pathS, t, Eigen::Vector2d(car.pose.x, car.pose.y), map_, config_.phantom);
             if (phantom)
                 predictions_.push_back(std::make_shared<CappedPrediction>(
                     std::make_shared<timing::ScriptedObstaclePrediction>(*phantom), t, config_.uncertaintyInflation));
@@ -466,7 +412,7 @@ namespace lastmile::sim
         timing::ObstacleList threats;
         if (!timed)
         {
-            brake = motion_.braking(car, scenario_.vehicle.maxAccel);
+            brake = motion_.braking(car, map_.vehicle.maxAccel);
             threats = movingTracks();
             brakeClearance = predictedClearance(brake, t, threats);
         }
@@ -538,7 +484,7 @@ namespace lastmile::sim
         if (!replanned)
         {
             if (config_.corridor.horizon > 0.0)
-                corridor = motionCorridor(movingTracks(), car, scenario_, config_.corridor);
+                corridor = motionCorridor(movingTracks(), car, map_, config_.corridor);
             const bool timerDue = !timed && t - failingSince_ >= config_.replanTimer - 1e-9;
             const bool corridorDue =
                 t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), car.pathS, corridor);
@@ -572,7 +518,7 @@ namespace lastmile::sim
                 // Every other attempt after a failure: the light corridor (see the drive-off check).
                 CorridorParams light = config_.corridor;
                 light.uncertaintyScale = 0.0;
-                corridor = motionCorridor(movingTracks(), car, scenario_, light);
+                corridor = motionCorridor(movingTracks(), car, map_, light);
             }
             const CarState here = motion_.stateAt(t);
             const double standingTime = escaping ? config_.escapePlanTime : config_.standingPlanTime;
@@ -582,7 +528,8 @@ namespace lastmile::sim
             else // from where this cycle's motion puts the car at the next cycle, when it is collected
                 launchReplan(motion_.stateAt(t + config_.cycle), corridor, t, config_.replanPlanTime);
         }
+        rec.reason = toString(rec.outcome);
         rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         return rec;
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

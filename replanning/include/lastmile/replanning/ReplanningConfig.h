@@ -2,21 +2,23 @@
 
 #include <string>
 
-#include "sim/MotionCorridor.h"
-#include "sim/OcclusionPhantom.h"
+#include "lastmile/replanning/MotionCorridor.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
+#include "lastmile/timing/tracking/TrackerConfig.h"
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
+    /** \brief The tracker defaults of the loop: TrackerConfig's, with stopped tracks predicted to stand. */
+    timing::TrackerConfig replanningTrackerConfig();
+
     /**
-     * \brief Every parameter of the closed loop (docs/closed-loop.md), with its default and why.
+     * \brief Every setting of the replanning loop, planner, timing and tracker (docs/replanning.md),
+     * with its default and why.
      */
-    struct ClosedLoopConfig
+    struct ReplanningConfig
     {
-        /** Replanning cycle, s: the paper's 10 Hz. */
+        /** Replanning cycle, s: the paper's 10 Hz. ReplanningLoop::cycle() is called this often. */
         double cycle{0.1};
-        /** Simulation step, s: the car and the obstacles move and collisions are judged every step
-            (the issue asks for <= 10 ms). Must divide the cycle. */
-        double simulationStep{0.01};
         /** The timing looks this far ahead of the current time, s: long enough to wait for a car and
             still drive the rest of a 50 m path. */
         double timingHorizon{60.0};
@@ -62,12 +64,12 @@ namespace lastmile::sim
             time up to replanBackoffMax (the planning runs in the background, between cycles). */
         double replanRetry{0.5};
         double replanBackoffMax{8.0};
-        /** A confirmed track whose speed estimate falls below stoppedSpeed has stopped until it exceeds
-            stoppedReleaseSpeed, m/s (TrackerConfig::standingSpeed/standingReleaseSpeed): it is treated
-            as a static obstacle when replanning and predicted to stand in the timing. The hysteresis
-            keeps a stopped car's noisy estimate (up to ~0.3 m/s) from flickering it back to moving. */
-        double stoppedSpeed{0.3};
-        double stoppedReleaseSpeed{0.6};
+        /** The tracker of the detections. tracker.measurementStd is the sensor's position noise.
+            A confirmed track whose speed estimate falls below tracker.standingSpeed (0.3 m/s here) has
+            stopped until it exceeds tracker.standingReleaseSpeed (0.6 m/s): it is treated as a static
+            obstacle when replanning and predicted to stand in the timing. The hysteresis keeps a
+            stopped car's noisy estimate (up to ~0.3 m/s) from flickering it back to moving. */
+        timing::TrackerConfig tracker{replanningTrackerConfig()};
         /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
         double stoppedInflation{0.5};
         /** A stopped car may drive off along its length, either way (a box's reported heading is known
@@ -80,19 +82,15 @@ namespace lastmile::sim
         /** A car starting at rest waits this long for the tracker to confirm what it sees (3 hits in
             5 scans at 10 Hz), s: driving off blind could commit it to a place it cannot wait in. */
         double startupDelay{1.0};
-        /** Probability that the simulated sensor misses an obstacle in a scan (robustness runs). */
-        double missProbability{0.0};
-        /** Static disks and polygons block the sensor's line of sight (robustness runs: an obstacle that
-            appears late). Off by default: in Wait the passage walls hide the oncoming car until the
-            ego is inside the passage, where it can no longer wait. */
+        /** Static disks and polygons block the sensor's line of sight: what the sensor cannot see of the
+            path ahead may hold a car (a phantom, below). Off by default: in Wait the passage walls
+            hide the oncoming car until the ego is inside the passage, where it can no longer wait. */
         bool occlusion{false};
         /** With occlusion: the car assumed to come out of the unseen part of the path (OcclusionPhantom.h). */
         PhantomParams phantom;
         /** With a phantom and the car waiting, it creeps this far ahead (and stops) when that is safe, m:
             moving up is what lets it see past the occlusion. */
         double creepDistance{2.0};
-        /** Multiplies the scenario's sensing.position_noise_std (robustness runs). */
-        double noiseScale{1.0};
         /** Every planned path is shortened by CurvePathShortcutter (within the same planning budget)
             before it is timed. Off by default: the paper's paths are the trees'. */
         bool shortcutPaths{false};
@@ -100,4 +98,4 @@ namespace lastmile::sim
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;
     };
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

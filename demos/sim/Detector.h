@@ -10,7 +10,7 @@
 #include "lastmile/core/StaticObstacles.h"
 #include "lastmile/timing/tracking/Detection.h"
 
-namespace lastmile::timing
+namespace lastmile::sim
 {
     /** \brief The simulated sensor's error model. */
     struct DetectorConfig
@@ -33,10 +33,10 @@ namespace lastmile::timing
      *
      * An obstacle is seen when its centre is within range of the sensor and the straight line from
      * the sensor to its centre crosses no occluder (static disks and polygons; set with
-     * setOccluders()). A seen obstacle is then dropped with missProbability, else reported with
-     * noisy position (and heading). The reports are shuffled, so their order says nothing about
-     * identity. Random draws, in this order: per obstacle in list order, one uniform (miss), then
-     * two normals (x, y noise) and, for a box, one normal (heading), drawn whether the obstacle is seen or not so
+     * setOccluders(); the replanning loop's own test, replanning::lineOfSightBlocked()). A seen obstacle is then
+     * dropped with missProbability, else reported with noisy position (and heading). The reports are shuffled, so their
+     * order says nothing about identity. Random draws, in this order: per obstacle in list order, one uniform (miss),
+     * then two normals (x, y noise) and, for a box, one normal (heading), drawn whether the obstacle is seen or not so
      * that hiding one obstacle never shifts another's noise; then the shuffle. The same
      * seed gives the same scans on every platform (RandomDraws.h).
      */
@@ -50,8 +50,8 @@ namespace lastmile::timing
         void setOccluders(std::vector<StaticObstacle> occluders) { occluders_ = std::move(occluders); }
 
         /** \brief One scan at time \e t from a sensor at \e sensor. \throws std::invalid_argument for a non-finite t */
-        DetectionScan detect(double t, std::mt19937_64 &rng,
-                             const Eigen::Vector2d &sensor = Eigen::Vector2d::Zero()) const;
+        timing::DetectionScan detect(double t, std::mt19937_64 &rng,
+                                     const Eigen::Vector2d &sensor = Eigen::Vector2d::Zero()) const;
 
         /** \brief True when the line of sight from \e sensor to \e target crosses an occluder. */
         bool occluded(const Eigen::Vector2d &sensor, const Eigen::Vector2d &target) const;
@@ -64,4 +64,4 @@ namespace lastmile::timing
         DetectorConfig config_;
         std::vector<StaticObstacle> occluders_;
     };
-} // namespace lastmile::timing
+} // namespace lastmile::sim

@@ -1,8 +1,9 @@
-#include "sim/ClosedLoopConfig.h"
+#include "lastmile/replanning/ReplanningConfig.h"
 
 #include <cmath>
+#include <stdexcept>
 
-namespace lastmile::sim
+namespace lastmile::replanning
 {
     namespace
     {
@@ -16,15 +17,19 @@ namespace lastmile::sim
         }
     } // namespace
 
-    std::string ClosedLoopConfig::validate() const
+    timing::TrackerConfig replanningTrackerConfig()
+    {
+        timing::TrackerConfig tracker;
+        // What the replan treats as static, the timing predicts to stand (no creeping on into it).
+        tracker.standingSpeed = 0.3;
+        tracker.standingReleaseSpeed = 0.6;
+        return tracker;
+    }
+
+    std::string ReplanningConfig::validate() const
     {
         if (!positive(cycle))
             return "cycle must be a positive number of seconds";
-        if (!positive(simulationStep) || simulationStep > 0.01 + 1e-12)
-            return "simulationStep must be in (0, 0.01] s";
-        const double ratio = cycle / simulationStep;
-        if (std::abs(ratio - std::round(ratio)) > 1e-9)
-            return "simulationStep must divide cycle";
         if (!positive(timingHorizon))
             return "timingHorizon must be positive";
         if (!nonNegative(uncertaintyCapTime))
@@ -35,10 +40,18 @@ namespace lastmile::sim
             return "replanTimer must be >= 0";
         if (!positive(initialPlanTime) || !positive(replanPlanTime) || !positive(standingPlanTime))
             return "initialPlanTime, replanPlanTime and standingPlanTime must be positive";
-        if (!nonNegative(stoppedSpeed) || !nonNegative(stoppedInflation) || !nonNegative(stoppedDriveOffClearance))
-            return "stoppedSpeed, stoppedInflation and stoppedDriveOffClearance must be >= 0";
-        if (!(stoppedReleaseSpeed >= stoppedSpeed) || !std::isfinite(stoppedReleaseSpeed))
-            return "stoppedReleaseSpeed must be finite and >= stoppedSpeed";
+        if (!nonNegative(stoppedInflation) || !nonNegative(stoppedDriveOffClearance))
+            return "stoppedInflation and stoppedDriveOffClearance must be >= 0";
+        if (!(tracker.standingReleaseSpeed >= tracker.standingSpeed))
+            return "tracker.standingReleaseSpeed must be >= tracker.standingSpeed";
+        try
+        {
+            tracker.validate();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            return e.what();
+        }
         if (!positive(keepHorizon))
             return "keepHorizon must be positive";
         if (!nonNegative(corridorTrackAge))
@@ -66,10 +79,6 @@ namespace lastmile::sim
             return "creepDistance must be positive";
         if (!nonNegative(startupDelay))
             return "startupDelay must be >= 0";
-        if (!(missProbability >= 0.0 && missProbability < 1.0))
-            return "missProbability must be in [0, 1)";
-        if (!nonNegative(noiseScale) || !std::isfinite(noiseScale))
-            return "noiseScale must be finite and >= 0";
         return {};
     }
-} // namespace lastmile::sim
+} // namespace lastmile::replanning

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "lastmile/core/Scenario.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
+
+namespace lastmile
+{
+    /** \brief How a scenario's path search ended. */
+    enum class ScenarioPlanStatus
+    {
+        Solved,       ///< a path from the start into the goal region
+        Timeout,      ///< no path within the termination condition
+        InvalidStart, ///< the start is in collision, out of bounds or beyond max_curvature
+        InvalidGoal,  ///< the goal pose is in collision or out of bounds
+        NoPath,       ///< any other end (the planner aborted, or reported a path it did not return)
+    };
+
+    /** \brief "solved", "timeout", "invalid_start", "invalid_goal", "no_path". */
+    const char *toString(ScenarioPlanStatus status);
+
+    /** \brief The status of an OMPL planner's answer: EXACT_SOLUTION, TIMEOUT, INVALID_START and
+        INVALID_GOAL by name, everything else NoPath. */
+    ScenarioPlanStatus scenarioPlanStatus(const ompl::base::PlannerStatus &status);
+
+    /** \brief The settings of one planScenario() call. */
+    struct ScenarioPlanningOptions
+    {
+        /** CurveBiRRT's seed (0: OMPL's global seeding, see CurveBiRRT). */
+        unsigned int seed{1};
+        /** CurveBiRRT's sampling: "gmm" (the paper's mixture) or "random". */
+        std::string sampling{"gmm"};
+        /** Shorten the path with CurvePathShortcutter after the search. */
+        bool shortcut{false};
+        /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
+            search's termination condition, in what is left of it. */
+        double shortcutTimeLimit{0.0};
+    };
+
+    /** \brief What planScenario() found, with what a picture or a report of the search needs. */
+    struct ScenarioPlan
+    {
+        ScenarioPlanStatus status{ScenarioPlanStatus::NoPath};
+        /** The path (shortened when asked); empty unless status is Solved. */
+        std::vector<CurveSegment> segments;
+        double rawLength{0.0}; ///< m, the planner's path before the shortcut
+        double length{0.0};    ///< m, the returned path
+        double solveMs{0.0};   ///< wall time of the search
+        double shortcutMs{0.0};
+        /** The setup and its planner after the search (trees, samples, progress properties). */
+        std::shared_ptr<ompl::geometric::SimpleSetup> setup;
+        std::shared_ptr<CurveBiRRT> planner;
+
+        bool solved() const { return status == ScenarioPlanStatus::Solved; }
+        const char *statusName() const { return toString(status); }
+    };
+
+    /** \brief Makes the search's termination condition; called once the setup is ready, so that a
+        budget starts with the search (ompl::base::timedPlannerTerminationCondition, say). */
+    using TerminationConditionFactory = std::function<ompl::base::PlannerTerminationCondition()>;
+
+    /**
+     * \brief Plans a path for \e scenario's static problem: makeScenarioSetup(), CurveBiRRT seeded and
+     * set up with \e options, solved until the condition \e stop makes, then (options.shortcut)
+     * shortened by CurvePathShortcutter. Moving obstacles are not part of the problem.
+     * \throws std::invalid_argument when the setup cannot be built (makeScenarioSetup()) or the
+     *         sampling is unknown
+     */
+    ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
+                              const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
+
+    /** \brief planScenario() within \e timeLimit s of wall time (the shortcut in what is left of it). */
+    ScenarioPlan planScenario(const Scenario &scenario, double timeLimit,
+                              const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
+} // namespace lastmile

@@ -1,0 +1,93 @@
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
+
+#include <chrono>
+
+#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+
+namespace lastmile
+{
+    namespace
+    {
+        double millisecondsSince(std::chrono::steady_clock::time_point start)
+        {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
+    } // namespace
+
+    const char *toString(ScenarioPlanStatus status)
+    {
+        switch (status)
+        {
+        case ScenarioPlanStatus::Solved:
+            return "solved";
+        case ScenarioPlanStatus::Timeout:
+            return "timeout";
+        case ScenarioPlanStatus::InvalidStart:
+            return "invalid_start";
+        case ScenarioPlanStatus::InvalidGoal:
+            return "invalid_goal";
+        case ScenarioPlanStatus::NoPath:
+            return "no_path";
+        }
+        return "no_path";
+    }
+
+    ScenarioPlanStatus scenarioPlanStatus(const ompl::base::PlannerStatus &status)
+    {
+        switch (static_cast<ompl::base::PlannerStatus::StatusType>(status))
+        {
+        case ompl::base::PlannerStatus::EXACT_SOLUTION:
+            return ScenarioPlanStatus::Solved;
+        case ompl::base::PlannerStatus::TIMEOUT:
+            return ScenarioPlanStatus::Timeout;
+        case ompl::base::PlannerStatus::INVALID_START:
+            return ScenarioPlanStatus::InvalidStart;
+        case ompl::base::PlannerStatus::INVALID_GOAL:
+            return ScenarioPlanStatus::InvalidGoal;
+        default:
+            return ScenarioPlanStatus::NoPath;
+        }
+    }
+
+    ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
+                              const ScenarioPlanningOptions &options)
+    {
+        ScenarioPlan plan;
+        plan.setup = makeScenarioSetup(scenario);
+        plan.planner = std::dynamic_pointer_cast<CurveBiRRT>(plan.setup->getPlanner());
+        plan.planner->setSeed(options.seed);
+        plan.planner->setSampling(options.sampling);
+        plan.setup->setup();
+
+        const ompl::base::PlannerTerminationCondition ptc = stop();
+        const auto solveStart = std::chrono::steady_clock::now();
+        plan.status = scenarioPlanStatus(plan.setup->solve(ptc));
+        plan.solveMs = millisecondsSince(solveStart);
+        if (!plan.solved())
+            return plan;
+        plan.segments = plan.planner->solutionSegments();
+        plan.rawLength = totalLength(plan.segments);
+        if (options.shortcut && !plan.segments.empty())
+        {
+            const auto shortcutStart = std::chrono::steady_clock::now();
+            const CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
+            plan.segments =
+                options.shortcutTimeLimit > 0.0
+                    ? shortcutter.shortcut(plan.segments,
+                                           ompl::base::timedPlannerTerminationCondition(options.shortcutTimeLimit))
+                    : shortcutter.shortcut(plan.segments, ptc);
+            plan.shortcutMs = millisecondsSince(shortcutStart);
+        }
+        if (plan.segments.empty())
+            plan.status = ScenarioPlanStatus::NoPath;
+        plan.length = totalLength(plan.segments);
+        return plan;
+    }
+
+    ScenarioPlan planScenario(const Scenario &scenario, double timeLimit, const ScenarioPlanningOptions &options)
+    {
+        return planScenario(
+            scenario, [timeLimit] { return ompl::base::timedPlannerTerminationCondition(timeLimit); }, options);
+    }
+} // namespace lastmile

@@ -1,0 +1,248 @@
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <future>
+#include <string>
+#include <vector>
+
+#include "lastmile/core/Pose2.h"
+#include "lastmile/core/Scenario.h"
+#include "lastmile/replanning/CycleReport.h"
+#include "lastmile/replanning/PathPlanner.h"
+#include "lastmile/replanning/PlannedMotion.h"
+#include "lastmile/replanning/ReplanningConfig.h"
+#include "lastmile/timing/ObstaclePrediction.h"
+#include "lastmile/timing/TimingPlanner.h"
+#include "lastmile/timing/tracking/Detection.h"
+#include "lastmile/timing/tracking/MultiTargetTracker.h"
+
+namespace lastmile::replanning
+{
+    /** \brief The robot's state from localisation at one instant. */
+    struct EgoState
+    {
+        double t{0.0}; ///< s, on the clock of the detections
+        Pose2 pose;
+        double kappa{0.0}; ///< curvature, 1/m
+        double v{0.0};     ///< speed, m/s (forward)
+        double a{0.0};     ///< acceleration, m/s^2
+    };
+
+    /**
+     * \brief The 10 Hz replanning loop (the paper's Fig. 3): tracking, timing of the remaining path
+     * from the robot's current state, the replan timer and the emergency stop.
+     *
+     * Each cycle(): the tracker takes the cycle's detection scans; its predictions (uncertainty capped
+     * and inflated, CappedPrediction) are the obstacles the REMAINING path is timed against, from the
+     * robot's current speed (TimingPlanner). If that fails, the last trajectory is kept when it is still
+     * clear of the predictions, else the robot brakes at max_accel along the path; a timer starts, and
+     * when it runs out the path is replanned from the robot's pose and curvature (the PathPlanner) with
+     * the stopped tracks as static obstacles. The loop assumes the robot executes trajectory(): its arc
+     * length along the path at ego.t is taken from there, everything else from the EgoState.
+     *
+     * Threading: a loop is not thread-safe: call initialize() and cycle() from one thread (different
+     * loops may run on different threads at once). A replan runs on a background thread the loop
+     * starts (std::async) between two cycle() calls; it works on copies (the problem, the seed, the
+     * planner object) and shares nothing with the caller's thread, which collects its result in the
+     * first cycle() at or after its due time (launch time plus its budget, rounded up to whole cycles),
+     * waiting for it there if it is still running. At most one replan runs per loop, and the planner is
+     * never called twice at once by one loop. The destructor waits for a running replan.
+     */
+    class ReplanningLoop
+    {
+    public:
+        /**
+         * \brief A loop on \e map: its bounds, vehicle, start, goal and static obstacles (moving obstacles,
+         * sensing and the time limit are not used: the loop sees the moving world only through the
+         * detections). \e seed makes the planner seeds; \e planner plans every path.
+         * \throws std::invalid_argument for a bad config (ReplanningConfig::validate())
+         */
+        ReplanningLoop(Scenario map, const ReplanningConfig &config, std::uint64_t seed,
+                       PathPlanner planner = curveBiRRTPlanner());
+        ~ReplanningLoop();
+        ReplanningLoop(const ReplanningLoop &) = delete;
+        ReplanningLoop &operator=(const ReplanningLoop &) = delete;
+
+        /** \brief Plan the first path from map.start and (moving) its obstacle-free timing. False when none
+            was found: initialFailure() says why, and cycle() must not be called. */
+        bool initialize();
+
+        /**
+         * \brief One cycle at time ego.t with the detection scans taken since the last cycle (in time
+         * order, none older than the last cycle's). Afterwards trajectory() is what the robot executes
+         * from ego.t on. \throws std::invalid_argument for a bad scan (MultiTargetTracker::processScan())
+         */
+        CycleReport cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans);
+
+        /** \brief The trajectory to execute now: path and timing; the robot stands after its end. */
+        const PlannedMotion &trajectory() const { return motion_; }
+        /** \brief Paths planned so far, the first included. */
+        const std::vector<std::vector<CurveSegment>> &paths() const { return paths_; }
+        int replans() const { return static_cast<int>(paths_.size()) - 1; }
+        double initialPlanningMs() const { return initialPlanningMs_; }
+        /**
+         * \brief Why initialize() returned false: "invalid_start" (start in collision, out of bounds or
+         * |kappa| > kmax), "invalid_goal", "timeout" (no path within initialPlanTime), "no_safe_timing"
+         * (a path, but a moving start cannot be timed on it) or "no_path" (the planning problem could not
+         * be set up); empty after a success.
+         */
+        const std::string &initialFailure() const { return initialFailure_; }
+        const timing::MultiTargetTracker &tracker() const { return tracker_; }
+        /** \brief The predictions used by the last cycle. */
+        const timing::ObstacleList &predictions() const { return predictions_; }
+        const ReplanningConfig &config() const { return config_; }
+
+    private:
+        struct ReplanResult
+        {
+            bool found{false};
+            std::vector<CurveSegment> segments;
+            double ms{0.0};
+        };
+
+        /**
+         * The states of one cycle (the paper's Fig. 3), in the order a cycle passes them:
+         *
+         *   Tracking ─┬─ warm-up ──────────────> WarmingUp ─────────────────────────────────> Done
+         *             └─> CheckingDriveOff ─> AddingPhantom ─> Timing ─┬─ timed ─────> CollectingReplan
+         *                                                              └─ not timed ─> AssessingStop ─┘
+         *   CollectingReplan ─┬─ a replan is due ─> AdoptingReplan ─┬─ adopted ─> Done
+         *                     │                                     └─ rejected (timer restarts) ─┐
+         *                     └─────────────────────────────────────────────────────────> Scheduling
+         *   Scheduling (timer, corridor, escape: launch?) ─> ChoosingFallback ─> Driving | Keeping |
+         *   ContinuingEscape | Braking ─┬─ launch and none running ─> LaunchingReplan ─> Done
+         *                               └──────────────────────────────────────────────> Done
+         */
+        enum class CycleState
+        {
+            Tracking,         ///< the scans update the tracks; their capped predictions are the obstacles
+            WarmingUp,        ///< at rest at the start before startupDelay: stand
+            CheckingDriveOff, ///< once: the first path planned again if it runs into a track's corridor
+            AddingPhantom,    ///< with occlusion: a phantom car out of the unseen part of the path
+            Timing,           ///< the remaining path timed from the current state (creeping past a phantom)
+            AssessingStop,    ///< no safe timing: is braking to a stop clear of the moving tracks?
+            CollectingReplan, ///< is a background replan due?
+            AdoptingReplan,   ///< the collected replan, adopted if it joins and is safe (or escapes)
+            Scheduling,       ///< launch a replan? (timer ran out, the path enters a corridor, escape)
+            ChoosingFallback, ///< which motion without a new path
+            Driving,          ///< outcome Timed: the new timing of the remaining path
+            Keeping,          ///< outcome Kept: the last trajectory is still clear
+            ContinuingEscape, ///< outcome Escaping: braking would stop inside a track's sweep
+            Braking,          ///< outcome Braking: to a stop along the path
+            LaunchingReplan,  ///< a replan starts in the background
+            Done,
+        };
+
+        /** Why a replan is launched. */
+        enum class LaunchCause
+        {
+            None,
+            Timer,    ///< timing kept failing for replanTimer
+            Corridor, ///< the path runs into a moving track's predicted corridor
+            Escape,   ///< standing is not clear: a way out is needed now
+        };
+
+        /** Everything one cycle works on, from state to state. */
+        struct CycleContext
+        {
+            CycleContext(const EgoState &ego, double pathS, const std::vector<timing::DetectionScan> &scans);
+
+            const std::vector<timing::DetectionScan> &scans;
+            CarState car;       ///< the ego state, with its arc length on the trajectory
+            CycleReport report; ///< what the cycle returns
+            std::chrono::steady_clock::time_point
+                start;          ///< for planningMs (moved on by waits that are not the cycle's)
+            PlannedMotion next; ///< the new timing of the remaining path, if any
+            bool timed{false};
+            bool crept{false};            ///< the timing is a creep past an occlusion phantom
+            PlannedMotion brake;          ///< braking to a stop along the path (no safe timing)
+            timing::ObstacleList threats; ///< the moving tracks (no safe timing)
+            double brakeClearance{HUGE_VAL};
+            double keepClearance{HUGE_VAL};       ///< of the last trajectory (escaping)
+            bool escaping{false};                 ///< no safe timing, and braking is not clear either
+            std::vector<StaticObstacle> corridor; ///< of the moving tracks, for a replan
+            LaunchCause launch{LaunchCause::None};
+        };
+
+        /** One transition: does the state's work and returns the next state. */
+        CycleState step(CycleState state, CycleContext &c);
+        CycleState track(CycleContext &c);
+        CycleState warmUp(CycleContext &c);
+        CycleState checkDriveOff(CycleContext &c);
+        CycleState addPhantom(CycleContext &c);
+        CycleState timeRemainingPath(CycleContext &c);
+        CycleState assessStop(CycleContext &c);
+        CycleState collectReplan(CycleContext &c);
+        CycleState adoptReplan(CycleContext &c);
+        CycleState schedule(CycleContext &c);
+        CycleState chooseFallback(CycleContext &c);
+        CycleState drive(CycleContext &c);
+        CycleState keep(CycleContext &c);
+        CycleState continueEscape(CycleContext &c);
+        CycleState brake(CycleContext &c);
+        CycleState launch(CycleContext &c);
+        /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start. */
+        CycleState launchOrDone(const CycleContext &c) const;
+
+        /** A creep of creepDistance along the path, when it and the stop after it are safe. */
+        bool creepPastPhantom(CycleContext &c);
+        /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
+        std::string adoption(const ReplanResult &r, const CycleContext &c, PlannedMotion &out, bool &escape) const;
+        void recordFailedReplan(const CycleContext &c);
+        /** The drive-off check's replacement of the first path, planned around the corridor (full, then light). */
+        bool planAroundCorridor(const CarState &car, std::vector<CurveSegment> &segments);
+
+        timing::ObstacleList cappedPredictions() const;
+        /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
+        bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
+                           double untilS = HUGE_VAL, bool obstacleFree = false) const;
+        /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs
+            \e obstacles' circles grown by their uncertainty and half a sample of travel) from \e t over
+            the timing horizon; the scan stops once it is <= \e stopBelow. */
+        double predictedClearance(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
+                                  double stopBelow = -HUGE_VAL) const;
+        bool motionClear(const PlannedMotion &motion, double t) const
+        {
+            return predictedClearance(motion, t, predictions_, 0.0) > 0.0;
+        }
+        /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
+            distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
+        bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
+                        const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const;
+        /** Confirmed moving tracks at least corridorTrackAge old, as capped predictions. */
+        timing::ObstacleList movingTracks() const;
+        bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
+                                const std::vector<StaticObstacle> &corridor) const;
+        /** The replan problem from \e from: stopped tracks and \e corridor as static obstacles. */
+        Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
+        /** A path from \e from around \e corridor within \e timeLimit, on this thread. */
+        bool planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
+                      std::vector<CurveSegment> &segments);
+        /** Starts planning from \e from in the background; collected by a later cycle. */
+        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
+        unsigned int nextPlannerSeed();
+
+        Scenario map_;
+        ReplanningConfig config_;
+        std::uint64_t seed_;
+        PathPlanner planner_;
+        timing::TimingPlanner timer_;
+        timing::MultiTargetTracker tracker_;
+        timing::ObstacleList predictions_;
+        PlannedMotion motion_;
+        std::vector<std::vector<CurveSegment>> paths_;
+        double failingSince_{-1.0}; ///< < 0: timing did not fail in the last cycle
+        double initialPlanningMs_{0.0};
+        std::string initialFailure_;
+        int planAttempts_{0};
+        double nextCorridorAttempt_{0.0};   ///< no corridor-triggered replan before this time
+        double corridorBackoff_{0.0};       ///< wait after the next failed attempt, s (set from the config)
+        bool driveOffChecked_{false};       ///< the first path was checked against the corridor at drive-off
+        std::future<ReplanResult> pending_; ///< the replan running in the background, if any
+        CarState pendingStart_;
+        double pendingDue_{0.0}; ///< the cycle time from which the pending replan is collected
+        int failedReplans_{0};   ///< since the last adopted replan
+    };
+} // namespace lastmile::replanning

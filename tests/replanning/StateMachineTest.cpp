@@ -1,0 +1,307 @@
+// The replanning loop's cycle as a state machine, with injected planners on a straight road built
+// here: which outcome each cycle reports, when replans are launched and what is adopted, judged
+// against the timeline the config implies (warm-up, replan timer, planning budgets in whole cycles).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "lastmile/replanning/ReplanningLoop.h"
+
+using namespace lastmile;
+using namespace lastmile::replanning;
+
+namespace
+{
+    constexpr double GOAL_X = 50.0;
+
+    /** A straight 60 m road along y = 0, start at rest at x = 0, goal at x = 50. */
+    Scenario road()
+    {
+        Scenario map;
+        map.bounds = {-5.0, -6.0, 60.0, 6.0};
+        map.start.pose = {0.0, 0.0, 0.0};
+        map.goal.pose = {GOAL_X, 0.0, 0.0};
+        return map;
+    }
+
+    /** The known path: straight from \e start (on the road's line, heading along it) to the goal, in 5 m pieces. */
+    std::vector<CurveSegment> straightPath(const Pose2 &start)
+    {
+        std::vector<CurveSegment> segments;
+        for (double x = start.x, s = 0.0; x < GOAL_X - 1e-9;)
+        {
+            const double length = std::min(5.0, GOAL_X - x);
+            segments.push_back({PathNode{{x, 0.0, 0.0}, 0.0, s}, CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, length)});
+            x += length;
+            s += length;
+        }
+        return segments;
+    }
+
+    /** A planner that answers the first request with the known path and every later one with \e later. */
+    class FakePlanner
+    {
+    public:
+        enum class Later
+        {
+            KnownPath,
+            Timeout
+        };
+
+        explicit FakePlanner(Later later) : later_(later) {}
+
+        PlannedPath operator()(const PathRequest &request)
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++calls_;
+            if (calls_ > 1 && later_ == Later::Timeout)
+                return {ScenarioPlanStatus::Timeout, {}};
+            return {ScenarioPlanStatus::Solved, straightPath(request.problem.start.pose)};
+        }
+
+        int calls() const
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            return calls_;
+        }
+
+    private:
+        const Later later_;
+        mutable std::mutex mutex_;
+        int calls_{0};
+    };
+
+    /** The loop's planner, calling \e fake (shared with the test, which reads its calls). */
+    PathPlanner plannerOf(const std::shared_ptr<FakePlanner> &fake)
+    {
+        return [fake](const PathRequest &request) { return (*fake)(request); };
+    }
+
+    /** One scan of a disk of radius 0.5 standing at (x, 0), exact. */
+    timing::DetectionScan standingDiskAt(double t, double x)
+    {
+        timing::Detection d;
+        d.position = Eigen::Vector2d(x, 0.0);
+        d.shape = ObstacleShape::disk(0.5);
+        timing::DetectionScan scan;
+        scan.t = t;
+        scan.detections.push_back(d);
+        return scan;
+    }
+
+    ReplanningConfig exactSensorConfig()
+    {
+        ReplanningConfig config;
+        config.tracker.measurementStd = 1e-3;
+        return config;
+    }
+
+    /** Cycles at 10 Hz from t = 0 to \e until; the robot executes the trajectory exactly. \e scans(t)
+        gives the cycle's scans; \e speeds (if given) gets the robot's speed at each cycle. */
+    template <class Scans>
+    std::vector<CycleReport> drive(ReplanningLoop &loop, double until, Scans scans,
+                                   std::vector<double> *speeds = nullptr)
+    {
+        std::vector<CycleReport> reports;
+        const double cycle = loop.config().cycle;
+        for (int k = 0; k * cycle <= until + 1e-9; ++k)
+        {
+            const double t = k * cycle;
+            const CarState at = loop.trajectory().stateAt(t);
+            if (speeds)
+                speeds->push_back(at.v);
+            reports.push_back(loop.cycle({t, at.pose, at.kappa, at.v, at.a}, scans(t)));
+            EXPECT_FALSE(reports.back().reason.empty()) << "t " << t;
+        }
+        return reports;
+    }
+
+    std::vector<timing::DetectionScan> nothing(double)
+    {
+        return {};
+    }
+
+    /** The report of the first cycle at or after \e t. */
+    const CycleReport &at(const std::vector<CycleReport> &reports, double t)
+    {
+        for (const CycleReport &r : reports)
+            if (r.t >= t - 1e-9)
+                return r;
+        return reports.back();
+    }
+
+    /** The times of the cycles that launched a replan. */
+    std::vector<double> launchTimes(const std::vector<CycleReport> &reports)
+    {
+        std::vector<double> times;
+        for (const CycleReport &r : reports)
+            if (r.replanAttempted)
+                times.push_back(r.t);
+        return times;
+    }
+
+    /** Cycles from a replan's launch until it is collected: its budget rounded up to whole cycles. */
+    double collectionDelay(double budget, double cycle)
+    {
+        return std::ceil(budget / cycle - 1e-9) * cycle;
+    }
+} // namespace
+
+TEST(ReplanningStates, TheFirstPlansFailureIsThePlannersStatus)
+{
+    const struct
+    {
+        PlannedPath answer;
+        const char *failure;
+    } cases[] = {{{ScenarioPlanStatus::InvalidStart, {}}, "invalid_start"},
+                 {{ScenarioPlanStatus::InvalidGoal, {}}, "invalid_goal"},
+                 {{ScenarioPlanStatus::Timeout, {}}, "timeout"},
+                 {{ScenarioPlanStatus::NoPath, {}}, "no_path"},
+                 {{ScenarioPlanStatus::Solved, {}}, "no_path"}}; // "solved" without a path is none
+    for (const auto &c : cases)
+    {
+        ReplanningLoop loop(road(), ReplanningConfig(), 1, [&c](const PathRequest &) { return c.answer; });
+        EXPECT_FALSE(loop.initialize()) << c.failure;
+        EXPECT_EQ(loop.initialFailure(), c.failure);
+    }
+    // Control: the known path is a first path.
+    ReplanningLoop loop(road(), ReplanningConfig(), 1,
+                        plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+    EXPECT_TRUE(loop.initialize());
+    EXPECT_EQ(loop.initialFailure(), "");
+}
+
+TEST(ReplanningStates, AtRestItWarmsUpThenDrivesTheKnownPathWithoutReplanning)
+{
+    const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::Timeout);
+    const ReplanningConfig config = exactSensorConfig();
+    ReplanningLoop loop(road(), config, 1, plannerOf(fake));
+    ASSERT_TRUE(loop.initialize());
+    std::vector<double> speeds;
+    const std::vector<CycleReport> reports = drive(loop, 40.0, nothing, &speeds);
+    for (const CycleReport &r : reports)
+    {
+        EXPECT_EQ(r.outcome, r.t + 1e-9 < config.startupDelay ? CycleOutcome::Warmup : CycleOutcome::Timed)
+            << "t " << r.t;
+        EXPECT_FALSE(r.replanAttempted) << "t " << r.t;
+    }
+    EXPECT_EQ(fake->calls(), 1); // the first path only: nothing failed
+    EXPECT_EQ(loop.replans(), 0);
+    // It drove the known path to the goal and stands there.
+    const CarState end = loop.trajectory().stateAt(loop.trajectory().endTime());
+    EXPECT_NEAR(end.pose.x, GOAL_X, 1e-6);
+    EXPECT_NEAR(end.pose.y, 0.0, 1e-9);
+    EXPECT_EQ(end.v, 0.0);
+    // Driven (50 m at up to max_speed take well under 30 s), then standing at the goal.
+    EXPECT_GT(*std::max_element(speeds.begin(), speeds.end()), 0.0);
+    for (std::size_t k = 300; k < speeds.size(); ++k)
+        EXPECT_EQ(speeds[k], 0.0) << "t " << reports[k].t;
+}
+
+TEST(ReplanningStates, WithAFailingPlannerABlockerMakesItBrakeAndRetryOnTheReplanTimer)
+{
+    // Driving along the road, a standing obstacle appears on the path 15 m ahead: no timing passes it.
+    // The first failing cycle brakes (the last trajectory runs into it); then the stopping motion is
+    // kept. The replan timer launches a replan replanTimer after timing first failed, and after each
+    // failed one (the planner always fails) replanTimer after it was collected.
+    const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::Timeout);
+    const ReplanningConfig config = exactSensorConfig();
+    auto loop = std::make_unique<ReplanningLoop>(road(), config, 1, plannerOf(fake));
+    ASSERT_TRUE(loop->initialize());
+    double blockerX = -1.0;
+    const auto scans = [&loop, &blockerX](double t) -> std::vector<timing::DetectionScan>
+    {
+        if (t + 1e-9 < 4.0)
+            return {};
+        if (blockerX < 0.0)
+            blockerX = loop->trajectory().stateAt(t).pose.x + 15.0;
+        return {standingDiskAt(t, blockerX)};
+    };
+    std::vector<double> speeds;
+    const std::vector<CycleReport> reports = drive(*loop, 20.0, scans, &speeds);
+    const CarState end = loop->trajectory().stateAt(20.0);
+    EXPECT_EQ(loop->replans(), 0);
+    loop.reset(); // waits for a replan still running
+
+    double firstFailure = -1.0;
+    for (const CycleReport &r : reports)
+        if (r.outcome != CycleOutcome::Timed && r.outcome != CycleOutcome::Warmup)
+        {
+            firstFailure = r.t;
+            break;
+        }
+    ASSERT_GT(firstFailure, 4.0) << "the blocker never stopped the timing";
+    EXPECT_EQ(at(reports, firstFailure).outcome, CycleOutcome::Braking);
+    for (const CycleReport &r : reports)
+        if (r.t > firstFailure + 1e-9)
+        {
+            EXPECT_EQ(r.outcome, CycleOutcome::Kept) << "t " << r.t; // the stop before the blocker is clear
+        }
+
+    const std::vector<double> launches = launchTimes(reports);
+    ASSERT_GE(launches.size(), 3u);
+    EXPECT_NEAR(launches.front(), firstFailure + config.replanTimer, 1e-9);
+    for (std::size_t k = 1; k < launches.size(); ++k)
+    {
+        // Launched moving, the budget is replanPlanTime; standing, standingPlanTime.
+        const double speed = speeds[static_cast<std::size_t>(std::lround(launches[k - 1] / config.cycle))];
+        const double budget = speed > 0.0 ? config.replanPlanTime : config.standingPlanTime;
+        EXPECT_NEAR(launches[k] - launches[k - 1], collectionDelay(budget, config.cycle) + config.replanTimer, 1e-9)
+            << "attempt " << k << " (speed " << speed << " at the one before)";
+    }
+    EXPECT_EQ(fake->calls(), 1 + static_cast<int>(launches.size())); // the first path, then one per launch
+    // Stopped before the blocker, clear of it.
+    EXPECT_EQ(end.v, 0.0);
+    EXPECT_LT(end.pose.x + 0.5 * road().vehicle.length, blockerX - 0.5);
+}
+
+TEST(ReplanningStates, AJoiningReplanWithoutAFullTimingIsAdoptedForItsFirstPart)
+{
+    // A standing obstacle far ahead on the path from the start: no timing reaches the goal, standing
+    // at the start is clear (Kept). The timer's replan, launched standing, returns the known path
+    // from where the car stands; neither path can be timed to the goal, but its first
+    // partialReplanDistance with the stop there is clear: adopted (Replanned), a motion that ends
+    // standing exactly that far along the new path.
+    const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::KnownPath);
+    const ReplanningConfig config = exactSensorConfig();
+    ReplanningLoop loop(road(), config, 1, plannerOf(fake));
+    ASSERT_TRUE(loop.initialize());
+    const std::vector<CycleReport> reports =
+        drive(loop, 4.0, [](double t) { return std::vector<timing::DetectionScan>{standingDiskAt(t, 40.0)}; });
+
+    const double firstFailure = config.startupDelay; // the first cycle after the warm-up
+    EXPECT_EQ(at(reports, firstFailure).outcome, CycleOutcome::Kept);
+    const double launch = firstFailure + config.replanTimer;
+    const double adopted = launch + collectionDelay(config.standingPlanTime, config.cycle);
+    ASSERT_EQ(launchTimes(reports).front(), at(reports, launch).t);
+    EXPECT_NEAR(launchTimes(reports).front(), launch, 1e-9);
+    for (const CycleReport &r : reports)
+    {
+        if (r.t < firstFailure - 1e-9)
+        {
+            EXPECT_EQ(r.outcome, CycleOutcome::Warmup) << "t " << r.t;
+        }
+        else if (r.t < adopted - 1e-9)
+        {
+            EXPECT_EQ(r.outcome, CycleOutcome::Kept) << "t " << r.t;
+        }
+        else if (r.outcome == CycleOutcome::Replanned)
+        {
+            EXPECT_NEAR(r.t, adopted, 1e-9); // once
+        }
+    }
+    EXPECT_EQ(at(reports, adopted).outcome, CycleOutcome::Replanned);
+    EXPECT_FALSE(at(reports, adopted).escape);
+    EXPECT_EQ(loop.replans(), 1);
+    EXPECT_EQ(fake->calls(), 2);
+    // The adopted path is the planner's, and its motion stops partialReplanDistance along it.
+    ASSERT_EQ(loop.paths().back().size(), straightPath(road().start.pose).size());
+    const CarState stop = loop.trajectory().stateAt(1e6);
+    EXPECT_EQ(stop.v, 0.0);
+    EXPECT_NEAR(stop.pathS, config.partialReplanDistance, 1e-6);
+    EXPECT_NEAR(stop.pose.x, config.partialReplanDistance, 1e-6);
+}

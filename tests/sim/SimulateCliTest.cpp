@@ -1,0 +1,202 @@
+// `lastmile simulate`: bad input, no first path, fast cars and several runs, judged from what it writes.
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../core/TestTempDir.h"
+#include "Commands.h"
+#include "TraceFormat.h"
+#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/ScenarioIO.h"
+#include "lastmile/core/Trajectory.h"
+#include "sim/Simulator.h"
+
+using namespace lastmile;
+using test::expectTraceFormat;
+
+namespace
+{
+    std::string scenarioFile(const std::string &name)
+    {
+        return std::string(LASTMILE_SOURCE_DIR) + "/scenarios/dynamic/" + name + ".json";
+    }
+} // namespace
+
+TEST(SimulateCli, BadInputExitsTwoAndWritesNothing)
+{
+    const test::TempDir dir;
+    const std::string bad = dir.write("bad.json", "{\"format\": \"lastmile.scenario/1\", \"radus\": 1}");
+    const std::string out = dir.file("out");
+    EXPECT_EQ(cli::runSimulate({bad, "--out", out}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian")}), cli::EXIT_BAD_INPUT); // no --out
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--runs", "0"}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+namespace
+{
+    /** The pedestrian scenario with \e edit applied to its JSON, written to \e dir. */
+    template <class Edit>
+    std::string editedPedestrian(const test::TempDir &dir, const std::string &name, Edit edit)
+    {
+        nlohmann::json j = nlohmann::json::parse(readFile(scenarioFile("pedestrian")));
+        edit(j);
+        return dir.write(name, j.dump());
+    }
+
+    const nlohmann::json ROAD_WALL = {{"type", "polygon"}, {"vertices", {{4.5, -4}, {5.5, -4}, {5.5, 4}, {4.5, 4}}}};
+} // namespace
+
+// No first path (audit 2026-12-17: reported "stopped" at t = 0 with v = 0 and exit 0, even for a car at
+// 3 m/s 2.5 m before a wall): exit 1; a moving car brakes at max_accel along its start curvature and
+// is judged like any run (here it cannot stop before the wall: 4.5 m needed); a car at rest stays.
+TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
+{
+    const test::TempDir dir;
+    const std::string walled = editedPedestrian(dir, "walled.json",
+                                                [](nlohmann::json &j)
+                                                {
+                                                    j["start"]["v"] = 3.0;
+                                                    j["static_obstacles"].push_back(ROAD_WALL);
+                                                });
+    const std::string out = dir.file("walled");
+    EXPECT_EQ(cli::runSimulate({walled, "--out", out}), cli::EXIT_NOT_DONE);
+    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/metrics.json"));
+    EXPECT_FALSE(m["planned"].get<bool>());
+    EXPECT_TRUE(m["collided"].get<bool>());
+    const Trajectory trace = readTrajectoryCsv(out + "/trace.csv");
+    ASSERT_GT(trace.size(), 10u);
+    for (const TrajectorySample &r : trace)
+    {
+        EXPECT_NEAR(r.v, 3.0 - r.t, 1e-9); // braking at 1 m/s^2 from 3 m/s
+        EXPECT_NEAR(r.x, 3.0 * r.t - 0.5 * r.t * r.t, 1e-9);
+        EXPECT_EQ(r.y, -2.0);
+        EXPECT_EQ(r.a, -1.0);
+    }
+    // The front bumper (x + 2) reaches the wall at x = 4.5 when 3 t - t^2 / 2 = 2.5.
+    const double hit = 3.0 - std::sqrt(9.0 - 5.0);
+    EXPECT_NEAR(m["collision_time"].get<double>(), hit, 0.011);
+
+    const std::string goalInWall = editedPedestrian(dir, "goal.json",
+                                                    [](nlohmann::json &j)
+                                                    {
+                                                        j["goal"]["x"] = 5.0;
+                                                        j["static_obstacles"].push_back(ROAD_WALL);
+                                                    });
+    const std::string out2 = dir.file("goal");
+    EXPECT_EQ(cli::runSimulate({goalInWall, "--out", out2}), cli::EXIT_NOT_DONE);
+    const Trajectory standing = readTrajectoryCsv(out2 + "/trace.csv");
+    ASSERT_EQ(standing.size(), 1u);
+    EXPECT_EQ(standing.front().v, 0.0);
+}
+
+// Bad input found by the audit, each of which ran or wrote before: a sensing rate the simulator
+// cannot scan at (1e300 Hz ran for ever), robustness options named by their flags, an output path
+// that would leave a half-written run folder.
+TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
+{
+    const test::TempDir dir;
+    const std::string fast =
+        editedPedestrian(dir, "fast.json", [](nlohmann::json &j) { j["sensing"]["rate_hz"] = 1e300; });
+    EXPECT_EQ(cli::runSimulate({fast, "--out", dir.file("fast")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("fast")));
+    // A time limit the simulator cannot keep in memory (stress audit: 1e300 s overflowed the step count
+    // and crashed) and a speed its step cannot follow.
+    const std::string endless =
+        editedPedestrian(dir, "endless.json", [](nlohmann::json &j) { j["time_limit"] = 1e300; });
+    EXPECT_EQ(cli::runSimulate({endless, "--out", dir.file("endless")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("endless")));
+    const std::string rocket =
+        editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
+    EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
+              cli::EXIT_BAD_INPUT);
+    EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory
+
+    const std::string one = dir.file("one");
+    std::filesystem::create_directories(one + "/metrics.json");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", one}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(one + "/trace.csv"));
+
+    const std::string several = dir.file("several");
+    std::filesystem::create_directories(several);
+    dir.write("several/run_001", "");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", several, "--runs", "3"}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(several + "/run_000"));
+}
+
+// A car faster than 10 m/s: the simulation step shrinks so that trace rows stay at most 0.1 m apart
+// (stress audit: at 30 m/s the 10 ms rows were 0.3 m apart); at the paper's speeds it stays 10 ms.
+TEST(SimulateCli, FastCarsGetRowsAtMostATenthOfAMetreApart)
+{
+    const test::TempDir dir;
+    const std::string fast = editedPedestrian(dir, "fast.json",
+                                              [](nlohmann::json &j)
+                                              {
+                                                  j["vehicle"]["max_speed"] = 20.0;
+                                                  j["start"]["v"] = 15.0;
+                                                  j["time_limit"] = 5.0;
+                                              });
+    const int rc = cli::runSimulate({fast, "--out", dir.file("fast")});
+    EXPECT_TRUE(rc == cli::EXIT_DONE || rc == cli::EXIT_NOT_DONE) << rc;
+    const Trajectory trace = readTrajectoryCsv(dir.file("fast") + "/trace.csv");
+    ASSERT_GT(trace.size(), 10u);
+    EXPECT_GT(trace[1].s - trace[0].s, 0.05); // driving at > 10 m/s
+    expectTraceFormat(trace, loadScenario(fast).vehicle);
+
+    sim::SimulationConfig config;
+    EXPECT_EQ(sim::simulationStepFor(config, 3.0), config.simulationStep);
+    EXPECT_EQ(sim::simulationStepFor(config, 9.0), config.simulationStep);
+    EXPECT_DOUBLE_EQ(sim::simulationStepFor(config, 20.0), 0.1 / 23.0);
+}
+
+TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
+{
+    const test::TempDir dir;
+    const std::string out = dir.file("runs");
+    EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", out, "--seed", "3", "--runs", "2"}),
+              cli::EXIT_DONE);
+    for (const char *run : {"run_000", "run_001"})
+        for (const char *f : {"trace.csv", "obstacles.csv", "metrics.json", "run.svg"})
+            EXPECT_TRUE(std::filesystem::exists(out + "/" + run + "/" + f)) << run << "/" << f;
+    const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
+    EXPECT_EQ(m["seed"].get<int>(), 4);
+    // runs.csv: simulate does not time its runs, so wall_s and cpu_s are empty (they were written as 0).
+    std::istringstream runs(readFile(out + "/runs.csv"));
+    std::string header, row;
+    std::getline(runs, header);
+    ASSERT_EQ(header.substr(header.size() - 12), "wall_s,cpu_s");
+    while (std::getline(runs, row))
+        EXPECT_EQ(row.substr(row.size() - 2), ",,") << row;
+}
+
+TEST(SimulationConfig, DefaultsAreValidAndBadValuesAreNamed)
+{
+    EXPECT_EQ(sim::SimulationConfig().validate(), "");
+    sim::SimulationConfig c;
+    c.simulationStep = 0.03;
+    EXPECT_NE(c.validate().find("simulationStep"), std::string::npos);
+    c = sim::SimulationConfig();
+    c.cycle = std::nan("");
+    EXPECT_NE(c.validate().find("cycle"), std::string::npos);
+    c = sim::SimulationConfig();
+    c.missProbability = 1.0;
+    EXPECT_NE(c.validate().find("missProbability"), std::string::npos);
+}
+
+TEST(SimulationConfig, TheTrackerIsToldTheSensorsNoise)
+{
+    Scenario sc;
+    sc.sensing.positionNoiseStd = 0.2;
+    sim::SimulationConfig c;
+    c.noiseScale = 3.0;
+    EXPECT_DOUBLE_EQ(c.loopConfig(sc).tracker.measurementStd, 0.6);
+    sc.sensing.positionNoiseStd = 0.0; // a noise-free sensor: the filter still needs R > 0
+    EXPECT_DOUBLE_EQ(c.loopConfig(sc).tracker.measurementStd, 1e-3);
+    EXPECT_EQ(c.loopConfig(sc).tracker.standingSpeed, replanning::ReplanningConfig().tracker.standingSpeed);
+}
