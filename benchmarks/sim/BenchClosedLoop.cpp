@@ -1,4 +1,4 @@
-// bench_closed_loop: the closed loop (issue 6) over the shipped dynamic scenarios x many seeds, and
+// bench_closed_loop: the closed loop over the shipped dynamic scenarios x many seeds, and
 // the robustness sets (missed detections, more noise, occlusion). Reports per scenario and set:
 // outcomes, time and length, clearance, planning-cycle times, replans. A plain program (each run is
 // seconds long; Google Benchmark's repetition model does not fit): Markdown on stdout, JSON/CSV and
@@ -272,7 +272,7 @@ int main(int argc, char **argv)
     for (std::thread &t : threads)
         t.join();
     const double wall = elapsed();
-    // The whole process (workers and the driver's background replans) against the cores asked for.
+    // The whole process (workers and the loops' background replans) against the cores asked for.
     const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     const int used = std::min<int>(jobs, static_cast<int>(work.size()));
     const double cpuShareOverall = wall > 0.0 ? processCpu / (wall * used) : 0.0;

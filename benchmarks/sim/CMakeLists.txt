@@ -1,4 +1,4 @@
-# Closed-loop benchmark (issue 6): the shipped dynamic scenarios x 100 seeds and the robustness sets.
+# Closed-loop benchmark: the shipped dynamic scenarios x 100 seeds and the robustness sets.
 lastmile_add_benchmark(NAME bench_closed_loop SOURCES BenchClosedLoop.cpp LIBS lastmile_sim lastmile_viz
                        Boost::program_options)
 target_compile_definitions(bench_closed_loop PRIVATE LASTMILE_DYNAMIC_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios/dynamic")

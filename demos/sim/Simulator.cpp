@@ -142,10 +142,10 @@ namespace lastmile::sim
         res.minClearanceMoving = inf;
         res.minClearanceStatic = inf;
 
-        replanning::ReplanningLoop driver(scenario, config.loopConfig(scenario), seed);
-        res.planned = driver.initialize();
-        res.initialFailure = driver.initialFailure();
-        res.initialPlanningMs = driver.initialPlanningMs();
+        replanning::ReplanningLoop loop(scenario, config.loopConfig(scenario), seed);
+        res.planned = loop.initialize();
+        res.initialFailure = loop.initialFailure();
+        res.initialPlanningMs = loop.initialPlanningMs();
 
         DetectorConfig sensorConfig;
         sensorConfig.positionNoiseStd = scenario.sensing.positionNoiseStd * config.noiseScale;
@@ -174,21 +174,21 @@ namespace lastmile::sim
                 for (double ts = static_cast<double>(nextScan) * scanPeriod; ts <= t + 1e-9;
                      ts = static_cast<double>(++nextScan) * scanPeriod)
                 {
-                    const replanning::CarState at = driver.trajectory().stateAt(ts);
+                    const replanning::CarState at = loop.trajectory().stateAt(ts);
                     scans.push_back(sensor.detect(ts, rng, Eigen::Vector2d(at.pose.x, at.pose.y)));
                 }
-                res.cycles.push_back(driver.cycle(localisation(driver.trajectory(), t), scans));
+                res.cycles.push_back(loop.cycle(localisation(loop.trajectory(), t), scans));
                 cycleMs.push_back(res.cycles.back().planningMs);
             }
 
             replanning::CarState car;
             if (res.planned)
             {
-                car = driver.trajectory().stateAt(t);
-                if (static_cast<int>(driver.paths().size()) != pathsSeen)
+                car = loop.trajectory().stateAt(t);
+                if (static_cast<int>(loop.paths().size()) != pathsSeen)
                 {
                     // A new path starts at the car: arc length restarts there.
-                    pathsSeen = static_cast<int>(driver.paths().size());
+                    pathsSeen = static_cast<int>(loop.paths().size());
                     lastPathS = car.pathS;
                 }
                 // Never less than the displacement since the last row: a new path joins the old one
@@ -247,7 +247,7 @@ namespace lastmile::sim
             const double toGoal = std::hypot(car.pose.x - scenario.goal.pose.x, car.pose.y - scenario.goal.pose.y);
             const double turn = std::abs(angleDifference(car.pose.theta, scenario.goal.pose.theta));
             if (toGoal <= scenario.goal.positionTolerance && turn <= scenario.goal.headingTolerance && car.v <= 1e-9 &&
-                t >= driver.trajectory().endTime())
+                t >= loop.trajectory().endTime())
             {
                 res.reachedGoal = true;
                 break;
@@ -256,10 +256,10 @@ namespace lastmile::sim
         res.stopped = res.trace.back().v <= 1e-6;
         res.pathLength = drivenS;
         res.minClearance = std::min(res.minClearanceMoving, res.minClearanceStatic);
-        res.replans = driver.replans() < 0 ? 0 : driver.replans();
+        res.replans = loop.replans() < 0 ? 0 : loop.replans();
         res.planningMsMax = cycleMs.empty() ? 0.0 : *std::max_element(cycleMs.begin(), cycleMs.end());
         res.planningMsP99 = percentile(cycleMs, 0.99);
-        res.paths = driver.paths();
+        res.paths = loop.paths();
         return res;
     }
 } // namespace lastmile::sim

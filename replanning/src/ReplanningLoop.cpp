@@ -1,6 +1,7 @@
 #include "lastmile/replanning/ReplanningLoop.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -21,9 +22,25 @@ namespace lastmile::replanning
         /** Junctions closer than this ahead of the car are dropped: the timing needs no tiny segment. */
         constexpr double MIN_SEGMENT = 0.05;
 
+        /** The creep past a phantom is tried when the timing does not get the car this far ahead... */
+        constexpr double CREEP_PROGRESS = 0.1;
+        /** ...within this time, s: it is waiting for the phantom. */
+        constexpr double CREEP_LOOKAHEAD = 1.0;
+
+        /** The stop distances an escape tries along a new path, in partialReplanDistance: a few, from
+            a short move out of the sweep to twice the partial replan. */
+        constexpr std::array<double, 4> ESCAPE_STOP_FRACTIONS{0.5, 1.0, 1.5, 2.0};
+
         double millisecondsSince(std::chrono::steady_clock::time_point start)
         {
             return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
+
+        /** The corridor without the predictions' uncertainty: the fallback when the full one closed the road. */
+        CorridorParams lightCorridor(CorridorParams params)
+        {
+            params.uncertaintyScale = 0.0;
+            return params;
         }
 
         timing::TimingOptions timingOptions(const ReplanningConfig &config)
@@ -214,7 +231,7 @@ namespace lastmile::replanning
         // path: the one whose predicted clearance is largest is the best way out of the swept region.
         double best = baseline + config_.escapeGain;
         bool found = false;
-        for (const double fraction : {0.5, 1.0, 1.5, 2.0})
+        for (const double fraction : ESCAPE_STOP_FRACTIONS)
         {
             PlannedMotion candidate;
             if (!timeRemaining(segments, start, candidate, start.pathS + fraction * config_.partialReplanDistance,
@@ -320,216 +337,340 @@ namespace lastmile::replanning
             });
     }
 
-    CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
+    ReplanningLoop::CycleContext::CycleContext(const EgoState &ego, double pathS,
+                                               const std::vector<timing::DetectionScan> &scans)
+        : scans(scans), start(std::chrono::steady_clock::now())
     {
-        const double t = ego.t;
-        CarState car;
         car.t = ego.t;
         car.pose = ego.pose;
         car.kappa = ego.kappa;
+        car.pathS = pathS;
         car.v = ego.v;
         car.a = ego.a;
-        car.pathS = motion_.stateAt(t).pathS;
-        auto t0 = std::chrono::steady_clock::now();
-        CycleReport rec;
-        rec.t = t;
-        for (const timing::DetectionScan &scan : scans)
+        report.t = ego.t;
+    }
+
+    CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
+    {
+        CycleContext c(ego, motion_.stateAt(ego.t).pathS, scans);
+        for (CycleState state = CycleState::Tracking; state != CycleState::Done;)
+            state = step(state, c);
+        c.report.planningMs = millisecondsSince(c.start);
+        return std::move(c.report);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::step(CycleState state, CycleContext &c)
+    {
+        switch (state)
+        {
+        case CycleState::Tracking:
+            return track(c);
+        case CycleState::WarmingUp:
+            return warmUp(c);
+        case CycleState::CheckingDriveOff:
+            return checkDriveOff(c);
+        case CycleState::AddingPhantom:
+            return addPhantom(c);
+        case CycleState::Timing:
+            return timeRemainingPath(c);
+        case CycleState::AssessingStop:
+            return assessStop(c);
+        case CycleState::CollectingReplan:
+            return collectReplan(c);
+        case CycleState::AdoptingReplan:
+            return adoptReplan(c);
+        case CycleState::Scheduling:
+            return schedule(c);
+        case CycleState::ChoosingFallback:
+            return chooseFallback(c);
+        case CycleState::Driving:
+            return drive(c);
+        case CycleState::Keeping:
+            return keep(c);
+        case CycleState::ContinuingEscape:
+            return continueEscape(c);
+        case CycleState::Braking:
+            return brake(c);
+        case CycleState::LaunchingReplan:
+            return launch(c);
+        case CycleState::Done:
+            break;
+        }
+        return CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::track(CycleContext &c)
+    {
+        for (const timing::DetectionScan &scan : c.scans)
             tracker_.processScan(scan);
         predictions_ = cappedPredictions();
-        rec.tracks = static_cast<int>(predictions_.size());
+        c.report.tracks = static_cast<int>(predictions_.size());
+        const bool atStartBeforeWarmup = c.car.t + 1e-9 < config_.startupDelay && c.car.v <= 0.0 && replans() == 0;
+        return atStartBeforeWarmup ? CycleState::WarmingUp : CycleState::CheckingDriveOff;
+    }
 
-        if (t + 1e-9 < config_.startupDelay && car.v <= 0.0 && replans() == 0)
+    ReplanningLoop::CycleState ReplanningLoop::warmUp(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Warmup;
+        c.report.reason = "standing at the start until the tracker has confirmed what it sees";
+        return CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::checkDriveOff(CycleContext &c)
+    {
+        if (driveOffChecked_)
+            return CycleState::AddingPhantom;
+        // The first path was planned before anything was seen. Standing at the start with the tracks
+        // now known, it is planned again with their corridor if it runs into one; the car has not
+        // moved, so this is part of the initial plan, not of a cycle.
+        driveOffChecked_ = true;
+        const auto p0 = std::chrono::steady_clock::now();
+        std::vector<CurveSegment> segments;
+        if (c.car.v <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
         {
-            rec.outcome = CycleOutcome::Warmup;
-            rec.reason = "standing at the start until the tracker has confirmed what it sees";
-            rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            return rec;
+            paths_.front() = segments;
+            motion_ = PlannedMotion(segments, {{c.car.t, segments.front().start.s, 0.0}});
+            c.car.pathS = motion_.stateAt(c.car.t).pathS;
         }
-        if (!driveOffChecked_)
-        {
-            // The first path was planned before anything was seen. Standing at the start with the tracks
-            // now known, it is planned again with their corridor if it runs into one; the car has not
-            // moved, so this is part of the initial plan, not of a cycle.
-            driveOffChecked_ = true;
-            const auto p0 = std::chrono::steady_clock::now();
-            const std::vector<StaticObstacle> corridor =
-                config_.corridor.horizon > 0.0 ? motionCorridor(movingTracks(), car, map_, config_.corridor)
-                                               : std::vector<StaticObstacle>{};
-            std::vector<CurveSegment> segments;
-            if (car.v <= 0.0 && replans() == 0 && pathEntersCorridor(motion_.segments(), car.pathS, corridor))
-            {
-                // The full corridor (uncertainty included) can close a road; then the light one.
-                CorridorParams light = config_.corridor;
-                light.uncertaintyScale = 0.0;
-                if (planPath(car, corridor, config_.standingPlanTime, segments) ||
-                    planPath(car, motionCorridor(movingTracks(), car, map_, light), config_.standingPlanTime, segments))
-                {
-                    paths_.front() = segments;
-                    motion_ = PlannedMotion(segments, {{t, segments.front().start.s, 0.0}});
-                }
-            }
-            const auto p1 = std::chrono::steady_clock::now();
-            initialPlanningMs_ += std::chrono::duration<double, std::milli>(p1 - p0).count();
-            t0 += p1 - p0;
-        }
-        car.pathS = motion_.stateAt(t).pathS; // changed only when the drive-off check replaced the path
-        if (config_.occlusion)
-        {
-            // What the sensor cannot see of the path ahead may hold a car coming the other way.
-            const std::optional<MovingObstacle> phantom = occlusionPhantom(
-                motion_.segments(), car.pathS, t, Eigen::Vector2d(car.pose.x, car.pose.y), map_, config_.phantom);
-            if (phantom)
-                predictions_.push_back(std::make_shared<CappedPrediction>(
-                    std::make_shared<timing::ScriptedObstaclePrediction>(*phantom), t, config_.uncertaintyInflation));
-            rec.phantom = phantom.has_value();
-        }
-        PlannedMotion next;
-        bool timed = timeRemaining(motion_.segments(), car, next);
-        if (rec.phantom && (!timed || next.stateAt(t + 1.0).pathS < car.pathS + 0.1))
-        {
-            // Waiting for the phantom (or no safe timing at all) where the view is blocked: the phantom
-            // comes back every cycle until the car sees more, so the car creeps a little forward when
-            // that short move and the stop after it are safe.
-            PlannedMotion creep;
-            if (timeRemaining(motion_.segments(), car, creep, car.pathS + config_.creepDistance) &&
-                motionClear(creep, t))
-            {
-                next = std::move(creep);
-                timed = true;
-            }
-        }
-        if (timed)
+        const auto p1 = std::chrono::steady_clock::now();
+        initialPlanningMs_ += std::chrono::duration<double, std::milli>(p1 - p0).count();
+        c.start += p1 - p0;
+        return CycleState::AddingPhantom;
+    }
+
+    bool ReplanningLoop::planAroundCorridor(const CarState &car, std::vector<CurveSegment> &segments)
+    {
+        if (config_.corridor.horizon <= 0.0)
+            return false;
+        const std::vector<StaticObstacle> corridor = motionCorridor(movingTracks(), car, map_, config_.corridor);
+        if (!pathEntersCorridor(motion_.segments(), car.pathS, corridor))
+            return false;
+        // The full corridor (uncertainty included) can close a road; then the light one.
+        return planPath(car, corridor, config_.standingPlanTime, segments) ||
+               planPath(car, motionCorridor(movingTracks(), car, map_, lightCorridor(config_.corridor)),
+                        config_.standingPlanTime, segments);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::addPhantom(CycleContext &c)
+    {
+        if (!config_.occlusion)
+            return CycleState::Timing;
+        // What the sensor cannot see of the path ahead may hold a car coming the other way.
+        const std::optional<MovingObstacle> phantom =
+            occlusionPhantom(motion_.segments(), c.car.pathS, c.car.t, Eigen::Vector2d(c.car.pose.x, c.car.pose.y),
+                             map_, config_.phantom);
+        if (phantom)
+            predictions_.push_back(std::make_shared<CappedPrediction>(
+                std::make_shared<timing::ScriptedObstaclePrediction>(*phantom), c.car.t, config_.uncertaintyInflation));
+        c.report.phantom = phantom.has_value();
+        return CycleState::Timing;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::timeRemainingPath(CycleContext &c)
+    {
+        c.timed = timeRemaining(motion_.segments(), c.car, c.next);
+        const bool waiting = !c.timed || c.next.stateAt(c.car.t + CREEP_LOOKAHEAD).pathS < c.car.pathS + CREEP_PROGRESS;
+        if (c.report.phantom && waiting)
+            c.timed = creepPastPhantom(c) || c.timed;
+        // The replan timer runs while timing fails.
+        if (c.timed)
             failingSince_ = -1.0;
         else if (failingSince_ < 0.0)
-            failingSince_ = t;
+            failingSince_ = c.car.t;
+        return c.timed ? CycleState::CollectingReplan : CycleState::AssessingStop;
+    }
+
+    bool ReplanningLoop::creepPastPhantom(CycleContext &c)
+    {
+        // Waiting for the phantom (or no safe timing at all) where the view is blocked: the phantom
+        // comes back every cycle until the car sees more, so the car creeps a little forward when
+        // that short move and the stop after it are safe.
+        PlannedMotion creep;
+        if (!timeRemaining(motion_.segments(), c.car, creep, c.car.pathS + config_.creepDistance) ||
+            !motionClear(creep, c.car.t))
+            return false;
+        c.next = std::move(creep);
+        c.crept = true;
+        return true;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::assessStop(CycleContext &c)
+    {
         // Standing is not automatically safe: when no safe timing exists and braking to a stop here is
         // not clear either (a track is predicted to sweep this place), the loop escapes: replans at
         // once with a larger budget and takes the motion with the largest predicted clearance.
         // Only moving tracks count as sweeping: a stopped one's drifting prediction is no reason to
         // leave (the replan treats it as static and goes round it).
-        PlannedMotion brake;
-        double brakeClearance = HUGE_VAL;
-        timing::ObstacleList threats;
-        if (!timed)
-        {
-            brake = motion_.braking(car, map_.vehicle.maxAccel);
-            threats = movingTracks();
-            brakeClearance = predictedClearance(brake, t, threats);
-        }
-        const bool escaping = !timed && brakeClearance <= 0.0;
-        double keepClearance = HUGE_VAL;
-        if (escaping)
-            keepClearance = predictedClearance(motion_, t, threats);
+        c.brake = motion_.braking(c.car, map_.vehicle.maxAccel);
+        c.threats = movingTracks();
+        c.brakeClearance = predictedClearance(c.brake, c.car.t, c.threats);
+        c.escaping = c.brakeClearance <= 0.0;
+        if (c.escaping)
+            c.keepClearance = predictedClearance(motion_, c.car.t, c.threats);
+        return CycleState::CollectingReplan;
+    }
 
-        // A path replan launched earlier ran in the background from where the car is now, unless the
-        // motion changed since (then it does not join and is dropped). Waiting for it is not this
-        // cycle's work: it is planning time between the cycles, reported as replanMs.
-        bool replanned = false;
-        if (pending_.valid() && t + 1e-9 >= pendingDue_)
-        {
-            const auto w0 = std::chrono::steady_clock::now();
-            const ReplanResult r = pending_.get();
-            t0 += std::chrono::steady_clock::now() - w0;
-            rec.replanMs = r.ms;
-            PlannedMotion candidate;
-            CarState start = car;
-            const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-6;
-            // The planner's path starts within ~1 mm of the requested pose; a larger offset is not a join.
-            const bool starts = r.found && std::hypot(r.segments.front().start.pose.x - car.pose.x,
-                                                      r.segments.front().start.pose.y - car.pose.y) < 0.01;
-            if (starts && joins)
-            {
-                start.pathS = r.segments.front().start.s;
-                // Adopted when it is timed safely and either the current path has no safe timing or the
-                // new one arrives clearly earlier (a slower detour is not taken).
-                replanned = timeRemaining(r.segments, start, candidate) &&
-                            (!timed || candidate.endTime() < next.endTime() - config_.replanGain);
-                // With no safe timing on either path, the new one is still taken for its first
-                // partialReplanDistance, stopping there, when that and standing there are safe: it
-                // gets the car out of a place where standing is not (Bypass: the oncoming car's line).
-                if (!replanned && !timed &&
-                    timeRemaining(r.segments, start, candidate, start.pathS + config_.partialReplanDistance) &&
-                    motionClear(candidate, t))
-                    replanned = true;
-                if (!replanned && escaping &&
-                    bestEscape(r.segments, start, threats, std::max(brakeClearance, keepClearance), candidate))
-                {
-                    replanned = true;
-                    rec.escape = true;
-                }
-            }
-            if (replanned)
-            {
-                paths_.push_back(r.segments);
-                next = std::move(candidate);
-                failingSince_ = -1.0;
-                failedReplans_ = 0;
-                corridorBackoff_ = config_.replanRetry;
-                nextCorridorAttempt_ = t + config_.replanTimer;
-            }
-            else
-            {
-                ++failedReplans_;
-                if (!timed)
-                    failingSince_ = t; // a failed replan restarts the timer
-                nextCorridorAttempt_ = t + corridorBackoff_;
-                corridorBackoff_ = std::min(2.0 * corridorBackoff_, config_.replanBackoffMax);
-            }
-        }
+    ReplanningLoop::CycleState ReplanningLoop::collectReplan(CycleContext &c)
+    {
+        // A path replan launched earlier ran in the background; it is collected from its due time on.
+        const bool due = pending_.valid() && c.car.t + 1e-9 >= pendingDue_;
+        return due ? CycleState::AdoptingReplan : CycleState::Scheduling;
+    }
 
-        // A replan is launched when the timer runs out (timing kept failing) or when the path runs into
-        // the corridor of a moving track (it will meet that track); failed attempts back off.
-        bool launch = false;
-        std::vector<StaticObstacle> corridor;
-        if (!replanned)
+    ReplanningLoop::CycleState ReplanningLoop::adoptReplan(CycleContext &c)
+    {
+        // Waiting for it is not this cycle's work: it is planning time between the cycles (replanMs).
+        const auto w0 = std::chrono::steady_clock::now();
+        const ReplanResult r = pending_.get();
+        c.start += std::chrono::steady_clock::now() - w0;
+        c.report.replanMs = r.ms;
+        PlannedMotion candidate;
+        bool escape = false;
+        const std::string how = adoption(r, c, candidate, escape);
+        if (how.empty())
         {
-            if (config_.corridor.horizon > 0.0)
-                corridor = motionCorridor(movingTracks(), car, map_, config_.corridor);
-            const bool timerDue = !timed && t - failingSince_ >= config_.replanTimer - 1e-9;
-            const bool corridorDue =
-                t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), car.pathS, corridor);
-            launch = timerDue || corridorDue || escaping;
+            recordFailedReplan(c);
+            return CycleState::Scheduling;
         }
+        paths_.push_back(r.segments);
+        motion_ = std::move(candidate);
+        failingSince_ = -1.0;
+        failedReplans_ = 0;
+        corridorBackoff_ = config_.replanRetry;
+        nextCorridorAttempt_ = c.car.t + config_.replanTimer;
+        c.report.escape = escape;
+        c.report.outcome = escape ? CycleOutcome::Escaping : CycleOutcome::Replanned;
+        c.report.reason = how;
+        return CycleState::Done;
+    }
 
-        if (replanned)
-        {
-            motion_ = std::move(next);
-            rec.outcome = rec.escape ? CycleOutcome::Escaping : CycleOutcome::Replanned;
-        }
-        else if (timed)
-        {
-            motion_ = std::move(next);
-            rec.outcome = CycleOutcome::Timed;
-        }
-        else if (motionClear(motion_, t))
-            rec.outcome = CycleOutcome::Kept;
-        else if (escaping && keepClearance > brakeClearance + config_.escapeGain)
-            rec.outcome = CycleOutcome::Escaping; // an escape under way: braking would stop it in the way
-        else
-        {
-            motion_ = std::move(brake);
-            rec.outcome = CycleOutcome::Braking;
-        }
-        if (launch && !pending_.valid())
-        {
-            rec.replanAttempted = true;
-            if (failedReplans_ % 2 == 1 && config_.corridor.horizon > 0.0)
-            {
-                // Every other attempt after a failure: the light corridor (see the drive-off check).
-                CorridorParams light = config_.corridor;
-                light.uncertaintyScale = 0.0;
-                corridor = motionCorridor(movingTracks(), car, map_, light);
-            }
-            const CarState here = motion_.stateAt(t);
-            const double standingTime = escaping ? config_.escapePlanTime : config_.standingPlanTime;
-            const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
-            if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
-                launchReplan(here, corridor, t, standingTime); // standing: time to plan
-            else // from where this cycle's motion puts the car at the next cycle, when it is collected
-                launchReplan(motion_.stateAt(t + config_.cycle), corridor, t, config_.replanPlanTime);
-        }
-        rec.reason = toString(rec.outcome);
-        rec.planningMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        return rec;
+    std::string ReplanningLoop::adoption(const ReplanResult &r, const CycleContext &c, PlannedMotion &out,
+                                         bool &escape) const
+    {
+        // It joins when it starts where the car is now, as planned (the motion did not change since
+        // its launch); the planner's path starts within ~1 mm of the requested pose.
+        const CarState &car = c.car;
+        const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-6;
+        if (!r.found || !joins ||
+            !(std::hypot(r.segments.front().start.pose.x - car.pose.x, r.segments.front().start.pose.y - car.pose.y) <
+              0.01))
+            return {};
+        CarState start = car;
+        start.pathS = r.segments.front().start.s;
+        // Timed safely, and either the current path has no safe timing or the new one arrives clearly
+        // earlier (a slower detour is not taken).
+        if (timeRemaining(r.segments, start, out) &&
+            (!c.timed || out.endTime() < c.next.endTime() - config_.replanGain))
+            return c.timed ? "a new path that arrives earlier" : "a new path, timed clear of the predictions";
+        if (c.timed)
+            return {};
+        // With no safe timing on either path, the new one is still taken for its first
+        // partialReplanDistance, stopping there, when that and standing there are safe: it gets the
+        // car out of a place where standing is not (Bypass: the oncoming car's line).
+        if (timeRemaining(r.segments, start, out, start.pathS + config_.partialReplanDistance) &&
+            motionClear(out, car.t))
+            return "the first part of a new path, then a stop: neither path has a safe timing";
+        escape =
+            c.escaping && bestEscape(r.segments, start, c.threats, std::max(c.brakeClearance, c.keepClearance), out);
+        return escape ? "escaping: standing here is in a track's predicted sweep; the new path's motion is clearer"
+                      : std::string();
+    }
+
+    void ReplanningLoop::recordFailedReplan(const CycleContext &c)
+    {
+        // A failed replan restarts the timer; a corridor-triggered one backs off.
+        ++failedReplans_;
+        if (!c.timed)
+            failingSince_ = c.car.t;
+        nextCorridorAttempt_ = c.car.t + corridorBackoff_;
+        corridorBackoff_ = std::min(2.0 * corridorBackoff_, config_.replanBackoffMax);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::schedule(CycleContext &c)
+    {
+        // A replan is launched when the timer runs out (timing kept failing), when the path runs into
+        // the corridor of a moving track (it will meet that track; failed attempts back off) or when
+        // escaping.
+        if (config_.corridor.horizon > 0.0)
+            c.corridor = motionCorridor(movingTracks(), c.car, map_, config_.corridor);
+        const double t = c.car.t;
+        const bool timerDue = !c.timed && t - failingSince_ >= config_.replanTimer - 1e-9;
+        const bool corridorDue =
+            t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), c.car.pathS, c.corridor);
+        if (c.escaping)
+            c.launch = LaunchCause::Escape;
+        else if (timerDue)
+            c.launch = LaunchCause::Timer;
+        else if (corridorDue)
+            c.launch = LaunchCause::Corridor;
+        return CycleState::ChoosingFallback;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::chooseFallback(CycleContext &c)
+    {
+        if (c.timed)
+            return CycleState::Driving;
+        if (motionClear(motion_, c.car.t))
+            return CycleState::Keeping;
+        // An escape under way: braking would stop it in the way.
+        if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
+            return CycleState::ContinuingEscape;
+        return CycleState::Braking;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::drive(CycleContext &c)
+    {
+        motion_ = std::move(c.next);
+        c.report.outcome = CycleOutcome::Timed;
+        c.report.reason = c.crept ? "creeping ahead to see past the occlusion, then a stop"
+                                  : "the remaining path is timed clear of the predictions";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::keep(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Kept;
+        c.report.reason = "no safe timing; the last trajectory is still clear of the predictions";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::continueEscape(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Escaping;
+        c.report.reason = "escaping: braking would stop inside a track's predicted sweep";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::brake(CycleContext &c)
+    {
+        motion_ = std::move(c.brake);
+        c.report.outcome = CycleOutcome::Braking;
+        c.report.reason = "no safe timing and the last trajectory is not clear: braking to a stop along the path";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::launchOrDone(const CycleContext &c) const
+    {
+        return c.launch != LaunchCause::None && !pending_.valid() ? CycleState::LaunchingReplan : CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::launch(CycleContext &c)
+    {
+        c.report.replanAttempted = true;
+        c.report.reason += c.launch == LaunchCause::Escape  ? "; replanning: a way out"
+                           : c.launch == LaunchCause::Timer ? "; replanning: the replan timer ran out"
+                                                            : "; replanning: the path enters a moving track's corridor";
+        // Every other attempt after a failure: the light corridor (see the drive-off check).
+        if (failedReplans_ % 2 == 1 && config_.corridor.horizon > 0.0)
+            c.corridor = motionCorridor(movingTracks(), c.car, map_, lightCorridor(config_.corridor));
+        const double t = c.car.t;
+        const CarState here = motion_.stateAt(t);
+        const double standingTime = c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
+        const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
+        if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
+            launchReplan(here, c.corridor, t, standingTime); // standing: time to plan
+        else // from where this cycle's motion puts the car at the next cycle, when it is collected
+            launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, config_.replanPlanTime);
+        return CycleState::Done;
     }
 } // namespace lastmile::replanning
