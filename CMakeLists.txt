@@ -16,6 +16,7 @@ option(LASTMILE_BUILD_BENCHMARKS "Build the benchmarks (meant for Release builds
 option(LASTMILE_BUILD_DEMOS "Build the lastmile command-line program and examples" ON)
 option(LASTMILE_WERROR "Treat compiler warnings as errors" OFF)
 option(LASTMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LASTMILE_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/test.sh --tsan)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(LastmileWarnings)
@@ -26,6 +27,13 @@ include(CMakePackageConfigHelpers)
 if(LASTMILE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+endif()
+if(LASTMILE_SANITIZE_THREAD)
+    if(LASTMILE_SANITIZE)
+        message(FATAL_ERROR "LASTMILE_SANITIZE and LASTMILE_SANITIZE_THREAD cannot be combined")
+    endif()
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
 endif()
 
 # Dependencies: all from Debian bookworm packages (scripts/install-deps.sh).

@@ -1,10 +1,26 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds lastmile (Release) and runs the whole test suite.
-# Usage: scripts/test.sh [--sanitize]   (--sanitize: AddressSanitizer + UBSan build in build-asan/)
+# Usage: scripts/test.sh [--sanitize | --tsan]
+#   --sanitize: AddressSanitizer + UBSan build in build-asan/, the whole suite
+#   --tsan:     ThreadSanitizer build in build-tsan/ of the replanning loop's tests only: the state
+#               machine's background replans with injected planners, planScenario, the loop's
+#               pieces, and one simulated closed-loop run (Cross) with CurveBiRRT replanning in the
+#               background; the other simulated runs take minutes each under TSan
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/install-deps.sh
+
+if [ "${1:-}" = "--tsan" ]; then
+    build=build-tsan
+    cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLASTMILE_SANITIZE_THREAD=ON \
+          -DLASTMILE_BUILD_BENCHMARKS=OFF -DLASTMILE_WERROR=ON
+    cmake --build "$build" -j2 --target replanning_tests
+    export TSAN_OPTIONS=halt_on_error=1
+    "$build/tests/replanning/replanning_tests" --gtest_filter='-ClosedLoop.*'
+    "$build/tests/replanning/replanning_tests" --gtest_filter='ClosedLoop.CrossYieldsToTheOncomingCarAndReachesTheGoal'
+    exit 0
+fi
 
 if [ "${1:-}" = "--sanitize" ]; then
     build=build-asan

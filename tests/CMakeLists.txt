@@ -9,7 +9,7 @@ endforeach()
 
 # An outside CMake project built against the installed package (find_package(lastmile)).
 # Skipped in sanitizer builds: the installed static libraries would carry sanitizer references.
-if(NOT LASTMILE_SANITIZE)
+if(NOT LASTMILE_SANITIZE AND NOT LASTMILE_SANITIZE_THREAD)
     add_test(NAME package.find_package_outside_project
              COMMAND ${CMAKE_COMMAND} -DLASTMILE_BUILD_DIR=${PROJECT_BINARY_DIR}
                      -DPACKAGE_TEST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
@@ -20,7 +20,7 @@ endif()
 
 # Style: every C++ source is what clang-format makes of it with the checked-in .clang-format.
 find_program(LASTMILE_CLANG_FORMAT clang-format)
-if(LASTMILE_CLANG_FORMAT AND NOT LASTMILE_SANITIZE)
+if(LASTMILE_CLANG_FORMAT AND NOT LASTMILE_SANITIZE AND NOT LASTMILE_SANITIZE_THREAD)
     add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
     set_tests_properties(style.clang_format PROPERTIES LABELS "style")
 endif()

@@ -72,8 +72,8 @@ namespace lastmile
      * \brief Plans a path for \e scenario's static problem: makeScenarioSetup(), CurveBiRRT seeded and
      * set up with \e options, solved until the condition \e stop makes, then (options.shortcut)
      * shortened by CurvePathShortcutter. Moving obstacles are not part of the problem.
-     * \throws std::invalid_argument when the setup cannot be built (makeScenarioSetup()) or the
-     *         sampling is unknown
+     * \throws std::exception when the setup cannot be built (std::invalid_argument from
+     *         makeScenarioSetup() or for an unknown sampling, ompl::Exception from OMPL)
      */
     ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
