@@ -16,6 +16,7 @@ option(LASTMILE_BUILD_BENCHMARKS "Build the benchmarks (meant for Release builds
 option(LASTMILE_BUILD_DEMOS "Build the lastmile command-line program and examples" ON)
 option(LASTMILE_WERROR "Treat compiler warnings as errors" OFF)
 option(LASTMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LASTMILE_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/test.sh --tsan)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(LastmileWarnings)
@@ -27,19 +28,27 @@ if(LASTMILE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
+if(LASTMILE_SANITIZE_THREAD)
+    if(LASTMILE_SANITIZE)
+        message(FATAL_ERROR "LASTMILE_SANITIZE and LASTMILE_SANITIZE_THREAD cannot be combined")
+    endif()
+    add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=thread)
+endif()
 
 # Dependencies: all from Debian bookworm packages (scripts/install-deps.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Ceres 2.0 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
+find_package(Threads REQUIRED)
 include(LastmileOmpl) # defines the imported target ompl::ompl
 if(NOT TARGET ompl::ompl)
     message(FATAL_ERROR "OMPL 1.5 was not found (Debian: libompl-dev; scripts/install-deps.sh installs it)")
 endif()
 
 add_subdirectory(core)
-foreach(dir ompl_ext timing)
+foreach(dir ompl_ext timing replanning)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
@@ -63,8 +72,9 @@ if(LASTMILE_BUILD_BENCHMARKS)
 endif()
 
 # Installation and the exported CMake package: find_package(lastmile) gives lastmile::core,
-# lastmile::ompl_ext and lastmile::timing; find_package(lastmile COMPONENTS timing) only core and
-# timing, without OMPL or FCL (each library installs its own export, see LastmileLibrary.cmake).
+# lastmile::ompl_ext, lastmile::timing and lastmile::replanning; find_package(lastmile COMPONENTS
+# timing) only core and timing, without OMPL or FCL; COMPONENTS replanning brings the two it stands
+# on (each library installs its own export, see LastmileLibrary.cmake).
 configure_package_config_file(cmake/lastmileConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/lastmileConfig.cmake"
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lastmile)
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/lastmileConfigVersion.cmake"

@@ -69,7 +69,7 @@ namespace lastmile::cli
         std::string scenarioPath, outDir, seedArg;
         int runs = 1;
         bool png = false, verbose = false;
-        sim::ClosedLoopConfig config;
+        sim::SimulationConfig config;
         po::options_description desc(
             "lastmile simulate [SCENARIO.json] --out DIR [--seed N] [--runs K] [--png]\n\n"
             "Drives the scenario in closed loop: the car sees the moving obstacles only through noisy\n"

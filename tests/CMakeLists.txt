@@ -8,7 +8,7 @@ lastmile_set_warnings(lastmile_test_support)
 lastmile_add_gtest(NAME test_support SOURCES support/TrajectoryJudgeTest.cpp LIBS lastmile_test_support LABELS support)
 
 # Each component's tests live in their own folder.
-foreach(dir core ompl_ext timing cli benchmark sim)
+foreach(dir core ompl_ext timing cli benchmark sim replanning)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()
@@ -16,7 +16,7 @@ endforeach()
 
 # An outside CMake project built against the installed package (find_package(lastmile)).
 # Skipped in sanitizer builds: the installed static libraries would carry sanitizer references.
-if(NOT LASTMILE_SANITIZE)
+if(NOT LASTMILE_SANITIZE AND NOT LASTMILE_SANITIZE_THREAD)
     add_test(NAME package.find_package_outside_project
              COMMAND ${CMAKE_COMMAND} -DLASTMILE_BUILD_DIR=${PROJECT_BINARY_DIR}
                      -DPACKAGE_TEST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
@@ -27,7 +27,7 @@ endif()
 
 # Style: every C++ source is what clang-format makes of it with the checked-in .clang-format.
 find_program(LASTMILE_CLANG_FORMAT clang-format)
-if(LASTMILE_CLANG_FORMAT AND NOT LASTMILE_SANITIZE)
+if(LASTMILE_CLANG_FORMAT AND NOT LASTMILE_SANITIZE AND NOT LASTMILE_SANITIZE_THREAD)
     add_test(NAME style.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
     set_tests_properties(style.clang_format PROPERTIES LABELS "style")
 endif()

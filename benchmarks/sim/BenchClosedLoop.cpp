@@ -1,4 +1,4 @@
-// bench_closed_loop: the closed loop (issue 6) over the shipped dynamic scenarios x many seeds, and
+// bench_closed_loop: the closed loop over the shipped dynamic scenarios x many seeds, and
 // the robustness sets (missed detections, more noise, occlusion). Reports per scenario and set:
 // outcomes, time and length, clearance, planning-cycle times, replans. A plain program (each run is
 // seconds long; Google Benchmark's repetition model does not fit): Markdown on stdout, JSON/CSV and
@@ -37,14 +37,14 @@ namespace
     struct RobustnessSet
     {
         std::string name;
-        sim::ClosedLoopConfig config;
+        sim::SimulationConfig config;
         bool robustness{false}; ///< uses --robust-seeds
     };
 
     /** The sets by name: nominal, miss20, noise3x, occlusion. */
     bool makeSet(const std::string &name, RobustnessSet &set)
     {
-        set = RobustnessSet{name, sim::ClosedLoopConfig{}, name != "nominal"};
+        set = RobustnessSet{name, sim::SimulationConfig{}, name != "nominal"};
         if (name == "miss20")
             set.config.missProbability = 0.2;
         else if (name == "noise3x")
@@ -224,8 +224,10 @@ int main(int argc, char **argv)
                 work.push_back({i, k, static_cast<std::uint64_t>(firstSeed + s)});
 
     // The simulator is thread-safe: no globals but OMPL's seed generator (mutex-protected; every planner
-    // is seeded locally) and the curve-table cache (mutex); each run owns its driver and planner.
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    // is seeded locally) and the curve-table cache (mutex); each run owns its loop and planner. The
+    // planner's own errors (a replan whose goal a stopped track covers, say) are part of normal
+    // closed-loop operation.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     std::vector<sim::RunRecord> records(work.size());
     std::atomic<std::size_t> next{0};
     std::atomic<int> collided{0};
@@ -270,7 +272,7 @@ int main(int argc, char **argv)
     for (std::thread &t : threads)
         t.join();
     const double wall = elapsed();
-    // The whole process (workers and the driver's background replans) against the cores asked for.
+    // The whole process (workers and the loops' background replans) against the cores asked for.
     const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     const int used = std::min<int>(jobs, static_cast<int>(work.size()));
     const double cpuShareOverall = wall > 0.0 ? processCpu / (wall * used) : 0.0;

@@ -1,0 +1,676 @@
+#include "lastmile/replanning/ReplanningLoop.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <variant>
+
+#include "lastmile/core/Footprint.h"
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/replanning/CappedPrediction.h"
+#include "lastmile/replanning/MotionCorridor.h"
+#include "lastmile/replanning/OcclusionPhantom.h"
+#include "lastmile/timing/ScriptedObstaclePrediction.h"
+
+namespace lastmile::replanning
+{
+    namespace
+    {
+        /** Junctions closer than this ahead of the car are dropped: the timing needs no tiny segment. */
+        constexpr double MIN_SEGMENT = 0.05;
+
+        /** The creep past a phantom is tried when the timing does not get the car this far ahead... */
+        constexpr double CREEP_PROGRESS = 0.1;
+        /** ...within this time, s: it is waiting for the phantom. */
+        constexpr double CREEP_LOOKAHEAD = 1.0;
+
+        /** The stop distances an escape tries along a new path, in partialReplanDistance: a few, from
+            a short move out of the sweep to twice the partial replan. */
+        constexpr std::array<double, 4> ESCAPE_STOP_FRACTIONS{0.5, 1.0, 1.5, 2.0};
+
+        double millisecondsSince(std::chrono::steady_clock::time_point start)
+        {
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
+
+        /** The corridor without the predictions' uncertainty: the fallback when the full one closed the road. */
+        CorridorParams lightCorridor(CorridorParams params)
+        {
+            params.uncertaintyScale = 0.0;
+            return params;
+        }
+
+        timing::TimingOptions timingOptions(const ReplanningConfig &config)
+        {
+            timing::TimingOptions o;
+            o.horizon = config.timingHorizon;
+            return o;
+        }
+
+        /** The static part of \e scenario: what the loop knows before it sees anything. */
+        Scenario staticPart(Scenario scenario)
+        {
+            scenario.movingObstacles.clear();
+            return scenario;
+        }
+
+        const ReplanningConfig &validated(const ReplanningConfig &config)
+        {
+            const std::string why = config.validate();
+            if (!why.empty())
+                throw std::invalid_argument("replanning config: " + why);
+            return config;
+        }
+    } // namespace
+
+    ReplanningLoop::ReplanningLoop(Scenario map, const ReplanningConfig &config, std::uint64_t seed,
+                                   PathPlanner planner)
+        : map_(staticPart(std::move(map))), config_(validated(config)), seed_(seed), planner_(std::move(planner)),
+          timer_(map_.vehicle, timingOptions(config_)), tracker_(config_.tracker)
+    {
+        if (!planner_)
+            throw std::invalid_argument("replanning loop: no path planner");
+        corridorBackoff_ = config_.replanRetry;
+    }
+
+    ReplanningLoop::~ReplanningLoop()
+    {
+        if (pending_.valid())
+            pending_.wait();
+    }
+
+    bool ReplanningLoop::planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
+                                  std::vector<CurveSegment> &segments)
+    {
+        PlannedPath path =
+            planner_({replanProblem(from, corridor), timeLimit, nextPlannerSeed(), config_.shortcutPaths});
+        if (!path.found())
+            return false;
+        segments = std::move(path.segments);
+        return true;
+    }
+
+    unsigned int ReplanningLoop::nextPlannerSeed()
+    {
+        // A fresh, reproducible, non-zero seed per attempt (0 would mean OMPL's global seeding).
+        ++planAttempts_;
+        return static_cast<unsigned int>((seed_ * 2654435761ULL + 97ULL * planAttempts_) % 4000000000ULL) + 1u;
+    }
+
+    bool ReplanningLoop::initialize()
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        const PlannedPath path = planner_({map_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths});
+        const std::vector<CurveSegment> &segments = path.segments;
+        bool ok = false;
+        if (path.found())
+        {
+            CarState car;
+            const PathNode first = segments.front().start;
+            car.pose = first.pose;
+            car.kappa = first.kappa;
+            car.pathS = first.s;
+            car.v = std::clamp(map_.start.v, 0.0, map_.vehicle.maxSpeed);
+            motion_ = PlannedMotion(segments, {{0.0, car.pathS, 0.0}});
+            // At rest the car stands until the warm-up is over; moving, it cannot wait.
+            ok = car.v <= 0.0 ? true : timeRemaining(segments, car, motion_);
+            if (ok)
+                paths_.push_back(segments);
+            else
+                initialFailure_ = "no_safe_timing";
+        }
+        else
+            initialFailure_ =
+                toString(path.status == ScenarioPlanStatus::Solved ? ScenarioPlanStatus::NoPath : path.status);
+        initialPlanningMs_ = millisecondsSince(t0);
+        return ok;
+    }
+
+    timing::ObstacleList ReplanningLoop::cappedPredictions() const
+    {
+        timing::ObstacleList out;
+        const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
+        for (const auto &p : tracker_.predictions())
+            out.push_back(std::make_shared<CappedPrediction>(p, capAt, config_.uncertaintyInflation));
+        return out;
+    }
+
+    bool ReplanningLoop::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
+                                       PlannedMotion &out, double untilS, bool obstacleFree) const
+    {
+        GeometricPath junctions = segmentNodes(segments);
+        if (untilS < junctions.back().s - MIN_SEGMENT)
+        {
+            // Timed only up to untilS, where the car stops (the creep of the occlusion handling).
+            while (junctions.size() > 1 && junctions.back().s >= untilS - MIN_SEGMENT)
+                junctions.pop_back();
+            PathNode stop = pathStateAt(segments, untilS);
+            stop.s = untilS;
+            junctions.push_back(stop);
+        }
+        GeometricPath path;
+        PathNode here = pathStateAt(segments, car.pathS);
+        here.s = car.pathS;
+        path.push_back(here);
+        for (std::size_t i = 1; i < junctions.size(); ++i)
+            if (junctions[i].s > car.pathS + MIN_SEGMENT)
+                path.push_back(junctions[i]);
+        if (path.size() == 1)
+        {
+            // At the end already (within MIN_SEGMENT): the last junction ends the path unless it is
+            // right here, in which case the car simply stands.
+            if (junctions.back().s > car.pathS + 1e-9)
+                path.push_back(junctions.back());
+            else
+            {
+                out = PlannedMotion(segments, {{car.t, car.pathS, 0.0}});
+                return car.v <= 1e-9;
+            }
+        }
+        timing::StartMotion start;
+        start.time = car.t;
+        start.speed = std::clamp(car.v, 0.0, map_.vehicle.maxSpeed);
+        start.acceleration = std::clamp(car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
+        const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
+                                                   [&segments](double s) { return pathStateAt(segments, s); });
+        if (!r.ok())
+            return false;
+        out = PlannedMotion::fromTrajectory(segments, r.trajectory, path.front().s);
+        return !out.empty();
+    }
+
+    double ReplanningLoop::predictedClearance(const PlannedMotion &motion, double t,
+                                              const timing::ObstacleList &obstacles, double stopBelow) const
+    {
+        if (motion.empty())
+            return HUGE_VAL;
+        const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
+        // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
+        constexpr double STEP = 0.1;
+        const double margin = map_.vehicle.maxSpeed * STEP / 2.0;
+        // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
+        // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
+        // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
+        // the drifting constant-velocity predictions make flicker from cycle to cycle, be settled by
+        // the next cycles' re-timing; the stop after it keeps the car out of a place it cannot leave.
+        const double keepUntil = t + config_.keepHorizon;
+        const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
+        const double end = t + config_.timingHorizon;
+        std::vector<double> offsets;
+        double r = 0.0;
+        double least = HUGE_VAL;
+        for (double tau = t; tau <= end + 1e-9; tau += STEP)
+        {
+            const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
+            const std::vector<Circle> circles = car.circlesAt(s.pose);
+            for (const auto &p : obstacles)
+            {
+                p->coveringCircles(offsets, r);
+                const Pose2 o = p->poseAt(tau);
+                const double reach = r + p->uncertaintyRadius(tau) + margin;
+                for (double d : offsets)
+                {
+                    const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
+                    for (const Circle &k : circles)
+                        least = std::min(least, (k.centre - c).norm() - k.radius - reach);
+                    if (least <= stopBelow)
+                        return least;
+                }
+            }
+        }
+        return least;
+    }
+
+    bool ReplanningLoop::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
+                                    const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const
+    {
+        // Timed without obstacles (no safe timing exists), stopping at a few distances along the new
+        // path: the one whose predicted clearance is largest is the best way out of the swept region.
+        double best = baseline + config_.escapeGain;
+        bool found = false;
+        for (const double fraction : ESCAPE_STOP_FRACTIONS)
+        {
+            PlannedMotion candidate;
+            if (!timeRemaining(segments, start, candidate, start.pathS + fraction * config_.partialReplanDistance,
+                               true))
+                continue;
+            const double clearance = predictedClearance(candidate, start.t, threats);
+            if (clearance > best)
+            {
+                best = clearance;
+                out = std::move(candidate);
+                found = true;
+            }
+        }
+        return found;
+    }
+
+    timing::ObstacleList ReplanningLoop::movingTracks() const
+    {
+        timing::ObstacleList moving;
+        const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
+        for (const timing::Track *track : tracker_.confirmedTracks())
+            if (!track->standing && tracker_.lastScanTime() - track->bornAt >= config_.corridorTrackAge)
+                moving.push_back(std::make_shared<CappedPrediction>(
+                    std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(*track)), capAt,
+                    config_.uncertaintyInflation));
+        return moving;
+    }
+
+    bool ReplanningLoop::pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
+                                            const std::vector<StaticObstacle> &corridor) const
+    {
+        if (corridor.empty() || segments.empty())
+            return false;
+        const double end = segments.back().end().s;
+        // Rectangles every 0.5 m: the corridor's pieces are at least a car width across.
+        for (double s = fromS;; s = std::min(s + 0.5, end))
+        {
+            const RectangleCorners r =
+                orientedRectangle(pathStateAt(segments, s).pose, map_.vehicle.length, map_.vehicle.width);
+            for (const StaticObstacle &o : corridor)
+            {
+                if (const auto *d = std::get_if<DiskObstacle>(&o);
+                    d && rectangleIntersectsDisk(r, d->centre, d->radius))
+                    return true;
+                if (const auto *g = std::get_if<PolygonObstacle>(&o); g && rectangleIntersectsPolygon(r, g->vertices))
+                    return true;
+            }
+            if (s >= end)
+                return false;
+        }
+    }
+
+    Scenario ReplanningLoop::replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const
+    {
+        Scenario problem = map_;
+        problem.start.pose = from.pose;
+        problem.start.kappa = std::clamp(from.kappa, -map_.vehicle.maxCurvature, map_.vehicle.maxCurvature);
+        problem.start.v = std::clamp(from.v, 0.0, map_.vehicle.maxSpeed);
+        // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
+        // along their length): the new path goes round them. The moving ones add their predicted swept
+        // corridor where the ego could meet them (MotionCorridor.h), so the new path keeps out of their
+        // way instead of re-finding the path the timing failed on.
+        const RectangleCorners ego = orientedRectangle(from.pose, map_.vehicle.length, map_.vehicle.width);
+        const RectangleCorners goal = orientedRectangle(map_.goal.pose, map_.vehicle.length, map_.vehicle.width);
+        for (const timing::Track *track : tracker_.confirmedTracks())
+        {
+            if (!track->standing)
+                continue;
+            const Pose2 pose = tracker_.prediction(*track).poseAt(from.t);
+            appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation,
+                                    config_.stoppedDriveOffClearance);
+            const auto *box = std::get_if<PolygonObstacle>(&problem.staticObstacles.back());
+            if (box &&
+                (rectangleIntersectsPolygon(ego, box->vertices) || rectangleIntersectsPolygon(goal, box->vertices)))
+            {
+                problem.staticObstacles.pop_back();
+                appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation);
+            }
+        }
+        problem.staticObstacles.insert(problem.staticObstacles.end(), corridor.begin(), corridor.end());
+        return problem;
+    }
+
+    void ReplanningLoop::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
+                                      double limit)
+    {
+        pendingStart_ = from;
+        // Collected at the first cycle after the planning time has passed in simulated time too.
+        pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
+        pending_ = std::async(
+            std::launch::async,
+            [request = PathRequest{replanProblem(from, corridor), limit, nextPlannerSeed(), config_.shortcutPaths},
+             planner = planner_]
+            {
+                const auto t0 = std::chrono::steady_clock::now();
+                PlannedPath path = planner(request);
+                ReplanResult r;
+                r.found = path.found();
+                if (r.found)
+                    r.segments = std::move(path.segments);
+                r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                return r;
+            });
+    }
+
+    ReplanningLoop::CycleContext::CycleContext(const EgoState &ego, double pathS,
+                                               const std::vector<timing::DetectionScan> &scans)
+        : scans(scans), start(std::chrono::steady_clock::now())
+    {
+        car.t = ego.t;
+        car.pose = ego.pose;
+        car.kappa = ego.kappa;
+        car.pathS = pathS;
+        car.v = ego.v;
+        car.a = ego.a;
+        report.t = ego.t;
+    }
+
+    CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
+    {
+        CycleContext c(ego, motion_.stateAt(ego.t).pathS, scans);
+        for (CycleState state = CycleState::Tracking; state != CycleState::Done;)
+            state = step(state, c);
+        c.report.planningMs = millisecondsSince(c.start);
+        return std::move(c.report);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::step(CycleState state, CycleContext &c)
+    {
+        switch (state)
+        {
+        case CycleState::Tracking:
+            return track(c);
+        case CycleState::WarmingUp:
+            return warmUp(c);
+        case CycleState::CheckingDriveOff:
+            return checkDriveOff(c);
+        case CycleState::AddingPhantom:
+            return addPhantom(c);
+        case CycleState::Timing:
+            return timeRemainingPath(c);
+        case CycleState::AssessingStop:
+            return assessStop(c);
+        case CycleState::CollectingReplan:
+            return collectReplan(c);
+        case CycleState::AdoptingReplan:
+            return adoptReplan(c);
+        case CycleState::Scheduling:
+            return schedule(c);
+        case CycleState::ChoosingFallback:
+            return chooseFallback(c);
+        case CycleState::Driving:
+            return drive(c);
+        case CycleState::Keeping:
+            return keep(c);
+        case CycleState::ContinuingEscape:
+            return continueEscape(c);
+        case CycleState::Braking:
+            return brake(c);
+        case CycleState::LaunchingReplan:
+            return launch(c);
+        case CycleState::Done:
+            break;
+        }
+        return CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::track(CycleContext &c)
+    {
+        for (const timing::DetectionScan &scan : c.scans)
+            tracker_.processScan(scan);
+        predictions_ = cappedPredictions();
+        c.report.tracks = static_cast<int>(predictions_.size());
+        const bool atStartBeforeWarmup = c.car.t + 1e-9 < config_.startupDelay && c.car.v <= 0.0 && replans() == 0;
+        return atStartBeforeWarmup ? CycleState::WarmingUp : CycleState::CheckingDriveOff;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::warmUp(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Warmup;
+        c.report.reason = "standing at the start until the tracker has confirmed what it sees";
+        return CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::checkDriveOff(CycleContext &c)
+    {
+        if (driveOffChecked_)
+            return CycleState::AddingPhantom;
+        // The first path was planned before anything was seen. Standing at the start with the tracks
+        // now known, it is planned again with their corridor if it runs into one; the car has not
+        // moved, so this is part of the initial plan, not of a cycle.
+        driveOffChecked_ = true;
+        const auto p0 = std::chrono::steady_clock::now();
+        std::vector<CurveSegment> segments;
+        if (c.car.v <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
+        {
+            paths_.front() = segments;
+            motion_ = PlannedMotion(segments, {{c.car.t, segments.front().start.s, 0.0}});
+            c.car.pathS = motion_.stateAt(c.car.t).pathS;
+        }
+        const auto p1 = std::chrono::steady_clock::now();
+        initialPlanningMs_ += std::chrono::duration<double, std::milli>(p1 - p0).count();
+        c.start += p1 - p0;
+        return CycleState::AddingPhantom;
+    }
+
+    bool ReplanningLoop::planAroundCorridor(const CarState &car, std::vector<CurveSegment> &segments)
+    {
+        if (config_.corridor.horizon <= 0.0)
+            return false;
+        const std::vector<StaticObstacle> corridor = motionCorridor(movingTracks(), car, map_, config_.corridor);
+        if (!pathEntersCorridor(motion_.segments(), car.pathS, corridor))
+            return false;
+        // The full corridor (uncertainty included) can close a road; then the light one.
+        return planPath(car, corridor, config_.standingPlanTime, segments) ||
+               planPath(car, motionCorridor(movingTracks(), car, map_, lightCorridor(config_.corridor)),
+                        config_.standingPlanTime, segments);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::addPhantom(CycleContext &c)
+    {
+        if (!config_.occlusion)
+            return CycleState::Timing;
+        // What the sensor cannot see of the path ahead may hold a car coming the other way.
+        const std::optional<MovingObstacle> phantom =
+            occlusionPhantom(motion_.segments(), c.car.pathS, c.car.t, Eigen::Vector2d(c.car.pose.x, c.car.pose.y),
+                             map_, config_.phantom);
+        if (phantom)
+            predictions_.push_back(std::make_shared<CappedPrediction>(
+                std::make_shared<timing::ScriptedObstaclePrediction>(*phantom), c.car.t, config_.uncertaintyInflation));
+        c.report.phantom = phantom.has_value();
+        return CycleState::Timing;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::timeRemainingPath(CycleContext &c)
+    {
+        c.timed = timeRemaining(motion_.segments(), c.car, c.next);
+        const bool waiting = !c.timed || c.next.stateAt(c.car.t + CREEP_LOOKAHEAD).pathS < c.car.pathS + CREEP_PROGRESS;
+        if (c.report.phantom && waiting)
+            c.timed = creepPastPhantom(c) || c.timed;
+        // The replan timer runs while timing fails.
+        if (c.timed)
+            failingSince_ = -1.0;
+        else if (failingSince_ < 0.0)
+            failingSince_ = c.car.t;
+        return c.timed ? CycleState::CollectingReplan : CycleState::AssessingStop;
+    }
+
+    bool ReplanningLoop::creepPastPhantom(CycleContext &c)
+    {
+        // Waiting for the phantom (or no safe timing at all) where the view is blocked: the phantom
+        // comes back every cycle until the car sees more, so the car creeps a little forward when
+        // that short move and the stop after it are safe.
+        PlannedMotion creep;
+        if (!timeRemaining(motion_.segments(), c.car, creep, c.car.pathS + config_.creepDistance) ||
+            !motionClear(creep, c.car.t))
+            return false;
+        c.next = std::move(creep);
+        c.crept = true;
+        return true;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::assessStop(CycleContext &c)
+    {
+        // Standing is not automatically safe: when no safe timing exists and braking to a stop here is
+        // not clear either (a track is predicted to sweep this place), the loop escapes: replans at
+        // once with a larger budget and takes the motion with the largest predicted clearance.
+        // Only moving tracks count as sweeping: a stopped one's drifting prediction is no reason to
+        // leave (the replan treats it as static and goes round it).
+        c.brake = motion_.braking(c.car, map_.vehicle.maxAccel);
+        c.threats = movingTracks();
+        c.brakeClearance = predictedClearance(c.brake, c.car.t, c.threats);
+        c.escaping = c.brakeClearance <= 0.0;
+        if (c.escaping)
+            c.keepClearance = predictedClearance(motion_, c.car.t, c.threats);
+        return CycleState::CollectingReplan;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::collectReplan(CycleContext &c)
+    {
+        // A path replan launched earlier ran in the background; it is collected from its due time on.
+        const bool due = pending_.valid() && c.car.t + 1e-9 >= pendingDue_;
+        return due ? CycleState::AdoptingReplan : CycleState::Scheduling;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::adoptReplan(CycleContext &c)
+    {
+        // Waiting for it is not this cycle's work: it is planning time between the cycles (replanMs).
+        const auto w0 = std::chrono::steady_clock::now();
+        const ReplanResult r = pending_.get();
+        c.start += std::chrono::steady_clock::now() - w0;
+        c.report.replanMs = r.ms;
+        PlannedMotion candidate;
+        bool escape = false;
+        const std::string how = adoption(r, c, candidate, escape);
+        if (how.empty())
+        {
+            recordFailedReplan(c);
+            return CycleState::Scheduling;
+        }
+        paths_.push_back(r.segments);
+        motion_ = std::move(candidate);
+        failingSince_ = -1.0;
+        failedReplans_ = 0;
+        corridorBackoff_ = config_.replanRetry;
+        nextCorridorAttempt_ = c.car.t + config_.replanTimer;
+        c.report.escape = escape;
+        c.report.outcome = escape ? CycleOutcome::Escaping : CycleOutcome::Replanned;
+        c.report.reason = how;
+        return CycleState::Done;
+    }
+
+    std::string ReplanningLoop::adoption(const ReplanResult &r, const CycleContext &c, PlannedMotion &out,
+                                         bool &escape) const
+    {
+        // It joins when it starts where the car is now, as planned (the motion did not change since
+        // its launch); the planner's path starts within ~1 mm of the requested pose.
+        const CarState &car = c.car;
+        const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-6;
+        if (!r.found || !joins ||
+            !(std::hypot(r.segments.front().start.pose.x - car.pose.x, r.segments.front().start.pose.y - car.pose.y) <
+              0.01))
+            return {};
+        CarState start = car;
+        start.pathS = r.segments.front().start.s;
+        // Timed safely, and either the current path has no safe timing or the new one arrives clearly
+        // earlier (a slower detour is not taken).
+        if (timeRemaining(r.segments, start, out) &&
+            (!c.timed || out.endTime() < c.next.endTime() - config_.replanGain))
+            return c.timed ? "a new path that arrives earlier" : "a new path, timed clear of the predictions";
+        if (c.timed)
+            return {};
+        // With no safe timing on either path, the new one is still taken for its first
+        // partialReplanDistance, stopping there, when that and standing there are safe: it gets the
+        // car out of a place where standing is not (Bypass: the oncoming car's line).
+        if (timeRemaining(r.segments, start, out, start.pathS + config_.partialReplanDistance) &&
+            motionClear(out, car.t))
+            return "the first part of a new path, then a stop: neither path has a safe timing";
+        escape =
+            c.escaping && bestEscape(r.segments, start, c.threats, std::max(c.brakeClearance, c.keepClearance), out);
+        return escape ? "escaping: standing here is in a track's predicted sweep; the new path's motion is clearer"
+                      : std::string();
+    }
+
+    void ReplanningLoop::recordFailedReplan(const CycleContext &c)
+    {
+        // A failed replan restarts the timer; a corridor-triggered one backs off.
+        ++failedReplans_;
+        if (!c.timed)
+            failingSince_ = c.car.t;
+        nextCorridorAttempt_ = c.car.t + corridorBackoff_;
+        corridorBackoff_ = std::min(2.0 * corridorBackoff_, config_.replanBackoffMax);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::schedule(CycleContext &c)
+    {
+        // A replan is launched when the timer runs out (timing kept failing), when the path runs into
+        // the corridor of a moving track (it will meet that track; failed attempts back off) or when
+        // escaping.
+        if (config_.corridor.horizon > 0.0)
+            c.corridor = motionCorridor(movingTracks(), c.car, map_, config_.corridor);
+        const double t = c.car.t;
+        const bool timerDue = !c.timed && t - failingSince_ >= config_.replanTimer - 1e-9;
+        const bool corridorDue =
+            t + 1e-9 >= nextCorridorAttempt_ && pathEntersCorridor(motion_.segments(), c.car.pathS, c.corridor);
+        if (c.escaping)
+            c.launch = LaunchCause::Escape;
+        else if (timerDue)
+            c.launch = LaunchCause::Timer;
+        else if (corridorDue)
+            c.launch = LaunchCause::Corridor;
+        return CycleState::ChoosingFallback;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::chooseFallback(CycleContext &c)
+    {
+        if (c.timed)
+            return CycleState::Driving;
+        if (motionClear(motion_, c.car.t))
+            return CycleState::Keeping;
+        // An escape under way: braking would stop it in the way.
+        if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
+            return CycleState::ContinuingEscape;
+        return CycleState::Braking;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::drive(CycleContext &c)
+    {
+        motion_ = std::move(c.next);
+        c.report.outcome = CycleOutcome::Timed;
+        c.report.reason = c.crept ? "creeping ahead to see past the occlusion, then a stop"
+                                  : "the remaining path is timed clear of the predictions";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::keep(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Kept;
+        c.report.reason = "no safe timing; the last trajectory is still clear of the predictions";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::continueEscape(CycleContext &c)
+    {
+        c.report.outcome = CycleOutcome::Escaping;
+        c.report.reason = "escaping: braking would stop inside a track's predicted sweep";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::brake(CycleContext &c)
+    {
+        motion_ = std::move(c.brake);
+        c.report.outcome = CycleOutcome::Braking;
+        c.report.reason = "no safe timing and the last trajectory is not clear: braking to a stop along the path";
+        return launchOrDone(c);
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::launchOrDone(const CycleContext &c) const
+    {
+        return c.launch != LaunchCause::None && !pending_.valid() ? CycleState::LaunchingReplan : CycleState::Done;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::launch(CycleContext &c)
+    {
+        c.report.replanAttempted = true;
+        c.report.reason += c.launch == LaunchCause::Escape  ? "; replanning: a way out"
+                           : c.launch == LaunchCause::Timer ? "; replanning: the replan timer ran out"
+                                                            : "; replanning: the path enters a moving track's corridor";
+        // Every other attempt after a failure: the light corridor (see the drive-off check).
+        if (failedReplans_ % 2 == 1 && config_.corridor.horizon > 0.0)
+            c.corridor = motionCorridor(movingTracks(), c.car, map_, lightCorridor(config_.corridor));
+        const double t = c.car.t;
+        const CarState here = motion_.stateAt(t);
+        const double standingTime = c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
+        const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
+        if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
+            launchReplan(here, c.corridor, t, standingTime); // standing: time to plan
+        else // from where this cycle's motion puts the car at the next cycle, when it is collected
+            launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, config_.replanPlanTime);
+        return CycleState::Done;
+    }
+} // namespace lastmile::replanning
