@@ -1,6 +1,5 @@
 // `lastmile plan`: plan a scenario's static path with CurveBiRRT and write it as a timed trajectory.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,7 +7,6 @@
 #include <optional>
 
 #include <boost/program_options.hpp>
-#include <ompl/base/PlannerTerminationCondition.h>
 
 #include "CommandLine.h"
 #include "Commands.h"
@@ -19,14 +17,12 @@
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
-#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
-#include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
-#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
+#include "lastmile/replanning/MotionCorridor.h"
 #include "lastmile/timing/MinimumTraversalTime.h"
 #include "lastmile/timing/ScriptedObstaclePrediction.h"
 #include "lastmile/timing/TimingPlanner.h"
-#include "sim/MotionCorridor.h"
 #include "sim/RunFolder.h"
 
 namespace po = boost::program_options;
@@ -171,62 +167,45 @@ namespace lastmile::cli
                                 [&segments](double s) { return pathStateAt(segments, s); });
         }
 
-        /** One path search: the scenario's SimpleSetup with CurveBiRRT, solved within the time limit. */
-        struct PathSearch
+        /** The one human line on stderr for a search that found no path (the JSON on stdout says it too). */
+        void reportSearchFailure(ScenarioPlanStatus status, double timeLimit)
         {
-            ompl::geometric::SimpleSetupPtr ss;
-            std::shared_ptr<CurveBiRRT> planner;
-            ompl::base::PlannerStatus status;
-            double ms{0.0};
-            std::vector<CurveSegment> segments; ///< the planner's path, shortcut when asked
-            double rawLength{0.0};              ///< the planner's path length before the shortcut, m
-            double shortcutMs{0.0};
-        };
-
-        /** CurveBiRRT on \e scenario, improving its first path for \e improve s (0: off); with \e shortcut its
-         * path is shortened by CurvePathShortcutter (which gets \e timeLimit too; deterministic unless that runs
-         * out). */
-        PathSearch searchPath(const Scenario &scenario, unsigned int seed, const std::string &sampling,
-                              double timeLimit, double improve, bool shortcut)
-        {
-            PathSearch r;
-            r.ss = makeScenarioSetup(scenario);
-            r.planner = std::dynamic_pointer_cast<CurveBiRRT>(r.ss->getPlanner());
-            r.planner->setSeed(seed);
-            r.planner->setSampling(sampling);
-            r.planner->setImprovementTime(improve);
-            r.ss->setup();
-            const auto t0 = std::chrono::steady_clock::now();
-            r.status = r.ss->solve(timeLimit);
-            r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            r.segments = r.planner->solutionSegments();
-            r.rawLength = totalLength(r.segments);
-            if (shortcut && r.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            switch (status)
             {
-                const auto t1 = std::chrono::steady_clock::now();
-                r.segments = CurvePathShortcutter(r.ss->getSpaceInformation())
-                                 .shortcut(r.segments, ompl::base::timedPlannerTerminationCondition(timeLimit));
-                r.shortcutMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+            case ScenarioPlanStatus::Solved:
+                return;
+            case ScenarioPlanStatus::Timeout:
+                std::fprintf(stderr, "lastmile plan: no path found within the time limit of %g s\n", timeLimit);
+                return;
+            case ScenarioPlanStatus::InvalidStart:
+                std::fprintf(stderr,
+                             "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
+                return;
+            case ScenarioPlanStatus::InvalidGoal:
+                std::fprintf(stderr, "lastmile plan: the goal pose is in collision or out of bounds\n");
+                return;
+            case ScenarioPlanStatus::NoPath:
+                std::fprintf(stderr, "lastmile plan: the planner ended without a path\n");
+                return;
             }
-            return r;
         }
 
         /**
          * The scenario with the closed loop's replan corridor added as static obstacles: where the
          * scripted obstacles sweep within the horizon while the car, starting at rest or start.v, could
          * meet them, grown by the timing's covering-circle overhang, never over the start or the goal
-         * (sim::motionCorridor). A path planned in it keeps out of the obstacles' way where it can.
+         * (replanning::motionCorridor). A path planned in it keeps out of the obstacles' way where it can.
          */
         Scenario withMotionCorridor(const Scenario &scenario, double horizon)
         {
-            sim::CarState car;
+            replanning::CarState car;
             car.pose = scenario.start.pose;
             car.kappa = scenario.start.kappa;
             car.v = std::max(0.0, scenario.start.v);
-            sim::CorridorParams params;
+            replanning::CorridorParams params;
             params.horizon = horizon;
             Scenario out = scenario;
-            for (StaticObstacle &o : sim::motionCorridor(scriptedPredictions(scenario), car, scenario, params))
+            for (StaticObstacle &o : replanning::motionCorridor(scriptedPredictions(scenario), car, scenario, params))
                 out.staticObstacles.push_back(std::move(o));
             return out;
         }
@@ -333,26 +312,19 @@ namespace lastmile::cli
         }
 
         const OmplMessages messages(verbose);
-        PathSearch search = searchPath(scenario, seed, sampling, timeLimit, improve, shortcut);
-        const ompl::base::PlannerStatus status = search.status;
-        double planMs = search.ms;
+        ScenarioPlanningOptions planning;
+        planning.seed = seed;
+        planning.sampling = sampling;
+        planning.improvementTime = improve;
+        planning.shortcut = shortcut;
+        planning.shortcutTimeLimit = timeLimit;
+        ScenarioPlan search = planScenario(scenario, timeLimit, planning);
+        double planMs = search.solveMs;
 
-        const bool solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
-        std::string statusName = "timeout";
-        if (status == ompl::base::PlannerStatus::INVALID_START)
-            statusName = "invalid_start";
-        else if (status == ompl::base::PlannerStatus::INVALID_GOAL)
-            statusName = "invalid_goal";
-        else if (solved)
-            statusName = "solved";
+        const bool solved = search.solved();
+        std::string statusName = search.statusName();
         std::vector<CurveSegment> segments = search.segments;
-        if (statusName == "timeout")
-            std::fprintf(stderr, "lastmile plan: no path found within the time limit of %g s\n", timeLimit);
-        if (status == ompl::base::PlannerStatus::INVALID_START)
-            std::fprintf(stderr,
-                         "lastmile plan: the start state is in collision, out of bounds or beyond max_curvature\n");
-        if (status == ompl::base::PlannerStatus::INVALID_GOAL)
-            std::fprintf(stderr, "lastmile plan: the goal pose is in collision or out of bounds\n");
+        reportSearchFailure(search.status, timeLimit);
 
         // Timing: the fastest profile on a static scenario; the safe-interval timing against the
         // scripted moving obstacles (known in advance: open loop) otherwise.
@@ -368,9 +340,9 @@ namespace lastmile::cli
                 // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
                 // for the closed loop's replanning); kept only if it can be timed safely.
                 Scenario around = withMotionCorridor(scenario, timingHorizon(scenario, segments));
-                PathSearch detour = searchPath(around, seed, sampling, timeLimit, improve, shortcut);
-                planMs += detour.ms;
-                if (detour.status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+                ScenarioPlan detour = planScenario(around, timeLimit, planning);
+                planMs += detour.solveMs;
+                if (detour.solved())
                 {
                     timing::TimingResult retimed = timePath(scenario, detour.segments);
                     if (retimed.ok())

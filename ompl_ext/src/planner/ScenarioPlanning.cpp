@@ -58,6 +58,7 @@ namespace lastmile
         plan.planner = std::dynamic_pointer_cast<CurveBiRRT>(plan.setup->getPlanner());
         plan.planner->setSeed(options.seed);
         plan.planner->setSampling(options.sampling);
+        plan.planner->setImprovementTime(options.improvementTime);
         plan.setup->setup();
 
         const ompl::base::PlannerTerminationCondition ptc = stop();

@@ -39,6 +39,8 @@ namespace lastmile
         unsigned int seed{1};
         /** CurveBiRRT's sampling: "gmm" (the paper's mixture) or "random". */
         std::string sampling{"gmm"};
+        /** CurveBiRRT's improvement_time, s: how long the first path is improved (0: the first path). */
+        double improvementTime{0.0};
         /** Shorten the path with CurvePathShortcutter after the search. */
         bool shortcut{false};
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
