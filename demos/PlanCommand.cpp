@@ -217,82 +217,250 @@ namespace lastmile::cli
                 k = std::max(k, s.curve.maxAbsCurvature());
             return k;
         }
+
+        /** The options of one `lastmile plan` run. */
+        struct PlanOptions
+        {
+            std::string scenarioPath, outPath, svgPath, sampling{"gmm"}, seedArg{"1"};
+            unsigned int seed{1};
+            bool shortcut{false}, verbose{false};
+            double timeLimit{2.0}, improve{0.0};
+        };
+
+        /** What planning and timing gave. */
+        struct PlanOutcome
+        {
+            ScenarioPlan search;               ///< the search whose path is used (the detour's, if adopted)
+            std::string status;                ///< the summary's "status"
+            double planMs{0.0};                ///< wall time of every search made
+            Trajectory trajectory;             ///< empty when no trajectory is written
+            bool timedAgainstObstacles{false}; ///< the path was timed against the scripted obstacles
+            timing::TimingResult timed;        ///< that timing
+            std::optional<Scenario> pictured;  ///< the corridor scenario, when the path was planned around it
+
+            bool done() const { return !trajectory.empty(); }
+        };
+
+        po::options_description planOptionsDescription(PlanOptions &o)
+        {
+            po::options_description desc(
+                "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
+                "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
+                "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
+                "or, when the scenario has moving obstacles, with the safe-interval timing\n"
+                "against their scripted trajectories (open loop). If that path cannot be timed\n"
+                "safely, one more is planned around the regions the obstacles sweep (JSON\n"
+                "\"path_replanned\": true); status \"no_safe_timing\" if neither can be timed.\n"
+                "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
+                "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
+                "\"timeout\", \"invalid_start\", \"invalid_goal\", \"no_path\" or \"no_safe_timing\",\n"
+                "and one line on standard error; no trajectory written, --svg still drawn); 2 bad\n"
+                "input or an output that cannot be written (checked before planning; nothing written).\n"
+                "All outputs replace the old files together (docs/cli.md).\n\n"
+                "options");
+            desc.add_options()("help,h", "this help")("scenario", po::value(&o.scenarioPath), "scenario file")(
+                "out", po::value(&o.outPath), "trajectory CSV to write (required)")(
+                "svg", po::value(&o.svgPath), "picture of trees, samples and path")(
+                "seed", po::value(&o.seedArg)->default_value("1"), "planner seed (and disk world seed), 0..4294967295")(
+                "time-limit", po::value(&o.timeLimit)->default_value(2.0),
+                "planning time limit, s")("sampling", po::value(&o.sampling)->default_value("gmm"), "gmm | random")(
+                "improve", po::value(&o.improve)->default_value(0.0),
+                "after the first path, keep planning this long (s) for shorter routes\n"
+                "(CurveBiRRT's improvement_time; within --time-limit; 0: off)")(
+                "shortcut", po::bool_switch(&o.shortcut),
+                "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
+                "JSON raw_path_length: before)");
+            addVerboseOption(desc, o.verbose);
+            return desc;
+        }
+
+        /** Empty when the parsed options are usable, else the message (without the command's name). */
+        std::string planOptionsProblem(PlanOptions &o)
+        {
+            if (o.outPath.empty())
+                return "--out is required";
+            // At most a day: OMPL's deadline (now + limit in nanoseconds) overflows above ~9.2e9 s, and such a
+            // limit then timed out at once.
+            char range[128];
+            if (!(o.timeLimit > 0.0) || !(o.timeLimit <= MAX_TIME_LIMIT_S))
+            {
+                std::snprintf(range, sizeof range, "--time-limit must be a number of seconds in (0, %g]",
+                              MAX_TIME_LIMIT_S);
+                return range;
+            }
+            if (!(o.improve >= 0.0) || !(o.improve <= MAX_TIME_LIMIT_S))
+            {
+                std::snprintf(range, sizeof range, "--improve must be a number of seconds in [0, %g]",
+                              MAX_TIME_LIMIT_S);
+                return range;
+            }
+            std::uint64_t seed = 0;
+            if (std::string why = parseSeed(o.seedArg, std::numeric_limits<unsigned int>::max(), seed); !why.empty())
+                return why;
+            o.seed = static_cast<unsigned int>(seed);
+            if (o.sampling != "gmm" && o.sampling != "random")
+                return "--sampling must be gmm or random, got '" + o.sampling + "'";
+            return "";
+        }
+
+        /** Parses and checks \e args into \e o; an exit status when the command ends here (help, bad input). */
+        std::optional<int> parsePlanOptions(const std::vector<std::string> &args, PlanOptions &o)
+        {
+            const po::options_description desc = planOptionsDescription(o);
+            po::positional_options_description pos;
+            pos.add("scenario", 1);
+            po::variables_map vm;
+            if (const auto stop = parseCommandLine("plan", args, desc, pos, vm, [&desc] { std::cout << desc << "\n"; }))
+                return stop;
+            if (const std::string why = planOptionsProblem(o); !why.empty())
+            {
+                std::fprintf(stderr, "lastmile plan: %s\n", why.c_str());
+                return EXIT_BAD_INPUT;
+            }
+            return std::nullopt;
+        }
+
+        ScenarioPlanningOptions planningOptions(const PlanOptions &o)
+        {
+            ScenarioPlanningOptions planning;
+            planning.seed = o.seed;
+            planning.sampling = o.sampling;
+            planning.improvementTime = o.improve;
+            planning.shortcut = o.shortcut;
+            planning.shortcutTimeLimit = o.timeLimit;
+            return planning;
+        }
+
+        /** The safe-interval timing against the scripted obstacles; if it fails, one more path, planned
+            around the regions they sweep (the open-loop stand-in for the closed loop's replanning), is
+            kept when it can be timed safely. */
+        void timeAgainstObstacles(const Scenario &scenario, const PlanOptions &o, PlanOutcome &r)
+        {
+            r.timedAgainstObstacles = true;
+            r.timed = timePath(scenario, r.search.segments);
+            if (!r.timed.ok())
+            {
+                Scenario around = withMotionCorridor(scenario, timingHorizon(scenario, r.search.segments));
+                ScenarioPlan detour = planScenario(around, o.timeLimit, planningOptions(o));
+                r.planMs += detour.solveMs;
+                if (detour.solved())
+                {
+                    timing::TimingResult retimed = timePath(scenario, detour.segments);
+                    if (retimed.ok())
+                    {
+                        r.search = std::move(detour);
+                        r.timed = std::move(retimed);
+                        r.pictured = std::move(around);
+                    }
+                }
+            }
+            if (!r.timed.ok())
+            {
+                r.status = "no_safe_timing";
+                std::fprintf(stderr, "lastmile plan: no safe timing: %s\n", r.timed.message.c_str());
+            }
+            else
+                r.trajectory = r.timed.trajectory;
+        }
+
+        /** The fastest profile along the path from start.v to a stop, if the car can stop within it. */
+        void timeFastestProfile(const Scenario &scenario, PlanOutcome &r)
+        {
+            const std::vector<CurveSegment> &segments = r.search.segments;
+            const double v0 = std::max(0.0, scenario.start.v);
+            if (!std::isfinite(minimumPathTime(scenario, segments)))
+            {
+                r.status = "no_safe_timing";
+                std::fprintf(stderr,
+                             "lastmile plan: no safe timing: the car cannot stop at the goal from its start speed %g "
+                             "m/s within the path's %g m (braking at max_accel takes %g m)\n",
+                             v0, totalLength(segments), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
+                return;
+            }
+            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
+            r.trajectory = refineInTime(timeFastest(dense, v0, scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel),
+                                        ROW_SPACING_S, segments);
+        }
+
+        /** The path search, then its timing: against the scripted obstacles if there are any. */
+        PlanOutcome planAndTime(const Scenario &scenario, const PlanOptions &o)
+        {
+            PlanOutcome r;
+            r.search = planScenario(scenario, o.timeLimit, planningOptions(o));
+            r.planMs = r.search.solveMs;
+            r.status = r.search.statusName();
+            reportSearchFailure(r.search.status, o.timeLimit);
+            if (!r.search.solved())
+                return r;
+            if (!scenario.movingObstacles.empty())
+                timeAgainstObstacles(scenario, o, r);
+            else
+                timeFastestProfile(scenario, r);
+            return r;
+        }
+
+        void writePlanOutputs(OutputSet &outputs, const PlanOptions &o, const Scenario &scenario, PlanOutcome &r)
+        {
+            const std::vector<CurveSegment> &segments = r.search.segments;
+            if (!o.svgPath.empty())
+            {
+                outputs.write(o.svgPath,
+                              viz::renderPlanSvg(r.pictured ? *r.pictured : scenario, *r.search.planner, segments));
+                if (r.timedAgainstObstacles)
+                    outputs.write(timingSvgPath(o.svgPath),
+                                  viz::drawTimingSvg(r.timed, segmentNodes(segments),
+                                                     {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
+            }
+            if (r.done())
+            {
+                // Table curves end exactly on +-kmax and the fastest profile runs at +-amax; their evaluation
+                // can overshoot by rounding (1e-16..1e-11), which a strict checker of the file would report.
+                snapRoundingToLimits(r.trajectory, scenario.vehicle);
+                outputs.write(o.outPath, sim::trajectoryFileContent(o.outPath, r.trajectory));
+            }
+        }
+
+        /** The one-line JSON summary on standard output. */
+        nlohmann::ordered_json planSummary(const PlanOutcome &r, const PlanOptions &o, const Scenario &scenario)
+        {
+            const std::vector<CurveSegment> &segments = r.search.segments;
+            nlohmann::ordered_json json;
+            json["status"] = r.status;
+            json["planning_ms"] = r.planMs;
+            json["nodes"] = r.search.planner->nodeCount();
+            json["iterations"] = r.search.planner->iterationCount();
+            if (r.timedAgainstObstacles)
+                json["timing"] = timing::toString(r.timed.status);
+            if (r.pictured)
+                json["path_replanned"] = true;
+            if (r.timedAgainstObstacles && !r.done())
+                json["blocking_node"] = r.timed.blockingNode;
+            if (r.search.solved())
+            {
+                json["path_length"] = totalLength(segments);
+                json["max_curvature"] = snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature);
+            }
+            if (r.search.solved() && o.shortcut)
+            {
+                json["raw_path_length"] = r.search.rawLength;
+                json["shortcut_ms"] = r.search.shortcutMs;
+            }
+            if (r.done())
+                json["duration"] = r.trajectory.back().t;
+            return json;
+        }
     } // namespace
 
     /** The command itself; runWritingOutputs() turns its OutputErrors into exit status 2. */
     static int planCommand(const std::vector<std::string> &args)
     {
-        std::string scenarioPath, outPath, svgPath, sampling = "gmm", seedArg = "1";
-        bool shortcut = false, verbose = false;
-        double timeLimit = 2.0, improve = 0.0;
-        po::options_description desc(
-            "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
-            "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
-            "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
-            "or, when the scenario has moving obstacles, with the safe-interval timing\n"
-            "against their scripted trajectories (open loop). If that path cannot be timed\n"
-            "safely, one more is planned around the regions the obstacles sweep (JSON\n"
-            "\"path_replanned\": true); status \"no_safe_timing\" if neither can be timed.\n"
-            "Without a scenario: the paper's random 15-disk world (seed --seed).\n"
-            "Prints a one-line JSON summary. Exit 0 path written; 1 no path (status\n"
-            "\"timeout\", \"invalid_start\", \"invalid_goal\" or \"no_safe_timing\", and one line\n"
-            "on standard error; no trajectory written, --svg still drawn); 2 bad input or an\n"
-            "output that cannot be written (checked before planning; nothing written).\n"
-            "All outputs replace the old files together (docs/cli.md).\n\n"
-            "options");
-        desc.add_options()("help,h", "this help")("scenario", po::value(&scenarioPath), "scenario file")(
-            "out", po::value(&outPath), "trajectory CSV to write (required)")("svg", po::value(&svgPath),
-                                                                              "picture of trees, samples and path")(
-            "seed", po::value(&seedArg)->default_value("1"), "planner seed (and disk world seed), 0..4294967295")(
-            "time-limit", po::value(&timeLimit)->default_value(2.0),
-            "planning time limit, s")("sampling", po::value(&sampling)->default_value("gmm"), "gmm | random")(
-            "improve", po::value(&improve)->default_value(0.0),
-            "after the first path, keep planning this long (s) for shorter routes\n"
-            "(CurveBiRRT's improvement_time; within --time-limit; 0: off)")(
-            "shortcut", po::bool_switch(&shortcut),
-            "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
-            "JSON raw_path_length: before)");
-        addVerboseOption(desc, verbose);
-        po::positional_options_description pos;
-        pos.add("scenario", 1);
-        po::variables_map vm;
-        if (const auto stop = parseCommandLine("plan", args, desc, pos, vm, [&desc] { std::cout << desc << "\n"; }))
+        PlanOptions o;
+        if (const auto stop = parsePlanOptions(args, o))
             return *stop;
-        if (outPath.empty())
-        {
-            std::fprintf(stderr, "lastmile plan: --out is required\n");
-            return EXIT_BAD_INPUT;
-        }
-        // At most a day: OMPL's deadline (now + limit in nanoseconds) overflows above ~9.2e9 s, and such a
-        // limit then timed out at once.
-        if (!(timeLimit > 0.0) || !(timeLimit <= MAX_TIME_LIMIT_S))
-        {
-            std::fprintf(stderr, "lastmile plan: --time-limit must be a number of seconds in (0, %g]\n",
-                         MAX_TIME_LIMIT_S);
-            return EXIT_BAD_INPUT;
-        }
-        if (!(improve >= 0.0) || !(improve <= MAX_TIME_LIMIT_S))
-        {
-            std::fprintf(stderr, "lastmile plan: --improve must be a number of seconds in [0, %g]\n", MAX_TIME_LIMIT_S);
-            return EXIT_BAD_INPUT;
-        }
-        std::uint64_t seedValue = 0;
-        if (const std::string why = parseSeed(seedArg, std::numeric_limits<unsigned int>::max(), seedValue);
-            !why.empty())
-        {
-            std::fprintf(stderr, "lastmile plan: %s\n", why.c_str());
-            return EXIT_BAD_INPUT;
-        }
-        const auto seed = static_cast<unsigned int>(seedValue);
-        if (sampling != "gmm" && sampling != "random")
-        {
-            std::fprintf(stderr, "lastmile plan: --sampling must be gmm or random, got '%s'\n", sampling.c_str());
-            return EXIT_BAD_INPUT;
-        }
         Scenario scenario;
         try
         {
-            scenario = scenarioPath.empty() ? makeDiskWorld(seed) : loadScenario(scenarioPath);
+            scenario = o.scenarioPath.empty() ? makeDiskWorld(o.seed) : loadScenario(o.scenarioPath);
         }
         catch (const ScenarioError &e)
         {
@@ -303,127 +471,20 @@ namespace lastmile::cli
         // Every output is checked (and its temporary file made) before the search: a run that cannot
         // write them fails at once. They replace existing files together at the end.
         OutputSet outputs;
-        outputs.add(outPath, "--out");
-        if (!svgPath.empty())
+        outputs.add(o.outPath, "--out");
+        if (!o.svgPath.empty())
         {
-            outputs.add(svgPath, "--svg");
+            outputs.add(o.svgPath, "--svg");
             if (!scenario.movingObstacles.empty())
-                outputs.add(timingSvgPath(svgPath), "--svg");
+                outputs.add(timingSvgPath(o.svgPath), "--svg");
         }
 
-        const OmplMessages messages(verbose);
-        ScenarioPlanningOptions planning;
-        planning.seed = seed;
-        planning.sampling = sampling;
-        planning.improvementTime = improve;
-        planning.shortcut = shortcut;
-        planning.shortcutTimeLimit = timeLimit;
-        ScenarioPlan search = planScenario(scenario, timeLimit, planning);
-        double planMs = search.solveMs;
-
-        const bool solved = search.solved();
-        std::string statusName = search.statusName();
-        std::vector<CurveSegment> segments = search.segments;
-        reportSearchFailure(search.status, timeLimit);
-
-        // Timing: the fastest profile on a static scenario; the safe-interval timing against the
-        // scripted moving obstacles (known in advance: open loop) otherwise.
-        Trajectory traj;
-        timing::TimingResult timed;
-        std::optional<Scenario> pictured; // set when the path was planned again around the corridor
-        const bool timedAgainstObstacles = solved && !scenario.movingObstacles.empty();
-        if (timedAgainstObstacles)
-        {
-            timed = timePath(scenario, segments);
-            if (!timed.ok())
-            {
-                // One more path, planned around the regions the obstacles sweep (the open-loop stand-in
-                // for the closed loop's replanning); kept only if it can be timed safely.
-                Scenario around = withMotionCorridor(scenario, timingHorizon(scenario, segments));
-                ScenarioPlan detour = planScenario(around, timeLimit, planning);
-                planMs += detour.solveMs;
-                if (detour.solved())
-                {
-                    timing::TimingResult retimed = timePath(scenario, detour.segments);
-                    if (retimed.ok())
-                    {
-                        search = std::move(detour);
-                        segments = search.segments;
-                        timed = std::move(retimed);
-                        pictured = std::move(around);
-                    }
-                }
-            }
-            if (!timed.ok())
-            {
-                statusName = "no_safe_timing";
-                std::fprintf(stderr, "lastmile plan: no safe timing: %s\n", timed.message.c_str());
-            }
-            else
-                traj = timed.trajectory;
-        }
-        else if (solved && !std::isfinite(minimumPathTime(scenario, segments)))
-        {
-            // The fastest profile would have to start slower than the car is moving.
-            const double v0 = std::max(0.0, scenario.start.v);
-            statusName = "no_safe_timing";
-            std::fprintf(stderr,
-                         "lastmile plan: no safe timing: the car cannot stop at the goal from its start speed %g m/s "
-                         "within the path's %g m (braking at max_accel takes %g m)\n",
-                         v0, totalLength(segments), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
-        }
-        else if (solved)
-        {
-            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
-            traj = refineInTime(timeFastest(dense, std::max(0.0, scenario.start.v), scenario.vehicle.maxSpeed,
-                                            scenario.vehicle.maxAccel),
-                                ROW_SPACING_S, segments);
-        }
-        const bool done = !traj.empty();
-
-        if (!svgPath.empty())
-        {
-            outputs.write(svgPath, viz::renderPlanSvg(pictured ? *pictured : scenario, *search.planner,
-                                                      solved ? segments : std::vector<CurveSegment>{}));
-            if (timedAgainstObstacles)
-                outputs.write(timingSvgPath(svgPath),
-                              viz::drawTimingSvg(timed, segmentNodes(segments),
-                                                 {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
-        }
-        if (done)
-        {
-            // Table curves end exactly on +-kmax and the fastest profile runs at +-amax; their evaluation
-            // can overshoot by rounding (1e-16..1e-11), which a strict checker of the file would report.
-            snapRoundingToLimits(traj, scenario.vehicle);
-            outputs.write(outPath, sim::trajectoryFileContent(outPath, traj));
-        }
+        const OmplMessages messages(o.verbose);
+        PlanOutcome r = planAndTime(scenario, o);
+        writePlanOutputs(outputs, o, scenario, r);
         outputs.commit();
-
-        nlohmann::ordered_json json;
-        json["status"] = statusName;
-        json["planning_ms"] = planMs;
-        json["nodes"] = search.planner->nodeCount();
-        json["iterations"] = search.planner->iterationCount();
-        if (timedAgainstObstacles)
-            json["timing"] = timing::toString(timed.status);
-        if (pictured)
-            json["path_replanned"] = true;
-        if (timedAgainstObstacles && !done)
-            json["blocking_node"] = timed.blockingNode;
-        if (solved)
-        {
-            json["path_length"] = totalLength(segments);
-            json["max_curvature"] = snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature);
-        }
-        if (solved && shortcut)
-        {
-            json["raw_path_length"] = search.rawLength;
-            json["shortcut_ms"] = search.shortcutMs;
-        }
-        if (done)
-            json["duration"] = traj.back().t;
-        std::printf("%s\n", dumpJson(json).c_str());
-        return done ? EXIT_DONE : EXIT_NOT_DONE;
+        std::printf("%s\n", dumpJson(planSummary(r, o, scenario)).c_str());
+        return r.done() ? EXIT_DONE : EXIT_NOT_DONE;
     }
 
     int runPlan(const std::vector<std::string> &args)
