@@ -31,6 +31,7 @@ endif()
 # Dependencies: all from Debian bookworm packages (scripts/install-deps.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED) # ROS map YAML files (core)
 find_package(Ceres 2.0 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 include(LastmileOmpl) # defines the imported target ompl::ompl

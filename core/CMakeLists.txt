@@ -1,5 +1,5 @@
 # lastmile::core: what the path and the timing sides share (poses, footprint, scenario model, files).
-# Depends on Eigen and nlohmann-json only: never on OMPL, Ceres or FCL.
+# Depends on Eigen, nlohmann-json and yaml-cpp only: never on OMPL, Ceres or FCL.
 add_library(lastmile_core
     src/Pose2.cpp
     src/Footprint.cpp
@@ -8,8 +8,9 @@ add_library(lastmile_core
     src/Trajectory.cpp
     src/Geometry2D.cpp
     src/PgmImage.cpp
+    src/RosMapYaml.cpp
     src/ScenarioIO.cpp
     src/DiskWorld.cpp
 )
 lastmile_package_library(lastmile_core core)
-target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

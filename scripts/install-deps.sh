@@ -11,6 +11,7 @@ packages=(
     libeigen3-dev
     libboost-dev libboost-program-options-dev
     nlohmann-json3-dev
+    libyaml-cpp-dev                 # ROS map_server map YAML files
     libgtest-dev libbenchmark-dev
     libnlopt-cxx-dev                # SLSQP, the timing benchmark's baseline
     python3-matplotlib              # benchmark plots

@@ -191,6 +191,24 @@ namespace lastmile
         return true;
     }
 
+    Eigen::Vector2d OccupancyGridObstacle::gridToWorld(double col, double row) const
+    {
+        const double c = std::cos(yaw), s = std::sin(yaw);
+        const double u = col * resolution, v = row * resolution;
+        return origin + Eigen::Vector2d(c * u - s * v, s * u + c * v);
+    }
+
+    std::vector<Eigen::Vector2d> mergeNearVertices(const std::vector<Eigen::Vector2d> &ring, double tolerance)
+    {
+        std::vector<Eigen::Vector2d> out;
+        for (const Eigen::Vector2d &v : ring)
+            if (out.empty() || !((v - out.back()).norm() < tolerance))
+                out.push_back(v);
+        while (out.size() > 1 && (out.back() - out.front()).norm() < tolerance)
+            out.pop_back();
+        return out;
+    }
+
     bool pointInPolygon(const Eigen::Vector2d &p, PolygonView polygon)
     {
         bool inside = false;

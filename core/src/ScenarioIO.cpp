@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -13,12 +14,16 @@
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/PgmImage.h"
+#include "lastmile/core/RosMapYaml.h"
 
 namespace lastmile
 {
     namespace
     {
         using json = nlohmann::json;
+
+        /** Consecutive polygon vertices closer than this are one vertex (rounded map data), m. */
+        constexpr double POLYGON_VERTEX_MERGE_DISTANCE = 1e-3;
 
         std::string composeMessage(const std::string &file, const std::string &keyPath, const std::string &reason)
         {
@@ -127,6 +132,44 @@ namespace lastmile
             std::vector<Frame> frames_;
             std::string duplicate_;
         };
+
+        /**
+         * The occupancy of a pixel as ROS map_server computes it: (maxval - value) / maxval, or
+         * value / maxval with negate; in raw mode the value itself in percent (after negate), where
+         * values above 100 are unknown (NaN).
+         */
+        double pixelOccupancy(unsigned value, unsigned maxval, bool negate, RosMapMode mode)
+        {
+            if (mode == RosMapMode::Raw)
+            {
+                const unsigned raw = negate ? maxval - value : value;
+                return raw <= 100 ? raw / 100.0 : std::numeric_limits<double>::quiet_NaN();
+            }
+            const double v = value, m = maxval;
+            return negate ? v / m : (m - v) / m;
+        }
+
+        /**
+         * Fills g.cols, g.rows and g.occupied from \e img: occupied above g.occupiedThresh, free below
+         * \e freeThresh, and between them (or unknown) what g.unknownOccupied says.
+         */
+        void thresholdGrid(const PgmImage &img, RosMapMode mode, double freeThresh, OccupancyGridObstacle &g)
+        {
+            g.cols = img.width;
+            g.rows = img.height;
+            g.occupied.assign(img.pixels.size(), 0);
+            for (int row = 0; row < g.rows; ++row)
+                for (int col = 0; col < g.cols; ++col)
+                {
+                    // Row 0 is the bottom row of the map, which is the last row of the image.
+                    const double occupancy = pixelOccupancy(img.at(col, g.rows - 1 - row),
+                                                            static_cast<unsigned>(img.maxval), g.negate, mode);
+                    const bool occupied =
+                        occupancy > g.occupiedThresh || (g.unknownOccupied && !(occupancy < freeThresh));
+                    g.occupied[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.cols) +
+                               static_cast<std::size_t>(col)] = occupied ? 1 : 0;
+                }
+        }
 
         /** The validating reader: every accessor names the key path in the error it throws. */
         class ScenarioParser
@@ -305,7 +348,9 @@ namespace lastmile
             {
                 const std::string p = "vehicle";
                 expectObject(j, p);
-                checkKeys(j, p, {"length", "width", "max_curvature", "max_curvature_rate", "max_speed", "max_accel"});
+                checkKeys(j, p,
+                          {"length", "width", "max_curvature", "max_curvature_rate", "max_speed", "max_accel",
+                           "max_reverse_speed"});
                 VehicleParams v;
                 v.length = positive(number(j, p, "length"), keyOf(p, "length"));
                 v.width = positive(number(j, p, "width"), keyOf(p, "width"));
@@ -315,6 +360,12 @@ namespace lastmile
                                                   keyOf(p, "max_curvature_rate"));
                 v.maxSpeed = positive(number(j, p, "max_speed"), keyOf(p, "max_speed"));
                 v.maxAccel = positive(number(j, p, "max_accel"), keyOf(p, "max_accel"));
+                const std::string reverse = keyOf(p, "max_reverse_speed");
+                v.maxReverseSpeed = nonNegative(optionalNumber(j, p, "max_reverse_speed", 0.0), reverse);
+                // The format has the key so that files can say it; no planner or simulator drives backwards
+                // yet, so a positive value is refused here, where the file and key can be named.
+                if (v.maxReverseSpeed > 0.0)
+                    fail(reverse, "reversing is not supported yet (only 0, driving forward, is accepted)");
                 return v;
             }
 
@@ -381,12 +432,19 @@ namespace lastmile
                     const std::string vp = keyOf(p, "vertices");
                     const json &list = required(j, p, "vertices");
                     expectArray(list, vp);
-                    PolygonObstacle poly;
+                    std::vector<Eigen::Vector2d> ring;
                     for (std::size_t i = 0; i < list.size(); ++i)
-                        poly.vertices.push_back(point(list[i], indexOf(vp, i)));
+                        ring.push_back(point(list[i], indexOf(vp, i)));
+                    PolygonObstacle poly;
+                    poly.vertices = mergeNearVertices(ring, POLYGON_VERTEX_MERGE_DISTANCE);
                     if (poly.vertices.size() < 3)
-                        fail(vp,
-                             "a polygon needs at least 3 vertices (got " + std::to_string(poly.vertices.size()) + ")");
+                        fail(vp, "a polygon needs at least 3 vertices (got " + std::to_string(ring.size()) +
+                                     (poly.vertices.size() == ring.size()
+                                          ? ""
+                                          : ", " + std::to_string(poly.vertices.size()) +
+                                                " after dropping the closing vertex and merging vertices less than "
+                                                "1 mm apart") +
+                                     ")");
                     if (!isSimplePolygon(poly.vertices))
                         fail(vp, "the polygon is not simple (its edges cross or touch, a vertex repeats, or it has "
                                  "no area)");
@@ -405,17 +463,18 @@ namespace lastmile
                     return pts;
                 }
                 if (type == "occupancy_grid")
-                {
-                    checkKeys(j, p, {"type", "image", "resolution", "origin", "occupied_thresh", "negate"});
-                    return parseGrid(j, p);
-                }
+                    return j.contains("yaml") ? parseYamlGrid(j, p) : parseImageGrid(j, p);
                 fail(keyOf(p, "type"), "unknown obstacle type \"" + type +
                                            "\" (allowed: disk, polygon, points, "
                                            "occupancy_grid)");
             }
 
-            OccupancyGridObstacle parseGrid(const json &j, const std::string &p) const
+            OccupancyGridObstacle parseImageGrid(const json &j, const std::string &p) const
             {
+                if (j.contains("unknown"))
+                    fail(keyOf(p, "unknown"), "only allowed with \"yaml\" (the image form has no free_thresh: every "
+                                              "cell that is not occupied is free)");
+                checkKeys(j, p, {"type", "image", "resolution", "origin", "occupied_thresh", "negate"});
                 OccupancyGridObstacle g;
                 const std::string image = string(required(j, p, "image"), keyOf(p, "image"));
                 if (image.empty())
@@ -436,7 +495,6 @@ namespace lastmile
                     else
                         fail(keyOf(p, "negate"), "must be 0, 1, true or false");
                 }
-
                 PgmImage img;
                 try
                 {
@@ -446,19 +504,58 @@ namespace lastmile
                 {
                     fail(keyOf(p, "image"), e.what());
                 }
-                g.cols = img.width;
-                g.rows = img.height;
-                g.occupied.assign(img.pixels.size(), 0);
-                const double maxval = img.maxval;
-                for (int row = 0; row < g.rows; ++row)
-                    for (int col = 0; col < g.cols; ++col)
-                    {
-                        // Row 0 is the bottom row of the map, which is the last row of the image.
-                        const double value = img.at(col, g.rows - 1 - row);
-                        const double occupancy = g.negate ? value / maxval : (maxval - value) / maxval;
-                        g.occupied[static_cast<std::size_t>(row) * static_cast<std::size_t>(g.cols) +
-                                   static_cast<std::size_t>(col)] = occupancy > g.occupiedThresh ? 1 : 0;
-                    }
+                thresholdGrid(img, RosMapMode::Trinary, 0.0, g);
+                return g;
+            }
+
+            OccupancyGridObstacle parseYamlGrid(const json &j, const std::string &p) const
+            {
+                for (const char *excluded : {"image", "resolution", "origin", "occupied_thresh", "negate"})
+                    if (j.contains(excluded))
+                        fail(keyOf(p, excluded), "not allowed together with \"yaml\" (the map YAML file gives it)");
+                checkKeys(j, p, {"type", "yaml", "unknown"});
+                const std::string yp = keyOf(p, "yaml");
+                const std::string yamlName = string(j.at("yaml"), yp);
+                if (yamlName.empty())
+                    fail(yp, "must name a ROS map YAML file");
+                OccupancyGridObstacle g;
+                if (j.contains("unknown"))
+                {
+                    const std::string unknown = string(j.at("unknown"), keyOf(p, "unknown"));
+                    if (unknown != "free" && unknown != "occupied")
+                        fail(keyOf(p, "unknown"), "must be \"free\" or \"occupied\" (got \"" + unknown + "\")");
+                    g.unknownOccupied = unknown == "occupied";
+                }
+                const std::string yamlPath = (std::filesystem::path(baseDir_) / yamlName).string();
+                RosMapYaml map;
+                try
+                {
+                    map = parseRosMapYaml(readFile(yamlPath));
+                }
+                catch (const RosMapYamlError &e)
+                {
+                    fail(yp, "'" + yamlPath + "': " + e.what());
+                }
+                catch (const std::exception &e)
+                {
+                    fail(yp, e.what());
+                }
+                g.imagePath = (std::filesystem::path(yamlPath).parent_path() / map.image).string();
+                g.resolution = map.resolution;
+                g.origin = map.origin;
+                g.yaw = map.yaw;
+                g.occupiedThresh = map.occupiedThresh;
+                g.negate = map.negate;
+                PgmImage img;
+                try
+                {
+                    img = readPgm(g.imagePath);
+                }
+                catch (const std::exception &e)
+                {
+                    fail(yp, "'" + yamlPath + "': image: " + e.what());
+                }
+                thresholdGrid(img, map.mode, map.freeThresh, g);
                 return g;
             }
 

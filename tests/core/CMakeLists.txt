@@ -9,5 +9,6 @@ lastmile_add_gtest(NAME test_core
         Geometry2DTest.cpp
         DiskWorldTest.cpp
         ShippedScenariosTest.cpp
+        MapInputsTest.cpp
     LIBS lastmile::core nlohmann_json::nlohmann_json
     LABELS core)

@@ -520,9 +520,11 @@ TEST(ScenarioIO, RejectsBadPolygons)
     expectError(
         files, [](json &j) { j["static_obstacles"][1]["vertices"] = json::parse("[[0,0],[1,1],[2,2]]"); },
         "static_obstacles[1].vertices", "not simple");
-    // A repeated vertex.
+    // A vertex repeated further on (the ring touches itself there). A consecutive repeat is merged
+    // instead (MapInputsTest).
     expectError(
-        files, [](json &j) { j["static_obstacles"][1]["vertices"] = json::parse("[[0,0],[2,0],[2,0],[0,2]]"); },
+        files,
+        [](json &j) { j["static_obstacles"][1]["vertices"] = json::parse("[[0,0],[2,0],[1,1],[2,2],[0,2],[1,1]]"); },
         "static_obstacles[1].vertices", "not simple");
     // Non-convex but simple is fine, in either orientation.
     json j = specExample();

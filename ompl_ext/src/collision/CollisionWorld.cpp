@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Geometry>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/shape/box.h>
@@ -66,11 +67,16 @@ namespace lastmile
             return std::make_unique<Object>(std::make_shared<fcl::Convexd>(vertices, 5, faces));
         }
 
-        std::unique_ptr<Object> boxOf(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi)
+        /** The box with corners \e lo and \e hi (opposite corners in the world) whose sides are turned by
+         *  \e yaw from the axes. */
+        std::unique_ptr<Object> boxOf(const Eigen::Vector2d &lo, const Eigen::Vector2d &hi, double yaw)
         {
-            const Eigen::Vector2d size = hi - lo, centre = 0.5 * (lo + hi);
+            const Eigen::Rotation2Dd turn(yaw);
+            const Eigen::Vector2d size = turn.inverse() * (hi - lo), centre = 0.5 * (lo + hi);
             fcl::Transform3d tf = fcl::Transform3d::Identity();
             tf.translation() = Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+            if (yaw != 0.0)
+                tf.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
             return std::make_unique<Object>(std::make_shared<fcl::Boxd>(size.x(), size.y(), 2.0 * PRISM_HALF_HEIGHT),
                                             tf);
         }
@@ -131,9 +137,10 @@ namespace lastmile
             else
             {
                 const auto &grid = std::get<OccupancyGridObstacle>(obstacle);
-                if (!std::isfinite(grid.resolution) || !(grid.resolution > 0.0) || !grid.origin.allFinite())
+                if (!std::isfinite(grid.resolution) || !(grid.resolution > 0.0) || !grid.origin.allFinite() ||
+                    !std::isfinite(grid.yaw))
                     throw std::invalid_argument(obstacleLabel(index, "occupancy_grid") +
-                                                "resolution must be finite and > 0 and origin finite");
+                                                "resolution must be finite and > 0, origin and yaw finite");
                 std::vector<CellRectangle> rectangles;
                 try
                 {
@@ -145,10 +152,8 @@ namespace lastmile
                 }
                 for (const auto &r : rectangles)
                 {
-                    const Eigen::Vector2d lo = grid.origin + grid.resolution * Eigen::Vector2d(r.col, r.row);
-                    const Eigen::Vector2d hi =
-                        grid.origin + grid.resolution * Eigen::Vector2d(r.col + r.cols, r.row + r.rows);
-                    add(boxOf(lo, hi));
+                    add(boxOf(grid.gridToWorld(r.col, r.row), grid.gridToWorld(r.col + r.cols, r.row + r.rows),
+                              grid.yaw));
                 }
             }
         }

@@ -89,6 +89,13 @@ namespace lastmile
      */
     bool isSimplePolygon(PolygonView polygon);
 
+    /**
+     * \brief A vertex ring as map data writes it, made a plain polygon: each vertex closer than
+     * \e tolerance to the last one kept is dropped (a repeated or rounded vertex), and so is every
+     * last vertex closer than \e tolerance to the first (a ring written closed, as GeoJSON and SVG do).
+     */
+    std::vector<Eigen::Vector2d> mergeNearVertices(const std::vector<Eigen::Vector2d> &ring, double tolerance);
+
     /** \brief True when \e p is inside or on the boundary of the polygon (even-odd rule). */
     bool pointInPolygon(const Eigen::Vector2d &p, PolygonView polygon);
 

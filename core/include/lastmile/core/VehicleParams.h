@@ -14,5 +14,7 @@ namespace lastmile
         double maxCurvatureRate{std::numeric_limits<double>::infinity()};
         double maxSpeed{3.0}; ///< m/s
         double maxAccel{1.0}; ///< |longitudinal acceleration| limit, m/s^2
+        /** Backward speed limit, m/s; 0 (the default) means the vehicle drives forward only. */
+        double maxReverseSpeed{0.0};
     };
 } // namespace lastmile
