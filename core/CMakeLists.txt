@@ -7,6 +7,7 @@ add_library(lastmile_core
     src/MovingObstacle.cpp
     src/Trajectory.cpp
     src/Geometry2D.cpp
+    src/InputLimits.cpp
     src/PgmImage.cpp
     src/RosMapYaml.cpp
     src/ScenarioIO.cpp

@@ -3,7 +3,7 @@
 #include <cctype>
 #include <stdexcept>
 
-#include "lastmile/core/FileUtil.h"
+#include "lastmile/core/InputLimits.h"
 
 namespace lastmile
 {
@@ -112,7 +112,7 @@ namespace lastmile
 
     PgmImage readPgm(const std::string &path)
     {
-        const std::string bytes = readFile(path);
+        const std::string bytes = readInputFile(path, MAX_PGM_FILE_BYTES, "PGM image");
         try
         {
             return parsePgm(bytes);

@@ -13,6 +13,7 @@
 
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/InputLimits.h"
 #include "lastmile/core/PgmImage.h"
 #include "lastmile/core/RosMapYaml.h"
 
@@ -266,6 +267,33 @@ namespace lastmile
                 return v;
             }
 
+            /** \e v when it lies in \e range (docs/formats.md, "Input limits"); an error at \e path otherwise. */
+            double within(double v, const ValueRange &range, const std::string &path) const
+            {
+                if (!range.contains(v))
+                    fail(path, range.violation(v));
+                return v;
+            }
+
+            double coordinate(const json &obj, const std::string &path, const char *key) const
+            {
+                return within(number(obj, path, key), COORDINATE_RANGE, keyOf(path, key));
+            }
+
+            double size(const json &obj, const std::string &path, const char *key) const
+            {
+                return within(positive(number(obj, path, key), keyOf(path, key)), OBSTACLE_SIZE_RANGE,
+                              keyOf(path, key));
+            }
+
+            /** The element count of \e list, at most \e limit. */
+            void checkCount(const json &list, std::size_t limit, const std::string &path, const char *what) const
+            {
+                if (list.size() > limit)
+                    fail(path, "more than " + std::to_string(limit) + " " + what + " (got " +
+                                   std::to_string(list.size()) + ")");
+            }
+
             std::string string(const json &j, const std::string &path) const
             {
                 if (!j.is_string())
@@ -278,7 +306,8 @@ namespace lastmile
                 expectArray(j, path);
                 if (j.size() != 2)
                     fail(path, "must be an [x, y] pair (got " + std::to_string(j.size()) + " elements)");
-                return {number(j[0], indexOf(path, 0)), number(j[1], indexOf(path, 1))};
+                return {within(number(j[0], indexOf(path, 0)), COORDINATE_RANGE, indexOf(path, 0)),
+                        within(number(j[1], indexOf(path, 1)), COORDINATE_RANGE, indexOf(path, 1))};
             }
 
             Scenario parseRoot(const json &root)
@@ -308,18 +337,28 @@ namespace lastmile
                 {
                     const json &list = root.at("static_obstacles");
                     expectArray(list, "static_obstacles");
+                    ObstacleTotals totals;
                     for (std::size_t i = 0; i < list.size(); ++i)
+                    {
                         sc.staticObstacles.push_back(parseStaticObstacle(list[i], indexOf("static_obstacles", i)));
+                        totals.add(sc.staticObstacles.back(), indexOf("static_obstacles", i), *this);
+                    }
                 }
                 if (root.contains("moving_obstacles"))
                 {
                     const json &list = root.at("moving_obstacles");
                     expectArray(list, "moving_obstacles");
+                    checkCount(list, MAX_MOVING_OBSTACLES, "moving_obstacles", "moving obstacles");
+                    std::size_t waypoints = 0;
                     std::set<std::string> ids;
                     for (std::size_t i = 0; i < list.size(); ++i)
                     {
                         const std::string path = indexOf("moving_obstacles", i);
                         sc.movingObstacles.push_back(parseMovingObstacle(list[i], path));
+                        waypoints += sc.movingObstacles.back().trajectory.waypoints().size();
+                        if (waypoints > MAX_TOTAL_WAYPOINTS)
+                            fail(keyOf(path, "trajectory"), "more than " + std::to_string(MAX_TOTAL_WAYPOINTS) +
+                                                                " waypoints in all moving obstacles together");
                         if (!ids.insert(sc.movingObstacles.back().id).second)
                             fail(keyOf(path, "id"), "duplicate id \"" + sc.movingObstacles.back().id + "\"");
                     }
@@ -327,7 +366,8 @@ namespace lastmile
                 if (root.contains("sensing"))
                     sc.sensing = parseSensing(root.at("sensing"));
                 if (root.contains("time_limit"))
-                    sc.timeLimit = positive(number(root.at("time_limit"), "time_limit"), "time_limit");
+                    sc.timeLimit = within(positive(number(root.at("time_limit"), "time_limit"), "time_limit"),
+                                          TIME_LIMIT_RANGE, "time_limit");
                 return sc;
             }
 
@@ -336,11 +376,16 @@ namespace lastmile
                 const std::string p = "bounds";
                 expectObject(j, p);
                 checkKeys(j, p, {"xmin", "ymin", "xmax", "ymax"});
-                Bounds b{number(j, p, "xmin"), number(j, p, "ymin"), number(j, p, "xmax"), number(j, p, "ymax")};
+                Bounds b{coordinate(j, p, "xmin"), coordinate(j, p, "ymin"), coordinate(j, p, "xmax"),
+                         coordinate(j, p, "ymax")};
                 if (!(b.xmin < b.xmax))
                     fail("bounds.xmax", "must be greater than bounds.xmin");
                 if (!(b.ymin < b.ymax))
                     fail("bounds.ymax", "must be greater than bounds.ymin");
+                if (!BOUNDS_EXTENT_RANGE.contains(b.xmax - b.xmin))
+                    fail("bounds.xmax", "the width xmax - xmin " + BOUNDS_EXTENT_RANGE.violation(b.xmax - b.xmin));
+                if (!BOUNDS_EXTENT_RANGE.contains(b.ymax - b.ymin))
+                    fail("bounds.ymax", "the height ymax - ymin " + BOUNDS_EXTENT_RANGE.violation(b.ymax - b.ymin));
                 return b;
             }
 
@@ -352,14 +397,25 @@ namespace lastmile
                           {"length", "width", "max_curvature", "max_curvature_rate", "max_speed", "max_accel",
                            "max_reverse_speed"});
                 VehicleParams v;
-                v.length = positive(number(j, p, "length"), keyOf(p, "length"));
-                v.width = positive(number(j, p, "width"), keyOf(p, "width"));
-                v.maxCurvature = positive(number(j, p, "max_curvature"), keyOf(p, "max_curvature"));
+                v.length = within(positive(number(j, p, "length"), keyOf(p, "length")), VEHICLE_LENGTH_RANGE,
+                                  keyOf(p, "length"));
+                v.width =
+                    within(positive(number(j, p, "width"), keyOf(p, "width")), VEHICLE_WIDTH_RANGE, keyOf(p, "width"));
+                const std::string kp = keyOf(p, "max_curvature");
+                v.maxCurvature = within(positive(number(j, p, "max_curvature"), kp), MAX_CURVATURE_RANGE, kp);
+                if (!CURVATURE_LENGTH_PRODUCT_RANGE.contains(v.maxCurvature * v.length))
+                    fail(kp, "max_curvature * length " +
+                                 CURVATURE_LENGTH_PRODUCT_RANGE.violation(v.maxCurvature * v.length));
                 if (j.contains("max_curvature_rate"))
-                    v.maxCurvatureRate = positive(number(j.at("max_curvature_rate"), keyOf(p, "max_curvature_rate")),
-                                                  keyOf(p, "max_curvature_rate"));
-                v.maxSpeed = positive(number(j, p, "max_speed"), keyOf(p, "max_speed"));
-                v.maxAccel = positive(number(j, p, "max_accel"), keyOf(p, "max_accel"));
+                {
+                    const std::string rp = keyOf(p, "max_curvature_rate");
+                    v.maxCurvatureRate =
+                        within(positive(number(j.at("max_curvature_rate"), rp), rp), MAX_CURVATURE_RATE_RANGE, rp);
+                }
+                v.maxSpeed = within(positive(number(j, p, "max_speed"), keyOf(p, "max_speed")), MAX_SPEED_RANGE,
+                                    keyOf(p, "max_speed"));
+                v.maxAccel = within(positive(number(j, p, "max_accel"), keyOf(p, "max_accel")), MAX_ACCEL_RANGE,
+                                    keyOf(p, "max_accel"));
                 const std::string reverse = keyOf(p, "max_reverse_speed");
                 v.maxReverseSpeed = nonNegative(optionalNumber(j, p, "max_reverse_speed", 0.0), reverse);
                 // The format has the key so that files can say it; no planner or simulator drives backwards
@@ -371,7 +427,7 @@ namespace lastmile
 
             Pose2 pose(const json &j, const std::string &p) const
             {
-                return {number(j, p, "x"), number(j, p, "y"), normalizeAngle(number(j, p, "theta"))};
+                return {coordinate(j, p, "x"), coordinate(j, p, "y"), normalizeAngle(number(j, p, "theta"))};
             }
 
             StartState parseStart(const json &j, const VehicleParams &vehicle) const
@@ -422,8 +478,8 @@ namespace lastmile
                 {
                     checkKeys(j, p, {"type", "x", "y", "radius"});
                     DiskObstacle d;
-                    d.centre = {number(j, p, "x"), number(j, p, "y")};
-                    d.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                    d.centre = {coordinate(j, p, "x"), coordinate(j, p, "y")};
+                    d.radius = size(j, p, "radius");
                     return d;
                 }
                 if (type == "polygon")
@@ -432,6 +488,7 @@ namespace lastmile
                     const std::string vp = keyOf(p, "vertices");
                     const json &list = required(j, p, "vertices");
                     expectArray(list, vp);
+                    checkCount(list, MAX_POLYGON_VERTICES, vp, "vertices in one polygon");
                     std::vector<Eigen::Vector2d> ring;
                     for (std::size_t i = 0; i < list.size(); ++i)
                         ring.push_back(point(list[i], indexOf(vp, i)));
@@ -454,10 +511,11 @@ namespace lastmile
                 {
                     checkKeys(j, p, {"type", "radius", "points"});
                     PointsObstacle pts;
-                    pts.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                    pts.radius = size(j, p, "radius");
                     const std::string pp = keyOf(p, "points");
                     const json &list = required(j, p, "points");
                     expectArray(list, pp);
+                    checkCount(list, MAX_TOTAL_POINTS, pp, "points");
                     for (std::size_t i = 0; i < list.size(); ++i)
                         pts.points.push_back(point(list[i], indexOf(pp, i)));
                     return pts;
@@ -480,7 +538,8 @@ namespace lastmile
                 if (image.empty())
                     fail(keyOf(p, "image"), "must name a PGM file");
                 g.imagePath = (std::filesystem::path(baseDir_) / image).string();
-                g.resolution = positive(number(j, p, "resolution"), keyOf(p, "resolution"));
+                g.resolution = within(positive(number(j, p, "resolution"), keyOf(p, "resolution")),
+                                      GRID_RESOLUTION_RANGE, keyOf(p, "resolution"));
                 g.origin = point(required(j, p, "origin"), keyOf(p, "origin"));
                 g.occupiedThresh = optionalNumber(j, p, "occupied_thresh", g.occupiedThresh);
                 if (!(g.occupiedThresh >= 0.0 && g.occupiedThresh < 1.0))
@@ -530,7 +589,7 @@ namespace lastmile
                 RosMapYaml map;
                 try
                 {
-                    map = parseRosMapYaml(readFile(yamlPath));
+                    map = parseRosMapYaml(readInputFile(yamlPath, MAX_MAP_YAML_FILE_BYTES, "map YAML file"));
                 }
                 catch (const RosMapYamlError &e)
                 {
@@ -540,6 +599,14 @@ namespace lastmile
                 {
                     fail(yp, e.what());
                 }
+                const auto yamlLimit = [&](const char *key, double v, const ValueRange &range)
+                {
+                    if (!range.contains(v))
+                        fail(yp, "'" + yamlPath + "': " + key + ": " + range.violation(v));
+                };
+                yamlLimit("resolution", map.resolution, GRID_RESOLUTION_RANGE);
+                yamlLimit("origin[0]", map.origin.x(), COORDINATE_RANGE);
+                yamlLimit("origin[1]", map.origin.y(), COORDINATE_RANGE);
                 g.imagePath = (std::filesystem::path(yamlPath).parent_path() / map.image).string();
                 g.resolution = map.resolution;
                 g.origin = map.origin;
@@ -568,14 +635,14 @@ namespace lastmile
                 {
                     checkKeys(j, p, {"type", "radius"});
                     s.type = ObstacleShape::Type::Disk;
-                    s.radius = positive(number(j, p, "radius"), keyOf(p, "radius"));
+                    s.radius = size(j, p, "radius");
                 }
                 else if (type == "box")
                 {
                     checkKeys(j, p, {"type", "length", "width"});
                     s.type = ObstacleShape::Type::Box;
-                    s.length = positive(number(j, p, "length"), keyOf(p, "length"));
-                    s.width = positive(number(j, p, "width"), keyOf(p, "width"));
+                    s.length = size(j, p, "length");
+                    s.width = size(j, p, "width");
                 }
                 else
                     fail(keyOf(p, "type"), "unknown shape type \"" + type + "\" (allowed: box, disk)");
@@ -605,12 +672,12 @@ namespace lastmile
                     expectObject(list[i], wp);
                     checkKeys(list[i], wp, {"t", "x", "y", "theta"});
                     Waypoint w;
-                    w.t = number(list[i], wp, "t");
+                    w.t = within(number(list[i], wp, "t"), WAYPOINT_TIME_RANGE, keyOf(wp, "t"));
                     if (i > 0 && !(w.t > wps.back().t))
                         fail(keyOf(wp, "t"), "waypoint times must be strictly increasing (" + formatRoundTrip(w.t) +
                                                  " follows " + formatRoundTrip(wps.back().t) + ")");
-                    w.pose.x = number(list[i], wp, "x");
-                    w.pose.y = number(list[i], wp, "y");
+                    w.pose.x = coordinate(list[i], wp, "x");
+                    w.pose.y = coordinate(list[i], wp, "y");
                     hasTheta.push_back(list[i].contains("theta"));
                     if (hasTheta.back())
                         w.pose.theta = normalizeAngle(number(list[i].at("theta"), keyOf(wp, "theta")));
@@ -658,7 +725,8 @@ namespace lastmile
                 expectObject(j, p);
                 checkKeys(j, p, {"rate_hz", "position_noise_std", "seed"});
                 SensingConfig s;
-                s.rateHz = positive(optionalNumber(j, p, "rate_hz", s.rateHz), "sensing.rate_hz");
+                s.rateHz = within(positive(optionalNumber(j, p, "rate_hz", s.rateHz), "sensing.rate_hz"),
+                                  SENSING_RATE_RANGE, "sensing.rate_hz");
                 s.positionNoiseStd = nonNegative(optionalNumber(j, p, "position_noise_std", s.positionNoiseStd),
                                                  "sensing.position_noise_std");
                 if (j.contains("seed"))
@@ -672,6 +740,35 @@ namespace lastmile
                 }
                 return s;
             }
+
+            /** Sizes summed over the static obstacles, each against its limit for the whole scenario. */
+            struct ObstacleTotals
+            {
+                std::size_t polygonVertices{0};
+                std::size_t points{0};
+                std::size_t occupiedCells{0};
+
+                void add(const StaticObstacle &o, const std::string &path, const ScenarioParser &parser)
+                {
+                    if (const auto *poly = std::get_if<PolygonObstacle>(&o))
+                        check(polygonVertices += poly->vertices.size(), MAX_TOTAL_POLYGON_VERTICES, path,
+                              "polygon vertices", parser);
+                    else if (const auto *pts = std::get_if<PointsObstacle>(&o))
+                        check(points += pts->points.size(), MAX_TOTAL_POINTS, path, "points", parser);
+                    else if (const auto *grid = std::get_if<OccupancyGridObstacle>(&o))
+                        check(occupiedCells += static_cast<std::size_t>(
+                                  std::count(grid->occupied.begin(), grid->occupied.end(), std::uint8_t{1})),
+                              MAX_TOTAL_OCCUPIED_CELLS, path, "occupied grid cells", parser);
+                }
+
+                static void check(std::size_t total, std::size_t limit, const std::string &path, const char *what,
+                                  const ScenarioParser &parser)
+                {
+                    if (total > limit)
+                        parser.fail(path, "more than " + std::to_string(limit) + " " + what +
+                                              " in all static obstacles together");
+                }
+            };
 
             std::string file_;
             std::string baseDir_;
@@ -694,14 +791,14 @@ namespace lastmile
         std::string text;
         try
         {
-            text = readFile(path);
+            text = readInputFile(path, MAX_SCENARIO_FILE_BYTES, "scenario file");
         }
-        catch (const std::exception &)
+        catch (const InputFileError &e)
         {
-            std::error_code ec;
             throw ScenarioError(path, "",
-                                std::filesystem::is_directory(path, ec)
-                                    ? "is a directory, not a scenario file"
+                                e.kind() == InputFileError::Kind::IsDirectory ? "is a directory, not a scenario file"
+                                : e.kind() == InputFileError::Kind::TooLarge
+                                    ? "cannot read the file: " + e.reason()
                                     : "cannot read the file (missing or not readable)");
         }
         return parseScenario(text, path, std::filesystem::path(path).parent_path().string());

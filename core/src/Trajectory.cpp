@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "lastmile/core/FileUtil.h"
+#include "lastmile/core/InputLimits.h"
 
 namespace lastmile
 {
@@ -58,7 +59,7 @@ namespace lastmile
 
     Trajectory readTrajectoryCsv(const std::string &path)
     {
-        std::istringstream in(readFile(path));
+        std::istringstream in(readInputFile(path, MAX_TRAJECTORY_FILE_BYTES, "trajectory file"));
         std::string line;
         if (!std::getline(in, line) || line != TRAJECTORY_CSV_HEADER)
             throw std::runtime_error(path + ":1: header must be exactly '" + std::string(TRAJECTORY_CSV_HEADER) + "'");

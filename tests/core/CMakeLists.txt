@@ -10,5 +10,6 @@ lastmile_add_gtest(NAME test_core
         DiskWorldTest.cpp
         ShippedScenariosTest.cpp
         MapInputsTest.cpp
+        InputLimitsTest.cpp
     LIBS lastmile::core nlohmann_json::nlohmann_json
     LABELS core)

@@ -1,10 +1,12 @@
 #include "lastmile/ompl_ext/curves/CurveLibraryFile.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <vector>
 
 #include "lastmile/core/FileUtil.h"
+#include "lastmile/core/InputLimits.h"
 
 namespace lastmile
 {
@@ -89,6 +91,70 @@ namespace lastmile
         std::string describe(double v)
         {
             return formatRoundTrip(v);
+        }
+
+        /** Relative and absolute slack of the limit checks, as the curve solver allows when it keeps a curve. */
+        constexpr double LIMIT_SLACK = 1e-9;
+        /** Largest difference between an entry's stored end pose and its curve's, m and rad. */
+        constexpr double END_POSE_TOLERANCE = 1e-9;
+        /** Largest grid-indexing work levels * (rings * azimuths)^2 (the default grid: 18225). */
+        constexpr double MAX_INDEX_WORK = 1e8;
+
+        bool withinLimit(double value, double limit)
+        {
+            return value <= limit * (1.0 + LIMIT_SLACK) + LIMIT_SLACK;
+        }
+
+        /** The vehicle and grid of a table must be ones lastmile plans with (docs/formats.md, "Input limits"). */
+        void checkTableLimits(const VehicleParams &v, const CurveLibraryConfig &c, const std::string &name)
+        {
+            using Kind = CurveLibraryError::Kind;
+            const auto check = [&](const char *field, double value, const ValueRange &range)
+            {
+                if (!range.contains(value))
+                    throw CurveLibraryError(Kind::Corrupt, name, std::string(field) + " " + range.violation(value));
+            };
+            check("vehicle length", v.length, VEHICLE_LENGTH_RANGE);
+            check("vehicle max_curvature", v.maxCurvature, MAX_CURVATURE_RANGE);
+            if (!std::isinf(v.maxCurvatureRate))
+                check("vehicle max_curvature_rate", v.maxCurvatureRate, MAX_CURVATURE_RATE_RANGE);
+            check("config maxLength", c.maxLength, VEHICLE_LENGTH_RANGE);
+            const double work = static_cast<double>(c.curvatureLevelCount) * c.radiusCount * c.azimuthCount *
+                                c.radiusCount * c.azimuthCount;
+            if (work > MAX_INDEX_WORK)
+                throw CurveLibraryError(Kind::Corrupt, name,
+                                        "grid too large to index (" + std::to_string(c.curvatureLevelCount) +
+                                            " levels x " + std::to_string(c.radiusCount) + " rings x " +
+                                            std::to_string(c.azimuthCount) + " azimuths)");
+        }
+
+        /** Every entry must be a curve the table's own limits allow, ending where the entry says. */
+        void checkEntries(const CurveLibrary &lib, const std::string &name)
+        {
+            const VehicleParams &v = lib.vehicle();
+            const double maxLength = lib.config().maxLength;
+            for (std::size_t i = 0; i < lib.size(); ++i)
+            {
+                const CurveEntry &e = lib.entry(i);
+                const auto fail = [&](const std::string &reason) {
+                    throw CurveLibraryError(CurveLibraryError::Kind::Corrupt, name,
+                                            "entry " + std::to_string(i) + ": " + reason);
+                };
+                if (!(e.sf < maxLength))
+                    fail("length " + describe(e.sf) + " m is not below the table's maxLength " + describe(maxLength) +
+                         " m");
+                const CubicCurvatureCurve curve = e.curve();
+                if (!withinLimit(curve.maxAbsCurvature(), v.maxCurvature))
+                    fail("curvature reaches " + describe(curve.maxAbsCurvature()) + " 1/m, above the table's " +
+                         describe(v.maxCurvature));
+                if (!withinLimit(curve.maxAbsCurvatureRate(), v.maxCurvatureRate))
+                    fail("curvature rate reaches " + describe(curve.maxAbsCurvatureRate()) +
+                         " 1/m^2, above the table's " + describe(v.maxCurvatureRate));
+                const Pose2 end = curve.endPose();
+                if (!(std::abs(end.x - e.dx) <= END_POSE_TOLERANCE && std::abs(end.y - e.dy) <= END_POSE_TOLERANCE &&
+                      std::abs(end.theta - e.dtheta) <= END_POSE_TOLERANCE))
+                    fail("the stored end pose is not where the curve ends");
+            }
         }
     } // namespace
 
@@ -211,6 +277,7 @@ namespace lastmile
         c.headingCount = static_cast<int>(counts[2]);
         c.curvatureLevelCount = static_cast<int>(counts[3]);
 
+        checkTableLimits(v, c, name);
         std::vector<CurveEntry> entries(static_cast<std::size_t>(n));
         Reader er(bytes, HEADER_BYTES);
         for (CurveEntry &e : entries)
@@ -230,7 +297,9 @@ namespace lastmile
         }
         try
         {
-            return CurveLibrary(v, c, std::move(entries));
+            CurveLibrary lib(v, c, std::move(entries));
+            checkEntries(lib, name);
+            return lib;
         }
         catch (const std::invalid_argument &e)
         {
@@ -248,11 +317,15 @@ namespace lastmile
         std::string bytes;
         try
         {
-            bytes = readFile(path);
+            bytes = readInputFile(path, MAX_CURVE_TABLE_FILE_BYTES, "curve table");
         }
-        catch (const std::runtime_error &)
+        catch (const InputFileError &e)
         {
-            throw CurveLibraryError(CurveLibraryError::Kind::Unreadable, path, "no such file or not readable");
+            // Only a missing or unreadable file may be regenerated over; a folder or an oversized file
+            // (a device such as /dev/zero) is not a table to replace.
+            throw CurveLibraryError(e.kind() == InputFileError::Kind::Unreadable ? CurveLibraryError::Kind::Unreadable
+                                                                                 : CurveLibraryError::Kind::Corrupt,
+                                    path, e.reason());
         }
         return parseCurveLibrary(bytes, path);
     }

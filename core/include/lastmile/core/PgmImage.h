@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "lastmile/core/InputLimits.h"
+
 namespace lastmile
 {
     /**
@@ -26,8 +28,8 @@ namespace lastmile
         }
     };
 
-    /** \brief Largest number of pixels parsePgm() accepts (a guard against absurd headers). */
-    constexpr long long PGM_MAX_PIXELS = 100'000'000LL;
+    /** \brief Largest number of pixels parsePgm() accepts (the occupancy grid limit, InputLimits.h). */
+    constexpr long long PGM_MAX_PIXELS = MAX_GRID_PIXELS;
 
     /** \brief Parse PGM file contents. \throws std::runtime_error saying what is wrong (no file name) */
     PgmImage parsePgm(const std::string &bytes);
