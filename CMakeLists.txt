@@ -16,6 +16,7 @@ option(LASTMILE_BUILD_BENCHMARKS "Build the benchmarks (meant for Release builds
 option(LASTMILE_BUILD_DEMOS "Build the lastmile command-line program and examples" ON)
 option(LASTMILE_WERROR "Treat compiler warnings as errors" OFF)
 option(LASTMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LASTMILE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(LastmileWarnings)
@@ -25,6 +26,10 @@ include(CMakePackageConfigHelpers)
 
 if(LASTMILE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(LASTMILE_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,6 +50,10 @@ foreach(dir ompl_ext timing)
         add_subdirectory(${dir})
     endif()
 endforeach()
+
+if(LASTMILE_FUZZ)
+    add_subdirectory(fuzz)
+endif()
 
 if(LASTMILE_BUILD_DEMOS)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

@@ -59,7 +59,12 @@ namespace lastmile
 
     Trajectory readTrajectoryCsv(const std::string &path)
     {
-        std::istringstream in(readInputFile(path, MAX_TRAJECTORY_FILE_BYTES, "trajectory file"));
+        return parseTrajectoryCsv(readInputFile(path, MAX_TRAJECTORY_FILE_BYTES, "trajectory file"), path);
+    }
+
+    Trajectory parseTrajectoryCsv(const std::string &text, const std::string &path)
+    {
+        std::istringstream in(text);
         std::string line;
         if (!std::getline(in, line) || line != TRAJECTORY_CSV_HEADER)
             throw std::runtime_error(path + ":1: header must be exactly '" + std::string(TRAJECTORY_CSV_HEADER) + "'");

@@ -18,17 +18,6 @@ namespace lastmile
         constexpr std::size_t HEADER_BYTES = 8 + 4 + 3 * 8 + (5 * 8 + 5 * 4) + 8;
         constexpr std::size_t CHECKSUM_BYTES = 8;
 
-        std::uint64_t fnv1a64(const char *data, std::size_t n)
-        {
-            std::uint64_t h = 14695981039346656037ull;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                h ^= static_cast<unsigned char>(data[i]);
-                h *= 1099511628211ull;
-            }
-            return h;
-        }
-
         class Writer
         {
         public:
@@ -158,6 +147,17 @@ namespace lastmile
         }
     } // namespace
 
+    std::uint64_t curveLibraryChecksum(const char *data, std::size_t n)
+    {
+        std::uint64_t h = 14695981039346656037ull;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            h ^= static_cast<unsigned char>(data[i]);
+            h *= 1099511628211ull;
+        }
+        return h;
+    }
+
     CurveLibraryError::CurveLibraryError(Kind kind, const std::string &file, const std::string &reason)
         : std::runtime_error("curve library '" + file + "': " + toString(kind) + ": " + reason), kind_(kind),
           file_(file)
@@ -218,7 +218,7 @@ namespace lastmile
             for (double x : {e.a, e.b, e.c, e.sf, e.dx, e.dy, e.dtheta})
                 w.f64(x);
         }
-        w.u64(fnv1a64(w.str().data(), w.str().size()));
+        w.u64(curveLibraryChecksum(w.str().data(), w.str().size()));
         return std::move(w.str());
     }
 
@@ -267,7 +267,7 @@ namespace lastmile
             throw CurveLibraryError(Kind::Corrupt, name,
                                     std::to_string(bytes.size() - expected) + " unexpected bytes after the checksum");
         const std::uint64_t stored = Reader(bytes, expected - CHECKSUM_BYTES).u64();
-        if (stored != fnv1a64(bytes.data(), expected - CHECKSUM_BYTES))
+        if (stored != curveLibraryChecksum(bytes.data(), expected - CHECKSUM_BYTES))
             throw CurveLibraryError(Kind::Corrupt, name, "checksum mismatch (the file was damaged)");
         for (std::uint32_t count : counts)
             if (count > 255)

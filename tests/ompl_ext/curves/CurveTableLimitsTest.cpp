@@ -57,23 +57,12 @@ namespace
         return "accepted";
     }
 
-    std::uint64_t fnv1a64(const std::string &s)
-    {
-        std::uint64_t h = 14695981039346656037ull;
-        for (char c : s)
-        {
-            h ^= static_cast<unsigned char>(c);
-            h *= 1099511628211ull;
-        }
-        return h;
-    }
-
     /** \e bytes with the little-endian uint32 at \e offset set to \e value and the checksum redone. */
     std::string patched(std::string bytes, std::size_t offset, std::uint32_t value)
     {
         for (int i = 0; i < 4; ++i)
             bytes[offset + i] = static_cast<char>(value >> (8 * i));
-        const std::uint64_t h = fnv1a64(bytes.substr(0, bytes.size() - 8));
+        const std::uint64_t h = curveLibraryChecksum(bytes.data(), bytes.size() - 8);
         for (int i = 0; i < 8; ++i)
             bytes[bytes.size() - 8 + i] = static_cast<char>(h >> (8 * i));
         return bytes;

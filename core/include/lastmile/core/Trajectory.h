@@ -49,4 +49,7 @@ namespace lastmile
 
     /** \brief Read a trajectory file. \throws std::runtime_error naming the file, line and reason */
     Trajectory readTrajectoryCsv(const std::string &path);
+
+    /** \brief Parse trajectory file text; \e sourceName is used in messages. \throws std::runtime_error */
+    Trajectory parseTrajectoryCsv(const std::string &text, const std::string &sourceName);
 } // namespace lastmile

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +46,9 @@ namespace lastmile
 
     /** \brief Current file format version. */
     constexpr unsigned CURVE_LIBRARY_FORMAT_VERSION = 1;
+
+    /** \brief The file's checksum (FNV-1a 64) of its first \e n bytes, everything before the checksum. */
+    std::uint64_t curveLibraryChecksum(const char *data, std::size_t n);
 
     /** \brief The file bytes of \e library. */
     std::string serializeCurveLibrary(const CurveLibrary &library);
