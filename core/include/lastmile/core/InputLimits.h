@@ -21,7 +21,7 @@ namespace lastmile
     /** \brief Largest curve table file, bytes (the default table is about 0.7 MB). */
     constexpr std::size_t MAX_CURVE_TABLE_FILE_BYTES = 64u << 20;
     /** \brief Largest trajectory CSV file, bytes. */
-    constexpr std::size_t MAX_TRAJECTORY_FILE_BYTES = 64u << 20;
+    constexpr std::size_t MAX_TRAJECTORY_FILE_BYTES = 256u << 20;
 
     /** \brief An accepted closed interval [min, max] of one kind of value, with its unit for messages. */
     struct ValueRange
@@ -59,7 +59,7 @@ namespace lastmile
     /** \brief Vertices of one polygon (the simplicity check is quadratic in it). */
     constexpr std::size_t MAX_POLYGON_VERTICES = 5000;
     /** \brief Vertices of all polygons of a scenario together. */
-    constexpr std::size_t MAX_TOTAL_POLYGON_VERTICES = 100000;
+    constexpr std::size_t MAX_TOTAL_POLYGON_VERTICES = 20000;
     /** \brief Points of all points obstacles of a scenario together. */
     constexpr std::size_t MAX_TOTAL_POINTS = 200000;
     /** \brief Moving obstacles of a scenario. */
