@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "MinimalScenario.h"
 #include "TestTempDir.h"
 #include "lastmile/core/InputLimits.h"
 #include "lastmile/core/PgmImage.h"
@@ -20,21 +21,12 @@ using json = nlohmann::json;
 
 namespace
 {
-    json baseScenario()
-    {
-        return json::parse(R"({
-  "format": "lastmile.scenario/1",
-  "bounds": {"xmin": -20, "ymin": -20, "xmax": 40, "ymax": 40},
-  "vehicle": {"length": 4.0, "width": 1.8, "max_curvature": 0.25, "max_speed": 3.0, "max_accel": 1.0},
-  "start": {"x": 0, "y": 0, "theta": 0},
-  "goal": {"x": 20, "y": 20, "theta": 0}
-})");
-    }
+    using test::minimalScenario;
 
-    /** The key path and reason of the error parsing \e edit(baseScenario()) in \e dir; "accepted" if none. */
+    /** The key path and reason of the error parsing \e edit(minimalScenario()) in \e dir; "accepted" if none. */
     std::string errorOf(const test::TempDir &dir, const std::function<void(json &)> &edit)
     {
-        json j = baseScenario();
+        json j = minimalScenario();
         edit(j);
         try
         {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "MinimalScenario.h"
 #include "TestTempDir.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/RosMapYaml.h"
@@ -18,16 +19,7 @@ using json = nlohmann::json;
 
 namespace
 {
-    json baseScenario()
-    {
-        return json::parse(R"({
-  "format": "lastmile.scenario/1",
-  "bounds": {"xmin": -20, "ymin": -20, "xmax": 40, "ymax": 40},
-  "vehicle": {"length": 4.0, "width": 1.8, "max_curvature": 0.25, "max_speed": 3.0, "max_accel": 1.0},
-  "start": {"x": 0, "y": 0, "theta": 0},
-  "goal": {"x": 20, "y": 20, "theta": 0}
-})");
-    }
+    using test::minimalScenario;
 
     /** Exactly what ROS map_saver writes next to map.pgm. */
     const char *const MAP_SAVER_YAML = "image: map.pgm\n"
@@ -58,7 +50,7 @@ namespace
         Scenario parse(const json &j) const { return parseScenario(j.dump(), dir_.file("s.json"), dir_.path()); }
         Scenario parseGrid(const json &grid) const
         {
-            json j = baseScenario();
+            json j = minimalScenario();
             j["static_obstacles"] = json::array({grid});
             return parse(j);
         }
@@ -85,7 +77,7 @@ namespace
 
     json withGrid(const json &grid)
     {
-        json j = baseScenario();
+        json j = minimalScenario();
         j["static_obstacles"] = json::array({grid});
         return j;
     }
@@ -312,7 +304,7 @@ TEST(MapInputs, YamlFormErrorsNameTheScenarioKeyAndTheYamlKey)
 TEST(MapInputs, MaxReverseSpeedIsParsedAndAPositiveValueRefused)
 {
     MapFolder folder;
-    json j = baseScenario();
+    json j = minimalScenario();
     EXPECT_EQ(folder.parse(j).vehicle.maxReverseSpeed, 0.0); // default
     j["vehicle"]["max_reverse_speed"] = 0;
     EXPECT_EQ(folder.parse(j).vehicle.maxReverseSpeed, 0.0);
