@@ -727,8 +727,9 @@ namespace lastmile
                 SensingConfig s;
                 s.rateHz = within(positive(optionalNumber(j, p, "rate_hz", s.rateHz), "sensing.rate_hz"),
                                   SENSING_RATE_RANGE, "sensing.rate_hz");
-                s.positionNoiseStd = nonNegative(optionalNumber(j, p, "position_noise_std", s.positionNoiseStd),
-                                                 "sensing.position_noise_std");
+                s.positionNoiseStd = within(nonNegative(optionalNumber(j, p, "position_noise_std", s.positionNoiseStd),
+                                                        "sensing.position_noise_std"),
+                                            POSITION_NOISE_RANGE, "sensing.position_noise_std");
                 if (j.contains("seed"))
                 {
                     const json &seed = j.at("seed");

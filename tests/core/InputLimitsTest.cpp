@@ -134,6 +134,11 @@ TEST(InputLimits, CoordinatesAndBoundsStayInTheirRanges)
                                    }),
                            "moving_obstacles[0].trajectory[0].t: must be in"));
     EXPECT_TRUE(startsWith(errorOf(dir, [](json &j) { j["time_limit"] = 1e6; }), "time_limit: must be in"));
+    EXPECT_TRUE(startsWith(errorOf(dir,
+                                   [](json &j) {
+                                       j["sensing"] = {{"position_noise_std", 1e308}};
+                                   }),
+                           "sensing.position_noise_std: must be in [0, 100] m"));
 }
 
 TEST(InputLimits, CountsOfVerticesPointsObstaclesAndCellsAreBounded)

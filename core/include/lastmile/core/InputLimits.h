@@ -55,6 +55,7 @@ namespace lastmile
     constexpr ValueRange WAYPOINT_TIME_RANGE{-1e6, 1e6, "s"};
     constexpr ValueRange TIME_LIMIT_RANGE{0.0, 3600.0, "s"};
     constexpr ValueRange SENSING_RATE_RANGE{0.1, 1000.0, "Hz"};
+    constexpr ValueRange POSITION_NOISE_RANGE{0.0, 100.0, "m"};
 
     /** \brief Vertices of one polygon (the simplicity check is quadratic in it). */
     constexpr std::size_t MAX_POLYGON_VERTICES = 5000;
