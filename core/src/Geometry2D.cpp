@@ -72,8 +72,27 @@ namespace lastmile
             return boxCorners(x, y, x + g.resolution, y + g.resolution);
         }
 
-        bool rectangleHitsGrid(const RectangleCorners &r, const OccupancyGridObstacle &g)
+        /**
+         * \e r turned by -g.yaw about g.origin: where it lies relative to the grid as if the grid were
+         * not turned (distances and contacts are the same). \e r itself when yaw is 0.
+         */
+        RectangleCorners alignedWithGrid(const RectangleCorners &r, const OccupancyGridObstacle &g)
         {
+            if (g.yaw == 0.0)
+                return r;
+            const double c = std::cos(g.yaw), s = std::sin(g.yaw);
+            RectangleCorners out;
+            for (std::size_t i = 0; i < r.size(); ++i)
+            {
+                const Eigen::Vector2d d = r[i] - g.origin;
+                out[i] = g.origin + Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+            }
+            return out;
+        }
+
+        bool rectangleHitsGrid(const RectangleCorners &turned, const OccupancyGridObstacle &g)
+        {
+            const RectangleCorners r = alignedWithGrid(turned, g);
             const CellWindow w = cellsUnder(r, g);
             for (long row = std::max(0L, w.r0); row <= std::min<long>(g.rows - 1, w.r1); ++row)
                 for (long col = std::max(0L, w.c0); col <= std::min<long>(g.cols - 1, w.c1); ++col)
@@ -88,8 +107,9 @@ namespace lastmile
          * under the rectangle: every cell outside ring k is at least (k + 1) resolutions away, so the
          * search stops as soon as the best distance found is no more than that bound.
          */
-        double gridClearance(const RectangleCorners &r, const OccupancyGridObstacle &g, double cap)
+        double gridClearance(const RectangleCorners &turned, const OccupancyGridObstacle &g, double cap)
         {
+            const RectangleCorners r = alignedWithGrid(turned, g);
             double best = cap;
             if (g.cols <= 0 || g.rows <= 0)
                 return best;

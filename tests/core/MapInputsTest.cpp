@@ -2,6 +2,8 @@
 // map_server map YAML + PGM pairs (map_saver), plus the reversing key.
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -323,4 +325,46 @@ TEST(MapInputs, TrajectoryCsvReadsSignedSpeed)
     ASSERT_EQ(t.size(), 2u);
     EXPECT_EQ(t[1].v, -0.1);
     EXPECT_EQ(t[1].x, -0.005);
+}
+
+TEST(MapInputs, ExactGeometryJudgesATurnedGridByItsTurnedCells)
+{
+    // Oracle: each occupied cell as its world-frame square (corners from gridToWorld, checked above
+    // against the hand-derived quarter turn), brute force over all cells.
+    OccupancyGridObstacle g;
+    g.origin = Eigen::Vector2d(3.0, -2.0);
+    g.yaw = 0.7;
+    g.resolution = 0.5;
+    g.cols = 6;
+    g.rows = 4;
+    g.occupied = {1, 0, 0, 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    Scenario s;
+    s.staticObstacles.push_back(g);
+    Scenario unturned = s;
+    std::get<OccupancyGridObstacle>(unturned.staticObstacles[0]).yaw = 0.0;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> x(-1.0, 8.0), y(-4.0, 5.0), heading(-3.2, 3.2), side(0.05, 1.5);
+    int differsWhenUnturned = 0;
+    for (int i = 0; i < 2000; ++i)
+    {
+        const RectangleCorners r = orientedRectangle({x(rng), y(rng), heading(rng)}, side(rng), side(rng));
+        double oracle = std::numeric_limits<double>::infinity();
+        for (int row = 0; row < g.rows; ++row)
+            for (int col = 0; col < g.cols; ++col)
+                if (g.isOccupied(col, row))
+                {
+                    const std::vector<Eigen::Vector2d> cell{g.gridToWorld(col, row), g.gridToWorld(col + 1, row),
+                                                            g.gridToWorld(col + 1, row + 1),
+                                                            g.gridToWorld(col, row + 1)};
+                    oracle = std::min(oracle, polygonPolygonDistance(r, cell));
+                }
+        ASSERT_NEAR(rectangleStaticClearance(r, s), oracle, 1e-9) << i;
+        if (oracle > 1e-9 || oracle == 0.0)
+        {
+            ASSERT_EQ(rectangleHitsStaticObstacle(r, s), oracle == 0.0) << i;
+        }
+        if (std::abs(rectangleStaticClearance(r, unturned) - oracle) > 1e-6)
+            ++differsWhenUnturned;
+    }
+    EXPECT_GT(differsWhenUnturned, 500); // control: ignoring the yaw gets many wrong
 }
