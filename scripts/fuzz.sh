@@ -3,8 +3,9 @@
 # trajectory CSV. Builds the targets with clang (fuzzer + AddressSanitizer + UBSan) in build-fuzz/,
 # only the libraries they need, then runs each target from a seed corpus of the shipped files.
 #
-# Usage: scripts/fuzz.sh --smoke              each target a few seconds (CI)
-#        scripts/fuzz.sh --campaign SECONDS   each target SECONDS; corpora kept in build-fuzz/corpus
+# Usage: scripts/fuzz.sh --smoke                         each target a few seconds (CI)
+#        scripts/fuzz.sh --campaign SECONDS [TARGET...]  each target (default: all) SECONDS;
+#                                                        corpora kept and grown in build-fuzz/corpus
 # Prints per target: executions, crashes, hangs (> 10 s per input), leaks, out-of-memory; a finding's
 # input is kept in build-fuzz/findings/<target>/. Exits 1 when anything was found.
 set -euo pipefail
@@ -13,19 +14,21 @@ cd "$(dirname "$0")/.."
 mode="${1:-}"
 case "$mode" in
     --smoke) seconds=6 ;;
-    --campaign) seconds="${2:?usage: scripts/fuzz.sh --campaign SECONDS}" ;;
+    --campaign) seconds="${2:?usage: scripts/fuzz.sh --campaign SECONDS [TARGET...]}"; shift 2 ;;
     *) echo "usage: scripts/fuzz.sh --smoke | --campaign SECONDS" >&2; exit 2 ;;
 esac
 
 build=build-fuzz
-targets=(scenario pgm map_yaml curve_table trajectory_csv)
+all_targets=(scenario pgm map_yaml curve_table trajectory_csv)
+targets=("${all_targets[@]}")
+if [ "$mode" = --campaign ] && [ $# -gt 0 ]; then targets=("$@"); fi
 declare -A max_len=([scenario]=65536 [pgm]=65536 [map_yaml]=4096 [curve_table]=16384 [trajectory_csv]=16384)
 
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLASTMILE_FUZZ=ON \
     -DLASTMILE_BUILD_TESTS=OFF -DLASTMILE_BUILD_BENCHMARKS=OFF -DLASTMILE_BUILD_DEMOS=OFF > "$build/configure.log" \
     || { cat "$build/configure.log"; exit 2; }
-cmake --build "$build" -j2 --target fuzz_make_table_seed $(printf 'fuzz_%s ' "${targets[@]}") > "$build/build.log" \
+cmake --build "$build" -j2 --target fuzz_make_table_seed $(printf 'fuzz_%s ' "${all_targets[@]}") > "$build/build.log" \
     || { tail -50 "$build/build.log"; exit 2; }
 
 # Seed corpora: the shipped scenarios and map, the seed files in fuzz/seeds, a generated table.
