@@ -17,6 +17,7 @@ option(LASTMILE_BUILD_DEMOS "Build the lastmile command-line program and example
 option(LASTMILE_WERROR "Treat compiler warnings as errors" OFF)
 option(LASTMILE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LASTMILE_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/test.sh --tsan)" OFF)
+option(LASTMILE_FUZZ "Build the libFuzzer targets in fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(LastmileWarnings)
@@ -35,10 +36,15 @@ if(LASTMILE_SANITIZE_THREAD)
     add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
     add_link_options(-fsanitize=thread)
 endif()
+if(LASTMILE_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Dependencies: all from Debian bookworm packages (scripts/install-deps.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.2 REQUIRED)
+find_package(nlohmann_json 3.9 REQUIRED) # ordered_json
+find_package(yaml-cpp 0.7 REQUIRED) # ROS map YAML files (core)
 find_package(Ceres 2.0 REQUIRED)
 find_package(fcl 0.7 REQUIRED)
 find_package(Threads REQUIRED)
@@ -53,6 +59,10 @@ foreach(dir ompl_ext timing replanning)
         add_subdirectory(${dir})
     endif()
 endforeach()
+
+if(LASTMILE_FUZZ)
+    add_subdirectory(fuzz)
+endif()
 
 if(LASTMILE_BUILD_DEMOS)
     find_package(Boost 1.74 REQUIRED COMPONENTS program_options)

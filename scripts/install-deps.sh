@@ -11,10 +11,12 @@ packages=(
     libeigen3-dev
     libboost-dev libboost-program-options-dev
     nlohmann-json3-dev
+    libyaml-cpp-dev                 # ROS map_server map YAML files
     libgtest-dev libbenchmark-dev
     libnlopt-cxx-dev                # SLSQP, the timing benchmark's baseline
     python3-matplotlib              # benchmark plots
     librsvg2-bin                    # rsvg-convert: --png pictures (optional)
+    clang libclang-rt-14-dev        # libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()
