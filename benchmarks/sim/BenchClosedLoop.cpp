@@ -2,7 +2,8 @@
 // the robustness sets (missed detections, more noise, occlusion). Reports per scenario and set:
 // outcomes, time and length, clearance, planning-cycle times, replans. A plain program (each run is
 // seconds long; Google Benchmark's repetition model does not fit): Markdown on stdout, JSON/CSV and
-// the box plots (Fig. 9) in --out, progress on stderr.
+// the box plots (Fig. 9) in --out, progress on stderr. Exit 1 when a run collided (or, with --quick,
+// when a run did not reach the goal: the quick runs all must), so that its ctest smoke test fails.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -147,7 +148,9 @@ int main(int argc, char **argv)
         "out", po::value(&outDir)->default_value(outDir), "folder for the summary files")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "png", po::bool_switch(&png), "also render summary.svg to summary.png (rsvg-convert)")(
-        "quick", po::bool_switch(&quick), "smoke test: pedestrian x 2 seeds, nominal set only");
+        "quick", po::bool_switch(&quick),
+        "smoke test: pedestrian x 2 seeds, nominal set only (unless --scenarios names others); every run "
+        "must reach the goal");
     po::variables_map vm;
     try
     {
@@ -166,7 +169,8 @@ int main(int argc, char **argv)
     }
     if (quick)
     {
-        scenarioList = "pedestrian";
+        if (scenarioList.empty())
+            scenarioList = "pedestrian";
         setList = "nominal";
         seeds = 2;
     }
@@ -230,7 +234,7 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     std::vector<sim::RunRecord> records(work.size());
     std::atomic<std::size_t> next{0};
-    std::atomic<int> collided{0};
+    std::atomic<int> collided{0}, missedGoal{0};
     std::mutex progressMutex;
     std::size_t done = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -257,6 +261,8 @@ int main(int argc, char **argv)
             records[j].cpuSeconds = cpu;
             if (r.collided)
                 ++collided;
+            if (!r.reachedGoal)
+                ++missedGoal;
             std::lock_guard<std::mutex> lock(progressMutex);
             ++done;
             const double t = elapsed();
@@ -317,5 +323,12 @@ int main(int argc, char **argv)
               << " cores asked for (CPU share per row: the simulating thread only, without background replans); "
                  "summary in "
               << outDir << "\n";
+    if (collided > 0 || (quick && missedGoal > 0))
+    {
+        std::fprintf(stderr, "bench_closed_loop: %d of %zu runs collided, %d did not reach the goal%s\n",
+                     collided.load(), work.size(), missedGoal.load(),
+                     quick ? " (--quick: every run must reach it)" : "");
+        return 1;
+    }
     return 0;
 }

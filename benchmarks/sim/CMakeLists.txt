@@ -8,3 +8,12 @@ if(LASTMILE_BUILD_TESTS)
              COMMAND bench_closed_loop --quick --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
     set_tests_properties(benchmark.closed_loop_quick PROPERTIES LABELS "benchmark" TIMEOUT 120)
 endif()
+# Its control: a scenario in which the ego is rammed from behind must make the smoke test fail (the
+# message is printed only just before exit status 1).
+if(LASTMILE_BUILD_TESTS)
+    add_test(NAME benchmark.closed_loop_quick_fails_on_collision
+             COMMAND bench_closed_loop --quick --scenario-dir ${CMAKE_CURRENT_SOURCE_DIR}/control --scenarios rammed
+                     --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/quick_control)
+    set_tests_properties(benchmark.closed_loop_quick_fails_on_collision PROPERTIES LABELS "benchmark" TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "bench_closed_loop: [1-9][0-9]* of [0-9]+ runs collided")
+endif()
