@@ -34,4 +34,9 @@ else
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DLASTMILE_WERROR=ON
 fi
 cmake --build "$build" -j2
-ctest --test-dir "$build" --output-on-failure -j2
+# A skipped test fails the run: every dependency is installed above, so a skip hides a check.
+ctest --test-dir "$build" --output-on-failure -j2 | tee "$build/ctest.log"
+if grep -q '(Skipped)' "$build/ctest.log"; then
+    echo "scripts/test.sh: a test skipped (listed above as Skipped); every test must run" >&2
+    exit 1
+fi

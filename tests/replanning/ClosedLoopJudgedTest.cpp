@@ -54,13 +54,16 @@ namespace
     {
     };
 
-    /** Every shipped dynamic scenario, seeds 1-3: all reach the goal (Blocked too: it waits, then
-        passes once the stopped car has left; docs/closed-loop.md). */
+    /**
+     * Every shipped dynamic scenario, seeds 1-3 (Wait 2 and 3: its runs cost ten times the others' CPU,
+     * and ClosedLoopTest judges its seed 1): all reach the goal, Blocked too (it waits, then passes once
+     * the stopped car has left; docs/closed-loop.md).
+     */
     std::vector<JudgedRun> nominalRuns()
     {
         std::vector<JudgedRun> runs;
         for (const char *name : {"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"})
-            for (std::uint64_t seed = 1; seed <= 3; ++seed)
+            for (std::uint64_t seed = std::string(name) == "wait" ? 2 : 1; seed <= 3; ++seed)
                 runs.push_back({name, "nominal", seed, true});
         return runs;
     }

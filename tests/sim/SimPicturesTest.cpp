@@ -466,10 +466,11 @@ TEST(SimulateCli, PngNeedsRsvgConvert)
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-TEST(PngExport, ConvertsWhenInstalled)
+// rsvg-convert is a declared dependency (scripts/install-deps.sh installs librsvg2-bin): its absence
+// fails this test rather than skipping it.
+TEST(PngExport, ConvertsWithTheInstalledRsvgConvert)
 {
-    if (viz::findRsvgConvert().empty())
-        GTEST_SKIP() << viz::rsvgConvertMissingMessage();
+    ASSERT_NE(viz::findRsvgConvert(), "") << viz::rsvgConvertMissingMessage();
     const test::TempDir dir;
     const std::string svg = dir.write("a.svg", viz::drawBoxPlotSvg({{"t", {{"x", {1, 2, 3}}}}}, 1, "png"));
     ASSERT_EQ(viz::convertSvgToPng(svg, dir.file("a.png")), "");
