@@ -2,7 +2,7 @@
 # and whole runs in the simulated closed loop (the harness of demos/sim) judged independently.
 lastmile_add_gtest(NAME replanning_tests
     SOURCES QuietPlanner.cpp PlannedMotionTest.cpp PathPlannerTest.cpp StateMachineTest.cpp ClosedLoopTest.cpp
-    LIBS lastmile::replanning lastmile_sim nlohmann_json::nlohmann_json
+    LIBS lastmile::replanning lastmile_sim lastmile_test_support nlohmann_json::nlohmann_json
     LABELS replanning)
 # Every shipped dynamic scenario x seeds and the robustness conditions, driven traces judged by the
 # independent TrajectoryJudge; one ctest test per run (gtest_discover_tests), so `ctest -j` spreads them.

@@ -1,6 +1,6 @@
 // The replanning loop driven in the simulated closed loop on shipped dynamic scenarios, judged
-// independently from the written run folder: trace.csv and the scenario's scripted obstacles, exact
-// rectangle/disk geometry at every 10 ms row. Also its corridor and occlusion-phantom geometry.
+// independently from the written run folder: trace.csv against the scenario's scripted obstacles by
+// the TrajectoryJudge (tests/support). Also its corridor and occlusion-phantom geometry.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +12,7 @@
 
 #include "../core/TestTempDir.h"
 #include "../sim/TraceFormat.h"
+#include "TrajectoryJudge.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -32,35 +33,13 @@ namespace
         return std::string(LASTMILE_SOURCE_DIR) + "/scenarios/dynamic/" + name + ".json";
     }
 
-    /**
-     * Independent judge: the exact car rectangle at every trace row (10 ms apart) against every
-     * scripted obstacle's exact footprint and the static obstacles. Between rows the car moves
-     * <= 3 cm; the returned clearance is the smallest exact distance to a moving obstacle.
-     */
-    double independentMovingClearance(const Scenario &sc, const Trajectory &trace, bool &collided)
+    /** The judge (tests/support) on a re-read trace: collision-free (exact footprint, proven between
+        rows), the motion limits, continuity and the start; the goal only when \e atGoal. */
+    std::string judgeTrace(const Scenario &sc, const Trajectory &trace, bool atGoal)
     {
-        collided = false;
-        double minD = std::numeric_limits<double>::infinity();
-        for (const TrajectorySample &r : trace)
-        {
-            const RectangleCorners car = orientedRectangle({r.x, r.y, r.theta}, sc.vehicle.length, sc.vehicle.width);
-            if (rectangleHitsStaticObstacle(car, sc))
-                collided = true;
-            for (const MovingObstacle &o : sc.movingObstacles)
-            {
-                const Pose2 p = o.trajectory.poseAt(r.t);
-                const Eigen::Vector2d c(p.x, p.y);
-                const bool hit = o.shape.type == ObstacleShape::Type::Disk
-                                     ? rectangleIntersectsDisk(car, c, o.shape.radius)
-                                     : rectanglesIntersect(car, orientedRectangle(p, o.shape.length, o.shape.width));
-                collided = collided || hit;
-                minD = std::min(minD,
-                                o.shape.type == ObstacleShape::Type::Disk
-                                    ? polygonDiskDistance(car, c, o.shape.radius)
-                                    : polygonPolygonDistance(car, orientedRectangle(p, o.shape.length, o.shape.width)));
-            }
-        }
-        return minD;
+        test::JudgeOptions options;
+        options.checkGoal = atGoal;
+        return test::firstTrajectoryViolation(sc, trace, options);
     }
 
     /** Runs the scenario, writes and re-reads the run folder, and judges it. Returns the re-read trace
@@ -80,9 +59,7 @@ namespace
 
         const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
         expectTraceFormat(trace, sc.vehicle);
-        bool collided = false;
-        const double clearance = independentMovingClearance(sc, trace, collided);
-        EXPECT_FALSE(collided) << name << " seed " << seed;
+        EXPECT_EQ(judgeTrace(sc, trace, true), "") << name << " seed " << seed;
 
         // Reached the goal (pose within tolerance, standing) or stopped: never moving at the end.
         const TrajectorySample &last = trace.back();
@@ -96,12 +73,11 @@ namespace
         for (const char *key :
              {"reached_goal", "collided", "total_time", "path_length", "min_clearance", "replans", "planning_ms_max"})
             EXPECT_TRUE(m.contains(key)) << key;
-        EXPECT_EQ(m["collided"].get<bool>(), collided);
+        EXPECT_FALSE(m["collided"].get<bool>());
         EXPECT_EQ(m["reached_goal"].get<bool>(), atGoal);
         EXPECT_NEAR(m["total_time"].get<double>(), last.t, 1e-9);
         EXPECT_NEAR(m["path_length"].get<double>(), last.s, 1e-9);
-        EXPECT_NEAR(m["min_clearance_moving"].get<double>(), clearance, 1e-9);
-        EXPECT_LE(m["min_clearance"].get<double>(), clearance + 1e-12);
+        EXPECT_NEAR(m["min_clearance"].get<double>(), test::minimumRowClearance(sc, trace), 1e-6);
 
         // obstacles.csv: the header, then one row per obstacle per trace row, on the script.
         std::ifstream obs(folder + "/obstacles.csv");
@@ -230,9 +206,7 @@ TEST(ClosedLoop, AScenarioThatCannotBeDoneSafelyEndsStoppedBehindTheBlockerNotCo
         sim::writeRunFolder(folder, sc, res);
         const Trajectory trace = readTrajectoryCsv(folder + "/trace.csv");
         expectTraceFormat(trace, sc.vehicle);
-        bool collided = false;
-        independentMovingClearance(sc, trace, collided);
-        EXPECT_FALSE(collided) << "seed " << seed;
+        EXPECT_EQ(judgeTrace(sc, trace, false), "") << "seed " << seed;
         // Standing still for the last 10 s (not creeping), behind the leader.
         for (const TrajectorySample &r : trace)
             if (r.t >= sc.timeLimit - 10.0)
