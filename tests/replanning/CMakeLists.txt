@@ -5,8 +5,9 @@ lastmile_add_gtest(NAME replanning_tests
     LIBS lastmile::replanning lastmile_sim lastmile_test_support nlohmann_json::nlohmann_json
     LABELS replanning)
 # Every shipped dynamic scenario x seeds and the robustness conditions, driven traces judged by the
-# independent TrajectoryJudge; one ctest test per run (gtest_discover_tests), so `ctest -j` spreads them.
+# independent TrajectoryJudge; one ctest test per run (gtest_discover_tests), so `ctest -j` spreads them
+# (`ctest -R ClosedLoopJudged`).
 lastmile_add_gtest(NAME replanning_judged_tests
     SOURCES ClosedLoopJudgedTest.cpp
     LIBS lastmile::replanning lastmile_sim lastmile_test_support
-    LABELS replanning closed_loop)
+    LABELS replanning)
