@@ -82,6 +82,8 @@ namespace lastmile::sim
             return "missProbability must be in [0, 1)";
         if (!(noiseScale >= 0.0) || !std::isfinite(noiseScale))
             return "noiseScale must be finite and >= 0";
+        if (!planner)
+            return "planner must be set";
         return {};
     }
 
@@ -142,7 +144,7 @@ namespace lastmile::sim
         res.minClearanceMoving = inf;
         res.minClearanceStatic = inf;
 
-        replanning::ReplanningLoop loop(scenario, config.loopConfig(scenario), seed);
+        replanning::ReplanningLoop loop(scenario, config.loopConfig(scenario), seed, config.planner);
         res.planned = loop.initialize();
         res.initialFailure = loop.initialFailure();
         res.initialPlanningMs = loop.initialPlanningMs();

@@ -27,6 +27,10 @@ namespace lastmile::sim
         /** Multiplies the scenario's sensing.position_noise_std, for the sensor and the tracker alike
             (robustness runs). */
         double noiseScale{1.0};
+        /** The loop's path planner. CurveBiRRT within the counted workBudget() by default, so that a
+            run replays bit for bit on any host and in any build (the clock budget of a robot, the
+            default of ReplanningLoop, would give a slower host fewer iterations). */
+        replanning::PathPlanner planner{replanning::curveBiRRTPlanner(replanning::workBudget())};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;

@@ -3,6 +3,8 @@
 #include <functional>
 #include <vector>
 
+#include <ompl/base/PlannerTerminationCondition.h>
+
 #include "lastmile/core/Scenario.h"
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
@@ -15,7 +17,8 @@ namespace lastmile::replanning
         /** The static problem: the loop's map with the start where the car is (or will be) and the
             stopped tracks and motion corridor added as static obstacles. */
         Scenario problem;
-        /** Planning budget, s (the default planner: of the planning thread's CPU time). */
+        /** Planning budget, s: of the planning thread's CPU time (threadCpuTimeBudget(), the default) or
+            counted in work (workBudget(), the simulator's). */
         double timeLimit{0.0};
         /** A fresh, reproducible, non-zero seed per request. */
         unsigned int seed{1};
@@ -42,14 +45,49 @@ namespace lastmile::replanning
     using PathPlanner = std::function<PlannedPath(const PathRequest &)>;
 
     /**
-     * \brief CurveBiRRT through planScenario(), the default. The budget is the calling thread's CPU time,
-     * not wall time: on a loaded machine a wall-time budget left the search a fraction of its
-     * iterations, and the same seed found a path or not depending on the load. The search is stopped
-     * after WALL_TIME_CAP times the budget of wall time anyway. A problem that cannot be set up (a
+     * \brief Makes a request's termination condition, once its search is set up; called on the planning
+     * thread. It ends the search and then the shortcut (which runs in what is left of it).
+     */
+    using PlanningBudget = std::function<ompl::base::PlannerTerminationCondition(const PathRequest &)>;
+
+    /** \brief threadCpuTimeBudget()'s wall-time cap, in multiples of its CPU-time budget. */
+    constexpr double WALL_TIME_CAP = 10.0;
+
+    /**
+     * \brief The clock budget, for a robot: timeLimit s of the calling thread's CPU time, not wall time
+     * (on a loaded machine a wall-time budget left the search a fraction of its iterations, and the
+     * same seed found a path or not depending on the load), and at most WALL_TIME_CAP times it of wall
+     * time. A search that runs to it does as many iterations as the host's speed allows.
+     */
+    PlanningBudget threadCpuTimeBudget();
+
+    /**
+     * \brief Work per second of budget in workBudget(): checks of the termination condition, which
+     * CurveBiRRT makes once per iteration and the shortcut once per candidate curve. About what
+     * threadCpuTimeBudget() gives a Release build on a 2-core x86-64 host of 2026 (CurveBiRRT's
+     * iterationCount() over its thread CPU time in searches that ran to their budget).
+     */
+    constexpr double WORK_CHECKS_PER_SECOND = 30000.0;
+
+    /** \brief workBudget()'s wall-time safety cap, in multiples of the request's timeLimit: far beyond a
+        sanitizer build's or a loaded host's slow-down, so that the counted work is what ends a search. */
+    constexpr double WORK_WALL_TIME_CAP = 200.0;
+
+    /**
+     * \brief The counted budget, for simulation: a request's timeLimit s become round(timeLimit *
+     * \e checksPerSecond) checks of the condition (at least one), so that a search and its shortcut
+     * do the same work, and a seed gives the same path, on any host and in any build. The wall-time
+     * cap (WORK_WALL_TIME_CAP times timeLimit) only keeps a stuck host from hanging; a search it ends
+     * is reported with OMPL_WARN, since it is no longer reproducible.
+     */
+    PlanningBudget workBudget(double checksPerSecond = WORK_CHECKS_PER_SECOND);
+
+    /**
+     * \brief CurveBiRRT through planScenario() within \e budget. A problem that cannot be set up (a
      * start pose out of bounds, say) is NoPath.
      */
-    PathPlanner curveBiRRTPlanner();
+    PathPlanner curveBiRRTPlanner(PlanningBudget budget);
 
-    /** \brief The default planner's wall-time cap, in multiples of its CPU-time budget. */
-    constexpr double WALL_TIME_CAP = 10.0;
+    /** \brief The default planner: CurveBiRRT within threadCpuTimeBudget(). */
+    PathPlanner curveBiRRTPlanner();
 } // namespace lastmile::replanning
