@@ -64,8 +64,9 @@ namespace lastmile::replanning
     /**
      * \brief Work per second of budget in workBudget(): checks of the termination condition, which
      * CurveBiRRT makes once per iteration and the shortcut once per candidate curve. About what
-     * threadCpuTimeBudget() gives a Release build on a 2-core x86-64 host of 2026 (CurveBiRRT's
-     * iterationCount() over its thread CPU time in searches that ran to their budget).
+     * threadCpuTimeBudget() gives a Release build on a 2-core x86-64 host (CurveBiRRT's iterations per
+     * CPU second in searches that ran to their budget: 28 000 to 31 000 in most, up to 80 000 where
+     * iterations are cheap).
      */
     constexpr double WORK_CHECKS_PER_SECOND = 30000.0;
 
