@@ -11,3 +11,6 @@ lastmile_add_gtest(NAME replanning_judged_tests
     SOURCES ClosedLoopJudgedTest.cpp
     LIBS lastmile::replanning lastmile_sim lastmile_test_support
     LABELS replanning)
+# A simulated run replays bit for bit under the counted work budget, however slow the host.
+lastmile_add_gtest(NAME replay_tests SOURCES QuietPlanner.cpp ReplayTest.cpp LIBS lastmile::replanning lastmile_sim
+    LABELS replanning)
