@@ -8,9 +8,8 @@
 #                                                          the wall-time column planning_ms
 #
 # The matrix: the 7 scenarios of scenarios/dynamic x seeds 1..5 (nominal), and x seeds 1..2 with
-# each robustness flag (--miss-probability 0.2, --noise-scale 3, --occlusion). A planning budget is
-# the planning thread's CPU time, so a run is reproducible unless a search ends right at its budget;
-# record twice with the same binary to see which runs are not.
+# each robustness flag (--miss-probability 0.2, --noise-scale 3, --occlusion). The simulator's
+# planning budgets are counted work, so the same binary gives the same files on any host and load.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
