@@ -1,5 +1,5 @@
 # Pictures: a small SVG writer shared by every command that draws.
-add_library(lastmile_viz STATIC SvgCanvas.cpp PlotPanel.cpp TimingSvg.cpp ProfileSvg.cpp BoxPlotSvg.cpp SampleStatistics.cpp PngExport.cpp)
+add_library(lastmile_viz STATIC SvgCanvas.cpp StaticObstacleSvg.cpp PlotPanel.cpp TimingSvg.cpp ProfileSvg.cpp BoxPlotSvg.cpp SampleStatistics.cpp PngExport.cpp)
 target_include_directories(lastmile_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lastmile_viz PUBLIC Eigen3::Eigen lastmile::timing)
 lastmile_set_warnings(lastmile_viz)

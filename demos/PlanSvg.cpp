@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <variant>
 
+#include "StaticObstacleSvg.h"
 #include "SvgCanvas.h"
 #include "lastmile/core/Footprint.h"
 
@@ -23,21 +24,7 @@ namespace lastmile::viz
 
         void drawObstacle(SvgCanvas &c, const StaticObstacle &o)
         {
-            const std::string style = "fill='#9a9a9a' stroke='#555' stroke-width='1'";
-            if (const auto *d = std::get_if<DiskObstacle>(&o))
-                c.circle(d->centre, d->radius, style);
-            else if (const auto *p = std::get_if<PolygonObstacle>(&o))
-                c.polygon(p->vertices, style);
-            else if (const auto *pts = std::get_if<PointsObstacle>(&o))
-                for (const auto &q : pts->points)
-                    c.circle(q, pts->radius, style);
-            else if (const auto *g = std::get_if<OccupancyGridObstacle>(&o))
-                for (int row = 0; row < g->rows; ++row)
-                    for (int col = 0; col < g->cols; ++col)
-                        if (g->isOccupied(col, row))
-                            c.rect(g->origin.x() + col * g->resolution, g->origin.y() + row * g->resolution,
-                                   g->origin.x() + (col + 1) * g->resolution, g->origin.y() + (row + 1) * g->resolution,
-                                   "fill='#9a9a9a'");
+            drawStaticObstacle(c, o, "fill='#9a9a9a' stroke='#555' stroke-width='1'", "fill='#9a9a9a'");
         }
 
         void drawCar(SvgCanvas &c, const CircleFootprint &fp, const Pose2 &pose, const std::string &style)

@@ -10,6 +10,7 @@
 #include "OutputFormat.h"
 #include "PlotPanel.h"
 #include "ProfileSvg.h"
+#include "StaticObstacleSvg.h"
 #include "SvgCanvas.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/Geometry2D.h"
@@ -62,24 +63,8 @@ namespace lastmile::sim
 
         void drawStatic(viz::SvgCanvas &svg, const Scenario &scenario)
         {
-            const std::string style = "fill='#bbb' stroke='#777' stroke-width='1'";
             for (const StaticObstacle &o : scenario.staticObstacles)
-            {
-                if (const auto *d = std::get_if<DiskObstacle>(&o))
-                    svg.circle(d->centre, d->radius, style);
-                else if (const auto *p = std::get_if<PolygonObstacle>(&o))
-                    svg.polygon(p->vertices, style);
-                else if (const auto *pts = std::get_if<PointsObstacle>(&o))
-                    for (const auto &q : pts->points)
-                        svg.circle(q, pts->radius, style);
-                else if (const auto *g = std::get_if<OccupancyGridObstacle>(&o))
-                    for (int r = 0; r < g->rows; ++r)
-                        for (int c = 0; c < g->cols; ++c)
-                            if (g->isOccupied(c, r))
-                                svg.rect(g->origin.x() + c * g->resolution, g->origin.y() + r * g->resolution,
-                                         g->origin.x() + (c + 1) * g->resolution,
-                                         g->origin.y() + (r + 1) * g->resolution, "fill='#bbb'");
-            }
+                viz::drawStaticObstacle(svg, o, "fill='#bbb' stroke='#777' stroke-width='1'", "fill='#bbb'");
         }
     } // namespace
 

@@ -19,6 +19,8 @@
 #include "PngExport.h"
 #include "ProfileSvg.h"
 #include "SampleStatistics.h"
+#include "StaticObstacleSvg.h"
+#include "SvgCanvas.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
@@ -317,6 +319,38 @@ TEST(ProfileSvg, PlottedValuesEqualTheTrace)
     for (const Element &e : all)
         dashed += e.name == "line" && e.attributes.count("stroke-dasharray");
     EXPECT_EQ(dashed, 3u);
+}
+
+// A grid turned by its yaw is drawn turned: the one occupied cell of a grid at yaw pi/2 about the
+// origin covers x in [-1, 0], y in [0, 1] (the cell's corners turned by hand: (x, y) -> (-y, x)).
+// Control: the same grid at yaw 0 is drawn as the axis-aligned rectangle [0, 1] x [0, 1].
+TEST(StaticObstacleSvg, TurnedGridCellsAreDrawnTurned)
+{
+    OccupancyGridObstacle grid;
+    grid.resolution = 1.0;
+    grid.cols = 2;
+    grid.rows = 1;
+    grid.occupied = {1, 0};
+    grid.yaw = M_PI / 2.0;
+    const auto drawn = [](const StaticObstacle &o)
+    {
+        viz::SvgCanvas canvas(-3.0, -3.0, 3.0, 3.0, 600.0);
+        viz::drawStaticObstacle(canvas, o, "", "fill='#000'");
+        return canvas.str();
+    };
+    const auto expected = [](const std::vector<Eigen::Vector2d> &corners)
+    {
+        viz::SvgCanvas canvas(-3.0, -3.0, 3.0, 3.0, 600.0);
+        canvas.polygon(corners, "fill='#000'");
+        return canvas.str();
+    };
+    EXPECT_EQ(drawn(grid), expected({{0.0, 0.0}, {0.0, 1.0}, {-1.0, 1.0}, {-1.0, 0.0}}));
+
+    grid.yaw = 0.0;
+    viz::SvgCanvas aligned(-3.0, -3.0, 3.0, 3.0, 600.0);
+    aligned.rect(0.0, 0.0, 1.0, 1.0, "fill='#000'");
+    EXPECT_EQ(drawn(grid), aligned.str());
+    EXPECT_NE(drawn(grid), expected({{0.0, 0.0}, {0.0, 1.0}, {-1.0, 1.0}, {-1.0, 0.0}}));
 }
 
 TEST(RunSummary, SetNames)
