@@ -1,6 +1,6 @@
 // Lattice feasibility search on the paper's disk worlds (resolution-limited): is there any forward,
 // curvature-continuous path for this car, built from the planner's own table curves, between start and
-// goal? (Issue 3: seven worlds are solved by no CurveBiRRT variant; are they feasible at all?)
+// goal? (Some worlds are solved by no CurveBiRRT variant; are they feasible at all?)
 //
 // Search: A* (g = driven length, h = straight-line distance to the goal) over continuous states
 // (x, y, theta, kappa) with duplicate detection on a lattice of cells (x, y on a square grid, theta in
