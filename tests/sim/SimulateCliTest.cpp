@@ -51,7 +51,7 @@ namespace
     const nlohmann::json ROAD_WALL = {{"type", "polygon"}, {"vertices", {{4.5, -4}, {5.5, -4}, {5.5, 4}, {4.5, 4}}}};
 } // namespace
 
-// No first path (audit 2026-12-17: reported "stopped" at t = 0 with v = 0 and exit 0, even for a car at
+// No first path (once reported "stopped" at t = 0 with v = 0 and exit 0, even for a car at
 // 3 m/s 2.5 m before a wall): exit 1; a moving car brakes at max_accel along its start curvature and
 // is judged like any run (here it cannot stop before the wall: 4.5 m needed); a car at rest stays.
 TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
@@ -94,7 +94,7 @@ TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
     EXPECT_EQ(standing.front().v, 0.0);
 }
 
-// Bad input found by the audit, each of which ran or wrote before: a sensing rate the simulator
+// Bad input that once ran or wrote: a sensing rate the simulator
 // cannot scan at (1e300 Hz ran for ever), robustness options named by their flags, an output path
 // that would leave a half-written run folder.
 TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
@@ -104,7 +104,7 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
         editedPedestrian(dir, "fast.json", [](nlohmann::json &j) { j["sensing"]["rate_hz"] = 1e300; });
     EXPECT_EQ(cli::runSimulate({fast, "--out", dir.file("fast")}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(dir.file("fast")));
-    // A time limit the simulator cannot keep in memory (stress audit: 1e300 s overflowed the step count
+    // A time limit the simulator cannot keep in memory (1e300 s once overflowed the step count
     // and crashed) and a speed its step cannot follow.
     const std::string endless =
         editedPedestrian(dir, "endless.json", [](nlohmann::json &j) { j["time_limit"] = 1e300; });
@@ -131,7 +131,7 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
 }
 
 // A car faster than 10 m/s: the simulation step shrinks so that trace rows stay at most 0.1 m apart
-// (stress audit: at 30 m/s the 10 ms rows were 0.3 m apart); at the paper's speeds it stays 10 ms.
+// (at 30 m/s 10 ms rows would be were 0.3 m apart); at the paper's speeds it stays 10 ms.
 TEST(SimulateCli, FastCarsGetRowsAtMostATenthOfAMetreApart)
 {
     const test::TempDir dir;
