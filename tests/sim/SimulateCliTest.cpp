@@ -131,7 +131,7 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
 }
 
 // A car faster than 10 m/s: the simulation step shrinks so that trace rows stay at most 0.1 m apart
-// (at 30 m/s 10 ms rows would be were 0.3 m apart); at the paper's speeds it stays 10 ms.
+// (at 30 m/s 10 ms rows would be 0.3 m apart); at the paper's speeds it stays 10 ms.
 TEST(SimulateCli, FastCarsGetRowsAtMostATenthOfAMetreApart)
 {
     const test::TempDir dir;
