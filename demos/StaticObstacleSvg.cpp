@@ -1,5 +1,7 @@
 #include "StaticObstacleSvg.h"
 
+#include "lastmile/core/GridRectangles.h"
+
 #include <variant>
 #include <vector>
 
@@ -7,22 +9,21 @@ namespace lastmile::viz
 {
     namespace
     {
+        /** The occupied cells as the collision model holds them: merged rectangles, not one element per cell. */
         void drawGridCells(SvgCanvas &canvas, const OccupancyGridObstacle &g, const std::string &cellStyle)
         {
-            for (int row = 0; row < g.rows; ++row)
-                for (int col = 0; col < g.cols; ++col)
-                {
-                    if (!g.isOccupied(col, row))
-                        continue;
-                    if (g.yaw == 0.0)
-                        canvas.rect(g.origin.x() + col * g.resolution, g.origin.y() + row * g.resolution,
-                                    g.origin.x() + (col + 1) * g.resolution, g.origin.y() + (row + 1) * g.resolution,
-                                    cellStyle);
-                    else
-                        canvas.polygon({g.gridToWorld(col, row), g.gridToWorld(col + 1, row),
-                                        g.gridToWorld(col + 1, row + 1), g.gridToWorld(col, row + 1)},
-                                       cellStyle);
-                }
+            for (const CellRectangle &r : mergeOccupiedCells(g))
+            {
+                const int col1 = r.col + r.cols;
+                const int row1 = r.row + r.rows;
+                if (g.yaw == 0.0)
+                    canvas.rect(g.origin.x() + r.col * g.resolution, g.origin.y() + r.row * g.resolution,
+                                g.origin.x() + col1 * g.resolution, g.origin.y() + row1 * g.resolution, cellStyle);
+                else
+                    canvas.polygon({g.gridToWorld(r.col, r.row), g.gridToWorld(col1, r.row), g.gridToWorld(col1, row1),
+                                    g.gridToWorld(r.col, row1)},
+                                   cellStyle);
+            }
         }
     } // namespace
 

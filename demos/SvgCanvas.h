@@ -34,12 +34,14 @@ namespace lastmile::viz
         /** \brief World length to pixels. */
         double scale() const { return scale_; }
 
+        /** \brief The pixel coordinates of world x and world y (y grows downwards in pixels). */
+        double px(double x) const;
+        double py(double y) const;
+
         /** \brief The finished document. */
         std::string str() const;
 
     private:
-        double px(double x) const;
-        double py(double y) const;
         std::string points(const std::vector<Eigen::Vector2d> &pts) const;
 
         double xmin_, ymax_, scale_, width_, height_;

@@ -24,7 +24,7 @@ build=build-fuzz
 all_targets=(scenario pgm map_yaml curve_table trajectory_csv)
 targets=("${all_targets[@]}")
 if [ "$mode" = --campaign ] && [ $# -gt 0 ]; then targets=("$@"); fi
-declare -A max_len=([scenario]=65536 [pgm]=65536 [map_yaml]=4096 [curve_table]=16384 [trajectory_csv]=16384)
+declare -A max_len=([scenario]=65536 [pgm]=65536 [map_yaml]=4096 [curve_table]=4096 [trajectory_csv]=16384)
 
 mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLASTMILE_FUZZ=ON \

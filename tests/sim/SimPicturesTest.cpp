@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <random>
 #include <sstream>
@@ -131,6 +132,17 @@ namespace
         EXPECT_TRUE(open.empty()) << "unclosed elements, first <" << (open.empty() ? "" : open.front()) << ">";
         EXPECT_TRUE(sawRoot);
         return elements;
+    }
+
+    /** The elements named \e name filled with \e fill (the canvas' background is another rect). */
+    std::vector<Element> withNameAndFill(const std::vector<Element> &all, const std::string &name,
+                                         const std::string &fill)
+    {
+        std::vector<Element> out;
+        std::copy_if(all.begin(), all.end(), std::back_inserter(out),
+                     [&](const Element &e)
+                     { return e.name == name && e.attributes.count("fill") && e.attributes.at("fill") == fill; });
+        return out;
     }
 
     std::vector<Element> withClass(const std::vector<Element> &all, const std::string &cls)
@@ -351,6 +363,49 @@ TEST(StaticObstacleSvg, TurnedGridCellsAreDrawnTurned)
     aligned.rect(0.0, 0.0, 1.0, 1.0, "fill='#000'");
     EXPECT_EQ(drawn(grid), aligned.str());
     EXPECT_NE(drawn(grid), expected({{0.0, 0.0}, {0.0, 1.0}, {-1.0, 1.0}, {-1.0, 0.0}}));
+}
+
+// A grid is drawn as few rectangles that cover exactly its occupied cells: every cell centre is
+// inside exactly one drawn rectangle when the cell is occupied and inside none when it is free
+// (brute force over all cells of a seeded random grid). A full 300 x 300 grid is one element.
+TEST(StaticObstacleSvg, GridCellsAreDrawnAsCoveringRectangles)
+{
+    OccupancyGridObstacle grid;
+    grid.resolution = 0.5;
+    grid.cols = 60;
+    grid.rows = 40;
+    std::mt19937_64 rng(7);
+    grid.occupied.resize(static_cast<std::size_t>(grid.cols * grid.rows));
+    for (auto &cell : grid.occupied)
+        cell = (rng() % 3) == 0;
+    viz::SvgCanvas canvas(0.0, 0.0, 30.0, 20.0, 600.0);
+    viz::drawStaticObstacle(canvas, grid, "", "fill='#000'");
+    const std::vector<Element> rects = withNameAndFill(parseXml(canvas.str()), "rect", "#000");
+    std::size_t occupiedCells = 0;
+    for (int row = 0; row < grid.rows; ++row)
+        for (int col = 0; col < grid.cols; ++col)
+        {
+            const double cx = canvas.px((col + 0.5) * grid.resolution), cy = canvas.py((row + 0.5) * grid.resolution);
+            int covering = 0;
+            for (const Element &r : rects)
+            {
+                const double x = std::stod(r.attributes.at("x")), y = std::stod(r.attributes.at("y"));
+                const double w = std::stod(r.attributes.at("width")), h = std::stod(r.attributes.at("height"));
+                covering += cx > x && cx < x + w && cy > y && cy < y + h;
+            }
+            const bool occupied = grid.isOccupied(col, row);
+            occupiedCells += occupied;
+            EXPECT_EQ(covering, occupied ? 1 : 0) << "cell " << col << ", " << row;
+        }
+    EXPECT_LT(rects.size(), occupiedCells);
+
+    OccupancyGridObstacle full;
+    full.resolution = 0.1;
+    full.cols = full.rows = 300;
+    full.occupied.assign(90000, 1);
+    viz::SvgCanvas fullCanvas(0.0, 0.0, 30.0, 30.0, 600.0);
+    viz::drawStaticObstacle(fullCanvas, full, "", "fill='#000'");
+    EXPECT_EQ(withNameAndFill(parseXml(fullCanvas.str()), "rect", "#000").size(), 1u);
 }
 
 TEST(RunSummary, SetNames)

@@ -16,7 +16,7 @@
 #include <fcl/narrowphase/collision_object.h>
 
 #include "lastmile/core/Geometry2D.h"
-#include "lastmile/ompl_ext/collision/GridRectangles.h"
+#include "lastmile/core/GridRectangles.h"
 #include "lastmile/ompl_ext/collision/PolygonTriangulation.h"
 
 namespace lastmile

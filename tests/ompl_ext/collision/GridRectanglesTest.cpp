@@ -3,7 +3,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "lastmile/ompl_ext/collision/GridRectangles.h"
+#include "lastmile/core/GridRectangles.h"
 
 #include "RandomWorlds.h"
 

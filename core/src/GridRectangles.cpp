@@ -1,4 +1,4 @@
-#include "lastmile/ompl_ext/collision/GridRectangles.h"
+#include "lastmile/core/GridRectangles.h"
 
 #include <map>
 #include <stdexcept>
