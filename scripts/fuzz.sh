@@ -6,6 +6,7 @@
 # Usage: scripts/fuzz.sh --smoke                         each target a few seconds (CI)
 #        scripts/fuzz.sh --campaign SECONDS [TARGET...]  each target (default: all) SECONDS;
 #                                                        corpora kept and grown in build-fuzz/corpus
+#        scripts/fuzz.sh --runs N [TARGET...]            each target until N executions, as --campaign
 # Prints per target: executions, crashes, hangs (> 10 s per input), leaks, out-of-memory; a finding's
 # input is kept in build-fuzz/findings/<target>/. Exits 1 when anything was found.
 set -euo pipefail
@@ -15,9 +16,10 @@ bash scripts/install-deps.sh
 
 mode="${1:-}"
 case "$mode" in
-    --smoke) seconds=6 ;;
-    --campaign) seconds="${2:?usage: scripts/fuzz.sh --campaign SECONDS [TARGET...]}"; shift 2 ;;
-    *) echo "usage: scripts/fuzz.sh --smoke | --campaign SECONDS" >&2; exit 2 ;;
+    --smoke) limit=(-max_total_time=6) ;;
+    --campaign) limit=(-max_total_time="${2:?usage: scripts/fuzz.sh --campaign SECONDS [TARGET...]}"); shift 2 ;;
+    --runs) limit=(-runs="${2:?usage: scripts/fuzz.sh --runs N [TARGET...]}"); shift 2; mode=--campaign ;;
+    *) echo "usage: scripts/fuzz.sh --smoke | --campaign SECONDS | --runs N" >&2; exit 2 ;;
 esac
 
 build=build-fuzz
@@ -45,7 +47,7 @@ mkdir -p "$build/corpus/curve_table"
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 found=0
-printf '%-15s %12s %8s %6s %6s %5s\n' target executions crashes hangs leaks ooms
+printf '%-15s %12s %8s %8s %6s %6s %5s\n' target executions seconds crashes hangs leaks ooms
 for t in "${targets[@]}"; do
     out="$build/findings/$t"
     rm -rf "$out"; mkdir -p "$out"
@@ -53,8 +55,9 @@ for t in "${targets[@]}"; do
     # The corpus is only read in smoke mode; a campaign grows it.
     corpus=("$build/corpus/$t")
     if [ "$mode" = --smoke ]; then mkdir -p "$build/smoke/$t"; rm -f "$build/smoke/$t"/*; corpus=("$build/smoke/$t" "$build/corpus/$t"); fi
+    started=$SECONDS
     set +e
-    "$build/fuzz/fuzz_$t" "${corpus[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    "$build/fuzz/fuzz_$t" "${corpus[@]}" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 \
         -max_len="${max_len[$t]}" -print_final_stats=1 -artifact_prefix="$out/" < /dev/null > "$log" 2>&1
     set -e
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
@@ -62,7 +65,7 @@ for t in "${targets[@]}"; do
     hangs=$(find "$out" -name 'timeout-*' -o -name 'slow-unit-*' | wc -l)
     leaks=$(find "$out" -name 'leak-*' | wc -l)
     ooms=$(find "$out" -name 'oom-*' | wc -l)
-    printf '%-15s %12s %8s %6s %6s %5s\n' "$t" "${execs:-?}" "$crashes" "$hangs" "$leaks" "$ooms"
+    printf '%-15s %12s %8s %8s %6s %6s %5s\n' "$t" "${execs:-?}" $((SECONDS - started)) "$crashes" "$hangs" "$leaks" "$ooms"
     if [ $((crashes + hangs + leaks + ooms)) -gt 0 ] || [ -z "$execs" ]; then
         found=1
         tail -30 "$log"

@@ -219,37 +219,100 @@ namespace lastmile
             cells_[c] = CurveEntryRange{i, j};
             i = j;
         }
-        // Redirect empty cells: nearest ring first (0 when this ring has entries), then nearest azimuth,
-        // ties towards the straight-ahead azimuth.
+        redirectEmptyCells();
+    }
+
+    namespace
+    {
+        /** Where an empty cell is redirected: its distance key (rings, azimuths, azimuths from straight
+            ahead; compared lexicographically) and the cell. */
+        struct Redirection
+        {
+            std::tuple<int, int, int> key;
+            std::size_t cell{0};
+        };
+
+        /** The non-empty azimuth of \e filled (sorted) nearest to \e b, ties towards \e straight, then
+            the lower index; -1 when \e filled is empty. */
+        int nearestFilledAzimuth(const std::vector<int> &filled, int b, int straight)
+        {
+            const auto up = std::lower_bound(filled.begin(), filled.end(), b);
+            int best = -1;
+            const auto consider = [&](int b2)
+            {
+                if (best < 0 || std::make_pair(std::abs(b2 - b), std::abs(b2 - straight)) <
+                                    std::make_pair(std::abs(best - b), std::abs(best - straight)))
+                    best = b2;
+            };
+            if (up != filled.begin())
+                consider(*(up - 1));
+            if (up != filled.end())
+                consider(*up);
+            return best;
+        }
+    } // namespace
+
+    // An empty cell is redirected to the non-empty cell of its level that is nearest in rings, then in
+    // azimuths, then nearest to the straight-ahead azimuth of its own ring; ties towards lower indices.
+    // Per empty cell this looks at the one or two nearest non-empty rings and, in each, the two nearest
+    // non-empty azimuths, so building the index is linear in the grid's cells (times a logarithm).
+    void CurveLibrary::redirectEmptyCells()
+    {
+        const int nk = config_.curvatureLevelCount, nr = config_.radiusCount, nb = config_.azimuthCount;
         redirect_.resize(cells_.size());
+        std::vector<std::vector<int>> filled(static_cast<std::size_t>(nr)); // per ring: its non-empty azimuths
+        std::vector<int> filledRings;
         for (int k = 0; k < nk; ++k)
+        {
+            filledRings.clear();
             for (int r = 0; r < nr; ++r)
+            {
+                filled[r].clear();
+                for (int b = 0; b < nb; ++b)
+                    if (!cells_[cellIndex(k, r, b)].empty())
+                        filled[r].push_back(b);
+                if (!filled[r].empty())
+                    filledRings.push_back(r);
+            }
+            for (int r = 0; r < nr; ++r)
+            {
+                double lo, hi;
+                azimuthRange(k, r, lo, hi);
+                const int straight = nearestIndex(0.0, lo, hi, nb);
+                const auto up = std::lower_bound(filledRings.begin(), filledRings.end(), r);
+                std::vector<int> nearestRings;
+                if (up != filledRings.begin())
+                    nearestRings.push_back(*(up - 1));
+                if (up != filledRings.end() &&
+                    (nearestRings.empty() || std::abs(*up - r) <= std::abs(nearestRings.front() - r)))
+                {
+                    if (!nearestRings.empty() && std::abs(*up - r) < std::abs(nearestRings.front() - r))
+                        nearestRings.clear();
+                    nearestRings.push_back(*up);
+                }
                 for (int b = 0; b < nb; ++b)
                 {
-                    double lo, hi;
-                    azimuthRange(k, r, lo, hi);
-                    const int straight = nearestIndex(0.0, lo, hi, nb);
                     const std::size_t self = cellIndex(k, r, b);
                     redirect_[self] = static_cast<std::uint32_t>(self);
                     if (!cells_[self].empty())
                         continue;
                     bool found = false;
-                    std::tuple<int, int, int> best;
-                    for (int r2 = 0; r2 < nr; ++r2)
-                        for (int b2 = 0; b2 < nb; ++b2)
+                    Redirection best;
+                    for (int r2 : nearestRings)
+                    {
+                        const int b2 = nearestFilledAzimuth(filled[r2], b, straight);
+                        const auto key = std::make_tuple(std::abs(r2 - r), std::abs(b2 - b), std::abs(b2 - straight));
+                        if (!found || key < best.key)
                         {
-                            if (cells_[cellIndex(k, r2, b2)].empty())
-                                continue;
-                            const auto key =
-                                std::make_tuple(std::abs(r2 - r), std::abs(b2 - b), std::abs(b2 - straight));
-                            if (!found || key < best)
-                            {
-                                best = key;
-                                found = true;
-                                redirect_[self] = static_cast<std::uint32_t>(cellIndex(k, r2, b2));
-                            }
+                            best = Redirection{key, cellIndex(k, r2, b2)};
+                            found = true;
                         }
+                    }
+                    if (found)
+                        redirect_[self] = static_cast<std::uint32_t>(best.cell);
                 }
+            }
+        }
     }
 
     CurveEntryRange CurveLibrary::cell(int level, int radiusIndex, int azimuthIndex) const

@@ -86,8 +86,8 @@ namespace lastmile
         constexpr double LIMIT_SLACK = 1e-9;
         /** Largest difference between an entry's stored end pose and its curve's, m and rad. */
         constexpr double END_POSE_TOLERANCE = 1e-9;
-        /** Largest grid-indexing work levels * (rings * azimuths)^2 (the default grid: 18225). */
-        constexpr double MAX_INDEX_WORK = 1e8;
+        /** Most cells (levels * rings * azimuths) of a table's index (the default grid: 405). */
+        constexpr double MAX_INDEX_CELLS = 1e5;
 
         bool withinLimit(double value, double limit)
         {
@@ -108,9 +108,8 @@ namespace lastmile
             if (!std::isinf(v.maxCurvatureRate))
                 check("vehicle max_curvature_rate", v.maxCurvatureRate, MAX_CURVATURE_RATE_RANGE);
             check("config maxLength", c.maxLength, VEHICLE_LENGTH_RANGE);
-            const double work = static_cast<double>(c.curvatureLevelCount) * c.radiusCount * c.azimuthCount *
-                                c.radiusCount * c.azimuthCount;
-            if (work > MAX_INDEX_WORK)
+            const double cells = static_cast<double>(c.curvatureLevelCount) * c.radiusCount * c.azimuthCount;
+            if (cells > MAX_INDEX_CELLS)
                 throw CurveLibraryError(Kind::Corrupt, name,
                                         "grid too large to index (" + std::to_string(c.curvatureLevelCount) +
                                             " levels x " + std::to_string(c.radiusCount) + " rings x " +

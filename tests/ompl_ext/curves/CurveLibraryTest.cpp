@@ -2,9 +2,11 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -174,6 +176,82 @@ TEST(CurveLibrary, LookupMatchesBruteForceNearestCell)
     }
     EXPECT_THROW(lib.lookup(-1, 1.0, 0.0), std::out_of_range);
     EXPECT_THROW(lib.lookup(lib.curvatureLevelCount(), 1.0, 0.0), std::out_of_range);
+}
+
+// An empty cell is redirected to the nearest non-empty cell of its level: fewest rings away, then
+// fewest azimuths, then nearest the straight-ahead azimuth, ties to the lower ring and azimuth. The
+// oracle is the full search over all cells of the level, on sparse random tables (a few entries
+// each, so most cells are empty and ties are common).
+TEST(CurveLibrary, EmptyCellsRedirectToTheBruteForceNearestCell)
+{
+    const VehicleParams car = defaultCar();
+    CurveLibraryConfig grid = CurveLibraryConfig::defaultsFor(car);
+    grid.radiusCount = 7;
+    grid.azimuthCount = 11;
+    grid.headingCount = 1;
+    grid.curvatureLevelCount = 3;
+    std::mt19937 rng(5);
+    int redirected = 0;
+    for (int table = 0; table < 40; ++table)
+    {
+        std::set<std::tuple<int, int, int>> cells;
+        const int count = 1 + static_cast<int>(rng() % 12);
+        for (int i = 0; i < count; ++i)
+            cells.insert({static_cast<int>(rng() % 3), static_cast<int>(rng() % 7), static_cast<int>(rng() % 11)});
+        std::vector<CurveEntry> entries;
+        for (const auto &[k, r, b] : cells)
+        {
+            CurveEntry e;
+            e.startLevel = static_cast<std::uint8_t>(k);
+            e.radiusIndex = static_cast<std::uint8_t>(r);
+            e.azimuthIndex = static_cast<std::uint8_t>(b);
+            e.sf = e.dx = 1.0;
+            entries.push_back(e);
+        }
+        const CurveLibrary lib(car, grid, entries);
+        for (int k = 0; k < 3; ++k)
+            for (int r = 0; r < 7; ++r)
+            {
+                double lo, hi;
+                lib.azimuthRange(k, r, lo, hi);
+                if (!(hi > lo))
+                    continue;     // one azimuth point: every query lands on azimuth 0
+                int straight = 0; // the grid point nearest to azimuth 0, ties to the lower index
+                for (int b = 1; b < 11; ++b)
+                    if (std::abs(lib.azimuth(k, r, b)) < std::abs(lib.azimuth(k, r, straight)) - 1e-12)
+                        straight = b;
+                for (int b = 0; b < 11; ++b)
+                {
+                    if (!lib.cell(k, r, b).empty())
+                        continue;
+                    bool found = false;
+                    std::tuple<int, int, int> best, bestCell;
+                    for (int r2 = 0; r2 < 7; ++r2)
+                        for (int b2 = 0; b2 < 11; ++b2)
+                        {
+                            const auto key =
+                                std::make_tuple(std::abs(r2 - r), std::abs(b2 - b), std::abs(b2 - straight));
+                            if (!lib.cell(k, r2, b2).empty() && (!found || key < best))
+                            {
+                                best = key;
+                                bestCell = {k, r2, b2};
+                                found = true;
+                            }
+                        }
+                    const CurveEntryRange got = lib.lookup(k, lib.radius(r), lib.azimuth(k, r, b));
+                    if (!found)
+                    {
+                        EXPECT_TRUE(got.empty());
+                        continue;
+                    }
+                    const auto [k2, r2, b2] = bestCell;
+                    const CurveEntryRange want = lib.cell(k2, r2, b2);
+                    EXPECT_EQ(got.begin, want.begin) << "table " << table << " cell " << k << "," << r << "," << b;
+                    ++redirected;
+                }
+            }
+    }
+    EXPECT_GT(redirected, 1000);
 }
 
 TEST(CurveLibrary, LevelEntriesAreExactlyTheEntriesOfThatLevel)

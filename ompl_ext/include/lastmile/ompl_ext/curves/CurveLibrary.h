@@ -123,6 +123,7 @@ namespace lastmile
         CurveLibrary(const VehicleParams &vehicle, const CurveLibraryConfig &config);
         std::size_t cellIndex(int level, int radiusIndex, int azimuthIndex) const;
         void buildIndex();
+        void redirectEmptyCells();
 
         VehicleParams vehicle_;
         CurveLibraryConfig config_;
