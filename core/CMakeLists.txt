@@ -12,6 +12,7 @@ add_library(lastmile_core
     src/RosMapYaml.cpp
     src/ScenarioIO.cpp
     src/DiskWorld.cpp
+    src/GeneratedWorlds.cpp
 )
 lastmile_package_library(lastmile_core core)
 target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -1,34 +1,16 @@
 #include "lastmile/core/DiskWorld.h"
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
 #include <utility>
 
+#include "WorldRandom.h"
+
 namespace lastmile
 {
-    namespace
-    {
-        /** Uniform in [0, 1) from the generator's top 53 bits: identical on every standard library. */
-        double unit(std::mt19937_64 &rng)
-        {
-            return static_cast<double>(rng() >> 11) * 0x1.0p-53;
-        }
-
-        double uniform(std::mt19937_64 &rng, double lo, double hi)
-        {
-            return lo + (hi - lo) * unit(rng);
-        }
-
-        /** Distance from \e p to the segment from \e a along unit direction \e u for \e length. */
-        double distanceToLane(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &u,
-                              double length)
-        {
-            const double along = std::clamp((p - a).dot(u), 0.0, length);
-            return (p - (a + along * u)).norm();
-        }
-    } // namespace
+    using detail::distanceToLane;
+    using detail::uniform;
 
     Scenario makeDiskWorld(std::uint64_t seed, double startHeading)
     {

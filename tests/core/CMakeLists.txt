@@ -8,6 +8,7 @@ lastmile_add_gtest(NAME test_core
         ScenarioIOTest.cpp
         Geometry2DTest.cpp
         DiskWorldTest.cpp
+        GeneratedWorldsTest.cpp
         ShippedScenariosTest.cpp
         MapInputsTest.cpp
         InputLimitsTest.cpp
