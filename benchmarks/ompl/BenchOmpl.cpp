@@ -22,8 +22,6 @@
 #include <string>
 #include <vector>
 
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -43,8 +41,7 @@
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 #include "PathMetrics.h"
-#include "Se2FootprintValidityChecker.h"
-#include "Se2PoseGoal.h"
+#include "Se2Setup.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -231,31 +228,8 @@ namespace
             ctx.space = std::make_shared<ob::DubinsStateSpace>(ctx.turningRadius);
         else
             ctx.space = std::make_shared<ob::ReedsSheppStateSpace>(ctx.turningRadius);
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(0, sc.bounds.xmin);
-        bounds.setLow(1, sc.bounds.ymin);
-        bounds.setHigh(0, sc.bounds.xmax);
-        bounds.setHigh(1, sc.bounds.ymax);
-        ctx.space->as<ob::SE2StateSpace>()->setBounds(bounds);
-        auto ss = std::make_shared<og::SimpleSetup>(ctx.space);
-        const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
-        si->setStateValidityChecker(std::make_shared<lastmile::bench::Se2FootprintValidityChecker>(si, ctx.world));
-        // OMPL checks motions at states this far apart along the Dubins/Reeds-Shepp curve.
-        si->setStateValidityCheckingResolution(SAMPLE_SPACING / ctx.space->getMaximumExtent());
-        ob::ScopedState<ob::SE2StateSpace> start(ctx.space);
-        start->setXY(sc.start.pose.x, sc.start.pose.y);
-        start->setYaw(sc.start.pose.theta);
-        ss->setStartState(start);
-        ss->setGoal(std::make_shared<lastmile::bench::Se2PoseGoal>(si, sc.goal.pose, sc.goal.positionTolerance,
-                                                                   sc.goal.headingTolerance));
-        if (longReference)
-        {
-            // A cost threshold no path meets: RRT* and BIT* refine for the whole (long) limit.
-            auto obj = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            obj->setCostThreshold(ob::Cost(0.0));
-            ss->setOptimizationObjective(obj);
-        }
-        return ss;
+        // With longReference RRT* and BIT* refine for the whole (long) limit.
+        return lastmile::bench::makeSe2Setup(sc, ctx.space, ctx.world, SAMPLE_SPACING, longReference);
     }
 
     void runExperiment(const Experiment &ex, const Options &opt)
