@@ -11,7 +11,7 @@ function(lastmile_add_benchmark)
     lastmile_set_warnings(${ARG_NAME})
 endfunction()
 
-foreach(part curves collision timing planner ompl sim)
+foreach(part curves collision timing planner ompl quality sim)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

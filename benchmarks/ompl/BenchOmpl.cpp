@@ -40,6 +40,7 @@
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
+#include "BenchArgs.h"
 #include "PathMetrics.h"
 #include "Se2Setup.h"
 
@@ -51,6 +52,9 @@ namespace
 {
     using lastmile::CollisionWorld;
     using lastmile::Scenario;
+    using lastmile::bench::parseCount;
+    using lastmile::bench::parsePositive;
+    using lastmile::bench::splitList;
 
     /** Spacing of the samples the per-run metrics are computed on, and of OMPL's motion checks, m. */
     constexpr double SAMPLE_SPACING = 0.05;
@@ -79,22 +83,6 @@ namespace
             return std::find(groups.begin(), groups.end(), group) != groups.end();
         }
     };
-
-    /** Comma-separated items of \e value ("none": no items). */
-    std::vector<std::string> splitList(const std::string &value)
-    {
-        std::vector<std::string> items;
-        if (value == "none")
-            return items;
-        std::size_t start = 0;
-        while (start <= value.size())
-        {
-            const std::size_t comma = std::min(value.find(',', start), value.size());
-            items.push_back(value.substr(start, comma - start));
-            start = comma + 1;
-        }
-        return items;
-    }
 
     /** The world of run \e index (0-based) of an experiment. */
     using WorldSource = std::function<Scenario(int index)>;
@@ -280,32 +268,6 @@ namespace
             bitStar->setName("BITstar_Dubins");
             runBenchmark(*ss, ctx, ex, {rrtStar, bitStar}, opt.longTime, ex.refRuns, tag + "_dubins_long.log");
         }
-    }
-
-    double parsePositive(const std::string &flag, const std::string &value)
-    {
-        std::size_t used = 0;
-        double v = 0.0;
-        try
-        {
-            v = std::stod(value, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != value.size() || !(v > 0.0) || !std::isfinite(v))
-            throw std::invalid_argument(flag + " needs a positive number, got '" + value + "'");
-        return v;
-    }
-
-    int parseCount(const std::string &flag, const std::string &value, int min)
-    {
-        const double v = parsePositive(flag, value);
-        if (v != std::floor(v) || v < min || v > 100000)
-            throw std::invalid_argument(flag + " needs a whole number >= " + std::to_string(min) + ", got '" + value +
-                                        "'");
-        return static_cast<int>(v);
     }
 
     Options parseOptions(int argc, char **argv)

@@ -1,0 +1,40 @@
+#include "QualityWorlds.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/core/GeneratedWorlds.h"
+#include "lastmile/core/ScenarioIO.h"
+
+namespace lastmile::bench
+{
+    std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir)
+    {
+        std::vector<QualityWorld> worlds;
+        for (int i = 1; i <= disk; ++i)
+            worlds.push_back({"disk_world", makeDiskWorld(static_cast<std::uint64_t>(i))});
+        for (GeneratedWorldKind kind : {GeneratedWorldKind::ParkingAisles, GeneratedWorldKind::Warehouse,
+                                        GeneratedWorldKind::CampusGrid, GeneratedWorldKind::PolygonBuildings})
+            for (int i = 1; i <= generatedPerKind; ++i)
+                worlds.push_back({toString(kind), makeGeneratedWorld(kind, static_cast<std::uint64_t>(i))});
+        if (scenarioDir.empty() || scenarioDir == "none")
+            return worlds;
+        if (!std::filesystem::is_directory(scenarioDir))
+            throw std::invalid_argument("--scenarios: '" + scenarioDir + "' is not a folder");
+        std::vector<std::filesystem::path> files;
+        for (const auto &entry : std::filesystem::directory_iterator(scenarioDir))
+            if (entry.is_regular_file() && entry.path().extension() == ".json")
+                files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        for (const auto &file : files)
+        {
+            Scenario sc = loadScenario(file.string());
+            sc.movingObstacles.clear();
+            worlds.push_back({"scenario", std::move(sc)});
+        }
+        return worlds;
+    }
+} // namespace lastmile::bench

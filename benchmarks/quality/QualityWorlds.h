@@ -1,0 +1,25 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lastmile/core/Scenario.h"
+
+namespace lastmile::bench
+{
+    /** \brief A benchmark world and the family it comes from. */
+    struct QualityWorld
+    {
+        std::string kind; ///< "disk_world", a GeneratedWorldKind's name, or "scenario" (a file)
+        Scenario scenario;
+    };
+
+    /**
+     * \brief The worlds of a path-quality run: disk worlds 1..\e disk (makeDiskWorld(), start heading
+     * 0), seeds 1..\e generatedPerKind of every generated kind (makeGeneratedWorld()), then every
+     * "*.json" scenario file directly in \e scenarioDir, by name ("" or "none": no files). Moving
+     * obstacles of a file are dropped: the benchmark is the static problem.
+     * \throws ScenarioError for a file that does not load, std::invalid_argument for a folder that is not one
+     */
+    std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir);
+} // namespace lastmile::bench
