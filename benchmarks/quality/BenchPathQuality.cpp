@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -53,6 +54,7 @@
 #include "../ompl/PathMetrics.h"
 #include "../ompl/Se2Setup.h"
 #include "../planner/LatticeSearch.h"
+#include "Isolated.h"
 #include "QualityMetrics.h"
 #include "QualityWorlds.h"
 
@@ -85,7 +87,51 @@ namespace
         bool solved{false};
         double seconds{0.0};
         std::vector<PathSample> samples;
+        std::string crash; ///< how the isolated run ended when it did not end normally ("" otherwise)
     };
+
+    /** \e p as bytes (solved, seconds, then x, y, theta, kappa, direction, s per sample). */
+    std::string serialize(const PlannedPath &p)
+    {
+        std::vector<double> v{p.solved ? 1.0 : 0.0, p.seconds};
+        for (const PathSample &q : p.samples)
+            v.insert(v.end(), {q.pose.x, q.pose.y, q.pose.theta, q.kappa, static_cast<double>(q.direction), q.s});
+        return std::string(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(double));
+    }
+
+    PlannedPath deserialize(const std::string &bytes)
+    {
+        std::vector<double> v(bytes.size() / sizeof(double));
+        std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+        PlannedPath p;
+        if (v.size() < 2 || (v.size() - 2) % 6 != 0)
+        {
+            p.crash = "a truncated answer";
+            return p;
+        }
+        p.solved = v[0] != 0.0;
+        p.seconds = v[1];
+        for (std::size_t i = 2; i + 5 < v.size(); i += 6)
+            p.samples.push_back({{v[i], v[i + 1], v[i + 2]}, v[i + 3], static_cast<int>(v[i + 4]), v[i + 5]});
+        return p;
+    }
+
+    /** \e plan run in a child process (see runIsolated()); a crash is an unsolved run that says so. */
+    PlannedPath isolated(const std::function<PlannedPath()> &plan)
+    {
+        // Each child draws its planners' seeds from OMPL's global seed sequence where the parent left it:
+        // advance it here so that every child gets its own.
+        const ompl::RNG advance;
+        (void)advance;
+        std::string bytes, why;
+        if (!lastmile::bench::runIsolated([&] { return serialize(plan()); }, bytes, why))
+        {
+            PlannedPath p;
+            p.crash = why;
+            return p;
+        }
+        return deserialize(bytes);
+    }
 
     double secondsSince(std::chrono::steady_clock::time_point start)
     {
@@ -119,8 +165,8 @@ namespace
     };
 
     /** An OMPL planner on the scenario's car as a Dubins or Reeds-Shepp space, timed from its solve(). */
-    PlannedPath se2Path(const Scenario &sc, Se2Family family, double budget, bool simplify,
-                        const std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> &makePlanner)
+    PlannedPath se2PathInProcess(const Scenario &sc, Se2Family family, double budget, bool simplify,
+                                 const std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> &makePlanner)
     {
         const double rho = 1.0 / sc.vehicle.maxCurvature;
         const auto world = std::make_shared<lastmile::CollisionWorld>(sc);
@@ -152,6 +198,13 @@ namespace
                 : lastmile::bench::sampleReedsSheppPath(*space->as<ob::ReedsSheppStateSpace>(), rho, path,
                                                         SAMPLE_SPACING);
         return out;
+    }
+
+    /** se2PathInProcess() in a child process. */
+    PlannedPath se2Path(const Scenario &sc, Se2Family family, double budget, bool simplify,
+                        const std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> &makePlanner)
+    {
+        return isolated([&] { return se2PathInProcess(sc, family, budget, simplify, makePlanner); });
     }
 
     ob::PlannerPtr makeAbit(const ob::SpaceInformationPtr &si)
@@ -258,6 +311,7 @@ namespace
             const std::string tmp = file_ + ".tmp";
             {
                 std::ofstream out(tmp);
+                out.precision(9);
                 out << HEADER << "\n";
                 for (const auto &[k, r] : rows_)
                     out << k << ',' << r.length << ',' << r.source << ',' << r.abitLength << ',' << r.curveBiRrtLength
@@ -325,6 +379,7 @@ namespace
         std::string planner;
         bool solved{false};
         std::string violation; ///< the dense check's first failure ("" when valid)
+        std::string crash;     ///< how the planner's isolated run ended, when not normally
         double seconds{0.0};
         double length{0.0};
         double referenceLength{0.0};
@@ -348,6 +403,7 @@ namespace
         row.planner = planner;
         row.solved = p.solved && !p.samples.empty();
         row.seconds = p.seconds;
+        row.crash = p.crash;
         row.referenceLength = referenceLength;
         if (!row.solved)
             return row;
@@ -366,18 +422,19 @@ namespace
     void writeCsv(const std::string &file, const std::vector<RunRow> &rows)
     {
         std::ofstream out(file);
-        out << "world,kind,planner,solved,valid,violation,seconds,length,reference_length,length_ratio,"
+        out.precision(9);
+        out << "world,kind,planner,solved,valid,violation,crash,seconds,length,reference_length,length_ratio,"
                "wiggles_per_100m,curvature_jumps,max_curvature_rate,max_curvature,cusps,min_clearance\n";
         for (const RunRow &r : rows)
         {
             out << r.world << ',' << r.kind << ',' << r.planner << ',' << r.solved << ',' << r.valid() << ",\""
-                << r.violation << "\"," << r.seconds << ',';
+                << r.violation << "\",\"" << r.crash << "\"," << r.seconds << ',';
             if (r.solved)
                 out << r.length << ',' << r.referenceLength << ',' << r.ratio() << ',' << r.wigglesPer100m << ','
                     << r.curvatureJumps << ',' << r.maxCurvatureRate << ',' << r.maxCurvature << ',' << r.cusps << ','
                     << r.minClearance << '\n';
             else
-                out << ",," << r.referenceLength << ",,,,,,,\n";
+                out << ',' << r.referenceLength << ",,,,,,,\n";
         }
         if (!out)
             throw std::runtime_error(file + ": cannot write");
@@ -408,12 +465,12 @@ namespace
     std::string summaryTable(const std::vector<RunRow> &rows, const std::vector<ComparedPlanner> &planners)
     {
         std::ostringstream md;
-        md << "| planner | solved (valid) | invalid | with reverse | length / reference, median | p95 | "
+        md << "| planner | solved (valid) | invalid | crashed | with reverse | length / reference, median | p95 | "
               "wiggles per 100 m, median | curvature jumps, median | max curvature rate, 1/m^2 | time, median s |\n"
-              "|---|---|---|---|---|---|---|---|---|---|\n";
+              "|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const ComparedPlanner &p : planners)
         {
-            int worlds = 0, valid = 0, invalid = 0, reverse = 0;
+            int worlds = 0, valid = 0, invalid = 0, crashed = 0, reverse = 0;
             std::vector<double> ratios, wiggles, jumps, times;
             double maxRate = 0.0;
             for (const RunRow &r : rows)
@@ -422,6 +479,7 @@ namespace
                     continue;
                 ++worlds;
                 times.push_back(r.seconds);
+                crashed += r.crash.empty() ? 0 : 1;
                 if (!r.solved)
                     continue;
                 if (!r.valid())
@@ -437,9 +495,9 @@ namespace
                 jumps.push_back(r.curvatureJumps);
                 maxRate = std::max(maxRate, r.maxCurvatureRate);
             }
-            md << "| " << p.name << " | " << valid << " / " << worlds << " | " << invalid << " | " << reverse << " | "
-               << fixed(quantile(ratios, 0.5), 3) << " | " << fixed(quantile(ratios, 0.95), 3) << " | "
-               << fixed(quantile(wiggles, 0.5), 2) << " | " << fixed(quantile(jumps, 0.5), 0) << " | "
+            md << "| " << p.name << " | " << valid << " / " << worlds << " | " << invalid << " | " << crashed << " | "
+               << reverse << " | " << fixed(quantile(ratios, 0.5), 3) << " | " << fixed(quantile(ratios, 0.95), 3)
+               << " | " << fixed(quantile(wiggles, 0.5), 2) << " | " << fixed(quantile(jumps, 0.5), 0) << " | "
                << (valid > 0 ? fixed(maxRate, 3) : "-") << " | " << fixed(quantile(times, 0.5), 3) << " |\n";
         }
         return md.str();
@@ -504,7 +562,11 @@ namespace
             {
                 rows.push_back(measureRun(w, p.name, p.plan(sc, opt.budget), world, ref.length));
                 const RunRow &r = rows.back();
-                std::cout << ", " << p.name << " " << (r.valid() ? fixed(r.length, 2) : r.solved ? "INVALID" : "-");
+                std::cout << ", " << p.name << " "
+                          << (r.valid()         ? fixed(r.length, 2)
+                              : r.solved        ? "INVALID"
+                              : r.crash.empty() ? "-"
+                                                : "CRASHED");
             }
             std::cout << std::endl;
         }
