@@ -71,9 +71,7 @@ namespace
 
     struct Options
     {
-        int disk{20};
-        int generated{5};
-        std::string scenarioDir{LASTMILE_SCENARIO_DIR};
+        lastmile::bench::WorldSelection worlds{20, 5, LASTMILE_SCENARIO_DIR};
         double budget{0.1};
         double referenceTime{10.0};
         std::string referenceCache;
@@ -503,39 +501,65 @@ namespace
         return md.str();
     }
 
+    /** Per world kind and planner: valid paths of runs, and the median length ratio to the reference. */
+    std::string kindTable(const std::vector<RunRow> &rows, const std::vector<ComparedPlanner> &planners)
+    {
+        std::vector<std::string> kinds;
+        for (const RunRow &r : rows)
+            if (std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end())
+                kinds.push_back(r.kind);
+        std::ostringstream md;
+        md << "| world kind |";
+        for (const ComparedPlanner &p : planners)
+            md << ' ' << p.name << " |";
+        md << "\n|---|";
+        for (std::size_t i = 0; i < planners.size(); ++i)
+            md << "---|";
+        md << '\n';
+        for (const std::string &kind : kinds)
+        {
+            md << "| " << kind << " |";
+            for (const ComparedPlanner &p : planners)
+            {
+                int runs = 0, valid = 0;
+                std::vector<double> ratios;
+                for (const RunRow &r : rows)
+                    if (r.kind == kind && r.planner == p.name)
+                    {
+                        ++runs;
+                        valid += r.valid() ? 1 : 0;
+                        if (r.valid() && std::isfinite(r.referenceLength))
+                            ratios.push_back(r.ratio());
+                    }
+                md << ' ' << valid << '/' << runs << ", " << fixed(quantile(ratios, 0.5), 3) << " |";
+            }
+            md << '\n';
+        }
+        return md.str();
+    }
+
     Options parseOptions(int argc, char **argv)
     {
         using lastmile::bench::parseCount;
         using lastmile::bench::parsePositive;
         Options opt;
-        std::vector<std::string> args(argv + 1, argv + argc);
-        for (std::size_t i = 0; i < args.size(); ++i)
-        {
-            const std::string &a = args[i];
-            if (a == "--help" || a == "-h")
-                throw std::invalid_argument("");
-            if (i + 1 >= args.size())
-                throw std::invalid_argument("unknown option or missing value: '" + a + "'");
-            const std::string &v = args[++i];
-            if (a == "--disk")
-                opt.disk = parseCount(a, v, 0);
-            else if (a == "--generated")
-                opt.generated = parseCount(a, v, 0);
-            else if (a == "--scenarios")
-                opt.scenarioDir = v;
-            else if (a == "--budget")
-                opt.budget = parsePositive(a, v);
-            else if (a == "--reference-time")
-                opt.referenceTime = parsePositive(a, v);
-            else if (a == "--reference-cache")
-                opt.referenceCache = v;
-            else if (a == "--out")
-                opt.outDir = v;
-            else if (a == "--seed")
-                opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
-            else
-                throw std::invalid_argument("unknown option '" + a + "'");
-        }
+        lastmile::bench::parseFlags(argc, argv,
+                                    [&opt](const std::string &a, const std::string &v)
+                                    {
+                                        if (a == "--budget")
+                                            opt.budget = parsePositive(a, v);
+                                        else if (a == "--reference-time")
+                                            opt.referenceTime = parsePositive(a, v);
+                                        else if (a == "--reference-cache")
+                                            opt.referenceCache = v;
+                                        else if (a == "--out")
+                                            opt.outDir = v;
+                                        else if (a == "--seed")
+                                            opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
+                                        else
+                                            return lastmile::bench::applyWorldFlag(opt.worlds, a, v);
+                                        return true;
+                                    });
         if (opt.referenceCache.empty())
             opt.referenceCache = opt.outDir + "/reference_cache.csv";
         return opt;
@@ -543,8 +567,7 @@ namespace
 
     int run(const Options &opt)
     {
-        const std::vector<lastmile::bench::QualityWorld> worlds =
-            lastmile::bench::qualityWorlds(opt.disk, opt.generated, opt.scenarioDir);
+        const std::vector<lastmile::bench::QualityWorld> worlds = lastmile::bench::qualityWorlds(opt.worlds);
         std::filesystem::create_directories(opt.outDir);
         ReferenceCache cache(opt.referenceCache);
         const std::vector<ComparedPlanner> planners = comparedPlanners();
@@ -572,10 +595,11 @@ namespace
         }
         writeCsv(opt.outDir + "/path_quality.csv", rows);
         std::ofstream md(opt.outDir + "/path_quality.md");
-        md << summaryTable(rows, planners);
+        md << summaryTable(rows, planners) << "\nValid paths / worlds and the median length ratio, per world kind:\n\n"
+           << kindTable(rows, planners);
         if (!md)
             throw std::runtime_error(opt.outDir + "/path_quality.md: cannot write");
-        std::cout << "\n" << summaryTable(rows, planners);
+        std::cout << "\n" << summaryTable(rows, planners) << "\n" << kindTable(rows, planners);
         return 0;
     }
 } // namespace
@@ -583,27 +607,15 @@ namespace
 int main(int argc, char **argv)
 {
     Options opt;
-    try
-    {
-        opt = parseOptions(argc, argv);
-    }
-    catch (const std::invalid_argument &e)
-    {
-        if (*e.what())
-            std::cerr << "bench_path_quality: " << e.what() << "\n";
-        std::cerr << "usage: bench_path_quality [--disk N] [--generated N] [--scenarios DIR|none] [--budget S]\n"
-                     "                          [--reference-time S] [--reference-cache FILE] [--out DIR] [--seed N]\n";
-        return *e.what() ? 2 : 0;
-    }
-    ompl::RNG::setSeed(opt.seed);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    try
-    {
-        return run(opt);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "bench_path_quality: " << e.what() << "\n";
-        return 1;
-    }
+    return lastmile::bench::benchMain(
+        "bench_path_quality",
+        "usage: bench_path_quality [--disk N] [--generated N] [--scenarios DIR|none] [--budget S]\n"
+        "                          [--reference-time S] [--reference-cache FILE] [--out DIR] [--seed N]\n",
+        [&] { opt = parseOptions(argc, argv); },
+        [&]
+        {
+            ompl::RNG::setSeed(opt.seed);
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+            return run(opt);
+        });
 }

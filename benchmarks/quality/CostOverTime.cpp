@@ -56,9 +56,7 @@ namespace
 
     struct Options
     {
-        int disk{2};
-        int generated{1};
-        std::string scenarioDir{"none"};
+        lastmile::bench::WorldSelection worlds{1, 1, "none"};
         double time{1.0};
         int runs{5};
         std::string outDir{"cost_over_time"};
@@ -195,65 +193,42 @@ namespace
         using lastmile::bench::parseCount;
         using lastmile::bench::parsePositive;
         Options opt;
-        std::vector<std::string> args(argv + 1, argv + argc);
-        for (std::size_t i = 0; i < args.size(); ++i)
-        {
-            const std::string &a = args[i];
-            if (a == "--help" || a == "-h")
-                throw std::invalid_argument("");
-            if (i + 1 >= args.size())
-                throw std::invalid_argument("unknown option or missing value: '" + a + "'");
-            const std::string &v = args[++i];
-            if (a == "--disk")
-                opt.disk = parseCount(a, v, 0);
-            else if (a == "--generated")
-                opt.generated = parseCount(a, v, 0);
-            else if (a == "--scenarios")
-                opt.scenarioDir = v;
-            else if (a == "--time")
-                opt.time = parsePositive(a, v);
-            else if (a == "--runs")
-                opt.runs = parseCount(a, v, 1);
-            else if (a == "--out")
-                opt.outDir = v;
-            else if (a == "--seed")
-                opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
-            else
-                throw std::invalid_argument("unknown option '" + a + "'");
-        }
+        lastmile::bench::parseFlags(argc, argv,
+                                    [&opt](const std::string &a, const std::string &v)
+                                    {
+                                        if (a == "--time")
+                                            opt.time = parsePositive(a, v);
+                                        else if (a == "--runs")
+                                            opt.runs = parseCount(a, v, 1);
+                                        else if (a == "--out")
+                                            opt.outDir = v;
+                                        else if (a == "--seed")
+                                            opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
+                                        else
+                                            return lastmile::bench::applyWorldFlag(opt.worlds, a, v);
+                                        return true;
+                                    });
         return opt;
+    }
+
+    int run(const Options &opt)
+    {
+        ompl::RNG::setSeed(opt.seed);
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        std::filesystem::create_directories(opt.outDir);
+        for (const lastmile::bench::QualityWorld &w : lastmile::bench::qualityWorlds(opt.worlds))
+            runWorld(w.scenario, opt);
+        std::cout << "bench_cost_over_time: logs written to " << opt.outDir << "\n";
+        return 0;
     }
 } // namespace
 
 int main(int argc, char **argv)
 {
     Options opt;
-    try
-    {
-        opt = parseOptions(argc, argv);
-    }
-    catch (const std::invalid_argument &e)
-    {
-        if (*e.what())
-            std::cerr << "bench_cost_over_time: " << e.what() << "\n";
-        std::cerr << "usage: bench_cost_over_time [--disk N] [--generated N] [--scenarios DIR|none] [--time S]\n"
-                     "                            [--runs N] [--out DIR] [--seed N]\n";
-        return *e.what() ? 2 : 0;
-    }
-    ompl::RNG::setSeed(opt.seed);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    try
-    {
-        std::filesystem::create_directories(opt.outDir);
-        for (const lastmile::bench::QualityWorld &w :
-             lastmile::bench::qualityWorlds(opt.disk, opt.generated, opt.scenarioDir))
-            runWorld(w.scenario, opt);
-    }
-    catch (const std::exception &e)
-    {
-        std::cerr << "bench_cost_over_time: " << e.what() << "\n";
-        return 1;
-    }
-    std::cout << "bench_cost_over_time: logs written to " << opt.outDir << "\n";
-    return 0;
+    return lastmile::bench::benchMain(
+        "bench_cost_over_time",
+        "usage: bench_cost_over_time [--disk N] [--generated N] [--scenarios DIR|none] [--time S]\n"
+        "                            [--runs N] [--out DIR] [--seed N]\n",
+        [&] { opt = parseOptions(argc, argv); }, [&] { return run(opt); });
 }

@@ -9,8 +9,23 @@
 #include "lastmile/core/GeneratedWorlds.h"
 #include "lastmile/core/ScenarioIO.h"
 
+#include "../ompl/BenchArgs.h"
+
 namespace lastmile::bench
 {
+    bool applyWorldFlag(WorldSelection &selection, const std::string &flag, const std::string &value)
+    {
+        if (flag == "--disk")
+            selection.disk = parseCount(flag, value, 0);
+        else if (flag == "--generated")
+            selection.generatedPerKind = parseCount(flag, value, 0);
+        else if (flag == "--scenarios")
+            selection.scenarioDir = value;
+        else
+            return false;
+        return true;
+    }
+
     std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir)
     {
         std::vector<QualityWorld> worlds;

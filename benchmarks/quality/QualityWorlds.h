@@ -14,6 +14,20 @@ namespace lastmile::bench
         Scenario scenario;
     };
 
+    /** \brief Which worlds a run uses (see qualityWorlds()). */
+    struct WorldSelection
+    {
+        int disk{0};
+        int generatedPerKind{0};
+        std::string scenarioDir{"none"};
+    };
+
+    /**
+     * \brief Applies the world flags --disk N, --generated N and --scenarios DIR|none to \e selection;
+     * false for any other flag. \throws std::invalid_argument for a bad count
+     */
+    bool applyWorldFlag(WorldSelection &selection, const std::string &flag, const std::string &value);
+
     /**
      * \brief The worlds of a path-quality run: disk worlds 1..\e disk (makeDiskWorld(), start heading
      * 0), seeds 1..\e generatedPerKind of every generated kind (makeGeneratedWorld()), then every
@@ -22,4 +36,10 @@ namespace lastmile::bench
      * \throws ScenarioError for a file that does not load, std::invalid_argument for a folder that is not one
      */
     std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir);
+
+    /** \brief qualityWorlds() of a selection. */
+    inline std::vector<QualityWorld> qualityWorlds(const WorldSelection &s)
+    {
+        return qualityWorlds(s.disk, s.generatedPerKind, s.scenarioDir);
+    }
 } // namespace lastmile::bench
