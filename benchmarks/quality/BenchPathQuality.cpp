@@ -13,8 +13,9 @@
 //
 // Reference per world: the shortest of ABIT* (Dubins) run --reference-time s, CurveBiRRT anytime run
 // --reference-time s then shortcut for a quarter of that, and the lattice search (latticeSearch(),
-// --reference-time s), of those that pass the dense check. References are kept in --reference-cache, one row per world
-// name and reference time, and computed only when missing (delete the file after changing a world).
+// --reference-time s), of those that pass the dense check. References are kept in
+// --reference-cache, one row per world name and reference time, and computed only when missing
+// (delete the file after changing a world).
 //
 // Every path is sampled every 5 cm and judged by firstFootprintViolation() (exact car rectangle
 // against the static obstacles and the bounds, start and goal), never by the planners' validators.
