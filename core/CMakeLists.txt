@@ -13,6 +13,7 @@ add_library(lastmile_core
     src/ScenarioIO.cpp
     src/DiskWorld.cpp
     src/GridRectangles.cpp
+    src/GeneratedWorlds.cpp
 )
 lastmile_package_library(lastmile_core core)
 target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

@@ -22,8 +22,6 @@
 #include <string>
 #include <vector>
 
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -42,9 +40,9 @@
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
+#include "BenchArgs.h"
 #include "PathMetrics.h"
-#include "Se2FootprintValidityChecker.h"
-#include "Se2PoseGoal.h"
+#include "Se2Setup.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -54,6 +52,9 @@ namespace
 {
     using lastmile::CollisionWorld;
     using lastmile::Scenario;
+    using lastmile::bench::parseCount;
+    using lastmile::bench::parsePositive;
+    using lastmile::bench::splitList;
 
     /** Spacing of the samples the per-run metrics are computed on, and of OMPL's motion checks, m. */
     constexpr double SAMPLE_SPACING = 0.05;
@@ -82,22 +83,6 @@ namespace
             return std::find(groups.begin(), groups.end(), group) != groups.end();
         }
     };
-
-    /** Comma-separated items of \e value ("none": no items). */
-    std::vector<std::string> splitList(const std::string &value)
-    {
-        std::vector<std::string> items;
-        if (value == "none")
-            return items;
-        std::size_t start = 0;
-        while (start <= value.size())
-        {
-            const std::size_t comma = std::min(value.find(',', start), value.size());
-            items.push_back(value.substr(start, comma - start));
-            start = comma + 1;
-        }
-        return items;
-    }
 
     /** The world of run \e index (0-based) of an experiment. */
     using WorldSource = std::function<Scenario(int index)>;
@@ -231,31 +216,8 @@ namespace
             ctx.space = std::make_shared<ob::DubinsStateSpace>(ctx.turningRadius);
         else
             ctx.space = std::make_shared<ob::ReedsSheppStateSpace>(ctx.turningRadius);
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(0, sc.bounds.xmin);
-        bounds.setLow(1, sc.bounds.ymin);
-        bounds.setHigh(0, sc.bounds.xmax);
-        bounds.setHigh(1, sc.bounds.ymax);
-        ctx.space->as<ob::SE2StateSpace>()->setBounds(bounds);
-        auto ss = std::make_shared<og::SimpleSetup>(ctx.space);
-        const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
-        si->setStateValidityChecker(std::make_shared<lastmile::bench::Se2FootprintValidityChecker>(si, ctx.world));
-        // OMPL checks motions at states this far apart along the Dubins/Reeds-Shepp curve.
-        si->setStateValidityCheckingResolution(SAMPLE_SPACING / ctx.space->getMaximumExtent());
-        ob::ScopedState<ob::SE2StateSpace> start(ctx.space);
-        start->setXY(sc.start.pose.x, sc.start.pose.y);
-        start->setYaw(sc.start.pose.theta);
-        ss->setStartState(start);
-        ss->setGoal(std::make_shared<lastmile::bench::Se2PoseGoal>(si, sc.goal.pose, sc.goal.positionTolerance,
-                                                                   sc.goal.headingTolerance));
-        if (longReference)
-        {
-            // A cost threshold no path meets: RRT* and BIT* refine for the whole (long) limit.
-            auto obj = std::make_shared<ob::PathLengthOptimizationObjective>(si);
-            obj->setCostThreshold(ob::Cost(0.0));
-            ss->setOptimizationObjective(obj);
-        }
-        return ss;
+        // With longReference RRT* and BIT* refine for the whole (long) limit.
+        return lastmile::bench::makeSe2Setup(sc, ctx.space, ctx.world, SAMPLE_SPACING, longReference);
     }
 
     void runExperiment(const Experiment &ex, const Options &opt)
@@ -306,32 +268,6 @@ namespace
             bitStar->setName("BITstar_Dubins");
             runBenchmark(*ss, ctx, ex, {rrtStar, bitStar}, opt.longTime, ex.refRuns, tag + "_dubins_long.log");
         }
-    }
-
-    double parsePositive(const std::string &flag, const std::string &value)
-    {
-        std::size_t used = 0;
-        double v = 0.0;
-        try
-        {
-            v = std::stod(value, &used);
-        }
-        catch (const std::exception &)
-        {
-            used = 0;
-        }
-        if (used != value.size() || !(v > 0.0) || !std::isfinite(v))
-            throw std::invalid_argument(flag + " needs a positive number, got '" + value + "'");
-        return v;
-    }
-
-    int parseCount(const std::string &flag, const std::string &value, int min)
-    {
-        const double v = parsePositive(flag, value);
-        if (v != std::floor(v) || v < min || v > 100000)
-            throw std::invalid_argument(flag + " needs a whole number >= " + std::to_string(min) + ", got '" + value +
-                                        "'");
-        return static_cast<int>(v);
     }
 
     Options parseOptions(int argc, char **argv)
