@@ -5,7 +5,6 @@
 #include <ompl/util/Exception.h>
 
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
-#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 
 namespace ob = ompl::base;
 
@@ -19,12 +18,8 @@ namespace lastmile
     } // namespace
 
     CurvePathShortcutter::CurvePathShortcutter(const ob::SpaceInformationPtr &si)
-        : si_(si), space_(dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()))
+        : space_(requireCurvatureSpace(si, "CurvePathShortcutter")), validation_(si)
     {
-        if (!space_)
-            throw ompl::Exception("CurvePathShortcutter", "needs a lastmile::CurvatureStateSpace");
-        // As CurveBiRRT: the curve checks first, then the application's validator on every piece.
-        curveValidator_ = curveMotionValidatorFor(si_, userMotionValidator_);
         maxShortcutLength_ = DEFAULT_SHORTCUT_CAR_LENGTHS * space_->vehicle().length;
         maxPieceLength_ = MAX_EDGE_CAR_FRACTION * space_->vehicle().length; // as CurveBiRRT's edges
     }
@@ -107,18 +102,9 @@ namespace lastmile
         const CurveSolverResult res = space_->connect(from, to);
         if (!res.feasible() || !(res.curve.length() < stretch - MIN_SAVING))
             return false;
-        if (!curveValidator_->checkCurve(from, res.curve))
+        if (!validation_.curveValid(from, res.curve))
             return false;
         pieces = splitCurve(from, res.curve, maxPieceLength_);
-        ob::ScopedState<> a(si_), b(si_);
-        for (std::size_t k = 0; k < pieces.size(); ++k)
-        {
-            CurvatureStateSpace::fromNode(pieces[k].start, a.get());
-            CurvatureStateSpace::fromNode(k + 1 < pieces.size() ? pieces[k + 1].start : to, b.get());
-            if ((k > 0 && !si_->isValid(a.get())) ||
-                (userMotionValidator_ && !userMotionValidator_->checkMotion(a.get(), b.get())))
-                return false;
-        }
-        return true;
+        return validation_.piecesValid(pieces, to);
     }
 } // namespace lastmile

@@ -6,12 +6,12 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "lastmile/ompl_ext/planner/CurvePathValidation.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
 namespace lastmile
 {
     class CurvatureStateSpace;
-    class CurveMotionValidator;
 
     /**
      * \brief Shortens a lastmile path by replacing runs of its edges with single cubic-curvature
@@ -23,9 +23,9 @@ namespace lastmile
      *
      * Greedy and deterministic (no randomness): from the first vertex, the farthest later vertex
      * within maxShortcutLength of path arc length whose curve is feasible, strictly shorter than the
-     * stretch it replaces and valid (the CurveMotionValidator along the curve, every piece vertex
-     * through SpaceInformation::isValid(), and a motion validator of the application's own for every
-     * piece, as CurveBiRRT checks its edges); then on from there. Repeated for up to passes() passes
+     * stretch it replaces and valid (CurvePathValidation: the CurveMotionValidator along the curve, every
+     * piece vertex through SpaceInformation::isValid(), and a motion validator of the application's own
+     * for every piece, as CurveBiRRT checks its edges); then on from there. Repeated for up to passes() passes
      * while the path gets shorter. The first vertex is kept exactly; a replaced stretch ends within the
      * curve solver's tolerance (1e-8 m, 1e-8 rad; its curvature exactly) of the vertex it joins, which
      * for the last stretch is the path's end.
@@ -69,11 +69,8 @@ namespace lastmile
         bool replacement(const PathNode &from, const PathNode &to, double stretch,
                          std::vector<CurveSegment> &pieces) const;
 
-        ompl::base::SpaceInformationPtr si_;
         const CurvatureStateSpace *space_;
-        std::shared_ptr<CurveMotionValidator> curveValidator_;
-        /** The application's own motion validator (null when si's is a CurveMotionValidator). */
-        ompl::base::MotionValidatorPtr userMotionValidator_;
+        CurvePathValidation validation_;
         double maxShortcutLength_;
         double maxPieceLength_;
         unsigned int passes_{3};
