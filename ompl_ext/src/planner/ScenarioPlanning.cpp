@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "lastmile/ompl_ext/planner/CurvePathOptimizer.h"
 #include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
@@ -79,6 +80,17 @@ namespace lastmile
                                            ompl::base::timedPlannerTerminationCondition(options.shortcutTimeLimit))
                     : shortcutter.shortcut(plan.segments, ptc);
             plan.shortcutMs = millisecondsSince(shortcutStart);
+        }
+        if (options.optimize && !plan.segments.empty())
+        {
+            const auto optimizeStart = std::chrono::steady_clock::now();
+            const CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
+            plan.segments =
+                options.optimizeTimeLimit > 0.0
+                    ? optimizer.optimize(plan.segments,
+                                         ompl::base::timedPlannerTerminationCondition(options.optimizeTimeLimit))
+                    : optimizer.optimize(plan.segments, ptc);
+            plan.optimizeMs = millisecondsSince(optimizeStart);
         }
         if (plan.segments.empty())
             plan.status = ScenarioPlanStatus::NoPath;

@@ -46,18 +46,24 @@ namespace lastmile
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
             search's termination condition, in what is left of it. */
         double shortcutTimeLimit{0.0};
+        /** Smooth the path with CurvePathOptimizer after the search and the shortcut. */
+        bool optimize{false};
+        /** The optimiser's own budget, s of wall time from the end of the shortcut; 0: it runs under the
+            search's termination condition, in what is left of it. */
+        double optimizeTimeLimit{0.0};
     };
 
     /** \brief What planScenario() found, with what a picture or a report of the search needs. */
     struct ScenarioPlan
     {
         ScenarioPlanStatus status{ScenarioPlanStatus::NoPath};
-        /** The path (shortened when asked); empty unless status is Solved. */
+        /** The path (shortened and optimised when asked); empty unless status is Solved. */
         std::vector<CurveSegment> segments;
-        double rawLength{0.0}; ///< m, the planner's path before the shortcut
+        double rawLength{0.0}; ///< m, the planner's path before the shortcut and the optimiser
         double length{0.0};    ///< m, the returned path
         double solveMs{0.0};   ///< wall time of the search
         double shortcutMs{0.0};
+        double optimizeMs{0.0};
         /** The setup and its planner after the search (trees, samples, progress properties). */
         std::shared_ptr<ompl::geometric::SimpleSetup> setup;
         std::shared_ptr<CurveBiRRT> planner;
@@ -73,14 +79,16 @@ namespace lastmile
     /**
      * \brief Plans a path for \e scenario's static problem: makeScenarioSetup(), CurveBiRRT seeded and
      * set up with \e options, solved until the condition \e stop makes, then (options.shortcut)
-     * shortened by CurvePathShortcutter. Moving obstacles are not part of the problem.
+     * shortened by CurvePathShortcutter and (options.optimize) smoothed by CurvePathOptimizer. Moving
+     * obstacles are not part of the problem.
      * \throws std::exception when the setup cannot be built (std::invalid_argument from
      *         makeScenarioSetup() or for an unknown sampling, ompl::Exception from OMPL)
      */
     ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
 
-    /** \brief planScenario() within \e timeLimit s of wall time (the shortcut in what is left of it). */
+    /** \brief planScenario() within \e timeLimit s of wall time (the shortcut and the optimiser in what is
+        left of it). */
     ScenarioPlan planScenario(const Scenario &scenario, double timeLimit,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
 } // namespace lastmile
