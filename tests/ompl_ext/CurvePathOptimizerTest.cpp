@@ -13,6 +13,7 @@
 #include <ompl/util/Exception.h>
 
 #include "../support/PathChecks.h"
+#include "../support/PlannerTestKit.h"
 #include "../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/ompl_ext/collision/CollisionWorld.h"
@@ -26,47 +27,16 @@ namespace ob = ompl::base;
 
 namespace
 {
-    /** An empty 50 x 20 m world, start (0, 0, 0), goal (30, 0, 0); the disk world's car (rate limit 0.15). */
-    Scenario openWorld()
-    {
-        Scenario sc = makeDiskWorld(1);
-        sc.staticObstacles.clear();
-        sc.bounds = {-10.0, -10.0, 40.0, 10.0};
-        sc.start.pose = {0.0, 0.0, 0.0};
-        sc.goal.pose = {30.0, 0.0, 0.0};
-        return sc;
-    }
+    using test::node;
+    using test::openWorld;
+    using test::spaceOf;
 
-    const CurvatureStateSpace &spaceOf(const ompl::geometric::SimpleSetup &ss)
-    {
-        return *std::dynamic_pointer_cast<CurvatureStateSpace>(ss.getStateSpace());
-    }
-
-    /** The BVP curves through \e nodes, each split into pieces shorter than 3 m, s counted from 0. */
+    /** The BVP curves through \e nodes, each split into pieces shorter than 3 m; every leg must exist. */
     std::vector<CurveSegment> throughNodes(const CurvatureStateSpace &space, const std::vector<PathNode> &nodes)
     {
-        std::vector<CurveSegment> path;
         for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-        {
-            const CurveSolverResult res = space.connect(nodes[k], nodes[k + 1]);
-            EXPECT_TRUE(res.feasible()) << "leg " << k;
-            for (const CurveSegment &piece : splitCurve(nodes[k], res.curve, 3.0))
-                path.push_back(piece);
-        }
-        double s = 0.0;
-        for (CurveSegment &seg : path)
-        {
-            seg.start.s = s;
-            s += seg.curve.length();
-        }
-        return path;
-    }
-
-    PathNode node(double x, double y, double theta = 0.0)
-    {
-        PathNode n;
-        n.pose = {x, y, theta};
-        return n;
+            EXPECT_TRUE(space.connect(nodes[k], nodes[k + 1]).feasible()) << "leg " << k;
+        return test::curvesThrough(space, nodes, 3.0);
     }
 
     /** A slalom from (0, 0, 0) to (30, 0, 0) through (10, 1) and (20, -1), heading 0 there. */
@@ -117,17 +87,6 @@ namespace
             }
     }
 
-    /** A validator of the application's own that accepts no motion at all. */
-    class RejectEverything : public ob::MotionValidator
-    {
-    public:
-        using ob::MotionValidator::MotionValidator;
-        bool checkMotion(const ob::State *, const ob::State *) const override { return false; }
-        bool checkMotion(const ob::State *, const ob::State *, std::pair<ob::State *, double> &) const override
-        {
-            return false;
-        }
-    };
 } // namespace
 
 // Closed-form bounds: no forward path between the two states is shorter than the 30 m between them, and
@@ -255,7 +214,7 @@ TEST(CurvePathOptimizer, FallsBackToTheInputWhenNothingIsValidOrTimeIsUp)
         EXPECT_FALSE(unchanged(optimizer.optimize(in)));
         EXPECT_TRUE(unchanged(optimizer.optimize(in, ob::PlannerTerminationCondition([] { return true; }))));
     }
-    ss->getSpaceInformation()->setMotionValidator(std::make_shared<RejectEverything>(ss->getSpaceInformation()));
+    ss->getSpaceInformation()->setMotionValidator(std::make_shared<test::RejectEverything>(ss->getSpaceInformation()));
     const CurvePathOptimizer strict(ss->getSpaceInformation());
     EXPECT_TRUE(unchanged(strict.optimize(in)));
 }

@@ -227,43 +227,34 @@ namespace lastmile
                 return found;
             }
 
-            const VehicleParams &vehicle() const { return space_.vehicle(); }
-
         private:
             const CurvatureStateSpace &space_;
             PathNode fromBase_, toBase_;
             std::shared_ptr<GapCurveMemo> memo_;
         };
 
+        // The costs of one gap: residuals of the curve between its two junctions (GapCostFunction solves it).
+
         /** One residual sqrt(2 L): half its square is the curve's length L, m. */
         struct CurveLengthCost
         {
-            GapCurve gap;
-
-            bool operator()(const double *qFrom, const double *qTo, double *residual) const
+            bool operator()(const PathNode &, const CubicCurvatureCurve &curve, double *residual) const
             {
-                PathNode from;
-                CubicCurvatureCurve curve;
-                if (!gap(qFrom, qTo, from, curve))
-                    return false;
                 residual[0] = std::sqrt(2.0 * curve.length());
                 return true;
             }
         };
 
-        /** Three residuals, dkappa/ds at the Gauss-Legendre nodes: half their squares sum to w_rate int (dkappa/ds)^2
-         * ds. */
+        /**
+         * Three residuals, dkappa/ds at the Gauss-Legendre nodes: half their squares sum to
+         * w_rate int (dkappa/ds)^2 ds.
+         */
         struct CurvatureRateCost
         {
-            GapCurve gap;
             double weight;
 
-            bool operator()(const double *qFrom, const double *qTo, double *residual) const
+            bool operator()(const PathNode &, const CubicCurvatureCurve &curve, double *residual) const
             {
-                PathNode from;
-                CubicCurvatureCurve curve;
-                if (!gap(qFrom, qTo, from, curve))
-                    return false;
                 const double half = 0.5 * curve.length();
                 for (std::size_t k = 0; k < GAUSS_NODES.size(); ++k)
                     residual[k] = std::sqrt(2.0 * weight * half * GAUSS_WEIGHTS[k]) *
@@ -278,17 +269,12 @@ namespace lastmile
          */
         struct ClearanceCost
         {
-            GapCurve gap;
             ClearanceDeficit deficit;
             double weight;
             int intervals;
 
-            bool operator()(const double *qFrom, const double *qTo, double *residual) const
+            bool operator()(const PathNode &from, const CubicCurvatureCurve &curve, double *residual) const
             {
-                PathNode from;
-                CubicCurvatureCurve curve;
-                if (!gap(qFrom, qTo, from, curve))
-                    return false;
                 thread_local std::vector<Pose2> poses;
                 thread_local std::vector<double> weights;
                 clearanceSamples(from, curve, intervals, poses, weights);
@@ -307,34 +293,29 @@ namespace lastmile
          */
         struct CurvatureLimitCost
         {
-            GapCurve gap;
+            VehicleParams vehicle;
 
-            bool operator()(const double *qFrom, const double *qTo, double *residual) const
+            bool operator()(const PathNode &, const CubicCurvatureCurve &curve, double *residual) const
             {
-                PathNode from;
-                CubicCurvatureCurve curve;
-                if (!gap(qFrom, qTo, from, curve))
-                    return false;
-                const VehicleParams &v = gap.vehicle();
                 const auto excess = [](double value, double limit)
                 { return std::isfinite(limit) ? std::max(0.0, value / (limit * (1.0 - LIMIT_SLACK)) - 1.0) : 0.0; };
-                residual[0] = LIMIT_WEIGHT * excess(curve.maxAbsCurvature(), v.maxCurvature);
-                residual[1] = LIMIT_WEIGHT * excess(curve.maxAbsCurvatureRate(), v.maxCurvatureRate);
+                residual[0] = LIMIT_WEIGHT * excess(curve.maxAbsCurvature(), vehicle.maxCurvature);
+                residual[1] = LIMIT_WEIGHT * excess(curve.maxAbsCurvatureRate(), vehicle.maxCurvatureRate);
                 return true;
             }
         };
 
         /**
-         * A gap's cost as a Ceres CostFunction: \e Residual (one of the costs above) and its Jacobian by
-         * forward differences with DIFFERENCE_STEPS. A step whose curve the solver does not find is taken
-         * backwards instead, and a column neither way finds is 0, so an evaluation at a point whose curve
-         * exists always succeeds (a failed Jacobian would end Ceres' solve).
+         * A gap's cost as a Ceres CostFunction: \e Cost (one of the costs above) of the gap's curve, and its
+         * Jacobian by forward differences through the curve solve with DIFFERENCE_STEPS. A step whose curve the solver
+         * does not find is taken backwards instead, and a column neither way finds is 0, so an evaluation at a point
+         * whose curve exists always succeeds (a failed Jacobian would end Ceres' solve).
          */
-        template <class Residual>
+        template <class Cost>
         class GapCostFunction : public ceres::CostFunction
         {
         public:
-            GapCostFunction(Residual residual, int residuals) : residual_(std::move(residual))
+            GapCostFunction(GapCurve gap, Cost cost, int residuals) : gap_(std::move(gap)), cost_(std::move(cost))
             {
                 set_num_residuals(residuals);
                 mutable_parameter_block_sizes()->assign(2, JUNCTION_PARAMETERS);
@@ -342,7 +323,7 @@ namespace lastmile
 
             bool Evaluate(double const *const *parameters, double *residuals, double **jacobians) const override
             {
-                if (!residual_(parameters[0], parameters[1], residuals))
+                if (!costAt(parameters[0], parameters[1], residuals))
                     return false;
                 if (!jacobians)
                     return true;
@@ -361,12 +342,12 @@ namespace lastmile
                         double step = DIFFERENCE_STEPS[static_cast<std::size_t>(j)];
                         const double original = q[static_cast<std::size_t>(j)];
                         q[static_cast<std::size_t>(j)] = original + step;
-                        bool found = residual_(from, to, shifted.data());
+                        bool found = costAt(from, to, shifted.data());
                         if (!found)
                         {
                             step = -step;
                             q[static_cast<std::size_t>(j)] = original + step;
-                            found = residual_(from, to, shifted.data());
+                            found = costAt(from, to, shifted.data());
                         }
                         q[static_cast<std::size_t>(j)] = original;
                         for (int i = 0; i < n; ++i)
@@ -378,13 +359,22 @@ namespace lastmile
             }
 
         private:
-            Residual residual_;
+            /** The cost at junction offsets (\e qFrom, \e qTo); false when the solver finds no curve. */
+            bool costAt(const double *qFrom, const double *qTo, double *residual) const
+            {
+                PathNode from;
+                CubicCurvatureCurve curve;
+                return gap_(qFrom, qTo, from, curve) && cost_(from, curve, residual);
+            }
+
+            GapCurve gap_;
+            Cost cost_;
         };
 
-        template <class Residual>
-        ceres::CostFunction *gapCost(Residual residual, int residuals)
+        template <class Cost>
+        ceres::CostFunction *gapCost(const GapCurve &gap, Cost cost, int residuals)
         {
-            return new GapCostFunction<Residual>(std::move(residual), residuals);
+            return new GapCostFunction<Cost>(gap, std::move(cost), residuals);
         }
 
         /** What a window's problem is made of. */
@@ -419,16 +409,16 @@ namespace lastmile
                     return false;
                 const GapCurve gap(costs.space, junctions[k], junctions[k + 1]);
                 double *a = offsets[k].data(), *b = offsets[k + 1].data();
-                problem.AddResidualBlock(gapCost(CurveLengthCost{gap}, 1), nullptr, a, b);
-                problem.AddResidualBlock(gapCost(CurvatureLimitCost{gap}, 2), nullptr, a, b);
+                problem.AddResidualBlock(gapCost(gap, CurveLengthCost{}, 1), nullptr, a, b);
+                problem.AddResidualBlock(gapCost(gap, CurvatureLimitCost{costs.space.vehicle()}, 2), nullptr, a, b);
                 if (costs.curvatureRateWeight > 0.0)
-                    problem.AddResidualBlock(gapCost(CurvatureRateCost{gap, costs.curvatureRateWeight}, 3), nullptr, a,
+                    problem.AddResidualBlock(gapCost(gap, CurvatureRateCost{costs.curvatureRateWeight}, 3), nullptr, a,
                                              b);
                 if (costs.clearanceWeight > 0.0 && costs.deficit.active())
                 {
                     const int intervals = clearanceIntervals(initial.length());
                     problem.AddResidualBlock(
-                        gapCost(ClearanceCost{gap, costs.deficit, costs.clearanceWeight, intervals}, intervals + 1),
+                        gapCost(gap, ClearanceCost{costs.deficit, costs.clearanceWeight, intervals}, intervals + 1),
                         nullptr, a, b);
                 }
             }

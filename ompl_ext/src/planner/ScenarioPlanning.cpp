@@ -14,6 +14,21 @@ namespace lastmile
         {
             return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         }
+
+        /**
+         * \e step (the shortcut or the optimiser) run on the path under its own budget of \e timeLimit s from
+         * now, or under the search's \e ptc when \e timeLimit is 0; its wall time in \e ms.
+         */
+        template <class Step>
+        std::vector<CurveSegment> postProcessed(const Step &step, double timeLimit,
+                                                const ompl::base::PlannerTerminationCondition &ptc, double &ms)
+        {
+            const auto start = std::chrono::steady_clock::now();
+            std::vector<CurveSegment> out =
+                timeLimit > 0.0 ? step(ompl::base::timedPlannerTerminationCondition(timeLimit)) : step(ptc);
+            ms = millisecondsSince(start);
+            return out;
+        }
     } // namespace
 
     const char *toString(ScenarioPlanStatus status)
@@ -72,25 +87,16 @@ namespace lastmile
         plan.rawLength = totalLength(plan.segments);
         if (options.shortcut && !plan.segments.empty())
         {
-            const auto shortcutStart = std::chrono::steady_clock::now();
             const CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
             plan.segments =
-                options.shortcutTimeLimit > 0.0
-                    ? shortcutter.shortcut(plan.segments,
-                                           ompl::base::timedPlannerTerminationCondition(options.shortcutTimeLimit))
-                    : shortcutter.shortcut(plan.segments, ptc);
-            plan.shortcutMs = millisecondsSince(shortcutStart);
+                postProcessed([&](const auto &budget) { return shortcutter.shortcut(plan.segments, budget); },
+                              options.shortcutTimeLimit, ptc, plan.shortcutMs);
         }
         if (options.optimize && !plan.segments.empty())
         {
-            const auto optimizeStart = std::chrono::steady_clock::now();
             const CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
-            plan.segments =
-                options.optimizeTimeLimit > 0.0
-                    ? optimizer.optimize(plan.segments,
-                                         ompl::base::timedPlannerTerminationCondition(options.optimizeTimeLimit))
-                    : optimizer.optimize(plan.segments, ptc);
-            plan.optimizeMs = millisecondsSince(optimizeStart);
+            plan.segments = postProcessed([&](const auto &budget) { return optimizer.optimize(plan.segments, budget); },
+                                          options.optimizeTimeLimit, ptc, plan.optimizeMs);
         }
         if (plan.segments.empty())
             plan.status = ScenarioPlanStatus::NoPath;

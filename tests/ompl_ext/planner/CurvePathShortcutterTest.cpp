@@ -9,6 +9,7 @@
 #include <ompl/util/Exception.h>
 
 #include "../../support/PathChecks.h"
+#include "../../support/PlannerTestKit.h"
 #include "../../support/TestWorlds.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
@@ -21,55 +22,20 @@ namespace ob = ompl::base;
 
 namespace
 {
-    /** An empty 50 x 20 m world, start (0, 0, 0), goal (30, 0, 0). */
-    Scenario openWorld()
-    {
-        Scenario sc = makeDiskWorld(1);
-        sc.staticObstacles.clear();
-        sc.bounds = {-10.0, -10.0, 40.0, 10.0};
-        sc.start.pose = {0.0, 0.0, 0.0};
-        sc.goal.pose = {30.0, 0.0, 0.0};
-        return sc;
-    }
-
     /**
      * A hand-made detour A -> B -> C through (15, 3) with heading 0 there, each leg the curve between the
      * states (two lane changes of 3 m over 15 m: |kappa| <= 0.08, rate <= 0.011, within the limits), split.
      */
     std::vector<CurveSegment> detour(const CurvatureStateSpace &space, double maxPiece)
     {
-        PathNode a, b, c;
-        b.pose = {15.0, 3.0, 0.0};
-        c.pose = {30.0, 0.0, 0.0};
-        std::vector<CurveSegment> path = splitCurve(a, space.connect(a, b).curve, maxPiece);
-        for (const CurveSegment &piece : splitCurve(b, space.connect(b, c).curve, maxPiece))
-            path.push_back(piece);
-        double s = 0.0;
-        for (CurveSegment &seg : path)
-        {
-            seg.start.s = s;
-            s += seg.curve.length();
-        }
-        return path;
+        return test::curvesThrough(space, {test::node(0.0, 0.0), test::node(15.0, 3.0), test::node(30.0, 0.0)},
+                                   maxPiece);
     }
-
-    const CurvatureStateSpace &spaceOf(const ompl::geometric::SimpleSetup &ss)
-    {
-        return *std::dynamic_pointer_cast<CurvatureStateSpace>(ss.getStateSpace());
-    }
-
-    /** A validator of the application's own that accepts no motion at all. */
-    class RejectEverything : public ob::MotionValidator
-    {
-    public:
-        using ob::MotionValidator::MotionValidator;
-        bool checkMotion(const ob::State *, const ob::State *) const override { return false; }
-        bool checkMotion(const ob::State *, const ob::State *, std::pair<ob::State *, double> &) const override
-        {
-            return false;
-        }
-    };
 } // namespace
+
+using test::openWorld;
+using test::RejectEverything;
+using test::spaceOf;
 
 TEST(CurvePathShortcutter, DetourInAnEmptyWorldBecomesTheStraightLine)
 {
