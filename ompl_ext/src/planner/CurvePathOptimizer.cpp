@@ -553,15 +553,10 @@ namespace lastmile
         const std::size_t last = current.junctions.size() - 1;
         if (last < 2)
             return path;
-        const std::size_t step = std::max<std::size_t>(1, windowJunctions_ / 2);
-        bool stopped = false;
-        for (std::size_t first = 0; !stopped; first += step)
-        {
-            const std::size_t end = std::min<std::size_t>(first + windowJunctions_ + 1, last);
-            stopped = !optimizeWindow(current, first, end, ptc);
-            if (end == last)
+        bool improved = true;
+        for (unsigned int pass = 0; pass < passes_ && improved; ++pass)
+            if (!sweep(current, ptc, improved))
                 break;
-        }
         std::vector<CurveSegment> out = joined(current, path.front().start.s);
         if (!validation_.pathValid(out))
         {
@@ -607,9 +602,27 @@ namespace lastmile
         return out;
     }
 
-    bool CurvePathOptimizer::optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last,
-                                            const ob::PlannerTerminationCondition &ptc) const
+    bool CurvePathOptimizer::sweep(JunctionPath &path, const ob::PlannerTerminationCondition &ptc, bool &improved) const
     {
+        improved = false;
+        const std::size_t last = path.junctions.size() - 1;
+        const std::size_t step = std::max<std::size_t>(1, windowJunctions_ / 2);
+        for (std::size_t first = 0;; first += step)
+        {
+            const std::size_t end = std::min<std::size_t>(first + windowJunctions_ + 1, last);
+            bool better = false;
+            if (!optimizeWindow(path, first, end, ptc, better))
+                return false;
+            improved = improved || better;
+            if (end == last)
+                return true;
+        }
+    }
+
+    bool CurvePathOptimizer::optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last,
+                                            const ob::PlannerTerminationCondition &ptc, bool &improved) const
+    {
+        improved = false;
         const std::vector<PathNode> bases(path.junctions.begin() + first, path.junctions.begin() + last + 1);
         std::vector<PathNode> solved = bases;
         if (!solveWindow(solved, ptc))
@@ -635,6 +648,7 @@ namespace lastmile
             {
                 std::copy(candidate.begin() + 1, candidate.end() - 1, path.junctions.begin() + first + 1);
                 std::move(gaps.begin(), gaps.end(), path.gaps.begin() + first);
+                improved = true;
                 return true;
             }
         }

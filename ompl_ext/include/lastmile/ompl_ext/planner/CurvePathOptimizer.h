@@ -85,6 +85,11 @@ namespace lastmile
         void setMaxIterations(unsigned int iterations);
         unsigned int getMaxIterations() const { return maxIterations_; }
 
+        /** \brief Passes of windows over the path at most (each on the previous result, while one improves); default 2.
+         */
+        void setPasses(unsigned int passes) { passes_ = passes; }
+        unsigned int getPasses() const { return passes_; }
+
         /** \brief Free junctions per window at most (>= 1); default 8. */
         void setWindowJunctions(unsigned int junctions);
         unsigned int getWindowJunctions() const { return windowJunctions_; }
@@ -116,9 +121,14 @@ namespace lastmile
         /** The pieces of all gaps in order, s counted on from \e s0. */
         static std::vector<CurveSegment> joined(const JunctionPath &path, double s0);
 
-        /** Optimises junctions first + 1 .. last - 1 of \e path; false when \e ptc fired. */
+        /** One pass of windows over \e path (\e improved: one was kept); false when \e ptc fired. */
+        bool sweep(JunctionPath &path, const ompl::base::PlannerTerminationCondition &ptc, bool &improved) const;
+        /**
+         * Optimises junctions first + 1 .. last - 1 of \e path (\e improved: the result was kept); false when
+         * \e ptc fired.
+         */
         bool optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last,
-                            const ompl::base::PlannerTerminationCondition &ptc) const;
+                            const ompl::base::PlannerTerminationCondition &ptc, bool &improved) const;
         /** The solved junctions of a window; false when \e ptc fired (\e junctions then unchanged). */
         bool solveWindow(std::vector<PathNode> &junctions, const ompl::base::PlannerTerminationCondition &ptc) const;
         /** The valid pieces of the curves through \e junctions (gap by gap); false when one is infeasible or invalid.
@@ -136,6 +146,7 @@ namespace lastmile
         double curvatureRateWeight_{150.0};
         unsigned int maxIterations_{20};
         unsigned int windowJunctions_{8};
+        unsigned int passes_{2};
         double maxPieceLength_;
         double maxJunctionSpacing_;
     };
