@@ -90,7 +90,7 @@ namespace
 } // namespace
 
 // Closed-form bounds: no forward path between the two states is shorter than the 30 m between them, and
-// the single BVP curve between them is that chord. The slalom is 30.27 m.
+// the single BVP curve between them is that chord. The slalom is 30.43 m.
 TEST(CurvePathOptimizer, WigglyPathInAnEmptyWorldGetsNoLongerAndCloseToTheChord)
 {
     const Scenario sc = openWorld();

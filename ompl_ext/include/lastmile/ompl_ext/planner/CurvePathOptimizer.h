@@ -29,19 +29,23 @@ namespace lastmile
      * exactly.
      *
      * Junctions are the path's curve starts (consecutive pieces of one split curve are one curve),
-     * with more on curves longer than getMaxJunctionSpacing(), solved in overlapping windows of at most
-     * getWindowJunctions() free junctions with the window's end junctions fixed. Each window is one Ceres problem
-     * (CurveLengthCost, CurvatureRateCost and ClearanceCost per curve, numeric derivatives through the curve solve,
-     * Levenberg-Marquardt). A window's result is kept only when its curves are valid (CurvePathValidation, as the
-     * shortcutter validates) and J over the window decreases; otherwise the window stays as it was. Before it is
-     * returned the whole result is validated again and compared with the input by J: when it is
-     * invalid or not better, the input is returned. When \e ptc fires, the window being solved is
-     * dropped and the windows kept so far are the result.
+     * with more on curves longer than getMaxJunctionSpacing(). They are solved in overlapping windows
+     * of at most getWindowJunctions() free junctions, the window's end junctions fixed, swept over the
+     * path up to getPasses() times. Each window is one Ceres problem (per curve CurveLengthCost,
+     * CurvatureRateCost, ClearanceCost and CurvatureLimitCost, a stiff penalty that keeps the iterates
+     * inside the limits; derivatives by forward differences through the curve solve;
+     * Levenberg-Marquardt). A window's result is kept only when its curves are feasible and valid
+     * (CurvePathValidation, as the shortcutter validates) and J over the window decreases; otherwise
+     * the way there halved is tried, then the window stays as it was. Before it is returned the whole
+     * result is validated again (CurvePathValidation::pathValid()) and compared with the input by J:
+     * when it is invalid or not better, the input is returned. When \e ptc fires, the window being
+     * solved is dropped and the windows kept so far are the result.
      *
-     * The clearance is the footprint's signed clearance in the CollisionWorld the SpaceInformation's
-     * validity checker uses (CollisionWorld::clearance()), or a function set by setClearanceFunction();
-     * with neither the clearance term is 0. Output pieces are cut by splitCurve() shorter than
-     * getMaxPieceLength(), as the planner's and the shortcutter's are. Deterministic.
+     * The clearance is the footprint's signed clearance (CollisionWorld::clearance()) in the world the
+     * CurveMotionValidator checks with (the SpaceInformation's FootprintValidityChecker's), or a
+     * function set by setClearanceFunction(); with neither the clearance term is 0. Output pieces are
+     * cut by splitCurve() shorter than getMaxPieceLength(), as the planner's and the shortcutter's are.
+     * No randomness: the same input and settings give the same path unless \e ptc cuts the work short.
      */
     class CurvePathOptimizer
     {
