@@ -29,7 +29,7 @@ namespace lastmile
      * exactly.
      *
      * Junctions are the path's curve starts (consecutive pieces of one split curve are one curve),
-     * with more on curves longer than getMaxJunctionSpacing(). They are solved in overlapping windows
+     * with more at piece ends on curves longer than getMaxJunctionSpacing(). They are solved in overlapping windows
      * of at most getWindowJunctions() free junctions, the window's end junctions fixed, swept over the
      * path up to getPasses() times. Each window is one Ceres problem (per curve CurveLengthCost,
      * CurvatureRateCost, ClearanceCost and CurvatureLimitCost, a stiff penalty that keeps the iterates
@@ -99,8 +99,9 @@ namespace lastmile
         unsigned int getWindowJunctions() const { return windowJunctions_; }
 
         /**
-         * \brief Arc length of the input between two junctions at most, m; default 2 car lengths. A longer
-         * curve of the input is cut into junctions (on it, so the start is the input itself), for room to move.
+         * \brief Arc length of the input between two junctions at most (as far as its pieces allow), m;
+         * default 2 car lengths. A longer curve of the input gets junctions at the ends of some of its
+         * pieces (on the curve, so the optimisation starts from the input itself), for room to move.
          */
         void setMaxJunctionSpacing(double length);
         double getMaxJunctionSpacing() const { return maxJunctionSpacing_; }
