@@ -1,10 +1,12 @@
 #include "lastmile/ompl_ext/planner/CurvePathOptimizer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include <ceres/ceres.h>
 #include <ompl/util/Console.h>
@@ -26,9 +28,9 @@ namespace lastmile
          * curve solver's 1e-8 end tolerance (the noise of a re-solved curve) and far below the scale of the
          * path's shape.
          */
-        constexpr std::array<double, 4> DIFFERENCE_STEPS{1e-5, 1e-5, 1e-6, 1e-7};
         constexpr int JUNCTION_PARAMETERS = 4;
         using JunctionOffsets = std::array<double, JUNCTION_PARAMETERS>;
+        constexpr JunctionOffsets DIFFERENCE_STEPS{1e-5, 1e-5, 1e-6, 1e-7};
 
         constexpr double DEFAULT_JUNCTION_SPACING_CAR_LENGTHS = 2.0; // 8 m for the default car
 
@@ -36,6 +38,19 @@ namespace lastmile
         constexpr double MIN_IMPROVEMENT = 1e-6;
         /** A rejected window result is retried this many times with its offsets halved. */
         constexpr int OFFSET_HALVINGS = 2;
+
+        /**
+         * The curvature-limit penalty starts this fraction below each limit, so that the optimum, which
+         * overshoots the start by about (other gradients) / LIMIT_WEIGHT^2, stays within the limits.
+         */
+        constexpr double LIMIT_SLACK = 0.05;
+        constexpr double LIMIT_WEIGHT = 100.0;
+
+        /**
+         * The deficit of a pose in collision beyond the margin's, m: the world gives no penetration depth
+         * (clearance 0 inside), so a step into an obstacle must cost more than one to its edge.
+         */
+        constexpr double COLLISION_DEFICIT = 1.0;
 
         /** 3-point Gauss-Legendre on [-1, 1]: exact for (dkappa/ds)^2 of a cubic (degree 4). */
         const std::array<double, 3> GAUSS_NODES{-std::sqrt(0.6), 0.0, std::sqrt(0.6)};
@@ -68,13 +83,6 @@ namespace lastmile
             return true;
         }
 
-        /**
-         * The curvature-limit penalty starts this fraction below each limit, so that the optimum, which
-         * overshoots the start by about (other gradients) / LIMIT_WEIGHT^2, stays within the limits.
-         */
-        constexpr double LIMIT_SLACK = 0.05;
-        constexpr double LIMIT_WEIGHT = 100.0;
-
         /** int (dkappa/ds)^2 ds over \e curve, exact. */
         double curvatureRateIntegral(const CubicCurvatureCurve &curve)
         {
@@ -87,12 +95,6 @@ namespace lastmile
             }
             return half * sum;
         }
-
-        /**
-         * The deficit of a pose in collision beyond the margin's, m: the world gives no penetration depth
-         * (clearance 0 inside), so a step into an obstacle must cost more than one to its edge.
-         */
-        constexpr double COLLISION_DEFICIT = 1.0;
 
         /** Intervals of the clearance samples along a curve of \e length (at most CLEARANCE_SPACING long). */
         int clearanceIntervals(double length)
@@ -446,7 +448,7 @@ namespace lastmile
                 return ceres::SOLVER_CONTINUE;
             }
 
-            /** The last accepted iterate (every gap's curve feasible there). */
+            /** The last accepted iterate (every gap's curve found there). */
             const std::vector<JunctionOffsets> &kept() const { return kept_; }
             bool stopped() const { return stopped_; }
 
