@@ -1,7 +1,9 @@
 // `lastmile plan`: plan a scenario's static path with CurveBiRRT and write it as a timed trajectory.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -17,6 +19,7 @@
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/replanning/MotionCorridor.h"
@@ -221,10 +224,14 @@ namespace lastmile::cli
         /** The options of one `lastmile plan` run. */
         struct PlanOptions
         {
-            std::string scenarioPath, outPath, svgPath, sampling{"gmm"}, seedArg{"1"};
+            std::string scenarioPath, outPath, svgPath, sampling{"gmm"}, seedArg{"1"}, objective{"length"};
             unsigned int seed{1};
-            bool shortcut{false}, verbose{false};
+            bool firstSolution{false}, progress{false}, verbose{false};
+            bool improveGiven{false}; ///< --improve was given (else DEFAULT_IMPROVEMENT_SHARE of the time limit)
             double timeLimit{2.0}, improve{0.0};
+
+            /** The improvement time, s: --improve, else DEFAULT_IMPROVEMENT_SHARE of --time-limit. */
+            double improvementTime() const { return improveGiven ? improve : DEFAULT_IMPROVEMENT_SHARE * timeLimit; }
         };
 
         /** What planning and timing gave. */
@@ -245,7 +252,8 @@ namespace lastmile::cli
         {
             po::options_description desc(
                 "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
-                "Plans a forward, curvature-continuous path with CurveBiRRT and writes it\n"
+                "Plans a forward, curvature-continuous path with CurveBiRRT, improves it for a\n"
+                "quarter of --time-limit (anytime, by --objective) and shortens it, and writes it\n"
                 "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
                 "or, when the scenario has moving obstacles, with the safe-interval timing\n"
                 "against their scripted trajectories (open loop). If that path cannot be timed\n"
@@ -264,12 +272,16 @@ namespace lastmile::cli
                 "seed", po::value(&o.seedArg)->default_value("1"), "planner seed (and disk world seed), 0..4294967295")(
                 "time-limit", po::value(&o.timeLimit)->default_value(2.0),
                 "planning time limit, s")("sampling", po::value(&o.sampling)->default_value("gmm"), "gmm | random")(
-                "improve", po::value(&o.improve)->default_value(0.0),
-                "after the first path, keep planning this long (s) for shorter routes\n"
-                "(CurveBiRRT's improvement_time; within --time-limit; 0: off)")(
-                "shortcut", po::bool_switch(&o.shortcut),
-                "shorten the path with single curves between its vertices (CurvePathShortcutter;\n"
-                "JSON raw_path_length: before)");
+                "improve", po::value(&o.improve),
+                "after the first path, keep planning this long (s) for better routes\n"
+                "(CurveBiRRT's improvement_time; within --time-limit; default a quarter of it;\n"
+                "0: no improvement, the path is still shortened)")(
+                "objective", po::value(&o.objective)->default_value("length"),
+                "what the improvement minimises: length | smooth (length, curvature rate, clearance)")(
+                "first-solution", po::bool_switch(&o.firstSolution),
+                "the paper's behaviour: the planner's first path as found (no improvement, no\n"
+                "shortening)")("progress", po::bool_switch(&o.progress),
+                               "print the best cost on standard error whenever a better route is found");
             addVerboseOption(desc, o.verbose);
             return desc;
         }
@@ -288,6 +300,8 @@ namespace lastmile::cli
                               MAX_TIME_LIMIT_S);
                 return range;
             }
+            if (o.improveGiven && o.firstSolution)
+                return "--improve and --first-solution exclude each other";
             if (!(o.improve >= 0.0) || !(o.improve <= MAX_TIME_LIMIT_S))
             {
                 std::snprintf(range, sizeof range, "--improve must be a number of seconds in [0, %g]",
@@ -300,6 +314,9 @@ namespace lastmile::cli
             o.seed = static_cast<unsigned int>(seed);
             if (o.sampling != "gmm" && o.sampling != "random")
                 return "--sampling must be gmm or random, got '" + o.sampling + "'";
+            const std::vector<std::string> &names = objectiveNames();
+            if (std::find(names.begin(), names.end(), o.objective) == names.end())
+                return "--objective must be one of " + objectiveNameList() + ", got '" + o.objective + "'";
             return "";
         }
 
@@ -312,6 +329,7 @@ namespace lastmile::cli
             po::variables_map vm;
             if (const auto stop = parseCommandLine("plan", args, desc, pos, vm, [&desc] { std::cout << desc << "\n"; }))
                 return stop;
+            o.improveGiven = vm.count("improve") > 0;
             if (const std::string why = planOptionsProblem(o); !why.empty())
             {
                 std::fprintf(stderr, "lastmile plan: %s\n", why.c_str());
@@ -320,14 +338,27 @@ namespace lastmile::cli
             return std::nullopt;
         }
 
+        /** --progress: one line per better route, seconds since the search began and the cost. */
+        std::function<void(double)> progressPrinter()
+        {
+            const auto start = std::chrono::steady_clock::now();
+            return [start](double cost)
+            {
+                const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                std::fprintf(stderr, "lastmile plan: %.3f s: best cost %.6g\n", t, cost);
+            };
+        }
+
         ScenarioPlanningOptions planningOptions(const PlanOptions &o)
         {
-            ScenarioPlanningOptions planning;
+            ScenarioPlanningOptions planning =
+                o.firstSolution ? ScenarioPlanningOptions::firstSolution() : defaultQualityOptions(o.improvementTime());
             planning.seed = o.seed;
             planning.sampling = o.sampling;
-            planning.improvementTime = o.improve;
-            planning.shortcut = o.shortcut;
+            planning.objective = o.objective;
             planning.shortcutTimeLimit = o.timeLimit;
+            if (o.progress)
+                planning.onSolution = progressPrinter();
             return planning;
         }
 
@@ -440,8 +471,10 @@ namespace lastmile::cli
                 json["path_length"] = totalLength(segments);
                 json["max_curvature"] = snapToLimit(maxAbsCurvature(segments), scenario.vehicle.maxCurvature);
             }
-            if (r.search.solved() && o.shortcut)
+            if (r.search.solved() && !o.firstSolution)
             {
+                json["objective"] = o.objective;
+                json["first_path_length"] = totalLength(r.search.planner->firstSolutionSegments());
                 json["raw_path_length"] = r.search.rawLength;
                 json["shortcut_ms"] = r.search.shortcutMs;
             }

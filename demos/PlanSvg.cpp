@@ -51,6 +51,14 @@ namespace lastmile::viz
             c.circle(s.point, 2.0 / c.scale(), s.fromMixture ? "fill='#ff8c00'" : "fill='#d62728'");
 
         const CircleFootprint fp(scenario.vehicle.length, scenario.vehicle.width);
+        if (!planner.firstSolutionSegments().empty()) // faded under the final path (the same path without improvement)
+        {
+            std::vector<Eigen::Vector2d> first;
+            for (const PathNode &n : sampleSegments(planner.firstSolutionSegments(), 0.05))
+                first.emplace_back(n.pose.x, n.pose.y);
+            c.polyline(first, "class='first-solution' stroke='#7a3fbf' stroke-width='2.5' stroke-opacity='0.35' "
+                              "stroke-dasharray='6 4'");
+        }
         if (!solution.empty())
         {
             const GeometricPath dense = sampleSegments(solution, 0.05);

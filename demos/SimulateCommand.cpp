@@ -1,5 +1,6 @@
 // `lastmile simulate`: drive a scenario in closed loop (tracking, 10 Hz re-timing, replanning) and
 // write the run folder of docs/formats.md section 3.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "PngExport.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "sim/RunFolder.h"
 #include "sim/RunSummary.h"
 #include "sim/Simulator.h"
@@ -102,9 +104,11 @@ namespace lastmile::cli
                 "noise-scale", po::value(&config.noiseScale)->default_value(1.0),
                 "robustness: multiplies position_noise_std")("occlusion", po::bool_switch(&config.occlusion),
                                                              "robustness: static obstacles block the sensor's view")(
-                "shortcut", po::bool_switch(&config.shortcutPaths),
-                "shorten every planned path (CurvePathShortcutter) before it is timed")(
-                "png", po::bool_switch(&o.png), "also write PNG pictures (rsvg-convert)");
+                "objective", po::value(&config.objective)->default_value("length"),
+                "what each path's improvement minimises: length | smooth")(
+                "first-solution", po::bool_switch(&config.firstSolution),
+                "the paper's behaviour: every path is the planner's first (no improvement, no\n"
+                "shortening)")("png", po::bool_switch(&o.png), "also write PNG pictures (rsvg-convert)");
             addVerboseOption(desc, o.verbose);
             return desc;
         }
@@ -142,6 +146,9 @@ namespace lastmile::cli
                               o.config.noiseScale);
                 return text;
             }
+            const std::vector<std::string> &names = objectiveNames();
+            if (std::find(names.begin(), names.end(), o.config.objective) == names.end())
+                return "--objective must be one of " + objectiveNameList() + ", got '" + o.config.objective + "'";
             if (std::string why = o.config.validate(); !why.empty())
                 return why;
             if (o.png && viz::findRsvgConvert().empty())

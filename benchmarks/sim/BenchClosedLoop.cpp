@@ -45,7 +45,9 @@ namespace
     /** The sets by name: nominal, miss20, noise3x, occlusion. */
     bool makeSet(const std::string &name, RobustnessSet &set)
     {
-        set = RobustnessSet{name, sim::SimulationConfig{}, name != "nominal"};
+        set.name = name;
+        set.config = sim::SimulationConfig();
+        set.robustness = name != "nominal";
         if (name == "miss20")
             set.config.missProbability = 0.2;
         else if (name == "noise3x")
@@ -129,7 +131,8 @@ int main(int argc, char **argv)
     std::string outDir = "closed_loop_bench";
     int seeds = 100, robustSeeds = 20, jobs = 2;
     long long firstSeed = 1;
-    bool runFolders = false, png = false, quick = false;
+    bool runFolders = false, png = false, quick = false, firstSolution = false;
+    std::string objective = "length";
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -146,6 +149,9 @@ int main(int argc, char **argv)
         "first-seed", po::value(&firstSeed)->default_value(firstSeed),
         "first sensing seed")("jobs", po::value(&jobs)->default_value(jobs), "runs in parallel (threads)")(
         "out", po::value(&outDir)->default_value(outDir), "folder for the summary files")(
+        "first-solution", po::bool_switch(&firstSolution),
+        "every path is the planner's first (the paper's behaviour; default: improved, then shortened)")(
+        "objective", po::value(&objective)->default_value(objective), "the improvement's objective: length | smooth")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "png", po::bool_switch(&png), "also render summary.svg to summary.png (rsvg-convert)")(
         "quick", po::bool_switch(&quick),
@@ -193,6 +199,13 @@ int main(int argc, char **argv)
         {
             std::fprintf(stderr, "bench_closed_loop: unknown set '%s' (nominal, miss20, noise3x, occlusion)\n",
                          name.c_str());
+            return 2;
+        }
+        set.config.firstSolution = firstSolution;
+        set.config.objective = objective;
+        if (const std::string why = set.config.validate(); !why.empty())
+        {
+            std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());
             return 2;
         }
         sets.push_back(set);

@@ -92,8 +92,10 @@ namespace lastmile::sim
             add("noise" + viz::formatNumber("%g", config.noiseScale) + "x");
         if (config.occlusion != defaults.occlusion)
             add("occlusion");
-        if (config.shortcutPaths != defaults.shortcutPaths)
-            add("shortcut");
+        if (config.firstSolution != defaults.firstSolution)
+            add("first_solution");
+        if (config.objective != defaults.objective)
+            add(config.objective);
         return name.empty() ? "nominal" : name;
     }
 

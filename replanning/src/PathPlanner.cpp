@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <limits>
 #include <memory>
 
 #include <ompl/util/Console.h>
@@ -82,9 +83,17 @@ namespace lastmile::replanning
             PlannedPath answer;
             try
             {
-                ScenarioPlanningOptions options;
+                ScenarioPlanningOptions options = request.firstSolution
+                                                      ? ScenarioPlanningOptions::firstSolution()
+                                                      : defaultQualityOptions(std::numeric_limits<double>::infinity());
                 options.seed = request.seed;
-                options.shortcut = request.shortcut;
+                options.objective = request.objective;
+                options.improvementStop = [&budget, &request]
+                {
+                    PathRequest share = request;
+                    share.timeLimit = request.improvementShare * request.timeLimit;
+                    return budget(share);
+                };
                 ScenarioPlan plan = planScenario(
                     request.problem, [&budget, &request] { return budget(request); }, options);
                 answer.status = plan.status;

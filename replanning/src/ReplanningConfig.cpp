@@ -1,5 +1,8 @@
 #include "lastmile/replanning/ReplanningConfig.h"
 
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,6 +78,11 @@ namespace lastmile::replanning
             return "escapePlanTime must be positive";
         if (!nonNegative(escapeGain))
             return "escapeGain must be >= 0";
+        if (!(improvementShare >= 0.0 && improvementShare < 1.0))
+            return "improvementShare must be in [0, 1)";
+        if (const std::vector<std::string> &names = objectiveNames();
+            std::find(names.begin(), names.end(), objective) == names.end())
+            return "objective must be one of " + objectiveNameList() + ", got \"" + objective + "\"";
         if (!positive(creepDistance))
             return "creepDistance must be positive";
         if (!nonNegative(startupDelay))

@@ -85,8 +85,7 @@ namespace lastmile::replanning
     bool ReplanningLoop::planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
                                   std::vector<CurveSegment> &segments)
     {
-        PlannedPath path =
-            planner_({replanProblem(from, corridor), timeLimit, nextPlannerSeed(), config_.shortcutPaths});
+        PlannedPath path = planner_(pathRequest(replanProblem(from, corridor), timeLimit));
         if (!path.found())
             return false;
         segments = std::move(path.segments);
@@ -100,10 +99,22 @@ namespace lastmile::replanning
         return static_cast<unsigned int>((seed_ * 2654435761ULL + 97ULL * planAttempts_) % 4000000000ULL) + 1u;
     }
 
+    PathRequest ReplanningLoop::pathRequest(Scenario problem, double timeLimit)
+    {
+        PathRequest request;
+        request.problem = std::move(problem);
+        request.timeLimit = timeLimit;
+        request.seed = nextPlannerSeed();
+        request.firstSolution = config_.firstSolution;
+        request.objective = config_.objective;
+        request.improvementShare = config_.improvementShare;
+        return request;
+    }
+
     bool ReplanningLoop::initialize()
     {
         const auto t0 = std::chrono::steady_clock::now();
-        const PlannedPath path = planner_({map_, config_.initialPlanTime, nextPlannerSeed(), config_.shortcutPaths});
+        const PlannedPath path = planner_(pathRequest(map_, config_.initialPlanTime));
         const std::vector<CurveSegment> &segments = path.segments;
         bool ok = false;
         if (path.found())
@@ -321,20 +332,20 @@ namespace lastmile::replanning
         pendingStart_ = from;
         // Collected at the first cycle after the planning time has passed in simulated time too.
         pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
-        pending_ = std::async(
-            std::launch::async,
-            [request = PathRequest{replanProblem(from, corridor), limit, nextPlannerSeed(), config_.shortcutPaths},
-             planner = planner_]
-            {
-                const auto t0 = std::chrono::steady_clock::now();
-                PlannedPath path = planner(request);
-                ReplanResult r;
-                r.found = path.found();
-                if (r.found)
-                    r.segments = std::move(path.segments);
-                r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                return r;
-            });
+        pending_ =
+            std::async(std::launch::async,
+                       [request = pathRequest(replanProblem(from, corridor), limit), planner = planner_]
+                       {
+                           const auto t0 = std::chrono::steady_clock::now();
+                           PlannedPath path = planner(request);
+                           ReplanResult r;
+                           r.found = path.found();
+                           if (r.found)
+                               r.segments = std::move(path.segments);
+                           r.ms =
+                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                           return r;
+                       });
     }
 
     ReplanningLoop::CycleContext::CycleContext(const EgoState &ego, double pathS,

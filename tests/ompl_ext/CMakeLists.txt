@@ -1,4 +1,4 @@
-foreach(part curves collision spaces planner)
+foreach(part curves collision spaces planner objectives)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
         add_subdirectory(${part})
     endif()

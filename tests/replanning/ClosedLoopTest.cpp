@@ -313,20 +313,21 @@ TEST(ClosedLoop, RobustnessMissedDetectionsNoiseAndOcclusionDoNotCollide)
     runAndJudge("pedestrian", 8, dir, noisy);
 }
 
-TEST(ClosedLoop, ShortcutPathsStillYieldAndReachTheGoal)
+TEST(ClosedLoop, FirstSolutionPathsStillYieldAndReachTheGoal)
 {
-    // simulate --shortcut: every planned path shortened (CurvePathShortcutter) before it is timed; judged
-    // independently as every other run, and it drives no longer a way than without.
+    // simulate --first-solution: every planned path is the planner's first (the paper's behaviour); judged
+    // independently as every other run. The default (improved, then shortened) drives no longer a way.
     const test::TempDir dir;
-    sim::SimulationConfig shortcut;
-    shortcut.shortcutPaths = true;
+    sim::SimulationConfig first;
+    first.firstSolution = true;
     sim::SimulationResult with, without;
-    runAndJudge("cross", 42, dir, shortcut, &with);
-    runAndJudge("bypass", 3, dir, shortcut);
+    runAndJudge("cross", 42, dir, first, &without);
+    runAndJudge("bypass", 3, dir, first);
     const Scenario sc = loadScenario(scenarioFile("cross"));
-    without = sim::simulate(sc, sim::SimulationConfig(), 42);
+    with = sim::simulate(sc, sim::SimulationConfig(), 42);
     EXPECT_LE(with.pathLength, without.pathLength + 1e-9);
-    std::printf("cross seed 42: driven %.2f m with --shortcut, %.2f m without\n", with.pathLength, without.pathLength);
+    std::printf("cross seed 42: driven %.2f m by default, %.2f m with --first-solution\n", with.pathLength,
+                without.pathLength);
 }
 
 TEST(MotionCorridor, KeepsOnlyWhereTheEgoCanMeetTheTrackAndNeverCoversEgoOrGoal)

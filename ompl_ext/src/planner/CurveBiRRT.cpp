@@ -324,6 +324,7 @@ namespace lastmile
             tGoal_->clear();
         sampler_.clear();
         solution_.clear();
+        firstSolution_.clear();
         closestStart_ = closestGoal_ = nullptr;
         links_.clear();
         iterations_ = 0;
@@ -635,6 +636,8 @@ namespace lastmile
     void CurveBiRRT::recordSolution(std::vector<CurveSegment> segments,
                                     const std::shared_ptr<ompl::geometric::PathGeometric> &path, ob::Cost cost)
     {
+        if (firstSolution_.empty())
+            firstSolution_ = segments;
         solution_ = std::move(segments);
         bestCost_ = cost.value();
         pdef_->addSolutionPath(path, false, 0.0, getName());

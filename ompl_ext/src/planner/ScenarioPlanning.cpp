@@ -1,7 +1,10 @@
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 
 #include <chrono>
+#include <memory>
+#include <optional>
 
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
@@ -13,7 +16,50 @@ namespace lastmile
         {
             return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         }
+
+        ompl::base::OptimizationObjectivePtr objectiveFor(const ompl::base::SpaceInformationPtr &si,
+                                                          const ScenarioPlanningOptions &options)
+        {
+            return options.objectiveFactory ? options.objectiveFactory(si) : makeObjective(options.objective, si);
+        }
+
+        /** \e search, or also the improvement's own condition, made when the planner has its first path. */
+        ompl::base::PlannerTerminationCondition searchCondition(const ompl::base::PlannerTerminationCondition &search,
+                                                                const CurveBiRRT &planner,
+                                                                const ScenarioPlanningOptions &options)
+        {
+            if (!options.improvementStop || !(options.improvementTime > 0.0))
+                return search;
+            auto improvement = std::make_shared<std::optional<ompl::base::PlannerTerminationCondition>>();
+            return ompl::base::PlannerTerminationCondition(
+                [search, &planner, factory = options.improvementStop, improvement]
+                {
+                    if (search())
+                        return true;
+                    if (planner.solutionSegments().empty())
+                        return false;
+                    if (!*improvement)
+                        *improvement = factory();
+                    return (**improvement)();
+                });
+        }
+
+        void reportSolutions(ompl::base::ProblemDefinition &pdef, const std::function<void(double)> &onSolution)
+        {
+            if (onSolution)
+                pdef.setIntermediateSolutionCallback(
+                    [onSolution](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                                 const ompl::base::Cost cost) { onSolution(cost.value()); });
+        }
     } // namespace
+
+    ScenarioPlanningOptions defaultQualityOptions(double improvementTime)
+    {
+        ScenarioPlanningOptions options;
+        options.improvementTime = improvementTime;
+        options.shortcut = true;
+        return options;
+    }
 
     const char *toString(ScenarioPlanStatus status)
     {
@@ -59,11 +105,13 @@ namespace lastmile
         plan.planner->setSeed(options.seed);
         plan.planner->setSampling(options.sampling);
         plan.planner->setImprovementTime(options.improvementTime);
+        plan.setup->setOptimizationObjective(objectiveFor(plan.setup->getSpaceInformation(), options));
         plan.setup->setup();
+        reportSolutions(*plan.setup->getProblemDefinition(), options.onSolution);
 
         const ompl::base::PlannerTerminationCondition ptc = stop();
         const auto solveStart = std::chrono::steady_clock::now();
-        plan.status = scenarioPlanStatus(plan.setup->solve(ptc));
+        plan.status = scenarioPlanStatus(plan.setup->solve(searchCondition(ptc, *plan.planner, options)));
         plan.solveMs = millisecondsSince(solveStart);
         if (!plan.solved())
             return plan;

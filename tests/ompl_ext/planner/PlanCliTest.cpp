@@ -27,8 +27,9 @@ namespace
     }
 
     /**
-     * Every run below solves in well under 0.1 s; the time limit is only a guard against a hang, so a
-     * run's result depends on its seed alone (the search stops at its first solution).
+     * Every run below with it solves in well under 0.1 s; the time limit is only a guard against a hang,
+     * and with --first-solution a run's result depends on its seed alone (the search stops at its first
+     * solution).
      */
     const char *const HANG_GUARD_S = "60";
 
@@ -65,7 +66,7 @@ TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
             const std::string label = name + " seed " + seed;
             const fs::path out = dir / (name + seed + ".csv"), svg = dir / (name + seed + ".svg");
             const int rc = lastmile::cli::runPlan({scenario(name), "--out", out.string(), "--svg", svg.string(),
-                                                   "--seed", seed, "--time-limit", HANG_GUARD_S});
+                                                   "--seed", seed, "--time-limit", HANG_GUARD_S, "--first-solution"});
             ASSERT_EQ(rc, 0) << label;
             expectJudgedValid(lastmile::loadScenario(scenario(name)), out, label);
             EXPECT_TRUE(fs::exists(svg)) << label;
@@ -73,8 +74,8 @@ TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
     for (unsigned world = 1; world <= 10; ++world)
     {
         const fs::path out = dir / ("disks" + std::to_string(world) + ".csv");
-        ASSERT_EQ(lastmile::cli::runPlan(
-                      {"--out", out.string(), "--seed", std::to_string(world), "--time-limit", HANG_GUARD_S}),
+        ASSERT_EQ(lastmile::cli::runPlan({"--out", out.string(), "--seed", std::to_string(world), "--time-limit",
+                                          HANG_GUARD_S, "--first-solution"}),
                   0)
             << "disk world " << world;
         expectJudgedValid(lastmile::makeDiskWorld(world), out, "disk world " + std::to_string(world));
@@ -82,31 +83,84 @@ TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
     fs::remove_all(dir);
 }
 
-// --shortcut: the same search, its path shortened; every shipped scenario is solved both ways, the
-// shortened file passes the judge and is never longer, and it is shorter in total.
-TEST(PlanCli, ShortcutWritesAJudgedTrajectoryThatIsNeverLonger)
+// The default (the first path improved for a quarter of --time-limit, then shortened) against
+// --first-solution (the paper's first path): every shipped scenario is solved both ways, both files pass
+// the judge, the default is never longer (the first path is its first candidate and the shortcut never
+// lengthens), and it is shorter in total.
+TEST(PlanCli, DefaultQualityWritesAJudgedTrajectoryNeverLongerThanTheFirstSolution)
 {
     const fs::path dir = tempDir();
-    double rawSum = 0.0, shortSum = 0.0;
+    double firstSum = 0.0, defaultSum = 0.0;
     for (const std::string name : {"corridor_90", "parking_lot", "grid_map", "disk_world"})
     {
-        const fs::path raw = dir / (name + "_raw.csv"), cut = dir / (name + "_cut.csv");
-        const std::vector<std::string> args = {scenario(name), "--time-limit", HANG_GUARD_S, "--seed", "2"};
-        std::vector<std::string> rawArgs = args, cutArgs = args;
-        rawArgs.insert(rawArgs.end(), {"--out", raw.string()});
-        cutArgs.insert(cutArgs.end(), {"--out", cut.string(), "--shortcut"});
-        ASSERT_EQ(lastmile::cli::runPlan(rawArgs), 0) << name;
-        ASSERT_EQ(lastmile::cli::runPlan(cutArgs), 0) << name;
+        const fs::path first = dir / (name + "_first.csv"), improved = dir / (name + "_default.csv");
+        const std::vector<std::string> args = {scenario(name), "--time-limit", "0.4", "--seed", "2"};
+        std::vector<std::string> firstArgs = args, defaultArgs = args;
+        firstArgs.insert(firstArgs.end(), {"--out", first.string(), "--first-solution"});
+        defaultArgs.insert(defaultArgs.end(), {"--out", improved.string()});
+        ASSERT_EQ(lastmile::cli::runPlan(firstArgs), 0) << name;
+        ASSERT_EQ(lastmile::cli::runPlan(defaultArgs), 0) << name;
         const lastmile::Scenario sc = lastmile::loadScenario(scenario(name));
-        const lastmile::Trajectory a = lastmile::readTrajectoryCsv(raw.string());
-        const lastmile::Trajectory b = lastmile::readTrajectoryCsv(cut.string());
+        const lastmile::Trajectory a = lastmile::readTrajectoryCsv(first.string());
+        const lastmile::Trajectory b = lastmile::readTrajectoryCsv(improved.string());
         EXPECT_LE(b.back().s, a.back().s + 1e-9) << name;
-        rawSum += a.back().s;
-        shortSum += b.back().s;
-        expectJudgedValid(sc, raw, name);
-        expectJudgedValid(sc, cut, name + " --shortcut");
+        firstSum += a.back().s;
+        defaultSum += b.back().s;
+        expectJudgedValid(sc, first, name + " --first-solution");
+        expectJudgedValid(sc, improved, name);
     }
-    EXPECT_LT(shortSum, rawSum);
+    EXPECT_LT(defaultSum, firstSum);
+    fs::remove_all(dir);
+}
+
+// plan.svg draws the planner's first path (class first-solution) under the final one; --first-solution
+// gives a trajectory that ends where the first path ends (the same length).
+TEST(PlanCli, SvgShowsTheFirstPathUnderTheFinalOne)
+{
+    const fs::path dir = tempDir();
+    const fs::path out = dir / "svg.csv", svg = dir / "svg.svg", firstOut = dir / "svg_first.csv";
+    ASSERT_EQ(
+        lastmile::cli::runPlan({"--out", out.string(), "--svg", svg.string(), "--seed", "3", "--time-limit", "0.4"}),
+        0);
+    ASSERT_EQ(
+        lastmile::cli::runPlan({"--out", firstOut.string(), "--seed", "3", "--time-limit", "0.4", "--first-solution"}),
+        0);
+    std::FILE *f = std::fopen(svg.string().c_str(), "r");
+    ASSERT_NE(f, nullptr);
+    std::string text;
+    char buf[4096];
+    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;)
+        text.append(buf, n);
+    std::fclose(f);
+    const std::size_t firstAt = text.find("class='first-solution'");
+    const std::size_t finalAt = text.find("stroke='#000' stroke-width='2.5'");
+    ASSERT_NE(firstAt, std::string::npos);
+    ASSERT_NE(finalAt, std::string::npos);
+    EXPECT_LT(firstAt, finalAt); // drawn first: under the final path
+    // The improved path of disk world 3 is shorter than its first path (so the faded one is visible).
+    EXPECT_LT(lastmile::readTrajectoryCsv(out.string()).back().s,
+              lastmile::readTrajectoryCsv(firstOut.string()).back().s - 1.0);
+    fs::remove_all(dir);
+}
+
+// Bad path-quality options: exit status 2 (docs/cli.md), one line naming the option and the value.
+TEST(PlanCli, BadObjectiveAndConflictingOptionsAreBadInput)
+{
+    const fs::path dir = tempDir();
+    const std::string out = (dir / "bad.csv").string();
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(lastmile::cli::runPlan({"--out", out, "--objective", "fastest"}), 2);
+    const std::string unknown = testing::internal::GetCapturedStderr();
+    EXPECT_NE(unknown.find("--objective"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("'fastest'"), std::string::npos) << unknown;
+    EXPECT_NE(unknown.find("length, smooth"), std::string::npos) << unknown;
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(lastmile::cli::runPlan({"--out", out, "--improve", "1", "--first-solution"}), 2);
+    const std::string both = testing::internal::GetCapturedStderr();
+    EXPECT_NE(both.find("--improve and --first-solution"), std::string::npos) << both;
+    EXPECT_FALSE(fs::exists(out));
+    // Control: a known objective is accepted.
+    EXPECT_EQ(lastmile::cli::runPlan({"--out", out, "--objective", "smooth", "--time-limit", "0.2"}), 0);
     fs::remove_all(dir);
 }
 
@@ -124,7 +178,9 @@ TEST(PlanCli, DynamicScenariosAreTimedSafely)
         {
             const std::string file = scenario("dynamic/" + name), label = name + " seed " + seed;
             const fs::path out = dir / (name + seed + ".csv");
-            ASSERT_EQ(cli::runPlan({file, "--out", out.string(), "--time-limit", HANG_GUARD_S, "--seed", seed}), 0)
+            ASSERT_EQ(cli::runPlan({file, "--out", out.string(), "--time-limit", HANG_GUARD_S, "--first-solution",
+                                    "--seed", seed}),
+                      0)
                 << label;
             const Scenario sc = loadScenario(file);
             expectJudgedValid(sc, out, label);
@@ -176,7 +232,8 @@ TEST(PlanCli, MovingStartKeepsItsSpeedOrIsRefused)
     const fs::path out = dir / "out.csv";
     // 20 m ahead at 3 m/s (braking takes 4.5 m).
     const std::string far = write("far", 20.0, 3.0);
-    ASSERT_EQ(lastmile::cli::runPlan({far, "--out", out.string(), "--time-limit", HANG_GUARD_S}), 0);
+    ASSERT_EQ(lastmile::cli::runPlan({far, "--out", out.string(), "--time-limit", HANG_GUARD_S, "--first-solution"}),
+              0);
     const lastmile::Trajectory t = lastmile::readTrajectoryCsv(out.string());
     ASSERT_GT(t.size(), 2u);
     expectJudgedValid(lastmile::loadScenario(far), out, "far");
@@ -185,7 +242,8 @@ TEST(PlanCli, MovingStartKeepsItsSpeedOrIsRefused)
     fs::remove(out);
     // The goal is the start pose: the planner's shortest way into the goal region is far shorter than the 2 m
     // that braking from 2 m/s takes.
-    EXPECT_EQ(lastmile::cli::runPlan({write("here", 0.0, 2.0), "--out", out.string(), "--time-limit", HANG_GUARD_S}),
+    EXPECT_EQ(lastmile::cli::runPlan(
+                  {write("here", 0.0, 2.0), "--out", out.string(), "--time-limit", HANG_GUARD_S, "--first-solution"}),
               1);
     EXPECT_FALSE(fs::exists(out));
     fs::remove_all(dir);

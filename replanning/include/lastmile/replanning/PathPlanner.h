@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -22,8 +23,13 @@ namespace lastmile::replanning
         double timeLimit{0.0};
         /** A fresh, reproducible, non-zero seed per request. */
         unsigned int seed{1};
-        /** Shorten the path within the same budget (ReplanningConfig::shortcutPaths). */
-        bool shortcut{false};
+        /** The planner's first path as found (ReplanningConfig::firstSolution); else improved for at most
+            improvementShare of the budget, then shortened, all within the budget. */
+        bool firstSolution{false};
+        /** The improvement's objective (ReplanningConfig::objective). */
+        std::string objective{"length"};
+        /** ReplanningConfig::improvementShare. */
+        double improvementShare{0.25};
     };
 
     /** \brief A path search's answer. */
@@ -84,8 +90,9 @@ namespace lastmile::replanning
     PlanningBudget workBudget(double checksPerSecond = WORK_CHECKS_PER_SECOND);
 
     /**
-     * \brief CurveBiRRT through planScenario() within \e budget. A problem that cannot be set up (a
-     * start pose out of bounds, say) is NoPath.
+     * \brief CurveBiRRT through planScenario() within \e budget: the first path, or (the default) the
+     * first path improved until improvementShare of the budget has passed since it was found, then
+     * shortened in what is left. A problem that cannot be set up (a start pose out of bounds, say) is NoPath.
      */
     PathPlanner curveBiRRTPlanner(PlanningBudget budget);
 

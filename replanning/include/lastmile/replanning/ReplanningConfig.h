@@ -91,9 +91,17 @@ namespace lastmile::replanning
         /** With a phantom and the car waiting, it creeps this far ahead (and stops) when that is safe, m:
             moving up is what lets it see past the occlusion. */
         double creepDistance{2.0};
-        /** Every planned path is shortened by CurvePathShortcutter (within the same planning budget)
-            before it is timed. Off by default: the paper's paths are the trees'. */
-        bool shortcutPaths{false};
+        /** The paper's behaviour: every planned path is the planner's first, as found. Off by default:
+            a path is improved (CurveBiRRT's anytime mode, by \e objective) for at most
+            improvementShare of its planning budget after the first path, then shortened by
+            CurvePathShortcutter in what is left; the planner call returns within the budget. A shorter,
+            straighter path is faster to drive and easier to time past the moving obstacles. */
+        bool firstSolution{false};
+        /** The objective the improvement compares routes by (makeObjective(): "length", "smooth"). */
+        std::string objective{"length"};
+        /** The most of a planning budget the improvement takes after the first path, in [0, 1): a
+            quarter leaves the shortcut room even when the first path comes late. */
+        double improvementShare{0.25};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;

@@ -223,6 +223,8 @@ namespace lastmile::replanning
         /** Starts planning from \e from in the background; collected by a later cycle. */
         void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
         unsigned int nextPlannerSeed();
+        /** The request for \e problem within \e timeLimit: the next seed and the config's path quality. */
+        PathRequest pathRequest(Scenario problem, double timeLimit);
 
         Scenario map_;
         ReplanningConfig config_;

@@ -187,6 +187,9 @@ namespace lastmile
         static constexpr std::size_t MAX_KEPT_SAMPLES = CurveBiRRTSampler::MAX_KEPT_SAMPLES;
         /** \brief The edges of the solution, in driving order (empty before a solution); anytime: the best route. */
         const std::vector<CurveSegment> &solutionSegments() const { return solution_; }
+        /** \brief The edges of the first solution since the last clear() (anytime: the route before any improvement).
+         */
+        const std::vector<CurveSegment> &firstSolutionSegments() const { return firstSolution_; }
         /** \brief All edges of tree \e tag (START_TREE_TAG or GOAL_TREE_TAG), in the driving direction. */
         std::vector<CurveSegment> treeEdges(int tag) const;
 
@@ -333,6 +336,7 @@ namespace lastmile
         bool objectiveIsLength_{true};                   ///< objective_ is exactly PathLengthOptimizationObjective
 
         std::vector<CurveSegment> solution_;
+        std::vector<CurveSegment> firstSolution_;
         Motion *closestStart_{nullptr};
         Motion *closestGoal_{nullptr};
         std::vector<std::pair<Motion *, Motion *>> links_; ///< (start side, goal side) of every solution's link

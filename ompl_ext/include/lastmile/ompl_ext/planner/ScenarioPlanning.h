@@ -32,7 +32,19 @@ namespace lastmile
         INVALID_GOAL by name, everything else NoPath. */
     ScenarioPlanStatus scenarioPlanStatus(const ompl::base::PlannerStatus &status);
 
-    /** \brief The settings of one planScenario() call. */
+    /** \brief Makes the search's termination condition; called once the setup is ready, so that a
+        budget starts with the search (ompl::base::timedPlannerTerminationCondition, say). */
+    using TerminationConditionFactory = std::function<ompl::base::PlannerTerminationCondition()>;
+
+    /** \brief Makes a user's own optimisation objective for the setup's SpaceInformation. */
+    using ObjectiveFactory =
+        std::function<ompl::base::OptimizationObjectivePtr(const ompl::base::SpaceInformationPtr &)>;
+
+    /**
+     * \brief The settings of one planScenario() call. Default-constructed: the paper's first path, as
+     * firstSolution(); defaultQualityOptions() makes the improved and shortened path the CLI and the
+     * replanning loop use by default.
+     */
     struct ScenarioPlanningOptions
     {
         /** CurveBiRRT's seed (0: OMPL's global seeding, see CurveBiRRT). */
@@ -46,7 +58,30 @@ namespace lastmile
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
             search's termination condition, in what is left of it. */
         double shortcutTimeLimit{0.0};
+        /** The objective routes are compared by while improving: a makeObjective() name ("length", "smooth"). */
+        std::string objective{"length"};
+        /** A user's own objective, used instead of \e objective when set. */
+        ObjectiveFactory objectiveFactory;
+        /** When set (and improvementTime > 0), the improvement also ends when the condition this makes at
+            the first path ends: a budget in the caller's units (a counted work budget in simulation). The
+            shortcut then runs in what is left of the search's own condition. */
+        TerminationConditionFactory improvementStop;
+        /** Called with the cost of the first path and of every better route, as the search finds them. */
+        std::function<void(double cost)> onSolution;
+
+        /** \brief The paper's behaviour: the first path as found (no improvement, no shortcut). */
+        static ScenarioPlanningOptions firstSolution() { return {}; }
     };
+
+    /** \brief The share of a planning budget the default improvement takes after the first path. */
+    constexpr double DEFAULT_IMPROVEMENT_SHARE = 0.25;
+
+    /**
+     * \brief The default path quality: the first path improved (CurveBiRRT's anytime mode) for
+     * \e improvementTime s (infinity: until ScenarioPlanningOptions::improvementStop or the search's
+     * condition), then shortened by CurvePathShortcutter. The one place where the default pipeline is made.
+     */
+    ScenarioPlanningOptions defaultQualityOptions(double improvementTime);
 
     /** \brief What planScenario() found, with what a picture or a report of the search needs. */
     struct ScenarioPlan
@@ -66,16 +101,12 @@ namespace lastmile
         const char *statusName() const { return toString(status); }
     };
 
-    /** \brief Makes the search's termination condition; called once the setup is ready, so that a
-        budget starts with the search (ompl::base::timedPlannerTerminationCondition, say). */
-    using TerminationConditionFactory = std::function<ompl::base::PlannerTerminationCondition()>;
-
     /**
      * \brief Plans a path for \e scenario's static problem: makeScenarioSetup(), CurveBiRRT seeded and
-     * set up with \e options, solved until the condition \e stop makes, then (options.shortcut)
-     * shortened by CurvePathShortcutter. Moving obstacles are not part of the problem.
+     * set up with \e options and their objective, solved until the condition \e stop makes, then
+     * (options.shortcut) shortened by CurvePathShortcutter. Moving obstacles are not part of the problem.
      * \throws std::exception when the setup cannot be built (std::invalid_argument from
-     *         makeScenarioSetup() or for an unknown sampling, ompl::Exception from OMPL)
+     *         makeScenarioSetup(), for an unknown sampling or objective name, ompl::Exception from OMPL)
      */
     ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
