@@ -314,8 +314,7 @@ namespace lastmile::cli
             o.seed = static_cast<unsigned int>(seed);
             if (o.sampling != "gmm" && o.sampling != "random")
                 return "--sampling must be gmm or random, got '" + o.sampling + "'";
-            const std::vector<std::string> &names = objectiveNames();
-            if (std::find(names.begin(), names.end(), o.objective) == names.end())
+            if (!isObjectiveName(o.objective))
                 return "--objective must be one of " + objectiveNameList() + ", got '" + o.objective + "'";
             return "";
         }

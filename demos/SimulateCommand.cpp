@@ -1,6 +1,5 @@
 // `lastmile simulate`: drive a scenario in closed loop (tracking, 10 Hz re-timing, replanning) and
 // write the run folder of docs/formats.md section 3.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -146,8 +145,7 @@ namespace lastmile::cli
                               o.config.noiseScale);
                 return text;
             }
-            const std::vector<std::string> &names = objectiveNames();
-            if (std::find(names.begin(), names.end(), o.config.objective) == names.end())
+            if (!isObjectiveName(o.config.objective))
                 return "--objective must be one of " + objectiveNameList() + ", got '" + o.config.objective + "'";
             if (std::string why = o.config.validate(); !why.empty())
                 return why;

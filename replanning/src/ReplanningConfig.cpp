@@ -2,7 +2,6 @@
 
 #include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -80,8 +79,7 @@ namespace lastmile::replanning
             return "escapeGain must be >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))
             return "improvementShare must be in [0, 1)";
-        if (const std::vector<std::string> &names = objectiveNames();
-            std::find(names.begin(), names.end(), objective) == names.end())
+        if (!isObjectiveName(objective))
             return "objective must be one of " + objectiveNameList() + ", got \"" + objective + "\"";
         if (!positive(creepDistance))
             return "creepDistance must be positive";

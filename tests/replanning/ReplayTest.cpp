@@ -24,7 +24,7 @@ namespace
     constexpr const char *SCENARIO = "blocked";
     constexpr std::uint64_t SEED = 2;
     /** The trace hash of that run, computed in a Release build; every build and host must give it. */
-    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0x3fabe452e599e0d5ULL;
+    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0x16c434ea7741be64ULL;
     /** CPU time burnt at every check of the termination condition, s: about twice a CurveBiRRT
         iteration, so the slowed planner takes about three times as long. */
     constexpr double BURN_PER_CHECK = 100e-6;

@@ -1,5 +1,6 @@
 #include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -43,6 +44,11 @@ namespace lastmile
     {
         static const std::vector<std::string> names{"length", "smooth"};
         return names;
+    }
+
+    bool isObjectiveName(const std::string &name)
+    {
+        return std::find(objectiveNames().begin(), objectiveNames().end(), name) != objectiveNames().end();
     }
 
     std::string objectiveNameList()

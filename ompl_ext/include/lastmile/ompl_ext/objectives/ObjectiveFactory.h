@@ -29,6 +29,9 @@ namespace lastmile
     /** \brief The names makeObjective() knows, the default first: "length", "smooth". */
     const std::vector<std::string> &objectiveNames();
 
+    /** \brief True when \e name is one of objectiveNames(). */
+    bool isObjectiveName(const std::string &name);
+
     /** \brief objectiveNames() joined with ", " (for messages). */
     std::string objectiveNameList();
 
