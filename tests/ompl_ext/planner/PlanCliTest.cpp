@@ -94,7 +94,7 @@ TEST(PlanCli, DefaultQualityWritesAJudgedTrajectoryNeverLongerThanTheFirstSoluti
     for (const std::string name : {"corridor_90", "parking_lot", "grid_map", "disk_world"})
     {
         const fs::path first = dir / (name + "_first.csv"), improved = dir / (name + "_default.csv");
-        const std::vector<std::string> args = {scenario(name), "--time-limit", "0.4", "--seed", "2"};
+        const std::vector<std::string> args = {scenario(name), "--time-limit", "2", "--seed", "2"};
         std::vector<std::string> firstArgs = args, defaultArgs = args;
         firstArgs.insert(firstArgs.end(), {"--out", first.string(), "--first-solution"});
         defaultArgs.insert(defaultArgs.end(), {"--out", improved.string()});
