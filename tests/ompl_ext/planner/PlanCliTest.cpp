@@ -159,6 +159,14 @@ TEST(PlanCli, BadObjectiveAndConflictingOptionsAreBadInput)
     const std::string both = testing::internal::GetCapturedStderr();
     EXPECT_NE(both.find("--improve and --first-solution"), std::string::npos) << both;
     EXPECT_FALSE(fs::exists(out));
+    const fs::path runDir = dir / "run";
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(lastmile::cli::runSimulate({"--out", runDir.string(), "--objective", "fastest"}), 2);
+    const std::string simulated = testing::internal::GetCapturedStderr();
+    EXPECT_NE(simulated.find("lastmile simulate: --objective must be one of length, smooth, got 'fastest'"),
+              std::string::npos)
+        << simulated;
+    EXPECT_FALSE(fs::exists(runDir));
     // Control: a known objective is accepted.
     EXPECT_EQ(lastmile::cli::runPlan({"--out", out, "--objective", "smooth", "--time-limit", "0.2"}), 0);
     fs::remove_all(dir);
