@@ -559,9 +559,11 @@ namespace lastmile::replanning
                                          bool &escape) const
     {
         // It joins when it starts where the car is now, as planned (the motion did not change since
-        // its launch); the planner's path starts within ~1 mm of the requested pose.
+        // its launch): the same pose up to rounding. A car that crept even 0.4 um since would jump back
+        // onto the path's start, its heading by more than its curvature allows over that distance. The
+        // planner's path starts within ~1 mm of the requested pose.
         const CarState &car = c.car;
-        const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-6;
+        const bool joins = std::hypot(car.pose.x - pendingStart_.pose.x, car.pose.y - pendingStart_.pose.y) < 1e-9;
         if (!r.found || !joins ||
             !(std::hypot(r.segments.front().start.pose.x - car.pose.x, r.segments.front().start.pose.y - car.pose.y) <
               0.01))

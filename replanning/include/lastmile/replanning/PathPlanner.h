@@ -29,7 +29,7 @@ namespace lastmile::replanning
         /** The improvement's objective (ReplanningConfig::objective). */
         std::string objective{"length"};
         /** ReplanningConfig::improvementShare. */
-        double improvementShare{0.25};
+        double improvementShare{DEFAULT_IMPROVEMENT_SHARE};
     };
 
     /** \brief A path search's answer. */

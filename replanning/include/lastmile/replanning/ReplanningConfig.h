@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/replanning/MotionCorridor.h"
 #include "lastmile/replanning/OcclusionPhantom.h"
 #include "lastmile/timing/tracking/TrackerConfig.h"
@@ -101,7 +102,7 @@ namespace lastmile::replanning
         std::string objective{"length"};
         /** The most of a planning budget the improvement takes after the first path, in [0, 1): a
             quarter leaves the shortcut room even when the first path comes late. */
-        double improvementShare{0.25};
+        double improvementShare{DEFAULT_IMPROVEMENT_SHARE};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;
