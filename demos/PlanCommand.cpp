@@ -279,7 +279,7 @@ namespace lastmile::cli
                 "objective", po::value(&o.objective)->default_value("length"),
                 "what the improvement minimises: length | smooth (length, curvature rate, clearance)")(
                 "first-solution", po::bool_switch(&o.firstSolution),
-                "the paper's behaviour: the planner's first path as found (no improvement, no\n"
+                "the paper's behaviour: the planner's first path as found (no improvement, no "
                 "shortening)")("progress", po::bool_switch(&o.progress),
                                "print the best cost on standard error whenever a better route is found");
             addVerboseOption(desc, o.verbose);

@@ -106,7 +106,7 @@ namespace lastmile::cli
                 "objective", po::value(&config.objective)->default_value("length"),
                 "what each path's improvement minimises: length | smooth")(
                 "first-solution", po::bool_switch(&config.firstSolution),
-                "the paper's behaviour: every path is the planner's first (no improvement, no\n"
+                "the paper's behaviour: every path is the planner's first (no improvement, no "
                 "shortening)")("png", po::bool_switch(&o.png), "also write PNG pictures (rsvg-convert)");
             addVerboseOption(desc, o.verbose);
             return desc;
