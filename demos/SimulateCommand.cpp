@@ -14,6 +14,7 @@
 #include "PngExport.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "sim/RunFolder.h"
 #include "sim/RunSummary.h"
 #include "sim/Simulator.h"
@@ -102,9 +103,11 @@ namespace lastmile::cli
                 "noise-scale", po::value(&config.noiseScale)->default_value(1.0),
                 "robustness: multiplies position_noise_std")("occlusion", po::bool_switch(&config.occlusion),
                                                              "robustness: static obstacles block the sensor's view")(
-                "shortcut", po::bool_switch(&config.shortcutPaths),
-                "shorten every planned path (CurvePathShortcutter) before it is timed")(
-                "png", po::bool_switch(&o.png), "also write PNG pictures (rsvg-convert)");
+                "objective", po::value(&config.objective)->default_value("length"),
+                "what each path's improvement minimises: length | smooth")(
+                "first-solution", po::bool_switch(&config.firstSolution),
+                "the paper's behaviour: every path is the planner's first (no improvement, no "
+                "shortening)")("png", po::bool_switch(&o.png), "also write PNG pictures (rsvg-convert)");
             addVerboseOption(desc, o.verbose);
             return desc;
         }
@@ -142,6 +145,8 @@ namespace lastmile::cli
                               o.config.noiseScale);
                 return text;
             }
+            if (!isObjectiveName(o.config.objective))
+                return "--objective must be one of " + objectiveNameList() + ", got '" + o.config.objective + "'";
             if (std::string why = o.config.validate(); !why.empty())
                 return why;
             if (o.png && viz::findRsvgConvert().empty())

@@ -7,7 +7,7 @@ target_link_libraries(lastmile_ompl_ext PUBLIC lastmile::core ompl::ompl fcl Eig
 # Ceres for CurvePathOptimizer (an implementation detail: no public header includes it).
 target_link_libraries(lastmile_ompl_ext PRIVATE Ceres::ceres)
 
-foreach(part curves collision spaces planner util)
+foreach(part curves collision spaces planner objectives util)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${part}/CMakeLists.txt)
         add_subdirectory(src/${part})
     endif()

@@ -5,7 +5,8 @@
 //                      [--reference-time S] [--reference-cache FILE] [--out DIR] [--seed N]
 //
 // Planners, each given --budget s of wall time for planning and smoothing together (their setup is
-// outside it): lastmile (planScenario() with its default options), lastmile first solution
+// outside it): lastmile (defaultQualityOptions(): improvement for a quarter of the budget after the
+// first path, then the shortcut and the optimiser in what is left), lastmile first solution
 // (improvement_time 0, no shortcut), RRTConnect on ReedsSheppStateSpace followed by
 // simplifySolution() in what is left of the budget, ABIT* and AIT* on DubinsStateSpace (path-length
 // objective with an unreachable threshold, so they refine for the whole budget). The OMPL planners
@@ -141,14 +142,15 @@ namespace
     {
         const lastmile::ScenarioPlan plan = lastmile::planScenario(sc, budget, options);
         PlannedPath out;
-        out.seconds = (plan.solveMs + plan.shortcutMs) / 1000.0;
+        out.seconds = (plan.solveMs + plan.shortcutMs + plan.optimizeMs) / 1000.0;
         out.solved = plan.solved();
         if (out.solved)
             out.samples = lastmile::bench::sampleCurvePath(plan.segments, SAMPLE_SPACING);
         return out;
     }
 
-    /** The lastmile entries: planScenario()'s defaults, and its first solution without a shortcut. */
+    /** The paper's first solution, without improvement or shortcut (the "lastmile" entry is
+        defaultQualityOptions() with a quarter of the budget for the improvement). */
     lastmile::ScenarioPlanningOptions firstSolutionOptions()
     {
         lastmile::ScenarioPlanningOptions options;
@@ -231,7 +233,8 @@ namespace
     std::vector<ComparedPlanner> comparedPlanners()
     {
         return {
-            {"lastmile", [](const Scenario &sc, double t) { return lastmilePath(sc, t, {}); }},
+            {"lastmile", [](const Scenario &sc, double t)
+             { return lastmilePath(sc, t, lastmile::defaultQualityOptions(lastmile::DEFAULT_IMPROVEMENT_SHARE * t)); }},
             {"lastmile_first_solution",
              [](const Scenario &sc, double t) { return lastmilePath(sc, t, firstSolutionOptions()); }},
             {"RRTConnect_ReedsShepp_simplified",

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <exception>
+#include <limits>
 #include <memory>
 
 #include <ompl/util/Console.h>
@@ -82,9 +83,21 @@ namespace lastmile::replanning
             PlannedPath answer;
             try
             {
-                ScenarioPlanningOptions options;
+                ScenarioPlanningOptions options = request.firstSolution
+                                                      ? ScenarioPlanningOptions::firstSolution()
+                                                      : defaultQualityOptions(std::numeric_limits<double>::infinity());
                 options.seed = request.seed;
-                options.shortcut = request.shortcut;
+                options.objective = request.objective;
+                // The optimiser's Ceres iterations are not counted by the loop's budgets (a work budget
+                // counts planner checks; one window's solve runs up to tens of ms between checks), so
+                // replans keep the improved, shortened route without it.
+                options.optimize = false;
+                options.improvementStop = [&budget, &request]
+                {
+                    PathRequest share = request;
+                    share.timeLimit = request.improvementShare * request.timeLimit;
+                    return budget(share);
+                };
                 ScenarioPlan plan = planScenario(
                     request.problem, [&budget, &request] { return budget(request); }, options);
                 answer.status = plan.status;

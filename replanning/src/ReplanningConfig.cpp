@@ -1,5 +1,7 @@
 #include "lastmile/replanning/ReplanningConfig.h"
 
+#include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -75,6 +77,10 @@ namespace lastmile::replanning
             return "escapePlanTime must be positive";
         if (!nonNegative(escapeGain))
             return "escapeGain must be >= 0";
+        if (!(improvementShare >= 0.0 && improvementShare < 1.0))
+            return "improvementShare must be in [0, 1)";
+        if (!isObjectiveName(objective))
+            return "objective must be one of " + objectiveNameList() + ", got \"" + objective + "\"";
         if (!positive(creepDistance))
             return "creepDistance must be positive";
         if (!nonNegative(startupDelay))
