@@ -18,6 +18,8 @@ namespace lastmile
         /** Below this distance (m) a steering step's end is at the target: only the heading change counts. */
         constexpr double STEER_AT_TARGET = 1e-6;
         constexpr double REJECTED = std::numeric_limits<double>::infinity();
+        /** Relative rounding allowance between a distance computed with and without a rotation. */
+        constexpr double DISTANCE_BOUND_SLACK = 1.0 - 1e-12;
     } // namespace
 
     CurveEntrySelector::CurveEntrySelector(std::shared_ptr<const CurveLibrary> library)
@@ -101,11 +103,16 @@ namespace lastmile
         // Pose distance in from's frame: near, ahead, and with the heading change a curve through both
         // would naturally have.
         const Pose2 relTo = relativePose(from.pose, to.pose);
+        ScoredItem<std::size_t> best = nothingChosen(none());
         const auto score = [&](std::size_t i)
         {
             if (isUsed(used, i))
                 return REJECTED;
             const CurveEntry &e = library_->entry(i);
+            // The score is at least the end's distance to the target: an entry whose distance (unrotated, a
+            // hair below the rotated one) already reaches the best score cannot win; its atan2s are skipped.
+            if (planarNorm(relTo.x - e.dx, relTo.y - e.dy) * DISTANCE_BOUND_SLACK >= best.score)
+                return REJECTED;
             const Pose2 rel = relativeToEntryEnd(i, relTo);
             const double d = planarNorm(rel.x, rel.y);
             const double b = std::atan2(rel.y, rel.x);
@@ -116,7 +123,13 @@ namespace lastmile
             return d + turnRadius_ * (std::abs(b) + turn);
         };
         const CurveEntryRange all = library_->levelEntries(library_->nearestCurvatureLevel(from.kappa));
-        return bestEntryByScore(all, nothingChosen(none()), score).item;
+        for (std::size_t i = all.begin; i < all.end; ++i) // bestEntryByScore(), with the bound the score reads
+        {
+            const double s = score(i);
+            if (s < best.score)
+                best = {i, s};
+        }
+        return best.item;
     }
 
     Pose2 CurveEntrySelector::relativeToEntryEnd(std::size_t entry, const Pose2 &target) const
