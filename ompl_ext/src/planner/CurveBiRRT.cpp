@@ -326,6 +326,8 @@ namespace lastmile
         solution_.clear();
         closestStart_ = closestGoal_ = nullptr;
         links_.clear();
+        if (connector_)
+            connector_->forgetNearestNodes();
         iterations_ = 0;
         lastApproach_ = 0;
         nodes_ = 0;
@@ -535,7 +537,9 @@ namespace lastmile
     {
         if (other->size() == 0)
             return;
-        Motion *o = other->nearest(m);
+        std::vector<Motion *> nearest;
+        connector_->nearestNodes(m, other, 1, nearest);
+        Motion *o = nearest.front();
         const double d = motionDistance(m, o);
         if (d < treeDistance_.load())
         {
@@ -807,6 +811,7 @@ namespace lastmile
             return false;
         tree->add(m);
         ++nodes_;
+        connector_->prefetchNearestNodes(m, other); // for the three steps below
         updateClosestPair(m, other);
         return connector_->connect(m, other) || connector_->steerConnect(m, other);
     }

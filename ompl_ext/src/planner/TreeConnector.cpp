@@ -84,6 +84,29 @@ namespace lastmile
         return std::max(planner_.space_->vehicle().length, LINK_LENGTH_FACTOR * planner_.connectionRadius_);
     }
 
+    void TreeConnector::nearestNodes(Motion *m, const Tree &other, std::size_t k, std::vector<Motion *> &nodes)
+    {
+        NearestQuery &q = lastNearest_;
+        const bool same = q.m == m && q.id == m->id && q.tree == other.get() && q.treeSize == other->size();
+        if (!same || (k > q.k && q.nodes.size() == q.k))
+        {
+            other->nearestK(m, k, q.nodes);
+            q = NearestQuery{m, m->id, other.get(), other->size(), k, std::move(q.nodes)};
+        }
+        nodes.assign(q.nodes.begin(), q.nodes.begin() + static_cast<std::ptrdiff_t>(std::min(k, q.nodes.size())));
+    }
+
+    void TreeConnector::prefetchNearestNodes(Motion *m, const Tree &other)
+    {
+        std::vector<Motion *> unused;
+        nearestNodes(m, other, std::max(MAX_CONNECTION_CANDIDATES, STEER_CANDIDATES), unused);
+    }
+
+    void TreeConnector::forgetNearestNodes()
+    {
+        lastNearest_ = NearestQuery{};
+    }
+
     void TreeConnector::addToOwnTree(Motion *child)
     {
         (child->tag == CurveBiRRT::GOAL_TREE_TAG ? planner_.tGoal_ : planner_.tStart_)->add(child);
@@ -112,15 +135,14 @@ namespace lastmile
         return false;
     }
 
-    std::vector<TreeConnector::Motion *> TreeConnector::connectionCandidates(Motion *m, Tree &other,
-                                                                             const PathNode &X) const
+    std::vector<TreeConnector::Motion *> TreeConnector::connectionCandidates(Motion *m, Tree &other, const PathNode &X)
     {
         // Two queries, not one over the two-step radius, which in a dense tree returns thousands of nodes
         // that are never tried.
         const double radius = planner_.connectionRadius_;
         const double twoStepRadius = radius + planner_.library_->config().maxRadius;
         std::vector<Motion *> nbrs;
-        other->nearestK(m, MAX_CONNECTION_CANDIDATES, nbrs);
+        nearestNodes(m, other, MAX_CONNECTION_CANDIDATES, nbrs);
         while (!nbrs.empty() && planner_.motionDistance(m, nbrs.back()) > twoStepRadius)
             nbrs.pop_back();
         if (nbrs.size() < MAX_CONNECTION_CANDIDATES || planner_.motionDistance(m, nbrs.back()) > radius)
@@ -228,7 +250,7 @@ namespace lastmile
             return false;
         const double turnRadius = 1.0 / planner_.space_->vehicle().maxCurvature;
         std::vector<Motion *> nbrs;
-        other->nearestK(m, STEER_CANDIDATES, nbrs);
+        nearestNodes(m, other, STEER_CANDIDATES, nbrs);
         const PathNode X = frameOf(m, m);
         const auto poseDistance = [&](const Motion *cand)
         {

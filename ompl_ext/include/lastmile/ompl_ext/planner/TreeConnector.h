@@ -50,6 +50,18 @@ namespace lastmile
         /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
         double maxLinkLength() const;
 
+        /**
+         * \brief The \e k nodes of \e other nearest to \e m, nearest first (the tree's nearestK()). The last
+         * answer is kept: the steps after a new node (closest pair, connection, steering) ask the same tree
+         * about the same node, and the k nearest are a prefix of the k' > k nearest (ties go in insertion
+         * order), so one query serves them while the tree is unchanged (same size: trees only grow).
+         */
+        void nearestNodes(Motion *m, const Tree &other, std::size_t k, std::vector<Motion *> &nodes);
+        /** \brief One query of other's nodes near \e m, as many as the steps after m's creation ask for. */
+        void prefetchNearestNodes(Motion *m, const Tree &other);
+        /** \brief Drop the kept answer (the planner's clear(): motion ids restart). */
+        void forgetNearestNodes();
+
     private:
         /** \brief \e x's node in the driving frame of \e m's tree (flipped for the goal tree). */
         static PathNode frameOf(const Motion *m, const Motion *x);
@@ -58,7 +70,7 @@ namespace lastmile
          * two-step reach (all ways), then the rest within the connection radius whose turn allows a link
          * (direct curves only).
          */
-        std::vector<Motion *> connectionCandidates(Motion *m, Tree &other, const PathNode &X) const;
+        std::vector<Motion *> connectionCandidates(Motion *m, Tree &other, const PathNode &X);
         /** \brief One curve X -> Y when o lies within the connection radius. */
         bool connectDirectly(Motion *m, Motion *o, const PathNode &X, const PathNode &Y, int &solves);
         /** \brief Two curves X -> M -> Y through a free state M near the middle of the chord. */
@@ -71,5 +83,15 @@ namespace lastmile
         void addToOwnTree(Motion *child);
 
         CurveBiRRT &planner_;
+        /** The last nearestNodes() query and its answer. */
+        struct NearestQuery
+        {
+            const Motion *m{nullptr};
+            unsigned long id{0};
+            const void *tree{nullptr};
+            std::size_t treeSize{0};
+            std::size_t k{0};
+            std::vector<Motion *> nodes;
+        } lastNearest_;
     };
 } // namespace lastmile
