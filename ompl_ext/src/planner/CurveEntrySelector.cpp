@@ -18,8 +18,8 @@ namespace lastmile
         /** Below this distance (m) a steering step's end is at the target: only the heading change counts. */
         constexpr double STEER_AT_TARGET = 1e-6;
         constexpr double REJECTED = std::numeric_limits<double>::infinity();
-        /** Relative rounding allowance between a distance computed with and without a rotation. */
-        constexpr double DISTANCE_BOUND_SLACK = 1.0 - 1e-12;
+        /** Relative rounding allowance of a lower bound on a score computed another way. */
+        constexpr double BOUND_SLACK = 1.0 - 1e-12;
     } // namespace
 
     CurveEntrySelector::CurveEntrySelector(std::shared_ptr<const CurveLibrary> library)
@@ -104,17 +104,20 @@ namespace lastmile
         // would naturally have.
         const Pose2 relTo = relativePose(from.pose, to.pose);
         ScoredItem<std::size_t> best = nothingChosen(none());
+        // The score is d + R (|b| + turn) >= d + R |b| >= d + R |y| / d (|b| >= sin |b|): an entry whose bound
+        // (with a hair of slack for rounding) already exceeds the best score cannot win, and its atan2s and
+        // natural heading are skipped; the unrotated distance is tried first, without the rotation.
         const auto score = [&](std::size_t i)
         {
             if (isUsed(used, i))
                 return REJECTED;
             const CurveEntry &e = library_->entry(i);
-            // The score is at least the end's distance to the target: an entry whose distance (unrotated, a
-            // hair below the rotated one) already reaches the best score cannot win; its atan2s are skipped.
-            if (planarNorm(relTo.x - e.dx, relTo.y - e.dy) * DISTANCE_BOUND_SLACK >= best.score)
+            if (planarNorm(relTo.x - e.dx, relTo.y - e.dy) * BOUND_SLACK > best.score)
                 return REJECTED;
             const Pose2 rel = relativeToEntryEnd(i, relTo);
             const double d = planarNorm(rel.x, rel.y);
+            if (d > STEER_AT_TARGET && (d + turnRadius_ * std::abs(rel.y) / d) * BOUND_SLACK > best.score)
+                return REJECTED;
             const double b = std::atan2(rel.y, rel.x);
             const double turn =
                 d > STEER_AT_TARGET
@@ -122,13 +125,23 @@ namespace lastmile
                     : std::abs(normalizeAngle(rel.theta));
             return d + turnRadius_ * (std::abs(b) + turn);
         };
-        const CurveEntryRange all = library_->levelEntries(library_->nearestCurvatureLevel(from.kappa));
-        for (std::size_t i = all.begin; i < all.end; ++i) // bestEntryByScore(), with the bound the score reads
+        // The smallest score, ties to the smaller index (bestEntryByScore()'s choice in any visiting order).
+        const auto consider = [&](std::size_t i)
         {
             const double s = score(i);
-            if (s < best.score)
+            if (s < best.score || (s == best.score && i < best.item))
                 best = {i, s};
-        }
+        };
+        // The cell of entries ending nearest the target first: a low best score early lets the bound skip most.
+        const int level = library_->nearestCurvatureLevel(from.kappa);
+        const CurveEntryRange near =
+            library_->lookup(level, planarNorm(relTo.x, relTo.y), std::atan2(relTo.y, relTo.x));
+        for (std::size_t i = near.begin; i < near.end; ++i)
+            consider(i);
+        const CurveEntryRange all = library_->levelEntries(level);
+        for (std::size_t i = all.begin; i < all.end; ++i)
+            if (i < near.begin || i >= near.end)
+                consider(i);
         return best.item;
     }
 
