@@ -104,7 +104,7 @@ namespace lastmile
             if (k == 0 || size_ == 0)
                 return;
             const auto [qx, qy] = position_(data);
-            std::vector<Found> found;
+            std::vector<Found> &found = scratch();
             const std::int64_t cx = cellIndex(qx), cy = cellIndex(qy);
             // Rings nearer than the occupied cells' box are empty: start at the first that reaches it, and
             // visit only the ring's cells inside the box. Once the cells visited would outnumber the
@@ -134,12 +134,13 @@ namespace lastmile
                                     collect(ix, iy, qx, qy, std::numeric_limits<double>::infinity(), found, visited);
                 }
                 // Every element outside rings 0..r is at least r cells away from the query (strictly closer
-                // needed: an unseen element at the same distance may come first in insertion order).
+                // needed: an unseen element at the same distance may come first in insertion order): done
+                // when k found ones are closer than that.
                 if (found.size() >= k)
                 {
-                    std::nth_element(found.begin(), found.begin() + static_cast<std::ptrdiff_t>(k - 1), found.end(),
-                                     closer);
-                    if (found[k - 1].distance < static_cast<double>(r) * cellSize_)
+                    const double reach = static_cast<double>(r) * cellSize_;
+                    if (static_cast<std::size_t>(std::count_if(
+                            found.begin(), found.end(), [reach](const Found &f) { return f.distance < reach; })) >= k)
                         break;
                 }
                 if (seen == size_)
@@ -160,7 +161,8 @@ namespace lastmile
         /**
          * \brief nearestR() restricted to the elements for which \e keep(element) is true. The test is made
          * before the results are sorted, so a query that keeps few of many elements costs little more than
-         * the scan; the kept elements come in the order nearestR() would give them.
+         * the scan; the kept elements come in the order nearestR() would give them. \e keep must not query
+         * a structure of this type (the candidates are in a buffer of the thread's, shared by all queries).
          */
         template <typename Keep>
         void nearestR(const T &data, double radius, std::vector<T> &nbh, Keep keep) const
@@ -169,7 +171,7 @@ namespace lastmile
             if (size_ == 0 || !(radius >= 0.0))
                 return;
             const auto [qx, qy] = position_(data);
-            std::vector<Found> found;
+            std::vector<Found> &found = scratch();
             const std::int64_t x0 = std::max(cellIndex(qx - radius), minX_),
                                x1 = std::min(cellIndex(qx + radius), maxX_);
             const std::int64_t y0 = std::max(cellIndex(qy - radius), minY_),
@@ -231,6 +233,14 @@ namespace lastmile
             }
         };
         static constexpr Closer closer{};
+
+        /** \brief An empty buffer for a query's candidates, one per thread, kept between queries (no allocation). */
+        static std::vector<Found> &scratch()
+        {
+            thread_local std::vector<Found> found;
+            found.clear();
+            return found;
+        }
 
         std::int64_t cellIndex(double v) const
         {
