@@ -1,5 +1,6 @@
 #include "lastmile/ompl_ext/planner/CurveEntrySelector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,8 +19,9 @@ namespace lastmile
         /** Below this distance (m) a steering step's end is at the target: only the heading change counts. */
         constexpr double STEER_AT_TARGET = 1e-6;
         constexpr double REJECTED = std::numeric_limits<double>::infinity();
-        /** Relative rounding allowance of a lower bound on a score computed another way. */
+        /** Relative and absolute rounding allowances of a lower bound on a score computed another way. */
         constexpr double BOUND_SLACK = 1.0 - 1e-12;
+        constexpr double BOUND_ABS_SLACK = 1e-9;
     } // namespace
 
     CurveEntrySelector::CurveEntrySelector(std::shared_ptr<const CurveLibrary> library)
@@ -103,21 +105,9 @@ namespace lastmile
         // Pose distance in from's frame: near, ahead, and with the heading change a curve through both
         // would naturally have.
         const Pose2 relTo = relativePose(from.pose, to.pose);
-        ScoredItem<std::size_t> best = nothingChosen(none());
-        // The score is d + R (|b| + turn) >= d + R |b| >= d + R |y| / d (|b| >= sin |b|): an entry whose bound
-        // (with a hair of slack for rounding) already exceeds the best score cannot win, and its atan2s and
-        // natural heading are skipped; the unrotated distance is tried first, without the rotation.
-        const auto score = [&](std::size_t i)
+        const auto score = [&](std::size_t i, const Pose2 &rel, double d)
         {
-            if (isUsed(used, i))
-                return REJECTED;
             const CurveEntry &e = library_->entry(i);
-            if (planarNorm(relTo.x - e.dx, relTo.y - e.dy) * BOUND_SLACK > best.score)
-                return REJECTED;
-            const Pose2 rel = relativeToEntryEnd(i, relTo);
-            const double d = planarNorm(rel.x, rel.y);
-            if (d > STEER_AT_TARGET && (d + turnRadius_ * std::abs(rel.y) / d) * BOUND_SLACK > best.score)
-                return REJECTED;
             const double b = std::atan2(rel.y, rel.x);
             const double turn =
                 d > STEER_AT_TARGET
@@ -125,22 +115,50 @@ namespace lastmile
                     : std::abs(normalizeAngle(rel.theta));
             return d + turnRadius_ * (std::abs(b) + turn);
         };
+        // The score is d + R f(b), f(b) = |b| + turn, b the bearing. The natural heading is 2 b + c with
+        // c = d (kappa_to - kappaF) / 6, so turn = 2 |b - a|, a = (theta - c) / 2. b has the sign of y and
+        // |b| >= bL: |y| / d ahead (|b| >= sin |b|), pi - (pi / 2) |y| / d behind (Jordan's inequality). Over
+        // such b, f is smallest at b = a (f = |a|) when a lies on b's side beyond bL, else at bL. That bound
+        // needs no atan2: the entry with the smallest bound is scored first, and then only the entries whose
+        // bound (less a hair of slack for rounding) does not exceed the best score.
+        const auto lowerBound = [&](std::size_t i, const Pose2 &rel, double d)
+        {
+            if (!(d > STEER_AT_TARGET))
+                return d;
+            const double a = 0.5 * (rel.theta - d * (to.kappa - library_->entry(i).kappaF) / 6.0);
+            const double sine = std::abs(rel.y) / d;
+            const double bL = rel.x >= 0.0 ? sine : M_PI - 0.5 * M_PI * sine;
+            const double u = rel.y > 0.0 ? a : -a; // a on b's side
+            const double f = rel.y == 0.0 ? std::max(std::abs(a), bL) : (u >= bL ? u : 3.0 * bL - 2.0 * u);
+            return (d + turnRadius_ * f) * BOUND_SLACK - BOUND_ABS_SLACK;
+        };
+        const CurveEntryRange all = library_->levelEntries(library_->nearestCurvatureLevel(from.kappa));
+        thread_local std::vector<double> bounds;
+        bounds.assign(all.size(), REJECTED);
+        std::size_t first = none();
+        for (std::size_t i = all.begin; i < all.end; ++i)
+        {
+            if (isUsed(used, i))
+                continue;
+            const Pose2 rel = relativeToEntryEnd(i, relTo);
+            bounds[i - all.begin] = lowerBound(i, rel, planarNorm(rel.x, rel.y));
+            if (first == none() || bounds[i - all.begin] < bounds[first - all.begin])
+                first = i;
+        }
+        ScoredItem<std::size_t> best = nothingChosen(none());
         // The smallest score, ties to the smaller index (bestEntryByScore()'s choice in any visiting order).
         const auto consider = [&](std::size_t i)
         {
-            const double s = score(i);
+            const Pose2 rel = relativeToEntryEnd(i, relTo);
+            const double s = score(i, rel, planarNorm(rel.x, rel.y));
             if (s < best.score || (s == best.score && i < best.item))
                 best = {i, s};
         };
-        // The cell of entries ending nearest the target first: a low best score early lets the bound skip most.
-        const int level = library_->nearestCurvatureLevel(from.kappa);
-        const CurveEntryRange near =
-            library_->lookup(level, planarNorm(relTo.x, relTo.y), std::atan2(relTo.y, relTo.x));
-        for (std::size_t i = near.begin; i < near.end; ++i)
-            consider(i);
-        const CurveEntryRange all = library_->levelEntries(level);
+        if (first == none())
+            return none();
+        consider(first);
         for (std::size_t i = all.begin; i < all.end; ++i)
-            if (i < near.begin || i >= near.end)
+            if (i != first && !(bounds[i - all.begin] > best.score))
                 consider(i);
         return best.item;
     }
