@@ -27,8 +27,10 @@ namespace lastmile
      * Why: CurveBiRRT's queries are planar (its distance is the Euclidean one of the node positions)
      * and its connection query returns every node within the connection radius; GNAT's metric-tree
      * bookkeeping and its result heap were about half of the planner's time in dense trees.
-     * A query touches the cells that can hold an answer; when that would be more cells than there are
-     * elements, it scans all elements instead, so a sparse structure in a large world stays cheap.
+     * A query touches the cells that can hold an answer (looked up in a dense array over the occupied
+     * box while that is not much larger than the element count, else in the hash map); when that would
+     * be more cells than there are elements, it scans all elements instead, so a sparse structure in a
+     * large world stays cheap.
      */
     template <typename T>
     class PlanarGridNearestNeighbors : public ompl::NearestNeighbors<T>
@@ -50,6 +52,8 @@ namespace lastmile
         void clear() override
         {
             cells_.clear();
+            dense_.clear();
+            denseW_ = denseH_ = 0;
             size_ = 0;
             nextOrder_ = 0;
         }
@@ -58,7 +62,8 @@ namespace lastmile
         {
             const auto [x, y] = position_(data);
             const std::int64_t ix = cellIndex(x), iy = cellIndex(y);
-            cells_[key(ix, iy)].push_back(Entry{x, y, nextOrder_++, data});
+            std::vector<Entry> &cell = cells_[key(ix, iy)];
+            cell.push_back(Entry{x, y, nextOrder_++, data});
             if (size_ == 0)
             {
                 minX_ = maxX_ = ix;
@@ -69,6 +74,8 @@ namespace lastmile
             minY_ = std::min(minY_, iy);
             maxY_ = std::max(maxY_, iy);
             ++size_;
+            if (cell.size() == 1)
+                indexNewCell(ix, iy, cell);
         }
 
         bool remove(const T &data) override
@@ -83,7 +90,11 @@ namespace lastmile
                 return false;
             cell.erase(e);
             if (cell.empty())
+            {
+                if (inDenseBox(cellIndex(x), cellIndex(y)))
+                    dense_[denseIndex(cellIndex(x), cellIndex(y))] = nullptr;
                 cells_.erase(it);
+            }
             --size_;
             return true;
         }
@@ -259,16 +270,16 @@ namespace lastmile
                             std::vector<Found> &found, std::size_t &visited) const
         {
             ++visited;
-            const auto it = cells_.find(key(ix, iy));
-            if (it == cells_.end())
+            const std::vector<Entry> *cell = cellAt(ix, iy);
+            if (!cell)
                 return 0;
-            for (const Entry &e : it->second)
+            for (const Entry &e : *cell)
             {
                 const double d = planarDistance(qx, qy, e);
                 if (d <= radius)
                     found.push_back(Found{d, &e});
             }
-            return it->second.size();
+            return cell->size();
         }
         void scanAll(double qx, double qy, std::vector<Found> &found,
                      double radius = std::numeric_limits<double>::infinity()) const
@@ -282,11 +293,68 @@ namespace lastmile
                 }
         }
 
+        /** \brief The cell (ix, iy), or nullptr when empty. */
+        const std::vector<Entry> *cellAt(std::int64_t ix, std::int64_t iy) const
+        {
+            if (denseW_ > 0) // the dense box holds every occupied cell
+                return inDenseBox(ix, iy) ? dense_[denseIndex(ix, iy)] : nullptr;
+            const auto it = cells_.find(key(ix, iy));
+            return it == cells_.end() ? nullptr : &it->second;
+        }
+        bool inDenseBox(std::int64_t ix, std::int64_t iy) const
+        {
+            return ix >= denseX0_ && ix < denseX0_ + denseW_ && iy >= denseY0_ && iy < denseY0_ + denseH_;
+        }
+        std::size_t denseIndex(std::int64_t ix, std::int64_t iy) const
+        {
+            return static_cast<std::size_t>((ix - denseX0_) * denseH_ + (iy - denseY0_));
+        }
+        /**
+         * \brief Records the new cell (ix, iy) in the dense box, which is regrown (with a margin) to hold it
+         * while it stays small next to the element count; beyond that, lookups go to the hash map.
+         */
+        void indexNewCell(std::int64_t ix, std::int64_t iy, const std::vector<Entry> &cell)
+        {
+            if (denseW_ > 0 && inDenseBox(ix, iy))
+            {
+                dense_[denseIndex(ix, iy)] = &cell;
+                return;
+            }
+            const std::int64_t x0 = minX_ - DENSE_MARGIN, y0 = minY_ - DENSE_MARGIN;
+            const std::int64_t w = maxX_ - minX_ + 1 + 2 * DENSE_MARGIN, h = maxY_ - minY_ + 1 + 2 * DENSE_MARGIN;
+            if (static_cast<double>(w) * static_cast<double>(h) >
+                static_cast<double>(DENSE_CELLS_PER_ELEMENT * size_ + DENSE_MIN_CELLS))
+            {
+                dense_.clear();
+                denseW_ = denseH_ = 0;
+                return;
+            }
+            denseX0_ = x0;
+            denseY0_ = y0;
+            denseW_ = w;
+            denseH_ = h;
+            dense_.assign(static_cast<std::size_t>(w * h), nullptr);
+            for (const auto &c : cells_)
+            {
+                const Entry &e = c.second.front();
+                dense_[denseIndex(cellIndex(e.x), cellIndex(e.y))] = &c.second;
+            }
+        }
+
+        /** Cells added around the occupied box when the dense box is regrown. */
+        static constexpr std::int64_t DENSE_MARGIN = 8;
+        /** The dense box is used while it has at most this many cells per element (plus DENSE_MIN_CELLS). */
+        static constexpr std::size_t DENSE_CELLS_PER_ELEMENT = 64;
+        static constexpr std::size_t DENSE_MIN_CELLS = 4096;
+
         double cellSize_;
         PositionFunction position_;
         std::unordered_map<std::int64_t, std::vector<Entry>> cells_;
         std::size_t size_{0};
         std::uint64_t nextOrder_{0};
         std::int64_t minX_{0}, maxX_{0}, minY_{0}, maxY_{0}; ///< box of the occupied cells (not shrunk by remove())
+        /** Cell pointers (nullptr: empty) over a box holding every occupied cell; unused while denseW_ is 0. */
+        std::vector<const std::vector<Entry> *> dense_;
+        std::int64_t denseX0_{0}, denseY0_{0}, denseW_{0}, denseH_{0};
     };
 } // namespace lastmile
