@@ -146,13 +146,18 @@ namespace lastmile
                 }
                 // Every element outside rings 0..r is at least r cells away from the query (strictly closer
                 // needed: an unseen element at the same distance may come first in insertion order): done
-                // when k found ones are closer than that.
+                // when k found ones are closer than that, and the answer is among those.
                 if (found.size() >= k)
                 {
                     const double reach = static_cast<double>(r) * cellSize_;
-                    if (static_cast<std::size_t>(std::count_if(
-                            found.begin(), found.end(), [reach](const Found &f) { return f.distance < reach; })) >= k)
+                    // (Reordering the candidates is harmless: the answer is sorted by distance, then insertion.)
+                    const auto within = std::partition(found.begin(), found.end(),
+                                                       [reach](const Found &f) { return f.distance < reach; });
+                    if (static_cast<std::size_t>(within - found.begin()) >= k)
+                    {
+                        found.erase(within, found.end());
                         break;
+                    }
                 }
                 if (seen == size_)
                     break;
