@@ -40,6 +40,8 @@ namespace lastmile
         constexpr double ELLIPSE_MIN_SEMI_MAJOR_CARS = 2.0;
         /** Curvatures within this (1/m) count as the same in duplicate pruning. */
         constexpr double DUPLICATE_CURVATURE_TOLERANCE = 1e-9;
+        /** Relative rounding allowance of a distance as a lower bound on a cost computed in a rotated frame. */
+        constexpr double COST_BOUND_SLACK = 1.0 - 1e-12;
         /** The largest finite improvement_time, s. */
         constexpr double MAX_IMPROVEMENT_TIME = 1e9;
 
@@ -527,9 +529,19 @@ namespace lastmile
         for (std::size_t k = NEAREST_CANDIDATES;; k *= 4)
         {
             tree->nearestK(&query_, k, nbrs);
-            Motion *best = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), cost).item;
-            if (best || nbrs.size() < k)
-                return best;
+            // bestByScore(); the nodes come nearest first and a cost is at least the distance (up to rounding):
+            // once a node's distance exceeds the best cost, no later node can be cheaper.
+            ScoredItem<Motion *> best = nothingChosen<Motion *>(nullptr);
+            for (Motion *m : nbrs)
+            {
+                if (motionDistance(m, &query_) * COST_BOUND_SLACK > best.score)
+                    break;
+                const double c = cost(m);
+                if (c < best.score)
+                    best = {m, c};
+            }
+            if (best.item || nbrs.size() < k)
+                return best.item;
         }
     }
 
