@@ -22,6 +22,8 @@ namespace lastmile
         /** Relative and absolute rounding allowances of a lower bound on a score computed another way. */
         constexpr double BOUND_SLACK = 1.0 - 1e-12;
         constexpr double BOUND_ABS_SLACK = 1e-9;
+        /** Below this end distance (m) the steering score's bound is the distance alone (1 / d rounding). */
+        constexpr double BOUND_MIN_DISTANCE = 0.01;
     } // namespace
 
     CurveEntrySelector::CurveEntrySelector(std::shared_ptr<const CurveLibrary> library)
@@ -123,7 +125,7 @@ namespace lastmile
         // bound (less a hair of slack for rounding) does not exceed the best score.
         const auto lowerBound = [&](std::size_t i, const Pose2 &rel, double d)
         {
-            if (!(d > STEER_AT_TARGET))
+            if (!(d >= BOUND_MIN_DISTANCE)) // the score is d plus a non-negative term
                 return d;
             const double a = 0.5 * (rel.theta - d * (to.kappa - library_->entry(i).kappaF) / 6.0);
             const double sine = std::abs(rel.y) / d;
@@ -151,14 +153,14 @@ namespace lastmile
         {
             const Pose2 rel = relativeToEntryEnd(i, relTo);
             const double s = score(i, rel, planarNorm(rel.x, rel.y));
-            if (s < best.score || (s == best.score && i < best.item))
+            if (s < best.score || (s == best.score && best.item != none() && i < best.item))
                 best = {i, s};
         };
         if (first == none())
             return none();
         consider(first);
         for (std::size_t i = all.begin; i < all.end; ++i)
-            if (i != first && !(bounds[i - all.begin] > best.score))
+            if (i != first && !isUsed(used, i) && !(bounds[i - all.begin] > best.score))
                 consider(i);
         return best.item;
     }
