@@ -162,3 +162,58 @@ TEST(PlanarGridNearestNeighbors, ListRemoveClearAndEmpty)
     EXPECT_EQ(grid.size(), 0u);
     EXPECT_THROW(Grid(0.0, [](const Point *const &p) { return std::make_pair(p->x, p->y); }), ompl::Exception);
 }
+
+// Oracle: brute force over the points added so far, after every add. The points spiral outwards, so the
+// dense cell array is regrown again and again; one far point (10 km) makes the occupied box too large for
+// it (hash-map lookups), and later removals empty cells of either kind. Broken variant this catches: a cell
+// added or emptied without its dense entry updated (a query then misses or reads a stale cell).
+TEST(PlanarGridNearestNeighbors, AnswersAsBruteForceWhileGrowing)
+{
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> jitter(-0.4, 0.4), angle(0.0, 2.0 * M_PI);
+    std::vector<Point> points;
+    points.reserve(700);
+    for (int i = 0; i < 700; ++i)
+    {
+        const double r = 0.1 * i, a = angle(rng);
+        points.push_back(i == 400 ? Point{1e4, -1e4, i} : Point{r * std::cos(a) + jitter(rng), r * std::sin(a), i});
+    }
+    Grid grid = makeGrid(1.0);
+    std::vector<Point> added;
+    added.reserve(points.size());
+    const auto expectBruteForce = [&](const Point &query, const std::vector<Point> &present)
+    {
+        const std::vector<const Point *> oracle = sortedByDistance(present, query);
+        std::vector<const Point *> got;
+        grid.nearestK(&query, 12, got);
+        ASSERT_EQ(got.size(), std::min<std::size_t>(12, present.size()));
+        for (std::size_t i = 0; i < got.size(); ++i)
+            ASSERT_EQ(got[i]->id, oracle[i]->id) << "size " << present.size() << " i " << i;
+        grid.nearestR(&query, 3.0, got);
+        std::size_t within = 0;
+        while (within < oracle.size() && distance(*oracle[within], query) <= 3.0)
+            ++within;
+        ASSERT_EQ(got.size(), within) << "size " << present.size();
+    };
+    for (const Point &p : points)
+    {
+        grid.add(&p);
+        added.push_back(p);
+        const Point query{jitter(rng) * 100.0, jitter(rng) * 100.0, -1};
+        expectBruteForce(query, added);
+        expectBruteForce(p, added);
+    }
+    // Remove the points of the first rings (their cells empty) and the far one; query the rest.
+    std::vector<Point> rest;
+    for (const Point &p : points)
+    {
+        if (p.id < 150 || p.id == 400)
+        {
+            ASSERT_TRUE(grid.remove(&p));
+        }
+        else
+            rest.push_back(p);
+    }
+    for (int q = 0; q < 50; ++q)
+        expectBruteForce(Point{jitter(rng) * 40.0, jitter(rng) * 40.0, -1}, rest);
+}
