@@ -40,6 +40,8 @@ namespace lastmile
         constexpr double ELLIPSE_MIN_SEMI_MAJOR_CARS = 2.0;
         /** Curvatures within this (1/m) count as the same in duplicate pruning. */
         constexpr double DUPLICATE_CURVATURE_TOLERANCE = 1e-9;
+        /** Relative rounding allowance of a distance as a lower bound on a cost computed in a rotated frame. */
+        constexpr double COST_BOUND_SLACK = 1.0 - 1e-12;
         /** The largest finite improvement_time, s. */
         constexpr double MAX_IMPROVEMENT_TIME = 1e9;
 
@@ -327,6 +329,8 @@ namespace lastmile
         firstSolution_.clear();
         closestStart_ = closestGoal_ = nullptr;
         links_.clear();
+        if (connector_)
+            connector_->forgetNearestNodes();
         iterations_ = 0;
         lastApproach_ = 0;
         nodes_ = 0;
@@ -526,9 +530,19 @@ namespace lastmile
         for (std::size_t k = NEAREST_CANDIDATES;; k *= 4)
         {
             tree->nearestK(&query_, k, nbrs);
-            Motion *best = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), cost).item;
-            if (best || nbrs.size() < k)
-                return best;
+            // bestByScore(); the nodes come nearest first and a cost is at least the distance (up to rounding):
+            // once a node's distance exceeds the best cost, no later node can be cheaper.
+            ScoredItem<Motion *> best = nothingChosen<Motion *>(nullptr);
+            for (Motion *m : nbrs)
+            {
+                if (motionDistance(m, &query_) * COST_BOUND_SLACK > best.score)
+                    break;
+                const double c = cost(m);
+                if (c < best.score)
+                    best = {m, c};
+            }
+            if (best.item || nbrs.size() < k)
+                return best.item;
         }
     }
 
@@ -536,7 +550,9 @@ namespace lastmile
     {
         if (other->size() == 0)
             return;
-        Motion *o = other->nearest(m);
+        std::vector<Motion *> nearest;
+        connector_->nearestNodes(m, other, 1, nearest);
+        Motion *o = nearest.front();
         const double d = motionDistance(m, o);
         if (d < treeDistance_.load())
         {
@@ -810,6 +826,7 @@ namespace lastmile
             return false;
         tree->add(m);
         ++nodes_;
+        connector_->prefetchNearestNodes(m, other); // for the three steps below
         updateClosestPair(m, other);
         return connector_->connect(m, other) || connector_->steerConnect(m, other);
     }
