@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds lastmile (Release) and runs the whole test suite.
 # Usage: scripts/test.sh [--sanitize | --tsan]
-#   --sanitize: AddressSanitizer + UBSan build in build-asan/, the whole suite
+#   --sanitize: AddressSanitizer + UBSan build in build-asan/, the whole suite except seeds 2 and 3
+#               of the judged closed-loop runs (the Release suite runs them; under the sanitizers
+#               seed 1 of every scenario and condition covers the same code for a third of the time)
 #   --tsan:     ThreadSanitizer build in build-tsan/ of the replanning loop's tests only: the state
 #               machine's background replans with injected planners, planScenario, the loop's
 #               pieces, and one simulated closed-loop run (Cross) with CurveBiRRT replanning in the
@@ -29,13 +31,15 @@ if [ "${1:-}" = "--sanitize" ]; then
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
     export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    exclude=(-E 'ClosedLoopJudged\..*_seed[23]')
 else
     build=build
+    exclude=()
     cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DLASTMILE_WERROR=ON
 fi
 cmake --build "$build" -j2
 # A skipped test fails the run: every dependency is installed above, so a skip hides a check.
-ctest --test-dir "$build" --output-on-failure -j2 | tee "$build/ctest.log"
+ctest --test-dir "$build" --output-on-failure -j2 "${exclude[@]}" | tee "$build/ctest.log"
 if grep -q '(Skipped)' "$build/ctest.log"; then
     echo "scripts/test.sh: a test skipped (listed above as Skipped); every test must run" >&2
     exit 1
