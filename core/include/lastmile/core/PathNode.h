@@ -9,12 +9,18 @@ namespace lastmile
     /**
      * \brief A node of a geometric path: pose, curvature and arc length from the path's start.
      * The planner produces these; the timing library consumes them (any polyline of poses will do).
+     *
+     * \e pose.theta is the heading of the car's body and \e kappa the steering's curvature, in either
+     * direction of travel: along a reversed stretch dtheta/ds = -kappa and the position moves against
+     * the heading. A node where \e reverse changes from the previous node's is a cusp: the car stops
+     * there and changes direction without steering.
      */
     struct PathNode
     {
         Pose2 pose;
-        double kappa{0.0}; ///< 1/m
-        double s{0.0};     ///< m, non-decreasing along the path
+        double kappa{0.0};   ///< 1/m
+        double s{0.0};       ///< m, distance driven from the path's start (non-decreasing, whichever the direction)
+        bool reverse{false}; ///< the stretch from this node to the next is driven backwards (last node: unused)
     };
 
     using GeometricPath = std::vector<PathNode>;
