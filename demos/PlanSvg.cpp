@@ -27,6 +27,21 @@ namespace lastmile::viz
             drawStaticObstacle(c, o, "fill='#9a9a9a' stroke='#555' stroke-width='1'", "fill='#9a9a9a'");
         }
 
+        const char *const FORWARD_PATH_STYLE = "stroke='#000' stroke-width='2.5'";
+        const char *const REVERSE_PATH_STYLE =
+            "class='reverse' stroke='#d9480f' stroke-width='2.5' stroke-dasharray='7 4'";
+
+        /** The driven path: one polyline per direction stretch, a circle at every cusp. */
+        void drawDrivenPath(SvgCanvas &c, const GeometricPath &dense)
+        {
+            const std::vector<DirectionStretch> stretches = directionStretches(dense);
+            for (const DirectionStretch &d : stretches)
+                c.polyline(d.points, d.reverse ? REVERSE_PATH_STYLE : FORWARD_PATH_STYLE);
+            for (std::size_t k = 1; k < stretches.size(); ++k)
+                c.circle(stretches[k].points.front(), 5.0 / c.scale(),
+                         "class='cusp' fill='#fff' stroke='#d9480f' stroke-width='2'");
+        }
+
         void drawCar(SvgCanvas &c, const CircleFootprint &fp, const Pose2 &pose, const std::string &style)
         {
             const auto corners = fp.rectangleCorners(pose);
@@ -43,10 +58,13 @@ namespace lastmile::viz
         for (const auto &o : scenario.staticObstacles)
             drawObstacle(c, o);
         const double treeSpacing = 0.25;
-        for (const CurveSegment &e : planner.treeEdges(CurveBiRRT::START_TREE_TAG))
-            c.polyline(curvePoints(e, treeSpacing), "stroke='#2f6fdf' stroke-width='1' stroke-opacity='0.7'");
-        for (const CurveSegment &e : planner.treeEdges(CurveBiRRT::GOAL_TREE_TAG))
-            c.polyline(curvePoints(e, treeSpacing), "stroke='#2a9d3a' stroke-width='1' stroke-opacity='0.7'");
+        const auto drawTree = [&](int tag, const std::string &style)
+        {
+            for (const CurveSegment &e : planner.treeEdges(tag))
+                c.polyline(curvePoints(e, treeSpacing), e.start.reverse ? style + " stroke-dasharray='3 2'" : style);
+        };
+        drawTree(CurveBiRRT::START_TREE_TAG, "stroke='#2f6fdf' stroke-width='1' stroke-opacity='0.7'");
+        drawTree(CurveBiRRT::GOAL_TREE_TAG, "stroke='#2a9d3a' stroke-width='1' stroke-opacity='0.7'");
         for (const auto &s : planner.samples())
             c.circle(s.point, 2.0 / c.scale(), s.fromMixture ? "fill='#ff8c00'" : "fill='#d62728'");
 
@@ -62,11 +80,9 @@ namespace lastmile::viz
         if (!solution.empty())
         {
             const GeometricPath dense = sampleSegments(solution, 0.05);
-            std::vector<Eigen::Vector2d> pts;
             double nextCar = 0.0;
             for (const PathNode &n : dense)
             {
-                pts.emplace_back(n.pose.x, n.pose.y);
                 if (n.s >= nextCar)
                 {
                     drawCar(c, fp, n.pose, "fill='none' stroke='#000' stroke-width='0.8' stroke-opacity='0.6'");
@@ -74,7 +90,7 @@ namespace lastmile::viz
                 }
             }
             drawCar(c, fp, dense.back().pose, "fill='none' stroke='#000' stroke-width='0.8' stroke-opacity='0.6'");
-            c.polyline(pts, "stroke='#000' stroke-width='2.5'");
+            drawDrivenPath(c, dense);
         }
         drawCar(c, fp, scenario.start.pose, "fill='#2f6fdf' fill-opacity='0.35' stroke='#2f6fdf' stroke-width='1.5'");
         drawCar(c, fp, scenario.goal.pose, "fill='#2a9d3a' fill-opacity='0.35' stroke='#2a9d3a' stroke-width='1.5'");
@@ -86,5 +102,23 @@ namespace lastmile::viz
                       planner.getSampling().c_str(), solution.empty() ? ", no path" : "");
         c.raw(legend);
         return c.str();
+    }
+
+    std::vector<DirectionStretch> directionStretches(const GeometricPath &path)
+    {
+        std::vector<DirectionStretch> stretches;
+        for (std::size_t i = 0; i < path.size(); ++i)
+        {
+            const Eigen::Vector2d p(path[i].pose.x, path[i].pose.y);
+            const bool cusp = i > 0 && i + 1 < path.size() && path[i].reverse != path[i - 1].reverse;
+            if (stretches.empty() || cusp)
+            {
+                if (cusp)
+                    stretches.back().points.push_back(p);
+                stretches.push_back({path[i].reverse, {}});
+            }
+            stretches.back().points.push_back(p);
+        }
+        return stretches;
     }
 } // namespace lastmile::viz

@@ -42,28 +42,45 @@ namespace lastmile::viz
         }
     }
 
-    SpeedAccelPanels speedAccelPanels(double t0, double t1, double maxSpeed, double maxAccel, double left,
-                                      double bottom, double width, double profileH)
+    ProfileLimits profileLimits(const VehicleParams &vehicle)
     {
-        const double vTop = 1.1 * maxSpeed, aTop = 1.2 * maxAccel;
-        return {PlotPanel{t0, t1, 0.0, vTop, left, bottom + profileH + 8.0, width, profileH - 4.0},
+        return {vehicle.maxSpeed, vehicle.maxAccel, vehicle.maxReverseSpeed};
+    }
+
+    SpeedAccelPanels speedAccelPanels(double t0, double t1, const ProfileLimits &limits, double left, double bottom,
+                                      double width, double profileH)
+    {
+        const double vTop = 1.1 * limits.maxSpeed, vBottom = -1.1 * limits.maxReverseSpeed;
+        const double aTop = 1.2 * limits.maxAccel;
+        return {PlotPanel{t0, t1, vBottom, vTop, left, bottom + profileH + 8.0, width, profileH - 4.0},
                 PlotPanel{t0, t1, -aTop, aTop, left, bottom, width, profileH - 4.0}};
     }
 
     SpeedAccelPanels drawSpeedAccelPanels(SvgCanvas &c, const Trajectory &samples, double t0, double t1,
-                                          double maxSpeed, double maxAccel, double left, double bottom, double width,
+                                          const ProfileLimits &limits, double left, double bottom, double width,
                                           double profileH, const std::string &speedStyle, const std::string &accelStyle)
     {
-        const SpeedAccelPanels panels = speedAccelPanels(t0, t1, maxSpeed, maxAccel, left, bottom, width, profileH);
+        const SpeedAccelPanels panels = speedAccelPanels(t0, t1, limits, left, bottom, width, profileH);
         const PlotPanel &speed = panels.speed, &accel = panels.accel;
-        drawPanelFrame(c, speed, "Speed (m/s), limit dashed", "v");
+        const bool reverses = limits.maxReverseSpeed > 0.0;
+        drawPanelFrame(c, speed,
+                       reverses ? "Speed (m/s, negative: reversing), limits dashed" : "Speed (m/s), limit dashed", "v");
         drawPanelFrame(c, accel, "Acceleration (m/s^2), limits dashed", "a");
         const std::string dashed = "stroke='#c9302c' stroke-width='1.2' stroke-dasharray='6,4'";
-        c.line(speed.at(t0, maxSpeed), speed.at(t1, maxSpeed), dashed);
+        const std::string zeroLine = "stroke='#bbb' stroke-width='0.8'";
+        const double maxAccel = limits.maxAccel;
+        c.line(speed.at(t0, limits.maxSpeed), speed.at(t1, limits.maxSpeed), dashed);
+        if (reverses)
+        {
+            c.line(speed.at(t0, -limits.maxReverseSpeed), speed.at(t1, -limits.maxReverseSpeed), dashed);
+            c.line(speed.at(t0, 0.0), speed.at(t1, 0.0), zeroLine);
+            drawValueTicks(c, speed, {-limits.maxReverseSpeed, 0.0, limits.maxSpeed});
+        }
+        else
+            drawValueTicks(c, speed, {0.0, limits.maxSpeed});
         c.line(accel.at(t0, maxAccel), accel.at(t1, maxAccel), dashed);
         c.line(accel.at(t0, -maxAccel), accel.at(t1, -maxAccel), dashed);
-        c.line(accel.at(t0, 0.0), accel.at(t1, 0.0), "stroke='#bbb' stroke-width='0.8'");
-        drawValueTicks(c, speed, {0.0, maxSpeed});
+        c.line(accel.at(t0, 0.0), accel.at(t1, 0.0), zeroLine);
         drawValueTicks(c, accel, {-maxAccel, maxAccel});
         if (!samples.empty())
         {

@@ -7,6 +7,7 @@
 
 #include "SvgCanvas.h"
 #include "lastmile/core/Trajectory.h"
+#include "lastmile/core/VehicleParams.h"
 
 namespace lastmile::viz
 {
@@ -32,6 +33,17 @@ namespace lastmile::viz
     /** \brief Value labels at the left edge of the panel. */
     void drawValueTicks(SvgCanvas &c, const PlotPanel &p, const std::vector<double> &values);
 
+    /** \brief The limits a speed and acceleration figure shows. */
+    struct ProfileLimits
+    {
+        double maxSpeed{0.0};        ///< m/s, driving forward
+        double maxAccel{0.0};        ///< m/s^2
+        double maxReverseSpeed{0.0}; ///< m/s, driving backwards; 0: forward only (the speed axis starts at 0)
+    };
+
+    /** \brief The vehicle's max_speed, max_accel and max_reverse_speed. */
+    ProfileLimits profileLimits(const VehicleParams &vehicle);
+
     /** \brief The speed and acceleration panels drawn by drawSpeedAccelPanels(). */
     struct SpeedAccelPanels
     {
@@ -39,17 +51,17 @@ namespace lastmile::viz
     };
 
     /**
-     * \brief The two panels of speed and acceleration against time over [t0, t1] (speed up to
-     * 1.1 maxSpeed, acceleration within +-1.2 maxAccel), each \e profileH high and stacked upwards
-     * from \e bottom; the limits are dashed lines. \e samples (may be empty) are drawn as one
-     * polyline per panel with the given styles.
+     * \brief The two panels of speed and acceleration against time over [t0, t1] (signed speed from
+     * -1.1 maxReverseSpeed, or 0, up to 1.1 maxSpeed; acceleration within +-1.2 maxAccel), each
+     * \e profileH high and stacked upwards from \e bottom; the limits are dashed lines. \e samples
+     * (may be empty) are drawn as one polyline per panel with the given styles.
      */
-    SpeedAccelPanels speedAccelPanels(double t0, double t1, double maxSpeed, double maxAccel, double left,
-                                      double bottom, double width, double profileH);
+    SpeedAccelPanels speedAccelPanels(double t0, double t1, const ProfileLimits &limits, double left, double bottom,
+                                      double width, double profileH);
 
     /** \brief Draws the panels of speedAccelPanels() and the curves of \e samples (see there). */
     SpeedAccelPanels drawSpeedAccelPanels(SvgCanvas &c, const Trajectory &samples, double t0, double t1,
-                                          double maxSpeed, double maxAccel, double left, double bottom, double width,
+                                          const ProfileLimits &limits, double left, double bottom, double width,
                                           double profileH,
                                           const std::string &speedStyle = "stroke='#1f5fbf' stroke-width='1.8'",
                                           const std::string &accelStyle = "stroke='#1f5fbf' stroke-width='1.8'");

@@ -16,12 +16,12 @@ namespace lastmile::viz
     };
 
     /** \brief The layout drawProfileSvg() uses for this trace and these limits. */
-    ProfileLayout profileLayout(const Trajectory &trace, double maxSpeed, double maxAccel);
+    ProfileLayout profileLayout(const Trajectory &trace, const ProfileLimits &limits);
 
     /**
-     * \brief Speed and acceleration of a driven trace against time, max_speed and +-max_accel as
-     * dashed lines (the same panels as the timing picture's); the curves are the polylines of class
-     * 'speed' and 'accel' with one vertex per trace row. \e title goes above the panels.
+     * \brief Signed speed and acceleration of a driven trace against time, the limits as dashed lines
+     * (the same panels as the timing picture's); the curves are the polylines of class 'speed' and
+     * 'accel' with one vertex per trace row. \e title goes above the panels.
      */
-    std::string drawProfileSvg(const Trajectory &trace, double maxSpeed, double maxAccel, const std::string &title);
+    std::string drawProfileSvg(const Trajectory &trace, const ProfileLimits &limits, const std::string &title);
 } // namespace lastmile::viz

@@ -230,7 +230,7 @@ namespace lastmile::sim
                   : r.reachedGoal ? "reached goal"
                                   : "stopped")
               << " at " << viz::formatNumber("%.1f", r.totalTime) << " s";
-        return viz::drawProfileSvg(r.trace, scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel, title.str());
+        return viz::drawProfileSvg(r.trace, viz::profileLimits(scenario.vehicle), title.str());
     }
 
     const std::vector<std::string> &runFolderFiles()

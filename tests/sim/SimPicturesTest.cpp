@@ -17,6 +17,7 @@
 #include "../core/TestTempDir.h"
 #include "BoxPlotSvg.h"
 #include "Commands.h"
+#include "PlanSvg.h"
 #include "PngExport.h"
 #include "ProfileSvg.h"
 #include "SampleStatistics.h"
@@ -308,12 +309,12 @@ TEST(ProfileSvg, PlottedValuesEqualTheTrace)
         r.a = std::cos(r.t);
         trace.push_back(r);
     }
-    const std::string svg = viz::drawProfileSvg(trace, 3.0, 1.0, "profile");
+    const std::string svg = viz::drawProfileSvg(trace, {3.0, 1.0}, "profile");
     const std::vector<Element> all = parseXml(svg);
     const std::vector<Element> speed = withClass(all, "speed"), accel = withClass(all, "accel");
     ASSERT_EQ(speed.size(), 1u);
     ASSERT_EQ(accel.size(), 1u);
-    const viz::ProfileLayout layout = viz::profileLayout(trace, 3.0, 1.0);
+    const viz::ProfileLayout layout = viz::profileLayout(trace, {3.0, 1.0});
     const std::vector<Eigen::Vector2d> vs = points(speed[0]), as = points(accel[0]);
     ASSERT_EQ(vs.size(), trace.size());
     ASSERT_EQ(as.size(), trace.size());
@@ -331,6 +332,68 @@ TEST(ProfileSvg, PlottedValuesEqualTheTrace)
     for (const Element &e : all)
         dashed += e.name == "line" && e.attributes.count("stroke-dasharray");
     EXPECT_EQ(dashed, 3u);
+}
+
+// A car that may reverse: the speed axis goes down to -1.1 max_reverse_speed, so a reversing speed
+// is plotted at its value; the reverse limit is a fourth dashed line. Control: the same trace with a
+// forward-only axis clamps the negative speeds to the panel's 0.
+TEST(ProfileSvg, ReversingSpeedsArePlottedBelowZero)
+{
+    // v = 0.5 + 1.5 sin t: min -1 at t = 3 pi / 2.
+    Trajectory trace;
+    for (int k = 0; k <= 800; ++k)
+    {
+        TrajectorySample r;
+        r.t = 0.01 * k;
+        r.v = 0.5 + 1.5 * std::sin(r.t);
+        trace.push_back(r);
+    }
+    const auto lowestPlottedSpeed = [&](const viz::ProfileLimits &limits, std::size_t &dashed)
+    {
+        const std::vector<Element> all = parseXml(viz::drawProfileSvg(trace, limits, "profile"));
+        const viz::ProfileLayout layout = viz::profileLayout(trace, limits);
+        double vMin = INFINITY;
+        for (const Eigen::Vector2d &p : points(withClass(all, "speed").at(0)))
+            vMin = std::min(vMin, valueAtPixelY(layout, layout.panels.speed, p.y()));
+        dashed = 0;
+        for (const Element &e : all)
+            dashed += e.name == "line" && e.attributes.count("stroke-dasharray");
+        return vMin;
+    };
+    std::size_t dashed = 0;
+    EXPECT_NEAR(lowestPlottedSpeed({3.0, 1.0, 1.5}, dashed), -1.0, 2e-3);
+    EXPECT_EQ(dashed, 4u); // max_speed, -max_reverse_speed, +-max_accel
+    EXPECT_NEAR(lowestPlottedSpeed({3.0, 1.0, 0.0}, dashed), 0.0, 2e-3);
+    EXPECT_EQ(dashed, 3u);
+}
+
+// A path forward 3 nodes, reversed 3, forward again: three stretches sharing their cusp nodes (2 and
+// 4). The last node's flag is not a direction (nothing follows it), so it makes no cusp.
+TEST(PlanSvg, DirectionStretchesSplitAtCuspsOnly)
+{
+    GeometricPath path;
+    const bool flags[] = {false, false, true, true, false, false, true};
+    for (int i = 0; i < 7; ++i)
+    {
+        PathNode n;
+        n.pose = {static_cast<double>(i), 0.0, 0.0};
+        n.reverse = flags[i];
+        path.push_back(n);
+    }
+    const std::vector<viz::DirectionStretch> d = viz::directionStretches(path);
+    ASSERT_EQ(d.size(), 3u);
+    const std::vector<std::vector<double>> xs{{0, 1, 2}, {2, 3, 4}, {4, 5, 6}};
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        EXPECT_EQ(d[k].reverse, k == 1);
+        ASSERT_EQ(d[k].points.size(), xs[k].size());
+        for (std::size_t j = 0; j < xs[k].size(); ++j)
+            EXPECT_EQ(d[k].points[j].x(), xs[k][j]);
+    }
+    for (PathNode &n : path)
+        n.reverse = false;
+    EXPECT_EQ(viz::directionStretches(path).size(), 1u);
+    EXPECT_TRUE(viz::directionStretches({}).empty());
 }
 
 // A grid turned by its yaw is drawn turned: the one occupied cell of a grid at yaw pi/2 about the
@@ -521,7 +584,7 @@ TEST(SimulateCli, TwoRunsWriteSummaryAndPictures)
         ASSERT_EQ(withClass(profile, "accel").size(), 1u);
         const std::vector<Eigen::Vector2d> pts = points(speed[0]);
         ASSERT_EQ(pts.size(), trace.size());
-        const viz::ProfileLayout layout = viz::profileLayout(trace, vehicle.maxSpeed, vehicle.maxAccel);
+        const viz::ProfileLayout layout = viz::profileLayout(trace, viz::profileLimits(vehicle));
         double plotted = 0.0;
         for (const Eigen::Vector2d &p : pts)
             plotted = std::max(plotted, valueAtPixelY(layout, layout.panels.speed, p.y()));
