@@ -78,7 +78,11 @@ namespace lastmile::sim
         j["collided"] = r.collided;
         j["stopped"] = r.stopped;
         j["collision_time"] = r.collided ? jsonNumber(r.collisionTime) : nlohmann::ordered_json(nullptr);
+        j["collided_while_moving"] = r.collidedWhileMoving;
+        j["frozen"] = r.frozen();
         j["total_time"] = jsonNumber(r.totalTime);
+        j["obstacle_free_time"] = jsonNumber(r.obstacleFreeTime);
+        j["time_to_goal_ratio"] = jsonNumber(r.timeToGoalRatio());
         j["path_length"] = jsonNumber(r.pathLength);
         j["min_clearance"] = jsonNumber(r.minClearance);
         j["min_clearance_moving"] = jsonNumber(r.minClearanceMoving);

@@ -56,6 +56,10 @@ namespace lastmile::sim
             j["stopped"] = s.stopped;
             j["collided"] = s.collided;
             j["other"] = s.other;
+            j["collided_moving"] = s.collidedMoving;
+            j["collided_standing"] = s.collidedStanding;
+            j["frozen"] = s.frozen;
+            j["time_to_goal_ratio_median"] = jsonNumber(s.timeRatioMedian);
             j["total_time_median"] = jsonNumber(s.timeMedian);
             j["total_time_p90"] = jsonNumber(s.timeP90);
             j["path_length_median"] = jsonNumber(s.lengthMedian);
@@ -109,6 +113,9 @@ namespace lastmile::sim
         rec.reached = r.reachedGoal;
         rec.collided = r.collided;
         rec.stopped = r.stopped;
+        rec.collidedWhileMoving = r.collidedWhileMoving;
+        rec.frozen = r.frozen();
+        rec.timeToGoalRatio = r.timeToGoalRatio();
         rec.totalTime = r.totalTime;
         rec.pathLength = r.pathLength;
         rec.minClearance = r.minClearance;
@@ -127,7 +134,7 @@ namespace lastmile::sim
         s.scenario = records.front().scenario;
         s.set = records.front().set;
         s.minClearance = INFINITY;
-        std::vector<double> allCycles;
+        std::vector<double> allCycles, timeRatios;
         double wall = 0.0, cpu = 0.0;
         for (const RunRecord &r : records)
         {
@@ -139,6 +146,8 @@ namespace lastmile::sim
                 ++s.reached;
                 s.totalTimes.push_back(r.totalTime);
                 s.pathLengths.push_back(r.pathLength);
+                if (std::isfinite(r.timeToGoalRatio))
+                    timeRatios.push_back(r.timeToGoalRatio);
             }
             else if (r.collided)
                 ++s.collided;
@@ -146,6 +155,9 @@ namespace lastmile::sim
                 ++s.stopped;
             else
                 ++s.other;
+            s.collidedMoving += r.collided && r.collidedWhileMoving;
+            s.collidedStanding += r.collided && !r.collidedWhileMoving;
+            s.frozen += r.frozen;
             s.minClearance = std::min(s.minClearance, r.minClearance);
             s.replansTotal += r.replans;
             s.replansMax = std::max(s.replansMax, r.replans);
@@ -163,6 +175,7 @@ namespace lastmile::sim
         s.timeP90 = viz::quantile(s.totalTimes, 0.9);
         s.lengthMedian = viz::quantile(s.pathLengths, 0.5);
         s.lengthP90 = viz::quantile(s.pathLengths, 0.9);
+        s.timeRatioMedian = viz::quantile(timeRatios, 0.5);
         s.cycleP50 = viz::nearestRankPercentile(allCycles, 0.5);
         s.cycleP99 = viz::nearestRankPercentile(allCycles, 0.99);
         s.cycleMax = allCycles.empty() ? NAN : *std::max_element(allCycles.begin(), allCycles.end());
@@ -174,15 +187,16 @@ namespace lastmile::sim
     std::string summaryMarkdown(const std::vector<RunSetSummary> &summaries)
     {
         std::ostringstream o;
-        o << "| set | scenario | runs | reached | stopped | collided | other | time median / p90 (s) | "
-             "length median / p90 (m) | min clearance (m) | cycle ms p50 / p99 / max | worst run p99 (seed) | "
-             "replans total / max | CPU share |\n";
-        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        o << "| set | scenario | runs | reached | stopped | collided | moving / standing | frozen | other | "
+             "time median / p90 (s) | time / obstacle-free, median | length median / p90 (m) | min clearance (m) | "
+             "cycle ms p50 / p99 / max | worst run p99 (seed) | replans total / max | CPU share |\n";
+        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const RunSetSummary &s : summaries)
             o << "| " << s.set << " | " << s.scenario << " | " << s.runs << " | " << s.reached << " ("
               << cell(percent(s.reached, s.runs), 0) << " %) | " << s.stopped << " | "
-              << (s.collided > 0 ? "**" + std::to_string(s.collided) + "**" : "0") << " | " << s.other << " | "
-              << cell(s.timeMedian, 1) << " / " << cell(s.timeP90, 1) << " | " << cell(s.lengthMedian, 1) << " / "
+              << (s.collided > 0 ? "**" + std::to_string(s.collided) + "**" : "0") << " | " << s.collidedMoving << " / "
+              << s.collidedStanding << " | " << s.frozen << " | " << s.other << " | " << cell(s.timeMedian, 1) << " / "
+              << cell(s.timeP90, 1) << " | " << cell(s.timeRatioMedian, 2) << " | " << cell(s.lengthMedian, 1) << " / "
               << cell(s.lengthP90, 1) << " | " << cell(s.minClearance, 2) << " | " << cell(s.cycleP50, 1) << " / "
               << cell(s.cycleP99, 1) << " / " << cell(s.cycleMax, 1) << " | " << cell(s.worstRunCycleP99, 1) << " ("
               << s.worstRunSeed << ") | " << s.replansTotal << " / " << s.replansMax << " | " << cell(s.cpuShare, 2)
@@ -193,13 +207,15 @@ namespace lastmile::sim
     std::string summaryCsv(const std::vector<RunSetSummary> &summaries)
     {
         std::ostringstream o;
-        o << "set,scenario,runs,reached,stopped,collided,other,time_median,time_p90,length_median,length_p90,"
-             "min_clearance,cycles,cycle_ms_p50,cycle_ms_p99,cycle_ms_max,worst_run_cycle_ms_p99,worst_run_seed,"
+        o << "set,scenario,runs,reached,stopped,collided,other,collided_moving,collided_standing,frozen,time_median,"
+             "time_p90,time_to_goal_ratio_median,length_median,length_p90,min_clearance,cycles,cycle_ms_p50,cycle_ms_"
+             "p99,cycle_ms_max,worst_run_cycle_ms_p99,worst_run_seed,"
              "replans_total,replans_max,cpu_share\n";
         const auto num = [](double v) { return std::isfinite(v) ? formatRoundTrip(v) : std::string(); };
         for (const RunSetSummary &s : summaries)
             o << csvField(s.set) << "," << csvField(s.scenario) << "," << s.runs << "," << s.reached << "," << s.stopped
-              << "," << s.collided << "," << s.other << "," << num(s.timeMedian) << "," << num(s.timeP90) << ","
+              << "," << s.collided << "," << s.other << "," << s.collidedMoving << "," << s.collidedStanding << ","
+              << s.frozen << "," << num(s.timeMedian) << "," << num(s.timeP90) << "," << num(s.timeRatioMedian) << ","
               << num(s.lengthMedian) << "," << num(s.lengthP90) << "," << num(s.minClearance) << "," << s.cycles << ","
               << num(s.cycleP50) << "," << num(s.cycleP99) << "," << num(s.cycleMax) << "," << num(s.worstRunCycleP99)
               << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "," << num(s.cpuShare)
@@ -221,14 +237,16 @@ namespace lastmile::sim
     std::string runsCsv(const std::vector<RunRecord> &records)
     {
         std::ostringstream o;
-        o << "set,scenario,seed,planned,reached_goal,collided,stopped,total_time,path_length,min_clearance,replans,"
-             "cycles,cycle_ms_p99,cycle_ms_max,wall_s,cpu_s\n";
+        o << "set,scenario,seed,planned,reached_goal,collided,stopped,collided_while_moving,frozen,total_time,"
+             "time_to_goal_ratio,path_length,min_clearance,replans,cycles,cycle_ms_p99,cycle_ms_max,wall_s,cpu_s\n";
         for (const RunRecord &r : records)
         {
             const double mx = r.cycleMs.empty() ? NAN : *std::max_element(r.cycleMs.begin(), r.cycleMs.end());
             const double p99 = viz::nearestRankPercentile(r.cycleMs, 0.99);
             o << csvField(r.set) << "," << csvField(r.scenario) << "," << r.seed << "," << r.planned << "," << r.reached
-              << "," << r.collided << "," << r.stopped << "," << formatRoundTrip(r.totalTime) << ","
+              << "," << r.collided << "," << r.stopped << "," << r.collidedWhileMoving << "," << r.frozen << ","
+              << formatRoundTrip(r.totalTime) << ","
+              << (std::isfinite(r.timeToGoalRatio) ? formatRoundTrip(r.timeToGoalRatio) : "") << ","
               << formatRoundTrip(r.pathLength) << "," << formatRoundTrip(r.minClearance) << "," << r.replans << ","
               << r.cycleMs.size() << "," << (std::isfinite(p99) ? formatRoundTrip(p99) : "") << ","
               << (std::isfinite(mx) ? formatRoundTrip(mx) : "")

@@ -17,7 +17,9 @@ namespace lastmile::sim
         std::string set;      ///< e.g. "nominal", "miss20", "noise3x", "occlusion"
         std::uint64_t seed{0};
         bool planned{false}, reached{false}, collided{false}, stopped{false};
+        bool collidedWhileMoving{false}, frozen{false}; ///< SimulationResult's fault accounting
         double totalTime{0.0}, pathLength{0.0}, minClearance{0.0};
+        double timeToGoalRatio{0.0}; ///< total time over the obstacle-free minimum (NaN: not reached)
         int replans{0};
         std::vector<double> cycleMs; ///< planning time of every cycle
         double wallSeconds{0.0};     ///< wall time of the simulation (set by the caller; 0: not measured)
@@ -36,13 +38,17 @@ namespace lastmile::sim
     /**
      * \brief Runs of one scenario in one set, summarised. "stopped" counts runs that did not reach the
      * goal, did not collide and stood still at the end; "other" the rest (no first path, or moving at
-     * the time limit). Time and length statistics are over the runs that reached the goal; cycle
+     * the time limit). Collisions are split into those while the car moved (within MOVING_WINDOW_S)
+     * and those while it stood; "frozen" counts runs with a first path that neither reached the goal
+     * nor collided. Time and length statistics are over the runs that reached the goal; cycle
      * times over all cycles of all runs (nearest-rank percentiles).
      */
     struct RunSetSummary
     {
         std::string scenario, set;
         int runs{0}, reached{0}, stopped{0}, collided{0}, other{0};
+        int collidedMoving{0}, collidedStanding{0}, frozen{0};
+        double timeRatioMedian{0.0}; ///< total time / obstacle-free minimum, median over the runs that reached the goal
         std::vector<double> totalTimes, pathLengths; ///< of the runs that reached the goal
         double timeMedian{0.0}, timeP90{0.0}, lengthMedian{0.0}, lengthP90{0.0};
         double minClearance{0.0}; ///< smallest over all runs

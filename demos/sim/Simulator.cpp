@@ -9,6 +9,7 @@
 
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
+#include "lastmile/timing/MinimumTraversalTime.h"
 #include "sim/Detector.h"
 
 namespace lastmile::sim
@@ -262,6 +263,27 @@ namespace lastmile::sim
         res.planningMsMax = cycleMs.empty() ? 0.0 : *std::max_element(cycleMs.begin(), cycleMs.end());
         res.planningMsP99 = percentile(cycleMs, 0.99);
         res.paths = loop.paths();
+        res.collidedWhileMoving = res.collided && movedWithin(res.trace, res.collisionTime, MOVING_WINDOW_S);
+        if (!res.paths.empty() && !res.paths.front().empty())
+            res.obstacleFreeTime =
+                timing::minimumTraversalTime(res.paths.front().back().end().s - res.paths.front().front().start.s,
+                                             scenario.start.v, timing::MotionLimits{veh.maxSpeed, veh.maxAccel});
         return res;
+    }
+
+    bool movedWithin(const Trajectory &trace, double t, double window)
+    {
+        const auto sAt = [&trace](double time)
+        {
+            const auto after = std::lower_bound(trace.begin(), trace.end(), time,
+                                                [](const TrajectorySample &r, double x) { return r.t < x; });
+            if (after == trace.begin())
+                return trace.front().s;
+            if (after == trace.end())
+                return trace.back().s;
+            const TrajectorySample &a = *(after - 1), &b = *after;
+            return a.s + (b.s - a.s) * (time - a.t) / (b.t - a.t);
+        };
+        return !trace.empty() && sAt(t) - sAt(t - window) > 1e-3;
     }
 } // namespace lastmile::sim

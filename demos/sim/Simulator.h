@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,15 @@ namespace lastmile::sim
      */
     double simulationStepFor(const SimulationConfig &config, double maxSpeed);
 
+    /** \brief A collision counts as one "while moving" when the car moved within this long before it, s. */
+    constexpr double MOVING_WINDOW_S = 1.0;
+
+    /**
+     * \brief True when the car of \e trace drove any distance (more than 1 mm, either direction) in
+     * [t - window, t]: the arc length \e s of the rows, interpolated at both ends.
+     */
+    bool movedWithin(const Trajectory &trace, double t, double window);
+
     /** \brief Everything a closed-loop run produced. */
     struct SimulationResult
     {
@@ -84,8 +94,14 @@ namespace lastmile::sim
         bool reachedGoal{false};
         bool collided{false};
         bool stopped{false}; ///< standing still at the end
+        /** The car moved within MOVING_WINDOW_S before the collision (false without a collision): it
+            drove into it; otherwise it was hit standing. */
+        bool collidedWhileMoving{false};
         double collisionTime{-1.0};
-        double totalTime{0.0};    ///< s, until the goal was reached, a collision or the time limit
+        double totalTime{0.0}; ///< s, until the goal was reached, a collision or the time limit
+        /** s, the obstacle-free minimum time along the first path: its length driven from the start
+            speed to rest at max_speed and max_accel (timing::minimumTraversalTime); NaN without one. */
+        double obstacleFreeTime{std::numeric_limits<double>::quiet_NaN()};
         double pathLength{0.0};   ///< m driven
         double minClearance{0.0}; ///< m, to moving and static obstacles (exact footprints)
         double minClearanceMoving{0.0};
@@ -99,6 +115,14 @@ namespace lastmile::sim
         std::vector<ObstacleRow> obstacles; ///< every step
         std::vector<replanning::CycleReport> cycles;
         std::vector<std::vector<CurveSegment>> paths;
+
+        /** \brief A first path, yet neither the goal nor a collision by the time limit: the car froze. */
+        bool frozen() const { return planned && !reachedGoal && !collided; }
+        /** \brief totalTime / obstacleFreeTime for a run that reached the goal, else NaN. */
+        double timeToGoalRatio() const
+        {
+            return reachedGoal ? totalTime / obstacleFreeTime : std::numeric_limits<double>::quiet_NaN();
+        }
     };
 
     /**

@@ -503,8 +503,18 @@ TEST(RunSummary, CountsAndPercentilesOfRecords)
     }
     records[0].reached = records[1].reached = true;
     records[2].collided = true;
-    records[3].stopped = true;
+    records[3].stopped = records[3].frozen = true;
+    records[0].timeToGoalRatio = 1.2;
+    records[1].timeToGoalRatio = 1.6;
+    records[2].timeToGoalRatio = records[3].timeToGoalRatio = NAN;
     const sim::RunSetSummary s = sim::summarizeRuns(records);
+    EXPECT_EQ(s.collidedMoving, 0);
+    EXPECT_EQ(s.collidedStanding, 1);
+    EXPECT_EQ(s.frozen, 1);
+    EXPECT_DOUBLE_EQ(s.timeRatioMedian, 1.4); // of the reached runs' 1.2 and 1.6
+    records[2].collidedWhileMoving = true;
+    EXPECT_EQ(sim::summarizeRuns(records).collidedMoving, 1);
+    EXPECT_EQ(sim::summarizeRuns(records).collidedStanding, 0);
     EXPECT_EQ(s.runs, 4);
     EXPECT_EQ(s.reached, 2);
     EXPECT_EQ(s.collided, 1);

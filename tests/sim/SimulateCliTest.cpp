@@ -1,4 +1,5 @@
 // `lastmile simulate`: bad input, no first path, fast cars and several runs, judged from what it writes.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -80,6 +81,9 @@ TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
     // The front bumper (x + 2) reaches the wall at x = 4.5 when 3 t - t^2 / 2 = 2.5.
     const double hit = 3.0 - std::sqrt(9.0 - 5.0);
     EXPECT_NEAR(m["collision_time"].get<double>(), hit, 0.011);
+    EXPECT_TRUE(m["collided_while_moving"].get<bool>()); // it was braking at 3 - hit m/s
+    EXPECT_FALSE(m["frozen"].get<bool>());
+    EXPECT_TRUE(m["time_to_goal_ratio"].is_null());
 
     const std::string goalInWall = editedPedestrian(dir, "goal.json",
                                                     [](nlohmann::json &j)
@@ -92,6 +96,28 @@ TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
     const Trajectory standing = readTrajectoryCsv(out2 + "/trace.csv");
     ASSERT_EQ(standing.size(), 1u);
     EXPECT_EQ(standing.front().v, 0.0);
+}
+
+// A collision counts as "while moving" when the car drove within the second before it. Closed
+// forms: a car at 1 m/s until t = 2, then standing: at t = 2.5 it moved (0.5 m in [1.5, 2.5]), at
+// t = 2.99 by 1 cm (in [1.99, 2]), at t = 3 (window [2, 3], ends interpolated) and 3.5 not.
+TEST(FaultAccounting, MovedWithinTheLastSecondFromTheArcLength)
+{
+    Trajectory trace;
+    for (int k = 0; k <= 50; ++k)
+    {
+        TrajectorySample r;
+        r.t = 0.1 * k;
+        r.s = std::min(r.t, 2.0);
+        r.v = r.t < 2.0 ? 1.0 : 0.0;
+        trace.push_back(r);
+    }
+    EXPECT_TRUE(sim::movedWithin(trace, 2.5, sim::MOVING_WINDOW_S));
+    EXPECT_TRUE(sim::movedWithin(trace, 2.99, sim::MOVING_WINDOW_S)); // 1 cm in [1.99, 2]
+    EXPECT_FALSE(sim::movedWithin(trace, 3.0, sim::MOVING_WINDOW_S));
+    EXPECT_FALSE(sim::movedWithin(trace, 3.5, sim::MOVING_WINDOW_S));
+    EXPECT_TRUE(sim::movedWithin(trace, 0.5, sim::MOVING_WINDOW_S)); // the window begins before the trace
+    EXPECT_FALSE(sim::movedWithin({}, 1.0, sim::MOVING_WINDOW_S));
 }
 
 // Bad input that once ran or wrote: a sensing rate the simulator
