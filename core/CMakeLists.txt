@@ -11,9 +11,11 @@ add_library(lastmile_core
     src/PgmImage.cpp
     src/RosMapYaml.cpp
     src/ScenarioIO.cpp
+    src/ScenarioJsonWriter.cpp
     src/DiskWorld.cpp
     src/GridRectangles.cpp
     src/GeneratedWorlds.cpp
+    src/GeneratedTraffic.cpp
 )
 lastmile_package_library(lastmile_core core)
 target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

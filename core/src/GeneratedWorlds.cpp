@@ -7,9 +7,12 @@
 #include <vector>
 
 #include "WorldRandom.h"
+#include "WorldShapes.h"
 
 namespace lastmile
 {
+    using detail::addBox;
+    using detail::addTurnedBox;
     using detail::distanceToLane;
     using detail::uniform;
     using detail::uniformInt;
@@ -26,24 +29,6 @@ namespace lastmile
             sc.goal.positionTolerance = 0.5;
             sc.goal.headingTolerance = 0.1;
             return sc;
-        }
-
-        /** Adds the axis-aligned box [x0, x1] x [y0, y1] as a counter-clockwise polygon. */
-        void addBox(Scenario &sc, double x0, double y0, double x1, double y1)
-        {
-            PolygonObstacle p;
-            p.vertices = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-            sc.staticObstacles.emplace_back(std::in_place_type<PolygonObstacle>, std::move(p));
-        }
-
-        /** Adds the length x width rectangle centred on \e centre, turned by \e yaw, counter-clockwise. */
-        void addTurnedBox(Scenario &sc, const Eigen::Vector2d &centre, double yaw, double length, double width)
-        {
-            const Eigen::Vector2d u(std::cos(yaw), std::sin(yaw)), n(-std::sin(yaw), std::cos(yaw));
-            const Eigen::Vector2d a = 0.5 * length * u, b = 0.5 * width * n;
-            PolygonObstacle p;
-            p.vertices = {centre - a - b, centre + a - b, centre + a + b, centre - a + b};
-            sc.staticObstacles.emplace_back(std::in_place_type<PolygonObstacle>, std::move(p));
         }
     } // namespace
 

@@ -9,6 +9,7 @@ lastmile_add_gtest(NAME test_core
         Geometry2DTest.cpp
         DiskWorldTest.cpp
         GeneratedWorldsTest.cpp
+        GeneratedTrafficTest.cpp
         ShippedScenariosTest.cpp
         MapInputsTest.cpp
         InputLimitsTest.cpp

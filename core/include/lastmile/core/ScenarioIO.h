@@ -32,4 +32,13 @@ namespace lastmile
      * relative occupancy-grid image paths. \throws ScenarioError
      */
     Scenario parseScenario(const std::string &jsonText, const std::string &sourceName, const std::string &baseDir);
+
+    /**
+     * \brief \e scenario as "lastmile.scenario/1" JSON text that parseScenario() reads back to the same
+     * scenario: numbers in shortest round-trip form, every waypoint with its resolved heading, optional
+     * keys written only when they differ from their defaults (max_curvature_rate when finite,
+     * max_reverse_speed when positive). For generated scenarios and run folders.
+     * \throws std::invalid_argument for an occupancy grid (its image is a separate file) or a non-finite number
+     */
+    std::string formatScenarioJson(const Scenario &scenario);
 } // namespace lastmile
