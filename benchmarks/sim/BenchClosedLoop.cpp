@@ -21,6 +21,7 @@
 
 #include "PngExport.h"
 #include "lastmile/core/FileUtil.h"
+#include "lastmile/core/GeneratedTraffic.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "sim/RunFolder.h"
 #include "sim/RunSummary.h"
@@ -129,9 +130,10 @@ int main(int argc, char **argv)
 {
     std::string scenarioDir = LASTMILE_DYNAMIC_SCENARIO_DIR, scenarioList, setList = "nominal,miss20,noise3x,occlusion";
     std::string outDir = "closed_loop_bench";
-    int seeds = 100, robustSeeds = 20, jobs = 2;
-    long long firstSeed = 1;
-    bool runFolders = false, png = false, quick = false, firstSolution = false;
+    int seeds = 100, robustSeeds = 20, jobs = 2, traffic = 0;
+    long long firstSeed = 1, trafficFirst = 1;
+    bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
+    bool collisionFolders = false;
     std::string objective = "length";
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
@@ -153,6 +155,13 @@ int main(int argc, char **argv)
         "every path is the planner's first (the paper's behaviour; default: improved, then shortened)")(
         "objective", po::value(&objective)->default_value(objective), "the improvement's objective: length | smooth")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
+        "collision-folders", po::bool_switch(&collisionFolders),
+        "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
+        "traffic", po::value(&traffic)->default_value(traffic),
+        "also drive this many generated traffic scenarios (makeTrafficScenario(seed)); one summary row per layout")(
+        "traffic-first", po::value(&trafficFirst)->default_value(trafficFirst),
+        "generator seed of the first traffic scenario (the held-out slice starts at 1000001)")(
+        "traffic-only", po::bool_switch(&trafficOnly), "drive the generated scenarios only, not --scenario-dir's")(
         "png", po::bool_switch(&png), "also render summary.svg to summary.png (rsvg-convert)")(
         "quick", po::bool_switch(&quick),
         "smoke test: pedestrian x 2 seeds, nominal set only (unless --scenarios names others); every run "
@@ -180,10 +189,11 @@ int main(int argc, char **argv)
         setList = "nominal";
         seeds = 2;
     }
-    if (seeds < 1 || robustSeeds < 1 || jobs < 1 || jobs > 64 || firstSeed < 0)
+    if (seeds < 1 || robustSeeds < 1 || jobs < 1 || jobs > 64 || firstSeed < 0 || traffic < 0 || trafficFirst < 0 ||
+        (trafficOnly && traffic == 0))
     {
         std::fprintf(stderr, "bench_closed_loop: --seeds and --robust-seeds must be >= 1, --jobs in [1, 64], "
-                             "--first-seed >= 0\n");
+                             "--first-seed, --traffic and --traffic-first >= 0, --traffic-only needs --traffic\n");
         return 2;
     }
     if (png && viz::findRsvgConvert().empty())
@@ -211,7 +221,10 @@ int main(int argc, char **argv)
         sets.push_back(set);
     }
     std::vector<Scenario> scenarios;
-    if (!std::filesystem::is_directory(scenarioDir))
+    std::vector<std::string> groups; // the summary row of each scenario: its name, or a generated one's layout
+    if (trafficOnly)
+        scenarioDir.clear();
+    else if (!std::filesystem::is_directory(scenarioDir))
     {
         std::fprintf(stderr, "bench_closed_loop: --scenario-dir %s is not a folder\n", scenarioDir.c_str());
         return 2;
@@ -219,20 +232,34 @@ int main(int argc, char **argv)
     const std::vector<std::string> only = splitList(scenarioList);
     try
     {
-        for (const std::string &file : scenarioFiles(scenarioDir, only))
-            scenarios.push_back(loadScenario(file));
+        if (!scenarioDir.empty())
+            for (const std::string &file : scenarioFiles(scenarioDir, only))
+            {
+                scenarios.push_back(loadScenario(file));
+                groups.push_back(scenarios.back().name);
+            }
     }
     catch (const ScenarioError &e)
     {
         std::fprintf(stderr, "bench_closed_loop: %s\n", e.what());
         return 2;
     }
-    if (scenarios.empty() || (!only.empty() && scenarios.size() != only.size()))
+    if (!trafficOnly && (scenarios.empty() || (!only.empty() && scenarios.size() != only.size())))
     {
         std::fprintf(stderr, "bench_closed_loop: no scenario file (or not one for each of --scenarios) in %s\n",
                      scenarioDir.c_str());
         return 2;
     }
+    for (int k = 0; k < traffic; ++k)
+    {
+        const TrafficScenario generated = makeTrafficScenario(static_cast<std::uint64_t>(trafficFirst + k));
+        scenarios.push_back(generated.scenario);
+        groups.push_back(std::string("traffic_") + toString(generated.layout));
+    }
+    std::vector<std::string> groupNames; // in order of first appearance
+    for (const std::string &g : groups)
+        if (std::find(groupNames.begin(), groupNames.end(), g) == groupNames.end())
+            groupNames.push_back(g);
 
     std::vector<Job> work;
     for (std::size_t k = 0; k < sets.size(); ++k)
@@ -265,11 +292,15 @@ int main(int argc, char **argv)
             const sim::SimulationResult r = sim::simulate(scenario, set.config, job.seed);
             const double cpu = threadCpuSeconds() - cpu0;
             const double wallRun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            const std::string runName = set.name + "/" + scenario.name + "/seed_" + std::to_string(job.seed);
             if (runFolders)
-                sim::writeRunFolder(outDir + "/runs/" + set.name + "/" + scenario.name + "/seed_" +
-                                        std::to_string(job.seed),
-                                    scenario, r);
-            records[j] = sim::makeRunRecord(scenario.name, set.name, r);
+                sim::writeRunFolder(outDir + "/runs/" + runName, scenario, r);
+            if (collisionFolders && r.collided)
+            {
+                sim::writeRunFolder(outDir + "/collisions/" + runName, scenario, r);
+                writeFileAtomically(outDir + "/collisions/" + runName + "/scenario.json", formatScenarioJson(scenario));
+            }
+            records[j] = sim::makeRunRecord(groups[job.scenario], set.name, r);
             records[j].wallSeconds = wallRun;
             records[j].cpuSeconds = cpu;
             if (r.collided)
@@ -300,17 +331,18 @@ int main(int argc, char **argv)
     // Summaries in set, then scenario order.
     std::vector<sim::RunSetSummary> summaries;
     for (std::size_t k = 0; k < sets.size(); ++k)
-        for (std::size_t i = 0; i < scenarios.size(); ++i)
+        for (const std::string &name : groupNames)
         {
             std::vector<sim::RunRecord> group;
             for (std::size_t j = 0; j < work.size(); ++j)
-                if (work[j].set == k && work[j].scenario == i)
+                if (work[j].set == k && groups[work[j].scenario] == name)
                     group.push_back(records[j]);
             summaries.push_back(sim::summarizeRuns(group));
         }
     std::ostringstream extra;
     extra << "\"first_seed\": " << firstSeed << ", \"seeds\": " << seeds << ", \"robust_seeds\": " << robustSeeds
-          << ", \"jobs\": " << jobs << ", \"runs\": " << work.size() << ", \"wall_time_s\": " << formatRoundTrip(wall)
+          << ", \"traffic\": " << traffic << ", \"traffic_first\": " << trafficFirst << ", \"jobs\": " << jobs
+          << ", \"runs\": " << work.size() << ", \"wall_time_s\": " << formatRoundTrip(wall)
           << ", \"hardware_threads\": " << std::thread::hardware_concurrency()
           << ", \"process_cpu_s\": " << formatRoundTrip(processCpu)
           << ", \"cpu_share_overall\": " << formatRoundTrip(cpuShareOverall);

@@ -17,3 +17,12 @@ if(LASTMILE_BUILD_TESTS)
     set_tests_properties(benchmark.closed_loop_quick_fails_on_collision PROPERTIES LABELS "benchmark" TIMEOUT 120
                          PASS_REGULAR_EXPRESSION "bench_closed_loop: [1-9][0-9]* of [0-9]+ runs collided")
 endif()
+# The generated-traffic path: one generated scenario (seed 1, a junction) gets its own summary row,
+# whatever the run's outcome (the campaign itself is by hand: docs/closed-loop.md).
+if(LASTMILE_BUILD_TESTS)
+    add_test(NAME benchmark.closed_loop_traffic_row
+             COMMAND bench_closed_loop --traffic 1 --traffic-only --sets nominal --seeds 1 --jobs 1
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/traffic_row)
+    set_tests_properties(benchmark.closed_loop_traffic_row PROPERTIES LABELS "benchmark" TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "\\| nominal \\| traffic_junction \\| 1 \\|")
+endif()
