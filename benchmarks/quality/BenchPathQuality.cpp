@@ -1,8 +1,13 @@
 // Path quality at a fixed budget: lastmile's paths against what an OMPL user would run instead, on
 // disk worlds, generated worlds and scenario files, each judged against a per-world reference.
 //
-//   bench_path_quality [--disk N] [--generated N] [--scenarios DIR|none] [--budget S]
-//                      [--reference-time S] [--reference-cache FILE] [--out DIR] [--seed N]
+//   bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]
+//                      [--scenarios DIR|none] [--budget S] [--reference-time S]
+//                      [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]
+//
+// --disk-first and --generated-first pick the first seed of the disk worlds and of every generated
+// kind (default 1), so that a held-out slice of worlds can be judged apart from the one tuned on.
+// --planners runs only the named planners (default: all of them; the references are computed anyway).
 //
 // Planners, each given --budget s of wall time for planning and smoothing together (their setup is
 // outside it): lastmile (defaultQualityOptions(): improvement for a quarter of the budget after the
@@ -79,6 +84,7 @@ namespace
         std::string referenceCache;
         std::string outDir{"path_quality"};
         unsigned int seed{42};
+        std::vector<std::string> planners; ///< the planners to run by name (empty: all)
     };
 
     /** A planner's answer: solved or not, the wall time it took, and its path sampled every 5 cm. */
@@ -244,6 +250,23 @@ namespace
             {"AITstar_Dubins",
              [](const Scenario &sc, double t) { return se2Path(sc, Se2Family::Dubins, t, false, makeAit); }},
         };
+    }
+
+    /** The planners named in \e names, in comparedPlanners()' order (all of them for no name).
+        \throws std::invalid_argument for a name that is not one of them */
+    std::vector<ComparedPlanner> selectedPlanners(const std::vector<std::string> &names)
+    {
+        std::vector<ComparedPlanner> all = comparedPlanners();
+        for (const std::string &name : names)
+            if (std::none_of(all.begin(), all.end(), [&](const ComparedPlanner &p) { return p.name == name; }))
+                throw std::invalid_argument("--planners: unknown planner '" + name + "'");
+        if (names.empty())
+            return all;
+        std::vector<ComparedPlanner> chosen;
+        for (ComparedPlanner &p : all)
+            if (std::find(names.begin(), names.end(), p.name) != names.end())
+                chosen.push_back(std::move(p));
+        return chosen;
     }
 
     /** The per-world reference: the shortest valid path of the three long searches. */
@@ -560,6 +583,11 @@ namespace
                                             opt.outDir = v;
                                         else if (a == "--seed")
                                             opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
+                                        else if (a == "--planners")
+                                        {
+                                            opt.planners = lastmile::bench::splitList(v);
+                                            (void)selectedPlanners(opt.planners); // a usage error when unknown
+                                        }
                                         else
                                             return lastmile::bench::applyWorldFlag(opt.worlds, a, v);
                                         return true;
@@ -574,7 +602,7 @@ namespace
         const std::vector<lastmile::bench::QualityWorld> worlds = lastmile::bench::qualityWorlds(opt.worlds);
         std::filesystem::create_directories(opt.outDir);
         ReferenceCache cache(opt.referenceCache);
-        const std::vector<ComparedPlanner> planners = comparedPlanners();
+        const std::vector<ComparedPlanner> planners = selectedPlanners(opt.planners);
         std::vector<RunRow> rows;
         for (const lastmile::bench::QualityWorld &w : worlds)
         {
@@ -613,8 +641,9 @@ int main(int argc, char **argv)
     Options opt;
     return lastmile::bench::benchMain(
         "bench_path_quality",
-        "usage: bench_path_quality [--disk N] [--generated N] [--scenarios DIR|none] [--budget S]\n"
-        "                          [--reference-time S] [--reference-cache FILE] [--out DIR] [--seed N]\n",
+        "usage: bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]\n"
+        "                          [--scenarios DIR|none] [--budget S] [--reference-time S]\n"
+        "                          [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]\n",
         [&] { opt = parseOptions(argc, argv); },
         [&]
         {

@@ -19,6 +19,10 @@ namespace lastmile::bench
             selection.disk = parseCount(flag, value, 0);
         else if (flag == "--generated")
             selection.generatedPerKind = parseCount(flag, value, 0);
+        else if (flag == "--disk-first")
+            selection.diskFirst = parseCount(flag, value, 1);
+        else if (flag == "--generated-first")
+            selection.generatedFirst = parseCount(flag, value, 1);
         else if (flag == "--scenarios")
             selection.scenarioDir = value;
         else
@@ -26,14 +30,15 @@ namespace lastmile::bench
         return true;
     }
 
-    std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir)
+    std::vector<QualityWorld> qualityWorlds(int disk, int generatedPerKind, const std::string &scenarioDir,
+                                            int diskFirst, int generatedFirst)
     {
         std::vector<QualityWorld> worlds;
-        for (int i = 1; i <= disk; ++i)
+        for (int i = diskFirst; i < diskFirst + disk; ++i)
             worlds.push_back({"disk_world", makeDiskWorld(static_cast<std::uint64_t>(i))});
         for (GeneratedWorldKind kind : {GeneratedWorldKind::ParkingAisles, GeneratedWorldKind::Warehouse,
                                         GeneratedWorldKind::CampusGrid, GeneratedWorldKind::PolygonBuildings})
-            for (int i = 1; i <= generatedPerKind; ++i)
+            for (int i = generatedFirst; i < generatedFirst + generatedPerKind; ++i)
                 worlds.push_back({toString(kind), makeGeneratedWorld(kind, static_cast<std::uint64_t>(i))});
         if (scenarioDir.empty() || scenarioDir == "none")
             return worlds;
