@@ -87,7 +87,73 @@ namespace
             }
     }
 
+    /**
+     * Sign changes between curvature excursions beyond \e threshold, every 5 cm along \e path (what the
+     * path-quality benchmark calls wiggles).
+     */
+    int curvatureSignChanges(const std::vector<CurveSegment> &path, double threshold)
+    {
+        int changes = 0, lastSign = 0;
+        for (const PathNode &n : sampleSegments(path, 0.05))
+        {
+            if (std::abs(n.kappa) <= threshold)
+                continue;
+            const int sign = n.kappa > 0.0 ? 1 : -1;
+            changes += lastSign != 0 && sign != lastSign ? 1 : 0;
+            lastSign = sign;
+        }
+        return changes;
+    }
+
+    /**
+     * Straight from (0, 0, 0) to (30, 0, 0), but ending at curvature HOOK_CURVATURE: the last curve must
+     * bend right and then left into it, a hook with one curvature sign change.
+     */
+    constexpr double HOOK_CURVATURE = 0.1;
+    /** Curvature below which an excursion does not count here, 1/m. The heading turns by 0 from start to
+        end, so a path ending at HOOK_CURVATURE bends the other way somewhere. */
+    constexpr double HOOK_THRESHOLD = 0.005;
+    std::vector<CurveSegment> hookedPath(const CurvatureStateSpace &space)
+    {
+        PathNode end = node(30.0, 0.0);
+        end.kappa = HOOK_CURVATURE;
+        return throughNodes(space, {node(0.0, 0.0), node(15.0, 0.0), end});
+    }
 } // namespace
+
+// A goal that admits any curvature: with the end curvature free the hook goes (the straight line, whose
+// curvature is 0, is the shortest path); with it kept (the default, the control) it stays.
+TEST(CurvePathOptimizer, FreeEndCurvatureRemovesTheHookIntoTheGoalSample)
+{
+    const Scenario sc = openWorld();
+    const auto ss = makeScenarioSetup(sc);
+    const std::vector<CurveSegment> in = hookedPath(spaceOf(*ss));
+    ASSERT_EQ(test::firstPathViolation(sc, in), "");
+    ASSERT_GE(curvatureSignChanges(in, HOOK_THRESHOLD), 1);
+
+    CurvePathOptimizer kept(ss->getSpaceInformation());
+    ASSERT_FALSE(kept.getFreeEndCurvature());
+    const std::vector<CurveSegment> control = kept.optimize(in);
+    EXPECT_NEAR(control.back().end().kappa, HOOK_CURVATURE, 1e-9);
+    EXPECT_GE(curvatureSignChanges(control, HOOK_THRESHOLD), 1);
+
+    CurvePathOptimizer optimizer(ss->getSpaceInformation());
+    optimizer.setFreeEndCurvature(true);
+    const std::vector<CurveSegment> out = optimizer.optimize(in);
+    std::printf("hook: end kappa %.4f -> %.4f, sign changes %d -> %d, %.4f m -> %.4f m\n", in.back().end().kappa,
+                out.back().end().kappa, curvatureSignChanges(in, HOOK_THRESHOLD),
+                curvatureSignChanges(out, HOOK_THRESHOLD), totalLength(in), totalLength(out));
+    EXPECT_EQ(curvatureSignChanges(out, HOOK_THRESHOLD), 0);
+    EXPECT_LT(std::abs(out.back().end().kappa), HOOK_THRESHOLD);
+    EXPECT_EQ(test::firstPathViolation(sc, out), "");
+    EXPECT_EQ(firstJunctionBreak(out), "");
+    EXPECT_LT(optimizer.objective(out), optimizer.objective(in));
+    // The end pose is the input's (the goal sample's), only its curvature moved.
+    const PathNode a = out.back().end(), b = in.back().end();
+    EXPECT_LT(std::hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y), 1e-6);
+    EXPECT_LT(std::abs(angleDifference(a.pose.theta, b.pose.theta)), 1e-6);
+    EXPECT_EQ(out.front().start.kappa, in.front().start.kappa);
+}
 
 // Closed-form bounds: no forward path between the two states is shorter than the 30 m between them, and
 // the single BVP curve between them is that chord. The slalom is 30.43 m.

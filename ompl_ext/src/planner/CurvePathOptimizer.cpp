@@ -388,20 +388,29 @@ namespace lastmile
             double clearanceWeight;
         };
 
+        /** The offset of a junction's curvature among its parameters. */
+        constexpr int CURVATURE_PARAMETER = 3;
+
         /**
-         * The Ceres problem of one window: a parameter block per junction (the first and the last constant)
-         * and per gap its length, curvature-limit, curvature-rate and clearance costs. No parameter bounds:
-         * the junction curvatures are curve ends, held by CurvatureLimitCost, and bounds would make Ceres
-         * line-search every step. False when a gap has no feasible curve to start from.
+         * The Ceres problem of one window: a parameter block per junction (the first constant, the last
+         * constant or, with \e lastCurvatureFree, only its pose constant) and per gap its length,
+         * curvature-limit, curvature-rate and clearance costs. No parameter bounds: the junction curvatures
+         * are curve ends, held by CurvatureLimitCost, and bounds would make Ceres line-search every step.
+         * False when a gap has no feasible curve to start from.
          */
         bool buildWindowProblem(const std::vector<PathNode> &junctions, const WindowCosts &costs,
-                                std::vector<JunctionOffsets> &offsets, ceres::Problem &problem)
+                                bool lastCurvatureFree, std::vector<JunctionOffsets> &offsets, ceres::Problem &problem)
         {
             offsets.assign(junctions.size(), JunctionOffsets{0.0, 0.0, 0.0, 0.0});
             for (std::size_t k = 0; k < junctions.size(); ++k)
             {
-                problem.AddParameterBlock(offsets[k].data(), JUNCTION_PARAMETERS);
-                if (k == 0 || k + 1 == junctions.size())
+                const bool last = k + 1 == junctions.size();
+                if (last && lastCurvatureFree)
+                    problem.AddParameterBlock(offsets[k].data(), JUNCTION_PARAMETERS,
+                                              new ceres::SubsetManifold(JUNCTION_PARAMETERS, {0, 1, 2}));
+                else
+                    problem.AddParameterBlock(offsets[k].data(), JUNCTION_PARAMETERS);
+                if (k == 0 || (last && !lastCurvatureFree))
                     problem.SetParameterBlockConstant(offsets[k].data());
             }
             for (std::size_t k = 0; k + 1 < junctions.size(); ++k)
@@ -459,13 +468,36 @@ namespace lastmile
             bool stopped_{false};
         };
 
-        /** The interior junctions moved by \e offsets (the first and the last kept exactly). */
+        /** The interior junctions moved by \e offsets, the last one's curvature too (its pose, and the first
+            junction, kept exactly). */
         std::vector<PathNode> movedJunctions(const std::vector<PathNode> &bases,
                                              const std::vector<JunctionOffsets> &offsets)
         {
             std::vector<PathNode> out = bases;
             for (std::size_t k = 1; k + 1 < bases.size(); ++k)
                 out[k] = movedJunction(bases[k], offsets[k].data());
+            out.back().kappa = bases.back().kappa + offsets.back()[CURVATURE_PARAMETER];
+            return out;
+        }
+
+        /**
+         * \e bases moved the fraction \e f of the way to \e solved: the interior junctions and the last
+         * junction's curvature (\e solved's last pose is its base's).
+         */
+        std::vector<PathNode> partWay(const std::vector<PathNode> &bases, const std::vector<PathNode> &solved, double f)
+        {
+            std::vector<PathNode> out = solved;
+            for (std::size_t k = 1; k < bases.size(); ++k)
+            {
+                if (k + 1 < bases.size())
+                {
+                    out[k].pose.x = bases[k].pose.x + f * (solved[k].pose.x - bases[k].pose.x);
+                    out[k].pose.y = bases[k].pose.y + f * (solved[k].pose.y - bases[k].pose.y);
+                    out[k].pose.theta = normalizeAngle(bases[k].pose.theta +
+                                                       f * angleDifference(solved[k].pose.theta, bases[k].pose.theta));
+                }
+                out[k].kappa = bases[k].kappa + f * (solved[k].kappa - bases[k].kappa);
+            }
             return out;
         }
 
@@ -613,7 +645,7 @@ namespace lastmile
         {
             const std::size_t end = std::min<std::size_t>(first + windowJunctions_ + 1, last);
             bool better = false;
-            if (!optimizeWindow(path, first, end, ptc, better))
+            if (!optimizeWindow(path, first, end, freeEndCurvature_ && end == last, ptc, better))
                 return false;
             improved = improved || better;
             if (end == last)
@@ -622,12 +654,13 @@ namespace lastmile
     }
 
     bool CurvePathOptimizer::optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last,
-                                            const ob::PlannerTerminationCondition &ptc, bool &improved) const
+                                            bool lastCurvatureFree, const ob::PlannerTerminationCondition &ptc,
+                                            bool &improved) const
     {
         improved = false;
         const std::vector<PathNode> bases(path.junctions.begin() + first, path.junctions.begin() + last + 1);
         std::vector<PathNode> solved = bases;
-        if (!solveWindow(solved, ptc))
+        if (!solveWindow(solved, lastCurvatureFree, ptc))
             return false;
         const std::vector<std::vector<CurveSegment>> before(path.gaps.begin() + first, path.gaps.begin() + last);
         const double jBefore = gapsObjective(before);
@@ -635,20 +668,10 @@ namespace lastmile
         std::vector<std::vector<CurveSegment>> gaps;
         for (int halving = 0; halving <= OFFSET_HALVINGS && !ptc(); ++halving)
         {
-            std::vector<PathNode> candidate = solved;
-            if (halving > 0)
-                for (std::size_t k = 1; k + 1 < bases.size(); ++k)
-                {
-                    const double f = std::ldexp(1.0, -halving);
-                    candidate[k].pose.x = bases[k].pose.x + f * (solved[k].pose.x - bases[k].pose.x);
-                    candidate[k].pose.y = bases[k].pose.y + f * (solved[k].pose.y - bases[k].pose.y);
-                    candidate[k].pose.theta = normalizeAngle(
-                        bases[k].pose.theta + f * angleDifference(solved[k].pose.theta, bases[k].pose.theta));
-                    candidate[k].kappa = bases[k].kappa + f * (solved[k].kappa - bases[k].kappa);
-                }
+            const std::vector<PathNode> candidate = partWay(bases, solved, std::ldexp(1.0, -halving));
             if (validGaps(candidate, gaps) && gapsObjective(gaps) < jBefore - MIN_IMPROVEMENT)
             {
-                std::copy(candidate.begin() + 1, candidate.end() - 1, path.junctions.begin() + first + 1);
+                std::copy(candidate.begin() + 1, candidate.end(), path.junctions.begin() + first + 1);
                 std::move(gaps.begin(), gaps.end(), path.gaps.begin() + first);
                 improved = true;
                 return true;
@@ -657,7 +680,7 @@ namespace lastmile
         return !ptc();
     }
 
-    bool CurvePathOptimizer::solveWindow(std::vector<PathNode> &junctions,
+    bool CurvePathOptimizer::solveWindow(std::vector<PathNode> &junctions, bool lastCurvatureFree,
                                          const ob::PlannerTerminationCondition &ptc) const
     {
         const WindowCosts costs{*space_,
@@ -666,7 +689,7 @@ namespace lastmile
                                 curvatureRateWeight_, clearanceWeight_};
         std::vector<JunctionOffsets> offsets;
         ceres::Problem problem;
-        if (!buildWindowProblem(junctions, costs, offsets, problem))
+        if (!buildWindowProblem(junctions, costs, lastCurvatureFree, offsets, problem))
             return true; // nothing to start from: the window stays
 
         IterateKeeper keeper(offsets, ptc);

@@ -26,7 +26,9 @@ namespace lastmile
      * step after CurvePathShortcutter. Every curve runs from one junction's curvature to the next's, so
      * the path is curvature-continuous (G2) at every junction; a junction move whose curves do not
      * exist or break |kappa| or |dkappa/ds| anywhere is rejected. The first and the last state are kept
-     * exactly.
+     * exactly, except that with setFreeEndCurvature() the last state's curvature is optimised too (its
+     * pose kept): a goal that admits any curvature within the limit need not end the path in a hook
+     * towards the curvature of the goal sample the planner reached.
      *
      * Junctions are the path's curve starts (consecutive pieces of one split curve are one curve),
      * with more at piece ends on curves longer than getMaxJunctionSpacing(). They are solved in overlapping windows
@@ -110,6 +112,11 @@ namespace lastmile
         void setMaxPieceLength(double length);
         double getMaxPieceLength() const { return maxPieceLength_; }
 
+        /** \brief Optimise the last state's curvature too (its pose kept exactly); default false (the last state
+            kept exactly). For a goal that admits any curvature within the limit (PoseGoalRegion). */
+        void setFreeEndCurvature(bool free) { freeEndCurvature_ = free; }
+        bool getFreeEndCurvature() const { return freeEndCurvature_; }
+
         /** \brief Where the clearance comes from instead of the world; an empty function restores the world. */
         void setClearanceFunction(ClearanceFunction clearance) { clearanceFunction_ = std::move(clearance); }
 
@@ -129,13 +136,14 @@ namespace lastmile
         /** One pass of windows over \e path (\e improved: one was kept); false when \e ptc fired. */
         bool sweep(JunctionPath &path, const ompl::base::PlannerTerminationCondition &ptc, bool &improved) const;
         /**
-         * Optimises junctions first + 1 .. last - 1 of \e path (\e improved: the result was kept); false when
-         * \e ptc fired.
+         * Optimises junctions first + 1 .. last - 1 of \e path, and junction last's curvature when
+         * \e lastCurvatureFree (\e improved: the result was kept); false when \e ptc fired.
          */
-        bool optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last,
+        bool optimizeWindow(JunctionPath &path, std::size_t first, std::size_t last, bool lastCurvatureFree,
                             const ompl::base::PlannerTerminationCondition &ptc, bool &improved) const;
         /** The solved junctions of a window; false when \e ptc fired (\e junctions then unchanged). */
-        bool solveWindow(std::vector<PathNode> &junctions, const ompl::base::PlannerTerminationCondition &ptc) const;
+        bool solveWindow(std::vector<PathNode> &junctions, bool lastCurvatureFree,
+                         const ompl::base::PlannerTerminationCondition &ptc) const;
         /** The valid pieces of the curves through \e junctions (gap by gap); false when one is infeasible or invalid.
          */
         bool validGaps(const std::vector<PathNode> &junctions, std::vector<std::vector<CurveSegment>> &gaps) const;
@@ -152,6 +160,7 @@ namespace lastmile
         unsigned int maxIterations_{20};
         unsigned int windowJunctions_{8};
         unsigned int passes_{2};
+        bool freeEndCurvature_{false};
         double maxPieceLength_;
         double maxJunctionSpacing_;
     };
