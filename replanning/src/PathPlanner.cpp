@@ -1,5 +1,7 @@
 #include "lastmile/replanning/PathPlanner.h"
 
+#include "lastmile/replanning/ReplanningConfig.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -88,10 +90,7 @@ namespace lastmile::replanning
                                                       : defaultQualityOptions(std::numeric_limits<double>::infinity());
                 options.seed = request.seed;
                 options.objective = request.objective;
-                // The optimiser's Ceres iterations are not counted by the loop's budgets (a work budget
-                // counts planner checks; one window's solve runs up to tens of ms between checks), so
-                // replans keep the improved, shortened route without it.
-                options.optimize = false;
+                options.optimize = OPTIMIZE_REPLANNED_PATHS;
                 options.improvementStop = [&budget, &request]
                 {
                     PathRequest share = request;

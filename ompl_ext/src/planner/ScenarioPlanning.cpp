@@ -1,12 +1,15 @@
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
 #include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "lastmile/ompl_ext/planner/CurvePathOptimizer.h"
 #include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
+#include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
 namespace lastmile
@@ -60,12 +63,60 @@ namespace lastmile
                 });
         }
 
+        /** Reports to \e onSolution the costs below every one reported before (a restarted search's first
+            paths may be worse than the route kept). */
         void reportSolutions(ompl::base::ProblemDefinition &pdef, const std::function<void(double)> &onSolution)
         {
-            if (onSolution)
-                pdef.setIntermediateSolutionCallback(
-                    [onSolution](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
-                                 const ompl::base::Cost cost) { onSolution(cost.value()); });
+            if (!onSolution)
+                return;
+            auto best = std::make_shared<double>(std::numeric_limits<double>::infinity());
+            pdef.setIntermediateSolutionCallback(
+                [onSolution, best](const ompl::base::Planner *, const std::vector<const ompl::base::State *> &,
+                                   const ompl::base::Cost cost)
+                {
+                    if (!(cost.value() < *best))
+                        return;
+                    *best = cost.value();
+                    onSolution(cost.value());
+                });
+        }
+
+        /** True when the problem's goal is a PoseGoalRegion, which admits any curvature within the limit. */
+        bool goalAdmitsAnyCurvature(const ompl::geometric::SimpleSetup &setup)
+        {
+            return dynamic_cast<const PoseGoalRegion *>(setup.getProblemDefinition()->getGoal().get()) != nullptr;
+        }
+
+        /** Restarts apply: a finite improvement time of the caller's clock shared between searches. */
+        bool restarting(const ScenarioPlanningOptions &options)
+        {
+            return options.restartShare > 0.0 && options.improvementTime > 0.0 &&
+                   std::isfinite(options.improvementTime) && !options.improvementStop;
+        }
+
+        /**
+         * New searches on \e plan's setup (cleared trees, seeds options.seed + 1, + 2, ...) while \e ptc
+         * and the restart window of \e window s from now last; \e plan.segments becomes the route of the
+         * lowest cost found.
+         */
+        void restartSearches(ScenarioPlan &plan, const ompl::base::PlannerTerminationCondition &ptc, double window,
+                             const ScenarioPlanningOptions &options)
+        {
+            const ompl::base::PlannerTerminationCondition restarts =
+                ompl::base::plannerOrTerminationCondition(ptc, ompl::base::timedPlannerTerminationCondition(window));
+            double best = plan.planner->bestCost();
+            for (unsigned int k = 1; !restarts(); ++k)
+            {
+                plan.planner->clear();
+                plan.setup->getProblemDefinition()->clearSolutionPaths();
+                plan.planner->setSeed(options.seed == 0 ? 0 : options.seed + k);
+                const ScenarioPlanStatus status = scenarioPlanStatus(plan.setup->solve(restarts));
+                if (status == ScenarioPlanStatus::Solved && plan.planner->bestCost() < best)
+                {
+                    best = plan.planner->bestCost();
+                    plan.segments = plan.planner->solutionSegments();
+                }
+            }
         }
     } // namespace
 
@@ -73,6 +124,7 @@ namespace lastmile
     {
         ScenarioPlanningOptions options;
         options.improvementTime = improvementTime;
+        options.restartShare = DEFAULT_RESTART_SHARE;
         options.shortcut = true;
         options.optimize = true;
         return options;
@@ -121,7 +173,10 @@ namespace lastmile
         plan.planner = std::dynamic_pointer_cast<CurveBiRRT>(plan.setup->getPlanner());
         plan.planner->setSeed(options.seed);
         plan.planner->setSampling(options.sampling);
-        plan.planner->setImprovementTime(options.improvementTime);
+        const double searchImprovement = restarting(options)
+                                             ? std::min(1.0, options.restartShare) * options.improvementTime
+                                             : options.improvementTime;
+        plan.planner->setImprovementTime(searchImprovement);
         plan.setup->setOptimizationObjective(objectiveFor(plan.setup->getSpaceInformation(), options));
         plan.setup->setup();
         reportSolutions(*plan.setup->getProblemDefinition(), options.onSolution);
@@ -129,10 +184,16 @@ namespace lastmile
         const ompl::base::PlannerTerminationCondition ptc = stop();
         const auto solveStart = std::chrono::steady_clock::now();
         plan.status = scenarioPlanStatus(plan.setup->solve(searchCondition(ptc, *plan.planner, options)));
-        plan.solveMs = millisecondsSince(solveStart);
         if (!plan.solved())
+        {
+            plan.solveMs = millisecondsSince(solveStart);
             return plan;
+        }
         plan.segments = plan.planner->solutionSegments();
+        plan.firstPathLength = totalLength(plan.planner->firstSolutionSegments());
+        if (restarting(options))
+            restartSearches(plan, ptc, options.improvementTime - searchImprovement, options);
+        plan.solveMs = millisecondsSince(solveStart);
         plan.rawLength = totalLength(plan.segments);
         if (options.shortcut && !plan.segments.empty())
         {
@@ -143,7 +204,8 @@ namespace lastmile
         }
         if (options.optimize && !plan.segments.empty())
         {
-            const CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
+            CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
+            optimizer.setFreeEndCurvature(goalAdmitsAnyCurvature(*plan.setup));
             plan.segments = postProcessed([&](const auto &budget) { return optimizer.optimize(plan.segments, budget); },
                                           options.optimizeTimeLimit, ptc, plan.optimizeMs);
         }

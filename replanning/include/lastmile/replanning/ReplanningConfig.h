@@ -12,6 +12,11 @@ namespace lastmile::replanning
     /** \brief The tracker defaults of the loop: TrackerConfig's, with stopped tracks predicted to stand. */
     timing::TrackerConfig replanningTrackerConfig();
 
+    /** \brief Whether the loop smooths its replanned paths with CurvePathOptimizer: no. The optimiser's Ceres
+        iterations are not counted by the loop's budgets (a work budget counts planner checks; one window's
+        solve runs up to tens of ms between checks), so replans keep the improved, shortened route. */
+    constexpr bool OPTIMIZE_REPLANNED_PATHS = false;
+
     /**
      * \brief Every setting of the replanning loop, planner, timing and tracker (docs/replanning.md),
      * with its default and why.
@@ -101,8 +106,10 @@ namespace lastmile::replanning
         /** The objective the improvement compares routes by (makeObjective(): "length", "smooth"). */
         std::string objective{"length"};
         /** The most of a planning budget the improvement takes after the first path, in [0, 1): a
-            quarter leaves the shortcut room even when the first path comes late. */
-        double improvementShare{DEFAULT_IMPROVEMENT_SHARE};
+            quarter leaves the shortcut room even when the first path comes late. The loop's own value, not
+            DEFAULT_IMPROVEMENT_SHARE: the loop's improvement is one search (no restarts) under its counted
+            budget, and the shortcut, its only smoothing, needs the rest. */
+        double improvementShare{0.25};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;

@@ -51,8 +51,17 @@ namespace lastmile
         unsigned int seed{1};
         /** CurveBiRRT's sampling: "gmm" (the paper's mixture) or "random". */
         std::string sampling{"gmm"};
-        /** CurveBiRRT's improvement_time, s: how long the first path is improved (0: the first path). */
+        /** How long the first path is improved, s (0: the first path): CurveBiRRT's improvement_time, or with
+            \e restartShare the time of the restarts too. */
         double improvementTime{0.0};
+        /**
+         * With a finite \e improvementTime, in (0, 1]: each search improves its path (CurveBiRRT's anytime
+         * mode) for this share of \e improvementTime, and new searches (cleared trees, the next seed) start
+         * while the improvement time lasts; the route of the lowest cost is kept. A search's trees improve
+         * the route they found; a fresh search finds another, so restarts escape a long first route. 0, an
+         * infinite \e improvementTime or an \e improvementStop: the first search improves for all of it.
+         */
+        double restartShare{0.0};
         /** Shorten the path with CurvePathShortcutter after the search. */
         bool shortcut{false};
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
@@ -71,21 +80,28 @@ namespace lastmile
             the first path ends: a budget in the caller's units (a counted work budget in simulation). The
             shortcut then runs in what is left of the search's own condition. */
         TerminationConditionFactory improvementStop;
-        /** Called with the cost of the first path and of every better route, as the search finds them. */
+        /** Called with the cost of the first path and of every better route, as the searches find them. */
         std::function<void(double cost)> onSolution;
 
         /** \brief The paper's behaviour: the first path as found (no improvement, no shortcut). */
         static ScenarioPlanningOptions firstSolution() { return {}; }
     };
 
-    /** \brief The share of a planning budget the default improvement takes after the first path. */
-    constexpr double DEFAULT_IMPROVEMENT_SHARE = 0.25;
+    /** \brief The share of a planning budget the default improvement (with its restarts) takes after the first
+        path; the shortcut and the optimiser run in what is left. */
+    constexpr double DEFAULT_IMPROVEMENT_SHARE = 0.55;
+
+    /** \brief The share of the improvement time each search of the default improvement takes
+        (ScenarioPlanningOptions::restartShare). */
+    constexpr double DEFAULT_RESTART_SHARE = 0.1;
 
     /**
-     * \brief The default path quality: the first path improved (CurveBiRRT's anytime mode) for
-     * \e improvementTime s (infinity: until ScenarioPlanningOptions::improvementStop or the search's
-     * condition), then shortened by CurvePathShortcutter and smoothed by CurvePathOptimizer. The one
-     * place where the default pipeline is made.
+     * \brief The default path quality: the first path improved for \e improvementTime s, by searches
+     * restarted every DEFAULT_RESTART_SHARE of it (each improved in CurveBiRRT's anytime mode; the
+     * cheapest route kept), or with an infinite \e improvementTime by one search until
+     * ScenarioPlanningOptions::improvementStop or the search's condition; then shortened by
+     * CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal
+     * admits any). The one place where the default pipeline is made.
      */
     ScenarioPlanningOptions defaultQualityOptions(double improvementTime);
 
@@ -95,12 +111,14 @@ namespace lastmile
         ScenarioPlanStatus status{ScenarioPlanStatus::NoPath};
         /** The path (shortened and optimised when asked); empty unless status is Solved. */
         std::vector<CurveSegment> segments;
-        double rawLength{0.0}; ///< m, the planner's path before the shortcut and the optimiser
-        double length{0.0};    ///< m, the returned path
-        double solveMs{0.0};   ///< wall time of the search
+        double firstPathLength{0.0}; ///< m, the first search's first path
+        double rawLength{0.0};       ///< m, the searches' best route before the shortcut and the optimiser
+        double length{0.0};          ///< m, the returned path
+        double solveMs{0.0};         ///< wall time of the search
         double shortcutMs{0.0};
         double optimizeMs{0.0};
-        /** The setup and its planner after the search (trees, samples, progress properties). */
+        /** The setup and its planner after the last search (trees, samples, progress properties); with
+            restarts, not necessarily the search whose route was kept. */
         std::shared_ptr<ompl::geometric::SimpleSetup> setup;
         std::shared_ptr<CurveBiRRT> planner;
 
@@ -110,9 +128,11 @@ namespace lastmile
 
     /**
      * \brief Plans a path for \e scenario's static problem: makeScenarioSetup(), CurveBiRRT seeded and
-     * set up with \e options and their objective, solved until the condition \e stop makes, then
+     * set up with \e options and their objective, solved until the condition \e stop makes (restarted
+     * while options.restartShare asks, see there), then
      * (options.shortcut) shortened by CurvePathShortcutter and (options.optimize) smoothed by
-     * CurvePathOptimizer. Moving obstacles are not part of the problem.
+     * CurvePathOptimizer (the last state's curvature free when the goal is a PoseGoalRegion, which admits
+     * any). Moving obstacles are not part of the problem.
      * \throws std::exception when the setup cannot be built (std::invalid_argument from
      *         makeScenarioSetup(), for an unknown sampling or objective name, ompl::Exception from OMPL)
      */
