@@ -4,14 +4,19 @@
 //   bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]
 //                      [--scenarios DIR|none] [--budget S] [--reference-time S]
 //                      [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]
+//                      [--improvement-share X] [--restart-share X]
 //
 // --disk-first and --generated-first pick the first seed of the disk worlds and of every generated
 // kind (default 1), so that a held-out slice of worlds can be judged apart from the one tuned on.
 // --planners runs only the named planners (default: all of them; the references are computed anyway).
+// --improvement-share and --restart-share split the "lastmile" entry's budget otherwise than
+// defaultQualityOptions() does (DEFAULT_IMPROVEMENT_SHARE, DEFAULT_RESTART_SHARE): the improvement
+// takes that share of the budget, each of its searches that share of the improvement time.
 //
 // Planners, each given --budget s of wall time for planning and smoothing together (their setup is
-// outside it): lastmile (defaultQualityOptions(): improvement for a quarter of the budget after the
-// first path, then the shortcut and the optimiser in what is left), lastmile first solution
+// outside it): lastmile (defaultQualityOptions() with DEFAULT_IMPROVEMENT_SHARE of the budget for
+// the improvement after the first path, by restarted searches, then the shortcut and the optimiser
+// in what is left), lastmile first solution
 // (improvement_time 0, no shortcut), RRTConnect on ReedsSheppStateSpace followed by
 // simplifySolution() in what is left of the budget, ABIT* and AIT* on DubinsStateSpace (path-length
 // objective with an unreachable threshold, so they refine for the whole budget). The OMPL planners
@@ -76,6 +81,13 @@ namespace
     /** Spacing of the samples every path is judged and measured on, m. */
     constexpr double SAMPLE_SPACING = 0.05;
 
+    /** The "lastmile" entry's split of the budget (--improvement-share, --restart-share). */
+    struct PipelineSplit
+    {
+        double improvementShare{lastmile::DEFAULT_IMPROVEMENT_SHARE};
+        double restartShare{lastmile::DEFAULT_RESTART_SHARE};
+    };
+
     struct Options
     {
         lastmile::bench::WorldSelection worlds{20, 5, LASTMILE_SCENARIO_DIR};
@@ -85,6 +97,7 @@ namespace
         std::string outDir{"path_quality"};
         unsigned int seed{42};
         std::vector<std::string> planners; ///< the planners to run by name (empty: all)
+        PipelineSplit split;
     };
 
     /** A planner's answer: solved or not, the wall time it took, and its path sampled every 5 cm. */
@@ -156,7 +169,7 @@ namespace
     }
 
     /** The paper's first solution, without improvement or shortcut (the "lastmile" entry is
-        defaultQualityOptions() with a quarter of the budget for the improvement). */
+        defaultQualityOptions(), see pipelineOptions()). */
     lastmile::ScenarioPlanningOptions firstSolutionOptions()
     {
         lastmile::ScenarioPlanningOptions options;
@@ -236,11 +249,19 @@ namespace
         std::function<PlannedPath(const Scenario &, double)> plan;
     };
 
-    std::vector<ComparedPlanner> comparedPlanners()
+    /** defaultQualityOptions() for a budget of \e t s, split as \e split says. */
+    lastmile::ScenarioPlanningOptions pipelineOptions(double t, const PipelineSplit &split)
+    {
+        lastmile::ScenarioPlanningOptions options = lastmile::defaultQualityOptions(split.improvementShare * t);
+        options.restartShare = split.restartShare;
+        return options;
+    }
+
+    std::vector<ComparedPlanner> comparedPlanners(const PipelineSplit &split = PipelineSplit())
     {
         return {
-            {"lastmile", [](const Scenario &sc, double t)
-             { return lastmilePath(sc, t, lastmile::defaultQualityOptions(lastmile::DEFAULT_IMPROVEMENT_SHARE * t)); }},
+            {"lastmile",
+             [split](const Scenario &sc, double t) { return lastmilePath(sc, t, pipelineOptions(t, split)); }},
             {"lastmile_first_solution",
              [](const Scenario &sc, double t) { return lastmilePath(sc, t, firstSolutionOptions()); }},
             {"RRTConnect_ReedsShepp_simplified",
@@ -254,9 +275,10 @@ namespace
 
     /** The planners named in \e names, in comparedPlanners()' order (all of them for no name).
         \throws std::invalid_argument for a name that is not one of them */
-    std::vector<ComparedPlanner> selectedPlanners(const std::vector<std::string> &names)
+    std::vector<ComparedPlanner> selectedPlanners(const std::vector<std::string> &names,
+                                                  const PipelineSplit &split = PipelineSplit())
     {
-        std::vector<ComparedPlanner> all = comparedPlanners();
+        std::vector<ComparedPlanner> all = comparedPlanners(split);
         for (const std::string &name : names)
             if (std::none_of(all.begin(), all.end(), [&](const ComparedPlanner &p) { return p.name == name; }))
                 throw std::invalid_argument("--planners: unknown planner '" + name + "'");
@@ -565,6 +587,15 @@ namespace
         return md.str();
     }
 
+    /** A share in [0, 1). \throws std::invalid_argument otherwise */
+    double parseShare(const std::string &flag, const std::string &value)
+    {
+        const double v = lastmile::bench::parseNumber(flag, value);
+        if (!(v >= 0.0 && v < 1.0))
+            throw std::invalid_argument(flag + " needs a number in [0, 1), got '" + value + "'");
+        return v;
+    }
+
     Options parseOptions(int argc, char **argv)
     {
         using lastmile::bench::parseCount;
@@ -583,6 +614,10 @@ namespace
                                             opt.outDir = v;
                                         else if (a == "--seed")
                                             opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
+                                        else if (a == "--improvement-share")
+                                            opt.split.improvementShare = parseShare(a, v);
+                                        else if (a == "--restart-share")
+                                            opt.split.restartShare = parseShare(a, v);
                                         else if (a == "--planners")
                                         {
                                             opt.planners = lastmile::bench::splitList(v);
@@ -602,7 +637,7 @@ namespace
         const std::vector<lastmile::bench::QualityWorld> worlds = lastmile::bench::qualityWorlds(opt.worlds);
         std::filesystem::create_directories(opt.outDir);
         ReferenceCache cache(opt.referenceCache);
-        const std::vector<ComparedPlanner> planners = selectedPlanners(opt.planners);
+        const std::vector<ComparedPlanner> planners = selectedPlanners(opt.planners, opt.split);
         std::vector<RunRow> rows;
         for (const lastmile::bench::QualityWorld &w : worlds)
         {
@@ -643,7 +678,8 @@ int main(int argc, char **argv)
         "bench_path_quality",
         "usage: bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]\n"
         "                          [--scenarios DIR|none] [--budget S] [--reference-time S]\n"
-        "                          [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]\n",
+        "                          [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]\n"
+        "                          [--improvement-share X] [--restart-share X]\n",
         [&] { opt = parseOptions(argc, argv); },
         [&]
         {

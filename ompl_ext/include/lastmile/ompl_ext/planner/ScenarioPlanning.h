@@ -93,7 +93,7 @@ namespace lastmile
 
     /** \brief The share of the improvement time each search of the default improvement takes
         (ScenarioPlanningOptions::restartShare). */
-    constexpr double DEFAULT_RESTART_SHARE = 0.1;
+    constexpr double DEFAULT_RESTART_SHARE = 0.25;
 
     /**
      * \brief The default path quality: the first path improved for \e improvementTime s, by searches
