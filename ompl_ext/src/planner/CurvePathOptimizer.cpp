@@ -645,7 +645,11 @@ namespace lastmile
         {
             const std::size_t end = std::min<std::size_t>(first + windowJunctions_ + 1, last);
             bool better = false;
-            if (!optimizeWindow(path, first, end, freeEndCurvature_ && end == last, ptc, better))
+            const bool endFree = freeEndCurvature_ && end == last;
+            if (!optimizeWindow(path, first, end, endFree, ptc, better))
+                return false;
+            // A free end curvature the checks reject (the hook may be what keeps the car clear): the end kept.
+            if (endFree && !better && !optimizeWindow(path, first, end, false, ptc, better))
                 return false;
             improved = improved || better;
             if (end == last)

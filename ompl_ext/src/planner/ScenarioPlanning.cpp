@@ -95,26 +95,31 @@ namespace lastmile
         }
 
         /**
-         * New searches on \e plan's setup (cleared trees, seeds options.seed + 1, + 2, ...) while \e ptc
-         * and the restart window of \e window s from now last; \e plan.segments becomes the route of the
-         * lowest cost found.
+         * New searches of a second CurveBiRRT on \e plan's problem (cleared trees, seeds options.seed + 1,
+         * + 2, ..., each improved for \e searchImprovement s) while \e ptc and a window of \e window s from now
+         * last; \e plan.segments becomes the route of the lowest cost found. plan.planner stays the first
+         * search's (its first path, trees and counts).
          */
         void restartSearches(ScenarioPlan &plan, const ompl::base::PlannerTerminationCondition &ptc, double window,
-                             const ScenarioPlanningOptions &options)
+                             double searchImprovement, const ScenarioPlanningOptions &options)
         {
             const ompl::base::PlannerTerminationCondition restarts =
                 ompl::base::plannerOrTerminationCondition(ptc, ompl::base::timedPlannerTerminationCondition(window));
+            const auto planner = std::make_shared<CurveBiRRT>(plan.setup->getSpaceInformation());
+            planner->setSampling(options.sampling);
+            planner->setImprovementTime(searchImprovement);
+            planner->setProblemDefinition(plan.setup->getProblemDefinition());
+            planner->setup();
             double best = plan.planner->bestCost();
             for (unsigned int k = 1; !restarts(); ++k)
             {
-                plan.planner->clear();
-                plan.setup->getProblemDefinition()->clearSolutionPaths();
-                plan.planner->setSeed(options.seed == 0 ? 0 : options.seed + k);
-                const ScenarioPlanStatus status = scenarioPlanStatus(plan.setup->solve(restarts));
-                if (status == ScenarioPlanStatus::Solved && plan.planner->bestCost() < best)
+                planner->clear();
+                planner->setSeed(options.seed == 0 ? 0 : options.seed + k);
+                const ScenarioPlanStatus status = scenarioPlanStatus(planner->solve(restarts));
+                if (status == ScenarioPlanStatus::Solved && planner->bestCost() < best)
                 {
-                    best = plan.planner->bestCost();
-                    plan.segments = plan.planner->solutionSegments();
+                    best = planner->bestCost();
+                    plan.segments = planner->solutionSegments();
                 }
             }
         }
@@ -192,7 +197,7 @@ namespace lastmile
         plan.segments = plan.planner->solutionSegments();
         plan.firstPathLength = totalLength(plan.planner->firstSolutionSegments());
         if (restarting(options))
-            restartSearches(plan, ptc, options.improvementTime - searchImprovement, options);
+            restartSearches(plan, ptc, options.improvementTime - searchImprovement, searchImprovement, options);
         plan.solveMs = millisecondsSince(solveStart);
         plan.rawLength = totalLength(plan.segments);
         if (options.shortcut && !plan.segments.empty())

@@ -38,27 +38,30 @@ TEST(ScenarioPlanning, RestartsKeepTheCheapestRouteOfAllSearches)
     const ScenarioPlan plan = plannedWithRestarts(0.1, costs);
     ASSERT_TRUE(plan.solved());
     ASSERT_FALSE(costs.empty());
-    std::printf("first path %.2f m, kept %.2f m, %zu reports, last seed %u\n", plan.firstPathLength, plan.rawLength,
-                costs.size(), plan.planner->getSeed());
+    std::printf("first path %.2f m, kept %.2f m, %zu reports\n", plan.firstPathLength, plan.rawLength, costs.size());
     for (std::size_t i = 1; i < costs.size(); ++i)
         EXPECT_LT(costs[i], costs[i - 1]) << "report " << i;
     EXPECT_NEAR(costs.front(), plan.firstPathLength, 1e-9);
     EXPECT_NEAR(costs.back(), plan.rawLength, 1e-9);
     EXPECT_NEAR(plan.length, plan.rawLength, 1e-9); // no shortcut, no optimiser
-    EXPECT_NE(plan.planner->getSeed(), 1u) << "no restart ran";
-    EXPECT_LE(plan.rawLength, plan.firstPathLength);
+    // plan.planner is the first search's: its first path is the first report, its best is not the kept
+    // route (a restart found a better one).
+    EXPECT_EQ(plan.planner->getSeed(), 1u);
+    EXPECT_NEAR(totalLength(plan.planner->firstSolutionSegments()), plan.firstPathLength, 1e-9);
+    EXPECT_LT(plan.rawLength, plan.planner->bestCost()) << "no restart found a better route";
     EXPECT_EQ(test::firstPathViolation(makeDiskWorld(1), plan.segments), "");
 }
 
-// Control: restartShare 0 is one search (its seed stays), improved for all of the improvement time.
+// Control: restartShare 0 is one search, improved for all of the improvement time: the kept route is
+// that planner's best.
 TEST(ScenarioPlanning, NoRestartsWithRestartShareZero)
 {
     std::vector<double> costs;
     const ScenarioPlan plan = plannedWithRestarts(0.0, costs);
     ASSERT_TRUE(plan.solved());
-    EXPECT_EQ(plan.planner->getSeed(), 1u);
     ASSERT_FALSE(costs.empty());
     EXPECT_NEAR(costs.back(), plan.rawLength, 1e-9);
+    EXPECT_NEAR(plan.rawLength, plan.planner->bestCost(), 1e-9);
     EXPECT_NEAR(plan.rawLength, totalLength(plan.planner->solutionSegments()), 1e-9);
     EXPECT_EQ(test::firstPathViolation(makeDiskWorld(1), plan.segments), "");
 }

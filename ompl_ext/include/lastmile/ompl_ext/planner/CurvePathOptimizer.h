@@ -28,7 +28,8 @@ namespace lastmile
      * exist or break |kappa| or |dkappa/ds| anywhere is rejected. The first and the last state are kept
      * exactly, except that with setFreeEndCurvature() the last state's curvature is optimised too (its
      * pose kept): a goal that admits any curvature within the limit need not end the path in a hook
-     * towards the curvature of the goal sample the planner reached.
+     * towards the curvature of the goal sample the planner reached (a last window whose result with the
+     * free end is rejected is solved again with the end kept).
      *
      * Junctions are the path's curve starts (consecutive pieces of one split curve are one curve),
      * with more at piece ends on curves longer than getMaxJunctionSpacing(). They are solved in overlapping windows

@@ -56,10 +56,11 @@ namespace lastmile
         double improvementTime{0.0};
         /**
          * With a finite \e improvementTime, in (0, 1]: each search improves its path (CurveBiRRT's anytime
-         * mode) for this share of \e improvementTime, and new searches (cleared trees, the next seed) start
-         * while the improvement time lasts; the route of the lowest cost is kept. A search's trees improve
-         * the route they found; a fresh search finds another, so restarts escape a long first route. 0, an
-         * infinite \e improvementTime or an \e improvementStop: the first search improves for all of it.
+         * mode) for this share of \e improvementTime, and new searches (a second CurveBiRRT, its trees
+         * cleared for each, the next seed) start while the improvement time lasts; the route of the lowest cost is
+         * kept. A search's trees improve the route they found; a fresh search finds another, so restarts escape a long
+         * first route. 0, an infinite \e improvementTime or an \e improvementStop: the first search improves for all of
+         * it.
          */
         double restartShare{0.0};
         /** Shorten the path with CurvePathShortcutter after the search. */
@@ -117,8 +118,8 @@ namespace lastmile
         double solveMs{0.0};         ///< wall time of the search
         double shortcutMs{0.0};
         double optimizeMs{0.0};
-        /** The setup and its planner after the last search (trees, samples, progress properties); with
-            restarts, not necessarily the search whose route was kept. */
+        /** The setup and its planner after the search (trees, samples, progress properties); with restarts,
+            the first search's planner (its first path, trees and counts; the restarts run on another). */
         std::shared_ptr<ompl::geometric::SimpleSetup> setup;
         std::shared_ptr<CurveBiRRT> planner;
 
