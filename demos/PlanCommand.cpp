@@ -252,8 +252,9 @@ namespace lastmile::cli
         {
             po::options_description desc(
                 "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
-                "Plans a forward, curvature-continuous path with CurveBiRRT, improves it for a\n"
-                "quarter of --time-limit (anytime, by --objective) and shortens it, and writes it\n"
+                "Plans a forward, curvature-continuous path with CurveBiRRT, improves it for 55 %\n"
+                "of --time-limit (anytime, by --objective, restarting the search every quarter of\n"
+                "that and keeping the best route), shortens and smooths it, and writes it\n"
                 "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
                 "or, when the scenario has moving obstacles, with the safe-interval timing\n"
                 "against their scripted trajectories (open loop). If that path cannot be timed\n"
@@ -274,7 +275,7 @@ namespace lastmile::cli
                 "planning time limit, s")("sampling", po::value(&o.sampling)->default_value("gmm"), "gmm | random")(
                 "improve", po::value(&o.improve),
                 "after the first path, keep planning this long (s) for better routes\n"
-                "(CurveBiRRT's improvement_time; within --time-limit; default a quarter of it;\n"
+                "(CurveBiRRT's improvement_time; within --time-limit; default 55 % of it;\n"
                 "0: no improvement, the path is still shortened)")(
                 "objective", po::value(&o.objective)->default_value("length"),
                 "what the improvement minimises: length | smooth (length, curvature rate, clearance)")(

@@ -83,7 +83,7 @@ TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
     fs::remove_all(dir);
 }
 
-// The default (the first path improved for a quarter of --time-limit, then shortened) against
+// The default (the first path improved for 55 % of --time-limit, then shortened) against
 // --first-solution (the paper's first path): every shipped scenario is solved both ways, both files pass
 // the judge, the default is never longer (the first path is its first candidate and the shortcut never
 // lengthens), and it is shorter in total.

@@ -12,6 +12,10 @@
 
 namespace lastmile::replanning
 {
+    /** \brief The loop's share of a planning budget for the improvement after the first path (see
+        ReplanningConfig::improvementShare). */
+    constexpr double LOOP_IMPROVEMENT_SHARE = 0.25;
+
     /** \brief One path search the loop asks for. */
     struct PathRequest
     {
@@ -29,7 +33,7 @@ namespace lastmile::replanning
         /** The improvement's objective (ReplanningConfig::objective). */
         std::string objective{"length"};
         /** ReplanningConfig::improvementShare. */
-        double improvementShare{DEFAULT_IMPROVEMENT_SHARE};
+        double improvementShare{LOOP_IMPROVEMENT_SHARE};
     };
 
     /** \brief A path search's answer. */

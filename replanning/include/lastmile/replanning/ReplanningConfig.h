@@ -5,6 +5,7 @@
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/replanning/MotionCorridor.h"
 #include "lastmile/replanning/OcclusionPhantom.h"
+#include "lastmile/replanning/PathPlanner.h"
 #include "lastmile/timing/tracking/TrackerConfig.h"
 
 namespace lastmile::replanning
@@ -109,7 +110,7 @@ namespace lastmile::replanning
             quarter leaves the shortcut room even when the first path comes late. The loop's own value, not
             DEFAULT_IMPROVEMENT_SHARE: the loop's improvement is one search (no restarts) under its counted
             budget, and the shortcut, its only smoothing, needs the rest. */
-        double improvementShare{0.25};
+        double improvementShare{LOOP_IMPROVEMENT_SHARE};
 
         /** \brief Empty when every value is usable, else the reason naming the field. */
         std::string validate() const;
