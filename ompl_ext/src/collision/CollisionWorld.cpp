@@ -35,7 +35,97 @@ namespace lastmile
          *  inflation r proves r / L of arc on either side free (see isMotionValid()). */
         constexpr double COVER_INFLATIONS[2] = {0.5, 0.1};
 
+        /** Cells per axis of the obstacle-box grid at most, and its smallest cell, m (see ObstacleBoxGrid). */
+        constexpr int BOX_GRID_MAX_CELLS = 256;
+        constexpr double BOX_GRID_MIN_CELL = 0.1;
+
         using Object = fcl::CollisionObjectd;
+
+        /**
+         * Which cells of a grid over the obstacles' bounding boxes (their FCL AABBs, x and y) touch at least
+         * one box, with summed counts so that any rectangle of cells is asked in O(1). A query circle whose
+         * box shares no cell with an obstacle box overlaps no obstacle box, so FCL's broadphase would
+         * never reach its narrow phase and would answer "free": mayCollide() false gives FCL's answer
+         * without asking it. Cell indices come from one monotone expression (floor((v - origin) / cell)),
+         * so a point common to two boxes lies in a cell of both ranges, rounding included.
+         */
+        class ObstacleBoxGrid
+        {
+        public:
+            void build(const std::vector<std::unique_ptr<Object>> &objects)
+            {
+                if (objects.empty())
+                    return;
+                Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+                for (const auto &object : objects)
+                {
+                    const fcl::AABBd &box = object->getAABB();
+                    lo = lo.cwiseMin(box.min_.head<2>());
+                    hi = hi.cwiseMax(box.max_.head<2>());
+                }
+                if (!lo.allFinite() || !hi.allFinite())
+                    return; // no grid: every query goes to FCL
+                lo_ = lo;
+                hi_ = hi;
+                cell_ = std::max(BOX_GRID_MIN_CELL, (hi - lo).maxCoeff() / BOX_GRID_MAX_CELLS);
+                nx_ = cellIndex(hi.x(), lo.x()) + 1;
+                ny_ = cellIndex(hi.y(), lo.y()) + 1;
+                // Occupied cells by a 2-D difference array, then the summed-area table of occupancy.
+                std::vector<int> cover(static_cast<std::size_t>((nx_ + 1) * (ny_ + 1)), 0);
+                const auto at = [&](std::vector<int> &v, int i, int j) -> int & { return v[j * (nx_ + 1) + i]; };
+                for (const auto &object : objects)
+                {
+                    const fcl::AABBd &box = object->getAABB();
+                    const int i0 = cellIndex(box.min_.x(), lo_.x()), i1 = cellIndex(box.max_.x(), lo_.x());
+                    const int j0 = cellIndex(box.min_.y(), lo_.y()), j1 = cellIndex(box.max_.y(), lo_.y());
+                    ++at(cover, i0, j0);
+                    --at(cover, i1 + 1, j0);
+                    --at(cover, i0, j1 + 1);
+                    ++at(cover, i1 + 1, j1 + 1);
+                }
+                for (int j = 0; j <= ny_; ++j)
+                    for (int i = 0; i <= nx_; ++i)
+                        at(cover, i, j) += (i > 0 ? at(cover, i - 1, j) : 0) + (j > 0 ? at(cover, i, j - 1) : 0) -
+                                           (i > 0 && j > 0 ? at(cover, i - 1, j - 1) : 0);
+                sums_.assign(static_cast<std::size_t>((nx_ + 1) * (ny_ + 1)), 0);
+                for (int j = 0; j < ny_; ++j)
+                    for (int i = 0; i < nx_; ++i)
+                        at(sums_, i + 1, j + 1) =
+                            (at(cover, i, j) > 0 ? 1 : 0) + at(sums_, i, j + 1) + at(sums_, i + 1, j) - at(sums_, i, j);
+                ready_ = true;
+            }
+
+            /** False only when the box of the circle (\e centre, \e radius) overlaps no obstacle box. */
+            bool mayCollide(const Eigen::Vector2d &centre, double radius) const
+            {
+                if (!ready_)
+                    return true;
+                // A hair wider than FCL's own box of the query sphere (it rounds its sums differently).
+                const double pad = radius + 1e-9 * (1.0 + centre.cwiseAbs().maxCoeff() + radius);
+                const Eigen::Vector2d qlo = centre.array() - pad, qhi = centre.array() + pad;
+                if (!(qhi.x() >= lo_.x() && qlo.x() <= hi_.x() && qhi.y() >= lo_.y() && qlo.y() <= hi_.y()))
+                    return !(centre.allFinite() && std::isfinite(pad)); // outside every box (NaN: ask FCL)
+                const int i0 = std::max(0, cellIndex(qlo.x(), lo_.x())),
+                          i1 = std::min(nx_ - 1, cellIndex(qhi.x(), lo_.x()));
+                const int j0 = std::max(0, cellIndex(qlo.y(), lo_.y())),
+                          j1 = std::min(ny_ - 1, cellIndex(qhi.y(), lo_.y()));
+                const auto sum = [&](int i, int j) { return sums_[static_cast<std::size_t>(j * (nx_ + 1) + i)]; };
+                return sum(i1 + 1, j1 + 1) - sum(i0, j1 + 1) - sum(i1 + 1, j0) + sum(i0, j0) > 0;
+            }
+
+        private:
+            int cellIndex(double v, double origin) const
+            {
+                const double c = std::floor((v - origin) / cell_);
+                return static_cast<int>(std::clamp(c, -1.0, static_cast<double>(BOX_GRID_MAX_CELLS + 1)));
+            }
+
+            bool ready_{false};
+            Eigen::Vector2d lo_{Eigen::Vector2d::Zero()}, hi_{Eigen::Vector2d::Zero()};
+            double cell_{1.0};
+            int nx_{0}, ny_{0};
+            std::vector<int> sums_; ///< (nx + 1) x (ny + 1) summed occupancy, row j, column i
+        };
 
         std::string obstacleLabel(std::size_t index, const char *type)
         {
@@ -95,6 +185,7 @@ namespace lastmile
         /** Owned pieces; the manager keeps raw pointers to them. */
         std::vector<std::unique_ptr<Object>> objects;
         fcl::DynamicAABBTreeCollisionManagerd manager;
+        ObstacleBoxGrid boxes;
 
         void add(std::unique_ptr<Object> object) { objects.push_back(std::move(object)); }
 
@@ -178,7 +269,7 @@ namespace lastmile
 
         bool collides(const Eigen::Vector2d &centre, double radius) const
         {
-            if (objects.empty())
+            if (objects.empty() || !boxes.mayCollide(centre, radius))
                 return false;
             Object &q = query(centre, radius);
             fcl::DefaultCollisionData<double> data; // stops at the first contact
@@ -214,6 +305,7 @@ namespace lastmile
             raw.push_back(object.get());
         impl_->manager.registerObjects(raw);
         impl_->manager.setup();
+        impl_->boxes.build(impl_->objects);
     }
 
     CollisionWorld::CollisionWorld(const Scenario &scenario)

@@ -171,6 +171,45 @@ TEST(CollisionWorld, ObstacleDistanceOfSingleCirclesIsExact)
     EXPECT_EQ(empty.obstacleDistance({Eigen::Vector2d(1, 1), 0.3}), std::numeric_limits<double>::infinity());
 }
 
+TEST(CollisionWorld, CirclesJustFreeOrJustHittingAgreeWithTheExactOracle)
+{
+    // Every circle's radius is its centre's exact obstacle distance give or take up to 5 cm, so each answer
+    // is decided at an obstacle's edge, in and around the obstacles' bounding boxes: a query answered
+    // without FCL must still be exact there. The second world adds a disk 2 km away (coarse cells).
+    int freeCount = 0, hitCount = 0;
+    for (unsigned seed = 200; seed < 215; ++seed)
+    {
+        std::mt19937 rng(seed);
+        const auto w = test::randomWorld(rng);
+        for (bool farDisk : {false, true})
+        {
+            std::vector<StaticObstacle> obstacles = w.obstacles;
+            if (farDisk)
+                obstacles.push_back(DiskObstacle{Eigen::Vector2d(2000.0, 2000.0), 1.0});
+            const CollisionWorld world({-10.0, -10.0, 40.0, 40.0}, obstacles, PEDESTRIAN);
+            std::uniform_real_distribution<double> pos(-3.0, 33.0), delta(-0.05, 0.05);
+            for (int k = 0; k < 400; ++k)
+            {
+                const Eigen::Vector2d centre(pos(rng), pos(rng));
+                double reach = std::numeric_limits<double>::infinity();
+                for (const auto &o : obstacles)
+                    reach = std::min(reach, test::circleObstacleDistance({centre, 0.0}, o));
+                if (!(reach > 1e-6))
+                    continue; // inside an obstacle
+                const Circle c{centre, std::max(0.0, reach + delta(rng))};
+                const double exact = reach - c.radius;
+                if (std::abs(exact) < 1e-9)
+                    continue;
+                ASSERT_EQ(world.isCircleFree(c), exact > 0.0) << "seed " << seed << " far disk " << farDisk
+                                                              << " centre " << centre.transpose() << " r " << c.radius;
+                (exact > 0.0 ? freeCount : hitCount)++;
+            }
+        }
+    }
+    EXPECT_GT(freeCount, 3000);
+    EXPECT_GT(hitCount, 3000);
+}
+
 TEST(CollisionWorld, BoundsAreCheckedWithTheExactRectangle)
 {
     // The scenario format's rule: the rectangle inside the closed bounds box, touching allowed. The rear
