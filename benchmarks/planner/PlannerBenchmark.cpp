@@ -1,6 +1,7 @@
 // CurveBiRRT on the paper's random disk worlds: success rate within a time limit and solve times.
 // One benchmark iteration plans every seed once; the figures are counters (success rate, median
-// and 90th-percentile time of the solved runs, median nodes and path length); the unsolved seeds are
+// and 90th-percentile time of the solved runs, their median thread CPU time, the CPU time of all
+// solves, median nodes and path length); the unsolved seeds are
 // listed on stderr. World k is planned with planner seed k + offset: the offsets 0, 1000 and 2000 are
 // three independent draws of the planner's randomness on the same 200 worlds, so a change is judged
 // on 600 runs, not on which of the slow worlds one draw happens to finish within the limit.
@@ -24,6 +25,8 @@
 #include <string>
 #include <vector>
 
+#include <time.h>
+
 #include <benchmark/benchmark.h>
 #include <ompl/util/Console.h>
 
@@ -39,6 +42,14 @@ namespace
             return 0.0;
         std::sort(v.begin(), v.end());
         return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+    }
+
+    /** This thread's CPU time, s: a solve's own cost on a machine shared with other work. */
+    double threadCpuSeconds()
+    {
+        timespec ts{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
     }
 
     /** World \e world's setup with the planner seeded \e plannerSeed, the curve library loaded (outside any timed
@@ -65,12 +76,15 @@ namespace
         const int seeds = static_cast<int>(state.range(0));
         const double timeLimit = static_cast<double>(state.range(1)) / 1000.0;
         const auto seedOffset = static_cast<unsigned>(state.range(2));
-        std::vector<double> times, nodes, lengths;
+        std::vector<double> times, cpuTimes, nodes, lengths;
+        double totalCpu = 0.0;
         int solved = 0;
         std::string unsolved; // listed on stderr: which worlds fail matters more than how many
         for (auto _ : state)
         {
             times.clear();
+            cpuTimes.clear();
+            totalCpu = 0.0;
             nodes.clear();
             lengths.clear();
             solved = 0;
@@ -80,8 +94,11 @@ namespace
                 const auto ss = diskWorldSetup(seed, static_cast<unsigned>(seed) + seedOffset, sampling);
                 const lastmile::CurveBiRRT *planner = &curveBiRRT(*ss);
                 const auto t0 = std::chrono::steady_clock::now();
+                const double cpu0 = threadCpuSeconds();
                 const bool ok = ss->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+                const double cpu = threadCpuSeconds() - cpu0;
                 const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                totalCpu += cpu;
                 if (!ok)
                 {
                     unsolved += " " + std::to_string(seed);
@@ -89,6 +106,7 @@ namespace
                 }
                 ++solved;
                 times.push_back(dt);
+                cpuTimes.push_back(cpu);
                 nodes.push_back(static_cast<double>(planner->nodeCount()));
                 lengths.push_back(lastmile::totalLength(planner->solutionSegments()));
             }
@@ -98,6 +116,8 @@ namespace
         state.counters["success_rate"] = static_cast<double>(solved) / seeds;
         state.counters["median_time_ms"] = 1000.0 * quantile(times, 0.5);
         state.counters["p90_time_ms"] = 1000.0 * quantile(times, 0.9);
+        state.counters["median_cpu_ms"] = 1000.0 * quantile(cpuTimes, 0.5);
+        state.counters["total_cpu_s"] = totalCpu;
         state.counters["median_nodes"] = quantile(nodes, 0.5);
         state.counters["median_length_m"] = quantile(lengths, 0.5);
     }

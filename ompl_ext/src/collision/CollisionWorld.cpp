@@ -356,8 +356,11 @@ namespace lastmile
             return false;
         // One cos/sin per pose for the rectangle and all circles (this is the planner's innermost loop).
         const Eigen::Vector2d centre(pose.x, pose.y), axis(std::cos(pose.theta), std::sin(pose.theta));
-        if (boundsDistance(centre, axis) < boundsInflation)
-            return false;
+        return boundsDistance(centre, axis) >= boundsInflation && circlesFree(centre, axis, radius);
+    }
+
+    bool CollisionWorld::circlesFree(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis, double radius) const
+    {
         for (double offset : footprint_.offsets())
             if (!isCircleFree(Circle{centre + offset * axis, radius}))
                 return false;
@@ -438,7 +441,11 @@ namespace lastmile
             const Pose2 pose = poseAt(s);
             if (!isFinite(pose))
                 return -1.0;
-            const auto freeAt = [&](double r) { return poseValid(pose, radius + r, r * boundsPerInflation); };
+            // poseValid() at each inflation, the heading's cos/sin and the rectangle's bounds distance computed once.
+            const Eigen::Vector2d centre(pose.x, pose.y), axis(std::cos(pose.theta), std::sin(pose.theta));
+            const double inBounds = boundsDistance(centre, axis);
+            const auto freeAt = [&](double r)
+            { return inBounds >= r * boundsPerInflation && circlesFree(centre, axis, radius + r); };
             double inflation = margin;
             if (COVER_INFLATIONS[0] > margin && freeAt(COVER_INFLATIONS[0]))
                 inflation = COVER_INFLATIONS[0];

@@ -9,6 +9,7 @@
 #include <ompl/base/StateValidityChecker.h>
 
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurvePoseChain.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
@@ -82,7 +83,8 @@ namespace lastmile
     {
         if (const CollisionWorld *w = world())
         {
-            const auto poseAt = [&](double s) { return advanceAlongCurve(start, curve, s).pose; };
+            CurvePoseChain poses(start.pose, curve);
+            const auto poseAt = [&](double s) { return poses.at(s); };
             if (!w->isMotionValid(poseAt, curve.length(), curvatureBound(curve), margin_))
                 return false;
             if (!checkerAddsRules())

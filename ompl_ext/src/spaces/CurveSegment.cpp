@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lastmile/ompl_ext/spaces/CurveEndPoseCache.h"
+
 namespace lastmile
 {
     PathNode advanceAlongCurve(const PathNode &start, const CubicCurvatureCurve &curve, double s)
@@ -20,7 +22,13 @@ namespace lastmile
 
     PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve)
     {
-        return advanceAlongCurve(start, curve, curve.length());
+        // advanceAlongCurve(start, curve, curve.length()), with the curve's end pose remembered.
+        PathNode out;
+        out.pose = compose(start.pose, cachedEndPose(curve));
+        out.pose.theta = normalizeAngle(out.pose.theta);
+        out.kappa = curve.kappaAt(curve.length());
+        out.s = start.s + curve.length();
+        return out;
     }
 
     PathNode flipped(const PathNode &node)

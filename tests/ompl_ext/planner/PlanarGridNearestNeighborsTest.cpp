@@ -117,6 +117,41 @@ TEST(PlanarGridNearestNeighbors, AnswersAsBruteForceIncludingTies)
         }
 }
 
+// The ring search stops once k found points are nearer than the rings' box edge beyond which occupied
+// cells remain: points on a lattice of the cells' own edges and queries on, and a hair off, those edges
+// put candidates at exactly that distance (ties broken by insertion order), where stopping a ring early
+// or late shows.
+TEST(PlanarGridNearestNeighbors, AnswersAsBruteForceWithPointsAndQueriesOnCellEdges)
+{
+    std::mt19937_64 rng(23);
+    std::uniform_int_distribution<int> lattice(-12, 12);
+    std::uniform_int_distribution<int> pick(0, 4);
+    const double nudges[] = {0.0, 1e-12, -1e-12, 0.5, 0.25};
+    for (const double cell : {0.5, 1.0, 3.0})
+    {
+        std::vector<Point> points;
+        for (int i = 0; i < 500; ++i)
+            points.push_back(Point{cell * lattice(rng), cell * lattice(rng), i});
+        Grid grid = makeGrid(cell);
+        for (const Point &p : points)
+            grid.add(&p);
+        for (int q = 0; q < 300; ++q)
+        {
+            const Point query{cell * (lattice(rng) + nudges[pick(rng)]), cell * (lattice(rng) + nudges[pick(rng)]), -1};
+            const std::vector<const Point *> oracle = sortedByDistance(points, query);
+            for (const std::size_t k : {std::size_t{1}, std::size_t{4}, std::size_t{12}, std::size_t{40}})
+            {
+                std::vector<const Point *> got;
+                grid.nearestK(&query, k, got);
+                ASSERT_EQ(got.size(), k);
+                for (std::size_t i = 0; i < k; ++i)
+                    ASSERT_EQ(got[i], oracle[i])
+                        << "cell " << cell << " query " << query.x << " " << query.y << " k " << k << " i " << i;
+            }
+        }
+    }
+}
+
 TEST(PlanarGridNearestNeighbors, ListRemoveClearAndEmpty)
 {
     std::mt19937_64 rng(3);

@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -16,7 +19,10 @@
 #include "lastmile/ompl_ext/collision/CollisionWorld.h"
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
+#include "lastmile/ompl_ext/spaces/CurveEndPoseCache.h"
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
+#include "lastmile/ompl_ext/spaces/CurvePoseChain.h"
+#include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/ompl_ext/spaces/CurveStatePropagator.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
@@ -445,4 +451,117 @@ TEST(EllipseSampler, SamplesLieInsideAndFillTheEllipseUniformly)
             ++inner;
     }
     EXPECT_NEAR(static_cast<double>(inner) / n, 0.25, 0.02);
+}
+
+namespace
+{
+    /** A curve with random knots within +-kmax and a random length: the table's and the solver's kind. */
+    CubicCurvatureCurve randomCurve(std::mt19937 &rng)
+    {
+        std::uniform_real_distribution<double> knot(-0.25, 0.25), length(0.05, 12.0);
+        return CubicCurvatureCurve::fromKnots(knot(rng), knot(rng), knot(rng), knot(rng), length(rng));
+    }
+
+    double poseError(const Pose2 &a, const Pose2 &b)
+    {
+        return std::max({std::abs(a.x - b.x), std::abs(a.y - b.y), std::abs(angleDifference(a.theta, b.theta))});
+    }
+} // namespace
+
+// Oracles: advanceAlongCurve(), which integrates every pose from the curve's start (bit for bit while
+// no pose between 0 and s has been asked for), and a fine step-by-step integration (5 cm steps from the
+// start, each by the curve's 8-point rule: ~1e-14 m), against which both are judged. The chain is asked in
+// a motion check's bisection order and in random order (beyond its capacity too), over 200 random curves
+// of 5 cm to 12 m.
+TEST(CurvePoseChain, PosesEqualTheIntegratedOnesInAnyOrder)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), coordinate(-50.0, 50.0), angle(-M_PI, M_PI);
+    double worstChain = 0.0, worstDirect = 0.0;
+    int exact = 0;
+    for (int c = 0; c < 200; ++c)
+    {
+        const CubicCurvatureCurve curve = randomCurve(rng);
+        PathNode start;
+        start.pose = Pose2{coordinate(rng), coordinate(rng), angle(rng)};
+        start.kappa = curve.kappa0();
+        std::vector<double> order{0.0, curve.length()};
+        if (c % 2 == 0)
+            for (int depth = 1; depth <= 6; ++depth) // bisection: 1/2, then 1/4 and 3/4, ...
+                for (int i = 1; i < (1 << depth); i += 2)
+                    order.push_back(curve.length() * i / (1 << depth));
+        else
+            for (int i = 0; i < 90; ++i)
+                order.push_back(curve.length() * unit(rng));
+        CurvePoseChain chain(start.pose, curve);
+        double smallestAsked = std::numeric_limits<double>::infinity();
+        for (double s : order)
+        {
+            const Pose2 direct = advanceAlongCurve(start, curve, s).pose;
+            const Pose2 fine =
+                s > 0.0 ? compose(start.pose, curve.subCurve(0.0, s).sample(0.05).back().pose) : start.pose;
+            const Pose2 got = chain.at(s);
+            EXPECT_EQ(got.theta, direct.theta);
+            worstChain = std::max(worstChain, poseError(got, fine));
+            worstDirect = std::max(worstDirect, poseError(direct, fine));
+            if (s <= smallestAsked)
+            {
+                ASSERT_EQ(got.x, direct.x) << "curve " << c << " s " << s;
+                ASSERT_EQ(got.y, direct.y) << "curve " << c << " s " << s;
+                ++exact;
+            }
+            if (s > 0.0)
+                smallestAsked = std::min(smallestAsked, s);
+        }
+        const Pose2 again = chain.at(order.back()), first = chain.at(order.back());
+        EXPECT_EQ(again.x, first.x);
+        EXPECT_EQ(again.y, first.y);
+    }
+    // Integrating from the start is good to CubicCurvatureCurve's stated ~1e-8 m; the chain, which starts
+    // from such poses, is no worse.
+    EXPECT_LT(worstDirect, 2e-8);
+    EXPECT_LE(worstChain, worstDirect + 1e-12);
+    EXPECT_GE(exact, 400); // the start and the end of every curve
+}
+
+// Oracle: endPose() itself, bit for bit, for three times as many curves as the cache has slots, asked
+// for in one order and then again in another (hits, misses and evictions).
+TEST(CurveEndPoseCache, ReturnsExactlyTheIntegratedEndPose)
+{
+    std::mt19937 rng(9);
+    std::vector<CubicCurvatureCurve> curves;
+    for (std::size_t i = 0; i < 3 * CURVE_END_POSE_CACHE_SLOTS; ++i)
+        curves.push_back(randomCurve(rng));
+    // Curves that differ only in the sign of a zero coefficient or in the last bit of the length.
+    curves.emplace_back(0.0, 0.01, 0.0, 0.0, 3.0);
+    curves.emplace_back(-0.0, 0.01, 0.0, 0.0, 3.0);
+    curves.emplace_back(0.0, 0.01, 0.0, 0.0, std::nextafter(3.0, 4.0));
+    for (int pass = 0; pass < 2; ++pass)
+    {
+        for (const CubicCurvatureCurve &curve : curves)
+        {
+            const Pose2 expected = curve.endPose();
+            for (int repeat = 0; repeat < 2; ++repeat)
+            {
+                const Pose2 got = cachedEndPose(curve);
+                ASSERT_EQ(got.x, expected.x);
+                ASSERT_EQ(got.y, expected.y);
+                ASSERT_EQ(got.theta, expected.theta);
+            }
+        }
+        std::shuffle(curves.begin(), curves.end(), rng);
+    }
+    // curveEnd() (which uses it) is advanceAlongCurve() to the end, bit for bit.
+    PathNode start;
+    start.pose = Pose2{3.0, -2.0, 2.9};
+    start.s = 7.0;
+    for (std::size_t i = 0; i < 200; ++i)
+    {
+        const PathNode a = curveEnd(start, curves[i]), b = advanceAlongCurve(start, curves[i], curves[i].length());
+        ASSERT_EQ(a.pose.x, b.pose.x);
+        ASSERT_EQ(a.pose.y, b.pose.y);
+        ASSERT_EQ(a.pose.theta, b.pose.theta);
+        ASSERT_EQ(a.kappa, b.kappa);
+        ASSERT_EQ(a.s, b.s);
+    }
 }

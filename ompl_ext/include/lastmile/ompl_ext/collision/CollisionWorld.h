@@ -153,6 +153,8 @@ namespace lastmile
         double boundsDistance(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis) const;
         /** Circles of \e radius free of obstacles, rectangle at least \e boundsInflation inside the bounds. */
         bool poseValid(const Pose2 &pose, double radius, double boundsInflation) const;
+        /** The footprint's circles, of \e radius, centred on \e centre's line \e axis, free of obstacles. */
+        bool circlesFree(const Eigen::Vector2d &centre, const Eigen::Vector2d &axis, double radius) const;
 
         CircleFootprint footprint_;
         Bounds bounds_;

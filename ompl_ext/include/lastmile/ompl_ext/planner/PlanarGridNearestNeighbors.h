@@ -144,12 +144,13 @@ namespace lastmile
                                 seen +=
                                     collect(ix, iy, qx, qy, std::numeric_limits<double>::infinity(), found, visited);
                 }
-                // Every element outside rings 0..r is at least r cells away from the query (strictly closer
-                // needed: an unseen element at the same distance may come first in insertion order): done
-                // when k found ones are closer than that, and the answer is among those.
+                // Every element outside rings 0..r lies beyond an edge of their box on a side where occupied
+                // cells remain, so at least r cells away (strictly closer needed: an unseen element at the
+                // same distance may come first in insertion order): done when k found ones are closer than
+                // that, and the answer is among those.
                 if (found.size() >= k)
                 {
-                    const double reach = static_cast<double>(r) * cellSize_;
+                    const double reach = unseenReach(qx, qy, cx, cy, r);
                     // (Reordering the candidates is harmless: the answer is sorted by distance, then insertion.)
                     const auto within = std::partition(found.begin(), found.end(),
                                                        [reach](const Found &f) { return f.distance < reach; });
@@ -265,6 +266,25 @@ namespace lastmile
             return c >= 1e9 ? 1000000000 : (c <= -1e9 ? -1000000000 : (c == c ? static_cast<std::int64_t>(c) : 0));
         }
         static std::int64_t key(std::int64_t ix, std::int64_t iy) { return ix * 4000000001LL + iy; }
+        /**
+         * \brief A lower bound on the distance from (qx, qy), in cell (cx, cy), to any element outside the
+         * rings 0..r: the nearest edge of the rings' box beyond which occupied cells remain (less a rounding
+         * allowance), and never below r cells.
+         */
+        double unseenReach(double qx, double qy, std::int64_t cx, std::int64_t cy, std::int64_t r) const
+        {
+            double edge = std::numeric_limits<double>::infinity();
+            if (cx - r > minX_)
+                edge = std::min(edge, qx - static_cast<double>(cx - r) * cellSize_);
+            if (cx + r < maxX_)
+                edge = std::min(edge, static_cast<double>(cx + r + 1) * cellSize_ - qx);
+            if (cy - r > minY_)
+                edge = std::min(edge, qy - static_cast<double>(cy - r) * cellSize_);
+            if (cy + r < maxY_)
+                edge = std::min(edge, static_cast<double>(cy + r + 1) * cellSize_ - qy);
+            const double slack = 1e-9 * (1.0 + std::abs(qx) + std::abs(qy) + cellSize_);
+            return std::max(static_cast<double>(r) * cellSize_, edge - slack);
+        }
         static double planarDistance(double qx, double qy, const Entry &e)
         {
             const double dx = qx - e.x, dy = qy - e.y;
