@@ -35,6 +35,9 @@ namespace lastmile
          *  inflation r proves r / L of arc on either side free (see isMotionValid()). */
         constexpr double COVER_INFLATIONS[2] = {0.5, 0.1};
 
+        /** Worlds of at most this many pieces, all spheres, are asked without FCL (see SphereSet). */
+        constexpr std::size_t DIRECT_SPHERE_LIMIT = 32;
+
         /** Cells per axis of the obstacle-box grid at most, and its smallest cell, m (see ObstacleBoxGrid). */
         constexpr int BOX_GRID_MAX_CELLS = 256;
         constexpr double BOX_GRID_MIN_CELL = 0.1;
@@ -186,6 +189,54 @@ namespace lastmile
         std::vector<std::unique_ptr<Object>> objects;
         fcl::DynamicAABBTreeCollisionManagerd manager;
         ObstacleBoxGrid boxes;
+        /**
+         * A few sphere pieces (disk worlds) as FCL's own tests see them: its broadphase reaches a piece when
+         * the boxes overlap (AABB::overlap: no axis where one box's min exceeds the other's max), and its
+         * sphere-sphere test (sphereSphereIntersect: collision unless |c2 - c1| > r1 + r2) decides. The
+         * same expressions on the same values give FCL's answer without its tree walk and dispatch.
+         */
+        struct Sphere
+        {
+            Eigen::Vector3d centre, lo, hi;
+            double radius;
+        };
+        std::vector<Sphere> spheres;
+        bool directSpheres{false};
+
+        void collectSpheres()
+        {
+            if (objects.size() > DIRECT_SPHERE_LIMIT)
+                return;
+            for (const auto &object : objects)
+            {
+                if (object->getNodeType() != fcl::GEOM_SPHERE)
+                {
+                    spheres.clear();
+                    return;
+                }
+                const auto &shape = static_cast<const fcl::Sphered &>(*object->collisionGeometry());
+                spheres.push_back(
+                    {object->getTranslation(), object->getAABB().min_, object->getAABB().max_, shape.radius});
+            }
+            directSpheres = !spheres.empty();
+        }
+
+        /** FCL's answer for the query sphere (\e centre, 0) of \e radius against the sphere pieces. */
+        bool hitsSphere(const Eigen::Vector2d &centre, double radius) const
+        {
+            const Eigen::Vector3d c(centre.x(), centre.y(), 0.0);
+            // The query's box as FCL computes it: the local box (-r, r) translated.
+            const Eigen::Vector3d lo = Eigen::Vector3d::Constant(-radius) + c,
+                                  hi = Eigen::Vector3d::Constant(radius) + c;
+            for (const Sphere &s : spheres)
+            {
+                if ((lo.array() > s.hi.array()).any() || (hi.array() < s.lo.array()).any())
+                    continue;
+                if (!((s.centre - c).norm() > radius + s.radius))
+                    return true;
+            }
+            return false;
+        }
 
         void add(std::unique_ptr<Object> object) { objects.push_back(std::move(object)); }
 
@@ -271,6 +322,8 @@ namespace lastmile
         {
             if (objects.empty() || !boxes.mayCollide(centre, radius))
                 return false;
+            if (directSpheres)
+                return hitsSphere(centre, radius);
             Object &q = query(centre, radius);
             fcl::DefaultCollisionData<double> data; // stops at the first contact
             manager.collide(&q, &data, fcl::DefaultCollisionFunction<double>);
@@ -306,6 +359,7 @@ namespace lastmile
         impl_->manager.registerObjects(raw);
         impl_->manager.setup();
         impl_->boxes.build(impl_->objects);
+        impl_->collectSpheres();
     }
 
     CollisionWorld::CollisionWorld(const Scenario &scenario)

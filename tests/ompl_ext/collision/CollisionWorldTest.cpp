@@ -210,6 +210,51 @@ TEST(CollisionWorld, CirclesJustFreeOrJustHittingAgreeWithTheExactOracle)
     EXPECT_GT(hitCount, 3000);
 }
 
+TEST(CollisionWorld, DiskWorldsAnswerAsFclAndTheExactOracle)
+{
+    // A world of a few disks and point disks is asked without FCL; the same world with one more piece (a
+    // triangle far away) goes through FCL. Both must answer every circle alike, touching ones included
+    // (radius exactly the centre distance less the disk's radius), and as the exact oracle away from touching.
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> pos(0.0, 30.0), rad(0.0, 2.0), delta(-0.05, 0.05);
+    int compared = 0, hits = 0;
+    for (int world = 0; world < 20; ++world)
+    {
+        std::vector<StaticObstacle> disks;
+        for (int i = 0; i < 15; ++i)
+            disks.push_back(DiskObstacle{Eigen::Vector2d(pos(rng), pos(rng)), rad(rng)});
+        PointsObstacle points;
+        points.points = {Eigen::Vector2d(pos(rng), pos(rng)), Eigen::Vector2d(pos(rng), pos(rng))};
+        disks.push_back(points);
+        std::vector<StaticObstacle> withTriangle = disks;
+        withTriangle.push_back(PolygonObstacle{{{900.0, 900.0}, {901.0, 900.0}, {900.0, 901.0}}});
+        const CollisionWorld direct({0.0, 0.0, 30.0, 30.0}, disks, PEDESTRIAN);
+        const CollisionWorld viaFcl({0.0, 0.0, 30.0, 30.0}, withTriangle, PEDESTRIAN);
+        for (int k = 0; k < 500; ++k)
+        {
+            const Eigen::Vector2d centre(pos(rng), pos(rng));
+            const auto &near = std::get<DiskObstacle>(disks[static_cast<std::size_t>(k) % 15]);
+            const double touching = (centre - near.centre).norm() - near.radius;
+            const double r = k % 3 == 0 ? rad(rng) : std::max(0.0, touching + (k % 3 == 1 ? 0.0 : delta(rng)));
+            const Circle c{centre, r};
+            const bool got = direct.isCircleFree(c);
+            ASSERT_EQ(got, viaFcl.isCircleFree(c)) << "world " << world << " circle " << k;
+            double exact = std::numeric_limits<double>::infinity();
+            for (const auto &o : disks)
+                exact = std::min(exact, test::circleObstacleDistance(c, o));
+            if (std::abs(exact) > 1e-9)
+            {
+                ASSERT_EQ(got, exact > 0.0) << "world " << world << " circle " << k;
+            }
+            ++compared;
+            hits += got ? 0 : 1;
+        }
+    }
+    EXPECT_EQ(compared, 10000);
+    EXPECT_GT(hits, 2000);
+    EXPECT_LT(hits, 8000);
+}
+
 TEST(CollisionWorld, BoundsAreCheckedWithTheExactRectangle)
 {
     // The scenario format's rule: the rectangle inside the closed bounds box, touching allowed. The rear
