@@ -39,8 +39,8 @@ namespace lastmile
         constexpr std::size_t DIRECT_SPHERE_LIMIT = 32;
 
         /** Cells per axis of the obstacle-box grid at most, and its smallest cell, m (see ObstacleBoxGrid). */
-        constexpr int BOX_GRID_MAX_CELLS = 256;
-        constexpr double BOX_GRID_MIN_CELL = 0.1;
+        constexpr int BOX_GRID_MAX_CELLS = 128;
+        constexpr double BOX_GRID_MIN_CELL = 0.25;
 
         using Object = fcl::CollisionObjectd;
 
