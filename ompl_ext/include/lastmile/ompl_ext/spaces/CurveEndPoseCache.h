@@ -10,7 +10,7 @@ namespace lastmile
      * coefficients and length), so that the planner's table curves are integrated once, not at every
      * extension, edge check and steering step that ends one.
      *
-     * A direct-mapped table of CURVE_END_POSE_CACHE_SLOTS entries per thread (64 KB, set up on a thread's
+     * A direct-mapped table of CURVE_END_POSE_CACHE_SLOTS entries per thread (72 KB, set up on a thread's
      * first call: OMPL's benchmark plans each run in a new thread): a hit returns the very value
      * endPose() computed, a miss computes it and replaces the slot. An extension ends its curve at least
      * twice (the child's state, the edge check's bounds), so even a fresh table is hit.
