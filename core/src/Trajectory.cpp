@@ -26,7 +26,7 @@ namespace lastmile
         {
             row.kappa = snapToLimit(row.kappa, vehicle.maxCurvature);
             row.a = snapToLimit(row.a, vehicle.maxAccel);
-            row.v = row.v < 0.0 ? snapToLimit(row.v, 0.0) : snapToLimit(row.v, vehicle.maxSpeed);
+            row.v = row.v < 0.0 ? snapToLimit(row.v, vehicle.maxReverseSpeed) : snapToLimit(row.v, vehicle.maxSpeed);
         }
     }
 

@@ -56,25 +56,27 @@ namespace lastmile::timing
         const MotionLimits limits = data.limits.shrunk(options_.limitMargin);
         // Targets are taken a hair inside the reachable range so the constant-acceleration extreme
         // keeps a non-empty duration set after rounding.
-        const MotionLimits reachLimits = limits.shrunk(1e-6);
         const int L = options_.speedLevels;
-        const double vmax = limits.maxSpeed;
+        // A reversed segment has its own speed limit, shrunk the same way.
+        const MotionLimits reverseLimits =
+            MotionLimits{data.maxReverseSpeed, data.limits.maxAccel}.shrunk(options_.limitMargin);
 
-        // Remaining length to the goal at every node: the car must still be able to stop.
+        // Remaining length to the next rest node (a cusp or the goal) at every node: the car must still be
+        // able to stop there.
         std::vector<double> remaining(n, 0.0);
         for (std::size_t i = n - 1; i-- > 0;)
-            remaining[i] = remaining[i + 1] + data.segmentLengths[i];
+            remaining[i] = (data.atRest(i + 1) ? 0.0 : remaining[i + 1]) + data.segmentLengths[i];
 
         // The start speed is given, not chosen: it may lie above the margin-shrunk limit (a car cruising at
         // max speed). The first segment then allows speeds up to it; every later one keeps the shrunk limit.
-        MotionLimits startLimits = limits;
-        startLimits.maxSpeed = std::max(limits.maxSpeed, data.startSpeed);
+        MotionLimits startLimits = data.reversed(0) ? reverseLimits : limits;
+        startLimits.maxSpeed = std::max(startLimits.maxSpeed, data.startSpeed);
         // All layers in one array (layer i is [layerBegin[i], layerBegin[i + 1])): one allocation instead of
         // one growing vector per layer; parents are indices into the whole array.
         std::vector<Label> labels;
         labels.reserve(16 * n);
         std::vector<std::size_t> layerBegin(n + 1, 0);
-        if (data.startSpeed > data.limits.maxSpeed ||
+        if (data.startSpeed > data.maxSpeed(0) ||
             data.startSpeed * data.startSpeed > 2.0 * limits.maxAccel * remaining[0])
         {
             result.blockingNode = static_cast<int>(n - 1);
@@ -113,6 +115,11 @@ namespace lastmile::timing
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
             const bool last = i + 2 == n;
+            const bool rest = data.atRest(i + 1); // the last node or a cusp: arrival at rest
+            const MotionLimits &segmentLimits = data.reversed(i) ? reverseLimits : limits;
+            const MotionLimits reachLimits = segmentLimits.shrunk(1e-6);
+            const double vmax = segmentLimits.maxSpeed;
+            const double wait = data.dwell(i); // standstill at node i (a cusp) before the segment is driven
             const IntervalList &here = data.segmentSafe[i];
             const IntervalList *next = last ? nullptr : &data.segmentSafe[i + 1];
             // Buckets of layer i + 1: (interval of segment i + 1) x speed level; the last layer has one.
@@ -166,11 +173,11 @@ namespace lastmile::timing
                     Target &tg = targets.emplace_back();
                     tg.v1 = u;
                     tg.level = roundLevel(u / vmax * (L - 1)); // u >= 0
-                    tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : limits, tg.durations);
+                    tg.durationCount = feasibleDurations(ds, v0, u, i == 0 ? startLimits : segmentLimits, tg.durations);
                 };
                 if (!reach.empty())
                 {
-                    if (last)
+                    if (rest)
                     {
                         if (reach.begin <= 0.0)
                             target(0.0);
@@ -209,7 +216,7 @@ namespace lastmile::timing
                     if (tg.durationCount == 0)
                         continue;
                     const double v1 = tg.v1;
-                    const double tFast = lab.t + tg.durations[0].begin;
+                    const double tFast = lab.t + wait + tg.durations[0].begin;
                     if (tFast <= jEnd)
                         offer(tFast, v1, tg.level, static_cast<int>(li));
                     if (last)
@@ -219,7 +226,7 @@ namespace lastmile::timing
                     {
                         if (K.begin <= tFast || K.begin > jEnd)
                             continue;
-                        const double dt = K.begin - lab.t;
+                        const double dt = K.begin - lab.t - wait;
                         if (std::any_of(tg.durations, tg.durations + tg.durationCount,
                                         [dt](const TimeInterval &d) { return d.contains(dt); }))
                             offer(K.begin, v1, tg.level, static_cast<int>(li));

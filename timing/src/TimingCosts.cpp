@@ -46,10 +46,11 @@ namespace lastmile::timing
     int segmentConstraints(const SegmentResidualSpec &spec, double t0, double v0, double t1, double v1, double g[10],
                            double (*dg)[4], double scale[10])
     {
-        const double dt = t1 - t0, ds = spec.ds, vmax = spec.maxSpeed, amax = spec.maxAccel;
+        const double dt = t1 - t0 - spec.dwell, ds = spec.ds, vmax = spec.maxSpeed, amax = spec.maxAccel;
         const double c = 3.0 * ds / dt - v0 - v1;
         const double as = 2.0 * (c - v0) / dt, ae = 2.0 * (v1 - c) / dt;
-        const int count = spec.last ? 8 : 10;
+        const bool endAtRest = spec.last || spec.endAtRest;
+        const int count = endAtRest ? 8 : 10;
         g[0] = spec.speedFloor - c;
         g[1] = c - vmax;
         g[2] = as - amax;
@@ -61,7 +62,7 @@ namespace lastmile::timing
         scale[0] = scale[1] = vmax;
         scale[2] = scale[3] = scale[4] = scale[5] = amax;
         scale[6] = scale[7] = 1.0;
-        if (!spec.last)
+        if (!endAtRest)
         {
             g[8] = spec.speedFloor - v1;
             g[9] = v1 - vmax;
@@ -90,6 +91,14 @@ namespace lastmile::timing
         dg[7][2] = 1.0;
         dg[8][3] = -1.0;
         dg[9][3] = 1.0;
+        // A speed held at rest is no variable.
+        for (int r = 0; r < count; ++r)
+        {
+            if (spec.startAtRest)
+                dg[r][1] = 0.0;
+            if (endAtRest)
+                dg[r][3] = 0.0;
+        }
         return count;
     }
 
@@ -108,9 +117,10 @@ namespace lastmile::timing
         // The same constraints as segmentConstraints() (tested against it), written out for speed: Ceres
         // evaluates every segment about twice per iteration. The pairs use penaltyPair()'s own pieces, operation
         // for operation (bitwise the same values); the derivatives are only formed when asked for.
-        const double t0 = parameters[0][0], v0 = parameters[0][1];
-        const double t1 = parameters[1][0], v1 = spec_.last ? 0.0 : parameters[1][1];
-        const double dt = t1 - t0;
+        const bool endAtRest = spec_.last || spec_.endAtRest;
+        const double t0 = parameters[0][0], v0 = spec_.startAtRest ? 0.0 : parameters[0][1];
+        const double t1 = parameters[1][0], v1 = endAtRest ? 0.0 : parameters[1][1];
+        const double dt = t1 - t0 - spec_.dwell;
         if (!(dt > MIN_SEGMENT_DURATION))
             return false;
         const double inv = 1.0 / dt, ds = spec_.ds;
@@ -149,6 +159,8 @@ namespace lastmile::timing
         PairTerms pv{0.0, 0.0, 0.0};
         if (spec_.last)
             residuals[6] = sqrtTimeWeight_ * (t1 - spec_.startTime);
+        else if (spec_.endAtRest)
+            residuals[6] = 0.0; // v_{i+1} = 0 is fixed: the speed range holds
         else
             pv = pair(6, 8, 9, v1, floor, vmax, invSpeed_);
 
@@ -177,6 +189,9 @@ namespace lastmile::timing
                 J[10 + j] = 0.0;
                 J[12 + j] = 0.0;
             }
+            if (spec_.startAtRest) // v_i is held at 0: its column is zero (so a solver never moves it)
+                for (int row = 0; row < 7; ++row)
+                    J[2 * row + 1] = 0.0;
         }
         if (double *J = jacobians[1])
         {
@@ -204,6 +219,9 @@ namespace lastmile::timing
                 J[11] = 0.0;
                 J[12] = 0.0;
                 J[13] = slope(pv, invSpeed_);
+                if (spec_.endAtRest) // v_{i+1} is held at 0
+                    for (int row = 0; row < 7; ++row)
+                        J[2 * row + 1] = 0.0;
             }
         }
         return true;

@@ -55,11 +55,32 @@ namespace lastmile::timing
             return {};
         }
 
+        /**
+         * The obstacle-free minimum time of \e data's problem on \e path: every stretch between rest nodes
+         * (the cusps and the goal) at full acceleration under its direction's limit, plus every cusp's dwell.
+         */
+        double minimumPathTime(const GeometricPath &path, const TimingProblemData &data)
+        {
+            double total = 0.0, v0 = data.startSpeed;
+            std::size_t from = 0; // the stretch's first node
+            for (std::size_t k = 1; k < path.size(); ++k)
+            {
+                if (!data.atRest(k))
+                    continue;
+                total +=
+                    minimumTraversalTime(path[k].s - path[from].s, v0, {data.maxSpeed(from), data.limits.maxAccel});
+                total += data.dwell(k);
+                from = k;
+                v0 = 0.0;
+            }
+            return total;
+        }
+
         /** sampleTrajectory() for any callable geometry (plan() calls the linear one directly). */
         template <typename Geometry>
         lastmile::Trajectory sampleWith(const GeometricPath &path, const Geometry &geometry,
                                         const std::vector<double> &t, const std::vector<double> &v, double timeStep,
-                                        double distanceStep, double startTime)
+                                        double distanceStep, double startTime, double cuspDwell)
         {
             lastmile::Trajectory rows;
             if (path.size() < 2 || t.size() != path.size() || v.size() != path.size())
@@ -71,9 +92,11 @@ namespace lastmile::timing
                 rows.push_back({time, node.pose.x, node.pose.y, normalizeAngle(node.pose.theta), node.kappa, sAbs - s0,
                                 speed, accel});
             };
-            int waitRows = 0;
-            if (startTime < t[0]) // the wait at the start pose: at rest, rows as far apart as elsewhere
-                waitRows = static_cast<int>(std::min(std::max(1.0, std::ceil((t[0] - startTime) / timeStep)), 1e6));
+            // A standstill (the wait at the start pose, a cusp's dwell) has rows as far apart as elsewhere.
+            auto standRows = [&](double duration)
+            { return static_cast<int>(std::min(std::max(1.0, std::ceil(duration / timeStep)), 1e6)); };
+            auto dwell = [&](std::size_t i) { return isCusp(path, i) ? cuspDwell : 0.0; };
+            const int waitRows = startTime < t[0] ? standRows(t[0] - startTime) : 0;
             // Rows per segment: the speed never exceeds the largest control speed, so this many equal time
             // steps keep rows within distanceStep as well as timeStep. Counted first to allocate once.
             auto segmentRows = [&](const SegmentMotion &m)
@@ -83,30 +106,38 @@ namespace lastmile::timing
                 return static_cast<int>(std::min(steps, 1e6));
             };
             auto motion = [&](std::size_t i) {
-                return SegmentMotion{path[i + 1].s - path[i].s, t[i + 1] - t[i], v[i], v[i + 1]};
+                return SegmentMotion{path[i + 1].s - path[i].s, t[i + 1] - t[i] - dwell(i), v[i], v[i + 1]};
             };
+            // v and a are signed: negative speed on a reversed segment (and its acceleration dv/dt); a zero
+            // stays +0.
+            auto along = [&](std::size_t i, double x) { return path[i].reverse ? -x + 0.0 : x; };
             std::size_t total = static_cast<std::size_t>(waitRows) + 1;
             for (std::size_t i = 0; i + 1 < path.size(); ++i)
-                total += static_cast<std::size_t>(segmentRows(motion(i)));
+                total += static_cast<std::size_t>(segmentRows(motion(i)) + (dwell(i) > 0.0 ? standRows(dwell(i)) : 0));
             rows.reserve(total);
-            if (waitRows > 0)
-            {
-                const double wait = t[0] - startTime;
-                for (int j = 0; j < waitRows; ++j)
-                    row(startTime + wait * j / waitRows, s0, 0.0, 0.0);
-            }
+            for (int j = 0; j < waitRows; ++j)
+                row(startTime + (t[0] - startTime) * j / waitRows, s0, 0.0, 0.0);
             for (std::size_t i = 0; i + 1 < path.size(); ++i)
             {
+                double departure = t[i];
+                if (const double d = dwell(i); d > 0.0) // at rest at the cusp: rows at its pose
+                {
+                    const int w = standRows(d);
+                    for (int j = 0; j < w; ++j)
+                        row(t[i] + d * j / w, path[i].s, 0.0, 0.0);
+                    departure = t[i] + d;
+                }
                 const SegmentMotion m = motion(i);
                 const int k = segmentRows(m);
                 for (int j = 0; j < k; ++j)
                 {
                     const double tau = m.dt * j / k;
-                    row(t[i] + tau, path[i].s + m.distanceAt(tau), m.speedAt(tau), m.accelerationAt(tau));
+                    row(departure + tau, path[i].s + m.distanceAt(tau), along(i, m.speedAt(tau)),
+                        along(i, m.accelerationAt(tau)));
                 }
             }
             const std::size_t last = path.size() - 1;
-            row(t[last], path[last].s, v[last], motion(last - 1).endAcceleration());
+            row(t[last], path[last].s, along(last - 1, v[last]), along(last - 1, motion(last - 1).endAcceleration()));
             return rows;
         }
     } // namespace
@@ -168,6 +199,10 @@ namespace lastmile::timing
             return "vehicle max acceleration must be positive and finite";
         if (!(vehicle_.maxCurvature >= 0.0) || !std::isfinite(vehicle_.maxCurvature))
             return "vehicle max curvature must be finite and >= 0";
+        if (!(vehicle_.maxReverseSpeed >= 0.0) || !std::isfinite(vehicle_.maxReverseSpeed))
+            return "vehicle max reverse speed must be finite and >= 0";
+        if (!(options_.cuspDwell >= 0.0) || !std::isfinite(options_.cuspDwell))
+            return "cusp dwell must be finite and >= 0";
         if (!std::isfinite(options_.curvatureBound))
             return "curvature bound must be finite (negative: the vehicle's max curvature)";
         if (!positive(options_.horizon))
@@ -184,6 +219,12 @@ namespace lastmile::timing
         const std::string pathError = validatePath(path);
         if (!pathError.empty())
             return pathError;
+        if (vehicle_.maxReverseSpeed == 0.0)
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                if (path[i].reverse)
+                    return "segment " + std::to_string(i) +
+                           " is driven backwards (PathNode::reverse), but the vehicle's max reverse speed is 0 "
+                           "(forward only)";
         // The positions must agree with the arc lengths: a path whose s steps are shorter than the
         // distances between its nodes would be timed at speeds the car does not drive.
         const double k = curvatureBound();
@@ -206,8 +247,9 @@ namespace lastmile::timing
                    "): shorten it or raise the sweep inflation";
         if (!std::isfinite(start.time) || !std::isfinite(start.speed) || !std::isfinite(start.acceleration))
             return "start time, speed and acceleration must be finite";
-        if (start.speed < 0.0 || start.speed > vehicle_.maxSpeed)
-            return "start speed must lie in [0, max speed]";
+        if (start.speed < 0.0 || start.speed > (path.front().reverse ? vehicle_.maxReverseSpeed : vehicle_.maxSpeed))
+            return path.front().reverse ? "start speed must lie in [0, max reverse speed] (the path starts backwards)"
+                                        : "start speed must lie in [0, max speed]";
         if (std::abs(start.acceleration) > vehicle_.maxAccel)
             return "start acceleration exceeds the acceleration limit";
         for (std::size_t j = 0; j < obstacles.size(); ++j)
@@ -257,7 +299,14 @@ namespace lastmile::timing
         data.accelerationWeightScale = options_.accelerationWeightScale;
         for (std::size_t i = 0; i + 1 < path.size(); ++i)
             data.segmentLengths.push_back(path[i + 1].s - path[i].s);
-        data.minimumTime = minimumTraversalTime(path.back().s - path.front().s, start.speed, data.limits);
+        if (std::any_of(path.begin(), path.end() - 1, [](const PathNode &node) { return node.reverse; }))
+        {
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                data.reverse.push_back(path[i].reverse);
+            data.maxReverseSpeed = vehicle_.maxReverseSpeed;
+            data.cuspDwell = options_.cuspDwell;
+        }
+        data.minimumTime = minimumPathTime(path, data);
         // The safe intervals are the expensive part: not built when the goal is out of reach anyway.
         if (std::isfinite(data.minimumTime) && data.startTime + data.minimumTime <= data.horizonEnd)
             data.segmentSafe = safeIntervalCalculator(start.time).segmentSafeIntervals(path, geometry, obstacles);
@@ -401,8 +450,9 @@ namespace lastmile::timing
         // The default geometry is called directly (no copy of the path, no std::function per row); the rows
         // advance along the path, so the last row's segment is the hint for the next.
         if (geometry)
-            result.trajectory = sampleTrajectory(path, geometry, result.timestamps, result.speeds,
-                                                 options_.sampleTimeStep, options_.sampleDistanceStep, start.time);
+            result.trajectory =
+                sampleTrajectory(path, geometry, result.timestamps, result.speeds, options_.sampleTimeStep,
+                                 options_.sampleDistanceStep, start.time, options_.cuspDwell);
         else
         {
             std::size_t segment = 0;
@@ -413,7 +463,7 @@ namespace lastmile::timing
                 return detail::linearPathNode(path, s, segment);
             };
             result.trajectory = sampleWith(path, linear, result.timestamps, result.speeds, options_.sampleTimeStep,
-                                           options_.sampleDistanceStep, start.time);
+                                           options_.sampleDistanceStep, start.time, options_.cuspDwell);
         }
         for (const lastmile::TrajectorySample &row : result.trajectory)
             if (!std::isfinite(row.x) || !std::isfinite(row.y) || !std::isfinite(row.theta) ||
@@ -459,8 +509,8 @@ namespace lastmile::timing
 
     lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,
                                           const std::vector<double> &t, const std::vector<double> &v, double timeStep,
-                                          double distanceStep, double startTime)
+                                          double distanceStep, double startTime, double cuspDwell)
     {
-        return sampleWith(path, geometry, t, v, timeStep, distanceStep, startTime);
+        return sampleWith(path, geometry, t, v, timeStep, distanceStep, startTime, cuspDwell);
     }
 } // namespace lastmile::timing

@@ -14,7 +14,10 @@ namespace lastmile::timing
           // Speeds are kept this far above 0 (the same margin as below vmax) so rounding never makes
           // a control speed negative.
           speedFloor_(data.limits.maxSpeed - limits.maxSpeed), accelWeight_(data.accelerationWeight()),
-          timeWeight_(data.timeWeight()), shrinkWindows_(shrinkWindows), variableDeparture_(variableDeparture)
+          timeWeight_(data.timeWeight()),
+          // A reversed segment's limit, shrunk by the same factor as the forward one.
+          reverseMaxSpeed_(data.maxReverseSpeed * (limits.maxSpeed / data.limits.maxSpeed)),
+          shrinkWindows_(shrinkWindows), variableDeparture_(variableDeparture)
     {
     }
 
@@ -36,13 +39,16 @@ namespace lastmile::timing
         s.ds = data_.segmentLengths[i];
         s.accelWeight = accelWeight_;
         s.speedFloor = speedFloor_;
-        s.maxSpeed = limits_.maxSpeed;
+        s.maxSpeed = data_.reversed(i) ? reverseMaxSpeed_ : limits_.maxSpeed;
         s.maxAccel = limits_.maxAccel;
         s.windowLower = windowLower(i + 1);
         s.windowUpper = windowUpper(i + 1);
         s.last = i + 2 == data_.nodeCount();
         s.startTime = data_.startTime;
         s.timeWeight = timeWeight_;
+        s.dwell = data_.dwell(i);
+        s.startAtRest = data_.isCusp(i);
+        s.endAtRest = data_.isCusp(i + 1);
         return s;
     }
 
@@ -59,7 +65,10 @@ namespace lastmile::timing
         {
             // The last node's block is t_{n-1} alone: v_{n-1} = 0 stays in x but is no variable.
             const bool last = i + 2 == n;
-            problem.AddParameterBlock(&x[2 * i + 2], last ? 1 : 2);
+            if (data_.isCusp(i + 1)) // at rest: v = 0 is held by the manifold
+                problem.AddParameterBlock(&x[2 * i + 2], 2, new ceres::SubsetManifold(2, {1}));
+            else
+                problem.AddParameterBlock(&x[2 * i + 2], last ? 1 : 2);
             if (!last && std::isfinite(lower[2 * i + 3]))
                 problem.SetParameterLowerBound(&x[2 * i + 2], 1, lower[2 * i + 3]);
             problem.AddResidualBlock(blocks[i].release(), nullptr, &x[2 * i], &x[2 * i + 2]);
@@ -95,7 +104,7 @@ namespace lastmile::timing
         const std::size_t n = data_.nodeCount();
         std::vector<double> lower(2 * n, -std::numeric_limits<double>::infinity());
         for (std::size_t i = 1; i + 1 < n; ++i)
-            if (x[2 * i + 1] > speedBoundAbove)
+            if (x[2 * i + 1] > speedBoundAbove && !data_.isCusp(i))
                 lower[2 * i + 1] = speedFloor_;
         return lower;
     }

@@ -43,7 +43,7 @@ namespace lastmile::timing
         double acc = 0.0;
         for (std::size_t i = 0; i + 1 < t.size(); ++i)
         {
-            const SegmentMotion m{data.segmentLengths[i], t[i + 1] - t[i], v[i], v[i + 1]};
+            const SegmentMotion m = segmentMotion(data, i, t, v);
             const double as = m.startAcceleration(), ae = m.endAcceleration();
             acc += 0.5 * (as * as + ae * ae);
         }

@@ -33,8 +33,9 @@ namespace lastmile
     double snapToLimit(double value, double limit);
 
     /**
-     * \brief snapToLimit() on every row: kappa to max_curvature, a to max_accel, v to [0, max_speed]; so that
-     * a strict checker of the written file sees the limits the trajectory was built to.
+     * \brief snapToLimit() on every row: kappa to max_curvature, a to max_accel, v to [-max_reverse_speed,
+     * max_speed] (a forward-only vehicle's -0 rounding to 0); so that a strict checker of the written file
+     * sees the limits the trajectory was built to.
      */
     void snapRoundingToLimits(Trajectory &trajectory, const VehicleParams &vehicle);
 

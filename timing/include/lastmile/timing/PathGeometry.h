@@ -20,6 +20,15 @@ namespace lastmile::timing
     PathGeometry linearPathGeometry(const GeometricPath &path);
 
     /**
+     * \brief Whether node \e k of \e path is a cusp: an inner node where the direction of travel
+     * (PathNode::reverse) differs from the previous node's (the last node's flag is unused).
+     */
+    inline bool isCusp(const GeometricPath &path, std::size_t k)
+    {
+        return k > 0 && k + 1 < path.size() && path[k].reverse != path[k - 1].reverse;
+    }
+
+    /**
      * \brief Checks a path for the timing layer: at least two nodes, finite values, strictly
      * increasing s (no zero-length segments). Returns an empty string when fine, else the reason
      * naming the first offending node.

@@ -55,13 +55,16 @@ namespace lastmile::timing
         bool last{false};        ///< true: v_{i+1} = 0 is fixed and the residual carries the time cost
         double startTime{0.0};   ///< s, for the time cost (last only); the wait at the start counts
         double timeWeight{0.0};  ///< w_t (last only)
+        double dwell{0.0};       ///< s, standstill at node i before the segment is driven (after a cusp)
+        bool startAtRest{false}; ///< v_i = 0 is fixed (node i is a cusp): its Jacobian column is zero
+        bool endAtRest{false};   ///< v_{i+1} = 0 is fixed (a cusp, or the last node): no speed pair
     };
 
     /**
      * \brief The constraint values of one segment in multiplier order, in their own units (s, m/s,
      * m/s^2; <= 0 when satisfied), their gradients with respect to (t_i, v_i, t_{i+1}, v_{i+1}) (when
-     * \e dg is not null) and their natural scales (vmax, amax, 1 s). Returns the number of
-     * constraints (8 on the last segment, else 10).
+     * \e dg is not null) and their natural scales (vmax, amax, 1 s). The motion lasts t_{i+1} - t_i -
+     * dwell. Returns the number of constraints (8 when the segment ends at rest, else 10).
      */
     int segmentConstraints(const SegmentResidualSpec &spec, double t0, double v0, double t1, double v1, double g[10],
                            double (*dg)[4], double scale[10]);

@@ -19,11 +19,15 @@
 
 namespace lastmile::timing
 {
+    /** \brief Standstill at a cusp, s (TimingOptions::cuspDwell): long enough to change gear. */
+    constexpr double DEFAULT_CUSP_DWELL = 0.5;
+
     /** \brief The start state of the timing: time, speed and (informational) acceleration. */
     struct StartMotion
     {
-        double time{0.0};         ///< s
-        double speed{0.0};        ///< m/s, in [0, vmax]
+        double time{0.0}; ///< s
+        /** m/s, >= 0, along the first segment's direction (backwards when it is reversed), at most its limit. */
+        double speed{0.0};
         double acceleration{0.0}; ///< m/s^2; only checked against the limit (acceleration may jump at nodes)
     };
 
@@ -42,6 +46,8 @@ namespace lastmile::timing
         double sampleDistanceStep{0.1};      ///< m, dense trajectory
         /** Also fill TimingResult::nodeSafeIntervals (only the Fig. 7 picture uses them). */
         bool nodeIntervals{false};
+        /** s, how long the car stands at every cusp (where it changes direction), >= 0. */
+        double cuspDwell{DEFAULT_CUSP_DWELL};
     };
 
     /**
@@ -49,6 +55,8 @@ namespace lastmile::timing
      * layered interval search, the Ceres optimisation, an independent verification and the dense
      * trajectory. Never returns a timing that breaks a constraint; bad input gives a status. A car
      * that starts at rest may wait at the start pose before its first segment (departureTime).
+     * A path may reverse (PathNode::reverse, with VehicleParams::maxReverseSpeed > 0): the car stops
+     * at every cusp for TimingOptions::cuspDwell; timestamps[k] of a cusp k is its arrival there.
      */
     class TimingPlanner
     {
@@ -98,10 +106,13 @@ namespace lastmile::timing
      * \brief The dense trajectory of a timing: rows at most \e timeStep and \e distanceStep apart
      * (also while creeping), poses from \e geometry at s_0 + s(t), s measured from the first node.
      * With \e startTime < t[0] (a car that waits at the start until its departure t[0]) it begins with
-     * rest rows at the first node from \e startTime (NaN, the default: from t[0]).
+     * rest rows at the first node from \e startTime (NaN, the default: from t[0]). \e v are speed
+     * magnitudes; the rows' v and a are signed (negative v on reversed segments), and at a cusp k the
+     * car stands from t[k] for \e cuspDwell (rest rows) before it drives the next segment.
      */
     lastmile::Trajectory sampleTrajectory(const GeometricPath &path, const PathGeometry &geometry,
                                           const std::vector<double> &t, const std::vector<double> &v,
                                           double timeStep = 0.1, double distanceStep = 0.1,
-                                          double startTime = std::numeric_limits<double>::quiet_NaN());
+                                          double startTime = std::numeric_limits<double>::quiet_NaN(),
+                                          double cuspDwell = DEFAULT_CUSP_DWELL);
 } // namespace lastmile::timing

@@ -14,8 +14,8 @@ namespace lastmile::timing
     /**
      * \brief Builds the Ceres problem of one interval sequence: parameter blocks (t_i, v_i) per node
      * (node 0 constant unless the car waits at the start; the last node's block is t_{n-1} alone
-     * since v_{n-1} = 0), and one SegmentResidual per segment carrying its objective terms and every
-     * inequality constraint as an augmented-Lagrangian penalty (plus the departure window's residual
+     * since v_{n-1} = 0; a cusp's v = 0 is held constant), and one SegmentResidual per segment carrying its objective
+     * terms and every inequality constraint as an augmented-Lagrangian penalty (plus the departure window's residual
      * when the car waits at the start). Ceres' parameter bounds are not used: they are enforced by
      * projecting the trust-region step, which stalled with many active speed bounds. The windows
      * are shrunk by a small margin so that the tiny AL violations stay inside the true ones.
@@ -96,6 +96,7 @@ namespace lastmile::timing
         MotionLimits limits_;
         double speedFloor_;
         double accelWeight_, timeWeight_; ///< w_a, w_t, computed once (spec() runs per segment and outer step)
+        double reverseMaxSpeed_;          ///< the speed limit of reversed segments the problem enforces
         bool shrinkWindows_;
         bool variableDeparture_;
     };

@@ -15,6 +15,13 @@ namespace lastmile::timing
      * the last node (v_{n-1} = 0). Segment i joins nodes i and i + 1. t_0 is the departure time: the
      * start time, or, for a car at rest, any later time up to latestDeparture(): the car then stands at
      * the start pose from startTime to t_0 (the wait counts in the time cost, which runs from startTime).
+     *
+     * Reversing: segment i may be driven backwards (reverse[i]); a node between segments of different
+     * directions is a cusp. The problem is in speed magnitudes along the arc length: a reversed
+     * segment has the speed limit maxReverseSpeed, a cusp node has speed 0, and t_k of a cusp k is the
+     * arrival there: the car stands still for cuspDwell and drives segment k over [t_k + cuspDwell,
+     * t_{k+1}] (segmentMotion()). Segment k's safe interval holds the whole [t_k, t_{k+1}], standstill
+     * included.
      */
     struct TimingProblemData
     {
@@ -33,8 +40,21 @@ namespace lastmile::timing
          * segment 0 opens again after the start time (otherwise a wait cannot help); empty: no wait.
          */
         IntervalList startPoseSafe;
+        std::vector<bool> reverse;   ///< per segment: driven backwards (empty: every segment forward)
+        double maxReverseSpeed{0.0}; ///< m/s, the speed limit of reversed segments (the true one)
+        double cuspDwell{0.0};       ///< s, standstill at every cusp
 
         std::size_t nodeCount() const { return segmentLengths.size() + 1; }
+        /** \brief Whether segment \e i is driven backwards. */
+        bool reversed(std::size_t i) const { return !reverse.empty() && reverse[i]; }
+        /** \brief Whether node \e k is a cusp: an inner node between segments of different directions. */
+        bool isCusp(std::size_t k) const { return k > 0 && k + 1 < nodeCount() && reversed(k) != reversed(k - 1); }
+        /** \brief Whether the car is at rest at node \e k: a cusp or the last node. */
+        bool atRest(std::size_t k) const { return k + 1 == nodeCount() || isCusp(k); }
+        /** \brief The speed limit of segment \e i's direction (the true one). */
+        double maxSpeed(std::size_t i) const { return reversed(i) ? maxReverseSpeed : limits.maxSpeed; }
+        /** \brief Standstill at the start of segment \e i before it is driven: cuspDwell after a cusp, else 0. */
+        double dwell(std::size_t i) const { return isCusp(i) ? cuspDwell : 0.0; }
         /** \brief The paper's w_t = 1 / t_min^2. */
         double timeWeight() const { return 1.0 / (minimumTime * minimumTime); }
         /** \brief The paper's w_a = 1 / ((n - 2) a_max^2) (n - 2 clamped to >= 1), times accelerationWeightScale. */
@@ -46,6 +66,13 @@ namespace lastmile::timing
          */
         double latestDeparture() const;
     };
+
+    /** \brief The motion of segment \e i of a timing: from t_i (after its dwell) to t_{i+1}, speeds v_i to v_{i+1}. */
+    inline SegmentMotion segmentMotion(const TimingProblemData &data, std::size_t i, const std::vector<double> &t,
+                                       const std::vector<double> &v)
+    {
+        return {data.segmentLengths[i], t[i + 1] - t[i] - data.dwell(i), v[i], v[i + 1]};
+    }
 
     /** \brief Per node: the time window allowed by the chosen interval sequence. */
     struct NodeTimeBounds
