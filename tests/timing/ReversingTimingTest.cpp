@@ -200,10 +200,16 @@ TEST(ReversingTiming, ForwardThenBackIsTimedAtTheClosedFormMinimum)
         slowest = std::min(slowest, row.v);
     EXPECT_LT(slowest, -0.9 * REVERSE_SPEED);
 
-    // The paper's weights: within 5 % of the minimum, and the same with the chain solver.
+    // The paper's weights trade time for gentler acceleration: the optimum costs no more than the
+    // near-minimum-time timing above (feasible, so an upper bound), within 10 % of the minimum time; the
+    // chain solver finds the same cost.
     const TimingResult res = TimingPlanner(car).plan(path, {}, {});
     ASSERT_EQ(res.status, TimingStatus::Optimal) << res.message;
-    EXPECT_LE(res.timestamps.back(), 1.05 * tMin);
+    TimingProblemData data;
+    ASSERT_EQ(TimingPlanner(car).buildProblem(path, {}, {}, {}, data), "");
+    ASSERT_TRUE(verifyTiming(data, fast.timestamps, fast.speeds).ok);
+    EXPECT_LE(res.cost, timingCost(data, fast.timestamps, fast.speeds));
+    EXPECT_LE(res.timestamps.back(), 1.10 * tMin);
     expectSignedRows(path, res, car, dwell);
     TimingOptions chain;
     chain.optimizer.solver = SubproblemSolver::ChainLevenbergMarquardt;
@@ -239,17 +245,26 @@ TEST(ReversingTiming, TwoCuspsOnACircle)
     const double tMin = restToRestTime(6.0, car.maxSpeed, car.maxAccel) +
                         restToRestTime(3.0, car.maxReverseSpeed, car.maxAccel) +
                         restToRestTime(4.0, car.maxSpeed, car.maxAccel) + 2.0 * dwell;
+    TimingOptions timeOnly;
+    timeOnly.accelerationWeightScale = 1e-4;
+    const TimingResult fast = TimingPlanner(car, timeOnly).plan(path, {}, {});
+    ASSERT_EQ(fast.status, TimingStatus::Optimal) << fast.message;
+    EXPECT_NEAR(fast.minimumTime, tMin, 1e-9);
+    EXPECT_GE(fast.timestamps.back(), tMin - 1e-9);
+    EXPECT_LE(fast.timestamps.back(), 1.02 * tMin);
+    expectSignedRows(path, fast, car, dwell);
     const TimingResult res = TimingPlanner(car).plan(path, {}, {});
     ASSERT_EQ(res.status, TimingStatus::Optimal) << res.message;
-    EXPECT_NEAR(res.minimumTime, tMin, 1e-9);
-    EXPECT_GE(res.timestamps.back(), tMin - 1e-9);
-    EXPECT_LE(res.timestamps.back(), 1.05 * tMin);
+    EXPECT_LE(res.timestamps.back(), 1.10 * tMin);
     expectSignedRows(path, res, car, dwell);
     for (const TrajectorySample &row : res.trajectory)
         EXPECT_DOUBLE_EQ(row.kappa, k);
-    // The independent verifier accepts it, and rejects it when a cusp's speed is not 0 or its dwell is cut.
+    // The independent verifier accepts both, and rejects a timing whose cusp speed is not 0 or whose
+    // dwell is cut; the paper's weights cost no more than the near-minimum-time timing.
     TimingProblemData data;
     ASSERT_EQ(TimingPlanner(car).buildProblem(path, {}, {}, {}, data), "");
+    ASSERT_TRUE(verifyTiming(data, fast.timestamps, fast.speeds).ok);
+    EXPECT_LE(res.cost, timingCost(data, fast.timestamps, fast.speeds));
     EXPECT_TRUE(verifyTiming(data, res.timestamps, res.speeds).ok);
     std::vector<double> moving = res.speeds;
     moving[12] = 0.05;

@@ -76,6 +76,63 @@ namespace lastmile::timing
             return total;
         }
 
+        /**
+         * The stretch of \e data from node \e a to the rest node \e b alone, in its direction's limit, the car
+         * leaving node a at \e departure. After a cusp (a > 0) it stands at node a from \e arrival: segment a's
+         * only interval is then the one that holds the arrival (so the standstill is inside it too); empty when
+         * that interval ends before the departure.
+         */
+        TimingProblemData stretchProblem(const TimingProblemData &data, std::size_t a, std::size_t b, double arrival,
+                                         double departure)
+        {
+            TimingProblemData s;
+            const auto first = static_cast<std::ptrdiff_t>(a), end = static_cast<std::ptrdiff_t>(b);
+            s.segmentLengths.assign(data.segmentLengths.begin() + first, data.segmentLengths.begin() + end);
+            s.segmentSafe.assign(data.segmentSafe.begin() + first, data.segmentSafe.begin() + end);
+            s.startTime = departure;
+            s.startSpeed = a == 0 ? data.startSpeed : 0.0;
+            s.horizonEnd = data.horizonEnd;
+            s.limits = {data.maxSpeed(a), data.limits.maxAccel};
+            double length = 0.0;
+            for (double ds : s.segmentLengths)
+                length += ds;
+            // The whole problem's weights at the margin: w_a as the whole problem's, and w_t so that the
+            // stretch's time pull 2 w_t T_k matches the whole one's 2 w_t T at the minimum times
+            // (w_t = 1 / (t_min t_min,k)).
+            const double stretchMinimum = minimumTraversalTime(length, s.startSpeed, s.limits);
+            s.minimumTime = std::sqrt(data.minimumTime * stretchMinimum);
+            s.accelerationWeightScale = 1.0;
+            s.accelerationWeightScale = data.accelerationWeight() / s.accelerationWeight();
+            if (a == 0)
+                s.startPoseSafe = data.startPoseSafe;
+            else
+            {
+                const int k = findInterval(s.segmentSafe.front(), arrival);
+                IntervalList held;
+                if (k >= 0 && s.segmentSafe.front()[static_cast<std::size_t>(k)].contains(departure))
+                    held.push_back(s.segmentSafe.front()[static_cast<std::size_t>(k)]);
+                s.segmentSafe.front() = held;
+            }
+            return s;
+        }
+
+        /** Per segment: the safe interval that holds the timing's start of the segment. */
+        std::vector<int> sequenceOf(const TimingProblemData &data, const std::vector<double> &t)
+        {
+            std::vector<int> sequence(data.nodeCount() - 1);
+            for (std::size_t i = 0; i + 1 < data.nodeCount(); ++i)
+                sequence[i] = findInterval(data.segmentSafe[i], t[i]);
+            return sequence;
+        }
+
+        bool hasCusps(const TimingProblemData &data)
+        {
+            for (std::size_t k = 1; k + 1 < data.nodeCount(); ++k)
+                if (data.isCusp(k))
+                    return true;
+            return false;
+        }
+
         /** sampleTrajectory() for any callable geometry (plan() calls the linear one directly). */
         template <typename Geometry>
         lastmile::Trajectory sampleWith(const GeometricPath &path, const Geometry &geometry,
@@ -402,6 +459,19 @@ namespace lastmile::timing
         result.searchCost = timingCost(data, found.t, found.v);
         result.intervalSequence = found.sequence;
 
+        // A reversing path: the stretch-by-stretch timing, when it verifies and beats the search, is the
+        // optimiser's start (and is returned if the joint optimum does not verify or improve on it).
+        std::vector<double> stretchT, stretchV;
+        double stretchCost = INFINITY;
+        if (options_.optimize && hasCusps(data) && timeStretchwise(data, stretchT, stretchV) &&
+            verifyTiming(data, stretchT, stretchV).ok)
+            stretchCost = timingCost(data, stretchT, stretchV);
+        const bool fromStretches = stretchCost < result.searchCost;
+        const std::vector<double> &startT = fromStretches ? stretchT : found.t;
+        const std::vector<double> &startV = fromStretches ? stretchV : found.v;
+        const std::vector<int> startSequence = fromStretches ? sequenceOf(data, stretchT) : found.sequence;
+        result.intervalSequence = startSequence;
+
         // The search's timing is verified only when it is returned (the optimised one, when accepted, is
         // verified on its own), which saves one full check per plan().
         std::string fallbackReason = "optimisation disabled: layered-search timing";
@@ -409,12 +479,12 @@ namespace lastmile::timing
         {
             const TimingOptimizer optimizer(options_.optimizer);
             const OptimizationOutcome opt =
-                optimizer.optimize(data, boundsForSequence(data, found.sequence), found.t, found.v);
+                optimizer.optimize(data, boundsForSequence(data, startSequence), startT, startV);
             result.outerIterations = opt.outerIterations;
             result.ceresIterations = opt.ceresIterations;
             const TimingCheck check = verifyTiming(data, opt.t, opt.v);
             const double cost = timingCost(data, opt.t, opt.v);
-            if (check.ok && cost < result.searchCost)
+            if (check.ok && cost < std::min(result.searchCost, stretchCost))
             {
                 result.status = TimingStatus::Optimal;
                 result.timestamps = opt.t;
@@ -427,6 +497,15 @@ namespace lastmile::timing
                 fallbackReason =
                     check.ok ? "optimiser did not improve on the search; layered-search timing"
                              : "optimiser result failed verification (" + check.reason + "); layered-search timing";
+        }
+        if (result.status != TimingStatus::Optimal && fromStretches)
+        {
+            result.status = TimingStatus::Optimal;
+            result.timestamps = stretchT;
+            result.speeds = stretchV;
+            result.cost = stretchCost;
+            result.maxViolation = verifyTiming(data, stretchT, stretchV).maxViolation;
+            result.message = "optimised stretch by stretch (between cusps)";
         }
         if (result.status != TimingStatus::Optimal)
         {
@@ -477,6 +556,47 @@ namespace lastmile::timing
                 return bad;
             }
         return withIntervals();
+    }
+
+    bool TimingPlanner::timeStretchwise(const TimingProblemData &data, std::vector<double> &t,
+                                        std::vector<double> &v) const
+    {
+        const std::size_t n = data.nodeCount();
+        t.assign(n, 0.0);
+        v.assign(n, 0.0);
+        const LayeredIntervalSearch search(options_.search);
+        const TimingOptimizer optimizer(options_.optimizer);
+        std::size_t a = 0;
+        double departure = data.startTime;
+        for (std::size_t b = 1; b < n; ++b)
+        {
+            if (!data.atRest(b))
+                continue;
+            const TimingProblemData stretch = stretchProblem(data, a, b, t[a], departure);
+            if (!std::isfinite(stretch.minimumTime))
+                return false;
+            const IntervalSearchResult found = search.search(stretch);
+            if (!found.found)
+                return false;
+            std::vector<double> ts = found.t, vs = found.v;
+            const OptimizationOutcome opt =
+                optimizer.optimize(stretch, boundsForSequence(stretch, found.sequence), found.t, found.v);
+            if (verifyTiming(stretch, opt.t, opt.v).ok &&
+                timingCost(stretch, opt.t, opt.v) < timingCost(stretch, found.t, found.v))
+            {
+                ts = opt.t;
+                vs = opt.v;
+            }
+            // Node a keeps the previous stretch's arrival (the stretch's own t[0] is the departure after the dwell).
+            for (std::size_t k = a == 0 ? 0 : 1; k < ts.size(); ++k)
+            {
+                t[a + k] = ts[k];
+                v[a + k] = vs[k];
+            }
+            departure = t[b] + data.dwell(b);
+            a = b;
+        }
+        return true;
     }
 
     IntervalList TimingPlanner::startPoseSafeIntervals(const GeometricPath &path, const StartMotion &start,

@@ -49,6 +49,9 @@ namespace lastmile::timing
             fail(inside, "the wait at the start leaves the start pose's safe intervals");
         }
         fail(std::abs(v[n - 1]), "the car does not arrive at rest");
+        for (std::size_t k = 1; k + 1 < n; ++k)
+            if (data.isCusp(k))
+                fail(std::abs(v[k]), "the car does not stop at the cusp", " at node ", k);
         fail(t[n - 1] - data.horizonEnd, "arrival after the horizon");
         for (std::size_t i = 0; i + 1 < n; ++i)
         {
@@ -59,8 +62,6 @@ namespace lastmile::timing
                 fail(INFINITY, "timestamps not strictly increasing (or a cusp's dwell not kept)", onSegment, i);
                 continue;
             }
-            if (data.isCusp(i))
-                fail(std::abs(v[i]), "the car does not stop at the cusp", " at node ", i);
             const double vmax = data.maxSpeed(i); // of the segment's direction
             double inside = INFINITY;             // distance by which [t_i, t_{i+1}] sticks out of the best interval
             for (const TimeInterval &J : data.segmentSafe[i])

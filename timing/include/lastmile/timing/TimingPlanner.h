@@ -93,6 +93,13 @@ namespace lastmile::timing
         /** \brief Why the search found nothing from node 0: the start pose itself, or only its first segment. */
         std::string startBlockedMessage(const GeometricPath &path, const StartMotion &start,
                                         const ObstacleList &obstacles, const TimingProblemData &data) const;
+        /**
+         * \brief A reversing path's timing stretch by stretch (between rest nodes), each searched and
+         * optimised on its own, departing from the cusp at the previous stretch's arrival plus the dwell:
+         * the joint problem's start (its time pull does not reach across a stretch timed at its limits).
+         * False when a stretch cannot be timed so.
+         */
+        bool timeStretchwise(const TimingProblemData &data, std::vector<double> &t, std::vector<double> &v) const;
         /** \brief Safe intervals of the start pose (node 0's footprint standing there) from the start time. */
         IntervalList startPoseSafeIntervals(const GeometricPath &path, const StartMotion &start,
                                             const ObstacleList &obstacles) const;
