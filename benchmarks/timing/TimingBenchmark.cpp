@@ -292,6 +292,55 @@ namespace
                 b->Args({n, m});
         b->Unit(benchmark::kMicrosecond);
     }
+
+    /**
+     * plan() on 50 nodes ~1.1 m apart with 5 crossing disks as in makeInstance(), with the middle 16
+     * segments driven backwards (2 cusps, reverse speed 1.5 m/s) or, with range(0) = 0, forward: the cost
+     * of reversing (the stretch-by-stretch start and the per-direction limits).
+     */
+    void BM_ReversingTiming(benchmark::State &state)
+    {
+        const int cusps = static_cast<int>(state.range(0)), n = 50;
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> len(0.8, 1.4), turn(-0.15, 0.15);
+        GeometricPath path(1);
+        for (int i = 1; i < n; ++i)
+        {
+            PathNode &from = path.back();
+            from.reverse = cusps > 0 && i > 17 && i <= 33;
+            const double ds = len(rng), dth = turn(rng), d = from.reverse ? -1.0 : 1.0;
+            const double mid = from.pose.theta + 0.5 * dth;
+            PathNode next;
+            next.pose = {from.pose.x + d * ds * std::cos(mid), from.pose.y + d * ds * std::sin(mid),
+                         from.pose.theta + dth};
+            next.s = from.s + ds;
+            next.kappa = d * dth / ds;
+            path.push_back(next);
+        }
+        ObstacleList obstacles;
+        std::uniform_int_distribution<int> node(n / 2, n - 2);
+        std::uniform_real_distribution<double> speed(1.0, 2.5), r(0.3, 0.6);
+        for (int k = 0; k < 5; ++k)
+        {
+            const int at = node(rng);
+            const double tc = 0.4 * path[static_cast<std::size_t>(at)].s + 2.0 + 3.0 * k;
+            obstacles.push_back(crossingObstacle(path, at, tc, speed(rng), ObstacleShape::disk(r(rng))));
+        }
+        VehicleParams car = testVehicle();
+        car.maxReverseSpeed = 1.5;
+        TimingOptions o;
+        o.horizon = 200.0;
+        const TimingPlanner planner(car, o);
+        TimingResult res;
+        for (auto _ : state)
+        {
+            res = planner.plan(path, {}, obstacles);
+            benchmark::DoNotOptimize(res.timestamps.data());
+        }
+        state.counters["ok"] = res.ok() ? 1.0 : 0.0;
+        state.counters["arrival"] = res.ok() ? res.timestamps.back() : 0.0;
+        state.counters["t_min"] = res.minimumTime;
+    }
 } // namespace
 
 BENCHMARK(BM_SafeIntervals)->Apply(sizes);
@@ -302,6 +351,7 @@ BENCHMARK(BM_TimingOptimizeChain)->Apply(sizes);
 // with the default (Ceres) and with the opt-in chain solver.
 BENCHMARK(BM_TimingOptimize)->Name("BM_FullTiming_n50_m5")->Args({50, 5})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TimingOptimizeChain)->Name("BM_FullTiming_n50_m5_chain")->Args({50, 5})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReversingTiming)->Arg(0)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CeresStage)->Apply(sizes);
 BENCHMARK(BM_ChainStage)->Apply(sizes);
 #ifdef LASTMILE_HAVE_NLOPT
