@@ -167,6 +167,23 @@ namespace
             EXPECT_GE(standing, dwell - 1e-9) << "cusp " << k;
         }
     }
+
+    /** The timing with a (nearly) time-only objective: optimal, within 2 % of \e tMin, never below it. */
+    TimingResult nearMinimumTime(const GeometricPath &path, const VehicleParams &car, double tMin)
+    {
+        TimingOptions timeOnly;
+        timeOnly.accelerationWeightScale = 1e-4;
+        const TimingResult fast = TimingPlanner(car, timeOnly).plan(path, {}, {});
+        EXPECT_EQ(fast.status, TimingStatus::Optimal) << fast.message;
+        EXPECT_NEAR(fast.minimumTime, tMin, 1e-9);
+        if (fast.ok())
+        {
+            EXPECT_GE(fast.timestamps.back(), tMin - 1e-9);
+            EXPECT_LE(fast.timestamps.back(), 1.02 * tMin);
+        }
+        expectSignedRows(path, fast, car, DEFAULT_CUSP_DWELL);
+        return fast;
+    }
 } // namespace
 
 // Forward 10 m, then backwards 5 m (straight, heading 0 throughout). Closed form: forward
@@ -185,15 +202,7 @@ TEST(ReversingTiming, ForwardThenBackIsTimedAtTheClosedFormMinimum)
                         restToRestTime(5.0, car.maxReverseSpeed, car.maxAccel);
     ASSERT_NEAR(tMin, 6.0 + 1.0 / 3.0 + 0.5 + 3.0 + 2.75 / 1.5, 1e-12);
 
-    // A (nearly) time-only objective: within 2 % of the closed form, never below it.
-    TimingOptions timeOnly;
-    timeOnly.accelerationWeightScale = 1e-4;
-    const TimingResult fast = TimingPlanner(car, timeOnly).plan(path, {}, {});
-    ASSERT_EQ(fast.status, TimingStatus::Optimal) << fast.message;
-    EXPECT_NEAR(fast.minimumTime, tMin, 1e-9);
-    EXPECT_GE(fast.timestamps.back(), tMin - 1e-9);
-    EXPECT_LE(fast.timestamps.back(), 1.02 * tMin);
-    expectSignedRows(path, fast, car, dwell);
+    const TimingResult fast = nearMinimumTime(path, car, tMin);
     // It does use the reverse limit: the reversed stretch peaks near 1.5 m/s, not above.
     double slowest = 0.0;
     for (const TrajectorySample &row : fast.trajectory)
@@ -219,7 +228,8 @@ TEST(ReversingTiming, ForwardThenBackIsTimedAtTheClosedFormMinimum)
     expectSignedRows(path, viaChain, car, dwell);
 
     // The dwell is the named option: 2 s instead of 0.5 s costs exactly 1.5 s more at the minimum.
-    TimingOptions longDwell = timeOnly;
+    TimingOptions longDwell;
+    longDwell.accelerationWeightScale = 1e-4;
     longDwell.cuspDwell = 2.0;
     const TimingResult slow = TimingPlanner(car, longDwell).plan(path, {}, {});
     ASSERT_EQ(slow.status, TimingStatus::Optimal) << slow.message;
@@ -245,14 +255,7 @@ TEST(ReversingTiming, TwoCuspsOnACircle)
     const double tMin = restToRestTime(6.0, car.maxSpeed, car.maxAccel) +
                         restToRestTime(3.0, car.maxReverseSpeed, car.maxAccel) +
                         restToRestTime(4.0, car.maxSpeed, car.maxAccel) + 2.0 * dwell;
-    TimingOptions timeOnly;
-    timeOnly.accelerationWeightScale = 1e-4;
-    const TimingResult fast = TimingPlanner(car, timeOnly).plan(path, {}, {});
-    ASSERT_EQ(fast.status, TimingStatus::Optimal) << fast.message;
-    EXPECT_NEAR(fast.minimumTime, tMin, 1e-9);
-    EXPECT_GE(fast.timestamps.back(), tMin - 1e-9);
-    EXPECT_LE(fast.timestamps.back(), 1.02 * tMin);
-    expectSignedRows(path, fast, car, dwell);
+    const TimingResult fast = nearMinimumTime(path, car, tMin);
     const TimingResult res = TimingPlanner(car).plan(path, {}, {});
     ASSERT_EQ(res.status, TimingStatus::Optimal) << res.message;
     EXPECT_LE(res.timestamps.back(), 1.10 * tMin);
