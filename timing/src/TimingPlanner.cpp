@@ -421,8 +421,14 @@ namespace lastmile::timing
         if (!std::isfinite(data.minimumTime))
         {
             result.status = TimingStatus::NoSafeTiming;
-            result.blockingNode = static_cast<int>(n - 1);
-            result.message = "the car cannot stop at the goal from its start speed within the path length";
+            std::size_t stop = 1; // the first rest node: the first cusp, or the goal
+            while (!data.atRest(stop))
+                ++stop;
+            result.blockingNode = static_cast<int>(stop);
+            result.message = stop + 1 == n
+                                 ? "the car cannot stop at the goal from its start speed within the path length"
+                                 : "the car cannot stop at the first cusp (node " + std::to_string(stop) +
+                                       ") from its start speed within the length before it";
             return withIntervals();
         }
         if (data.startTime + data.minimumTime > data.horizonEnd)

@@ -51,6 +51,10 @@ namespace lastmile::timing
      * allows. Per (interval, speed bucket) the earliest arrival wins; at the last layer the
      * earliest arrival at rest is backtracked to the interval sequence.
      *
+     * On a reversing path every cusp is a rest node like the goal (target speed 0, the stop condition
+     * measured to it), each segment keeps its direction's speed limit, and durations out of a cusp
+     * start after its dwell.
+     *
      * Every returned timing satisfies the limits of SegmentMotion (shrunk by limitMargin) and the
      * safe intervals by construction. Because waiting needs v = 0, "earliest arrival dominates"
      * does not hold exactly: the search is a heuristic over sequences (tested against brute force).

@@ -31,10 +31,11 @@ namespace lastmile::timing
          * Per node, s: when the car is at node i, leaving it (arriving at the last). timestamps[0] is the
          * departure time (departureTime): the start time, unless the car, at rest, waits at the start
          * pose first; the start time is then trajectory.front().t. (timestamps, speeds) stay a complete
-         * timing of the path: segment i is driven from timestamps[i] to timestamps[i + 1].
+         * timing of the path: segment i is driven from timestamps[i] to timestamps[i + 1]. At a cusp k,
+         * timestamps[k] is the arrival: the car stands there for TimingOptions::cuspDwell, then drives on.
          */
         std::vector<double> timestamps;
-        std::vector<double> speeds; ///< per node, m/s
+        std::vector<double> speeds; ///< per node, m/s, magnitudes (the trajectory's v is signed); 0 at cusps
         /**
          * When the car leaves the start pose, s (= timestamps[0] when a timing was returned): the start
          * time, or later when a car at rest waits there first (it stands still from the start time until
