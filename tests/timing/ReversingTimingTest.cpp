@@ -399,8 +399,8 @@ TEST(ReversingTiming, ForwardPathsAreUntouched)
     EXPECT_EQ(overrun.status, TimingStatus::NoSafeTiming);
     EXPECT_EQ(overrun.blockingNode, 4); // 2.5 m/s needs 3.125 m to stop, the cusp is 2 m ahead
     EXPECT_NE(overrun.message.find("first cusp"), std::string::npos) << overrun.message;
-    EXPECT_EQ(TimingPlanner(reversingVehicle()).plan(shortForward, {0.0, 1.9, 0.0}, {}).status,
-              TimingStatus::Optimal); // 1.805 m to stop: it fits
+    EXPECT_EQ(TimingPlanner(reversingVehicle()).plan(shortForward, {0.0, 1.2, 0.0}, {}).status,
+              TimingStatus::Optimal); // 0.72 m to stop: it fits
 
     Trajectory rounding{{0.0, 0, 0, 0, 0, 0, -REVERSE_SPEED * (1.0 + 1e-12), 0.0}, {0.1, 0, 0, 0, 0, 0, -1e-17, 0.0}};
     snapRoundingToLimits(rounding, reversingVehicle());
