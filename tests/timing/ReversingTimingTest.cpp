@@ -409,3 +409,39 @@ TEST(ReversingTiming, ForwardPathsAreUntouched)
     snapRoundingToLimits(rounding, forwardOnly);
     EXPECT_EQ(rounding[1].v, 0.0); // a forward-only vehicle's rounding below 0
 }
+
+// Seeded random reversing paths (forward, back, forward on one circle of random curvature, random
+// stretch lengths) with two random crossings each (disks, boxes, uncertain pedestrians): every returned
+// timing verifies, keeps its rows' promises, and is collision-free in the 1 ms exact-rectangle simulation.
+TEST(ReversingTiming, RandomReversingInstancesStaySafe)
+{
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> length(3.0, 8.0), curvature(-0.2, 0.2);
+    const VehicleParams car = reversingVehicle();
+    int timed = 0;
+    for (int instance = 0; instance < 24; ++instance)
+    {
+        const double k = instance % 4 == 0 ? 0.0 : curvature(rng);
+        GeometricPath path;
+        appendStretch(path, length(rng), 0.5, k, false);
+        appendStretch(path, length(rng), 0.5, k, true);
+        appendStretch(path, length(rng), 0.5, k, false);
+        path.front().kappa = k;
+        const ObstacleList obstacles = randomCrossings(rng, path, 2, 10, 2.0, 12.0);
+        const TimingResult res = TimingPlanner(car).plan(path, {}, obstacles);
+        const std::string label = "instance " + std::to_string(instance);
+        ASSERT_TRUE(res.ok() || res.status == TimingStatus::NoSafeTiming) << label << ": " << res.message;
+        if (!res.ok())
+            continue;
+        ++timed;
+        TimingProblemData data;
+        ASSERT_EQ(TimingPlanner(car).buildProblem(path, {}, obstacles, {}, data), "") << label;
+        EXPECT_TRUE(verifyTiming(data, res.timestamps, res.speeds).ok) << label;
+        expectSignedRows(path, res, car, DEFAULT_CUSP_DWELL);
+        const auto hit = firstHit(path, res, DEFAULT_CUSP_DWELL, obstacles, car);
+        EXPECT_FALSE(hit) << label << ": collision at t = " << *hit;
+    }
+    // Measured 10 of 24: the reversed stretch retraces the forward one, so the crossings block both;
+    // each untimed one is also untimed on the same poses with every flag forward (no cusp, no dwell).
+    EXPECT_GE(timed, 8);
+}
