@@ -227,6 +227,14 @@ TEST(ReversingTiming, ForwardThenBackIsTimedAtTheClosedFormMinimum)
     EXPECT_NEAR(viaChain.cost, res.cost, 1e-6 * res.cost);
     expectSignedRows(path, viaChain, car, dwell);
 
+    // The search alone (optimisation off) is a verified timing of its own, with the same rows' promises.
+    TimingOptions searchOnly;
+    searchOnly.optimize = false;
+    const TimingResult searched = TimingPlanner(car, searchOnly).plan(path, {}, {});
+    ASSERT_EQ(searched.status, TimingStatus::FeasibleFallback) << searched.message;
+    EXPECT_EQ(searched.timestamps, searched.searchTimestamps);
+    expectSignedRows(path, searched, car, dwell);
+
     // The dwell is the named option: 2 s instead of 0.5 s costs exactly 1.5 s more at the minimum.
     TimingOptions longDwell;
     longDwell.accelerationWeightScale = 1e-4;
