@@ -101,7 +101,7 @@ namespace lastmile::timing
             // (w_t = 1 / (t_min t_min,k)).
             const double stretchMinimum = minimumTraversalTime(length, s.startSpeed, s.limits);
             s.minimumTime = std::sqrt(data.minimumTime * stretchMinimum);
-            s.accelerationWeightScale = 1.0;
+            s.accelerationWeightScale = 1.0; // the stretch's own w_a at scale 1, rescaled to the whole one's
             s.accelerationWeightScale = data.accelerationWeight() / s.accelerationWeight();
             if (a == 0)
                 s.startPoseSafe = data.startPoseSafe;
