@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace lastmile
@@ -9,13 +10,27 @@ namespace lastmile
     PathNode advanceAlongCurve(const PathNode &start, const CubicCurvatureCurve &curve, double s)
     {
         const double clamped = std::min(std::max(s, 0.0), curve.length());
-        Pose2 pose = compose(start.pose, curve.poseAt(clamped));
+        Pose2 local = curve.poseAt(clamped);
+        if (start.reverse)
+            local = backwardsPose(local);
+        Pose2 pose = compose(start.pose, local);
         pose.theta = normalizeAngle(pose.theta);
         PathNode out;
         out.pose = pose;
         out.kappa = curve.kappaAt(clamped);
         out.s = start.s + clamped;
+        out.reverse = start.reverse;
         return out;
+    }
+
+    Pose2 backwardsPose(const Pose2 &forward)
+    {
+        return Pose2{-forward.x, forward.y, -forward.theta};
+    }
+
+    CubicCurvatureCurve backwardsCurve(const CubicCurvatureCurve &curve)
+    {
+        return curve.reversed().mirrored();
     }
 
     PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve)
@@ -42,6 +57,8 @@ namespace lastmile
             PathNode start = seg.start;
             start.s = s0;
             const std::vector<PathNode> local = seg.curve.sample(spacing);
+            if (!out.empty())
+                out.back().reverse = seg.start.reverse; // the junction node starts this segment's stretch
             for (std::size_t i = out.empty() ? 0 : 1; i < local.size(); ++i)
                 out.push_back(advanceAlongCurve(start, seg.curve, local[i].s));
             s0 += seg.curve.length();
@@ -69,6 +86,76 @@ namespace lastmile
             out.push_back(std::move(piece));
         }
         return out;
+    }
+
+    std::vector<CurveSegment> drivenOpposite(const std::vector<CurveSegment> &segments)
+    {
+        std::vector<CurveSegment> out;
+        out.reserve(segments.size());
+        double s = segments.empty() ? 0.0 : segments.front().start.s;
+        for (auto it = segments.rbegin(); it != segments.rend(); ++it)
+        {
+            CurveSegment seg{it->end(), backwardsCurve(it->curve)};
+            seg.start.reverse = !it->start.reverse;
+            seg.start.s = s;
+            s += seg.curve.length();
+            out.push_back(seg);
+        }
+        return out;
+    }
+
+    bool hasCusp(const std::vector<CurveSegment> &segments)
+    {
+        for (std::size_t i = 1; i < segments.size(); ++i)
+            if (segments[i].start.reverse != segments[i - 1].start.reverse)
+                return true;
+        return false;
+    }
+
+    std::vector<std::vector<CurveSegment>> splitAtCusps(const std::vector<CurveSegment> &segments)
+    {
+        std::vector<std::vector<CurveSegment>> stretches;
+        for (std::size_t i = 0; i < segments.size(); ++i)
+        {
+            if (i == 0 || segments[i].start.reverse != segments[i - 1].start.reverse)
+                stretches.emplace_back();
+            stretches.back().push_back(segments[i]);
+        }
+        return stretches;
+    }
+
+    std::vector<CurveSegment> joinStretches(const std::vector<std::vector<CurveSegment>> &stretches)
+    {
+        std::vector<CurveSegment> out;
+        double s = 0.0;
+        for (const std::vector<CurveSegment> &stretch : stretches)
+            for (const CurveSegment &seg : stretch)
+            {
+                if (out.empty())
+                    s = seg.start.s;
+                out.push_back(seg);
+                out.back().start.s = s;
+                s += seg.curve.length();
+            }
+        return out;
+    }
+
+    std::vector<CurveSegment>
+    processPerStretch(const std::vector<CurveSegment> &segments,
+                      const std::function<std::vector<CurveSegment>(const std::vector<CurveSegment> &)> &process)
+    {
+        if (!hasCusp(segments) && (segments.empty() || !segments.front().start.reverse))
+            return process(segments);
+        std::vector<std::vector<CurveSegment>> stretches = splitAtCusps(segments);
+        for (std::vector<CurveSegment> &stretch : stretches)
+        {
+            const bool backwards = stretch.front().start.reverse;
+            std::vector<CurveSegment> done = process(backwards ? drivenOpposite(stretch) : stretch);
+            if (done.empty())
+                return {};
+            stretch = backwards ? drivenOpposite(done) : std::move(done);
+        }
+        return joinStretches(stretches);
     }
 
     double totalLength(const std::vector<CurveSegment> &segments)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "lastmile/core/PathNode.h"
@@ -14,8 +15,25 @@ namespace lastmile
      * The one motion model shared by the planner's extend step, the state space's interpolate() and the
      * control-based CurveStatePropagator. The curve's own kappa0 is used (callers pass curves that start
      * at start.kappa); theta is wrapped to (-pi, pi]; the result's s is start.s + s.
+     *
+     * With start.reverse the curve is driven backwards: \e curve is the steering curvature over the distance
+     * driven, the position moves against the heading and dtheta/ds = -kappa, so the pose in the start frame is
+     * backwardsPose() of the curve's own pose. The result keeps start.reverse.
      */
     PathNode advanceAlongCurve(const PathNode &start, const CubicCurvatureCurve &curve, double s);
+
+    /**
+     * \brief The pose reached driving backwards with the steering curvature of a curve whose forward pose (in its
+     * start frame) is \e forward: (-x, y, -theta), the mirror image about the start's lateral axis.
+     */
+    Pose2 backwardsPose(const Pose2 &forward);
+
+    /**
+     * \brief The steering curvature of \e curve read from its end: kappa_b(s) = kappa(s_f - s). Driving
+     * backwards from B to A traces exactly the poses of driving forward from A to B, with the same steering
+     * curvature: a forward curve A -> B driven backwards from B is backwardsCurve() of it (and back again).
+     */
+    CubicCurvatureCurve backwardsCurve(const CubicCurvatureCurve &curve);
 
     /** \brief advanceAlongCurve() to the end of the curve. */
     PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve);
@@ -25,7 +43,9 @@ namespace lastmile
 
     /**
      * \brief One edge of a lastmile path, in the driving direction: a cubic-curvature curve starting at
-     * \e start (pose and curvature; start.s is the arc length of the path before this edge).
+     * \e start (pose and curvature; start.s is the arc length of the path before this edge), driven backwards
+     * when start.reverse (see advanceAlongCurve()): \e curve is always the steering curvature along the
+     * distance driven, so curve.kappa0 is start.kappa in either direction.
      */
     struct CurveSegment
     {
@@ -80,6 +100,33 @@ namespace lastmile
      */
     std::vector<CurveSegment> splitCurve(const PathNode &start, const CubicCurvatureCurve &curve,
                                          double maxPieceLength);
+
+    /**
+     * \brief The same poses driven the other way: the segments from the last end back to the first start,
+     * each with the opposite direction and backwardsCurve() of its curve; s counted from the first start.s.
+     * Applied twice it gives the segments back (up to rounding).
+     */
+    std::vector<CurveSegment> drivenOpposite(const std::vector<CurveSegment> &segments);
+
+    /** \brief True when the direction changes between two consecutive segments. */
+    bool hasCusp(const std::vector<CurveSegment> &segments);
+
+    /** \brief The segments cut at their cusps into stretches of one direction each (in order). */
+    std::vector<std::vector<CurveSegment>> splitAtCusps(const std::vector<CurveSegment> &segments);
+
+    /** \brief The stretches one after the other, s counted on from the first segment's start.s. */
+    std::vector<CurveSegment> joinStretches(const std::vector<std::vector<CurveSegment>> &stretches);
+
+    /**
+     * \brief \e process (a path improvement for forward paths, which keeps its ends) applied to every stretch
+     * of one direction on its own, so nothing crosses a cusp: a forward stretch as it is, a reversed one as
+     * its drivenOpposite() (a forward path through the same poses), turned back afterwards; the stretches
+     * rejoined. A forward path without cusps goes to \e process unchanged. Empty when \e process returns
+     * empty for a stretch.
+     */
+    std::vector<CurveSegment>
+    processPerStretch(const std::vector<CurveSegment> &segments,
+                      const std::function<std::vector<CurveSegment>(const std::vector<CurveSegment> &)> &process);
 
     /** \brief Sum of the segments' arc lengths, m. */
     double totalLength(const std::vector<CurveSegment> &segments);
