@@ -33,7 +33,9 @@ namespace lastmile
 
     ob::Cost CurvatureRateObjective::motionCost(const ob::State *s1, const ob::State *s2) const
     {
-        const CurveSolverResult r = space_->connect(s1, s2);
+        bool reverse = false; // the same curvature profile either way, read from the other end
+        const CurveSolverResult r =
+            space_->connectEitherWay(CurvatureStateSpace::toNode(s1), CurvatureStateSpace::toNode(s2), reverse);
         return r.converged() ? ob::Cost(curveCost(r.curve)) : infiniteCost();
     }
 

@@ -71,6 +71,28 @@ namespace lastmile
         return connect(toNode(from), toNode(to));
     }
 
+    CurveSolverResult CurvatureStateSpace::connectBackwards(const PathNode &from, const PathNode &to) const
+    {
+        CurveSolverResult res = connect(to, from);
+        if (res.converged())
+            res.curve = backwardsCurve(res.curve);
+        return res;
+    }
+
+    CurveSolverResult CurvatureStateSpace::connectEitherWay(const PathNode &from, const PathNode &to,
+                                                            bool &reverse) const
+    {
+        reverse = false;
+        CurveSolverResult res = connect(from, to);
+        if (res.converged() || !reversing_)
+            return res;
+        CurveSolverResult back = connectBackwards(from, to);
+        if (!back.converged())
+            return res;
+        reverse = true;
+        return back;
+    }
+
     double CurvatureStateSpace::forwardDistanceEstimate(const PathNode &from, const PathNode &to) const
     {
         return forwardDistanceEstimate(from, to, true);
@@ -101,7 +123,8 @@ namespace lastmile
     double CurvatureStateSpace::distance(const ob::State *state1, const ob::State *state2) const
     {
         const PathNode from = toNode(state1), to = toNode(state2);
-        const CurveSolverResult res = connect(from, to);
+        bool reverse = false;
+        const CurveSolverResult res = connectEitherWay(from, to, reverse);
         if (res.converged())
             return res.curve.length();
         // Equal states up to rounding: the "target behind" penalty (2 (|beta| - pi/2) / kmax, 4 pi m
@@ -123,8 +146,9 @@ namespace lastmile
             copyState(state, to);
             return;
         }
-        const PathNode a = toNode(from), b = toNode(to);
-        const CurveSolverResult res = connect(a, b);
+        PathNode a = toNode(from);
+        const PathNode b = toNode(to);
+        const CurveSolverResult res = connectEitherWay(a, b, a.reverse);
         if (res.converged())
         {
             fromNode(advanceAlongCurve(a, res.curve, t * res.curve.length()), state);

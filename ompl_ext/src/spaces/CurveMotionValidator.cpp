@@ -149,8 +149,9 @@ namespace lastmile
 
     bool CurveMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
     {
-        const CurveSolverResult res = space_->connect(s1, s2);
-        const bool ok = res.converged() && si_->isValid(s2) && checkCurve(CurvatureStateSpace::toNode(s1), res.curve);
+        PathNode start = CurvatureStateSpace::toNode(s1);
+        const CurveSolverResult res = space_->connectEitherWay(start, CurvatureStateSpace::toNode(s2), start.reverse);
+        const bool ok = res.converged() && si_->isValid(s2) && checkCurve(start, res.curve);
         if (ok)
             ++valid_;
         else
@@ -161,8 +162,8 @@ namespace lastmile
     bool CurveMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                            std::pair<ob::State *, double> &lastValid) const
     {
-        const PathNode start = CurvatureStateSpace::toNode(s1);
-        const CurveSolverResult res = space_->connect(s1, s2);
+        PathNode start = CurvatureStateSpace::toNode(s1);
+        const CurveSolverResult res = space_->connectEitherWay(start, CurvatureStateSpace::toNode(s2), start.reverse);
         if (!res.converged() || !withinLimits(res.curve))
         {
             if (lastValid.first)

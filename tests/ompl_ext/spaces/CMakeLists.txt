@@ -3,6 +3,6 @@ lastmile_add_gtest(NAME test_spaces
     LIBS lastmile::ompl_ext
     LABELS ompl_ext spaces)
 lastmile_add_gtest(NAME test_reverse_segment
-    SOURCES ReverseSegmentTest.cpp
+    SOURCES ReverseSegmentTest.cpp ReversingSpaceTest.cpp
     LIBS lastmile::ompl_ext
     LABELS ompl_ext spaces)

@@ -82,6 +82,28 @@ namespace lastmile
         CurveSolverResult connect(const ompl::base::State *from, const ompl::base::State *to) const;
 
         /**
+         * \brief The curve that drives backwards from \e from to \e to (steering curvature over the distance
+         * driven, as a reversed CurveSegment holds it): the forward curve from \e to to \e from, read from its
+         * end (backwardsCurve()), since driving backwards traces the poses of the forward motion the other way.
+         */
+        CurveSolverResult connectBackwards(const PathNode &from, const PathNode &to) const;
+
+        /**
+         * \brief The motion from \e from to \e to: the forward curve; with reversing() on and no forward curve,
+         * the backwards one (then \e reverse is true). Without reversing exactly connect().
+         */
+        CurveSolverResult connectEitherWay(const PathNode &from, const PathNode &to, bool &reverse) const;
+
+        /**
+         * \brief Whether motions may be driven backwards (default off: a forward-only car). On, distance(),
+         * interpolate() and CurveMotionValidator follow the backwards curve between two states that no
+         * forward curve joins; a pair that both join is taken forward (the planner's reversed edges are
+         * between states no forward curve joins, the usual case for edges shorter than the car).
+         */
+        void setReversing(bool on) { reversing_ = on; }
+        bool reversing() const { return reversing_; }
+
+        /**
          * \brief Length estimate of a forward motion from \e from to \e to that needs no solve: with d the
          * distance, dtheta the wrapped heading change and beta the bearing of \e to seen from \e from,
          * d (dtheta^2/5 + 1) + 2|dtheta|/5 (Nagy and Kelly) + 2 max(0, |beta| - pi/2) / kmax (a target
@@ -137,5 +159,6 @@ namespace lastmile
 
         VehicleParams vehicle_;
         CurveSolver solver_;
+        bool reversing_{false};
     };
 } // namespace lastmile
