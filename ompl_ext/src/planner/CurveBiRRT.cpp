@@ -106,6 +106,11 @@ namespace lastmile
         declareUnsignedParam("seed", &CurveBiRRT::setSeed, &CurveBiRRT::getSeed, "0:1:4294967295");
         declareParam<double>("improvement_time", this, &CurveBiRRT::setImprovementTime, &CurveBiRRT::getImprovementTime,
                              "0.:0.01:10.");
+        declareParam<bool>("reverse", this, &CurveBiRRT::setReverse, &CurveBiRRT::getReverse, "0,1");
+        declareParam<double>("reverse_weight", this, &CurveBiRRT::setReverseWeight, &CurveBiRRT::getReverseWeight,
+                             "1.:0.5:10.");
+        declareParam<double>("cusp_penalty", this, &CurveBiRRT::setCuspPenalty, &CurveBiRRT::getCuspPenalty,
+                             "0.:1.:50.");
 
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount()); });
         addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodeCount()); });
@@ -239,6 +244,56 @@ namespace lastmile
         specs_.optimizingPaths = isAnytime();
     }
 
+    void CurveBiRRT::setReverse(bool on)
+    {
+        reverse_ = on;
+        setup_ = false; // setup() sets the space's reversing mode
+    }
+
+    void CurveBiRRT::setReverseWeight(double weight)
+    {
+        ReversingCosts costs = reversingCosts_;
+        costs.reverseWeight = weight;
+        ReversingLengthObjective::requireValid(costs);
+        reversingCosts_ = costs;
+    }
+
+    void CurveBiRRT::setCuspPenalty(double metres)
+    {
+        ReversingCosts costs = reversingCosts_;
+        costs.cuspPenalty = metres;
+        ReversingLengthObjective::requireValid(costs);
+        reversingCosts_ = costs;
+    }
+
+    const std::vector<bool> &CurveBiRRT::directions() const
+    {
+        static const std::vector<bool> forwardOnly{false}, both{false, true};
+        return reverse_ ? both : forwardOnly;
+    }
+
+    PathNode CurveBiRRT::drivingFrame(int tag, bool backwards, const Motion *x)
+    {
+        return flipsFrame(tag, backwards) ? flipped(x->node) : x->node;
+    }
+
+    CubicCurvatureCurve CurveBiRRT::edgeCurve(int tag, bool backwards, const CubicCurvatureCurve &solved)
+    {
+        // Start tree: the solved curve drives from the parent (backwards: in the flipped frame, so the steering
+        // curvature is its mirror image). Goal tree: it drives from the node's frame to the child's, so the edge
+        // child -> node is the curve read from its end (forward: flipped frames, reversed()).
+        if (tag == START_TREE_TAG)
+            return backwards ? solved.mirrored() : solved;
+        return backwards ? backwardsCurve(solved) : solved.reversed();
+    }
+
+    CurveSegment CurveBiRRT::edgeOf(const Motion *m) const
+    {
+        CurveSegment seg{m->tag == START_TREE_TAG ? m->parent->node : m->node, m->curve};
+        seg.start.reverse = m->reverse;
+        return seg;
+    }
+
     void CurveBiRRT::setCurveLibrary(std::shared_ptr<const CurveLibrary> library)
     {
         library_ = std::move(library);
@@ -253,6 +308,8 @@ namespace lastmile
             throw ompl::Exception(getName(), "needs a lastmile::CurvatureStateSpace");
         // A motion validator of the user's own is kept and asked for every edge too (after the curve checks),
         // so that the returned path passes PathGeometric::check() with it.
+        // The space's reversing mode makes its interpolate() and checkMotion() follow the reversed edges too.
+        const_cast<CurvatureStateSpace *>(space_)->setReversing(reverse_);
         validator_ = curveMotionValidatorFor(si_, userMotionValidator_);
         if (userMotionValidator_)
         {
@@ -390,11 +447,13 @@ namespace lastmile
         return centres;
     }
 
-    CurveBiRRT::Motion *CurveBiRRT::extend(Motion *near, const Eigen::Vector2d &target)
+    CurveBiRRT::Motion *CurveBiRRT::extend(Motion *near, const Eigen::Vector2d &target, bool backwards)
     {
         const CurveLibrary &lib = *library_;
-        // The goal tree drives backwards into its nodes: extend the flipped node, flip the result back.
-        const PathNode frame = near->tag == GOAL_TREE_TAG ? flipped(near->node) : near->node;
+        // The goal tree drives backwards into its nodes: extend the flipped node, flip the result back
+        // (a reversed edge: the other way round, see drivingFrame()).
+        const PathNode frame = drivingFrame(near->tag, backwards, near);
+        CurveEntrySelector::UsedEntries &used = near->usedFor(backwards);
         const Pose2 rel = relativePose(frame.pose, Pose2{target.x(), target.y(), 0.0});
         const double rMax = range_ > 0.0 ? std::min(range_, lib.config().maxRadius) : lib.config().maxRadius;
         const double r =
@@ -411,16 +470,15 @@ namespace lastmile
         const Eigen::Vector2d aim = Eigen::Vector2d(rel.x, rel.y).normalized() * r;
         for (int attempt = 0; attempt < EXTEND_ATTEMPTS; ++attempt)
         {
-            std::size_t best =
-                attempt < 2 ? entries_->bestCellEntry(near->usedEntries, cells[attempt], rel) : lib.size();
+            std::size_t best = attempt < 2 ? entries_->bestCellEntry(used, cells[attempt], rel) : lib.size();
             if (best == lib.size())
-                best = entries_->nearestLevelEntry(near->usedEntries, level, aim);
+                best = entries_->nearestLevelEntry(used, level, aim);
             if (best == lib.size())
             {
-                near->exhausted = true;
+                near->exhaustedFor(backwards) = true;
                 return nullptr;
             }
-            entries_->markUsed(near->usedEntries, best);
+            entries_->markUsed(used, best);
             const CurveEntry &e = lib.entry(best);
             CubicCurvatureCurve curve;
             if (!extensionCurve(frame, best, onGrid, curve))
@@ -428,9 +486,9 @@ namespace lastmile
             PathNode end = curveEnd(frame, curve);
             end.kappa = e.kappaF; // exactly the level, so the next table lookup is on the grid
             end.s = 0.0;
-            if (isDuplicate(near, end))
+            if (isDuplicate(near, end, backwards))
                 continue;
-            if (Motion *child = makeChild(near, curve, end))
+            if (Motion *child = makeChild(near, curve, end, backwards))
                 return child;
         }
         return nullptr;
@@ -453,26 +511,21 @@ namespace lastmile
         return true;
     }
 
-    CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end)
+    CurveBiRRT::Motion *CurveBiRRT::makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end,
+                                              bool backwards)
     {
         const bool goalSide = parent->tag == GOAL_TREE_TAG;
         auto *m = newMotion();
         m->tag = parent->tag;
         m->parent = parent;
-        if (goalSide)
-        {
-            m->node = flipped(end);
-            m->curve = curve.reversed();
-        }
-        else
-        {
-            m->node = end;
-            m->curve = curve;
-        }
-        const PathNode &edgeStart = goalSide ? m->node : parent->node;
+        m->node = flipsFrame(m->tag, backwards) ? flipped(end) : end;
+        m->node.reverse = false;
+        m->curve = edgeCurve(m->tag, backwards, curve);
+        m->reverse = backwards;
+        const CurveSegment edge = edgeOf(m);
         m->state = si_->allocState();
         CurvatureStateSpace::fromNode(m->node, m->state);
-        if (!si_->isValid(m->state) || !validator_->checkEdge(edgeStart, m->curve) ||
+        if (!si_->isValid(m->state) || !validator_->checkEdge(edge.start, m->curve) ||
             !userAcceptsEdge(goalSide ? m : parent, goalSide ? parent : m))
         {
             si_->freeState(m->state);
@@ -482,7 +535,7 @@ namespace lastmile
         return m;
     }
 
-    bool CurveBiRRT::isDuplicate(const Motion *parent, const PathNode &end)
+    bool CurveBiRRT::isDuplicate(const Motion *parent, const PathNode &end, bool backwards)
     {
         if (!(duplicateDistance_ > 0.0))
             return false;
@@ -490,7 +543,7 @@ namespace lastmile
         // same point with slightly different headings), each of which is then extended and exhausted in turn;
         // without them its nodes, and the iterations that "grow the smaller tree" gives it, go elsewhere.
         const bool goalSide = parent->tag == GOAL_TREE_TAG;
-        const PathNode node = goalSide ? flipped(end) : end;
+        const PathNode node = flipsFrame(parent->tag, backwards) ? flipped(end) : end;
         query_.node.pose = node.pose;
         bool found = false;
         std::vector<Motion *> none; // the filter answers every node false: only whether one matched is needed
@@ -511,20 +564,29 @@ namespace lastmile
         return !userMotionValidator_ || userMotionValidator_->checkMotion(from->state, to->state);
     }
 
-    CurveBiRRT::Motion *CurveBiRRT::nearestForward(Tree &tree, const Eigen::Vector2d &target)
+    CurveBiRRT::Motion *CurveBiRRT::nearestForward(Tree &tree, const Eigen::Vector2d &target, bool &backwards)
     {
         query_.node.pose = Pose2{target.x(), target.y(), 0.0};
         // A forward-only car reaches what lies ahead: distance plus the turn towards the target at the
         // minimum turning radius (in the node's driving frame: flipped for the goal tree). Nodes whose
         // curves are all tried are skipped; the candidate set widens until one is found.
         const double turnRadius = 1.0 / space_->vehicle().maxCurvature;
-        const auto cost = [&](const Motion *m)
+        const auto reach = [&](const Motion *m, bool back)
         {
-            if (m->exhausted)
+            if (back ? m->exhaustedReverse : m->exhausted)
                 return std::numeric_limits<double>::infinity();
-            const PathNode frame = m->tag == GOAL_TREE_TAG ? flipped(m->node) : m->node;
+            const PathNode frame = drivingFrame(m->tag, back, m);
             const Pose2 rel = relativePose(frame.pose, query_.node.pose);
             return planarNorm(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
+        };
+        // With reversing, the cheaper direction (a reversed reach weighted; still at least the distance).
+        const auto cost = [&](const Motion *m)
+        {
+            const double forward = reach(m, false);
+            if (!reverse_)
+                return forward;
+            const double back = reversingCosts_.reverseWeight * reach(m, true);
+            return back < forward ? back : forward;
         };
         std::vector<Motion *> nbrs;
         for (std::size_t k = NEAREST_CANDIDATES;; k *= 4)
@@ -542,7 +604,11 @@ namespace lastmile
                     best = {m, c};
             }
             if (best.item || nbrs.size() < k)
+            {
+                backwards = best.item && reverse_ &&
+                            reversingCosts_.reverseWeight * reach(best.item, true) < reach(best.item, false);
                 return best.item;
+            }
         }
     }
 
@@ -564,19 +630,21 @@ namespace lastmile
         }
     }
 
-    bool CurveBiRRT::finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link)
+    bool CurveBiRRT::finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link, bool backwards)
     {
-        // The link was solved in m's driving frame; for a goal-tree m it is the forward curve reversed.
+        // The link was solved in m's driving frame (drivingFrame()); edgeCurve() gives it in driving order.
         Motion *a = m->tag == START_TREE_TAG ? m : o;
         Motion *b = m->tag == START_TREE_TAG ? o : m;
-        const CubicCurvatureCurve forward = m->tag == START_TREE_TAG ? link : link.reversed();
-        if (!validator_->checkEdge(a->node, forward))
+        const CubicCurvatureCurve forward = edgeCurve(m->tag, backwards, link);
+        PathNode from = a->node;
+        from.reverse = backwards;
+        if (!validator_->checkEdge(from, forward))
             return false;
         // Equal pieces, each shorter than MAX_EDGE_CAR_FRACTION of the car: the timing layer relies on short edges.
         // The pieces' states are path vertices: each must pass the validity checker (and a user's motion
         // validator each piece) before any joins the tree.
         const std::vector<CurveSegment> pieces =
-            splitCurve(a->node, forward, MAX_EDGE_CAR_FRACTION * space_->vehicle().length);
+            splitCurve(from, forward, MAX_EDGE_CAR_FRACTION * space_->vehicle().length);
         std::vector<Motion *> mids;
         bool valid = true;
         for (std::size_t k = 1; k < pieces.size() && valid; ++k)
@@ -586,8 +654,10 @@ namespace lastmile
             mid->tag = START_TREE_TAG;
             mid->parent = from;
             mid->curve = pieces[k - 1].curve;
+            mid->reverse = backwards;
             mid->node = pieces[k].start;
             mid->node.s = 0.0;
+            mid->node.reverse = false;
             mid->state = si_->allocState();
             CurvatureStateSpace::fromNode(mid->node, mid->state);
             mids.push_back(mid);
@@ -608,11 +678,11 @@ namespace lastmile
             tStart_->add(mid);
             ++nodes_;
         }
-        buildSolution(last, b, pieces.back().curve);
+        buildSolution(last, b, pieces.back().curve, backwards);
         return true;
     }
 
-    void CurveBiRRT::buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link)
+    void CurveBiRRT::buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link, bool backwards)
     {
         std::vector<Motion *> chain;
         for (Motion *m = startSide; m; m = m->parent)
@@ -624,18 +694,19 @@ namespace lastmile
 
         std::vector<CurveSegment> segments;
         double s = 0.0;
-        const auto push = [&](const PathNode &from, const CubicCurvatureCurve &curve)
+        const auto push = [&](const PathNode &from, const CubicCurvatureCurve &curve, bool reverse)
         {
             CurveSegment seg{from, curve};
             seg.start.s = s;
+            seg.start.reverse = reverse;
             s += curve.length();
             segments.push_back(seg);
         };
         for (std::size_t i = 1; i < startCount; ++i)
-            push(chain[i - 1]->node, chain[i]->curve);
-        push(startSide->node, link);
+            push(chain[i - 1]->node, chain[i]->curve, chain[i]->reverse);
+        push(startSide->node, link, backwards);
         for (std::size_t i = startCount; i + 1 < chain.size(); ++i)
-            push(chain[i]->node, chain[i]->curve);
+            push(chain[i]->node, chain[i]->curve, chain[i]->reverse);
 
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
         for (const Motion *m : chain)
@@ -663,15 +734,28 @@ namespace lastmile
             report(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
         }
         if (isAnytime() && sampler_.hasEllipse()) // else focused when the ellipse is made
-            sampler_.focusEllipse(totalLength(solution_));
+            sampler_.focusEllipse(informedDiameter());
     }
 
     ob::Cost CurveBiRRT::routeCost(const std::vector<CurveSegment> &segments,
                                    const ompl::geometric::PathGeometric &path) const
     {
         // The path length objective sums distance(), which is each edge curve's arc length: summed
-        // directly, without solving every edge again.
+        // directly, without solving every edge again. With reversing, reversed metres and cusps cost more.
+        if (const auto *reversing = dynamic_cast<const ReversingLengthObjective *>(objective_.get()))
+            return ob::Cost(ReversingLengthObjective::routeCost(segments, reversing->costs()));
+        if (objectiveIsLength_ && reverse_)
+            return ob::Cost(ReversingLengthObjective::routeCost(segments, reversingCosts_));
         return objectiveIsLength_ ? ob::Cost(totalLength(segments)) : path.cost(objective_);
+    }
+
+    double CurveBiRRT::informedDiameter() const
+    {
+        // A route's length is at most its reversing cost (weight >= 1, penalty >= 0): a better route by
+        // that cost is shorter than the best cost, not necessarily than the best route's length.
+        const bool weighed = reverse_ && (objectiveIsLength_ ||
+                                          dynamic_cast<const ReversingLengthObjective *>(objective_.get()) != nullptr);
+        return weighed ? bestCost_.load() : totalLength(solution_);
     }
 
     bool CurveBiRRT::objectiveSatisfied() const
@@ -730,7 +814,7 @@ namespace lastmile
         const unsigned long routesBefore = routes_;
         const double firstCost = bestCost_.load();
         if (sampler_.hasEllipse()) // the solution may come from a solve before anytime mode was on
-            sampler_.focusEllipse(totalLength(solution_));
+            sampler_.focusEllipse(informedDiameter());
         while (!stop && !objectiveSatisfied())
         {
             // Goal roots keep coming as in the search for the first solution; a join is a candidate route.
@@ -809,7 +893,7 @@ namespace lastmile
                               Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y), eccentricity_,
                               ELLIPSE_MIN_SEMI_MAJOR_CARS * space_->vehicle().length);
         if (isAnytime() && !solution_.empty())
-            sampler_.focusEllipse(totalLength(solution_));
+            sampler_.focusEllipse(informedDiameter());
     }
 
     bool CurveBiRRT::growSmallerTree()
@@ -820,8 +904,9 @@ namespace lastmile
         Tree &tree = growStart ? tStart_ : tGoal_;
         Tree &other = growStart ? tGoal_ : tStart_;
         const Eigen::Vector2d target = drawSample();
-        Motion *near = nearestForward(tree, target);
-        Motion *m = near ? extend(near, target) : nullptr;
+        bool backwards = false;
+        Motion *near = nearestForward(tree, target, backwards);
+        Motion *m = near ? extend(near, target, backwards) : nullptr;
         if (!m)
             return false;
         tree->add(m);
@@ -838,7 +923,7 @@ namespace lastmile
         {
             if (!m->parent)
                 continue;
-            out.push_back(CurveSegment{tag == START_TREE_TAG ? m->parent->node : m->node, m->curve});
+            out.push_back(edgeOf(m));
         }
         return out;
     }

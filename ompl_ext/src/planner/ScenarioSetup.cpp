@@ -15,6 +15,8 @@ namespace lastmile
     {
         auto space = std::make_shared<CurvatureStateSpace>(scenario.vehicle);
         space->setBounds(scenario.bounds);
+        const bool reversing = scenario.vehicle.maxReverseSpeed > 0.0;
+        space->setReversing(reversing);
         auto ss = std::make_shared<ompl::geometric::SimpleSetup>(space);
         const ompl::base::SpaceInformationPtr &si = ss->getSpaceInformation();
         auto world = std::make_shared<const CollisionWorld>(scenario);
@@ -31,7 +33,9 @@ namespace lastmile
         g.pose = scenario.goal.pose;
         ss->setGoal(
             std::make_shared<PoseGoalRegion>(si, g, scenario.goal.positionTolerance, scenario.goal.headingTolerance));
-        ss->setPlanner(std::make_shared<CurveBiRRT>(si));
+        auto planner = std::make_shared<CurveBiRRT>(si);
+        planner->setReverse(reversing);
+        ss->setPlanner(planner);
         return ss;
     }
 } // namespace lastmile

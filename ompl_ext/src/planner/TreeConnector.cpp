@@ -33,9 +33,9 @@ namespace lastmile
         constexpr double MIN_LINK_DISTANCE = 1e-6;
     } // namespace
 
-    PathNode TreeConnector::frameOf(const Motion *m, const Motion *x)
+    PathNode TreeConnector::frameOf(const Motion *m, const Motion *x) const
     {
-        return m->tag == CurveBiRRT::GOAL_TREE_TAG ? flipped(x->node) : x->node;
+        return CurveBiRRT::drivingFrame(m->tag, reverse_, x);
     }
 
     bool TreeConnector::turnAllowsLink(double dtheta, double dkappa, double maxLength) const
@@ -117,6 +117,19 @@ namespace lastmile
     {
         if (other->size() == 0)
             return false;
+        for (bool backwards : planner_.directions())
+        {
+            reverse_ = backwards;
+            const bool joined = connectOneWay(m, other);
+            reverse_ = false;
+            if (joined)
+                return true;
+        }
+        return false;
+    }
+
+    bool TreeConnector::connectOneWay(Motion *m, Tree &other)
+    {
         const PathNode X = frameOf(m, m);
         const std::vector<Motion *> nbrs = connectionCandidates(m, other, X);
         int solves = 0;
@@ -151,7 +164,7 @@ namespace lastmile
         // cannot be linked before anything else (and before counting a solve): such nodes are left out of
         // the query before it sorts (same candidates in the same order otherwise; in a dense tree most of
         // the thousands within the radius face the wrong way).
-        const bool goalSide = m->tag == CurveBiRRT::GOAL_TREE_TAG;
+        const bool goalSide = CurveBiRRT::flipsFrame(m->tag, reverse_);
         const double maxLength = maxLinkLength();
         std::vector<Motion *> rest;
         other->nearestR(m, radius, rest,
@@ -172,7 +185,7 @@ namespace lastmile
         if (planner_.motionDistance(m, o) > planner_.connectionRadius_)
             return false;
         CubicCurvatureCurve link;
-        return solveLink(X, Y, maxLinkLength(), link, &solves) && planner_.finishLink(m, o, link);
+        return solveLink(X, Y, maxLinkLength(), link, &solves) && planner_.finishLink(m, o, link, reverse_);
     }
 
     bool TreeConnector::connectViaMidState(Motion *m, Motion *o, const PathNode &X, const PathNode &Y)
@@ -203,11 +216,11 @@ namespace lastmile
                 if (!solveLink(X, M, v.length, c1) || !solveLink(M, Y, v.length, c2))
                     continue;
                 // M joins m's tree; then the second curve is the link.
-                Motion *mid = planner_.makeChild(m, c1, M);
+                Motion *mid = planner_.makeChild(m, c1, M, reverse_);
                 if (!mid)
                     continue;
                 addToOwnTree(mid);
-                return planner_.finishLink(mid, o, c2);
+                return planner_.finishLink(mid, o, c2, reverse_);
             }
         return false;
     }
@@ -223,11 +236,11 @@ namespace lastmile
         if (std::abs(bearing) > planner_.connectionMaxAngle_)
             return false;
         const std::size_t best =
-            entries.twoStepEntry(m->usedEntries, lib.nearestCurvatureLevel(X.kappa), Y, relY,
+            entries.twoStepEntry(m->usedFor(reverse_), lib.nearestCurvatureLevel(X.kappa), Y, relY,
                                  planner_.motionDistance(m, o), bearing, planner_.connectionRadius_);
         if (best == entries.none())
             return false;
-        entries.markUsed(m->usedEntries, best);
+        entries.markUsed(m->usedFor(reverse_), best);
         const CurveEntry &e = lib.entry(best);
         PathNode E = curveEnd(X, e.curve());
         E.kappa = e.kappaF;
@@ -236,11 +249,11 @@ namespace lastmile
         CubicCurvatureCurve link;
         if (!solveLink(E, Y, planner_.space_->vehicle().length, link))
             return false;
-        Motion *mid = planner_.makeChild(m, e.curve(), E);
+        Motion *mid = planner_.makeChild(m, e.curve(), E, reverse_);
         if (!mid)
             return false;
         addToOwnTree(mid);
-        return planner_.finishLink(mid, o, link);
+        return planner_.finishLink(mid, o, link, reverse_);
     }
 
     bool TreeConnector::steerConnect(Motion *m, Tree &other)
@@ -251,16 +264,32 @@ namespace lastmile
         const double turnRadius = 1.0 / planner_.space_->vehicle().maxCurvature;
         std::vector<Motion *> nbrs;
         nearestNodes(m, other, STEER_CANDIDATES, nbrs);
-        const PathNode X = frameOf(m, m);
-        const auto poseDistance = [&](const Motion *cand)
+        ScoredItem<Motion *> target = nothingChosen<Motion *>(nullptr);
+        bool targetBackwards = false;
+        for (bool backwards : planner_.directions())
         {
-            const Pose2 rel = relativePose(X.pose, frameOf(m, cand).pose);
-            return planarNorm(rel.x, rel.y) +
-                   turnRadius * (std::abs(std::atan2(rel.y, rel.x)) + std::abs(normalizeAngle(rel.theta)));
-        };
-        Motion *o = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), poseDistance).item;
+            reverse_ = backwards;
+            const PathNode X = frameOf(m, m);
+            const auto poseDistance = [&](const Motion *cand)
+            {
+                const Pose2 rel = relativePose(X.pose, frameOf(m, cand).pose);
+                return planarNorm(rel.x, rel.y) +
+                       turnRadius * (std::abs(std::atan2(rel.y, rel.x)) + std::abs(normalizeAngle(rel.theta)));
+            };
+            ScoredItem<Motion *> best = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), poseDistance);
+            if (backwards)
+                best.score *= planner_.reversingCosts_.reverseWeight;
+            if (best.item && (!target.item || best.score < target.score))
+            {
+                target = best;
+                targetBackwards = backwards;
+            }
+        }
         // (Steering the other tree's node towards m as well was measured: no better, slower.)
-        return o && steerTowards(m, o);
+        reverse_ = targetBackwards;
+        const bool joined = target.item && steerTowards(m, target.item);
+        reverse_ = false;
+        return joined;
     }
 
     bool TreeConnector::steerTowards(Motion *m, Motion *o)
@@ -273,23 +302,23 @@ namespace lastmile
         for (int step = 0; step < STEER_STEPS; ++step)
         {
             const PathNode from = frameOf(m, c);
-            const std::size_t best = entries.steerEntry(c->usedEntries, from, Y);
+            const std::size_t best = entries.steerEntry(c->usedFor(reverse_), from, Y);
             if (best == entries.none())
                 return false;
-            entries.markUsed(c->usedEntries, best);
+            entries.markUsed(c->usedFor(reverse_), best);
             const CurveEntry &e = entries.library().entry(best);
             PathNode end = curveEnd(from, e.curve());
             end.kappa = e.kappaF;
             end.s = 0.0;
-            if (planner_.isDuplicate(c, end))
+            if (planner_.isDuplicate(c, end, reverse_))
                 return false;
-            Motion *child = planner_.makeChild(c, e.curve(), end);
+            Motion *child = planner_.makeChild(c, e.curve(), end, reverse_);
             if (!child)
                 return false;
             addToOwnTree(child);
             planner_.updateClosestPair(child, other);
             c = child;
-            if (solveLink(end, Y, maxLinkLength(), link) && planner_.finishLink(c, o, link))
+            if (solveLink(end, Y, maxLinkLength(), link) && planner_.finishLink(c, o, link, reverse_))
                 return true;
         }
         return false;

@@ -11,3 +11,4 @@ endif()
 lastmile_add_gtest(NAME test_anytime_planner SOURCES AnytimeCurveBiRRTTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)
 lastmile_add_gtest(NAME test_generated_worlds_solvable SOURCES GeneratedWorldsSolvableTest.cpp LIBS lastmile::ompl_ext
                    LABELS ompl_ext planner)
+lastmile_add_gtest(NAME test_reversing_planner SOURCES ReversingTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)

@@ -16,6 +16,7 @@
 
 #include "lastmile/core/PathNode.h"
 #include "lastmile/ompl_ext/curves/CurveLibrary.h"
+#include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRTSampler.h"
 #include "lastmile/ompl_ext/planner/CurveEntrySelector.h"
 #include "lastmile/ompl_ext/planner/PlanarGridNearestNeighbors.h"
@@ -76,6 +77,17 @@ namespace lastmile
      *
      * The parts: CurveBiRRTSampler draws the samples, CurveEntrySelector chooses the table curves and
      * TreeConnector joins the trees; this class owns the trees and runs the loop.
+     *
+     * Reversing (opt-in, parameter reverse; it also turns on the space's reversing mode in setup()): both trees
+     * grow and join in either direction, and the direction may change only at tree nodes (cusps: the car
+     * stops there, and as the node's curvature is shared by its edges it does not steer while standing).
+     * A node is extended backwards in its travel frame: the body frame turned by pi with the curvature
+     * negated, so the table and the boundary-value solver serve reversed edges (for the goal tree, whose
+     * forward edges use the flipped frame, the unflipped one). The nearest node of a sample and its
+     * direction are chosen by the reach cost of each direction, the reversed one times reverse_weight;
+     * the direct connections are tried forward first. Routes are compared by ReversingLengthObjective's
+     * route cost (reverse_weight per reversed metre, cusp_penalty per cusp) when the objective is path
+     * length, or by that objective itself. Off (the default), the planner is exactly the forward-only one.
      *
      * Errors: the parameter setters throw std::invalid_argument for a value out of range, setup() throws
      * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
@@ -164,6 +176,16 @@ namespace lastmile
         double getImprovementTime() const { return improvementTime_; }
         /** \brief True when improvement_time > 0. */
         bool isAnytime() const { return improvementTime_ > 0.0; }
+        /** \brief Whether the trees may grow and join driving backwards (see the class description). */
+        void setReverse(bool on);
+        bool getReverse() const { return reverse_; }
+        /** \brief A reversed metre costs this many metres in the route cost (>= 1). \throws std::invalid_argument */
+        void setReverseWeight(double weight);
+        double getReverseWeight() const { return reversingCosts_.reverseWeight; }
+        /** \brief Each cusp costs this many metres in the route cost (>= 0). \throws std::invalid_argument */
+        void setCuspPenalty(double metres);
+        double getCuspPenalty() const { return reversingCosts_.cuspPenalty; }
+
         /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
         void setSeed(unsigned int seed);
         unsigned int getSeed() const { return seed_; }
@@ -219,6 +241,15 @@ namespace lastmile
             CubicCurvatureCurve curve;
             CurveEntrySelector::UsedEntries usedEntries; ///< the library entries already tried from this node
             bool exhausted{false};                       ///< every curve of its level tried: skipped as nearest node
+            bool reverse{false}; ///< the edge (see \e curve) is driven backwards; node.reverse stays false
+            CurveEntrySelector::UsedEntries usedReverseEntries; ///< as usedEntries, for backwards extensions
+            bool exhaustedReverse{false};                       ///< as exhausted, backwards
+
+            CurveEntrySelector::UsedEntries &usedFor(bool backwards)
+            {
+                return backwards ? usedReverseEntries : usedEntries;
+            }
+            bool &exhaustedFor(bool backwards) { return backwards ? exhaustedReverse : exhausted; }
             int tag{START_TREE_TAG};
             unsigned long id{0}; ///< creation order since clear()
         };
@@ -268,12 +299,26 @@ namespace lastmile
                                    const ompl::geometric::PathGeometric &path) const;
         /** \brief One iteration: sample, extend the smaller tree, connect; true when the trees are joined. */
         bool growSmallerTree();
+        /** \brief The directions the trees grow in: forward, and backwards with reversing on. */
+        const std::vector<bool> &directions() const;
+        /**
+         * \brief True when a curve from \e x of a tree tagged \e tag in direction \e backwards is solved in the
+         * flipped frame (theta + pi, -kappa): the goal tree forward, the start tree backwards.
+         */
+        static bool flipsFrame(int tag, bool backwards) { return (tag == GOAL_TREE_TAG) != backwards; }
+        /** \brief \e x's node in the frame its tree's curves in direction \e backwards are solved in. */
+        static PathNode drivingFrame(int tag, bool backwards, const Motion *x);
+        /** \brief The edge curve (steering curvature, driving order) of a curve solved in that frame. */
+        static CubicCurvatureCurve edgeCurve(int tag, bool backwards, const CubicCurvatureCurve &solved);
+        /** \brief The edge of \e m (its curve, from parent for the start tree, from m for the goal tree) as a segment.
+         */
+        CurveSegment edgeOf(const Motion *m) const;
         /** \brief A sample from the mixture or the ellipse (see the class description). */
         Eigen::Vector2d drawSample();
         /** \brief The mixture's centres: the nodes of start -> ... -> closest pair -> ... -> goal. */
         std::vector<Eigen::Vector2d> potentiallyShortestPath() const;
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
-        Motion *extend(Motion *near, const Eigen::Vector2d &target);
+        Motion *extend(Motion *near, const Eigen::Vector2d &target, bool backwards = false);
         /**
          * \brief The curve of library entry \e entry from \e frame (near's driving frame): the table's on the
          * grid, else solved online from frame's curvature; false when that has no feasible curve.
@@ -283,22 +328,25 @@ namespace lastmile
          * \brief Check the link (solved in m's driving frame) between m and o and, when valid, split it into
          * pieces shorter than the car (new start-tree nodes) and record the solution.
          */
-        bool finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link);
+        bool finishLink(Motion *m, Motion *o, const CubicCurvatureCurve &link, bool backwards = false);
         /** \brief The child of \e parent reached by \e curve (in the parent's driving frame) ending at \e end; nullptr
          * when invalid. */
-        Motion *makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end);
+        Motion *makeChild(Motion *parent, const CubicCurvatureCurve &curve, const PathNode &end,
+                          bool backwards = false);
         /**
          * \brief True when duplicate pruning is on and a node of \e parent's tree lies within its tolerances of
          * \e end (given in the parent's driving frame, as extend() computes it: flipped for the goal tree).
          */
-        bool isDuplicate(const Motion *parent, const PathNode &end);
+        bool isDuplicate(const Motion *parent, const PathNode &end, bool backwards = false);
         /** \brief True without a user's motion validator, else its verdict on the motion \e from -> \e to. */
         bool userAcceptsEdge(const Motion *from, const Motion *to) const;
         /** \brief Among the Euclidean nearest nodes, the one cheapest to drive to \e target (distance + turn). */
-        Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target);
+        Motion *nearestForward(Tree &tree, const Eigen::Vector2d &target, bool &backwards);
         void updateClosestPair(Motion *m, Tree &other);
         /** \brief The route through the link: the solution when it is the first, or (anytime) better. */
-        void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link);
+        void buildSolution(Motion *startSide, Motion *goalSide, const CubicCurvatureCurve &link, bool backwards);
+        /** \brief The length the informed set is focused on: the route's length, or its cost with reversing on. */
+        double informedDiameter() const;
         /** \brief Make the route the solution: ProblemDefinition, callback, best cost, informed set. */
         void recordSolution(std::vector<CurveSegment> segments,
                             const std::shared_ptr<ompl::geometric::PathGeometric> &path, ompl::base::Cost cost);
@@ -332,6 +380,8 @@ namespace lastmile
         std::string tableFile_;
         unsigned int seed_{0};
         double improvementTime_{0.0};
+        bool reverse_{false};
+        ReversingCosts reversingCosts_;
         ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())
         bool objectiveIsLength_{true};                   ///< objective_ is exactly PathLengthOptimizationObjective
 

@@ -22,6 +22,10 @@ namespace lastmile
      * the planner (CurveBiRRT::makeChild(), CurveBiRRT::finishLink(), which checks the joining curve
      * and records the solution).
      *
+     * With the planner's reversing on, every way is tried forward first and then backwards (the curves
+     * solved in the other frame, CurveBiRRT::drivingFrame()); the steering connection takes the direction
+     * whose target is better placed (a reversed one weighted by the reverse weight).
+     *
      * Errors: none is thrown; each way returns true when it joined the trees, false otherwise
      * (nothing fits, a curve is infeasible or invalid).
      */
@@ -63,8 +67,10 @@ namespace lastmile
         void forgetNearestNodes();
 
     private:
-        /** \brief \e x's node in the driving frame of \e m's tree (flipped for the goal tree). */
-        static PathNode frameOf(const Motion *m, const Motion *x);
+        /** \brief \e x's node in the frame of \e m's tree's curves in the direction being tried. */
+        PathNode frameOf(const Motion *m, const Motion *x) const;
+        /** \brief connect() in the direction being tried. */
+        bool connectOneWay(Motion *m, Tree &other);
         /**
          * \brief other's nodes to try, nearest first: the MAX_CONNECTION_CANDIDATES nearest within the
          * two-step reach (all ways), then the rest within the connection radius whose turn allows a link
@@ -83,6 +89,8 @@ namespace lastmile
         void addToOwnTree(Motion *child);
 
         CurveBiRRT &planner_;
+        /** The direction being tried: true while connect() or steerConnect() tries backwards. */
+        bool reverse_{false};
         /** The last nearestNodes() query and its answer. */
         struct NearestQuery
         {

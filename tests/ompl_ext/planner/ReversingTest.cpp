@@ -1,0 +1,226 @@
+// CurveBiRRT with reversing on problems a forward-only car cannot solve: a three-point turn in a dead-end
+// street narrower than a forward U-turn needs, and reversing into a parking bay. Solves are bounded by
+// iterations and seeded; every returned path is checked densely by the checks written here.
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+
+#include "lastmile/core/Geometry2D.h"
+#include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+
+using namespace lastmile;
+namespace ob = ompl::base;
+
+namespace
+{
+    constexpr unsigned long ITERATIONS = 20000;
+    /** Spacing of the dense checks, m. */
+    constexpr double STEP = 0.05;
+
+    PolygonObstacle box(double x0, double y0, double x1, double y1)
+    {
+        return PolygonObstacle{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+    }
+
+    VehicleParams reversingCar()
+    {
+        VehicleParams v;
+        v.maxCurvatureRate = 0.5;
+        v.maxReverseSpeed = 1.0;
+        return v;
+    }
+
+    /**
+     * A street 8 m wide closed at both ends (the bounds are the street): the car faces the dead end at
+     * x = 30 and must leave facing the other way. A forward turn from heading 0 to heading pi with
+     * |kappa| <= kmax moves the centre sideways by at least 2/kmax = 8 m (while the heading is in (0, pi),
+     * dy = sin(theta) ds >= sin(theta) |dtheta| / kmax, which integrates to 2/kmax), and at both ends of the
+     * turn the car lies along the street, taking its width: 2/kmax + width = 9.8 m > 8 m. With the goal's
+     * heading tolerance of 0.1 the bound is (1 + cos 0.1)/kmax + width > 9.7 m. No forward path exists.
+     */
+    Scenario deadEndStreet()
+    {
+        Scenario sc;
+        sc.name = "dead_end";
+        sc.bounds = {0.0, 0.0, 30.0, 8.0};
+        sc.vehicle = reversingCar();
+        sc.start.pose = {22.0, 4.0, 0.0};
+        sc.goal.pose = {12.0, 4.0, M_PI};
+        sc.goal.positionTolerance = 0.5;
+        sc.goal.headingTolerance = 0.1;
+        return sc;
+    }
+
+    /**
+     * A lane y in [0, 6] with a bay 2.8 m wide and 5.6 m deep below it; the goal is in the bay facing out
+     * (+y). A forward path ends moving +y inside the bay, so it came from lower in the bay: the bay's end is
+     * 0.6 m behind the goal car's rear, shorter than any turn into the bay. Only reversing in parks there.
+     */
+    Scenario reverseInBay()
+    {
+        Scenario sc;
+        sc.name = "bay";
+        sc.bounds = {0.0, -6.0, 30.0, 6.0};
+        sc.vehicle = reversingCar();
+        sc.staticObstacles.emplace_back(box(-1.0, -7.0, 14.6, 0.0));
+        sc.staticObstacles.emplace_back(box(17.4, -7.0, 31.0, 0.0));
+        sc.staticObstacles.emplace_back(box(14.6, -7.0, 17.4, -5.6));
+        sc.start.pose = {5.0, 3.0, 0.0};
+        sc.goal.pose = {16.0, -3.0, M_PI / 2.0};
+        sc.goal.positionTolerance = 0.5;
+        sc.goal.headingTolerance = 0.1;
+        return sc;
+    }
+
+    struct PlanRun
+    {
+        bool solved{false};
+        std::vector<CurveSegment> segments;
+        double bestCost{0.0};
+    };
+
+    PlanRun solve(const Scenario &sc, unsigned seed, bool reverse, unsigned long iterations = ITERATIONS)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto ss = makeScenarioSetup(sc);
+        const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+        planner->setSeed(seed);
+        planner->setReverse(reverse);
+        ss->setup();
+        PlanRun run;
+        run.solved =
+            ss->solve(ob::PlannerTerminationCondition([&] { return planner->iterationCount() >= iterations; })) ==
+            ob::PlannerStatus::EXACT_SOLUTION;
+        run.segments = planner->solutionSegments();
+        run.bestCost = planner->bestCost();
+        return run;
+    }
+
+    /** Cusps of \e segs: junctions where the direction changes. */
+    int cuspCount(const std::vector<CurveSegment> &segs)
+    {
+        int cusps = 0;
+        for (std::size_t i = 1; i < segs.size(); ++i)
+            cusps += segs[i].start.reverse != segs[i - 1].start.reverse;
+        return cusps;
+    }
+
+    /**
+     * The dense checks of a path driven either way, every STEP along each edge: the exact car rectangle
+     * free and inside the bounds; each step moves along +-(cos theta, sin theta) as its edge's direction
+     * says and turns by +-kappa ds (so the direction changes only at the edges' junctions, the nodes);
+     * |kappa| and |dkappa| per step within the limits, at cusps too; junctions continuous in pose and
+     * curvature; starts at the start, ends in the goal region.
+     */
+    std::string pathViolation(const Scenario &sc, const std::vector<CurveSegment> &segs)
+    {
+        if (segs.empty())
+            return "empty path";
+        const VehicleParams &v = sc.vehicle;
+        std::ostringstream why;
+        PathNode previous = segs.front().at(0.0);
+        for (std::size_t k = 0; k < segs.size() && why.str().empty(); ++k)
+        {
+            const CurveSegment &seg = segs[k];
+            if (k > 0)
+            {
+                const PathNode e = segs[k - 1].end();
+                if (std::hypot(e.pose.x - seg.start.pose.x, e.pose.y - seg.start.pose.y) > 1e-6 ||
+                    std::abs(angleDifference(e.pose.theta, seg.start.pose.theta)) > 1e-6 ||
+                    std::abs(e.kappa - seg.start.kappa) > 1e-6)
+                    why << "discontinuous junction before edge " << k;
+            }
+            const double sign = seg.start.reverse ? -1.0 : 1.0;
+            const int n = std::max(1, static_cast<int>(std::ceil(seg.curve.length() / STEP)));
+            const double ds = seg.curve.length() / n;
+            for (int i = 0; i <= n && why.str().empty(); ++i)
+            {
+                const PathNode p = seg.at(seg.curve.length() * i / n);
+                if (rectangleHitsStaticObstacle(p.pose, sc))
+                    why << "collision in edge " << k;
+                else if (!rectangleInsideBounds(orientedRectangle(p.pose, v.length, v.width), sc.bounds))
+                    why << "out of bounds in edge " << k;
+                else if (std::abs(p.kappa) > v.maxCurvature * (1 + 1e-6))
+                    why << "|kappa| above the limit in edge " << k;
+                else if (std::abs(p.kappa - previous.kappa) >
+                         v.maxCurvatureRate * (i > 0 ? ds : 0.0) * (1 + 1e-6) + 1e-9)
+                    why << "curvature rate above the limit in edge " << k;
+                else if (i > 0)
+                {
+                    // The step's middle: the chord is ds (cos, sin) of its heading up to ds^3 kappa^2 / 24, and
+                    // Simpson's rule integrates the cubic curvature exactly: dtheta = +-(k0 + 4 km + k1) ds / 6.
+                    const PathNode m = seg.at(seg.curve.length() * (i - 0.5) / n);
+                    const double ex = previous.pose.x + sign * ds * std::cos(m.pose.theta);
+                    const double ey = previous.pose.y + sign * ds * std::sin(m.pose.theta);
+                    const double turn = sign * (previous.kappa + 4.0 * m.kappa + p.kappa) * ds / 6.0;
+                    if (std::hypot(p.pose.x - ex, p.pose.y - ey) > 1e-5)
+                        why << "position step against the direction flag in edge " << k;
+                    else if (std::abs(angleDifference(p.pose.theta, previous.pose.theta) - turn) > 1e-9)
+                        why << "heading step against the curvature in edge " << k;
+                }
+                previous = p;
+            }
+        }
+        if (!why.str().empty())
+            return why.str();
+        const PathNode first = segs.front().at(0.0);
+        if (std::hypot(first.pose.x - sc.start.pose.x, first.pose.y - sc.start.pose.y) > 1e-9 ||
+            std::abs(angleDifference(first.pose.theta, sc.start.pose.theta)) > 1e-9)
+            return "does not start at the start";
+        const Pose2 end = segs.back().end().pose;
+        if (std::hypot(end.x - sc.goal.pose.x, end.y - sc.goal.pose.y) > sc.goal.positionTolerance ||
+            std::abs(angleDifference(end.theta, sc.goal.pose.theta)) > sc.goal.headingTolerance)
+            return "does not end in the goal region";
+        return "";
+    }
+} // namespace
+
+// Reversing off on the dead-end street: no path (no forward path exists, see deadEndStreet()).
+TEST(Reversing, DeadEndStreetHasNoForwardPath)
+{
+    for (unsigned seed : {1u, 2u})
+        EXPECT_FALSE(solve(deadEndStreet(), seed, false, 5000).solved) << "seed " << seed;
+}
+
+TEST(Reversing, DeadEndStreetIsSolvedWithATurnInSeveralMoves)
+{
+    const Scenario sc = deadEndStreet();
+    int solved = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed)
+    {
+        const PlanRun run = solve(sc, seed, true);
+        if (!run.solved)
+            continue;
+        ++solved;
+        EXPECT_EQ(pathViolation(sc, run.segments), "") << "seed " << seed;
+        EXPECT_GE(cuspCount(run.segments), 1) << "seed " << seed;
+        EXPECT_NEAR(run.bestCost, ReversingLengthObjective::routeCost(run.segments, ReversingCosts{}), 1e-9);
+    }
+    EXPECT_GE(solved, 4);
+}
+
+TEST(Reversing, BayIsReachedOnlyByReversingIn)
+{
+    const Scenario sc = reverseInBay();
+    EXPECT_FALSE(solve(sc, 1, false, 5000).solved);
+    int solved = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed)
+    {
+        const PlanRun run = solve(sc, seed, true);
+        if (!run.solved)
+            continue;
+        ++solved;
+        EXPECT_EQ(pathViolation(sc, run.segments), "") << "seed " << seed;
+        EXPECT_TRUE(run.segments.back().start.reverse) << "seed " << seed << ": enters the bay backwards";
+    }
+    EXPECT_GE(solved, 4);
+}
