@@ -137,15 +137,23 @@ namespace lastmile
         if (options.shortcut && !plan.segments.empty())
         {
             const CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
-            plan.segments =
-                postProcessed([&](const auto &budget) { return shortcutter.shortcut(plan.segments, budget); },
-                              options.shortcutTimeLimit, ptc, plan.shortcutMs);
+            plan.segments = postProcessed(
+                [&](const auto &budget)
+                {
+                    return processPerStretch(plan.segments, [&](const auto &stretch)
+                                             { return shortcutter.shortcut(stretch, budget); });
+                },
+                options.shortcutTimeLimit, ptc, plan.shortcutMs);
         }
         if (options.optimize && !plan.segments.empty())
         {
             const CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
-            plan.segments = postProcessed([&](const auto &budget) { return optimizer.optimize(plan.segments, budget); },
-                                          options.optimizeTimeLimit, ptc, plan.optimizeMs);
+            plan.segments = postProcessed(
+                [&](const auto &budget) {
+                    return processPerStretch(plan.segments,
+                                             [&](const auto &stretch) { return optimizer.optimize(stretch, budget); });
+                },
+                options.optimizeTimeLimit, ptc, plan.optimizeMs);
         }
         if (plan.segments.empty())
             plan.status = ScenarioPlanStatus::NoPath;

@@ -15,7 +15,9 @@
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 
 using namespace lastmile;
 namespace ob = ompl::base;
@@ -105,13 +107,19 @@ namespace
         return run;
     }
 
-    /** Cusps of \e segs: junctions where the direction changes. */
+    /** The cusps of \e segs: the junctions where the direction changes. */
+    std::vector<PathNode> cusps(const std::vector<CurveSegment> &segs)
+    {
+        std::vector<PathNode> out;
+        for (std::size_t i = 1; i < segs.size(); ++i)
+            if (segs[i].start.reverse != segs[i - 1].start.reverse)
+                out.push_back(segs[i].start);
+        return out;
+    }
+
     int cuspCount(const std::vector<CurveSegment> &segs)
     {
-        int cusps = 0;
-        for (std::size_t i = 1; i < segs.size(); ++i)
-            cusps += segs[i].start.reverse != segs[i - 1].start.reverse;
-        return cusps;
+        return static_cast<int>(cusps(segs).size());
     }
 
     /**
@@ -223,4 +231,73 @@ TEST(Reversing, BayIsReachedOnlyByReversingIn)
         EXPECT_TRUE(run.segments.back().start.reverse) << "seed " << seed << ": enters the bay backwards";
     }
     EXPECT_GE(solved, 4);
+}
+
+// The whole pipeline on a hand-built scenario with max_reverse_speed > 0: the setup turns reversing on, and
+// the shortcut and the optimiser work on each stretch of one direction, so the cusps stay where they were.
+TEST(Reversing, PlanScenarioKeepsTheCuspsThroughShortcutAndOptimiser)
+{
+    const Scenario sc = deadEndStreet();
+    ScenarioPlanningOptions options = defaultQualityOptions(0.0);
+    options.seed = 3;
+    const auto stopAfterChecks = []
+    {
+        auto calls = std::make_shared<unsigned long>(0);
+        return ob::PlannerTerminationCondition([calls] { return ++*calls > 200000; });
+    };
+    const ScenarioPlan plan = planScenario(sc, stopAfterChecks, options);
+    ASSERT_TRUE(plan.solved());
+    EXPECT_TRUE(plan.planner->getReverse());
+    const std::vector<PathNode> before = cusps(plan.planner->solutionSegments());
+    const std::vector<PathNode> after = cusps(plan.segments);
+    ASSERT_GE(before.size(), 1u);
+    ASSERT_EQ(after.size(), before.size());
+    for (std::size_t i = 0; i < before.size(); ++i)
+    {
+        EXPECT_NEAR(after[i].pose.x, before[i].pose.x, 1e-6);
+        EXPECT_NEAR(after[i].pose.y, before[i].pose.y, 1e-6);
+        EXPECT_NEAR(angleDifference(after[i].pose.theta, before[i].pose.theta), 0.0, 1e-6);
+        EXPECT_NEAR(after[i].kappa, before[i].kappa, 1e-9);
+    }
+    EXPECT_EQ(pathViolation(sc, plan.segments), "");
+}
+
+// The reversing parameters are declared and checked: a reversed metre costs at least a forward one.
+TEST(Reversing, CostParametersAreDeclaredAndChecked)
+{
+    const auto ss = makeScenarioSetup(deadEndStreet());
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    EXPECT_TRUE(planner->getReverse()); // max_reverse_speed > 0
+    EXPECT_TRUE(planner->params().setParam("reverse_weight", "3"));
+    EXPECT_TRUE(planner->params().setParam("cusp_penalty", "7.5"));
+    EXPECT_EQ(planner->getReverseWeight(), 3.0);
+    EXPECT_EQ(planner->getCuspPenalty(), 7.5);
+    EXPECT_THROW(planner->setReverseWeight(0.5), std::invalid_argument);
+    EXPECT_THROW(planner->setCuspPenalty(-1.0), std::invalid_argument);
+    EXPECT_EQ(planner->getReverseWeight(), 3.0);
+    EXPECT_TRUE(planner->params().setParam("reverse", "0"));
+    EXPECT_FALSE(planner->getReverse());
+    Scenario forwardOnly = deadEndStreet();
+    forwardOnly.vehicle.maxReverseSpeed = 0.0;
+    const auto plain = std::dynamic_pointer_cast<CurveBiRRT>(makeScenarioSetup(forwardOnly)->getPlanner());
+    EXPECT_FALSE(plain->getReverse());
+}
+
+// With reversing, the OMPL path of the solution passes PathGeometric::check(): the space and the motion
+// validator follow the reversed edges (in the default mode the same path has motions no forward curve joins).
+TEST(Reversing, SolutionPathPassesOmplChecks)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto ss = makeScenarioSetup(deadEndStreet());
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    planner->setSeed(2);
+    ss->setup();
+    ASSERT_EQ(ss->solve(ob::PlannerTerminationCondition([&] { return planner->iterationCount() >= ITERATIONS; })),
+              ob::PlannerStatus::EXACT_SOLUTION);
+    ompl::geometric::PathGeometric path = ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    EXPECT_NEAR(path.length(), totalLength(planner->solutionSegments()), 1e-6);
+    auto *space = ss->getStateSpace()->as<CurvatureStateSpace>();
+    space->setReversing(false);
+    EXPECT_FALSE(path.check());
 }
