@@ -579,14 +579,18 @@ namespace lastmile
             const Pose2 rel = relativePose(frame.pose, query_.node.pose);
             return planarNorm(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
         };
-        // With reversing, the cheaper direction (a reversed reach weighted; still at least the distance).
+        // With reversing, the cheaper direction: a reversed reach weighted, and a change of direction at a node
+        // that is not a root (a cusp) penalised, as the route cost does (still at least the distance).
+        const auto directedReach = [&](const Motion *m, bool back)
+        {
+            const double cusp = m->parent && m->reverse != back ? reversingCosts_.cuspPenalty : 0.0;
+            return (back ? reversingCosts_.reverseWeight : 1.0) * reach(m, back) + cusp;
+        };
         const auto cost = [&](const Motion *m)
         {
-            const double forward = reach(m, false);
             if (!reverse_)
-                return forward;
-            const double back = reversingCosts_.reverseWeight * reach(m, true);
-            return back < forward ? back : forward;
+                return reach(m, false);
+            return std::min(directedReach(m, false), directedReach(m, true));
         };
         std::vector<Motion *> nbrs;
         for (std::size_t k = NEAREST_CANDIDATES;; k *= 4)
@@ -605,8 +609,7 @@ namespace lastmile
             }
             if (best.item || nbrs.size() < k)
             {
-                backwards = best.item && reverse_ &&
-                            reversingCosts_.reverseWeight * reach(best.item, true) < reach(best.item, false);
+                backwards = best.item && reverse_ && directedReach(best.item, true) < directedReach(best.item, false);
                 return best.item;
             }
         }

@@ -2,6 +2,8 @@
 // street narrower than a forward U-turn needs, and reversing into a parking bay. Solves are bounded by
 // iterations and seeded; every returned path is checked densely by the checks written here.
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -25,6 +27,8 @@ namespace ob = ompl::base;
 namespace
 {
     constexpr unsigned long ITERATIONS = 20000;
+    /** Iterations of an anytime solve (first solution and improvement together). */
+    constexpr unsigned long ANYTIME_ITERATIONS = 6000;
     /** Spacing of the dense checks, m. */
     constexpr double STEP = 0.05;
 
@@ -88,15 +92,19 @@ namespace
         bool solved{false};
         std::vector<CurveSegment> segments;
         double bestCost{0.0};
+        std::vector<CurveSegment> firstSegments;
     };
 
-    PlanRun solve(const Scenario &sc, unsigned seed, bool reverse, unsigned long iterations = ITERATIONS)
+    PlanRun solve(const Scenario &sc, unsigned seed, bool reverse, unsigned long iterations = ITERATIONS,
+                  bool anytime = false)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         const auto ss = makeScenarioSetup(sc);
         const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
         planner->setSeed(seed);
         planner->setReverse(reverse);
+        if (anytime)
+            planner->setImprovementTime(std::numeric_limits<double>::infinity());
         ss->setup();
         PlanRun run;
         run.solved =
@@ -104,6 +112,7 @@ namespace
             ob::PlannerStatus::EXACT_SOLUTION;
         run.segments = planner->solutionSegments();
         run.bestCost = planner->bestCost();
+        run.firstSegments = planner->firstSolutionSegments();
         return run;
     }
 
@@ -300,4 +309,32 @@ TEST(Reversing, SolutionPathPassesOmplChecks)
     auto *space = ss->getStateSpace()->as<CurvatureStateSpace>();
     space->setReversing(false);
     EXPECT_FALSE(path.check());
+}
+
+// Anytime mode with reversing: the route kept is never worse by the reversing cost than the first one
+// (the first is a candidate), and it stays valid.
+TEST(Reversing, AnytimeModeKeepsTheCheapestRoute)
+{
+    const Scenario sc = deadEndStreet();
+    double firstSum = 0.0, bestSum = 0.0;
+    int firstCusps = 0, bestCusps = 0, solved = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed)
+    {
+        const PlanRun run = solve(sc, seed, true, ANYTIME_ITERATIONS, true);
+        if (!run.solved)
+            continue;
+        ++solved;
+        const double first = ReversingLengthObjective::routeCost(run.firstSegments, ReversingCosts{});
+        EXPECT_NEAR(run.bestCost, ReversingLengthObjective::routeCost(run.segments, ReversingCosts{}), 1e-9);
+        EXPECT_LE(run.bestCost, first + 1e-9) << "seed " << seed;
+        EXPECT_EQ(pathViolation(sc, run.segments), "") << "seed " << seed;
+        firstSum += first;
+        bestSum += run.bestCost;
+        firstCusps += cuspCount(run.firstSegments);
+        bestCusps += cuspCount(run.segments);
+    }
+    ASSERT_GE(solved, 4);
+    std::printf("dead end, anytime: mean cost %.1f -> %.1f m, mean cusps %.1f -> %.1f over %d seeds\n",
+                firstSum / solved, bestSum / solved, static_cast<double>(firstCusps) / solved,
+                static_cast<double>(bestCusps) / solved, solved);
 }
