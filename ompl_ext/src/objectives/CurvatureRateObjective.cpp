@@ -9,19 +9,8 @@ namespace ob = ompl::base;
 
 namespace lastmile
 {
-    namespace
-    {
-        const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si, const char *who)
-        {
-            const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
-            if (!space)
-                throw std::invalid_argument(std::string(who) + ": needs a lastmile::CurvatureStateSpace");
-            return space;
-        }
-    } // namespace
-
     CurvatureRateObjective::CurvatureRateObjective(const ob::SpaceInformationPtr &si)
-        : ob::OptimizationObjective(si), space_(curvatureSpaceOf(si, "CurvatureRateObjective"))
+        : ob::OptimizationObjective(si), space_(curvatureStateSpaceOf(si, "CurvatureRateObjective"))
     {
         description_ = "Curvature rate";
     }

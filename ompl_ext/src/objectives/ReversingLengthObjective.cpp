@@ -10,19 +10,8 @@ namespace ob = ompl::base;
 
 namespace lastmile
 {
-    namespace
-    {
-        const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si)
-        {
-            const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
-            if (!space)
-                throw std::invalid_argument("ReversingLengthObjective: needs a lastmile::CurvatureStateSpace");
-            return space;
-        }
-    } // namespace
-
     ReversingLengthObjective::ReversingLengthObjective(const ob::SpaceInformationPtr &si, const ReversingCosts &costs)
-        : ob::OptimizationObjective(si), space_(curvatureSpaceOf(si)), costs_(costs)
+        : ob::OptimizationObjective(si), space_(curvatureStateSpaceOf(si, "ReversingLengthObjective")), costs_(costs)
     {
         requireValid(costs);
         description_ = "Path length with reversing";

@@ -219,4 +219,12 @@ namespace lastmile
         s->setPose(pose);
         s->setKappa(node.kappa);
     }
+
+    const CurvatureStateSpace *curvatureStateSpaceOf(const ob::SpaceInformationPtr &si, const std::string &who)
+    {
+        const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
+        if (!space)
+            throw std::invalid_argument(who + ": needs a lastmile::CurvatureStateSpace");
+        return space;
+    }
 } // namespace lastmile

@@ -150,10 +150,14 @@ namespace lastmile
         for (std::vector<CurveSegment> &stretch : stretches)
         {
             const bool backwards = stretch.front().start.reverse;
+            const PathNode first = stretch.front().start;
             std::vector<CurveSegment> done = process(backwards ? drivenOpposite(stretch) : stretch);
             if (done.empty())
                 return {};
             stretch = backwards ? drivenOpposite(done) : std::move(done);
+            // A reversed stretch's first state was the process's last one, kept only to its tolerance: exactly.
+            stretch.front().start.pose = first.pose;
+            stretch.front().start.kappa = first.kappa;
         }
         return joinStretches(stretches);
     }

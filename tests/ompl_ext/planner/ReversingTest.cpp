@@ -199,6 +199,21 @@ namespace
             return "does not end in the goal region";
         return "";
     }
+
+    /** The solved runs with reversing of seeds 1..\e seeds, each path checked by pathViolation(). */
+    std::vector<PlanRun> checkedSolvedRuns(const Scenario &sc, unsigned seeds)
+    {
+        std::vector<PlanRun> runs;
+        for (unsigned seed = 1; seed <= seeds; ++seed)
+        {
+            PlanRun run = solve(sc, seed, true);
+            if (!run.solved)
+                continue;
+            EXPECT_EQ(pathViolation(sc, run.segments), "") << sc.name << ", seed " << seed;
+            runs.push_back(std::move(run));
+        }
+        return runs;
+    }
 } // namespace
 
 // Reversing off on the dead-end street: no path (no forward path exists, see deadEndStreet()).
@@ -211,35 +226,23 @@ TEST(Reversing, DeadEndStreetHasNoForwardPath)
 TEST(Reversing, DeadEndStreetIsSolvedWithATurnInSeveralMoves)
 {
     const Scenario sc = deadEndStreet();
-    int solved = 0;
-    for (unsigned seed = 1; seed <= 5; ++seed)
+    const std::vector<PlanRun> runs = checkedSolvedRuns(sc, 5);
+    EXPECT_GE(runs.size(), 4u);
+    for (const PlanRun &run : runs)
     {
-        const PlanRun run = solve(sc, seed, true);
-        if (!run.solved)
-            continue;
-        ++solved;
-        EXPECT_EQ(pathViolation(sc, run.segments), "") << "seed " << seed;
-        EXPECT_GE(cuspCount(run.segments), 1) << "seed " << seed;
+        EXPECT_GE(cuspCount(run.segments), 1);
         EXPECT_NEAR(run.bestCost, ReversingLengthObjective::routeCost(run.segments, ReversingCosts{}), 1e-9);
     }
-    EXPECT_GE(solved, 4);
 }
 
 TEST(Reversing, BayIsReachedOnlyByReversingIn)
 {
     const Scenario sc = reverseInBay();
     EXPECT_FALSE(solve(sc, 1, false, 5000).solved);
-    int solved = 0;
-    for (unsigned seed = 1; seed <= 5; ++seed)
-    {
-        const PlanRun run = solve(sc, seed, true);
-        if (!run.solved)
-            continue;
-        ++solved;
-        EXPECT_EQ(pathViolation(sc, run.segments), "") << "seed " << seed;
-        EXPECT_TRUE(run.segments.back().start.reverse) << "seed " << seed << ": enters the bay backwards";
-    }
-    EXPECT_GE(solved, 4);
+    const std::vector<PlanRun> runs = checkedSolvedRuns(sc, 5);
+    EXPECT_GE(runs.size(), 4u);
+    for (const PlanRun &run : runs)
+        EXPECT_TRUE(run.segments.back().start.reverse) << "enters the bay backwards";
 }
 
 // The whole pipeline on a hand-built scenario with max_reverse_speed > 0: the setup turns reversing on, and
@@ -259,6 +262,9 @@ TEST(Reversing, PlanScenarioKeepsTheCuspsThroughShortcutAndOptimiser)
     EXPECT_TRUE(plan.planner->getReverse());
     const std::vector<PathNode> before = cusps(plan.planner->solutionSegments());
     const std::vector<PathNode> after = cusps(plan.segments);
+    // The stretches were worked on (a path handed over whole, cusps and all, comes back unchanged: the
+    // shortcutter and the optimiser find no valid forward curve across a reversed stretch).
+    EXPECT_GT(std::abs(plan.length - plan.rawLength), 1e-6);
     ASSERT_GE(before.size(), 1u);
     ASSERT_EQ(after.size(), before.size());
     for (std::size_t i = 0; i < before.size(); ++i)

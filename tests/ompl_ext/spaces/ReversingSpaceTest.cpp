@@ -5,11 +5,9 @@
 #include <ompl/base/ScopedState.h>
 
 #include "../../support/TestWorlds.h"
-#include "lastmile/ompl_ext/collision/CollisionWorld.h"
 #include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
-#include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
-#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 using namespace lastmile;
 namespace ob = ompl::base;
@@ -24,15 +22,11 @@ namespace
         return sc;
     }
 
-    ob::SpaceInformationPtr makeSi(const Scenario &sc, bool reversing)
+    /** The scenario's space information as the planner gets it; reversing from max_reverse_speed. */
+    ob::SpaceInformationPtr makeSi(Scenario sc, bool reversing)
     {
-        auto space = std::make_shared<CurvatureStateSpace>(sc.vehicle);
-        space->setBounds(sc.bounds);
-        space->setReversing(reversing);
-        auto si = std::make_shared<ob::SpaceInformation>(space);
-        auto world = std::make_shared<const CollisionWorld>(sc);
-        si->setStateValidityChecker(std::make_shared<FootprintValidityChecker>(si, world));
-        si->setMotionValidator(std::make_shared<CurveMotionValidator>(si, world));
+        sc.vehicle.maxReverseSpeed = reversing ? 1.0 : 0.0;
+        const ob::SpaceInformationPtr si = makeScenarioSetup(sc)->getSpaceInformation();
         si->setup();
         return si;
     }

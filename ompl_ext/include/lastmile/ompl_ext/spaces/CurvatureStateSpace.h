@@ -1,5 +1,8 @@
 #pragma once
 
+#include <string>
+
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -161,4 +164,10 @@ namespace lastmile
         CurveSolver solver_;
         bool reversing_{false};
     };
+
+    /**
+     * \brief \e si's state space as a CurvatureStateSpace (for the objectives and validators built on it).
+     * \throws std::invalid_argument "<who>: needs a lastmile::CurvatureStateSpace" when it is not one (or si is null)
+     */
+    const CurvatureStateSpace *curvatureStateSpaceOf(const ompl::base::SpaceInformationPtr &si, const std::string &who);
 } // namespace lastmile

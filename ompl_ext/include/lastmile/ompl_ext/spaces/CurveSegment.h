@@ -120,7 +120,8 @@ namespace lastmile
     /**
      * \brief \e process (a path improvement for forward paths, which keeps its ends) applied to every stretch
      * of one direction on its own, so nothing crosses a cusp: a forward stretch as it is, a reversed one as
-     * its drivenOpposite() (a forward path through the same poses), turned back afterwards; the stretches
+     * its drivenOpposite() (a forward path through the same poses), turned back afterwards, its first state
+     * kept exactly (it was the process's last, which the process keeps to its tolerance); the stretches
      * rejoined. A forward path without cusps goes to \e process unchanged. Empty when \e process returns
      * empty for a stretch.
      */
