@@ -31,12 +31,10 @@ namespace
         return si;
     }
 
+    /** Writes the state (x, y, theta, kappa) into \e s. */
     void set(ob::State *s, double x, double y, double th, double k)
     {
-        PathNode n;
-        n.pose = {x, y, th};
-        n.kappa = k;
-        CurvatureStateSpace::fromNode(n, s);
+        CurvatureStateSpace::fromNode(PathNode{Pose2{x, y, th}, k, 0.0, false}, s);
     }
 } // namespace
 
