@@ -32,8 +32,8 @@ namespace lastmile
      * @anchor gCurveBiRRT
      * @par Short description
      * \brief The paper's modified bi-RRT (its Algorithms 1-3) as an OMPL planner, for a
-     * CurvatureStateSpace: every edge is a cubic-curvature curve, the path is driven forward only
-     * and its curvature is continuous everywhere.
+     * CurvatureStateSpace: every edge is a cubic-curvature curve, the path is driven forward (with
+     * reversing on, also backwards, see below) and its curvature is continuous everywhere.
      *
      * @par External documentation
      * Y. Chen, H. Ye and M. Liu, Hierarchical Trajectory Planning for Autonomous Driving in Low-speed
@@ -78,7 +78,7 @@ namespace lastmile
      * The parts: CurveBiRRTSampler draws the samples, CurveEntrySelector chooses the table curves and
      * TreeConnector joins the trees; this class owns the trees and runs the loop.
      *
-     * Reversing (opt-in, parameter reverse; it also turns on the space's reversing mode in setup()): both trees
+     * Reversing (opt-in, parameter reverse; setup() sets the space's reversing mode to it): both trees
      * grow and join in either direction, and the direction may change only at tree nodes (cusps: the car
      * stops there, and as the node's curvature is shared by its edges it does not steer while standing).
      * A node is extended backwards in its travel frame: the body frame turned by pi with the curvature

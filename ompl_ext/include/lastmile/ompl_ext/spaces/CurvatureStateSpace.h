@@ -16,7 +16,8 @@ namespace lastmile
 {
     /**
      * \brief The state space (x, y, theta, kappa) of a forward-driving car with continuous curvature:
-     * SE(2) plus a bounded curvature kappa in [-kmax, kmax], holding the vehicle's limits.
+     * SE(2) plus a bounded curvature kappa in [-kmax, kmax], holding the vehicle's limits (driving
+     * backwards too in its reversing mode, setReversing()).
      *
      * The motion between two states is the cubic-curvature curve from the first to the second (the
      * boundary-value problem solved by CurveSolver, from kappa(from) to kappa(to)):
