@@ -9,19 +9,8 @@ namespace ob = ompl::base;
 
 namespace lastmile
 {
-    namespace
-    {
-        const CurvatureStateSpace *curvatureSpaceOf(const ob::SpaceInformationPtr &si, const char *who)
-        {
-            const auto *space = si ? dynamic_cast<const CurvatureStateSpace *>(si->getStateSpace().get()) : nullptr;
-            if (!space)
-                throw std::invalid_argument(std::string(who) + ": needs a lastmile::CurvatureStateSpace");
-            return space;
-        }
-    } // namespace
-
     CurvatureRateObjective::CurvatureRateObjective(const ob::SpaceInformationPtr &si)
-        : ob::OptimizationObjective(si), space_(curvatureSpaceOf(si, "CurvatureRateObjective"))
+        : ob::OptimizationObjective(si), space_(curvatureStateSpaceOf(si, "CurvatureRateObjective"))
     {
         description_ = "Curvature rate";
     }
@@ -33,7 +22,9 @@ namespace lastmile
 
     ob::Cost CurvatureRateObjective::motionCost(const ob::State *s1, const ob::State *s2) const
     {
-        const CurveSolverResult r = space_->connect(s1, s2);
+        bool reverse = false; // the same curvature profile either way, read from the other end
+        const CurveSolverResult r =
+            space_->connectEitherWay(CurvatureStateSpace::toNode(s1), CurvatureStateSpace::toNode(s2), reverse);
         return r.converged() ? ob::Cost(curveCost(r.curve)) : infiniteCost();
     }
 

@@ -203,16 +203,26 @@ namespace lastmile
         if (options.shortcut && !plan.segments.empty())
         {
             const CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
-            plan.segments =
-                postProcessed([&](const auto &budget) { return shortcutter.shortcut(plan.segments, budget); },
-                              options.shortcutTimeLimit, ptc, plan.shortcutMs);
+            plan.segments = postProcessed(
+                [&](const auto &budget)
+                {
+                    return processPerStretch(plan.segments, [&](const auto &stretch)
+                                             { return shortcutter.shortcut(stretch, budget); });
+                },
+                options.shortcutTimeLimit, ptc, plan.shortcutMs);
         }
         if (options.optimize && !plan.segments.empty())
         {
             CurvePathOptimizer optimizer(plan.setup->getSpaceInformation());
-            optimizer.setFreeEndCurvature(goalAdmitsAnyCurvature(*plan.setup));
-            plan.segments = postProcessed([&](const auto &budget) { return optimizer.optimize(plan.segments, budget); },
-                                          options.optimizeTimeLimit, ptc, plan.optimizeMs);
+            // A free end curvature only where the path's end is the goal's: a stretch processed on its
+            // own ends (or, reversed, starts) at a cusp, whose curvature the next stretch shares.
+            optimizer.setFreeEndCurvature(goalAdmitsAnyCurvature(*plan.setup) && !hasCusp(plan.segments));
+            plan.segments = postProcessed(
+                [&](const auto &budget) {
+                    return processPerStretch(plan.segments,
+                                             [&](const auto &stretch) { return optimizer.optimize(stretch, budget); });
+                },
+                options.optimizeTimeLimit, ptc, plan.optimizeMs);
         }
         if (plan.segments.empty())
             plan.status = ScenarioPlanStatus::NoPath;

@@ -1,5 +1,8 @@
 #pragma once
 
+#include <string>
+
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -13,7 +16,8 @@ namespace lastmile
 {
     /**
      * \brief The state space (x, y, theta, kappa) of a forward-driving car with continuous curvature:
-     * SE(2) plus a bounded curvature kappa in [-kmax, kmax], holding the vehicle's limits.
+     * SE(2) plus a bounded curvature kappa in [-kmax, kmax], holding the vehicle's limits (driving
+     * backwards too in its reversing mode, setReversing()).
      *
      * The motion between two states is the cubic-curvature curve from the first to the second (the
      * boundary-value problem solved by CurveSolver, from kappa(from) to kappa(to)):
@@ -82,6 +86,28 @@ namespace lastmile
         CurveSolverResult connect(const ompl::base::State *from, const ompl::base::State *to) const;
 
         /**
+         * \brief The curve that drives backwards from \e from to \e to (steering curvature over the distance
+         * driven, as a reversed CurveSegment holds it): the forward curve from \e to to \e from, read from its
+         * end (backwardsCurve()), since driving backwards traces the poses of the forward motion the other way.
+         */
+        CurveSolverResult connectBackwards(const PathNode &from, const PathNode &to) const;
+
+        /**
+         * \brief The motion from \e from to \e to: the forward curve; with reversing() on and no forward curve,
+         * the backwards one (then \e reverse is true). Without reversing exactly connect().
+         */
+        CurveSolverResult connectEitherWay(const PathNode &from, const PathNode &to, bool &reverse) const;
+
+        /**
+         * \brief Whether motions may be driven backwards (default off: a forward-only car). On, distance(),
+         * interpolate() and CurveMotionValidator follow the backwards curve between two states that no
+         * forward curve joins; a pair that both join is taken forward (the planner's reversed edges are
+         * between states no forward curve joins, the usual case for edges shorter than the car).
+         */
+        void setReversing(bool on) { reversing_ = on; }
+        bool reversing() const { return reversing_; }
+
+        /**
          * \brief Length estimate of a forward motion from \e from to \e to that needs no solve: with d the
          * distance, dtheta the wrapped heading change and beta the bearing of \e to seen from \e from,
          * d (dtheta^2/5 + 1) + 2|dtheta|/5 (Nagy and Kelly) + 2 max(0, |beta| - pi/2) / kmax (a target
@@ -137,5 +163,12 @@ namespace lastmile
 
         VehicleParams vehicle_;
         CurveSolver solver_;
+        bool reversing_{false};
     };
+
+    /**
+     * \brief \e si's state space as a CurvatureStateSpace (for the objectives and validators built on it).
+     * \throws std::invalid_argument "<who>: needs a lastmile::CurvatureStateSpace" when it is not one (or si is null)
+     */
+    const CurvatureStateSpace *curvatureStateSpaceOf(const ompl::base::SpaceInformationPtr &si, const std::string &who);
 } // namespace lastmile
