@@ -424,7 +424,9 @@ namespace lastmile::cli
             reportSearchFailure(r.search.status, o.timeLimit);
             if (!r.search.solved())
                 return r;
-            if (!scenario.movingObstacles.empty())
+            // The timing library also times a path with cusps (a stop and a dwell at each); the fastest
+            // profile below is for one direction.
+            if (!scenario.movingObstacles.empty() || hasCusp(r.search.segments))
                 timeAgainstObstacles(scenario, o, r);
             else
                 timeFastestProfile(scenario, r);
@@ -439,9 +441,8 @@ namespace lastmile::cli
                 outputs.write(o.svgPath,
                               viz::renderPlanSvg(r.pictured ? *r.pictured : scenario, *r.search.planner, segments));
                 if (r.timedAgainstObstacles)
-                    outputs.write(timingSvgPath(o.svgPath),
-                                  viz::drawTimingSvg(r.timed, segmentNodes(segments),
-                                                     {scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel}));
+                    outputs.write(timingSvgPath(o.svgPath), viz::drawTimingSvg(r.timed, segmentNodes(segments),
+                                                                               viz::profileLimits(scenario.vehicle)));
             }
             if (r.done())
             {

@@ -8,7 +8,7 @@
 namespace lastmile::viz
 {
     std::string drawTimingSvg(const timing::TimingResult &result, const GeometricPath &path,
-                              const timing::MotionLimits &limits)
+                              const ProfileLimits &limits)
     {
         const std::size_t n = path.size();
         const bool timed = result.timestamps.size() == n && n >= 2;
@@ -89,8 +89,8 @@ namespace lastmile::viz
         }
 
         // Speed and acceleration profiles from the dense trajectory.
-        drawSpeedAccelPanels(c, timed ? result.trajectory : Trajectory{}, tStart, tEnd,
-                             ProfileLimits{limits.maxSpeed, limits.maxAccel}, left, 4.0, width, profileH);
+        drawSpeedAccelPanels(c, timed ? result.trajectory : Trajectory{}, tStart, tEnd, limits, left, 4.0, width,
+                             profileH);
         c.text({left, H - 3.0}, std::string("Timing: ") + timing::toString(result.status) + " - " + result.message,
                12.0);
         return c.str();

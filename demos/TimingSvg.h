@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "PlotPanel.h"
 #include "lastmile/core/PathNode.h"
 #include "lastmile/timing/SegmentMotion.h"
 #include "lastmile/timing/TimingResult.h"
@@ -20,5 +21,5 @@ namespace lastmile::viz
      * draws the intervals only.
      */
     std::string drawTimingSvg(const timing::TimingResult &result, const GeometricPath &path,
-                              const timing::MotionLimits &limits);
+                              const ProfileLimits &limits);
 } // namespace lastmile::viz

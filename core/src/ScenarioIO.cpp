@@ -418,10 +418,8 @@ namespace lastmile
                                     keyOf(p, "max_accel"));
                 const std::string reverse = keyOf(p, "max_reverse_speed");
                 v.maxReverseSpeed = nonNegative(optionalNumber(j, p, "max_reverse_speed", 0.0), reverse);
-                // The format has the key so that files can say it; no planner or simulator drives backwards
-                // yet, so a positive value is refused here, where the file and key can be named.
-                if (v.maxReverseSpeed > 0.0)
-                    fail(reverse, "reversing is not supported yet (only 0, driving forward, is accepted)");
+                if (v.maxReverseSpeed > 0.0) // 0: forward only; a crawl backwards would time out every plan
+                    v.maxReverseSpeed = within(v.maxReverseSpeed, MAX_REVERSE_SPEED_RANGE, reverse);
                 return v;
             }
 

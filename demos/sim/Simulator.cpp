@@ -119,6 +119,9 @@ namespace lastmile::sim
                 continue;
             return text;
         }
+        if (scenario.vehicle.maxReverseSpeed > 0.0)
+            return "vehicle.max_reverse_speed: the closed loop drives forward only (lastmile plan plans and times "
+                   "reversing); set it to 0 to simulate";
         return {};
     }
 

@@ -64,8 +64,9 @@ namespace lastmile::sim
      * \brief Why the simulator cannot run \e scenario although the format allows it, or empty: a
      * sensing.rate_hz above MAX_SENSING_RATE_HZ (a huge rate ran for ever), a time_limit above
      * MAX_TIME_LIMIT_S (a run is kept in memory step by step; 1e300 s crashed) or a vehicle.max_speed above
-     * MAX_SIMULATED_SPEED (the step shrinks with the speed). Names the key, e.g. "time_limit: 1e+300 s is
-     * above the simulator's 3600 s".
+     * MAX_SIMULATED_SPEED (the step shrinks with the speed), or a vehicle.max_reverse_speed above 0 (the
+     * replanning loop drives forward only). Names the key, e.g. "time_limit: 1e+300 s is above the
+     * simulator's 3600 s".
      */
     std::string simulatorLimitProblem(const Scenario &scenario);
 

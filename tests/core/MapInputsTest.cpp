@@ -303,7 +303,7 @@ TEST(MapInputs, YamlFormErrorsNameTheScenarioKeyAndTheYamlKey)
                 "static_obstacles[0].unknown", "only allowed with \"yaml\"");
 }
 
-TEST(MapInputs, MaxReverseSpeedIsParsedAndAPositiveValueRefused)
+TEST(MapInputs, MaxReverseSpeedIsParsedWithinItsRange)
 {
     MapFolder folder;
     json j = minimalScenario();
@@ -313,7 +313,9 @@ TEST(MapInputs, MaxReverseSpeedIsParsedAndAPositiveValueRefused)
     j["vehicle"]["max_reverse_speed"] = -1;
     expectError(folder, j, "vehicle.max_reverse_speed", "must not be negative");
     j["vehicle"]["max_reverse_speed"] = 1.5;
-    expectError(folder, j, "vehicle.max_reverse_speed", "reversing is not supported yet");
+    EXPECT_EQ(folder.parse(j).vehicle.maxReverseSpeed, 1.5);
+    j["vehicle"]["max_reverse_speed"] = 1e-5; // a crawl: every reversing plan would run out of time
+    expectError(folder, j, "vehicle.max_reverse_speed", "must be in [0.1, 50] m/s");
 }
 
 TEST(MapInputs, TrajectoryCsvReadsSignedSpeed)

@@ -140,6 +140,11 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
         editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
     EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
+    // A car that may reverse: the loop drives forward only, so the run is refused, not driven wrong.
+    const std::string reversing =
+        editedPedestrian(dir, "reversing.json", [](nlohmann::json &j) { j["vehicle"]["max_reverse_speed"] = 1.0; });
+    EXPECT_EQ(cli::runSimulate({reversing, "--out", dir.file("reversing")}), cli::EXIT_BAD_INPUT);
+    EXPECT_FALSE(std::filesystem::exists(dir.file("reversing")));
     EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
               cli::EXIT_BAD_INPUT);
     EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory

@@ -398,8 +398,10 @@ namespace lastmile::test
         {
             if (!finiteRow(r))
                 return "a non-finite value" + at(r);
-            if (r.v < 0.0)
+            if (r.v < 0.0 && v.maxReverseSpeed <= 0.0)
                 return "negative speed" + at(r);
+            if (r.v < -v.maxReverseSpeed * (1.0 + tol))
+                return "speed " + std::to_string(r.v) + " below -max_reverse_speed" + at(r);
             if (r.v > v.maxSpeed * (1.0 + tol))
                 return "speed " + std::to_string(r.v) + " above max_speed" + at(r);
             if (std::abs(r.a) > v.maxAccel * (1.0 + tol))
@@ -422,12 +424,17 @@ namespace lastmile::test
                 return "s decreasing" + at(q);
             if (ds > o.maxRowDistanceStep + 1e-9)
                 return "rows more than " + std::to_string(o.maxRowDistanceStep) + " m apart" + at(q);
-            if (ds > v.maxSpeed * dt * (1.0 + tol))
-                return "mean speed between rows above max_speed" + at(q);
+            // A direction changes only at a row at rest (a cusp); the step's direction is its rows' sign.
+            if (p.v * q.v < 0.0)
+                return "direction changes without stopping" + at(q);
+            const double direction = p.v < 0.0 || q.v < 0.0 ? -1.0 : 1.0;
+            const double topSpeed = direction > 0.0 ? v.maxSpeed : v.maxReverseSpeed;
+            if (ds > topSpeed * dt * (1.0 + tol))
+                return "mean speed between rows above the direction's limit" + at(q);
             if (std::abs(q.v - p.v) > v.maxAccel * dt * (1.0 + tol))
                 return "speed change between rows above max_accel" + at(q);
             // Speed piecewise linear with at most one kink between rows: s within amax dt^2 / 4 of the trapezoid.
-            if (std::abs(ds - 0.5 * (p.v + q.v) * dt) > 0.25 * v.maxAccel * dt * dt * (1.0 + tol) + 1e-9)
+            if (std::abs(ds - 0.5 * direction * (p.v + q.v) * dt) > 0.25 * v.maxAccel * dt * dt * (1.0 + tol) + 1e-9)
                 return "s does not advance with the speeds" + at(q);
             if (std::isfinite(v.maxCurvatureRate) &&
                 std::abs(q.kappa - p.kappa) > v.maxCurvatureRate * ds * (1.0 + tol) + 1e-12)
@@ -449,7 +456,8 @@ namespace lastmile::test
                 std::min(1.5 * kmax * ds * ds, std::isfinite(rate) ? 1.01 * rate * std::pow(ds, 3) / 12.0 : INF);
             if (std::abs(cross(Point(std::cos(mid), std::sin(mid)), chord)) > sideways + c)
                 return "moved sideways to the heading" + at(q);
-            if (std::isfinite(rate) && std::abs(dtheta - 0.5 * (p.kappa + q.kappa) * ds) > 0.25 * rate * ds * ds + c)
+            if (std::isfinite(rate) &&
+                std::abs(dtheta - direction * 0.5 * (p.kappa + q.kappa) * ds) > 0.25 * rate * ds * ds + c)
                 return "heading change does not match the curvature" + at(q);
             return "";
         }

@@ -362,3 +362,44 @@ TEST(TrajectoryJudge, ObstaclesCsvOfARunFolderBecomesTheirScripts)
     EXPECT_THROW(test::movingObstaclesFromCsv(file.string(), sc), std::runtime_error);
     std::filesystem::remove(file);
 }
+
+// Reversing: 5 m forward, a 0.5 s stop, 5 m back to the start along the same line (theta stays the
+// body heading, v < 0, s counts on). It passes for a car with max_reverse_speed 1.5; the same rows
+// fail for a forward-only car (negative speed), above a 1 m/s reverse limit, and without the rows at
+// rest between the directions (a direction change without stopping).
+TEST(TrajectoryJudge, ReversingNeedsTheLimitAndAStopAtTheCusp)
+{
+    const Trajectory forward = drive(straight(), 5.0, 1.5, 1.0, 0.0);
+    Trajectory rows = forward;
+    const double tCusp = forward.back().t;
+    for (double t = tCusp + 0.02; t < tCusp + 0.5 - 1e-9; t += 0.02)
+    {
+        TrajectorySample r = forward.back();
+        r.t = t;
+        rows.push_back(r);
+    }
+    const std::size_t firstBack = rows.size();
+    for (std::size_t k = 1; k < forward.size(); ++k)
+    {
+        TrajectorySample r = forward[k];
+        r.t += tCusp + 0.5;
+        r.x = 5.0 - forward[k].s;
+        r.s = 5.0 + forward[k].s;
+        r.v = -forward[k].v;
+        r.a = -forward[k].a;
+        rows.push_back(r);
+    }
+    Scenario sc = worldFor(rows);
+    sc.vehicle.maxReverseSpeed = 1.5;
+    EXPECT_EQ(firstTrajectoryViolation(sc, rows), "");
+    sc.vehicle.maxReverseSpeed = 0.0;
+    EXPECT_TRUE(contains(firstTrajectoryViolation(sc, rows), "negative speed"));
+    sc.vehicle.maxReverseSpeed = 1.0;
+    EXPECT_TRUE(contains(firstTrajectoryViolation(sc, rows), "below -max_reverse_speed"));
+    sc.vehicle.maxReverseSpeed = 1.5;
+    Trajectory noStop(rows.begin(), rows.begin() + static_cast<long>(forward.size()) - 1); // ends still moving
+    noStop.insert(noStop.end(), rows.begin() + static_cast<long>(firstBack), rows.end());
+    for (std::size_t k = forward.size() - 1; k < noStop.size(); ++k)
+        noStop[k].t -= 0.5 + 0.02; // close the gap in time
+    EXPECT_TRUE(contains(firstTrajectoryViolation(sc, noStop), "direction changes without stopping"));
+}

@@ -83,7 +83,7 @@ namespace lastmile
     {
         if (const CollisionWorld *w = world())
         {
-            CurvePoseChain poses(start.pose, curve);
+            CurvePoseChain poses(start.pose, curve, start.reverse);
             const auto poseAt = [&](double s) { return poses.at(s); };
             if (!w->isMotionValid(poseAt, curve.length(), curvatureBound(curve), margin_))
                 return false;

@@ -7,17 +7,20 @@
 
 namespace lastmile
 {
-    CurvePoseChain::CurvePoseChain(const Pose2 &start, const CubicCurvatureCurve &curve)
-        : start_(start), startCos_(std::cos(start.theta)), startSin_(std::sin(start.theta)), curve_(curve)
+    CurvePoseChain::CurvePoseChain(const Pose2 &start, const CubicCurvatureCurve &curve, bool reverse)
+        : start_(start), startCos_(std::cos(start.theta)), startSin_(std::sin(start.theta)), reverse_(reverse),
+          curve_(curve)
     {
         known_[0] = Known{0.0, Pose2{0.0, 0.0, 0.0}, 1.0, 0.0};
     }
 
     Pose2 CurvePoseChain::toWorld(const Pose2 &local) const
     {
-        // compose(start, local) with the start's cosine and sine computed once.
-        return {start_.x + startCos_ * local.x - startSin_ * local.y,
-                start_.y + startSin_ * local.x + startCos_ * local.y, normalizeAngle(start_.theta + local.theta)};
+        // compose(start, local) with the start's cosine and sine computed once; driven backwards, the
+        // local pose is backwardsPose() of the curve's (x and theta mirrored).
+        const double x = reverse_ ? -local.x : local.x, theta = reverse_ ? -local.theta : local.theta;
+        return {start_.x + startCos_ * x - startSin_ * local.y, start_.y + startSin_ * x + startCos_ * local.y,
+                normalizeAngle(start_.theta + theta)};
     }
 
     Pose2 CurvePoseChain::at(double s)

@@ -38,11 +38,13 @@ namespace lastmile
     PathNode curveEnd(const PathNode &start, const CubicCurvatureCurve &curve)
     {
         // advanceAlongCurve(start, curve, curve.length()), with the curve's end pose remembered.
+        const Pose2 local = cachedEndPose(curve);
         PathNode out;
-        out.pose = compose(start.pose, cachedEndPose(curve));
+        out.pose = compose(start.pose, start.reverse ? backwardsPose(local) : local);
         out.pose.theta = normalizeAngle(out.pose.theta);
         out.kappa = curve.kappaAt(curve.length());
         out.s = start.s + curve.length();
+        out.reverse = start.reverse;
         return out;
     }
 

@@ -472,7 +472,7 @@ namespace
 // no pose between 0 and s has been asked for), and a fine step-by-step integration (5 cm steps from the
 // start, each by the curve's 8-point rule: ~1e-14 m), against which both are judged. The chain is asked in
 // a motion check's bisection order and in random order (beyond its capacity too), over 200 random curves
-// of 5 cm to 12 m.
+// of 5 cm to 12 m, half of them driven backwards.
 TEST(CurvePoseChain, PosesEqualTheIntegratedOnesInAnyOrder)
 {
     std::mt19937 rng(5);
@@ -485,6 +485,7 @@ TEST(CurvePoseChain, PosesEqualTheIntegratedOnesInAnyOrder)
         PathNode start;
         start.pose = Pose2{coordinate(rng), coordinate(rng), angle(rng)};
         start.kappa = curve.kappa0();
+        start.reverse = c % 4 >= 2;
         std::vector<double> order{0.0, curve.length()};
         if (c % 2 == 0)
             for (int depth = 1; depth <= 6; ++depth) // bisection: 1/2, then 1/4 and 3/4, ...
@@ -493,13 +494,13 @@ TEST(CurvePoseChain, PosesEqualTheIntegratedOnesInAnyOrder)
         else
             for (int i = 0; i < 90; ++i)
                 order.push_back(curve.length() * unit(rng));
-        CurvePoseChain chain(start.pose, curve);
+        CurvePoseChain chain(start.pose, curve, start.reverse);
         double smallestAsked = std::numeric_limits<double>::infinity();
         for (double s : order)
         {
             const Pose2 direct = advanceAlongCurve(start, curve, s).pose;
-            const Pose2 fine =
-                s > 0.0 ? compose(start.pose, curve.subCurve(0.0, s).sample(0.05).back().pose) : start.pose;
+            const Pose2 local = s > 0.0 ? curve.subCurve(0.0, s).sample(0.05).back().pose : Pose2{};
+            const Pose2 fine = compose(start.pose, start.reverse ? backwardsPose(local) : local);
             const Pose2 got = chain.at(s);
             EXPECT_EQ(got.theta, direct.theta);
             worstChain = std::max(worstChain, poseError(got, fine));

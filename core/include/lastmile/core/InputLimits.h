@@ -43,6 +43,8 @@ namespace lastmile
     constexpr ValueRange MAX_CURVATURE_RATE_RANGE{1e-4, 1e4, "1/m^2"};
     constexpr ValueRange MAX_SPEED_RANGE{0.1, 50.0, "m/s"};
     constexpr ValueRange MAX_ACCEL_RANGE{0.01, 20.0, "m/s^2"};
+    /** \brief A positive max_reverse_speed (0 means forward only). */
+    constexpr ValueRange MAX_REVERSE_SPEED_RANGE{0.1, 50.0, "m/s"};
     /** \brief Every x or y in a scenario (bounds, obstacles, start, goal, waypoints, grid origin), m. */
     constexpr ValueRange COORDINATE_RANGE{-1e6, 1e6, "m"};
     /** \brief Width and height of bounds, m. */
