@@ -39,17 +39,18 @@ namespace lastmile::cli
         constexpr double ROW_SPACING_S = 0.05;
 
         /**
-         * The fastest profile along arc length [0, L] from v0 to rest with v <= vmax, |a| <= amax: the
-         * forward/backward pass, v(s) = min(vmax, sqrt(v0^2 + 2 amax s), sqrt(2 amax (L - s))). (The
+         * The fastest profile along the path's arc length [s0, L] from v0 to rest with v <= vmax, |a| <= amax:
+         * the forward/backward pass, v(s) = min(vmax, sqrt(v0^2 + 2 amax (s - s0)), sqrt(2 amax (L - s))). (The
          * timing library has only the total time, so the profile lives here.) Time at each node from
          * the exact travel time of the piecewise-constant-acceleration motion between them.
          */
         Trajectory timeFastest(const GeometricPath &path, double v0, double vmax, double amax)
         {
-            const double L = path.back().s;
-            const auto speedAt = [&](double s) {
+            const double s0 = path.front().s, L = path.back().s;
+            const auto speedAt = [&](double s)
+            {
                 return std::min(
-                    {vmax, std::sqrt(v0 * v0 + 2.0 * amax * s), std::sqrt(std::max(0.0, 2.0 * amax * (L - s)))});
+                    {vmax, std::sqrt(v0 * v0 + 2.0 * amax * (s - s0)), std::sqrt(std::max(0.0, 2.0 * amax * (L - s)))});
             };
             Trajectory out;
             double t = 0.0;
@@ -395,23 +396,64 @@ namespace lastmile::cli
                 r.trajectory = r.timed.trajectory;
         }
 
-        /** The fastest profile along the path from start.v to a stop, if the car can stop within it. */
+        /**
+         * The fastest profile of \e segments: every stretch of one direction from rest (the first from
+         * \e v0) to rest at its direction's speed limit, the car standing timing::DEFAULT_CUSP_DWELL at each
+         * cusp (rows ROW_SPACING_S apart); v and a negative while reversing.
+         */
+        Trajectory timeFastestByStretch(const VehicleParams &vehicle, const std::vector<CurveSegment> &segments,
+                                        double v0)
+        {
+            Trajectory out;
+            for (const std::vector<CurveSegment> &stretch : splitAtCusps(segments))
+            {
+                const bool reverse = stretch.front().start.reverse;
+                const double vmax = reverse ? vehicle.maxReverseSpeed : vehicle.maxSpeed;
+                const Trajectory rows = refineInTime(
+                    timeFastest(sampleSegments(stretch, ROW_SPACING_M), out.empty() ? v0 : 0.0, vmax, vehicle.maxAccel),
+                    ROW_SPACING_S, stretch);
+                double shift = 0.0;
+                if (!out.empty()) // standing at the cusp; the stretch's first row ends the dwell
+                {
+                    const TrajectorySample stop = out.back();
+                    for (double wait = ROW_SPACING_S; wait < timing::DEFAULT_CUSP_DWELL - 1e-9; wait += ROW_SPACING_S)
+                    {
+                        out.push_back(stop);
+                        out.back().t = stop.t + wait;
+                    }
+                    shift = stop.t + timing::DEFAULT_CUSP_DWELL;
+                }
+                for (TrajectorySample row : rows)
+                {
+                    row.t += shift;
+                    if (reverse)
+                    {
+                        row.v = -row.v;
+                        row.a = -row.a;
+                    }
+                    out.push_back(row);
+                }
+            }
+            return out;
+        }
+
+        /** The fastest profile along the path from start.v to a stop (timeFastestByStretch()), if the car can
+            stop within its first stretch. */
         void timeFastestProfile(const Scenario &scenario, PlanOutcome &r)
         {
             const std::vector<CurveSegment> &segments = r.search.segments;
             const double v0 = std::max(0.0, scenario.start.v);
-            if (!std::isfinite(minimumPathTime(scenario, segments)))
+            const std::vector<CurveSegment> firstStretch = splitAtCusps(segments).front();
+            if (!std::isfinite(minimumPathTime(scenario, firstStretch)))
             {
                 r.status = "no_safe_timing";
                 std::fprintf(stderr,
-                             "lastmile plan: no safe timing: the car cannot stop at the goal from its start speed %g "
-                             "m/s within the path's %g m (braking at max_accel takes %g m)\n",
-                             v0, totalLength(segments), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
+                             "lastmile plan: no safe timing: the car cannot stop at the goal or first cusp from its "
+                             "start speed %g m/s within the path's %g m (braking at max_accel takes %g m)\n",
+                             v0, totalLength(firstStretch), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
                 return;
             }
-            const GeometricPath dense = sampleSegments(segments, ROW_SPACING_M);
-            r.trajectory = refineInTime(timeFastest(dense, v0, scenario.vehicle.maxSpeed, scenario.vehicle.maxAccel),
-                                        ROW_SPACING_S, segments);
+            r.trajectory = timeFastestByStretch(scenario.vehicle, segments, v0);
         }
 
         /** The path search, then its timing: against the scripted obstacles if there are any. */
@@ -424,9 +466,7 @@ namespace lastmile::cli
             reportSearchFailure(r.search.status, o.timeLimit);
             if (!r.search.solved())
                 return r;
-            // The timing library also times a path with cusps (a stop and a dwell at each); the fastest
-            // profile below is for one direction.
-            if (!scenario.movingObstacles.empty() || hasCusp(r.search.segments))
+            if (!scenario.movingObstacles.empty())
                 timeAgainstObstacles(scenario, o, r);
             else
                 timeFastestProfile(scenario, r);

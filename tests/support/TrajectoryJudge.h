@@ -27,9 +27,10 @@ namespace lastmile::test
          * keeps: the chord is at most ds and at least ds (1 - (kmax ds)^2 / 2); it leaves the mean heading
          * sideways by at most min(1.5 kmax ds^2, R ds^3 / 12); the heading change is the mean curvature
          * times ds within R ds^2 / 4 (the last two need a bounded R). A teleport or heading jump of a
-         * millimetre or a milliradian at rows 0.1 m apart breaks them.
+         * millimetre or a milliradian at rows 0.1 m apart breaks them. 1e-8: the curves' own accuracy (the
+         * solver's end tolerance), which shows where a car stands at a cusp between two stretches.
          */
-        double roundingTolerance{1e-9};
+        double roundingTolerance{1e-8};
         /** Rows at most this far apart (the format: 0.1 s and 0.1 m). */
         double maxRowTimeStep{0.1};
         double maxRowDistanceStep{0.1};

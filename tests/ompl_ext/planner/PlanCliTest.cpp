@@ -83,6 +83,56 @@ TEST(PlanCli, ShippedScenariosAndDiskWorldsWriteJudgedTrajectories)
     fs::remove_all(dir);
 }
 
+// The shipped reversing scenarios (a three-point turn in a dead end, reversing into a bay, parallel
+// parking): each is solved (first solution, seeds 1 and 2), the written trajectory passes the judge
+// with the car's reverse limit, and it drives backwards (a row with v < 0, all within the limit). The
+// control: the dead end with max_reverse_speed 0 has no forward path (a U-turn needs 2 / kmax + the
+// width = 9.8 m, the street is 8 m), so planning it times out (exit 1).
+TEST(PlanCli, ReversingScenariosWriteJudgedTrajectoriesThatReverse)
+{
+    const fs::path dir = tempDir();
+    for (const std::string name : {"three_point_turn", "reverse_bay_parking", "parallel_parking"})
+        for (const char *seed : {"1", "2"})
+        {
+            const std::string label = name + " seed " + seed;
+            const fs::path out = dir / (name + seed + ".csv");
+            ASSERT_EQ(lastmile::cli::runPlan({scenario(name), "--out", out.string(), "--seed", seed, "--time-limit",
+                                              HANG_GUARD_S, "--first-solution"}),
+                      0)
+                << label;
+            const lastmile::Scenario sc = lastmile::loadScenario(scenario(name));
+            expectJudgedValid(sc, out, label);
+            double mostBackwards = 0.0;
+            for (const lastmile::TrajectorySample &r : lastmile::readTrajectoryCsv(out.string()))
+                mostBackwards = std::min(mostBackwards, r.v);
+            EXPECT_LT(mostBackwards, 0.0) << label;
+            EXPECT_GE(mostBackwards, -sc.vehicle.maxReverseSpeed * (1.0 + 1e-9)) << label;
+        }
+    std::string text;
+    {
+        std::FILE *f = std::fopen(scenario("three_point_turn").c_str(), "r");
+        ASSERT_NE(f, nullptr);
+        char buf[4096];
+        for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;)
+            text.append(buf, n);
+        std::fclose(f);
+    }
+    const std::string key = "\"max_reverse_speed\": 1.5";
+    ASSERT_NE(text.find(key), std::string::npos);
+    text.replace(text.find(key), key.size(), "\"max_reverse_speed\": 0");
+    const fs::path forwardOnly = dir / "forward_only.json", out = dir / "forward_only.csv";
+    {
+        std::FILE *f = std::fopen(forwardOnly.string().c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        std::fwrite(text.data(), 1, text.size(), f);
+        std::fclose(f);
+    }
+    EXPECT_EQ(lastmile::cli::runPlan({forwardOnly.string(), "--out", out.string(), "--time-limit", "1"}),
+              lastmile::cli::EXIT_NOT_DONE);
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
+}
+
 // The default (the first path improved for 55 % of --time-limit, then shortened) against
 // --first-solution (the paper's first path): every shipped scenario is solved both ways, both files pass
 // the judge, the default is never longer (the first path is its first candidate and the shortcut never
