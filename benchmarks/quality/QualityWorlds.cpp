@@ -52,6 +52,8 @@ namespace lastmile::bench
         for (const auto &file : files)
         {
             Scenario sc = loadScenario(file.string());
+            if (sc.vehicle.maxReverseSpeed > 0.0) // the comparison is of forward-only paths
+                continue;
             sc.movingObstacles.clear();
             worlds.push_back({"scenario", std::move(sc)});
         }
