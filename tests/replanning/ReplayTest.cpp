@@ -28,6 +28,10 @@ namespace
     /** CPU time burnt at every check of the termination condition, s: about twice a CurveBiRRT
         iteration, so the slowed planner takes about three times as long. */
     constexpr double BURN_PER_CHECK = 100e-6;
+    /** The slow-down of the clock-budget comparison, s per check: several times a check's own cost even
+        in a sanitizer build (60-130 us there), so that the slowed planner's rate is well below 0.7 of
+        the full-speed one whatever the host's speed. */
+    constexpr double CLOCK_BUDGET_BURN_PER_CHECK = 300e-6;
 
     double threadCpuSeconds()
     {
@@ -184,7 +188,7 @@ TEST(Replay, ClockBudgetSearchesDoFewerIterationsOnASlowerPlanner)
     // The clock budget under the same slow-down: the searches that run to their budget do fewer
     // iterations (the burnt CPU time counts in the budget), so the run depends on the host's speed.
     const SimulatedRun fast = simulate(replanning::threadCpuTimeBudget(), 0.0);
-    const SimulatedRun slow = simulate(replanning::threadCpuTimeBudget(), BURN_PER_CHECK);
+    const SimulatedRun slow = simulate(replanning::threadCpuTimeBudget(), CLOCK_BUDGET_BURN_PER_CHECK);
     const std::vector<Search> fastAtBudget = searchesAtBudget(*fast.log), slowAtBudget = searchesAtBudget(*slow.log);
     ASSERT_FALSE(fastAtBudget.empty());
     ASSERT_FALSE(slowAtBudget.empty());
