@@ -253,7 +253,8 @@ namespace lastmile::cli
         {
             po::options_description desc(
                 "lastmile plan [SCENARIO.json] --out traj.csv [options]\n\n"
-                "Plans a forward, curvature-continuous path with CurveBiRRT, improves it for 55 %\n"
+                "Plans a curvature-continuous path with CurveBiRRT (reversing with cusps when\n"
+                "vehicle.max_reverse_speed > 0), improves it for 55 %\n"
                 "of --time-limit (anytime, by --objective, restarting the search every quarter of\n"
                 "that and keeping the best route), shortens and smooths it, and writes it\n"
                 "timed with the fastest profile max_speed/max_accel allow (start.v to a stop),\n"
@@ -397,15 +398,15 @@ namespace lastmile::cli
         }
 
         /**
-         * The fastest profile of \e segments: every stretch of one direction from rest (the first from
-         * \e v0) to rest at its direction's speed limit, the car standing timing::DEFAULT_CUSP_DWELL at each
-         * cusp (rows ROW_SPACING_S apart); v and a negative while reversing.
+         * The fastest profile of a path cut at its cusps (splitAtCusps()): every stretch of one direction from rest
+         * (the first from \e v0) to rest at its direction's speed limit, the car standing timing::DEFAULT_CUSP_DWELL at
+         * each cusp (rows ROW_SPACING_S apart); v and a negative while reversing.
          */
-        Trajectory timeFastestByStretch(const VehicleParams &vehicle, const std::vector<CurveSegment> &segments,
-                                        double v0)
+        Trajectory timeFastestByStretch(const VehicleParams &vehicle,
+                                        const std::vector<std::vector<CurveSegment>> &stretches, double v0)
         {
             Trajectory out;
-            for (const std::vector<CurveSegment> &stretch : splitAtCusps(segments))
+            for (const std::vector<CurveSegment> &stretch : stretches)
             {
                 const bool reverse = stretch.front().start.reverse;
                 const double vmax = reverse ? vehicle.maxReverseSpeed : vehicle.maxSpeed;
@@ -443,7 +444,8 @@ namespace lastmile::cli
         {
             const std::vector<CurveSegment> &segments = r.search.segments;
             const double v0 = std::max(0.0, scenario.start.v);
-            const std::vector<CurveSegment> firstStretch = splitAtCusps(segments).front();
+            const std::vector<std::vector<CurveSegment>> stretches = splitAtCusps(segments);
+            const std::vector<CurveSegment> &firstStretch = stretches.front();
             if (!std::isfinite(minimumPathTime(scenario, firstStretch)))
             {
                 r.status = "no_safe_timing";
@@ -453,7 +455,7 @@ namespace lastmile::cli
                              v0, totalLength(firstStretch), v0 * v0 / (2.0 * scenario.vehicle.maxAccel));
                 return;
             }
-            r.trajectory = timeFastestByStretch(scenario.vehicle, segments, v0);
+            r.trajectory = timeFastestByStretch(scenario.vehicle, stretches, v0);
         }
 
         /** The path search, then its timing: against the scripted obstacles if there are any. */

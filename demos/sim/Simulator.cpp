@@ -268,9 +268,8 @@ namespace lastmile::sim
         res.paths = loop.paths();
         res.collidedWhileMoving = res.collided && movedWithin(res.trace, res.collisionTime, MOVING_WINDOW_S);
         if (!res.paths.empty() && !res.paths.front().empty())
-            res.obstacleFreeTime =
-                timing::minimumTraversalTime(res.paths.front().back().end().s - res.paths.front().front().start.s,
-                                             scenario.start.v, timing::MotionLimits{veh.maxSpeed, veh.maxAccel});
+            res.obstacleFreeTime = timing::minimumTraversalTime(totalLength(res.paths.front()), scenario.start.v,
+                                                                timing::MotionLimits{veh.maxSpeed, veh.maxAccel});
         return res;
     }
 
