@@ -5,6 +5,7 @@ add_library(lastmile_timing
     src/ObstaclePrediction.cpp
     src/ScriptedObstaclePrediction.cpp
     src/ConstantVelocityPrediction.cpp
+    src/ManeuverEnvelopePrediction.cpp
     src/PathGeometry.cpp
     src/SafeIntervalCalculator.cpp
     src/SegmentMotion.cpp

@@ -135,6 +135,7 @@ int main(int argc, char **argv)
     bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
     bool collisionFolders = false;
     std::string objective = "length";
+    double maneuverHorizon = -1.0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -154,6 +155,8 @@ int main(int argc, char **argv)
         "first-solution", po::bool_switch(&firstSolution),
         "every path is the planner's first (the paper's behaviour; default: improved, then shortened)")(
         "objective", po::value(&objective)->default_value(objective), "the improvement's objective: length | smooth")(
+        "maneuver-horizon", po::value(&maneuverHorizon),
+        "look-ahead of the moving tracks' manoeuvre envelopes, s (0: constant velocity only; default: the loop's)")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
@@ -213,6 +216,8 @@ int main(int argc, char **argv)
         }
         set.config.firstSolution = firstSolution;
         set.config.objective = objective;
+        if (maneuverHorizon >= 0.0)
+            set.config.carManeuvers.horizon = set.config.pedestrianManeuvers.horizon = maneuverHorizon;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());

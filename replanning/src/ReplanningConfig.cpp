@@ -17,6 +17,10 @@ namespace lastmile::replanning
         {
             return std::isfinite(v) && v >= 0.0;
         }
+        bool usable(const timing::ManeuverLimits &m)
+        {
+            return nonNegative(m.yawRate) && nonNegative(m.accel) && nonNegative(m.horizon);
+        }
     } // namespace
 
     timing::TrackerConfig replanningTrackerConfig()
@@ -38,6 +42,10 @@ namespace lastmile::replanning
             return "uncertaintyCapTime must be >= 0";
         if (!nonNegative(uncertaintyInflation))
             return "uncertaintyInflation must be >= 0";
+        if (!usable(carManeuvers))
+            return "carManeuvers: yawRate, accel and horizon must be finite and >= 0";
+        if (!usable(pedestrianManeuvers))
+            return "pedestrianManeuvers: yawRate, accel and horizon must be finite and >= 0";
         if (!nonNegative(replanTimer))
             return "replanTimer must be >= 0";
         if (!positive(initialPlanTime) || !positive(replanPlanTime) || !positive(standingPlanTime))

@@ -140,12 +140,24 @@ namespace lastmile::replanning
         return ok;
     }
 
+    std::shared_ptr<const timing::ObstaclePrediction> ReplanningLoop::trackPrediction(const timing::Track &track) const
+    {
+        const double t = tracker_.lastScanTime();
+        auto capped = std::make_shared<CappedPrediction>(
+            std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(track)),
+            t + config_.uncertaintyCapTime, config_.uncertaintyInflation);
+        const timing::ManeuverLimits &limits =
+            track.shape.type == ObstacleShape::Type::Disk ? config_.pedestrianManeuvers : config_.carManeuvers;
+        if (track.standing || !limits.active())
+            return capped;
+        return std::make_shared<timing::ManeuverEnvelopePrediction>(std::move(capped), t, limits);
+    }
+
     timing::ObstacleList ReplanningLoop::cappedPredictions() const
     {
         timing::ObstacleList out;
-        const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
-        for (const auto &p : tracker_.predictions())
-            out.push_back(std::make_shared<CappedPrediction>(p, capAt, config_.uncertaintyInflation));
+        for (const timing::Track *track : tracker_.confirmedTracks())
+            out.push_back(trackPrediction(*track));
         return out;
     }
 
@@ -262,12 +274,9 @@ namespace lastmile::replanning
     timing::ObstacleList ReplanningLoop::movingTracks() const
     {
         timing::ObstacleList moving;
-        const double capAt = tracker_.lastScanTime() + config_.uncertaintyCapTime;
         for (const timing::Track *track : tracker_.confirmedTracks())
             if (!track->standing && tracker_.lastScanTime() - track->bornAt >= config_.corridorTrackAge)
-                moving.push_back(std::make_shared<CappedPrediction>(
-                    std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(*track)), capAt,
-                    config_.uncertaintyInflation));
+                moving.push_back(trackPrediction(*track));
         return moving;
     }
 

@@ -305,3 +305,49 @@ TEST(ReplanningStates, AJoiningReplanWithoutAFullTimingIsAdoptedForItsFirstPart)
     EXPECT_NEAR(stop.pathS, config.partialReplanDistance, 1e-6);
     EXPECT_NEAR(stop.pose.x, config.partialReplanDistance, 1e-6);
 }
+
+TEST(ReplanningStates, AMovingTracksPredictionGrowsByItsManoeuvreEnvelopeAStandingOnesDoesNot)
+{
+    // A car driving along y = 4 at 3 m/s beside the road and a pedestrian standing at (30, -4): the
+    // loop's predictions with and without the envelopes differ by maneuverRadius() of the car's
+    // speed on the car alone (a standing track is predicted to stand: it gets none).
+    const auto scans = [](double t)
+    {
+        timing::DetectionScan scan;
+        scan.t = t;
+        timing::Detection car;
+        car.position = Eigen::Vector2d(10.0 + 3.0 * t, 4.0);
+        car.shape = ObstacleShape::box(4.5, 1.9);
+        car.heading = 0.0;
+        timing::Detection walker;
+        walker.position = Eigen::Vector2d(30.0, -4.0);
+        walker.shape = ObstacleShape::disk(0.3);
+        scan.detections = {car, walker};
+        return std::vector<timing::DetectionScan>{scan};
+    };
+    ReplanningConfig plain = exactSensorConfig();
+    ReplanningConfig envelope = plain;
+    envelope.carManeuvers.horizon = envelope.pedestrianManeuvers.horizon = 2.0;
+    const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::KnownPath);
+    ReplanningLoop a(road(), plain, 1, plannerOf(fake)), b(road(), envelope, 1, plannerOf(fake));
+    ASSERT_TRUE(a.initialize());
+    ASSERT_TRUE(b.initialize());
+    drive(a, 2.0, scans);
+    drive(b, 2.0, scans);
+    ASSERT_EQ(a.predictions().size(), 2u);
+    ASSERT_EQ(b.predictions().size(), 2u);
+    const double t = a.tracker().lastScanTime();
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+        const bool isCar = a.predictions()[k]->shape().type == ObstacleShape::Type::Box;
+        for (double tau : {0.5, 1.5, 3.0})
+        {
+            const double grown =
+                b.predictions()[k]->uncertaintyRadius(t + tau) - a.predictions()[k]->uncertaintyRadius(t + tau);
+            if (isCar)
+                EXPECT_NEAR(grown, timing::maneuverRadius(3.0, tau, envelope.carManeuvers), 0.05 * tau) << tau;
+            else
+                EXPECT_EQ(grown, 0.0) << "a standing pedestrian, tau " << tau;
+        }
+    }
+}

@@ -194,6 +194,9 @@ namespace lastmile::replanning
         /** The drive-off check's replacement of the first path, planned around the corridor (full, then light). */
         bool planAroundCorridor(const CarState &car, std::vector<CurveSegment> &segments);
 
+        /** A confirmed track's prediction as the loop uses it: constant velocity, capped and inflated
+            (CappedPrediction), grown by the manoeuvre envelope of its kind while it moves. */
+        std::shared_ptr<const timing::ObstaclePrediction> trackPrediction(const timing::Track &track) const;
         timing::ObstacleList cappedPredictions() const;
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
         bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
