@@ -2,8 +2,9 @@
 # Installs what is missing, builds lastmile (Release) and runs the whole test suite.
 # Usage: scripts/test.sh [--sanitize | --tsan]
 #   --sanitize: AddressSanitizer + UBSan build in build-asan/, the whole suite except seeds 2 and 3
-#               of the judged closed-loop runs (the Release suite runs them; under the sanitizers
-#               seed 1 of every scenario and condition covers the same code for a third of the time)
+#               of the judged closed-loop runs and the closed-loop behaviour tests (ClosedLoop.*): the
+#               Release suite runs them; under the sanitizers seed 1 of every scenario and condition
+#               drives the same loop and simulator code for a fraction of the time
 #   --tsan:     ThreadSanitizer build in build-tsan/ of the replanning loop's tests only: the state
 #               machine's background replans with injected planners, planScenario, the loop's
 #               pieces, and one simulated closed-loop run (Cross) with CurveBiRRT replanning in the
@@ -34,7 +35,7 @@ if [ "${1:-}" = "--sanitize" ]; then
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
     export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    exclude=(-E 'ClosedLoopJudged\..*_seed[23]')
+    exclude=(-E 'ClosedLoopJudged\..*_seed[23]|^ClosedLoop\.')
 else
     build=build
     exclude=()
