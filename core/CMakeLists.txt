@@ -16,6 +16,7 @@ add_library(lastmile_core
     src/GridRectangles.cpp
     src/GeneratedWorlds.cpp
     src/GeneratedTraffic.cpp
+    src/GeneratedParking.cpp
 )
 lastmile_package_library(lastmile_core core)
 target_link_libraries(lastmile_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

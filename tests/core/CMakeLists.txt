@@ -10,6 +10,7 @@ lastmile_add_gtest(NAME test_core
         DiskWorldTest.cpp
         GeneratedWorldsTest.cpp
         GeneratedTrafficTest.cpp
+        GeneratedParkingTest.cpp
         ShippedScenariosTest.cpp
         MapInputsTest.cpp
         InputLimitsTest.cpp
