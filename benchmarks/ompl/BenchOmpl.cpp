@@ -1,10 +1,14 @@
-// OMPL benchmark campaign: the paper's sampling study (Fig. 6(b)) and a comparison with
-// OMPL's car planners on the same worlds with the same three-circle validity checking.
+// OMPL benchmark campaigns: the paper's sampling study (Fig. 6(b)) and a comparison with OMPL's car
+// planners on the same worlds with the same three-circle validity checking; with --reversing, CurveBiRRT
+// with reversing against OMPL's Reeds-Shepp planners on the shipped reversing scenarios and generated
+// parking worlds (a summary table in DIR/reversing_summary.md).
 //
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
 //              [--long-time S] [--seed N] [--scenarios DIR] [--headings 90,80,..|none]
 //              [--extra-worlds corridor_90,parking_lot,grid_map|none]
 //              [--groups lastmile,reedsshepp,dubins,reference] [--param NAME=VALUE ...]
+//   bench_ompl --reversing [--quick] [--out DIR] [--time S] [--seed N] [--scenarios DIR] [--shipped-runs N]
+//              [--parking-worlds N] [--parking-seed N] [--parking-runs N] [--groups lastmile,reedsshepp]
 //
 // Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
 // into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
@@ -14,10 +18,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -33,6 +39,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "lastmile/core/DiskWorld.h"
+#include "lastmile/core/GeneratedParking.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/ompl_ext/collision/CollisionWorld.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
@@ -43,6 +50,7 @@
 #include "BenchArgs.h"
 #include "PathMetrics.h"
 #include "Se2Setup.h"
+#include "SimplifyingRRTConnect.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -58,6 +66,10 @@ namespace
 
     /** Spacing of the samples the per-run metrics are computed on, and of OMPL's motion checks, m. */
     constexpr double SAMPLE_SPACING = 0.05;
+    /** First seed of the held-out parking worlds the reported reversing figures use (seeds below it tune). */
+    constexpr unsigned int HELD_OUT_PARKING_SEED = 1001;
+    /** The shipped scenarios that need reversing. */
+    const char *const REVERSING_SCENARIOS[] = {"three_point_turn", "reverse_bay_parking", "parallel_parking"};
 
     struct Options
     {
@@ -77,6 +89,12 @@ namespace
         std::vector<std::string> groups{"lastmile", "reedsshepp", "dubins", "reference"};
         /** CurveBiRRT parameters (its declared OMPL parameters, e.g. gmm_probability=0.5) for both modes. */
         std::vector<std::pair<std::string, std::string>> params;
+        /** The reversing campaign instead: the shipped reversing scenarios and generated parking worlds. */
+        bool reversing{false};
+        int shippedRuns{10};   ///< runs per shipped reversing scenario
+        int parkingWorlds{30}; ///< generated parking worlds (seeds parkingSeed, parkingSeed + 1, ...)
+        int parkingRuns{5};    ///< runs per generated parking world
+        unsigned int parkingSeed{HELD_OUT_PARKING_SEED};
 
         bool hasGroup(const std::string &group) const
         {
@@ -158,14 +176,19 @@ namespace
         run["max curvature jump REAL"] = ompl::toString(m.maxCurvatureJump);
         run["min clearance REAL"] = ompl::toString(m.minClearance);
         run["cusps INTEGER"] = std::to_string(m.cusps);
+        run["curvature jumps INTEGER"] = std::to_string(m.curvatureJumps);
         // Planners that stop at their first solution report nothing intermediate: their time is it.
         const double first = ctx.firstSolution.load();
         run["time to first solution REAL"] = first >= 0.0 ? ompl::toString(first) : run["time REAL"];
     }
 
-    /** A Benchmark over \e ss whose pre-run event loads run i's world and post-run event adds our columns. */
-    void runBenchmark(og::SimpleSetup &ss, const std::shared_ptr<RunContext> &ctx, const Experiment &ex,
-                      const std::vector<ob::PlannerPtr> &planners, double maxTime, int runs, const std::string &file)
+    /**
+     * A Benchmark over \e ss whose pre-run event loads run i's world and post-run event adds our columns;
+     * returns what it recorded.
+     */
+    ot::Benchmark::CompleteExperiment runBenchmark(og::SimpleSetup &ss, const std::shared_ptr<RunContext> &ctx,
+                                                   const Experiment &ex, const std::vector<ob::PlannerPtr> &planners,
+                                                   double maxTime, int runs, const std::string &file)
     {
         ot::Benchmark b(ss, ex.name);
         if (ex.hasHeading)
@@ -196,6 +219,7 @@ namespace
         ot::Benchmark::Request req(maxTime, 4096.0, static_cast<unsigned>(runs), 0.05, true, false, false);
         b.benchmark(req);
         b.saveResultsToFile(file.c_str());
+        return b.getRecordedExperimentData();
     }
 
     std::shared_ptr<RunContext> makeContext(const Experiment &ex, Family family)
@@ -220,6 +244,29 @@ namespace
         return lastmile::bench::makeSe2Setup(sc, ctx.space, ctx.world, SAMPLE_SPACING, longReference);
     }
 
+    /** A CurveBiRRT on \e si with the --param values, named \e name. */
+    std::shared_ptr<lastmile::CurveBiRRT> makeCurveBiRRT(const ob::SpaceInformationPtr &si, const Options &opt,
+                                                         const std::string &name)
+    {
+        auto p = std::make_shared<lastmile::CurveBiRRT>(si);
+        for (const auto &[param, value] : opt.params)
+            if (!p->params().setParam(param, value))
+                throw std::invalid_argument("--param " + param + "=" + value +
+                                            ": not a CurveBiRRT parameter or a bad value");
+        p->setName(name);
+        return p;
+    }
+
+    /** lastmile's setup for \e sc: its own space, validity checker and motion validator over ctx's world. */
+    std::shared_ptr<og::SimpleSetup> makeLastmileSetup(const Scenario &sc, const RunContext &ctx)
+    {
+        auto ss = lastmile::makeScenarioSetup(sc);
+        const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+        si->setStateValidityChecker(std::make_shared<lastmile::FootprintValidityChecker>(si, ctx.world));
+        si->setMotionValidator(std::make_shared<lastmile::CurveMotionValidator>(si, ctx.world));
+        return ss;
+    }
+
     void runExperiment(const Experiment &ex, const Options &opt)
     {
         const std::string tag =
@@ -229,20 +276,12 @@ namespace
         if (opt.hasGroup("lastmile"))
         { // lastmile: CurveBiRRT with GMM and with random sampling
             auto ctx = makeContext(ex, Family::LASTMILE);
-            auto ss = lastmile::makeScenarioSetup(first);
-            const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
-            si->setStateValidityChecker(std::make_shared<lastmile::FootprintValidityChecker>(si, ctx->world));
-            si->setMotionValidator(std::make_shared<lastmile::CurveMotionValidator>(si, ctx->world));
+            auto ss = makeLastmileSetup(first, *ctx);
             std::vector<ob::PlannerPtr> planners;
             for (const char *mode : {"gmm", "random"})
             {
-                auto p = std::make_shared<lastmile::CurveBiRRT>(si);
-                for (const auto &[name, value] : opt.params)
-                    if (!p->params().setParam(name, value))
-                        throw std::invalid_argument("--param " + name + "=" + value +
-                                                    ": not a CurveBiRRT parameter or a bad value");
+                auto p = makeCurveBiRRT(ss->getSpaceInformation(), opt, std::string("CurveBiRRT_") + mode);
                 p->setSampling(mode);
-                p->setName(std::string("CurveBiRRT_") + mode);
                 planners.push_back(p);
             }
             runBenchmark(*ss, ctx, ex, planners, opt.time, ex.runs, tag + "_lastmile.log");
@@ -270,10 +309,241 @@ namespace
         }
     }
 
+    /** Every run of each planner, pooled over some worlds. */
+    using RunPool = std::map<std::string, std::vector<ot::Benchmark::RunProperties>>;
+
+    /**
+     * The reversing campaign's summary: pools of runs per row (a world or a set of worlds), printed as
+     * a table of medians and the campaign's targets.
+     */
+    class ReversingSummary
+    {
+    public:
+        explicit ReversingSummary(double budget) : budget_(budget) {}
+
+        /** Rows are printed in the order given here; add() to a row not listed adds it at the end. */
+        void addRows(const std::vector<std::string> &rows)
+        {
+            for (const std::string &row : rows)
+                if (rows_.emplace(row, RunPool{}).second)
+                    order_.push_back(row);
+        }
+
+        void add(const std::string &row, const ot::Benchmark::CompleteExperiment &experiment)
+        {
+            addRows({row});
+            for (const ot::Benchmark::PlannerExperiment &p : experiment.planners)
+            {
+                // Benchmark names a planner by its type's prefix and its name.
+                const std::string prefix = "geometric_";
+                const std::string name = p.name.rfind(prefix, 0) == 0 ? p.name.substr(prefix.size()) : p.name;
+                if (std::find(planners_.begin(), planners_.end(), name) == planners_.end())
+                    planners_.push_back(name);
+                auto &runs = rows_[row][name];
+                runs.insert(runs.end(), p.runs.begin(), p.runs.end());
+            }
+        }
+
+        void print(std::ostream &out) const
+        {
+            out << "| worlds | planner | runs | solved within " << budget_
+                << " s (%) | median time to 1st solution (s) | median cusps | median length (m) | median "
+                   "curvature jumps | max curvature jumps |\n|---|---|---|---|---|---|---|---|---|\n";
+            for (const std::string &row : order_)
+                for (const std::string &planner : planners_)
+                {
+                    const auto it = rows_.at(row).find(planner);
+                    if (it == rows_.at(row).end())
+                        continue;
+                    const Figures f = figures(it->second);
+                    out << "| " << row << " | " << planner << " | " << f.runs << " | " << format(f.successPercent)
+                        << " | " << format(f.medianFirstTime) << " | " << format(f.medianCusps) << " | "
+                        << format(f.medianLength) << " | " << format(f.medianJumps) << " | " << format(f.maxJumps)
+                        << " |\n";
+                }
+        }
+
+        /** The targets on \e row: CurveBiRRT against the Reeds-Shepp planners of the same run. */
+        void printTargets(std::ostream &out, const std::string &row) const
+        {
+            const auto pool = rows_.find(row);
+            if (pool == rows_.end())
+                return;
+            const auto get = [&](const std::string &planner)
+            {
+                const auto it = pool->second.find(planner);
+                return it == pool->second.end() ? Figures{} : figures(it->second);
+            };
+            const Figures curve = get(CURVE_NAME), rs = get(RS_NAME), simplified = get(RS_SIMPLIFY_NAME);
+            if (curve.runs == 0 || rs.runs == 0 || simplified.runs == 0)
+                return;
+            const auto verdict = [](bool met) { return met ? "**met**" : "**not met**"; };
+            out << "- " << row << ": success " << format(curve.successPercent)
+                << " % (target >= 99): " << verdict(curve.successPercent >= 99.0) << "\n- " << row
+                << ": median time to 1st solution " << format(curve.medianFirstTime) << " s vs " << RS_NAME << " "
+                << format(rs.medianFirstTime) << " s: " << verdict(curve.medianFirstTime <= rs.medianFirstTime)
+                << "\n- " << row << ": median cusps " << format(curve.medianCusps) << " vs " << format(rs.medianCusps)
+                << ": " << verdict(curve.medianCusps <= rs.medianCusps) << "\n- " << row << ": median length "
+                << format(curve.medianLength) << " m vs " << RS_SIMPLIFY_NAME << " " << format(simplified.medianLength)
+                << " m: " << verdict(curve.medianLength <= simplified.medianLength) << "\n- " << row
+                << ": curvature jumps (max over runs) " << format(curve.maxJumps) << ": "
+                << verdict(curve.maxJumps == 0.0) << "\n";
+        }
+
+        static constexpr const char *CURVE_NAME = "CurveBiRRT_reversing";
+        static constexpr const char *RS_NAME = "RRTConnect_ReedsShepp";
+        static constexpr const char *RS_SIMPLIFY_NAME = "RRTConnect_ReedsShepp_simplify";
+        static constexpr const char *BIT_NAME = "BITstar_ReedsShepp";
+
+    private:
+        struct Figures
+        {
+            int runs{0};
+            double successPercent{NAN};
+            double medianFirstTime{NAN}; ///< over all runs, an unsolved run counting as the budget
+            double medianCusps{NAN};     ///< this and the rest over solved runs
+            double medianLength{NAN};
+            double medianJumps{NAN};
+            double maxJumps{NAN};
+        };
+
+        static double median(std::vector<double> v)
+        {
+            if (v.empty())
+                return NAN;
+            std::sort(v.begin(), v.end());
+            const std::size_t n = v.size();
+            return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+        }
+
+        static std::string format(double v) { return std::isnan(v) ? "-" : ompl::toString(v).substr(0, 8); }
+
+        Figures figures(const std::vector<ot::Benchmark::RunProperties> &runs) const
+        {
+            Figures f;
+            f.runs = static_cast<int>(runs.size());
+            std::vector<double> first, cusps, length, jumps;
+            for (const ot::Benchmark::RunProperties &run : runs)
+            {
+                const auto solved = run.find("path length REAL");
+                if (solved == run.end())
+                {
+                    first.push_back(budget_);
+                    continue;
+                }
+                first.push_back(std::stod(run.at("time to first solution REAL")));
+                cusps.push_back(std::stod(run.at("cusps INTEGER")));
+                length.push_back(std::stod(solved->second));
+                jumps.push_back(std::stod(run.at("curvature jumps INTEGER")));
+            }
+            if (runs.empty())
+                return f;
+            f.successPercent = 100.0 * static_cast<double>(length.size()) / static_cast<double>(runs.size());
+            f.medianFirstTime = median(first);
+            f.medianCusps = median(cusps);
+            f.medianLength = median(length);
+            f.medianJumps = median(jumps);
+            f.maxJumps = jumps.empty() ? NAN : *std::max_element(jumps.begin(), jumps.end());
+            return f;
+        }
+
+        double budget_;
+        std::vector<std::string> order_;
+        std::vector<std::string> planners_;
+        std::map<std::string, RunPool> rows_;
+    };
+
+    /**
+     * One world of the reversing campaign: CurveBiRRT with reversing; RRTConnect, RRTConnect with
+     * simplification in the same budget and BIT* (refining for the whole budget) on Reeds-Shepp.
+     */
+    std::vector<ot::Benchmark::CompleteExperiment> runReversingExperiment(const Experiment &ex, const Options &opt)
+    {
+        const std::string tag = opt.outDir + "/" + ex.name;
+        const Scenario first = ex.world(0);
+        std::vector<ot::Benchmark::CompleteExperiment> recorded;
+        if (opt.hasGroup("lastmile"))
+        {
+            auto ctx = makeContext(ex, Family::LASTMILE);
+            auto ss = makeLastmileSetup(first, *ctx);
+            auto p = makeCurveBiRRT(ss->getSpaceInformation(), opt, ReversingSummary::CURVE_NAME);
+            p->setReverse(first.vehicle.maxReverseSpeed > 0.0);
+            recorded.push_back(runBenchmark(*ss, ctx, ex, {p}, opt.time, ex.runs, tag + "_lastmile.log"));
+        }
+        if (opt.hasGroup("reedsshepp"))
+        {
+            auto ctx = makeContext(ex, Family::REEDS_SHEPP);
+            auto ss = makeSe2Setup(first, *ctx, true);
+            const ob::SpaceInformationPtr &si = ss->getSpaceInformation();
+            auto rrtConnect = std::make_shared<og::RRTConnect>(si);
+            rrtConnect->setName(ReversingSummary::RS_NAME);
+            auto simplifying = std::make_shared<lastmile::bench::SimplifyingRRTConnect>(si);
+            simplifying->setName(ReversingSummary::RS_SIMPLIFY_NAME);
+            auto bitStar = std::make_shared<og::BITstar>(si);
+            bitStar->setName(ReversingSummary::BIT_NAME);
+            recorded.push_back(runBenchmark(*ss, ctx, ex, {rrtConnect, simplifying, bitStar}, opt.time, ex.runs,
+                                            tag + "_reedsshepp.log"));
+        }
+        return recorded;
+    }
+
+    /** A fixed world run \e runs times (the planners' seeds vary). */
+    Experiment fixedWorld(const Scenario &sc, int runs)
+    {
+        Experiment ex;
+        ex.name = sc.name;
+        ex.world = [sc](int) { return sc; };
+        ex.runs = runs;
+        return ex;
+    }
+
+    /** The reversing campaign: the shipped reversing scenarios, then the generated parking worlds. */
+    void runReversingCampaign(const Options &opt)
+    {
+        ReversingSummary summary(opt.time);
+        const std::string shipped = "shipped (all)", generated = "generated (all)", all = "all";
+        std::vector<std::string> rows(std::begin(REVERSING_SCENARIOS), std::end(REVERSING_SCENARIOS));
+        rows.push_back(shipped);
+        for (int k = 0; k < lastmile::PARKING_KIND_COUNT; ++k)
+            rows.push_back(std::string("generated ") + lastmile::toString(static_cast<lastmile::ParkingKind>(k)));
+        rows.insert(rows.end(), {generated, all});
+        summary.addRows(rows);
+        for (const char *name : REVERSING_SCENARIOS)
+        {
+            const Experiment ex =
+                fixedWorld(lastmile::loadScenario(opt.scenarioDir + "/" + name + ".json"), opt.shippedRuns);
+            for (const auto &recorded : runReversingExperiment(ex, opt))
+                for (const std::string &row : {ex.name, shipped, all})
+                    summary.add(row, recorded);
+        }
+        for (int i = 0; i < opt.parkingWorlds; ++i)
+        {
+            const std::uint64_t seed = opt.parkingSeed + static_cast<std::uint64_t>(i);
+            const Experiment ex = fixedWorld(lastmile::makeParkingWorld(seed), opt.parkingRuns);
+            const std::string kind = std::string("generated ") + lastmile::toString(lastmile::parkingKindOf(seed));
+            for (const auto &recorded : runReversingExperiment(ex, opt))
+                for (const std::string &row : {kind, generated, all})
+                    summary.add(row, recorded);
+        }
+        std::ostringstream text;
+        text << "Parking worlds: seeds " << opt.parkingSeed << "-" << opt.parkingSeed + opt.parkingWorlds - 1 << " x "
+             << opt.parkingRuns << " runs; shipped scenarios x " << opt.shippedRuns << " runs; budget " << opt.time
+             << " s\n\n";
+        summary.print(text);
+        text << "\n";
+        for (const std::string &row : {shipped, generated, all})
+            summary.printTargets(text, row);
+        std::cout << text.str();
+        std::ofstream(opt.outDir + "/reversing_summary.md") << text.str();
+    }
+
     Options parseOptions(int argc, char **argv)
     {
         Options opt;
         std::vector<std::string> args(argv + 1, argv + argc);
+        for (const std::string &a : args)
+            if (a == "--reversing")
+                opt.reversing = true;
         for (const std::string &a : args)
             if (a == "--quick")
             {
@@ -285,11 +555,14 @@ namespace
                 opt.time = 0.3;
                 opt.longTime = 0.5;
                 opt.headings = {90, 40, 0};
+                opt.shippedRuns = 1;
+                opt.parkingWorlds = 3;
+                opt.parkingRuns = 1;
             }
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &a = args[i];
-            if (a == "--quick")
+            if (a == "--quick" || a == "--reversing")
                 continue;
             if (a == "--help" || a == "-h")
                 throw std::invalid_argument("");
@@ -348,6 +621,14 @@ namespace
                         throw std::invalid_argument(
                             "--groups takes lastmile, reedsshepp, dubins, reference or none, got '" + g + "'");
             }
+            else if (a == "--shipped-runs")
+                opt.shippedRuns = parseCount(a, v, 1);
+            else if (a == "--parking-worlds")
+                opt.parkingWorlds = parseCount(a, v, 0);
+            else if (a == "--parking-runs")
+                opt.parkingRuns = parseCount(a, v, 1);
+            else if (a == "--parking-seed")
+                opt.parkingSeed = static_cast<unsigned>(parseCount(a, v, 0));
             else if (a == "--seed")
                 opt.seed = static_cast<unsigned>(parseCount(a, v, 1));
             else
@@ -374,7 +655,10 @@ int main(int argc, char **argv)
             << "usage: bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N]\n"
                "                  [--time S] [--long-time S] [--seed N] [--scenarios DIR]\n"
                "                  [--headings 90,80,...|none] [--extra-worlds corridor_90,parking_lot,grid_map|none]\n"
-               "                  [--groups lastmile,reedsshepp,dubins,reference|none] [--param NAME=VALUE ...]\n";
+               "                  [--groups lastmile,reedsshepp,dubins,reference|none] [--param NAME=VALUE ...]\n"
+               "       bench_ompl --reversing [--quick] [--out DIR] [--time S] [--seed N] [--scenarios DIR]\n"
+               "                  [--shipped-runs N] [--parking-worlds N] [--parking-seed N] [--parking-runs N]\n"
+               "                  [--groups lastmile,reedsshepp|none] [--param NAME=VALUE ...]\n";
         return *e.what() ? 2 : 0;
     }
     ompl::RNG::setSeed(opt.seed);
@@ -393,6 +677,12 @@ int main(int argc, char **argv)
     try
     {
         std::filesystem::create_directories(opt.outDir);
+        if (opt.reversing)
+        {
+            runReversingCampaign(opt);
+            std::cout << "bench_ompl: logs written to " << opt.outDir << "\n";
+            return 0;
+        }
         std::vector<Experiment> experiments;
         for (int h : opt.headings)
         {

@@ -52,7 +52,7 @@ namespace lastmile::bench
         checkSpacing(spacing);
         std::vector<PathSample> out;
         for (const PathNode &n : sampleSegments(segments, spacing))
-            out.push_back({n.pose, n.kappa, 1, n.s});
+            out.push_back({n.pose, n.kappa, n.reverse ? -1 : 1, n.s});
         return out;
     }
 
@@ -119,7 +119,10 @@ namespace lastmile::bench
             if (i == 0)
                 continue;
             const PathSample &q = samples[i - 1];
-            m.maxCurvatureJump = std::max(m.maxCurvatureJump, std::abs(p.kappa - q.kappa));
+            const double jump = std::abs(p.kappa - q.kappa);
+            m.maxCurvatureJump = std::max(m.maxCurvatureJump, jump);
+            if (jump > CURVATURE_JUMP)
+                ++m.curvatureJumps;
             if (p.direction != q.direction)
                 ++m.cusps;
         }
