@@ -49,6 +49,7 @@
 
 #include "BenchArgs.h"
 #include "PathMetrics.h"
+#include "QualityMetrics.h"
 #include "Se2Setup.h"
 #include "SimplifyingRRTConnect.h"
 
@@ -176,7 +177,7 @@ namespace
         run["max curvature jump REAL"] = ompl::toString(m.maxCurvatureJump);
         run["min clearance REAL"] = ompl::toString(m.minClearance);
         run["cusps INTEGER"] = std::to_string(m.cusps);
-        run["curvature jumps INTEGER"] = std::to_string(m.curvatureJumps);
+        run["curvature jumps INTEGER"] = std::to_string(lastmile::bench::curvatureJumps(samples));
         // Planners that stop at their first solution report nothing intermediate: their time is it.
         const double first = ctx.firstSolution.load();
         run["time to first solution REAL"] = first >= 0.0 ? ompl::toString(first) : run["time REAL"];
@@ -400,8 +401,9 @@ namespace
         {
             int runs{0};
             double successPercent{NAN};
-            double medianFirstTime{NAN}; ///< over all runs, an unsolved run counting as the budget
-            double medianCusps{NAN};     ///< this and the rest over solved runs
+            /** Over all runs, an unsolved one (none within the budget) counting as the budget. */
+            double medianFirstTime{NAN};
+            double medianCusps{NAN}; ///< this and the rest over solved runs
             double medianLength{NAN};
             double medianJumps{NAN};
             double maxJumps{NAN};
@@ -425,13 +427,16 @@ namespace
             std::vector<double> first, cusps, length, jumps;
             for (const ot::Benchmark::RunProperties &run : runs)
             {
+                // Solved: an exact solution, the first one found within the budget.
                 const auto solved = run.find("path length REAL");
-                if (solved == run.end())
+                const double firstTime =
+                    solved == run.end() ? budget_ : std::stod(run.at("time to first solution REAL"));
+                if (solved == run.end() || firstTime > budget_)
                 {
                     first.push_back(budget_);
                     continue;
                 }
-                first.push_back(std::stod(run.at("time to first solution REAL")));
+                first.push_back(firstTime);
                 cusps.push_back(std::stod(run.at("cusps INTEGER")));
                 length.push_back(std::stod(solved->second));
                 jumps.push_back(std::stod(run.at("curvature jumps INTEGER")));

@@ -119,10 +119,7 @@ namespace lastmile::bench
             if (i == 0)
                 continue;
             const PathSample &q = samples[i - 1];
-            const double jump = std::abs(p.kappa - q.kappa);
-            m.maxCurvatureJump = std::max(m.maxCurvatureJump, jump);
-            if (jump > CURVATURE_JUMP)
-                ++m.curvatureJumps;
+            m.maxCurvatureJump = std::max(m.maxCurvatureJump, std::abs(p.kappa - q.kappa));
             if (p.direction != q.direction)
                 ++m.cusps;
         }

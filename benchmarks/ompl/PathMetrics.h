@@ -29,16 +29,7 @@ namespace lastmile::bench
         double maxCurvatureJump{0.0}; ///< max |kappa_i - kappa_{i-1}| over consecutive samples, 1/m
         double minClearance{0.0};     ///< smallest footprint clearance over the samples, m
         int cusps{0};                 ///< changes of driving direction
-        /** Consecutive samples whose curvatures differ by more than CURVATURE_JUMP. */
-        int curvatureJumps{0};
     };
-
-    /**
-     * \brief A curvature change between consecutive samples above this is a jump, 1/m: ten times what
-     * lastmile's curvature-rate limit (0.15 1/m^2) allows over 5 cm, a fifth of a straight-to-arc join of
-     * a 4 m radius.
-     */
-    constexpr double CURVATURE_JUMP = 0.05;
 
     /**
      * \brief lastmile's edges sampled at most \e spacing apart (curvature from the cubic curves); a

@@ -6,6 +6,7 @@
 #include <ompl/base/ScopedState.h>
 
 #include "PathMetrics.h"
+#include "QualityMetrics.h"
 #include "lastmile/core/Scenario.h"
 
 namespace ob = ompl::base;
@@ -128,4 +129,28 @@ TEST(PathMetrics, ClosedFormCases)
     EXPECT_THROW(lastmile::bench::measurePath({}, world), std::invalid_argument);
     EXPECT_THROW(lastmile::bench::sampleDubinsPath(*dubins, RHO, twoStatePath(dubins, 0, 0, 0, 1, 0, 0), 0.0),
                  std::invalid_argument);
+}
+
+TEST(PathMetrics, LastmileCuspsAndCurvatureJumps)
+{
+    const auto world = emptyWorld();
+    // 3 m forward along x, then 2 m straight back from its end: one cusp, no curvature change.
+    lastmile::CurveSegment ahead{lastmile::PathNode{}, lastmile::CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, 3.0)};
+    lastmile::PathNode turnBack = ahead.end();
+    turnBack.reverse = true;
+    const lastmile::CurveSegment back{turnBack, lastmile::CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, 2.0)};
+    const auto samples = lastmile::bench::sampleCurvePath({ahead, back}, 0.05);
+    EXPECT_EQ(samples.front().direction, 1);
+    EXPECT_EQ(samples.back().direction, -1);
+    EXPECT_NEAR(samples.back().pose.x, 1.0, 1e-9);
+    auto m = lastmile::bench::measurePath(samples, world);
+    EXPECT_EQ(m.cusps, 1);
+    EXPECT_EQ(lastmile::bench::curvatureJumps(samples), 0);
+    EXPECT_NEAR(m.length, 5.0, 1e-9);
+    // Control: the second piece at constant curvature 0.25 makes one jump at the join.
+    const lastmile::CurveSegment arc{turnBack, lastmile::CubicCurvatureCurve(0.25, 0.0, 0.0, 0.0, 2.0)};
+    EXPECT_EQ(lastmile::bench::curvatureJumps(lastmile::bench::sampleCurvePath({ahead, arc}, 0.05)), 1);
+    // A curvature ramp at lastmile's rate limit (0.15 1/m^2) is no jump.
+    const lastmile::CurveSegment ramp{lastmile::PathNode{}, lastmile::CubicCurvatureCurve(0.0, 0.15, 0.0, 0.0, 1.5)};
+    EXPECT_EQ(lastmile::bench::curvatureJumps(lastmile::bench::sampleCurvePath({ramp}, 0.05)), 0);
 }
