@@ -16,6 +16,7 @@ namespace lastmile::bench
      * the goal pose itself. distanceGoal() is the sum of both excesses, zero exactly on the region.
      * isSatisfied() is distanceGoal() == 0 (OMPL's GoalRegion compares strictly, d < threshold, so a
      * threshold of 0 would reject the region itself and leave RRT* with approximate solutions only).
+     * The sampled goal's heading is brought into SO2's bounds, [-pi, pi).
      */
     class Se2PoseGoal : public ompl::base::GoalSampleableRegion
     {
@@ -50,6 +51,8 @@ namespace lastmile::bench
             auto *s = st->as<ompl::base::SE2StateSpace::StateType>();
             s->setXY(goal_.x, goal_.y);
             s->setYaw(goal_.theta);
+            // SO2's bounds are [-pi, pi): a goal heading of pi is sampled as -pi.
+            si_->enforceBounds(st);
         }
 
         unsigned int maxSampleCount() const override { return 1; }

@@ -30,6 +30,7 @@ namespace lastmile::bench
         ob::ScopedState<ob::SE2StateSpace> start(space);
         start->setXY(sc.start.pose.x, sc.start.pose.y);
         start->setYaw(sc.start.pose.theta);
+        space->enforceBounds(start.get()); // SO2's bounds are [-pi, pi): a heading of pi becomes -pi
         ss->setStartState(start);
         ss->setGoal(
             std::make_shared<Se2PoseGoal>(si, sc.goal.pose, sc.goal.positionTolerance, sc.goal.headingTolerance));
