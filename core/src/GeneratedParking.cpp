@@ -55,6 +55,21 @@ namespace lastmile
             addTurnedBox(sc, {rearX + half, centreY}, yaw, G::CAR_LENGTH, G::CAR_WIDTH);
             return rearX + 2.0 * half;
         }
+
+        /**
+         * \e count cars of the parallel-gap street parked one after another along the kerb from \e rearX,
+         * ParallelGapWorld's spacing apart. Returns the last one's front bumper's x.
+         */
+        double parkInLine(Scenario &sc, std::mt19937_64 &rng, double rearX, int count, double centreY)
+        {
+            for (int i = 0; i < count; ++i)
+            {
+                if (i > 0)
+                    rearX += uniform(rng, ParallelGapWorld::MIN_SPACING, ParallelGapWorld::MAX_SPACING);
+                rearX = parkAlongKerb(sc, rng, rearX, centreY);
+            }
+            return rearX;
+        }
     } // namespace
 
     const char *toString(ParkingKind kind)
@@ -123,21 +138,10 @@ namespace lastmile
         const double laneY = 0.5 * (P::KERB_GAP + G::CAR_WIDTH + width);
         sc.start.pose = {P::START_X, laneY, 0.0};
 
-        double x = P::START_X + uniform(rng, P::MIN_RUN_UP, P::MAX_RUN_UP);
-        for (int i = 0; i < behind; ++i)
-        {
-            if (i > 0)
-                x += uniform(rng, P::MIN_SPACING, P::MAX_SPACING);
-            x = parkAlongKerb(sc, rng, x, carY);
-        }
-        sc.goal.pose = {x + 0.5 * gap, P::KERB_GAP + 0.5 * sc.vehicle.width + P::GOAL_KERB_OFFSET, 0.0};
-        x += gap;
-        for (int i = 0; i < ahead; ++i)
-        {
-            if (i > 0)
-                x += uniform(rng, P::MIN_SPACING, P::MAX_SPACING);
-            x = parkAlongKerb(sc, rng, x, carY);
-        }
+        const double gapStart =
+            parkInLine(sc, rng, P::START_X + uniform(rng, P::MIN_RUN_UP, P::MAX_RUN_UP), behind, carY);
+        sc.goal.pose = {gapStart + 0.5 * gap, P::KERB_GAP + 0.5 * sc.vehicle.width + P::GOAL_KERB_OFFSET, 0.0};
+        const double x = parkInLine(sc, rng, gapStart + gap, ahead, carY);
         sc.bounds = {0.0, 0.0, x + P::END_MARGIN, width};
         return sc;
     }
