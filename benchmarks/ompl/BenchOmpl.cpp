@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -418,7 +419,15 @@ namespace
             return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
         }
 
-        static std::string format(double v) { return std::isnan(v) ? "-" : ompl::toString(v).substr(0, 8); }
+        /** Three significant digits, "-" for none. */
+        static std::string format(double v)
+        {
+            if (std::isnan(v))
+                return "-";
+            std::ostringstream out;
+            out << std::setprecision(3) << v;
+            return out.str();
+        }
 
         Figures figures(const std::vector<ot::Benchmark::RunProperties> &runs) const
         {
