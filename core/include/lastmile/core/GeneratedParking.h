@@ -37,7 +37,7 @@ namespace lastmile
      * [MIN_OCCUPANCY, MAX_OCCUPANCY] per world; the goal bay (uniform among the bays at least 2 from
      * either end) is empty. Goal: in the goal bay, CAR_SETBACK + half a car from the aisle, facing out
      * (south; tolerances 0.3 m, 0.1 rad), which no forward path reaches. Start: on the aisle's centre
-     * line, x uniform in [MIN_START_X, MAX_START_X] west of the first bay, heading east.
+     * line, x uniform in [MIN_START_X, MAX_START_X] (the row of bays begins at x = 0), heading east.
      */
     struct ReverseBayWorld
     {
