@@ -52,7 +52,7 @@ namespace lastmile::bench
         checkSpacing(spacing);
         std::vector<PathSample> out;
         for (const PathNode &n : sampleSegments(segments, spacing))
-            out.push_back({n.pose, n.kappa, 1, n.s});
+            out.push_back({n.pose, n.kappa, n.reverse ? -1 : 1, n.s});
         return out;
     }
 

@@ -31,7 +31,10 @@ namespace lastmile::bench
         int cusps{0};                 ///< changes of driving direction
     };
 
-    /** \brief lastmile's edges sampled at most \e spacing apart (curvature from the cubic curves). */
+    /**
+     * \brief lastmile's edges sampled at most \e spacing apart (curvature from the cubic curves); a
+     * sample's direction is that of the stretch it starts (the last sample's, of the last stretch).
+     */
     std::vector<PathSample> sampleCurvePath(const std::vector<CurveSegment> &segments, double spacing);
 
     /**
