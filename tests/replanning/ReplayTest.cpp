@@ -19,12 +19,12 @@ using namespace lastmile;
 
 namespace
 {
-    /** The Blocked scenario, seed 2: some of its searches run to their budgets, and with a quarter of
+    /** The Blocked scenario, seed 3: some of its searches run to their budgets, and with a quarter of
         the work per budget its trace is a different one. */
     constexpr const char *SCENARIO = "blocked";
-    constexpr std::uint64_t SEED = 2;
+    constexpr std::uint64_t SEED = 3;
     /** The trace hash of that run, computed in a Release build; every build and host must give it. */
-    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0x16c434ea7741be64ULL;
+    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0xf3fcb5e257aeee78ULL;
     /** CPU time burnt at every check of the termination condition, s: about twice a CurveBiRRT
         iteration, so the slowed planner takes about three times as long. */
     constexpr double BURN_PER_CHECK = 100e-6;

@@ -39,10 +39,12 @@ namespace lastmile::replanning
         double uncertaintyInflation{0.3};
         /** What a moving car track (a box) may do beyond its constant-velocity line: its prediction grows
             by timing::maneuverRadius() of its observed speed (ManeuverEnvelopePrediction). A turn of up to
-            0.6 rad/s (a 6 m radius at 3.6 m/s) and a speed change of 1.5 m/s^2; horizon 0 switches it off. */
-        timing::ManeuverLimits carManeuvers{0.6, 1.5, 0.0};
+            0.6 rad/s (a 6 m radius at 3.6 m/s) and a speed change of 1.5 m/s^2, for the first second of
+            look-ahead (the timing re-predicts every cycle; a 2 s envelope made the car slower and
+            collided no less on generated traffic, docs/closed-loop.md); horizon 0 switches it off. */
+        timing::ManeuverLimits carManeuvers{0.6, 1.5, 1.0};
         /** The same for a moving pedestrian track (a disk): turning round within a second, 1 m/s^2. */
-        timing::ManeuverLimits pedestrianManeuvers{3.0, 1.0, 0.0};
+        timing::ManeuverLimits pedestrianManeuvers{3.0, 1.0, 1.0};
         /** When timing fails, the last motion is kept if it is clear of the predictions this far ahead,
             s, else the car brakes: at least the stopping time from max speed (3 s) plus margin. */
         double keepHorizon{5.0};
