@@ -34,17 +34,21 @@ namespace lastmile::sim
             return buf;
         }
 
+        /** Reversing pieces of the driven trace: dashed orange, as `lastmile plan` draws a reversed stretch. */
+        const char *const REVERSE_TRACE_STYLE = "stroke='#d9480f' stroke-dasharray='7 4'";
+
         std::string speedColour(double v, double vmax)
         {
-            return speedColourOfFraction(vmax > 0.0 ? v / vmax : 0.0);
+            return speedColourOfFraction(vmax > 0.0 ? std::abs(v) / vmax : 0.0);
         }
 
         /** Colour bands of the speed map: few enough to merge rows into long polylines. */
         constexpr int SPEED_BANDS = 24;
 
+        /** The colour band of a speed's magnitude. */
         int speedBand(double v, double vmax)
         {
-            const double u = std::clamp(vmax > 0.0 ? v / vmax : 0.0, 0.0, 1.0);
+            const double u = std::clamp(vmax > 0.0 ? std::abs(v) / vmax : 0.0, 0.0, 1.0);
             return std::min(SPEED_BANDS - 1, static_cast<int>(u * SPEED_BANDS));
         }
 
@@ -57,7 +61,7 @@ namespace lastmile::sim
         {
             double v = 0.0;
             for (const TrajectorySample &row : trace)
-                v = std::max(v, row.v);
+                v = std::max(v, std::abs(row.v));
             return v;
         }
 
@@ -155,9 +159,13 @@ namespace lastmile::sim
         for (std::size_t i = 0; i + 5 < r.trace.size(); i += 5)
         {
             const TrajectorySample &p = r.trace[i], &q = r.trace[i + 5];
-            svg.line({p.x, p.y}, {q.x, q.y},
-                     "stroke='" + speedColour(0.5 * (p.v + q.v), veh.maxSpeed) +
-                         "' stroke-width='3' stroke-linecap='round' class='trace'");
+            if (p.v + q.v < 0.0)
+                svg.line({p.x, p.y}, {q.x, q.y},
+                         std::string(REVERSE_TRACE_STYLE) + " stroke-width='3' class='trace reverse'");
+            else
+                svg.line({p.x, p.y}, {q.x, q.y},
+                         "stroke='" + speedColour(0.5 * (p.v + q.v), veh.maxSpeed) +
+                             "' stroke-width='3' stroke-linecap='round' class='trace'");
         }
         std::ostringstream title;
         title << viz::escapeXml(scenario.name) << " seed " << r.seed << ": "
@@ -165,7 +173,8 @@ namespace lastmile::sim
                   : r.reachedGoal ? "reached goal"
                                   : "stopped")
               << " in " << r.totalTime << " s, min clearance " << r.minClearance << " m, replans " << r.replans
-              << " (trace colour: speed, blue 0 to red " << veh.maxSpeed << " m/s)";
+              << " (trace colour: speed, blue 0 to red " << veh.maxSpeed << " m/s"
+              << (veh.maxReverseSpeed > 0.0 ? "; reversing dashed orange)" : ")");
         svg.raw("<text x='8' y='16' font-size='13' fill='#222'>" + title.str() + "</text>");
         return svg.str();
     }
@@ -191,19 +200,22 @@ namespace lastmile::sim
             if (pts.size() >= 2)
                 svg.polyline(pts, "stroke='#d04020' stroke-width='1' stroke-dasharray='3,3' class='obstacle-path'");
         }
-        // The trace in runs of rows of one colour band; each run ends at the next run's first row.
+        // The trace in runs of rows of one colour band (of |v|) and one direction; each run ends at the
+        // next run's first row. Reversing runs are dashed.
         for (std::size_t i = 0; i + 1 < r.trace.size();)
         {
             const int band = speedBand(r.trace[i].v, veh.maxSpeed);
+            const bool reversing = r.trace[i].v < 0.0;
             std::vector<Eigen::Vector2d> pts{{r.trace[i].x, r.trace[i].y}};
             std::size_t j = i + 1;
-            while (j + 1 < r.trace.size() && speedBand(r.trace[j].v, veh.maxSpeed) == band)
+            while (j + 1 < r.trace.size() && speedBand(r.trace[j].v, veh.maxSpeed) == band &&
+                   (r.trace[j].v < 0.0) == reversing)
                 ++j;
             for (std::size_t k = i + 1; k <= j; ++k)
                 pts.push_back({r.trace[k].x, r.trace[k].y});
-            svg.polyline(pts,
-                         "stroke='" + speedColourOfFraction(bandCentre(band)) +
-                             "' stroke-width='4' stroke-linecap='round' stroke-linejoin='round' class='speed-trace'");
+            svg.polyline(pts, "stroke='" + speedColourOfFraction(bandCentre(band)) + "' stroke-width='4'" +
+                                  (reversing ? " stroke-dasharray='7 4' class='speed-trace reverse'"
+                                             : " stroke-linecap='round' stroke-linejoin='round' class='speed-trace'"));
             i = j;
         }
         // Colour bar, 0 (bottom) to max_speed (top), ticks in m/s.

@@ -10,6 +10,7 @@
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 #include "lastmile/timing/MinimumTraversalTime.h"
+#include "lastmile/timing/TimingPlanner.h"
 #include "sim/Detector.h"
 
 namespace lastmile::sim
@@ -58,6 +59,22 @@ namespace lastmile::sim
         {
             const replanning::CarState car = trajectory.stateAt(t);
             return {car.t, car.pose, car.kappa, car.v, car.a};
+        }
+
+        /** Each stretch of one direction driven from rest (the first from \e v0) to rest at its direction's
+            limit and max_accel, with the timing's dwell at every cusp between them. */
+        double obstacleFreeTime(const std::vector<CurveSegment> &path, double v0, const VehicleParams &veh)
+        {
+            const std::vector<std::vector<CurveSegment>> stretches = splitAtCusps(path);
+            double time = timing::DEFAULT_CUSP_DWELL * static_cast<double>(stretches.size() - 1);
+            for (std::size_t k = 0; k < stretches.size(); ++k)
+            {
+                const bool reverse = stretches[k].front().start.reverse;
+                time += timing::minimumTraversalTime(
+                    totalLength(stretches[k]), k == 0 ? v0 : 0.0,
+                    timing::MotionLimits{reverse ? veh.maxReverseSpeed : veh.maxSpeed, veh.maxAccel});
+            }
+            return time;
         }
 
         double percentile(std::vector<double> v, double q)
@@ -119,9 +136,6 @@ namespace lastmile::sim
                 continue;
             return text;
         }
-        if (scenario.vehicle.maxReverseSpeed > 0.0)
-            return "vehicle.max_reverse_speed: the closed loop drives forward only (lastmile plan plans and times "
-                   "reversing); set it to 0 to simulate";
         return {};
     }
 
@@ -162,7 +176,7 @@ namespace lastmile::sim
         std::mt19937_64 rng(seed);
 
         const VehicleParams &veh = scenario.vehicle;
-        const double dt = simulationStepFor(config, veh.maxSpeed);
+        const double dt = simulationStepFor(config, std::max(veh.maxSpeed, veh.maxReverseSpeed));
         const long stepsPerCycle = std::lround(config.cycle / dt);
         const long lastStep = static_cast<long>(std::floor(scenario.timeLimit / dt + 1e-9));
         const double scanPeriod = 1.0 / scenario.sensing.rateHz;
@@ -252,14 +266,14 @@ namespace lastmile::sim
                 break;
             const double toGoal = std::hypot(car.pose.x - scenario.goal.pose.x, car.pose.y - scenario.goal.pose.y);
             const double turn = std::abs(angleDifference(car.pose.theta, scenario.goal.pose.theta));
-            if (toGoal <= scenario.goal.positionTolerance && turn <= scenario.goal.headingTolerance && car.v <= 1e-9 &&
-                t >= loop.trajectory().endTime())
+            if (toGoal <= scenario.goal.positionTolerance && turn <= scenario.goal.headingTolerance &&
+                std::abs(car.v) <= 1e-9 && t >= loop.trajectory().endTime())
             {
                 res.reachedGoal = true;
                 break;
             }
         }
-        res.stopped = res.trace.back().v <= 1e-6;
+        res.stopped = std::abs(res.trace.back().v) <= 1e-6;
         res.pathLength = drivenS;
         res.minClearance = std::min(res.minClearanceMoving, res.minClearanceStatic);
         res.replans = loop.replans() < 0 ? 0 : loop.replans();
@@ -268,8 +282,7 @@ namespace lastmile::sim
         res.paths = loop.paths();
         res.collidedWhileMoving = res.collided && movedWithin(res.trace, res.collisionTime, MOVING_WINDOW_S);
         if (!res.paths.empty() && !res.paths.front().empty())
-            res.obstacleFreeTime = timing::minimumTraversalTime(totalLength(res.paths.front()), scenario.start.v,
-                                                                timing::MotionLimits{veh.maxSpeed, veh.maxAccel});
+            res.obstacleFreeTime = obstacleFreeTime(res.paths.front(), scenario.start.v, veh);
         return res;
     }
 

@@ -100,8 +100,9 @@ namespace lastmile::sim
         bool collidedWhileMoving{false};
         double collisionTime{-1.0};
         double totalTime{0.0}; ///< s, until the goal was reached, a collision or the time limit
-        /** s, the obstacle-free minimum time along the first path: its length driven from the start
-            speed to rest at max_speed and max_accel (timing::minimumTraversalTime); NaN without one. */
+        /** s, the obstacle-free minimum time along the first path: each stretch of one direction driven
+            (the first from the start speed) to rest at its direction's limit and max_accel
+            (timing::minimumTraversalTime), plus the timing's dwell at each cusp; NaN without one. */
         double obstacleFreeTime{std::numeric_limits<double>::quiet_NaN()};
         double pathLength{0.0};   ///< m driven
         double minClearance{0.0}; ///< m, to moving and static obstacles (exact footprints)

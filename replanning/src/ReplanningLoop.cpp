@@ -31,6 +31,48 @@ namespace lastmile::replanning
             a short move out of the sweep to twice the partial replan. */
         constexpr std::array<double, 4> ESCAPE_STOP_FRACTIONS{0.5, 1.0, 1.5, 2.0};
 
+        /** A car this close before a cusp is on it (the curves' rounding), m: it drives the next stretch's way. */
+        constexpr double CUSP_SNAP = 1e-6;
+
+        /** The stop distances of a back-out, in the forward stretch behind the car (up to MAX_BACK_OUT). */
+        constexpr std::array<double, 4> BACK_OUT_FRACTIONS{0.25, 0.5, 0.75, 1.0};
+        /** The longest back-out, m, and the shortest stretch behind the car worth backing along. */
+        constexpr double MAX_BACK_OUT = 30.0;
+        constexpr double MIN_BACK_OUT = 1.0;
+        /** A moving car backs out from a little beyond its braking distance (a stop within max_accel), m. */
+        constexpr double BACK_OUT_STOP_MARGIN = 0.05;
+
+        /** The piece of \e segments between arc lengths \e s0 < \e s1 (exact sub-curves), s as on the path. */
+        std::vector<CurveSegment> pathPiece(const std::vector<CurveSegment> &segments, double s0, double s1)
+        {
+            std::vector<CurveSegment> out;
+            for (const CurveSegment &seg : segments)
+            {
+                const double a = std::max(s0, seg.start.s), b = std::min(s1, seg.start.s + seg.curve.length());
+                if (b - a < 1e-9)
+                    continue;
+                if (a == seg.start.s && b == seg.start.s + seg.curve.length())
+                {
+                    out.push_back(seg);
+                    continue;
+                }
+                CurveSegment piece{seg.at(a - seg.start.s), seg.curve.subCurve(a - seg.start.s, b - seg.start.s)};
+                piece.start.s = a;
+                out.push_back(piece);
+            }
+            return out;
+        }
+
+        /** The arc length of the last cusp of \e segments at or before \e s, or the path's start. */
+        double lastCuspAtOrBefore(const std::vector<CurveSegment> &segments, double s)
+        {
+            double cusp = segments.front().start.s;
+            for (std::size_t j = 1; j < segments.size() && segments[j].start.s <= s; ++j)
+                if (segments[j].start.reverse != segments[j - 1].start.reverse)
+                    cusp = segments[j].start.s;
+            return cusp;
+        }
+
         double millisecondsSince(std::chrono::steady_clock::time_point start)
         {
             return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -165,9 +207,17 @@ namespace lastmile::replanning
         GeometricPath path;
         PathNode here = pathStateAt(segments, car.pathS);
         here.s = car.pathS;
+        // The car drives the way of the stretch ahead (standing on a cusp: the next stretch's way); moving
+        // the other way, it must stop first.
+        here.reverse = reversedAt(segments, car.pathS + CUSP_SNAP);
+        const double speed = here.reverse ? -car.v : car.v;
+        if (speed < -1e-9)
+            return false;
         path.push_back(here);
+        // A cusp ahead is kept however close: the car must stop there.
         for (std::size_t i = 1; i < junctions.size(); ++i)
-            if (junctions[i].s > car.pathS + MIN_SEGMENT)
+            if (junctions[i].s > car.pathS + MIN_SEGMENT ||
+                (junctions[i].reverse != junctions[i - 1].reverse && junctions[i].s > car.pathS + CUSP_SNAP))
                 path.push_back(junctions[i]);
         if (path.size() == 1)
         {
@@ -178,13 +228,14 @@ namespace lastmile::replanning
             else
             {
                 out = PlannedMotion(segments, {{car.t, car.pathS, 0.0}});
-                return car.v <= 1e-9;
+                return std::abs(car.v) <= 1e-9;
             }
         }
         timing::StartMotion start;
         start.time = car.t;
-        start.speed = std::clamp(car.v, 0.0, map_.vehicle.maxSpeed);
-        start.acceleration = std::clamp(car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
+        // Both along the direction of the first segment, as the timing takes them.
+        start.speed = std::clamp(speed, 0.0, here.reverse ? map_.vehicle.maxReverseSpeed : map_.vehicle.maxSpeed);
+        start.acceleration = std::clamp(here.reverse ? -car.a : car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
         const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
                                                    [&segments](double s) { return pathStateAt(segments, s); });
         if (!r.ok())
@@ -201,7 +252,7 @@ namespace lastmile::replanning
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
-        const double margin = map_.vehicle.maxSpeed * STEP / 2.0;
+        const double margin = std::max(map_.vehicle.maxSpeed, map_.vehicle.maxReverseSpeed) * STEP / 2.0;
         // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
         // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
@@ -300,7 +351,7 @@ namespace lastmile::replanning
         Scenario problem = map_;
         problem.start.pose = from.pose;
         problem.start.kappa = std::clamp(from.kappa, -map_.vehicle.maxCurvature, map_.vehicle.maxCurvature);
-        problem.start.v = std::clamp(from.v, 0.0, map_.vehicle.maxSpeed);
+        problem.start.v = std::clamp(std::abs(from.v), 0.0, map_.vehicle.maxSpeed);
         // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
         // along their length): the new path goes round them. The moving ones add their predicted swept
         // corridor where the ego could meet them (MotionCorridor.h), so the new path keeps out of their
@@ -400,6 +451,8 @@ namespace lastmile::replanning
             return keep(c);
         case CycleState::ContinuingEscape:
             return continueEscape(c);
+        case CycleState::BackingOut:
+            return backAway(c);
         case CycleState::Braking:
             return brake(c);
         case CycleState::LaunchingReplan:
@@ -416,7 +469,8 @@ namespace lastmile::replanning
             tracker_.processScan(scan);
         predictions_ = cappedPredictions();
         c.report.tracks = static_cast<int>(predictions_.size());
-        const bool atStartBeforeWarmup = c.car.t + 1e-9 < config_.startupDelay && c.car.v <= 0.0 && replans() == 0;
+        const bool atStartBeforeWarmup =
+            c.car.t + 1e-9 < config_.startupDelay && std::abs(c.car.v) <= 0.0 && replans() == 0;
         return atStartBeforeWarmup ? CycleState::WarmingUp : CycleState::CheckingDriveOff;
     }
 
@@ -437,7 +491,7 @@ namespace lastmile::replanning
         driveOffChecked_ = true;
         const auto p0 = std::chrono::steady_clock::now();
         std::vector<CurveSegment> segments;
-        if (c.car.v <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
+        if (std::abs(c.car.v) <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
         {
             paths_.front() = segments;
             motion_ = PlannedMotion(segments, {{c.car.t, segments.front().start.s, 0.0}});
@@ -625,10 +679,62 @@ namespace lastmile::replanning
             return CycleState::Driving;
         if (motionClear(motion_, c.car.t))
             return CycleState::Keeping;
+        // Backing away along the path the car came is clearer than braking here or going on.
+        if (c.escaping && backOut(c))
+            return CycleState::BackingOut;
         // An escape under way: braking would stop it in the way.
         if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
             return CycleState::ContinuingEscape;
         return CycleState::Braking;
+    }
+
+    bool ReplanningLoop::backOut(CycleContext &c) const
+    {
+        // With reversing allowed, a car that drives (or stands) forward may stop and back along the
+        // forward stretch it came, to a few stop points; the path then comes forward again the same way
+        // and goes on as before, so the next cycles' timing takes it on once the way is clear.
+        const std::vector<CurveSegment> &segments = motion_.segments();
+        const double s = c.car.pathS, amax = map_.vehicle.maxAccel;
+        if (!(map_.vehicle.maxReverseSpeed > 0.0) || segments.empty() || c.car.v < 0.0 ||
+            reversedAt(segments, s + CUSP_SNAP))
+            return false;
+        const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
+        const double pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
+        const double from = std::max(lastCuspAtOrBefore(segments, s), pivot - MAX_BACK_OUT);
+        if (pivot - from < MIN_BACK_OUT)
+            return false;
+        double best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
+        bool found = false;
+        for (const double fraction : BACK_OUT_FRACTIONS)
+        {
+            const double back = fraction * (pivot - from);
+            const std::vector<CurveSegment> path = joinStretches(
+                {pathPiece(segments, segments.front().start.s, pivot),
+                 drivenOpposite(pathPiece(segments, pivot - back, pivot)),
+                 pathPiece(segments, pivot - back, segments.back().start.s + segments.back().curve.length())});
+            PlannedMotion candidate;
+            if (!timeRemaining(path, c.car, candidate, pivot + back, true))
+                continue;
+            const double clearance = predictedClearance(candidate, c.car.t, c.threats);
+            if (clearance > best)
+            {
+                best = clearance;
+                c.next = std::move(candidate);
+                found = true;
+            }
+        }
+        return found;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::backAway(CycleContext &c)
+    {
+        paths_.push_back(c.next.segments());
+        motion_ = std::move(c.next);
+        c.report.escape = true;
+        c.report.outcome = CycleOutcome::Escaping;
+        c.report.reason = "escaping: standing here is in a track's predicted sweep; backing away along the path "
+                          "it came is clearer";
+        return launchOrDone(c);
     }
 
     ReplanningLoop::CycleState ReplanningLoop::drive(CycleContext &c)
@@ -680,7 +786,7 @@ namespace lastmile::replanning
         const CarState here = motion_.stateAt(t);
         const double standingTime = c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
         const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
-        if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
+        if (std::abs(here.v) <= 0.0 && std::abs(later.v) <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
             launchReplan(here, c.corridor, t, standingTime); // standing: time to plan
         else // from where this cycle's motion puts the car at the next cycle, when it is collected
             launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, config_.replanPlanTime);

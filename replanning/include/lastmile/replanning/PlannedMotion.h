@@ -15,17 +15,25 @@ namespace lastmile::replanning
         Pose2 pose;
         double kappa{0.0};
         double pathS{0.0}; ///< arc length along the current path's segments, m
-        double v{0.0};
-        double a{0.0};
+        double v{0.0};     ///< signed speed, m/s: negative while the car drives a reversed stretch
+        double a{0.0};     ///< signed acceleration dv/dt, m/s^2
     };
 
-    /** \brief One knot of a motion along a path: time, path arc length and speed. */
+    /** \brief One knot of a motion along a path: time, path arc length and the speed along it. */
     struct MotionKnot
     {
         double t{0.0};
         double s{0.0};
-        double v{0.0};
+        double v{0.0}; ///< ds/dt >= 0, m/s: the magnitude; the direction is that of the path there
     };
+
+    /** \brief True when the stretch of \e segments from arc length \e s on is driven backwards (at a
+        junction: the segment that starts there). */
+    bool reversedAt(const std::vector<CurveSegment> &segments, double s);
+
+    /** \brief The arc length of the first cusp of \e segments after \e s (where the direction changes),
+        or the path's end when none follows. */
+    double nextCuspOrEnd(const std::vector<CurveSegment> &segments, double s);
 
     /**
      * \brief What the car executes: a path (curve segments) and a timing as knots (t, s, v).
@@ -33,6 +41,8 @@ namespace lastmile::replanning
      * Between two knots s(t) is the cubic Hermite of their (s, v). The timing library's rows lie on
      * one cubic per path segment and include every node time, and braking at constant deceleration is
      * a quadratic, so this reproduces both motions exactly. After the last knot the car stands.
+     * A path may have cusps (reversed segments): the knots' s and v stay the distance driven and its
+     * rate, and stateAt() signs v and a by the direction of the stretch the car is on.
      */
     class PlannedMotion
     {
@@ -40,10 +50,11 @@ namespace lastmile::replanning
         PlannedMotion() = default;
         PlannedMotion(std::vector<CurveSegment> segments, std::vector<MotionKnot> knots);
 
-        /** \brief The motion of a timing-library trajectory whose rows' s is measured from \e s0. */
+        /** \brief The motion of a timing-library trajectory (signed v) whose rows' s is measured from \e s0. */
         static PlannedMotion fromTrajectory(std::vector<CurveSegment> segments, const Trajectory &rows, double s0);
 
-        /** \brief Braking at \e decel from \e state to a stop along the same path (rows <= \e dt apart). */
+        /** \brief Braking at \e decel from \e state (its signed speed) to a stop along the same path, at
+            the latest at the next cusp (rows <= \e dt apart). */
         PlannedMotion braking(const CarState &state, double decel, double dt = 0.05) const;
 
         /**

@@ -26,8 +26,8 @@ namespace lastmile::replanning
         double t{0.0}; ///< s, on the clock of the detections
         Pose2 pose;
         double kappa{0.0}; ///< curvature, 1/m
-        double v{0.0};     ///< speed, m/s (forward)
-        double a{0.0};     ///< acceleration, m/s^2
+        double v{0.0};     ///< signed speed, m/s: negative while reversing
+        double a{0.0};     ///< signed acceleration dv/dt, m/s^2
     };
 
     /**
@@ -112,8 +112,8 @@ namespace lastmile::replanning
          *                     │                                     └─ rejected (timer restarts) ─┐
          *                     └─────────────────────────────────────────────────────────> Scheduling
          *   Scheduling (timer, corridor, escape: launch?) ─> ChoosingFallback ─> Driving | Keeping |
-         *   ContinuingEscape | Braking ─┬─ launch and none running ─> LaunchingReplan ─> Done
-         *                               └──────────────────────────────────────────────> Done
+         *   BackingOut | ContinuingEscape | Braking ─┬─ launch and none running ─> LaunchingReplan ─> Done
+         *                                            └─────────────────────────────────────────> Done
          */
         enum class CycleState
         {
@@ -129,6 +129,7 @@ namespace lastmile::replanning
             ChoosingFallback, ///< which motion without a new path
             Driving,          ///< outcome Timed: the new timing of the remaining path
             Keeping,          ///< outcome Kept: the last trajectory is still clear
+            BackingOut,       ///< outcome Escaping: reversing allowed, backing along the path it came is clearer
             ContinuingEscape, ///< outcome Escaping: braking would stop inside a track's sweep
             Braking,          ///< outcome Braking: to a stop along the path
             LaunchingReplan,  ///< a replan starts in the background
@@ -154,7 +155,7 @@ namespace lastmile::replanning
             CycleReport report; ///< what the cycle returns
             std::chrono::steady_clock::time_point
                 start;          ///< for planningMs (moved on by waits that are not the cycle's)
-            PlannedMotion next; ///< the new timing of the remaining path, if any
+            PlannedMotion next; ///< the new timing of the remaining path (or a back-out), if any
             bool timed{false};
             bool crept{false};            ///< the timing is a creep past an occlusion phantom
             PlannedMotion brake;          ///< braking to a stop along the path (no safe timing)
@@ -181,11 +182,15 @@ namespace lastmile::replanning
         CycleState drive(CycleContext &c);
         CycleState keep(CycleContext &c);
         CycleState continueEscape(CycleContext &c);
+        CycleState backAway(CycleContext &c);
         CycleState brake(CycleContext &c);
         CycleState launch(CycleContext &c);
         /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start. */
         CycleState launchOrDone(const CycleContext &c) const;
 
+        /** With reversing: the clearest back-out along the forward stretch behind the car (then forward
+            again and on) into c.next, when it beats braking and keeping by escapeGain. */
+        bool backOut(CycleContext &c) const;
         /** A creep of creepDistance along the path, when it and the stop after it are safe. */
         bool creepPastPhantom(CycleContext &c);
         /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
