@@ -48,16 +48,18 @@ namespace lastmile::replanning
             std::vector<CurveSegment> out;
             for (const CurveSegment &seg : segments)
             {
-                const double a = std::max(s0, seg.start.s), b = std::min(s1, seg.start.s + seg.curve.length());
-                if (b - a < 1e-9)
+                const double length = seg.curve.length();
+                const double u0 = std::clamp(s0 - seg.start.s, 0.0, length);
+                const double u1 = std::clamp(s1 - seg.start.s, 0.0, length);
+                if (u1 - u0 < 1e-9)
                     continue;
-                if (a == seg.start.s && b == seg.start.s + seg.curve.length())
+                if (u0 == 0.0 && u1 == length)
                 {
                     out.push_back(seg);
                     continue;
                 }
-                CurveSegment piece{seg.at(a - seg.start.s), seg.curve.subCurve(a - seg.start.s, b - seg.start.s)};
-                piece.start.s = a;
+                CurveSegment piece{seg.at(u0), seg.curve.subCurve(u0, u1)};
+                piece.start.s = seg.start.s + u0;
                 out.push_back(piece);
             }
             return out;
@@ -245,7 +247,8 @@ namespace lastmile::replanning
     }
 
     double ReplanningLoop::predictedClearance(const PlannedMotion &motion, double t,
-                                              const timing::ObstacleList &obstacles, double stopBelow) const
+                                              const timing::ObstacleList &obstacles, double stopBelow,
+                                              double followUntil, double scanUntil) const
     {
         if (motion.empty())
             return HUGE_VAL;
@@ -258,9 +261,10 @@ namespace lastmile::replanning
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
         // the drifting constant-velocity predictions make flicker from cycle to cycle, be settled by
         // the next cycles' re-timing; the stop after it keeps the car out of a place it cannot leave.
-        const double keepUntil = t + config_.keepHorizon;
+        // An escape that ends in a stop is followed to it (followUntil).
+        const double keepUntil = std::max(t + config_.keepHorizon, followUntil);
         const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
-        const double end = t + config_.timingHorizon;
+        const double end = std::min(t + config_.timingHorizon, scanUntil);
         std::vector<double> offsets;
         double r = 0.0;
         double least = HUGE_VAL;
@@ -599,6 +603,7 @@ namespace lastmile::replanning
         }
         paths_.push_back(r.segments);
         motion_ = std::move(candidate);
+        backOutStopS_ = -HUGE_VAL;
         failingSince_ = -1.0;
         failedReplans_ = 0;
         corridorBackoff_ = config_.replanRetry;
@@ -679,6 +684,10 @@ namespace lastmile::replanning
             return CycleState::Driving;
         if (motionClear(motion_, c.car.t))
             return CycleState::Keeping;
+        // A back-out under way is driven to its stop while its next keepHorizon is clear: judged every
+        // cycle over the whole horizon, predictions that drift metres sideways would stop and restart it.
+        if (backingOut(c.car) && nearTermClear(motion_, c.car.t))
+            return CycleState::ContinuingEscape;
         // Backing away along the path the car came is clearer than braking here or going on.
         if (c.escaping && backOut(c))
             return CycleState::BackingOut;
@@ -692,44 +701,67 @@ namespace lastmile::replanning
     {
         // With reversing allowed, a car that drives (or stands) forward may stop and back along the
         // forward stretch it came, to a few stop points; the path then comes forward again the same way
-        // and goes on as before, so the next cycles' timing takes it on once the way is clear.
+        // and goes on as before, so the next cycles' timing takes it on once the way is clear. A car on
+        // a reversed stretch (backing out already) may stop at a few points along it.
         const std::vector<CurveSegment> &segments = motion_.segments();
         const double s = c.car.pathS, amax = map_.vehicle.maxAccel;
-        if (!(map_.vehicle.maxReverseSpeed > 0.0) || segments.empty() || c.car.v < 0.0 ||
-            reversedAt(segments, s + CUSP_SNAP))
+        if (!(map_.vehicle.maxReverseSpeed > 0.0) || segments.empty())
             return false;
+        const bool backing = reversedAt(segments, s + CUSP_SNAP);
+        if (backing ? c.car.v > 0.0 : c.car.v < 0.0)
+            return false;
+        double best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
+        bool found = false;
+        if (backing)
+        {
+            const double end = std::min(nextCuspOrEnd(segments, s), s + MAX_BACK_OUT);
+            if (end - s < MIN_BACK_OUT)
+                return false;
+            for (const double fraction : BACK_OUT_FRACTIONS)
+                found = clearerBackOut(segments, c, s + fraction * (end - s), best) || found;
+            c.backOutPath = false;
+            return found;
+        }
         const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
         const double pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
         const double from = std::max(lastCuspAtOrBefore(segments, s), pivot - MAX_BACK_OUT);
         if (pivot - from < MIN_BACK_OUT)
             return false;
-        double best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
-        bool found = false;
+        const double pathEnd = segments.back().start.s + segments.back().curve.length();
         for (const double fraction : BACK_OUT_FRACTIONS)
         {
             const double back = fraction * (pivot - from);
-            const std::vector<CurveSegment> path = joinStretches(
-                {pathPiece(segments, segments.front().start.s, pivot),
-                 drivenOpposite(pathPiece(segments, pivot - back, pivot)),
-                 pathPiece(segments, pivot - back, segments.back().start.s + segments.back().curve.length())});
-            PlannedMotion candidate;
-            if (!timeRemaining(path, c.car, candidate, pivot + back, true))
-                continue;
-            const double clearance = predictedClearance(candidate, c.car.t, c.threats);
-            if (clearance > best)
-            {
-                best = clearance;
-                c.next = std::move(candidate);
-                found = true;
-            }
+            const std::vector<CurveSegment> path =
+                joinStretches({pathPiece(segments, segments.front().start.s, pivot),
+                               drivenOpposite(pathPiece(segments, pivot - back, pivot)),
+                               pathPiece(segments, pivot - back, pathEnd)});
+            found = clearerBackOut(path, c, pivot + back, best) || found;
         }
+        c.backOutPath = true;
         return found;
+    }
+
+    bool ReplanningLoop::clearerBackOut(const std::vector<CurveSegment> &path, CycleContext &c, double stopS,
+                                        double &best) const
+    {
+        // Timed without obstacles (no safe timing exists) and judged over the whole motion, to its stop.
+        PlannedMotion candidate;
+        if (!timeRemaining(path, c.car, candidate, stopS, true))
+            return false;
+        const double clearance = predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime());
+        if (!(clearance > best))
+            return false;
+        best = clearance;
+        c.next = std::move(candidate);
+        return true;
     }
 
     ReplanningLoop::CycleState ReplanningLoop::backAway(CycleContext &c)
     {
-        paths_.push_back(c.next.segments());
+        if (c.backOutPath)
+            paths_.push_back(c.next.segments());
         motion_ = std::move(c.next);
+        backOutStopS_ = motion_.knots().back().s;
         c.report.escape = true;
         c.report.outcome = CycleOutcome::Escaping;
         c.report.reason = "escaping: standing here is in a track's predicted sweep; backing away along the path "
@@ -756,13 +788,15 @@ namespace lastmile::replanning
     ReplanningLoop::CycleState ReplanningLoop::continueEscape(CycleContext &c)
     {
         c.report.outcome = CycleOutcome::Escaping;
-        c.report.reason = "escaping: braking would stop inside a track's predicted sweep";
+        c.report.reason = backingOut(c.car) ? "escaping: backing out to its stop, the next seconds of it are clear"
+                                            : "escaping: braking would stop inside a track's predicted sweep";
         return launchOrDone(c);
     }
 
     ReplanningLoop::CycleState ReplanningLoop::brake(CycleContext &c)
     {
         motion_ = std::move(c.brake);
+        backOutStopS_ = -HUGE_VAL;
         c.report.outcome = CycleOutcome::Braking;
         c.report.reason = "no safe timing and the last trajectory is not clear: braking to a stop along the path";
         return launchOrDone(c);

@@ -163,6 +163,7 @@ namespace lastmile::replanning
             double brakeClearance{HUGE_VAL};
             double keepClearance{HUGE_VAL};       ///< of the last trajectory (escaping)
             bool escaping{false};                 ///< no safe timing, and braking is not clear either
+            bool backOutPath{false};              ///< the back-out in next is on a new path (not the current one)
             std::vector<StaticObstacle> corridor; ///< of the moving tracks, for a replan
             LaunchCause launch{LaunchCause::None};
         };
@@ -191,6 +192,9 @@ namespace lastmile::replanning
         /** With reversing: the clearest back-out along the forward stretch behind the car (then forward
             again and on) into c.next, when it beats braking and keeping by escapeGain. */
         bool backOut(CycleContext &c) const;
+        /** \e path timed without obstacles from the car to a stop at \e stopS into c.next, when its predicted
+            clearance from c.threats (over the whole motion) beats \e best, which it then becomes. */
+        bool clearerBackOut(const std::vector<CurveSegment> &path, CycleContext &c, double stopS, double &best) const;
         /** A creep of creepDistance along the path, when it and the stop after it are safe. */
         bool creepPastPhantom(CycleContext &c);
         /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
@@ -205,13 +209,24 @@ namespace lastmile::replanning
                            double untilS = HUGE_VAL, bool obstacleFree = false) const;
         /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs
             \e obstacles' circles grown by their uncertainty and half a sample of travel) from \e t over
-            the timing horizon; the scan stops once it is <= \e stopBelow. */
+            the timing horizon; the scan stops once it is <= \e stopBelow. The motion is followed for
+            keepHorizon, or up to \e followUntil when that is later (an escape, followed to its stop); the
+            scan ends at \e scanUntil when that comes before the horizon. */
         double predictedClearance(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
-                                  double stopBelow = -HUGE_VAL) const;
+                                  double stopBelow = -HUGE_VAL, double followUntil = -HUGE_VAL,
+                                  double scanUntil = HUGE_VAL) const;
         bool motionClear(const PlannedMotion &motion, double t) const
         {
             return predictedClearance(motion, t, predictions_, 0.0) > 0.0;
         }
+        /** \e motion followed for the next keepHorizon (no stop after it) is clear of every prediction. */
+        bool nearTermClear(const PlannedMotion &motion, double t) const
+        {
+            const double until = t + config_.keepHorizon;
+            return predictedClearance(motion, t, predictions_, 0.0, until, until) > 0.0;
+        }
+        /** A back-out was taken on the current path and its stop is still ahead of \e car. */
+        bool backingOut(const CarState &car) const { return backOutStopS_ > car.pathS + 1e-6; }
         /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
             distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
         bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
@@ -251,5 +266,7 @@ namespace lastmile::replanning
         CarState pendingStart_;
         double pendingDue_{0.0}; ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};   ///< since the last adopted replan
+        /** The arc length of the stop of the back-out taken on the current path; -inf: none. */
+        double backOutStopS_{-HUGE_VAL};
     };
 } // namespace lastmile::replanning
