@@ -34,8 +34,9 @@ namespace lastmile::replanning
         /** A car this close before a cusp is on it (the curves' rounding), m: it drives the next stretch's way. */
         constexpr double CUSP_SNAP = 1e-6;
 
-        /** The stop distances of a back-out, in the forward stretch behind the car (up to MAX_BACK_OUT). */
-        constexpr std::array<double, 4> BACK_OUT_FRACTIONS{0.25, 0.5, 0.75, 1.0};
+        /** The stop distances of a back-out, in the forward stretch behind the car (up to MAX_BACK_OUT),
+            longest first: the first one clearer than braking is taken. */
+        constexpr std::array<double, 4> BACK_OUT_FRACTIONS{1.0, 0.75, 0.5, 0.25};
         /** The longest back-out, m, and the shortest stretch behind the car worth backing along. */
         constexpr double MAX_BACK_OUT = 30.0;
         constexpr double MIN_BACK_OUT = 1.0;
@@ -603,6 +604,7 @@ namespace lastmile::replanning
         }
         paths_.push_back(r.segments);
         motion_ = std::move(candidate);
+        backOut_ = BackOutBase();
         backOutStopS_ = -HUGE_VAL;
         failingSince_ = -1.0;
         failedReplans_ = 0;
@@ -684,13 +686,13 @@ namespace lastmile::replanning
             return CycleState::Driving;
         if (motionClear(motion_, c.car.t))
             return CycleState::Keeping;
+        // Backing away along the path the car came (or further) is clearer than braking here or going on.
+        if (c.escaping && backOut(c))
+            return CycleState::BackingOut;
         // A back-out under way is driven to its stop while its next keepHorizon is clear: judged every
         // cycle over the whole horizon, predictions that drift metres sideways would stop and restart it.
         if (backingOut(c.car) && nearTermClear(motion_, c.car.t))
             return CycleState::ContinuingEscape;
-        // Backing away along the path the car came is clearer than braking here or going on.
-        if (c.escaping && backOut(c))
-            return CycleState::BackingOut;
         // An escape under way: braking would stop it in the way.
         if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
             return CycleState::ContinuingEscape;
@@ -701,66 +703,57 @@ namespace lastmile::replanning
     {
         // With reversing allowed, a car that drives (or stands) forward may stop and back along the
         // forward stretch it came, to a few stop points; the path then comes forward again the same way
-        // and goes on as before, so the next cycles' timing takes it on once the way is clear. A car on
-        // a reversed stretch (backing out already) may stop at a few points along it.
+        // and goes on as before, so the next cycles' timing takes it on once the way is clear. A car
+        // backing out already (or standing at the end of it) may back out further the same way.
+        if (!(map_.vehicle.maxReverseSpeed > 0.0) || motion_.segments().empty())
+            return false;
+        const double s = c.car.pathS, best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
+        if (backOut_.pivot <= s + CUSP_SNAP && s <= backOutStopS_ + CUSP_SNAP)
+            return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, best, c);
         const std::vector<CurveSegment> &segments = motion_.segments();
-        const double s = c.car.pathS, amax = map_.vehicle.maxAccel;
-        if (!(map_.vehicle.maxReverseSpeed > 0.0) || segments.empty())
+        if (c.car.v < 0.0 || reversedAt(segments, s + CUSP_SNAP))
             return false;
-        const bool backing = reversedAt(segments, s + CUSP_SNAP);
-        if (backing ? c.car.v > 0.0 : c.car.v < 0.0)
-            return false;
-        double best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
-        bool found = false;
-        if (backing)
-        {
-            const double end = std::min(nextCuspOrEnd(segments, s), s + MAX_BACK_OUT);
-            if (end - s < MIN_BACK_OUT)
-                return false;
-            for (const double fraction : BACK_OUT_FRACTIONS)
-                found = clearerBackOut(segments, c, s + fraction * (end - s), best) || found;
-            c.backOutPath = false;
-            return found;
-        }
+        BackOutBase base;
+        base.segments = segments;
+        const double amax = map_.vehicle.maxAccel;
         const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
-        const double pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
-        const double from = std::max(lastCuspAtOrBefore(segments, s), pivot - MAX_BACK_OUT);
-        if (pivot - from < MIN_BACK_OUT)
-            return false;
+        base.pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
+        base.from = std::max(lastCuspAtOrBefore(segments, s), base.pivot - MAX_BACK_OUT);
+        return longestClearBackOut(base, MIN_BACK_OUT, best, c);
+    }
+
+    bool ReplanningLoop::longestClearBackOut(const BackOutBase &base, double minBack, double best,
+                                             CycleContext &c) const
+    {
+        // Longest first: the farthest from what comes is taken when it is clearer than braking. Each is
+        // timed without obstacles (no safe timing exists) and judged over its whole motion, to its stop.
+        const std::vector<CurveSegment> &segments = base.segments;
         const double pathEnd = segments.back().start.s + segments.back().curve.length();
         for (const double fraction : BACK_OUT_FRACTIONS)
         {
-            const double back = fraction * (pivot - from);
+            const double back = fraction * (base.pivot - base.from);
+            if (back < minBack)
+                break;
             const std::vector<CurveSegment> path =
-                joinStretches({pathPiece(segments, segments.front().start.s, pivot),
-                               drivenOpposite(pathPiece(segments, pivot - back, pivot)),
-                               pathPiece(segments, pivot - back, pathEnd)});
-            found = clearerBackOut(path, c, pivot + back, best) || found;
+                joinStretches({pathPiece(segments, segments.front().start.s, base.pivot),
+                               drivenOpposite(pathPiece(segments, base.pivot - back, base.pivot)),
+                               pathPiece(segments, base.pivot - back, pathEnd)});
+            PlannedMotion candidate;
+            if (!timeRemaining(path, c.car, candidate, base.pivot + back, true) ||
+                !(predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime()) > best))
+                continue;
+            c.next = std::move(candidate);
+            c.backOut = base;
+            return true;
         }
-        c.backOutPath = true;
-        return found;
-    }
-
-    bool ReplanningLoop::clearerBackOut(const std::vector<CurveSegment> &path, CycleContext &c, double stopS,
-                                        double &best) const
-    {
-        // Timed without obstacles (no safe timing exists) and judged over the whole motion, to its stop.
-        PlannedMotion candidate;
-        if (!timeRemaining(path, c.car, candidate, stopS, true))
-            return false;
-        const double clearance = predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime());
-        if (!(clearance > best))
-            return false;
-        best = clearance;
-        c.next = std::move(candidate);
-        return true;
+        return false;
     }
 
     ReplanningLoop::CycleState ReplanningLoop::backAway(CycleContext &c)
     {
-        if (c.backOutPath)
-            paths_.push_back(c.next.segments());
+        paths_.push_back(c.next.segments());
         motion_ = std::move(c.next);
+        backOut_ = std::move(c.backOut);
         backOutStopS_ = motion_.knots().back().s;
         c.report.escape = true;
         c.report.outcome = CycleOutcome::Escaping;
@@ -796,7 +789,6 @@ namespace lastmile::replanning
     ReplanningLoop::CycleState ReplanningLoop::brake(CycleContext &c)
     {
         motion_ = std::move(c.brake);
-        backOutStopS_ = -HUGE_VAL;
         c.report.outcome = CycleOutcome::Braking;
         c.report.reason = "no safe timing and the last trajectory is not clear: braking to a stop along the path";
         return launchOrDone(c);

@@ -136,6 +136,14 @@ namespace lastmile::replanning
             Done,
         };
 
+        /** What a back-out is made of: the path it leaves, where it stops on it and how far back it may go. */
+        struct BackOutBase
+        {
+            std::vector<CurveSegment> segments; ///< the path driven forward before backing out
+            double pivot{HUGE_VAL};             ///< arc length of the stop where the car starts backing
+            double from{HUGE_VAL};              ///< the farthest back it may go (a cusp, the start or MAX_BACK_OUT)
+        };
+
         /** Why a replan is launched. */
         enum class LaunchCause
         {
@@ -163,7 +171,7 @@ namespace lastmile::replanning
             double brakeClearance{HUGE_VAL};
             double keepClearance{HUGE_VAL};       ///< of the last trajectory (escaping)
             bool escaping{false};                 ///< no safe timing, and braking is not clear either
-            bool backOutPath{false};              ///< the back-out in next is on a new path (not the current one)
+            BackOutBase backOut;                  ///< what the back-out in next is made of
             std::vector<StaticObstacle> corridor; ///< of the moving tracks, for a replan
             LaunchCause launch{LaunchCause::None};
         };
@@ -189,12 +197,13 @@ namespace lastmile::replanning
         /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start. */
         CycleState launchOrDone(const CycleContext &c) const;
 
-        /** With reversing: the clearest back-out along the forward stretch behind the car (then forward
-            again and on) into c.next, when it beats braking and keeping by escapeGain. */
+        /** With reversing: a back-out along the forward stretch behind the car (then forward again and on),
+            or a longer one of the back-out under way, into c.next when it beats braking and keeping by
+            escapeGain. */
         bool backOut(CycleContext &c) const;
-        /** \e path timed without obstacles from the car to a stop at \e stopS into c.next, when its predicted
-            clearance from c.threats (over the whole motion) beats \e best, which it then becomes. */
-        bool clearerBackOut(const std::vector<CurveSegment> &path, CycleContext &c, double stopS, double &best) const;
+        /** The longest back-out from \e base at least \e minBack long whose predicted clearance from
+            c.threats (over its whole motion) beats \e best, into c.next and c.backOut. */
+        bool longestClearBackOut(const BackOutBase &base, double minBack, double best, CycleContext &c) const;
         /** A creep of creepDistance along the path, when it and the stop after it are safe. */
         bool creepPastPhantom(CycleContext &c);
         /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
@@ -266,7 +275,8 @@ namespace lastmile::replanning
         CarState pendingStart_;
         double pendingDue_{0.0}; ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};   ///< since the last adopted replan
-        /** The arc length of the stop of the back-out taken on the current path; -inf: none. */
+        /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
+        BackOutBase backOut_;
         double backOutStopS_{-HUGE_VAL};
     };
 } // namespace lastmile::replanning
