@@ -66,6 +66,18 @@ namespace lastmile::replanning
             return out;
         }
 
+        /** \e trail (the path driven before \e path) and \e path as one path, \e path's arc lengths kept. */
+        std::vector<CurveSegment> withTrail(std::vector<CurveSegment> trail, const std::vector<CurveSegment> &path)
+        {
+            if (trail.empty())
+                return path;
+            const double shift = path.front().start.s - (trail.back().start.s + trail.back().curve.length());
+            for (CurveSegment &seg : trail)
+                seg.start.s += shift;
+            trail.insert(trail.end(), path.begin(), path.end());
+            return trail;
+        }
+
         /** The arc length of the last cusp of \e segments at or before \e s, or the path's start. */
         double lastCuspAtOrBefore(const std::vector<CurveSegment> &segments, double s)
         {
@@ -602,6 +614,12 @@ namespace lastmile::replanning
             recordFailedReplan(c);
             return CycleState::Scheduling;
         }
+        if (map_.vehicle.maxReverseSpeed > 0.0)
+        {
+            // What was driven, for a back-out along it later.
+            const std::vector<CurveSegment> driven = withTrail(trail_, motion_.segments());
+            trail_ = pathPiece(driven, c.car.pathS - MAX_BACK_OUT, c.car.pathS);
+        }
         paths_.push_back(r.segments);
         motion_ = std::move(candidate);
         backOut_ = BackOutBase();
@@ -710,11 +728,12 @@ namespace lastmile::replanning
         const double s = c.car.pathS, best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
         if (backOut_.pivot <= s + CUSP_SNAP && s <= backOutStopS_ + CUSP_SNAP)
             return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, best, c);
-        const std::vector<CurveSegment> &segments = motion_.segments();
-        if (c.car.v < 0.0 || reversedAt(segments, s + CUSP_SNAP))
+        if (c.car.v < 0.0 || reversedAt(motion_.segments(), s + CUSP_SNAP))
             return false;
+        // The way the car came: the path since its start, and before it what was driven of earlier paths.
         BackOutBase base;
-        base.segments = segments;
+        base.segments = withTrail(trail_, motion_.segments());
+        const std::vector<CurveSegment> &segments = base.segments;
         const double amax = map_.vehicle.maxAccel;
         const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
         base.pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
@@ -754,6 +773,7 @@ namespace lastmile::replanning
         paths_.push_back(c.next.segments());
         motion_ = std::move(c.next);
         backOut_ = std::move(c.backOut);
+        trail_.clear(); // the back-out's path begins with it
         backOutStopS_ = motion_.knots().back().s;
         c.report.escape = true;
         c.report.outcome = CycleOutcome::Escaping;

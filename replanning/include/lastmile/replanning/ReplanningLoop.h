@@ -278,5 +278,7 @@ namespace lastmile::replanning
         /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
         BackOutBase backOut_;
         double backOutStopS_{-HUGE_VAL};
+        /** With reversing: the last MAX_BACK_OUT metres driven on earlier paths, up to the current path's start. */
+        std::vector<CurveSegment> trail_;
     };
 } // namespace lastmile::replanning
