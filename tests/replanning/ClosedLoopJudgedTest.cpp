@@ -65,6 +65,10 @@ namespace
         for (const char *name : {"cross", "overtake", "bypass", "follow", "wait", "blocked", "pedestrian"})
             for (std::uint64_t seed = std::string(name) == "wait" ? 2 : 1; seed <= 3; ++seed)
                 runs.push_back({name, "nominal", seed, true});
+        // A car that reverses: it backs out of the passage, so the judge also sees cusps at rest,
+        // no direction change without a stop and the reverse speed limit.
+        for (std::uint64_t seed = 1; seed <= 3; ++seed)
+            runs.push_back({"back_out", "nominal", seed, true});
         return runs;
     }
 

@@ -139,6 +139,42 @@ TEST(ClosedLoop, WaitStaysOutOfThePassageUntilItIsClear)
     }
 }
 
+// Back-out: the ego is inside the one-lane passage (x in [15, 40]) when the car that does not stop
+// sets off towards it. It backs out: rows with v < 0, up to max_reverse_speed, and while the other
+// car is inside the passage the ego has left it (its whole footprint at x < 15, by the 1.5 m bounding
+// half-diagonal margin of the heading it has there it is out whatever its heading); then it reaches
+// the goal (runAndJudge: judged, at the goal). Control: forward only (max_reverse_speed 0), the same
+// seed does not reach the goal.
+TEST(ClosedLoop, BackOutReversesOutOfThePassageLetsTheCarPassAndReachesTheGoal)
+{
+    const test::TempDir dir;
+    const Trajectory trace = runAndJudge("back_out", 1, dir);
+    const Scenario sc = loadScenario(scenarioFile("back_out"));
+    const MovingObstacle &car = sc.movingObstacles.front();
+    double slowest = 0.0;
+    int passingRows = 0;
+    for (const TrajectorySample &r : trace)
+    {
+        slowest = std::min(slowest, r.v);
+        const double ox = car.trajectory.poseAt(r.t).x;
+        if (ox + 0.5 * car.shape.length < 20.0 && ox - 0.5 * car.shape.length > 15.0)
+        {
+            ++passingRows;
+            EXPECT_LT(r.x + 0.5 * std::hypot(sc.vehicle.length, sc.vehicle.width), 15.0) << "t = " << r.t;
+        }
+    }
+    EXPECT_LT(slowest, -0.5);
+    EXPECT_GE(slowest, -sc.vehicle.maxReverseSpeed * (1.0 + 1e-9));
+    EXPECT_GT(passingRows, 10); // the other car passed the mouth of the passage during the run
+
+    Scenario forwardOnly = sc;
+    forwardOnly.vehicle.maxReverseSpeed = 0.0;
+    const sim::SimulationResult ahead = sim::simulate(forwardOnly, sim::SimulationConfig(), 1);
+    EXPECT_FALSE(ahead.reachedGoal);
+    for (const TrajectorySample &r : ahead.trace)
+        ASSERT_GE(r.v, 0.0) << "t = " << r.t;
+}
+
 TEST(ClosedLoop, FollowKeepsBehindTheLeaderAndPedestrianEndsAtTheGoal)
 {
     const test::TempDir dir;

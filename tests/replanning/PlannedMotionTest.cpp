@@ -28,7 +28,91 @@ namespace
         }
         return segs;
     }
+
+    /** Forward 10 m along x (two 5 m segments), then backwards 10 m to the start (two reversed ones). */
+    std::vector<CurveSegment> outAndBackPath()
+    {
+        std::vector<CurveSegment> segs;
+        for (int i = 0; i < 4; ++i)
+        {
+            CurveSegment seg;
+            seg.start.pose = {i < 2 ? 5.0 * i : 10.0 - 5.0 * (i - 2), 0.0, 0.0};
+            seg.start.s = 5.0 * i;
+            seg.start.reverse = i >= 2;
+            seg.curve = CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, 5.0);
+            segs.push_back(seg);
+        }
+        return segs;
+    }
 } // namespace
+
+// A path with a cusp: forward 10 m, then back 10 m. The motion is a triangle profile each way at
+// 1 m/s^2 with a 0.5 s stop at the cusp (knots: distance driven and its rate). Closed forms: forward
+// v = +t then 2 sqrt(10) - t, x = s; backwards v = -(t - T) then -(2 sqrt(10) - (t - T)), x = 20 - s,
+// a = dv/dt signed. Control: the same knots on the forward-only straight path give v >= 0 throughout.
+TEST(PlannedMotion, SpeedAndAccelerationAreSignedByTheStretch)
+{
+    const double h = std::sqrt(10.0), rest = 2.0 * h, back = rest + 0.5;
+    const std::vector<MotionKnot> knots{{0.0, 0.0, 0.0},   {h, 5.0, h},         {rest, 10.0, 0.0},
+                                        {back, 10.0, 0.0}, {back + h, 15.0, h}, {back + rest, 20.0, 0.0}};
+    const PlannedMotion m(outAndBackPath(), knots);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, back + rest);
+    for (int k = 0; k < 300; ++k)
+    {
+        const double t = u(rng);
+        const CarState c = m.stateAt(t);
+        const bool backwards = t > back;
+        const double tau = backwards ? t - back : t;
+        const double speed = t > rest && t <= back ? 0.0 : (tau < h ? tau : rest - tau);
+        const double s =
+            t > rest && t <= back
+                ? 10.0
+                : (backwards ? 10.0 : 0.0) + (tau < h ? 0.5 * tau * tau : 10.0 - 0.5 * (rest - tau) * (rest - tau));
+        EXPECT_NEAR(c.pathS, s, 1e-9) << "t = " << t;
+        EXPECT_NEAR(c.v, backwards ? -speed : speed, 1e-9) << "t = " << t;
+        EXPECT_NEAR(c.pose.x, s <= 10.0 ? s : 20.0 - s, 1e-9) << "t = " << t;
+        if (t < rest || t > back)
+        {
+            EXPECT_NEAR(c.a, (tau < h ? 1.0 : -1.0) * (backwards ? -1.0 : 1.0), 1e-7) << "t = " << t;
+        }
+    }
+    // At the knot that starts the backwards drive the car stands and accelerates backwards.
+    EXPECT_EQ(m.stateAt(back).v, 0.0);
+    EXPECT_NEAR(m.stateAt(back).a, -1.0, 1e-7);
+    const PlannedMotion forwardOnly(straightPath(), knots);
+    for (double t = 0.0; t <= back + rest; t += 0.05)
+        EXPECT_GE(forwardOnly.stateAt(t).v, 0.0);
+}
+
+// Braking stops at the next cusp at the latest, and brakes a reversing car towards 0 with the same
+// deceleration. Closed forms: forward from s = 8 at 3 m/s (4.5 m to stop) ends at the cusp s = 10;
+// backwards from s = 12 at -2 m/s stops at s = 14 (x = 6) after 2 s, v = -1 at 1 s.
+TEST(PlannedMotion, BrakingStopsAtTheCuspAndFromReversing)
+{
+    const PlannedMotion path(outAndBackPath(), {{0.0, 0.0, 0.0}});
+    EXPECT_EQ(reversedAt(path.segments(), 9.99), false);
+    EXPECT_EQ(reversedAt(path.segments(), 10.0), true);
+    EXPECT_DOUBLE_EQ(nextCuspOrEnd(path.segments(), 3.0), 10.0);
+    EXPECT_DOUBLE_EQ(nextCuspOrEnd(path.segments(), 12.0), 20.0);
+
+    CarState forward;
+    forward.pathS = 8.0;
+    forward.v = 3.0;
+    EXPECT_DOUBLE_EQ(path.braking(forward, 1.0).stateAt(10.0).pathS, 10.0);
+
+    CarState backing;
+    backing.t = 1.0;
+    backing.pathS = 12.0;
+    backing.v = -2.0;
+    const PlannedMotion stop = path.braking(backing, 1.0);
+    EXPECT_NEAR(stop.stateAt(2.0).v, -1.0, 1e-9);
+    EXPECT_NEAR(stop.stateAt(2.0).a, 1.0, 1e-7);
+    EXPECT_NEAR(stop.stateAt(2.0).pathS, 13.5, 1e-9);
+    EXPECT_NEAR(stop.stateAt(5.0).pathS, 14.0, 1e-9);
+    EXPECT_NEAR(stop.stateAt(5.0).pose.x, 6.0, 1e-9);
+    EXPECT_EQ(stop.stateAt(5.0).v, 0.0);
+}
 
 TEST(PlannedMotion, HermiteKnotsReproduceConstantAccelerationExactly)
 {

@@ -26,6 +26,7 @@
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/core/Trajectory.h"
+#include "sim/RunFolder.h"
 #include "sim/RunSummary.h"
 
 using namespace lastmile;
@@ -642,4 +643,50 @@ TEST(PngExport, ConvertsWithTheInstalledRsvgConvert)
     EXPECT_FALSE(std::filesystem::exists(dir.file("a.png.tmp")));
     EXPECT_NE(viz::convertSvgToPng(dir.file("missing.svg"), dir.file("b.png")), "");
     EXPECT_FALSE(std::filesystem::exists(dir.file("b.png")));
+}
+
+// A driven trace that backs up: forward 2 m along x at 1 m/s, then back 2 m at -1 m/s. run.svg draws the
+// reversing pieces dashed orange (as `lastmile plan` draws a reversed stretch), speed.svg draws them dashed
+// in the colour of |v|. Control: the same rows with v >= 0 draw no reversing piece.
+TEST(RunPictures, ReversingPiecesAreDashed)
+{
+    Scenario scenario = loadScenario(std::string(LASTMILE_SOURCE_DIR) + "/scenarios/dynamic/pedestrian.json");
+    scenario.vehicle.maxReverseSpeed = 1.5;
+    sim::SimulationResult result;
+    for (int k = 0; k <= 400; ++k)
+    {
+        TrajectorySample r;
+        r.t = 0.01 * k;
+        r.x = r.t <= 2.0 ? r.t : 4.0 - r.t;
+        r.s = r.t;
+        r.v = r.t < 2.0 ? 1.0 : (r.t > 2.0 ? -1.0 : 0.0);
+        result.trace.push_back(r);
+    }
+    const auto reversing =
+        [&](const sim::SimulationResult &res, std::size_t &forward, bool &dashedOrange, bool &speedDashed)
+    {
+        const std::vector<Element> run = parseXml(sim::runSvg(scenario, res));
+        const std::vector<Element> back = withClass(run, "trace reverse");
+        forward = withClass(run, "trace").size();
+        dashedOrange = !back.empty();
+        for (const Element &e : back)
+            dashedOrange =
+                dashedOrange && e.attributes.at("stroke") == "#d9480f" && e.attributes.count("stroke-dasharray");
+        const std::vector<Element> speed = withClass(parseXml(sim::speedMapSvg(scenario, res)), "speed-trace reverse");
+        speedDashed = !speed.empty();
+        for (const Element &e : speed)
+            speedDashed = speedDashed && e.attributes.count("stroke-dasharray");
+        return back.size();
+    };
+    std::size_t forward = 0;
+    bool orange = false, dashed = false;
+    EXPECT_GT(reversing(result, forward, orange, dashed), 0u);
+    EXPECT_GT(forward, 0u);
+    EXPECT_TRUE(orange);
+    EXPECT_TRUE(dashed);
+    sim::SimulationResult ahead = result;
+    for (TrajectorySample &r : ahead.trace)
+        r.v = std::abs(r.v);
+    EXPECT_EQ(reversing(ahead, forward, orange, dashed), 0u);
+    EXPECT_FALSE(dashed);
 }

@@ -120,6 +120,42 @@ TEST(FaultAccounting, MovedWithinTheLastSecondFromTheArcLength)
     EXPECT_FALSE(sim::movedWithin({}, 1.0, sim::MOVING_WINDOW_S));
 }
 
+// Reversing counts as moving: the same closed forms with the car backing at 1 m/s (v = -1, s the
+// distance driven, non-decreasing). Control: the forward trace gives the same verdicts.
+TEST(FaultAccounting, ReversingIsMoving)
+{
+    Trajectory trace;
+    for (int k = 0; k <= 50; ++k)
+    {
+        TrajectorySample r;
+        r.t = 0.1 * k;
+        r.s = std::min(r.t, 2.0);
+        r.v = r.t < 2.0 ? -1.0 : 0.0;
+        trace.push_back(r);
+    }
+    for (const double t : {0.5, 2.5, 2.99, 3.0, 3.5})
+    {
+        Trajectory forward = trace;
+        for (TrajectorySample &r : forward)
+            r.v = std::abs(r.v);
+        EXPECT_EQ(sim::movedWithin(trace, t, sim::MOVING_WINDOW_S), t < 3.0) << "t = " << t;
+        EXPECT_EQ(sim::movedWithin(trace, t, sim::MOVING_WINDOW_S), sim::movedWithin(forward, t, sim::MOVING_WINDOW_S));
+    }
+}
+
+// A car that may reverse is simulated (the loop drives either way): Pedestrian with max_reverse_speed
+// 1 m/s runs, reaches its goal and writes its run folder.
+TEST(SimulateCli, ReversingCarsAreSimulated)
+{
+    const test::TempDir dir;
+    const std::string reversing =
+        editedPedestrian(dir, "reversing.json", [](nlohmann::json &j) { j["vehicle"]["max_reverse_speed"] = 1.0; });
+    EXPECT_EQ(cli::runSimulate({reversing, "--out", dir.file("reversing")}), cli::EXIT_DONE);
+    const nlohmann::json metrics = nlohmann::json::parse(readFile(dir.file("reversing/metrics.json")));
+    EXPECT_TRUE(metrics["reached_goal"].get<bool>());
+    EXPECT_FALSE(metrics["collided"].get<bool>());
+}
+
 // Bad input that once ran or wrote: a sensing rate the simulator
 // cannot scan at (1e300 Hz ran for ever), robustness options named by their flags, an output path
 // that would leave a half-written run folder.
@@ -140,11 +176,6 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
         editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
     EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
-    // A car that may reverse: the loop drives forward only, so the run is refused, not driven wrong.
-    const std::string reversing =
-        editedPedestrian(dir, "reversing.json", [](nlohmann::json &j) { j["vehicle"]["max_reverse_speed"] = 1.0; });
-    EXPECT_EQ(cli::runSimulate({reversing, "--out", dir.file("reversing")}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("reversing")));
     EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
               cli::EXIT_BAD_INPUT);
     EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory
