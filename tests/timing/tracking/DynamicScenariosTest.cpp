@@ -59,6 +59,8 @@ namespace
         static const double lcLong = 16.0 * std::sin(lc / 8.0); // longitudinal length of one S-curve
         static const double byLong = 16.0 * std::sin(by / 8.0);
         static const double wtLong = 16.0 * std::sin(wt / 8.0);
+        static const double bo = 8.0 * sCurveAngle(5.0, 8.0); // 5 m shift left, into the passage
+        static const double boLong = 16.0 * std::sin(bo / 8.0);
         static const std::map<std::string, Witness> w{
             {"cross", {{{19.5, 0.0}, {2.5 * M_PI, 5.0}, {19.5, 0.0}}, 4.0, 3.0, true, true}},
             {"overtake",
@@ -79,6 +81,13 @@ namespace
             {"wait", {{{4.0, 0.0}, {wt, 8.0}, {wt, -8.0}, {54.0 - wtLong, 0.0}}, 25.0, 3.0, true, true}},
             {"blocked", {{{50.0, 0.0}}, 8.0, 3.0, true, true}},
             {"pedestrian", {{{45.0, 0.0}}, 3.0, 3.0, true, true}},
+            // Waiting at the start until the car that comes through the passage has left it and turned off.
+            {"back_out",
+             {{{2.0, 0.0}, {bo, 8.0}, {bo, -8.0}, {55.0 - wtLong + 6.0 - boLong, 0.0}, {wt, -8.0}, {wt, 8.0}},
+              42.0,
+              3.0,
+              true,
+              true}},
         };
         return w;
     }
@@ -185,7 +194,7 @@ namespace
 TEST(DynamicScenarios, EveryFileLoadsWithDefaultsAndClearStartAndGoal)
 {
     const std::vector<std::filesystem::path> files = scenarioFiles();
-    EXPECT_EQ(files.size(), 7u);
+    EXPECT_EQ(files.size(), 8u);
     for (const auto &path : files)
     {
         SCOPED_TRACE(path.string());
@@ -201,6 +210,7 @@ TEST(DynamicScenarios, EveryFileLoadsWithDefaultsAndClearStartAndGoal)
         EXPECT_EQ(v.maxCurvatureRate, 0.15);
         EXPECT_EQ(v.maxSpeed, 3.0);
         EXPECT_EQ(v.maxAccel, 1.0);
+        EXPECT_EQ(v.maxReverseSpeed, s.name == "back_out" ? 1.5 : 0.0); // the one that must back out
         EXPECT_EQ(s.sensing.rateHz, 10.0);
         EXPECT_GE(s.movingObstacles.size(), 1u);
         EXPECT_FALSE(s.staticObstacles.empty()) << "roads are built with polygons";
