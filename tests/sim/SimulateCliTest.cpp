@@ -98,20 +98,30 @@ TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
     EXPECT_EQ(standing.front().v, 0.0);
 }
 
+namespace
+{
+    /** A car at \e speed (1 m/s forward or -1 m/s backing) until t = 2, then standing; s the distance driven. */
+    Trajectory driveThenStand(double speed)
+    {
+        Trajectory trace;
+        for (int k = 0; k <= 50; ++k)
+        {
+            TrajectorySample r;
+            r.t = 0.1 * k;
+            r.s = std::min(r.t, 2.0);
+            r.v = r.t < 2.0 ? speed : 0.0;
+            trace.push_back(r);
+        }
+        return trace;
+    }
+} // namespace
+
 // A collision counts as "while moving" when the car drove within the second before it. Closed
 // forms: a car at 1 m/s until t = 2, then standing: at t = 2.5 it moved (0.5 m in [1.5, 2.5]), at
 // t = 2.99 by 1 cm (in [1.99, 2]), at t = 3 (window [2, 3], ends interpolated) and 3.5 not.
 TEST(FaultAccounting, MovedWithinTheLastSecondFromTheArcLength)
 {
-    Trajectory trace;
-    for (int k = 0; k <= 50; ++k)
-    {
-        TrajectorySample r;
-        r.t = 0.1 * k;
-        r.s = std::min(r.t, 2.0);
-        r.v = r.t < 2.0 ? 1.0 : 0.0;
-        trace.push_back(r);
-    }
+    const Trajectory trace = driveThenStand(1.0);
     EXPECT_TRUE(sim::movedWithin(trace, 2.5, sim::MOVING_WINDOW_S));
     EXPECT_TRUE(sim::movedWithin(trace, 2.99, sim::MOVING_WINDOW_S)); // 1 cm in [1.99, 2]
     EXPECT_FALSE(sim::movedWithin(trace, 3.0, sim::MOVING_WINDOW_S));
@@ -121,25 +131,14 @@ TEST(FaultAccounting, MovedWithinTheLastSecondFromTheArcLength)
 }
 
 // Reversing counts as moving: the same closed forms with the car backing at 1 m/s (v = -1, s the
-// distance driven, non-decreasing). Control: the forward trace gives the same verdicts.
+// distance driven, non-decreasing), the same verdicts as driving forward.
 TEST(FaultAccounting, ReversingIsMoving)
 {
-    Trajectory trace;
-    for (int k = 0; k <= 50; ++k)
-    {
-        TrajectorySample r;
-        r.t = 0.1 * k;
-        r.s = std::min(r.t, 2.0);
-        r.v = r.t < 2.0 ? -1.0 : 0.0;
-        trace.push_back(r);
-    }
+    const Trajectory back = driveThenStand(-1.0), ahead = driveThenStand(1.0);
     for (const double t : {0.5, 2.5, 2.99, 3.0, 3.5})
     {
-        Trajectory forward = trace;
-        for (TrajectorySample &r : forward)
-            r.v = std::abs(r.v);
-        EXPECT_EQ(sim::movedWithin(trace, t, sim::MOVING_WINDOW_S), t < 3.0) << "t = " << t;
-        EXPECT_EQ(sim::movedWithin(trace, t, sim::MOVING_WINDOW_S), sim::movedWithin(forward, t, sim::MOVING_WINDOW_S));
+        EXPECT_EQ(sim::movedWithin(back, t, sim::MOVING_WINDOW_S), t < 3.0) << "t = " << t;
+        EXPECT_EQ(sim::movedWithin(back, t, sim::MOVING_WINDOW_S), sim::movedWithin(ahead, t, sim::MOVING_WINDOW_S));
     }
 }
 
