@@ -31,6 +31,63 @@ namespace lastmile::replanning
             a short move out of the sweep to twice the partial replan. */
         constexpr std::array<double, 4> ESCAPE_STOP_FRACTIONS{0.5, 1.0, 1.5, 2.0};
 
+        /** A car this close before a cusp is on it (the curves' rounding), m: it drives the next stretch's way. */
+        constexpr double CUSP_SNAP = 1e-6;
+
+        /** The stop distances of a back-out, in the forward stretch behind the car (up to MAX_BACK_OUT),
+            longest first: the first one clearer than braking is taken. */
+        constexpr std::array<double, 4> BACK_OUT_FRACTIONS{1.0, 0.75, 0.5, 0.25};
+        /** The longest back-out, m, and the shortest stretch behind the car worth backing along. */
+        constexpr double MAX_BACK_OUT = 30.0;
+        constexpr double MIN_BACK_OUT = 1.0;
+        /** A moving car backs out from a little beyond its braking distance (a stop within max_accel), m. */
+        constexpr double BACK_OUT_STOP_MARGIN = 0.05;
+
+        /** The piece of \e segments between arc lengths \e s0 < \e s1 (exact sub-curves), s as on the path. */
+        std::vector<CurveSegment> pathPiece(const std::vector<CurveSegment> &segments, double s0, double s1)
+        {
+            std::vector<CurveSegment> out;
+            for (const CurveSegment &seg : segments)
+            {
+                const double length = seg.curve.length();
+                const double u0 = std::clamp(s0 - seg.start.s, 0.0, length);
+                const double u1 = std::clamp(s1 - seg.start.s, 0.0, length);
+                if (u1 - u0 < 1e-9)
+                    continue;
+                if (u0 == 0.0 && u1 == length)
+                {
+                    out.push_back(seg);
+                    continue;
+                }
+                CurveSegment piece{seg.at(u0), seg.curve.subCurve(u0, u1)};
+                piece.start.s = seg.start.s + u0;
+                out.push_back(piece);
+            }
+            return out;
+        }
+
+        /** \e trail (the path driven before \e path) and \e path as one path, \e path's arc lengths kept. */
+        std::vector<CurveSegment> withTrail(std::vector<CurveSegment> trail, const std::vector<CurveSegment> &path)
+        {
+            if (trail.empty())
+                return path;
+            const double shift = path.front().start.s - (trail.back().start.s + trail.back().curve.length());
+            for (CurveSegment &seg : trail)
+                seg.start.s += shift;
+            trail.insert(trail.end(), path.begin(), path.end());
+            return trail;
+        }
+
+        /** The arc length of the last cusp of \e segments at or before \e s, or the path's start. */
+        double lastCuspAtOrBefore(const std::vector<CurveSegment> &segments, double s)
+        {
+            double cusp = segments.front().start.s;
+            for (std::size_t j = 1; j < segments.size() && segments[j].start.s <= s; ++j)
+                if (segments[j].start.reverse != segments[j - 1].start.reverse)
+                    cusp = segments[j].start.s;
+            return cusp;
+        }
+
         double millisecondsSince(std::chrono::steady_clock::time_point start)
         {
             return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -177,9 +234,17 @@ namespace lastmile::replanning
         GeometricPath path;
         PathNode here = pathStateAt(segments, car.pathS);
         here.s = car.pathS;
+        // The car drives the way of the stretch ahead (standing on a cusp: the next stretch's way); moving
+        // the other way, it must stop first.
+        here.reverse = reversedAt(segments, car.pathS + CUSP_SNAP);
+        const double speed = here.reverse ? -car.v : car.v;
+        if (speed < -1e-9)
+            return false;
         path.push_back(here);
+        // A cusp ahead is kept however close: the car must stop there.
         for (std::size_t i = 1; i < junctions.size(); ++i)
-            if (junctions[i].s > car.pathS + MIN_SEGMENT)
+            if (junctions[i].s > car.pathS + MIN_SEGMENT ||
+                (junctions[i].reverse != junctions[i - 1].reverse && junctions[i].s > car.pathS + CUSP_SNAP))
                 path.push_back(junctions[i]);
         if (path.size() == 1)
         {
@@ -190,13 +255,14 @@ namespace lastmile::replanning
             else
             {
                 out = PlannedMotion(segments, {{car.t, car.pathS, 0.0}});
-                return car.v <= 1e-9;
+                return std::abs(car.v) <= 1e-9;
             }
         }
         timing::StartMotion start;
         start.time = car.t;
-        start.speed = std::clamp(car.v, 0.0, map_.vehicle.maxSpeed);
-        start.acceleration = std::clamp(car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
+        // Both along the direction of the first segment, as the timing takes them.
+        start.speed = std::clamp(speed, 0.0, here.reverse ? map_.vehicle.maxReverseSpeed : map_.vehicle.maxSpeed);
+        start.acceleration = std::clamp(here.reverse ? -car.a : car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
         const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
                                                    [&segments](double s) { return pathStateAt(segments, s); });
         if (!r.ok())
@@ -206,22 +272,24 @@ namespace lastmile::replanning
     }
 
     double ReplanningLoop::predictedClearance(const PlannedMotion &motion, double t,
-                                              const timing::ObstacleList &obstacles, double stopBelow) const
+                                              const timing::ObstacleList &obstacles, double stopBelow,
+                                              double followUntil, double scanUntil) const
     {
         if (motion.empty())
             return HUGE_VAL;
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
-        const double margin = map_.vehicle.maxSpeed * STEP / 2.0;
+        const double margin = std::max(map_.vehicle.maxSpeed, map_.vehicle.maxReverseSpeed) * STEP / 2.0;
         // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
         // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
         // the drifting constant-velocity predictions make flicker from cycle to cycle, be settled by
         // the next cycles' re-timing; the stop after it keeps the car out of a place it cannot leave.
-        const double keepUntil = t + config_.keepHorizon;
+        // An escape that ends in a stop is followed to it (followUntil).
+        const double keepUntil = std::max(t + config_.keepHorizon, followUntil);
         const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
-        const double end = t + config_.timingHorizon;
+        const double end = std::min(t + config_.timingHorizon, scanUntil);
         std::vector<double> offsets;
         double r = 0.0;
         double least = HUGE_VAL;
@@ -309,7 +377,7 @@ namespace lastmile::replanning
         Scenario problem = map_;
         problem.start.pose = from.pose;
         problem.start.kappa = std::clamp(from.kappa, -map_.vehicle.maxCurvature, map_.vehicle.maxCurvature);
-        problem.start.v = std::clamp(from.v, 0.0, map_.vehicle.maxSpeed);
+        problem.start.v = std::clamp(std::abs(from.v), 0.0, map_.vehicle.maxSpeed);
         // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
         // along their length): the new path goes round them. The moving ones add their predicted swept
         // corridor where the ego could meet them (MotionCorridor.h), so the new path keeps out of their
@@ -409,6 +477,8 @@ namespace lastmile::replanning
             return keep(c);
         case CycleState::ContinuingEscape:
             return continueEscape(c);
+        case CycleState::BackingOut:
+            return backAway(c);
         case CycleState::Braking:
             return brake(c);
         case CycleState::LaunchingReplan:
@@ -425,7 +495,8 @@ namespace lastmile::replanning
             tracker_.processScan(scan);
         predictions_ = cappedPredictions();
         c.report.tracks = static_cast<int>(predictions_.size());
-        const bool atStartBeforeWarmup = c.car.t + 1e-9 < config_.startupDelay && c.car.v <= 0.0 && replans() == 0;
+        const bool atStartBeforeWarmup =
+            c.car.t + 1e-9 < config_.startupDelay && std::abs(c.car.v) <= 0.0 && replans() == 0;
         return atStartBeforeWarmup ? CycleState::WarmingUp : CycleState::CheckingDriveOff;
     }
 
@@ -446,7 +517,7 @@ namespace lastmile::replanning
         driveOffChecked_ = true;
         const auto p0 = std::chrono::steady_clock::now();
         std::vector<CurveSegment> segments;
-        if (c.car.v <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
+        if (std::abs(c.car.v) <= 0.0 && replans() == 0 && planAroundCorridor(c.car, segments))
         {
             paths_.front() = segments;
             motion_ = PlannedMotion(segments, {{c.car.t, segments.front().start.s, 0.0}});
@@ -552,8 +623,16 @@ namespace lastmile::replanning
             recordFailedReplan(c);
             return CycleState::Scheduling;
         }
+        if (map_.vehicle.maxReverseSpeed > 0.0)
+        {
+            // What was driven, for a back-out along it later.
+            const std::vector<CurveSegment> driven = withTrail(trail_, motion_.segments());
+            trail_ = pathPiece(driven, c.car.pathS - MAX_BACK_OUT, c.car.pathS);
+        }
         paths_.push_back(r.segments);
         motion_ = std::move(candidate);
+        backOut_ = BackOutBase();
+        backOutStopS_ = -HUGE_VAL;
         failingSince_ = -1.0;
         failedReplans_ = 0;
         corridorBackoff_ = config_.replanRetry;
@@ -634,10 +713,82 @@ namespace lastmile::replanning
             return CycleState::Driving;
         if (motionClear(motion_, c.car.t))
             return CycleState::Keeping;
+        // Backing away along the path the car came (or further) is clearer than braking here or going on.
+        if (c.escaping && backOut(c))
+            return CycleState::BackingOut;
+        // A back-out under way is driven to its stop while its next keepHorizon is clear: judged every
+        // cycle over the whole horizon, predictions that drift metres sideways would stop and restart it.
+        if (backingOut(c.car) && nearTermClear(motion_, c.car.t))
+            return CycleState::ContinuingEscape;
         // An escape under way: braking would stop it in the way.
         if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
             return CycleState::ContinuingEscape;
         return CycleState::Braking;
+    }
+
+    bool ReplanningLoop::backOut(CycleContext &c) const
+    {
+        // With reversing allowed, a car that drives (or stands) forward may stop and back along the
+        // forward stretch it came, to a few stop points; the path then comes forward again the same way
+        // and goes on as before, so the next cycles' timing takes it on once the way is clear. A car
+        // backing out already (or standing at the end of it) may back out further the same way.
+        if (!(map_.vehicle.maxReverseSpeed > 0.0) || motion_.segments().empty())
+            return false;
+        const double s = c.car.pathS, best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
+        if (backOut_.pivot <= s + CUSP_SNAP && s <= backOutStopS_ + CUSP_SNAP)
+            return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, best, c);
+        if (c.car.v < 0.0 || reversedAt(motion_.segments(), s + CUSP_SNAP))
+            return false;
+        // The way the car came: the path since its start, and before it what was driven of earlier paths.
+        BackOutBase base;
+        base.segments = withTrail(trail_, motion_.segments());
+        const std::vector<CurveSegment> &segments = base.segments;
+        const double amax = map_.vehicle.maxAccel;
+        const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
+        base.pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
+        base.from = std::max(lastCuspAtOrBefore(segments, s), base.pivot - MAX_BACK_OUT);
+        return longestClearBackOut(base, MIN_BACK_OUT, best, c);
+    }
+
+    bool ReplanningLoop::longestClearBackOut(const BackOutBase &base, double minBack, double best,
+                                             CycleContext &c) const
+    {
+        // Longest first: the farthest from what comes is taken when it is clearer than braking. Each is
+        // timed without obstacles (no safe timing exists) and judged over its whole motion, to its stop.
+        const std::vector<CurveSegment> &segments = base.segments;
+        const double pathEnd = segments.back().start.s + segments.back().curve.length();
+        for (const double fraction : BACK_OUT_FRACTIONS)
+        {
+            const double back = fraction * (base.pivot - base.from);
+            if (back < minBack)
+                break;
+            const std::vector<CurveSegment> path =
+                joinStretches({pathPiece(segments, segments.front().start.s, base.pivot),
+                               drivenOpposite(pathPiece(segments, base.pivot - back, base.pivot)),
+                               pathPiece(segments, base.pivot - back, pathEnd)});
+            PlannedMotion candidate;
+            if (!timeRemaining(path, c.car, candidate, base.pivot + back, true) ||
+                !(predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime()) > best))
+                continue;
+            c.next = std::move(candidate);
+            c.backOut = base;
+            return true;
+        }
+        return false;
+    }
+
+    ReplanningLoop::CycleState ReplanningLoop::backAway(CycleContext &c)
+    {
+        paths_.push_back(c.next.segments());
+        motion_ = std::move(c.next);
+        backOut_ = std::move(c.backOut);
+        trail_.clear(); // the back-out's path begins with it
+        backOutStopS_ = motion_.knots().back().s;
+        c.report.escape = true;
+        c.report.outcome = CycleOutcome::Escaping;
+        c.report.reason = "escaping: standing here is in a track's predicted sweep; backing away along the path "
+                          "it came is clearer";
+        return launchOrDone(c);
     }
 
     ReplanningLoop::CycleState ReplanningLoop::drive(CycleContext &c)
@@ -659,7 +810,8 @@ namespace lastmile::replanning
     ReplanningLoop::CycleState ReplanningLoop::continueEscape(CycleContext &c)
     {
         c.report.outcome = CycleOutcome::Escaping;
-        c.report.reason = "escaping: braking would stop inside a track's predicted sweep";
+        c.report.reason = backingOut(c.car) ? "escaping: backing out to its stop, the next seconds of it are clear"
+                                            : "escaping: braking would stop inside a track's predicted sweep";
         return launchOrDone(c);
     }
 
@@ -689,7 +841,7 @@ namespace lastmile::replanning
         const CarState here = motion_.stateAt(t);
         const double standingTime = c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
         const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
-        if (here.v <= 0.0 && later.v <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
+        if (std::abs(here.v) <= 0.0 && std::abs(later.v) <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
             launchReplan(here, c.corridor, t, standingTime); // standing: time to plan
         else // from where this cycle's motion puts the car at the next cycle, when it is collected
             launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, config_.replanPlanTime);

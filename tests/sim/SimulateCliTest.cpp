@@ -98,26 +98,61 @@ TEST(SimulateCli, NoFirstPathIsExitOneAndAMovingCarBrakes)
     EXPECT_EQ(standing.front().v, 0.0);
 }
 
+namespace
+{
+    /** A car at \e speed (1 m/s forward or -1 m/s backing) until t = 2, then standing; s the distance driven. */
+    Trajectory driveThenStand(double speed)
+    {
+        Trajectory trace;
+        for (int k = 0; k <= 50; ++k)
+        {
+            TrajectorySample r;
+            r.t = 0.1 * k;
+            r.s = std::min(r.t, 2.0);
+            r.v = r.t < 2.0 ? speed : 0.0;
+            trace.push_back(r);
+        }
+        return trace;
+    }
+} // namespace
+
 // A collision counts as "while moving" when the car drove within the second before it. Closed
 // forms: a car at 1 m/s until t = 2, then standing: at t = 2.5 it moved (0.5 m in [1.5, 2.5]), at
 // t = 2.99 by 1 cm (in [1.99, 2]), at t = 3 (window [2, 3], ends interpolated) and 3.5 not.
 TEST(FaultAccounting, MovedWithinTheLastSecondFromTheArcLength)
 {
-    Trajectory trace;
-    for (int k = 0; k <= 50; ++k)
-    {
-        TrajectorySample r;
-        r.t = 0.1 * k;
-        r.s = std::min(r.t, 2.0);
-        r.v = r.t < 2.0 ? 1.0 : 0.0;
-        trace.push_back(r);
-    }
+    const Trajectory trace = driveThenStand(1.0);
     EXPECT_TRUE(sim::movedWithin(trace, 2.5, sim::MOVING_WINDOW_S));
     EXPECT_TRUE(sim::movedWithin(trace, 2.99, sim::MOVING_WINDOW_S)); // 1 cm in [1.99, 2]
     EXPECT_FALSE(sim::movedWithin(trace, 3.0, sim::MOVING_WINDOW_S));
     EXPECT_FALSE(sim::movedWithin(trace, 3.5, sim::MOVING_WINDOW_S));
     EXPECT_TRUE(sim::movedWithin(trace, 0.5, sim::MOVING_WINDOW_S)); // the window begins before the trace
     EXPECT_FALSE(sim::movedWithin({}, 1.0, sim::MOVING_WINDOW_S));
+}
+
+// Reversing counts as moving: the same closed forms with the car backing at 1 m/s (v = -1, s the
+// distance driven, non-decreasing), the same verdicts as driving forward.
+TEST(FaultAccounting, ReversingIsMoving)
+{
+    const Trajectory back = driveThenStand(-1.0), ahead = driveThenStand(1.0);
+    for (const double t : {0.5, 2.5, 2.99, 3.0, 3.5})
+    {
+        EXPECT_EQ(sim::movedWithin(back, t, sim::MOVING_WINDOW_S), t < 3.0) << "t = " << t;
+        EXPECT_EQ(sim::movedWithin(back, t, sim::MOVING_WINDOW_S), sim::movedWithin(ahead, t, sim::MOVING_WINDOW_S));
+    }
+}
+
+// A car that may reverse is simulated (the loop drives either way): Pedestrian with max_reverse_speed
+// 1 m/s runs, reaches its goal and writes its run folder.
+TEST(SimulateCli, ReversingCarsAreSimulated)
+{
+    const test::TempDir dir;
+    const std::string reversing =
+        editedPedestrian(dir, "reversing.json", [](nlohmann::json &j) { j["vehicle"]["max_reverse_speed"] = 1.0; });
+    EXPECT_EQ(cli::runSimulate({reversing, "--out", dir.file("reversing")}), cli::EXIT_DONE);
+    const nlohmann::json metrics = nlohmann::json::parse(readFile(dir.file("reversing/metrics.json")));
+    EXPECT_TRUE(metrics["reached_goal"].get<bool>());
+    EXPECT_FALSE(metrics["collided"].get<bool>());
 }
 
 // Bad input that once ran or wrote: a sensing rate the simulator
@@ -140,11 +175,6 @@ TEST(SimulateCli, UnusableRatesAndOutputPathsAreBadInputAndWriteNothing)
         editedPedestrian(dir, "rocket.json", [](nlohmann::json &j) { j["vehicle"]["max_speed"] = 1000.0; });
     EXPECT_EQ(cli::runSimulate({rocket, "--out", dir.file("rocket")}), cli::EXIT_BAD_INPUT);
     EXPECT_FALSE(std::filesystem::exists(dir.file("rocket")));
-    // A car that may reverse: the loop drives forward only, so the run is refused, not driven wrong.
-    const std::string reversing =
-        editedPedestrian(dir, "reversing.json", [](nlohmann::json &j) { j["vehicle"]["max_reverse_speed"] = 1.0; });
-    EXPECT_EQ(cli::runSimulate({reversing, "--out", dir.file("reversing")}), cli::EXIT_BAD_INPUT);
-    EXPECT_FALSE(std::filesystem::exists(dir.file("reversing")));
     EXPECT_EQ(cli::runSimulate({scenarioFile("pedestrian"), "--out", dir.file("n"), "--noise-scale", "inf"}),
               cli::EXIT_BAD_INPUT);
     EXPECT_EQ(cli::runSimulate({dir.path(), "--out", dir.file("d")}), cli::EXIT_BAD_INPUT); // a directory

@@ -26,8 +26,8 @@ namespace lastmile::replanning
         double t{0.0}; ///< s, on the clock of the detections
         Pose2 pose;
         double kappa{0.0}; ///< curvature, 1/m
-        double v{0.0};     ///< speed, m/s (forward)
-        double a{0.0};     ///< acceleration, m/s^2
+        double v{0.0};     ///< signed speed, m/s: negative while reversing
+        double a{0.0};     ///< signed acceleration dv/dt, m/s^2
     };
 
     /**
@@ -112,8 +112,8 @@ namespace lastmile::replanning
          *                     │                                     └─ rejected (timer restarts) ─┐
          *                     └─────────────────────────────────────────────────────────> Scheduling
          *   Scheduling (timer, corridor, escape: launch?) ─> ChoosingFallback ─> Driving | Keeping |
-         *   ContinuingEscape | Braking ─┬─ launch and none running ─> LaunchingReplan ─> Done
-         *                               └──────────────────────────────────────────────> Done
+         *   BackingOut | ContinuingEscape | Braking ─┬─ launch and none running ─> LaunchingReplan ─> Done
+         *                                            └─────────────────────────────────────────> Done
          */
         enum class CycleState
         {
@@ -129,10 +129,19 @@ namespace lastmile::replanning
             ChoosingFallback, ///< which motion without a new path
             Driving,          ///< outcome Timed: the new timing of the remaining path
             Keeping,          ///< outcome Kept: the last trajectory is still clear
+            BackingOut,       ///< outcome Escaping: reversing allowed, backing along the path it came is clearer
             ContinuingEscape, ///< outcome Escaping: braking would stop inside a track's sweep
             Braking,          ///< outcome Braking: to a stop along the path
             LaunchingReplan,  ///< a replan starts in the background
             Done,
+        };
+
+        /** What a back-out is made of: the path it leaves, where it stops on it and how far back it may go. */
+        struct BackOutBase
+        {
+            std::vector<CurveSegment> segments; ///< the path driven forward before backing out
+            double pivot{HUGE_VAL};             ///< arc length of the stop where the car starts backing
+            double from{HUGE_VAL};              ///< the farthest back it may go (a cusp, the start or MAX_BACK_OUT)
         };
 
         /** Why a replan is launched. */
@@ -154,7 +163,7 @@ namespace lastmile::replanning
             CycleReport report; ///< what the cycle returns
             std::chrono::steady_clock::time_point
                 start;          ///< for planningMs (moved on by waits that are not the cycle's)
-            PlannedMotion next; ///< the new timing of the remaining path, if any
+            PlannedMotion next; ///< the new timing of the remaining path (or a back-out), if any
             bool timed{false};
             bool crept{false};            ///< the timing is a creep past an occlusion phantom
             PlannedMotion brake;          ///< braking to a stop along the path (no safe timing)
@@ -162,6 +171,7 @@ namespace lastmile::replanning
             double brakeClearance{HUGE_VAL};
             double keepClearance{HUGE_VAL};       ///< of the last trajectory (escaping)
             bool escaping{false};                 ///< no safe timing, and braking is not clear either
+            BackOutBase backOut;                  ///< what the back-out in next is made of
             std::vector<StaticObstacle> corridor; ///< of the moving tracks, for a replan
             LaunchCause launch{LaunchCause::None};
         };
@@ -181,11 +191,19 @@ namespace lastmile::replanning
         CycleState drive(CycleContext &c);
         CycleState keep(CycleContext &c);
         CycleState continueEscape(CycleContext &c);
+        CycleState backAway(CycleContext &c);
         CycleState brake(CycleContext &c);
         CycleState launch(CycleContext &c);
         /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start. */
         CycleState launchOrDone(const CycleContext &c) const;
 
+        /** With reversing: a back-out along the forward stretch behind the car (then forward again and on),
+            or a longer one of the back-out under way, into c.next when it beats braking and keeping by
+            escapeGain. */
+        bool backOut(CycleContext &c) const;
+        /** The longest back-out from \e base at least \e minBack long whose predicted clearance from
+            c.threats (over its whole motion) beats \e best, into c.next and c.backOut. */
+        bool longestClearBackOut(const BackOutBase &base, double minBack, double best, CycleContext &c) const;
         /** A creep of creepDistance along the path, when it and the stop after it are safe. */
         bool creepPastPhantom(CycleContext &c);
         /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
@@ -203,13 +221,24 @@ namespace lastmile::replanning
                            double untilS = HUGE_VAL, bool obstacleFree = false) const;
         /** Minimum predicted clearance of \e motion's keep fallback (the car's covering circles vs
             \e obstacles' circles grown by their uncertainty and half a sample of travel) from \e t over
-            the timing horizon; the scan stops once it is <= \e stopBelow. */
+            the timing horizon; the scan stops once it is <= \e stopBelow. The motion is followed for
+            keepHorizon, or up to \e followUntil when that is later (an escape, followed to its stop); the
+            scan ends at \e scanUntil when that comes before the horizon. */
         double predictedClearance(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
-                                  double stopBelow = -HUGE_VAL) const;
+                                  double stopBelow = -HUGE_VAL, double followUntil = -HUGE_VAL,
+                                  double scanUntil = HUGE_VAL) const;
         bool motionClear(const PlannedMotion &motion, double t) const
         {
             return predictedClearance(motion, t, predictions_, 0.0) > 0.0;
         }
+        /** \e motion followed for the next keepHorizon (no stop after it) is clear of every prediction. */
+        bool nearTermClear(const PlannedMotion &motion, double t) const
+        {
+            const double until = t + config_.keepHorizon;
+            return predictedClearance(motion, t, predictions_, 0.0, until, until) > 0.0;
+        }
+        /** A back-out was taken on the current path and its stop is still ahead of \e car. */
+        bool backingOut(const CarState &car) const { return backOutStopS_ > car.pathS + 1e-6; }
         /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
             distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
         bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
@@ -249,5 +278,10 @@ namespace lastmile::replanning
         CarState pendingStart_;
         double pendingDue_{0.0}; ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};   ///< since the last adopted replan
+        /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
+        BackOutBase backOut_;
+        double backOutStopS_{-HUGE_VAL};
+        /** With reversing: the last MAX_BACK_OUT metres driven on earlier paths, up to the current path's start. */
+        std::vector<CurveSegment> trail_;
     };
 } // namespace lastmile::replanning
