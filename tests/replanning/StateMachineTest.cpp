@@ -326,6 +326,7 @@ TEST(ReplanningStates, AMovingTracksPredictionGrowsByItsManoeuvreEnvelopeAStandi
         return std::vector<timing::DetectionScan>{scan};
     };
     ReplanningConfig plain = exactSensorConfig();
+    plain.carManeuvers.horizon = plain.pedestrianManeuvers.horizon = 0.0;
     ReplanningConfig envelope = plain;
     envelope.carManeuvers.horizon = envelope.pedestrianManeuvers.horizon = 2.0;
     const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::KnownPath);
