@@ -30,7 +30,9 @@ namespace lastmile::viz
             }
             if (!(hi >= lo))
                 lo = 0.0, hi = 1.0;
-            const double pad = hi > lo ? 0.08 * (hi - lo) : std::max(1.0, 0.1 * std::abs(hi));
+            // Values equal up to rounding (two runs of the same length) get the padding of equal ones.
+            const bool spread = hi - lo > 1e-9 * std::max(1.0, std::abs(hi));
+            const double pad = spread ? 0.08 * (hi - lo) : std::max(1.0, 0.1 * std::abs(hi));
             lo -= pad;
             hi += pad;
             const std::size_t n = std::max<std::size_t>(panel.groups.size(), 1);

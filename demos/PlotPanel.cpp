@@ -108,9 +108,17 @@ namespace lastmile::viz
                 step = m * mag;
                 break;
             }
+        // Ticks by index: a step below the values' floating-point resolution (a range of a few ulps)
+        // would never move v on.
+        const double first = std::ceil(lo / step - 1e-9), last = std::floor(hi / step + 1e-9);
+        if (!(last - first <= 4.0 * count) || (first + 1.0) * step == first * step)
+            return {lo};
         std::vector<double> ticks;
-        for (double v = std::ceil(lo / step - 1e-9) * step; v <= hi + 1e-9 * step; v += step)
+        for (double k = first; k <= last; k += 1.0)
+        {
+            const double v = k * step;
             ticks.push_back(std::abs(v) < 1e-12 * step ? 0.0 : v);
+        }
         return ticks;
     }
 } // namespace lastmile::viz

@@ -18,6 +18,7 @@
 #include "BoxPlotSvg.h"
 #include "Commands.h"
 #include "PlanSvg.h"
+#include "PlotPanel.h"
 #include "PngExport.h"
 #include "ProfileSvg.h"
 #include "SampleStatistics.h"
@@ -296,6 +297,24 @@ TEST(BoxPlotSvg, OneBoxPerGroupMedianInsideBox)
     }
     EXPECT_NE(svg.find("no data"), std::string::npos);
     EXPECT_NE(svg.find("test &amp; &lt;title&gt;"), std::string::npos);
+}
+
+TEST(BoxPlotSvg, ValuesEqualUpToRoundingGetABoxAndAFewTicks)
+{
+    // Two runs of the same length but for the last bits: a tick step below the values' resolution
+    // once made niceTicks() loop for ever (it ran out of memory).
+    const double length = 45.123456789;
+    const viz::BoxPanel panel{"path length (m)", {{"P", {length, std::nextafter(length, 100.0)}}}};
+    const std::vector<Element> all = parseXml(viz::drawBoxPlotSvg({panel}, 1, "equal"));
+    EXPECT_EQ(withClass(all, "box").size(), 1u);
+    for (const auto &[lo, hi] : {std::pair{length, std::nextafter(length, 100.0)}, std::pair{1e300, 1.0000001e300},
+                                 std::pair{-1e-300, 1e-300}})
+    {
+        const std::vector<double> ticks = viz::niceTicks(lo, hi, 5);
+        EXPECT_GE(ticks.size(), 1u) << lo;
+        EXPECT_LE(ticks.size(), 21u) << lo;
+    }
+    EXPECT_EQ(viz::niceTicks(0.0, 10.0, 5), (std::vector<double>{0.0, 2.0, 4.0, 6.0, 8.0, 10.0}));
 }
 
 TEST(ProfileSvg, PlottedValuesEqualTheTrace)
