@@ -84,10 +84,12 @@ namespace lastmile
     {
         reverse = false;
         CurveSolverResult res = connect(from, to);
-        if (res.converged() || !reversing_)
+        if (!reversing_)
             return res;
+        // Both may join the states (a short reversed edge, and a forward loop round to the point behind):
+        // the shorter one is the motion, as a planner's edge between nearby states is the short curve.
         CurveSolverResult back = connectBackwards(from, to);
-        if (!back.converged())
+        if (!back.converged() || (res.converged() && !(back.curve.length() < res.curve.length())))
             return res;
         reverse = true;
         return back;

@@ -93,8 +93,9 @@ namespace lastmile
         CurveSolverResult connectBackwards(const PathNode &from, const PathNode &to) const;
 
         /**
-         * \brief The motion from \e from to \e to: the forward curve; with reversing() on and no forward curve,
-         * the backwards one (then \e reverse is true). Without reversing exactly connect().
+         * \brief The motion from \e from to \e to: the forward curve; with reversing() on, the backwards one
+         * when no forward curve joins them or it is the shorter (then \e reverse is true). Without reversing
+         * exactly connect().
          */
         CurveSolverResult connectEitherWay(const PathNode &from, const PathNode &to, bool &reverse) const;
 
