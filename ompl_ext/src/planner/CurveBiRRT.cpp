@@ -579,12 +579,14 @@ namespace lastmile
             const Pose2 rel = relativePose(frame.pose, query_.node.pose);
             return planarNorm(rel.x, rel.y) + turnRadius * std::abs(std::atan2(rel.y, rel.x));
         };
-        // With reversing, the cheaper direction: a reversed reach weighted, and a change of direction at a node
-        // that is not a root (a cusp) penalised, as the route cost does (still at least the distance).
+        // With reversing, the cheaper direction, a change of direction at a node that is not a root (a cusp)
+        // penalised as the route cost does (still at least the distance). A reversed reach is not weighted:
+        // weighted, the trees of a dead end grow almost only forward (2 % of the edges reversed) and seldom
+        // reach a common heading.
         const auto directedReach = [&](const Motion *m, bool back)
         {
             const double cusp = m->parent && m->reverse != back ? reversingCosts_.cuspPenalty : 0.0;
-            return (back ? reversingCosts_.reverseWeight : 1.0) * reach(m, back) + cusp;
+            return reach(m, back) + cusp;
         };
         const auto cost = [&](const Motion *m)
         {

@@ -84,10 +84,11 @@ namespace lastmile
      * A node is extended backwards in its travel frame: the body frame turned by pi with the curvature
      * negated, so the table and the boundary-value solver serve reversed edges (for the goal tree, whose
      * forward edges use the flipped frame, the unflipped one). The nearest node of a sample and its
-     * direction are chosen by the reach cost of each direction, the reversed one times reverse_weight;
-     * the direct connections are tried forward first. Routes are compared by ReversingLengthObjective's
-     * route cost (reverse_weight per reversed metre, cusp_penalty per cusp) when the objective is path
-     * length, or by that objective itself. Off (the default), the planner is exactly the forward-only one.
+     * direction are chosen by the reach cost of each direction (both alike, plus cusp_penalty where the
+     * direction would change at a node; reverse_weight weighs routes, not the exploration); the direct connections are
+     * tried forward first. Routes are compared by ReversingLengthObjective's route cost (reverse_weight per reversed
+     * metre, cusp_penalty per cusp) when the objective is path length, or by that objective itself. Off (the default),
+     * the planner is exactly the forward-only one.
      *
      * Errors: the parameter setters throw std::invalid_argument for a value out of range, setup() throws
      * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
