@@ -276,9 +276,9 @@ namespace lastmile
                 return planarNorm(rel.x, rel.y) +
                        turnRadius * (std::abs(std::atan2(rel.y, rel.x)) + std::abs(normalizeAngle(rel.theta)));
             };
+            // Both directions alike, as in the exploration's reach: with the reversed one weighted by
+            // reverse_weight, the trees of a dead end were seldom steered to join by reversing.
             ScoredItem<Motion *> best = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), poseDistance);
-            if (backwards)
-                best.score *= planner_.reversingCosts_.reverseWeight;
             if (best.item && (!target.item || best.score < target.score))
             {
                 target = best;
