@@ -30,6 +30,7 @@
 #include <benchmark/benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
@@ -42,14 +43,6 @@ namespace
             return 0.0;
         std::sort(v.begin(), v.end());
         return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
-    }
-
-    /** This thread's CPU time, s: a solve's own cost on a machine shared with other work. */
-    double threadCpuSeconds()
-    {
-        timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
     }
 
     /** World \e world's setup with the planner seeded \e plannerSeed, the curve library loaded (outside any timed
@@ -94,9 +87,9 @@ namespace
                 const auto ss = diskWorldSetup(seed, static_cast<unsigned>(seed) + seedOffset, sampling);
                 const lastmile::CurveBiRRT *planner = &curveBiRRT(*ss);
                 const auto t0 = std::chrono::steady_clock::now();
-                const double cpu0 = threadCpuSeconds();
+                const double cpu0 = lastmile::threadCpuSeconds();
                 const bool ok = ss->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
-                const double cpu = threadCpuSeconds() - cpu0;
+                const double cpu = lastmile::threadCpuSeconds() - cpu0;
                 const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 totalCpu += cpu;
                 if (!ok)

@@ -20,6 +20,7 @@
 #include <ompl/util/Console.h>
 
 #include "PngExport.h"
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/GeneratedTraffic.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -99,19 +100,6 @@ namespace
         return buf;
     }
 
-    /** CPU time of the calling thread: with wall time it shows how much of a run waited for a core. */
-    double cpuSeconds(clockid_t clock)
-    {
-        timespec ts{};
-        clock_gettime(clock, &ts);
-        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-    }
-
-    double threadCpuSeconds()
-    {
-        return cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
-    }
-
     std::string formatNumber(double v)
     {
         char buf[32];
@@ -135,7 +123,7 @@ int main(int argc, char **argv)
     bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
     bool collisionFolders = false;
     std::string objective = "length";
-    double maneuverHorizon = -1.0;
+    double maneuverHorizon = -1.0, standingShare = -1.0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -157,6 +145,8 @@ int main(int argc, char **argv)
         "objective", po::value(&objective)->default_value(objective), "the improvement's objective: length | smooth")(
         "maneuver-horizon", po::value(&maneuverHorizon),
         "look-ahead of the moving tracks' manoeuvre envelopes, s (0: constant velocity only; default: the loop's)")(
+        "standing-share", po::value(&standingShare),
+        "most of a core the replans take while the car stands, in (0, 1] (default: the loop's)")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
@@ -218,6 +208,8 @@ int main(int argc, char **argv)
         set.config.objective = objective;
         if (maneuverHorizon >= 0.0)
             set.config.carManeuvers.horizon = set.config.pedestrianManeuvers.horizon = maneuverHorizon;
+        if (standingShare >= 0.0)
+            set.config.standingReplanShare = standingShare;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());
@@ -293,9 +285,9 @@ int main(int argc, char **argv)
             const Scenario &scenario = scenarios[job.scenario];
             const RobustnessSet &set = sets[job.set];
             const auto wall0 = std::chrono::steady_clock::now();
-            const double cpu0 = threadCpuSeconds();
+            const double cpu0 = lastmile::threadCpuSeconds();
             const sim::SimulationResult r = sim::simulate(scenario, set.config, job.seed);
-            const double cpu = threadCpuSeconds() - cpu0;
+            const double cpu = lastmile::threadCpuSeconds() - cpu0;
             const double wallRun = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             const std::string runName = set.name + "/" + scenario.name + "/seed_" + std::to_string(job.seed);
             if (runFolders)
@@ -328,7 +320,7 @@ int main(int argc, char **argv)
         t.join();
     const double wall = elapsed();
     // The whole process (workers and the loops' background replans) against the cores asked for.
-    const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+    const double processCpu = lastmile::cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
     const int used = std::min<int>(jobs, static_cast<int>(work.size()));
     const double cpuShareOverall = wall > 0.0 ? processCpu / (wall * used) : 0.0;
     std::fprintf(stderr, "\n");

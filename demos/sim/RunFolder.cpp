@@ -96,6 +96,9 @@ namespace lastmile::sim
         j["planning_ms_max"] = jsonNumber(r.planningMsMax);
         j["planning_ms_p99"] = jsonNumber(r.planningMsP99);
         j["initial_planning_ms"] = jsonNumber(r.initialPlanningMs);
+        j["standing_time"] = jsonNumber(r.standingTime);
+        j["standing_cpu_share"] = jsonNumber(r.standingCpuShare());
+        j["standing_budget_share"] = jsonNumber(r.standingBudgetShare());
         return dumpJson(j, 2) + "\n";
     }
 

@@ -74,6 +74,9 @@ namespace lastmile::sim
             j["replans_total"] = s.replansTotal;
             j["replans_max"] = s.replansMax;
             j["cpu_share"] = jsonNumber(s.cpuShare);
+            j["standing_s"] = jsonNumber(s.standingTime);
+            j["standing_cpu_share"] = jsonNumber(s.standingCpuShare);
+            j["standing_budget_share"] = jsonNumber(s.standingBudgetShare);
             j["total_time_box"] = boxJson(s.timeBox);
             j["path_length_box"] = boxJson(s.lengthBox);
             return j;
@@ -120,6 +123,9 @@ namespace lastmile::sim
         rec.pathLength = r.pathLength;
         rec.minClearance = r.minClearance;
         rec.replans = r.replans;
+        rec.standingTime = r.standingTime;
+        rec.standingCpuSeconds = r.standingCpuSeconds;
+        rec.standingBudgetSeconds = r.standingBudgetSeconds;
         rec.cycleMs.reserve(r.cycles.size());
         for (const replanning::CycleReport &c : r.cycles)
             rec.cycleMs.push_back(c.planningMs);
@@ -135,12 +141,15 @@ namespace lastmile::sim
         s.set = records.front().set;
         s.minClearance = INFINITY;
         std::vector<double> allCycles, timeRatios;
-        double wall = 0.0, cpu = 0.0;
+        double wall = 0.0, cpu = 0.0, standingCpu = 0.0, standingBudget = 0.0;
         for (const RunRecord &r : records)
         {
             ++s.runs;
             wall += r.wallSeconds;
             cpu += r.cpuSeconds;
+            s.standingTime += r.standingTime;
+            standingCpu += r.standingCpuSeconds;
+            standingBudget += r.standingBudgetSeconds;
             if (r.reached)
             {
                 ++s.reached;
@@ -171,6 +180,8 @@ namespace lastmile::sim
         }
         s.cycles = static_cast<long>(allCycles.size());
         s.cpuShare = wall > 0.0 ? cpu / wall : NAN;
+        s.standingCpuShare = s.standingTime > 0.0 ? standingCpu / s.standingTime : NAN;
+        s.standingBudgetShare = s.standingTime > 0.0 ? standingBudget / s.standingTime : NAN;
         s.timeMedian = viz::quantile(s.totalTimes, 0.5);
         s.timeP90 = viz::quantile(s.totalTimes, 0.9);
         s.lengthMedian = viz::quantile(s.pathLengths, 0.5);
@@ -189,8 +200,9 @@ namespace lastmile::sim
         std::ostringstream o;
         o << "| set | scenario | runs | reached | stopped | collided | moving / standing | frozen | other | "
              "time median / p90 (s) | time / obstacle-free, median | length median / p90 (m) | min clearance (m) | "
-             "cycle ms p50 / p99 / max | worst run p99 (seed) | replans total / max | CPU share |\n";
-        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+             "cycle ms p50 / p99 / max | worst run p99 (seed) | replans total / max | CPU share | standing (s) | CPU "
+             "while standing | planning budget while standing |\n";
+        o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         for (const RunSetSummary &s : summaries)
             o << "| " << s.set << " | " << s.scenario << " | " << s.runs << " | " << s.reached << " ("
               << cell(percent(s.reached, s.runs), 0) << " %) | " << s.stopped << " | "
@@ -200,7 +212,8 @@ namespace lastmile::sim
               << cell(s.lengthP90, 1) << " | " << cell(s.minClearance, 2) << " | " << cell(s.cycleP50, 1) << " / "
               << cell(s.cycleP99, 1) << " / " << cell(s.cycleMax, 1) << " | " << cell(s.worstRunCycleP99, 1) << " ("
               << s.worstRunSeed << ") | " << s.replansTotal << " / " << s.replansMax << " | " << cell(s.cpuShare, 2)
-              << " |\n";
+              << " | " << cell(s.standingTime, 1) << " | " << cell(s.standingCpuShare, 2) << " | "
+              << cell(s.standingBudgetShare, 2) << " |\n";
         return o.str();
     }
 
@@ -210,7 +223,7 @@ namespace lastmile::sim
         o << "set,scenario,runs,reached,stopped,collided,other,collided_moving,collided_standing,frozen,time_median,"
              "time_p90,time_to_goal_ratio_median,length_median,length_p90,min_clearance,cycles,cycle_ms_p50,cycle_ms_"
              "p99,cycle_ms_max,worst_run_cycle_ms_p99,worst_run_seed,"
-             "replans_total,replans_max,cpu_share\n";
+             "replans_total,replans_max,cpu_share,standing_s,standing_cpu_share,standing_budget_share\n";
         const auto num = [](double v) { return std::isfinite(v) ? formatRoundTrip(v) : std::string(); };
         for (const RunSetSummary &s : summaries)
             o << csvField(s.set) << "," << csvField(s.scenario) << "," << s.runs << "," << s.reached << "," << s.stopped
@@ -218,8 +231,8 @@ namespace lastmile::sim
               << s.frozen << "," << num(s.timeMedian) << "," << num(s.timeP90) << "," << num(s.timeRatioMedian) << ","
               << num(s.lengthMedian) << "," << num(s.lengthP90) << "," << num(s.minClearance) << "," << s.cycles << ","
               << num(s.cycleP50) << "," << num(s.cycleP99) << "," << num(s.cycleMax) << "," << num(s.worstRunCycleP99)
-              << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "," << num(s.cpuShare)
-              << "\n";
+              << "," << s.worstRunSeed << "," << s.replansTotal << "," << s.replansMax << "," << num(s.cpuShare) << ","
+              << num(s.standingTime) << "," << num(s.standingCpuShare) << "," << num(s.standingBudgetShare) << "\n";
         return o.str();
     }
 
@@ -238,7 +251,9 @@ namespace lastmile::sim
     {
         std::ostringstream o;
         o << "set,scenario,seed,planned,reached_goal,collided,stopped,collided_while_moving,frozen,total_time,"
-             "time_to_goal_ratio,path_length,min_clearance,replans,cycles,cycle_ms_p99,cycle_ms_max,wall_s,cpu_s\n";
+             "time_to_goal_ratio,path_length,min_clearance,replans,cycles,cycle_ms_p99,cycle_ms_max,wall_s,cpu_s,"
+             "standing_s,"
+             "standing_cpu_s,standing_budget_s\n";
         for (const RunRecord &r : records)
         {
             const double mx = r.cycleMs.empty() ? NAN : *std::max_element(r.cycleMs.begin(), r.cycleMs.end());
@@ -253,7 +268,9 @@ namespace lastmile::sim
               << ","
               // 0 means not measured (lastmile simulate does not time its runs): an empty field, not a 0 s run.
               << (r.wallSeconds > 0.0 ? formatRoundTrip(r.wallSeconds) : "") << ","
-              << (r.wallSeconds > 0.0 ? formatRoundTrip(r.cpuSeconds) : "") << "\n";
+              << (r.wallSeconds > 0.0 ? formatRoundTrip(r.cpuSeconds) : "") << "," << formatRoundTrip(r.standingTime)
+              << "," << formatRoundTrip(r.standingCpuSeconds) << "," << formatRoundTrip(r.standingBudgetSeconds)
+              << "\n";
         }
         return o.str();
     }

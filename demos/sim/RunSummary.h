@@ -24,6 +24,8 @@ namespace lastmile::sim
         std::vector<double> cycleMs; ///< planning time of every cycle
         double wallSeconds{0.0};     ///< wall time of the simulation (set by the caller; 0: not measured)
         double cpuSeconds{0.0};      ///< CPU time of the simulating thread, background replans not included
+        /** SimulationResult's standing accounting: time stood, the loop's CPU and planning budgets in it, s. */
+        double standingTime{0.0}, standingCpuSeconds{0.0}, standingBudgetSeconds{0.0};
     };
 
     /**
@@ -60,6 +62,10 @@ namespace lastmile::sim
         /** Sum of CPU over sum of wall time of the runs (NaN when not measured): below 1, the cycle
          * times (wall clock) include waiting for a core. */
         double cpuShare{0.0};
+        double standingTime{0.0}; ///< s, summed over the runs
+        /** The loop's CPU (measured) and planning budgets (deterministic) while standing over the time
+            stood, summed over the runs: the mean share of a core (NaN when no run stood). */
+        double standingCpuShare{0.0}, standingBudgetShare{0.0};
         viz::BoxStats timeBox, lengthBox;
     };
 

@@ -148,6 +148,38 @@ namespace lastmile::sim
         return config.cycle / static_cast<double>(steps);
     }
 
+    namespace
+    {
+        /** The car stood throughout trace rows \e r0 to \e r1: at rest at both, no distance driven between. */
+        bool stoodBetween(const Trajectory &trace, std::size_t r0, std::size_t r1)
+        {
+            return std::abs(trace[r0].v) <= 0.0 && std::abs(trace[r1].v) <= 0.0 && trace[r1].s - trace[r0].s <= 1e-9;
+        }
+    } // namespace
+
+    void accountStanding(const std::vector<std::size_t> &cycleRows, SimulationResult &res)
+    {
+        // A replan runs from its launch to its collection (at most one at a time); its CPU counts for
+        // standing when the cycle that launched it stood.
+        bool pendingStood = false;
+        for (std::size_t k = 0; k < res.cycles.size(); ++k)
+        {
+            const replanning::CycleReport &c = res.cycles[k];
+            const std::size_t r0 = cycleRows[k];
+            const std::size_t r1 = k + 1 < cycleRows.size() ? cycleRows[k + 1] : res.trace.size() - 1;
+            const bool stood = r1 > r0 && stoodBetween(res.trace, r0, r1);
+            if (c.replanCollected && pendingStood)
+                res.standingCpuSeconds += 1e-3 * c.replanCpuMs;
+            if (c.replanAttempted)
+                pendingStood = stood;
+            if (!stood)
+                continue;
+            res.standingTime += res.trace[r1].t - res.trace[r0].t;
+            res.standingCpuSeconds += 1e-3 * c.cpuMs;
+            res.standingBudgetSeconds += c.replanBudget;
+        }
+    }
+
     SimulationResult simulate(const Scenario &scenario, const SimulationConfig &config, std::uint64_t seed)
     {
         const std::string why = config.validate();
@@ -184,6 +216,7 @@ namespace lastmile::sim
         double drivenS = 0.0, lastPathS = 0.0;
         int pathsSeen = 0;
         std::vector<double> cycleMs;
+        std::vector<std::size_t> cycleRows; ///< the trace row of each cycle's step
 
         for (long step = 0; step <= lastStep; ++step)
         {
@@ -198,6 +231,7 @@ namespace lastmile::sim
                     scans.push_back(sensor.detect(ts, rng, Eigen::Vector2d(at.pose.x, at.pose.y)));
                 }
                 res.cycles.push_back(loop.cycle(localisation(loop.trajectory(), t), scans));
+                cycleRows.push_back(res.trace.size());
                 cycleMs.push_back(res.cycles.back().planningMs);
             }
 
@@ -279,6 +313,7 @@ namespace lastmile::sim
         res.replans = loop.replans() < 0 ? 0 : loop.replans();
         res.planningMsMax = cycleMs.empty() ? 0.0 : *std::max_element(cycleMs.begin(), cycleMs.end());
         res.planningMsP99 = percentile(cycleMs, 0.99);
+        accountStanding(cycleRows, res);
         res.paths = loop.paths();
         res.collidedWhileMoving = res.collided && movedWithin(res.trace, res.collisionTime, MOVING_WINDOW_S);
         if (!res.paths.empty() && !res.paths.front().empty())

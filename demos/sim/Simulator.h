@@ -112,6 +112,14 @@ namespace lastmile::sim
         double planningMsMax{0.0}; ///< the slowest cycle
         double planningMsP99{0.0};
         double initialPlanningMs{0.0};
+        /** s, the cycles in which the car stood throughout (at rest at the cycle and not moved by the next). */
+        double standingTime{0.0};
+        /** s, the loop's CPU time in those cycles: the cycles' own and that of the replans launched in
+            them (collected before the end of the run), measured on this host. */
+        double standingCpuSeconds{0.0};
+        /** s, the planning budgets of the replans launched in those cycles (deterministic: CPU time on a
+            robot, counted work in simulation). */
+        double standingBudgetSeconds{0.0};
         std::uint64_t seed{0};
         Trajectory trace;                   ///< the car as driven, every simulation step
         std::vector<ObstacleRow> obstacles; ///< every step
@@ -120,6 +128,17 @@ namespace lastmile::sim
 
         /** \brief A first path, yet neither the goal nor a collision by the time limit: the car froze. */
         bool frozen() const { return planned && !reachedGoal && !collided; }
+        /** \brief standingCpuSeconds / standingTime: the share of a core the loop takes while standing (NaN
+            when it never stood). */
+        double standingCpuShare() const
+        {
+            return standingTime > 0.0 ? standingCpuSeconds / standingTime : std::numeric_limits<double>::quiet_NaN();
+        }
+        /** \brief standingBudgetSeconds / standingTime (NaN when it never stood). */
+        double standingBudgetShare() const
+        {
+            return standingTime > 0.0 ? standingBudgetSeconds / standingTime : std::numeric_limits<double>::quiet_NaN();
+        }
         /** \brief totalTime / obstacleFreeTime for a run that reached the goal, else NaN. */
         double timeToGoalRatio() const
         {
@@ -140,4 +159,11 @@ namespace lastmile::sim
      * (simulatorLimitProblem())
      */
     SimulationResult simulate(const Scenario &scenario, const SimulationConfig &config, std::uint64_t seed);
+
+    /**
+     * \brief Adds up \e res's standingTime, standingCpuSeconds and standingBudgetSeconds from its cycles
+     * and trace: cycle k (at trace row cycleRows[k]) stood when the car was at rest at it and at the next
+     * cycle's row (the last row after the last cycle) and drove no distance between.
+     */
+    void accountStanding(const std::vector<std::size_t> &cycleRows, SimulationResult &res);
 } // namespace lastmile::sim

@@ -1,5 +1,6 @@
 #include "lastmile/replanning/PathPlanner.h"
 
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/replanning/ReplanningConfig.h"
 
 #include <algorithm>
@@ -16,13 +17,6 @@ namespace lastmile::replanning
 {
     namespace
     {
-        double threadCpuSeconds()
-        {
-            timespec ts{};
-            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-            return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-        }
-
         /** True once \\e seconds of wall time have passed since the call. */
         std::function<bool()> wallTimeElapsed(double seconds)
         {

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/core/Footprint.h"
 #include "lastmile/core/Geometry2D.h"
 #include "lastmile/replanning/CappedPrediction.h"
@@ -414,6 +415,7 @@ namespace lastmile::replanning
                        [request = pathRequest(replanProblem(from, corridor), limit), planner = planner_]
                        {
                            const auto t0 = std::chrono::steady_clock::now();
+                           const double cpu0 = threadCpuSeconds();
                            PlannedPath path = planner(request);
                            ReplanResult r;
                            r.found = path.found();
@@ -421,6 +423,7 @@ namespace lastmile::replanning
                                r.segments = std::move(path.segments);
                            r.ms =
                                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                           r.cpuMs = 1000.0 * (threadCpuSeconds() - cpu0);
                            return r;
                        });
     }
@@ -440,10 +443,12 @@ namespace lastmile::replanning
 
     CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
     {
+        const double cpu0 = threadCpuSeconds();
         CycleContext c(ego, motion_.stateAt(ego.t).pathS, scans);
         for (CycleState state = CycleState::Tracking; state != CycleState::Done;)
             state = step(state, c);
         c.report.planningMs = millisecondsSince(c.start);
+        c.report.cpuMs = 1000.0 * (threadCpuSeconds() - cpu0);
         return std::move(c.report);
     }
 
@@ -614,7 +619,9 @@ namespace lastmile::replanning
         const auto w0 = std::chrono::steady_clock::now();
         const ReplanResult r = pending_.get();
         c.start += std::chrono::steady_clock::now() - w0;
+        c.report.replanCollected = true;
         c.report.replanMs = r.ms;
+        c.report.replanCpuMs = r.cpuMs;
         PlannedMotion candidate;
         bool escape = false;
         const std::string how = adoption(r, c, candidate, escape);
@@ -823,9 +830,33 @@ namespace lastmile::replanning
         return launchOrDone(c);
     }
 
-    ReplanningLoop::CycleState ReplanningLoop::launchOrDone(const CycleContext &c) const
+    ReplanningLoop::CycleState ReplanningLoop::launchOrDone(CycleContext &c) const
     {
-        return c.launch != LaunchCause::None && !pending_.valid() ? CycleState::LaunchingReplan : CycleState::Done;
+        if (c.launch == LaunchCause::None || pending_.valid())
+            return CycleState::Done;
+        if (standingThrottled(c))
+        {
+            c.report.reason += "; standing: the next replan waits (standingReplanShare)";
+            return CycleState::Done;
+        }
+        return CycleState::LaunchingReplan;
+    }
+
+    double ReplanningLoop::standingPlanBudget(const CycleContext &c) const
+    {
+        return c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
+    }
+
+    bool ReplanningLoop::keepsStanding(double t, double duration) const
+    {
+        const CarState here = motion_.stateAt(t);
+        const CarState later = motion_.stateAt(t + duration);
+        return std::abs(here.v) <= 0.0 && std::abs(later.v) <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9;
+    }
+
+    bool ReplanningLoop::standingThrottled(const CycleContext &c) const
+    {
+        return std::abs(c.car.v) <= 0.0 && c.car.t + 1e-9 < nextStandingLaunch_;
     }
 
     ReplanningLoop::CycleState ReplanningLoop::launch(CycleContext &c)
@@ -838,13 +869,20 @@ namespace lastmile::replanning
         if (failedReplans_ % 2 == 1 && config_.corridor.horizon > 0.0)
             c.corridor = motionCorridor(movingTracks(), c.car, map_, lightCorridor(config_.corridor));
         const double t = c.car.t;
-        const CarState here = motion_.stateAt(t);
-        const double standingTime = c.escaping ? config_.escapePlanTime : config_.standingPlanTime;
-        const CarState later = motion_.stateAt(t + standingTime + config_.cycle);
-        if (std::abs(here.v) <= 0.0 && std::abs(later.v) <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9)
-            launchReplan(here, c.corridor, t, standingTime); // standing: time to plan
+        const double standingTime = standingPlanBudget(c);
+        double budget = config_.replanPlanTime;
+        if (keepsStanding(t, standingTime + config_.cycle))
+        {
+            // Standing: time to plan, from the standing pose.
+            budget = standingTime;
+            launchReplan(motion_.stateAt(t), c.corridor, t, budget);
+        }
         else // from where this cycle's motion puts the car at the next cycle, when it is collected
-            launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, config_.replanPlanTime);
+            launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, budget);
+        c.report.replanBudget = budget;
+        // A car that stands now plans within standingReplanShare of a core, whichever the budget.
+        if (std::abs(c.car.v) <= 0.0)
+            nextStandingLaunch_ = t + budget / config_.standingReplanShare;
         return CycleState::Done;
     }
 } // namespace lastmile::replanning

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "lastmile/replanning/PathPlanner.h"
 #include "sim/Simulator.h"
@@ -32,13 +33,6 @@ namespace
         in a sanitizer build (60-130 us there), so that the slowed planner's rate is well below 0.7 of
         the full-speed one whatever the host's speed. */
     constexpr double CLOCK_BUDGET_BURN_PER_CHECK = 300e-6;
-
-    double threadCpuSeconds()
-    {
-        timespec ts{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-    }
 
     /** One search of a run: its budget, how it ended and how many checks its condition made. */
     struct Search

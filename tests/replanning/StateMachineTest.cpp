@@ -352,3 +352,60 @@ TEST(ReplanningStates, AMovingTracksPredictionGrowsByItsManoeuvreEnvelopeAStandi
         }
     }
 }
+
+namespace
+{
+    /** One exact scan of a disk of radius 0.5 driving along the road's line towards x = 0 at 2 m/s from x = 30. */
+    std::vector<timing::DetectionScan> oncomingDisk(double t)
+    {
+        timing::DetectionScan scan = standingDiskAt(t, 30.0 - 2.0 * t);
+        return {scan};
+    }
+
+    /** The loop's escape replans while it stands at the start in the oncoming disk's way, the planner
+        always failing: the reports of 10 s. */
+    std::vector<CycleReport> standInTheWay(const ReplanningConfig &config)
+    {
+        ReplanningLoop loop(road(), config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+        EXPECT_TRUE(loop.initialize());
+        std::vector<double> speeds;
+        std::vector<CycleReport> reports = drive(loop, 10.0, oncomingDisk, &speeds);
+        for (std::size_t k = 0; k < speeds.size(); ++k)
+            EXPECT_EQ(speeds[k], 0.0) << "t " << reports[k].t; // it never drives off: the disk is coming
+        return reports;
+    }
+} // namespace
+
+TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStandingShareOfACore)
+{
+    // The car stands at the start; a disk comes along the road at it, so standing is not clear and
+    // every replan is an escape (escapePlanTime). Back to back (share 1) a replan starts as soon as the
+    // last is collected; with a share of 0.2 the next starts escapePlanTime / 0.2 after the last.
+    ReplanningConfig config = exactSensorConfig();
+    for (const double share : {1.0, 0.2})
+    {
+        config.standingReplanShare = share;
+        const std::vector<CycleReport> reports = standInTheWay(config);
+        const std::vector<double> launches = launchTimes(reports);
+        ASSERT_GE(launches.size(), 3u) << "share " << share;
+        double budget = 0.0;
+        for (const CycleReport &r : reports)
+        {
+            if (r.replanAttempted)
+                EXPECT_EQ(r.replanBudget, config.escapePlanTime) << "t " << r.t;
+            else
+                EXPECT_EQ(r.replanBudget, 0.0) << "t " << r.t;
+            budget += r.replanBudget;
+        }
+        const double spacing =
+            std::max(collectionDelay(config.escapePlanTime, config.cycle), config.escapePlanTime / share);
+        for (std::size_t k = 1; k < launches.size(); ++k)
+            EXPECT_NEAR(launches[k] - launches[k - 1], std::ceil(spacing / config.cycle - 1e-9) * config.cycle, 1e-9)
+                << "share " << share << ", attempt " << k;
+        // The planning budget over the time from the first launch: at most the share (one launch's worth
+        // of rounding at the end).
+        const double span = reports.back().t - launches.front() + config.cycle;
+        EXPECT_LE(budget, share * span + config.escapePlanTime) << "share " << share;
+        EXPECT_GE(budget, share * span - config.escapePlanTime) << "share " << share;
+    }
+}

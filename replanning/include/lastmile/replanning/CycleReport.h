@@ -29,7 +29,11 @@ namespace lastmile::replanning
         int tracks{0};               ///< confirmed tracks
         bool replanAttempted{false}; ///< a path replan was launched (it runs until a later cycle collects it)
         bool phantom{false};         ///< an occlusion phantom was among the predictions (occlusion only)
+        double cpuMs{0.0};           ///< this thread's CPU time in the cycle (a wait for a replan uses none)
+        double replanBudget{0.0};    ///< planning budget of the replan launched in this cycle, s (0: none)
+        bool replanCollected{false}; ///< a background replan was collected in this cycle
         double replanMs{0.0};        ///< wall time of the background replan collected in this cycle
+        double replanCpuMs{0.0};     ///< CPU time of the background replan collected in this cycle
         bool escape{false};          ///< an escape replan (not provably clear, but clearer than standing) was adopted
     };
 } // namespace lastmile::replanning

@@ -70,9 +70,15 @@ namespace lastmile::replanning
         double partialReplanDistance{10.0};
         /** Planning time of an escape replan, s: timing fails and even standing where the car is (or
             where braking stops it) is not clear of the predictions, so a track is predicted to sweep
-            that place. Such a replan is launched every time the previous one is collected, without
-            the backoff, while the car stands. */
+            that place. Such a replan is launched without the backoff, within standingReplanShare
+            while the car stands. */
         double escapePlanTime{0.5};
+        /** While the car stands, its replans take at most this share of a core: a replan launched while
+            it stands, with budget B, is followed by the next one launched while it stands no earlier
+            than B / standingReplanShare after it, whatever their causes (timer, corridor, escape); in
+            (0, 1], 1: back to back. A standing car re-times its path every cycle all the same, so it
+            drives off as soon as the way is clear. */
+        double standingReplanShare{0.15};
         /** An escape (a motion that is not provably clear) replaces braking or standing only when its
             predicted minimum clearance is larger by this, m. */
         double escapeGain{0.05};

@@ -99,7 +99,8 @@ namespace lastmile::replanning
         {
             bool found{false};
             std::vector<CurveSegment> segments;
-            double ms{0.0};
+            double ms{0.0};    ///< wall time
+            double cpuMs{0.0}; ///< CPU time of the planning thread
         };
 
         /**
@@ -194,8 +195,15 @@ namespace lastmile::replanning
         CycleState backAway(CycleContext &c);
         CycleState brake(CycleContext &c);
         CycleState launch(CycleContext &c);
-        /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start. */
-        CycleState launchOrDone(const CycleContext &c) const;
+        /** After drive(), keep(), continueEscape() or brake(): LaunchingReplan when one is to start (and
+            standing does not hold it back). */
+        CycleState launchOrDone(CycleContext &c) const;
+        /** The budget of a replan launched from the standing pose: escapePlanTime when escaping. */
+        double standingPlanBudget(const CycleContext &c) const;
+        /** The current motion keeps the car standing from \e t for \e duration. */
+        bool keepsStanding(double t, double duration) const;
+        /** The car stands, and a replan now would exceed standingReplanShare: it waits. */
+        bool standingThrottled(const CycleContext &c) const;
 
         /** With reversing: a back-out along the forward stretch behind the car (then forward again and on),
             or a longer one of the back-out under way, into c.next when it beats braking and keeping by
@@ -276,8 +284,9 @@ namespace lastmile::replanning
         bool driveOffChecked_{false};       ///< the first path was checked against the corridor at drive-off
         std::future<ReplanResult> pending_; ///< the replan running in the background, if any
         CarState pendingStart_;
-        double pendingDue_{0.0}; ///< the cycle time from which the pending replan is collected
-        int failedReplans_{0};   ///< since the last adopted replan
+        double pendingDue_{0.0};               ///< the cycle time from which the pending replan is collected
+        int failedReplans_{0};                 ///< since the last adopted replan
+        double nextStandingLaunch_{-HUGE_VAL}; ///< no replan while the car stands before this time
         /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
         BackOutBase backOut_;
         double backOutStopS_{-HUGE_VAL};
