@@ -49,6 +49,7 @@
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 #include "BenchArgs.h"
+#include "ImprovingCurveBiRRT.h"
 #include "PathMetrics.h"
 #include "QualityMetrics.h"
 #include "Se2Setup.h"
@@ -140,36 +141,47 @@ namespace
         std::atomic<double> firstSolution{-1.0};
     };
 
+    /** The tree nodes of a lastmile planner (CurveBiRRT or ImprovingCurveBiRRT, its first search's). */
+    unsigned long lastmileNodeCount(const ob::PlannerPtr &planner)
+    {
+        if (const auto improving = std::dynamic_pointer_cast<lastmile::bench::ImprovingCurveBiRRT>(planner))
+            return improving->nodeCount();
+        return std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->nodeCount();
+    }
+
+    /** The path of a lastmile planner (CurveBiRRT or ImprovingCurveBiRRT) as its edges. */
+    const std::vector<lastmile::CurveSegment> &lastmileSegments(const ob::PlannerPtr &planner)
+    {
+        if (const auto improving = std::dynamic_pointer_cast<lastmile::bench::ImprovingCurveBiRRT>(planner))
+            return improving->solutionSegments();
+        return std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->solutionSegments();
+    }
+
     void addRunMetrics(RunContext &ctx, const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
     {
         run["world seed INTEGER"] = std::to_string(ctx.currentIndex + 1);
         const ob::ProblemDefinitionPtr &pdef = planner->getProblemDefinition();
         if (ctx.family == Family::LASTMILE)
-            run["tree nodes INTEGER"] =
-                std::to_string(std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->nodeCount());
+            run["tree nodes INTEGER"] = std::to_string(lastmileNodeCount(planner));
         else
             run["tree nodes INTEGER"] = run["graph states INTEGER"];
         if (!pdef->hasExactSolution())
             return;
+        const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+        if (!path)
+            return;
+        // The path as the problem definition holds it, checked with the setup's own validators.
+        run["path valid BOOLEAN"] = path->check() ? "1" : "0";
 
         std::vector<lastmile::bench::PathSample> samples;
         if (ctx.family == Family::LASTMILE)
-        {
-            samples = lastmile::bench::sampleCurvePath(
-                std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->solutionSegments(), SAMPLE_SPACING);
-        }
+            samples = lastmile::bench::sampleCurvePath(lastmileSegments(planner), SAMPLE_SPACING);
+        else if (ctx.family == Family::DUBINS)
+            samples = lastmile::bench::sampleDubinsPath(*ctx.space->as<ob::DubinsStateSpace>(), ctx.turningRadius,
+                                                        *path, SAMPLE_SPACING);
         else
-        {
-            const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
-            if (!path)
-                return;
-            if (ctx.family == Family::DUBINS)
-                samples = lastmile::bench::sampleDubinsPath(*ctx.space->as<ob::DubinsStateSpace>(), ctx.turningRadius,
-                                                            *path, SAMPLE_SPACING);
-            else
-                samples = lastmile::bench::sampleReedsSheppPath(*ctx.space->as<ob::ReedsSheppStateSpace>(),
-                                                                ctx.turningRadius, *path, SAMPLE_SPACING);
-        }
+            samples = lastmile::bench::sampleReedsSheppPath(*ctx.space->as<ob::ReedsSheppStateSpace>(),
+                                                            ctx.turningRadius, *path, SAMPLE_SPACING);
         if (samples.empty())
             return;
         const lastmile::bench::PathMetrics m = lastmile::bench::measurePath(samples, *ctx.world);
@@ -210,9 +222,15 @@ namespace
             {
                 const int index = ctx->runIndex[planner->getName()]++;
                 ctx->currentIndex = index;
-                *ctx->world = CollisionWorld(ctx->source(index));
+                const Scenario sc = ctx->source(index);
+                *ctx->world = CollisionWorld(sc);
                 if (auto curve = std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner))
                     curve->setSeed(static_cast<unsigned>(index + 1));
+                if (auto improving = std::dynamic_pointer_cast<lastmile::bench::ImprovingCurveBiRRT>(planner))
+                {
+                    improving->setScenario(sc);
+                    improving->setSeed(static_cast<unsigned>(index + 1));
+                }
                 ctx->firstSolution = -1.0;
                 ctx->started = std::chrono::steady_clock::now();
             });
@@ -350,7 +368,8 @@ namespace
         {
             out << "| worlds | planner | runs | solved within " << budget_
                 << " s (%) | median time to 1st solution (s) | median cusps | median length (m) | median "
-                   "curvature jumps | max curvature jumps |\n|---|---|---|---|---|---|---|---|---|\n";
+                   "curvature jumps | max curvature jumps | paths failing check() |\n"
+                   "|---|---|---|---|---|---|---|---|---|---|\n";
             for (const std::string &row : order_)
                 for (const std::string &planner : planners_)
                 {
@@ -361,11 +380,14 @@ namespace
                     out << "| " << row << " | " << planner << " | " << f.runs << " | " << format(f.successPercent)
                         << " | " << format(f.medianFirstTime) << " | " << format(f.medianCusps) << " | "
                         << format(f.medianLength) << " | " << format(f.medianJumps) << " | " << format(f.maxJumps)
-                        << " |\n";
+                        << " | " << f.invalidPaths << " |\n";
                 }
         }
 
-        /** The targets on \e row: CurveBiRRT against the Reeds-Shepp planners of the same run. */
+        /**
+         * The targets on \e row, against the Reeds-Shepp planners of the same run: CurveBiRRT's first
+         * solution for success, time and cusps; lastmile's improved path for length; both for curvature jumps.
+         */
         void printTargets(std::ostream &out, const std::string &row) const
         {
             const auto pool = rows_.find(row);
@@ -376,8 +398,9 @@ namespace
                 const auto it = pool->second.find(planner);
                 return it == pool->second.end() ? Figures{} : figures(it->second);
             };
-            const Figures curve = get(CURVE_NAME), rs = get(RS_NAME), simplified = get(RS_SIMPLIFY_NAME);
-            if (curve.runs == 0 || rs.runs == 0 || simplified.runs == 0)
+            const Figures curve = get(CURVE_NAME), improved = get(CURVE_IMPROVED_NAME), rs = get(RS_NAME),
+                          simplified = get(RS_SIMPLIFY_NAME);
+            if (curve.runs == 0 || improved.runs == 0 || rs.runs == 0 || simplified.runs == 0)
                 return;
             const auto verdict = [](bool met) { return met ? "**met**" : "**not met**"; };
             out << "- " << row << ": success " << format(curve.successPercent)
@@ -386,13 +409,16 @@ namespace
                 << format(rs.medianFirstTime) << " s: " << verdict(curve.medianFirstTime <= rs.medianFirstTime)
                 << "\n- " << row << ": median cusps " << format(curve.medianCusps) << " vs " << format(rs.medianCusps)
                 << ": " << verdict(curve.medianCusps <= rs.medianCusps) << "\n- " << row << ": median length "
-                << format(curve.medianLength) << " m vs " << RS_SIMPLIFY_NAME << " " << format(simplified.medianLength)
-                << " m: " << verdict(curve.medianLength <= simplified.medianLength) << "\n- " << row
-                << ": curvature jumps (max over runs) " << format(curve.maxJumps) << ": "
-                << verdict(curve.maxJumps == 0.0) << "\n";
+                << CURVE_IMPROVED_NAME << " " << format(improved.medianLength) << " m vs " << RS_SIMPLIFY_NAME << " "
+                << format(simplified.medianLength)
+                << " m: " << verdict(improved.medianLength <= simplified.medianLength) << "\n- " << row
+                << ": curvature jumps (max over runs) " << format(curve.maxJumps) << ", improved "
+                << format(improved.maxJumps) << ": " << verdict(curve.maxJumps == 0.0 && improved.maxJumps == 0.0)
+                << "\n";
         }
 
         static constexpr const char *CURVE_NAME = "CurveBiRRT_reversing";
+        static constexpr const char *CURVE_IMPROVED_NAME = "CurveBiRRT_reversing_improved";
         static constexpr const char *RS_NAME = "RRTConnect_ReedsShepp";
         static constexpr const char *RS_SIMPLIFY_NAME = "RRTConnect_ReedsShepp_simplify";
         static constexpr const char *BIT_NAME = "BITstar_ReedsShepp";
@@ -408,6 +434,7 @@ namespace
             double medianLength{NAN};
             double medianJumps{NAN};
             double maxJumps{NAN};
+            int invalidPaths{0}; ///< exact solutions whose path fails PathGeometric::check() (not solved)
         };
 
         static double median(std::vector<double> v)
@@ -436,11 +463,13 @@ namespace
             std::vector<double> first, cusps, length, jumps;
             for (const ot::Benchmark::RunProperties &run : runs)
             {
-                // Solved: an exact solution, the first one found within the budget.
+                // Solved: an exact solution whose path passes check(), the first one found within the budget.
                 const auto solved = run.find("path length REAL");
-                const double firstTime =
-                    solved == run.end() ? budget_ : std::stod(run.at("time to first solution REAL"));
-                if (solved == run.end() || firstTime > budget_)
+                const bool valid = solved != run.end() && run.at("path valid BOOLEAN") == "1";
+                if (solved != run.end() && !valid)
+                    ++f.invalidPaths;
+                const double firstTime = valid ? std::stod(run.at("time to first solution REAL")) : budget_;
+                if (!valid || firstTime > budget_)
                 {
                     first.push_back(budget_);
                     continue;
@@ -468,8 +497,9 @@ namespace
     };
 
     /**
-     * One world of the reversing campaign: CurveBiRRT with reversing; RRTConnect, RRTConnect with
-     * simplification in the same budget and BIT* (refining for the whole budget) on Reeds-Shepp.
+     * One world of the reversing campaign: CurveBiRRT with reversing (its first solution) and lastmile's
+     * default pipeline (ImprovingCurveBiRRT, improved and post-processed in the same budget); RRTConnect,
+     * RRTConnect with simplification in the same budget and BIT* (refining for the whole budget) on Reeds-Shepp.
      */
     std::vector<ot::Benchmark::CompleteExperiment> runReversingExperiment(const Experiment &ex, const Options &opt)
     {
@@ -482,7 +512,9 @@ namespace
             auto ss = makeLastmileSetup(first, *ctx);
             auto p = makeCurveBiRRT(ss->getSpaceInformation(), opt, ReversingSummary::CURVE_NAME);
             p->setReverse(first.vehicle.maxReverseSpeed > 0.0);
-            recorded.push_back(runBenchmark(*ss, ctx, ex, {p}, opt.time, ex.runs, tag + "_lastmile.log"));
+            auto improved = std::make_shared<lastmile::bench::ImprovingCurveBiRRT>(ss->getSpaceInformation(), opt.time);
+            improved->setName(ReversingSummary::CURVE_IMPROVED_NAME);
+            recorded.push_back(runBenchmark(*ss, ctx, ex, {p, improved}, opt.time, ex.runs, tag + "_lastmile.log"));
         }
         if (opt.hasGroup("reedsshepp"))
         {
