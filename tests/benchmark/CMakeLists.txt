@@ -13,10 +13,12 @@ if(LASTMILE_BUILD_BENCHMARKS)
     endif()
 endif()
 
-# bench_ompl's and bench_path_quality's path metrics (their sources live with the benchmarks).
+# bench_ompl's and bench_path_quality's path metrics and bench_ompl's ImprovingCurveBiRRT (their sources live
+# with the benchmarks).
 if(LASTMILE_BUILD_BENCHMARKS)
     lastmile_add_gtest(NAME benchmark_tests
                        SOURCES PathMetricsTest.cpp ${PROJECT_SOURCE_DIR}/benchmarks/ompl/PathMetrics.cpp
+                               ImprovingCurveBiRRTTest.cpp ${PROJECT_SOURCE_DIR}/benchmarks/ompl/ImprovingCurveBiRRT.cpp
                                QualityMetricsTest.cpp ${PROJECT_SOURCE_DIR}/benchmarks/quality/QualityMetrics.cpp
                        LIBS lastmile::ompl_ext LABELS benchmark)
     target_include_directories(benchmark_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/ompl
