@@ -1,7 +1,8 @@
 // OMPL benchmark campaigns: the paper's sampling study (Fig. 6(b)) and a comparison with OMPL's car
 // planners on the same worlds with the same three-circle validity checking; with --reversing, CurveBiRRT
-// with reversing against OMPL's Reeds-Shepp planners on the shipped reversing scenarios and generated
-// parking worlds (a summary table in DIR/reversing_summary.md).
+// with reversing (its first solution, and lastmile's default pipeline in the same budget) against OMPL's
+// Reeds-Shepp planners on the shipped reversing scenarios and generated parking worlds (a summary table in
+// DIR/reversing_summary.md).
 //
 //   bench_ompl [--quick] [--out DIR] [--runs N] [--ref-runs N] [--extra-runs N] [--time S]
 //              [--long-time S] [--seed N] [--scenarios DIR] [--headings 90,80,..|none]
@@ -48,6 +49,7 @@
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
+#include "BITstarWithoutProgress.h"
 #include "BenchArgs.h"
 #include "ImprovingCurveBiRRT.h"
 #include "PathMetrics.h"
@@ -525,7 +527,7 @@ namespace
             rrtConnect->setName(ReversingSummary::RS_NAME);
             auto simplifying = std::make_shared<lastmile::bench::SimplifyingRRTConnect>(si);
             simplifying->setName(ReversingSummary::RS_SIMPLIFY_NAME);
-            auto bitStar = std::make_shared<og::BITstar>(si);
+            auto bitStar = std::make_shared<lastmile::bench::BITstarWithoutProgress>(si);
             bitStar->setName(ReversingSummary::BIT_NAME);
             recorded.push_back(runBenchmark(*ss, ctx, ex, {rrtConnect, simplifying, bitStar}, opt.time, ex.runs,
                                             tag + "_reedsshepp.log"));
