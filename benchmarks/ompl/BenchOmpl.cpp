@@ -159,6 +159,20 @@ namespace
         return std::dynamic_pointer_cast<lastmile::CurveBiRRT>(planner)->solutionSegments();
     }
 
+    /** The pipeline's own figures of a solved ImprovingCurveBiRRT run (nothing for other planners). */
+    void addImprovementMetrics(const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
+    {
+        const auto improving = std::dynamic_pointer_cast<lastmile::bench::ImprovingCurveBiRRT>(planner);
+        if (!improving || !improving->lastPlan().solved())
+            return;
+        const lastmile::ScenarioPlan &plan = improving->lastPlan();
+        run["first path length REAL"] = ompl::toString(plan.firstPathLength);
+        run["search path length REAL"] = ompl::toString(plan.rawLength);
+        run["search time REAL"] = ompl::toString(plan.solveMs / 1000.0);
+        run["shortcut time REAL"] = ompl::toString(plan.shortcutMs / 1000.0);
+        run["optimize time REAL"] = ompl::toString(plan.optimizeMs / 1000.0);
+    }
+
     void addRunMetrics(RunContext &ctx, const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)
     {
         run["world seed INTEGER"] = std::to_string(ctx.currentIndex + 1);
@@ -196,6 +210,7 @@ namespace
         // Planners that stop at their first solution report nothing intermediate: their time is it.
         const double first = ctx.firstSolution.load();
         run["time to first solution REAL"] = first >= 0.0 ? ompl::toString(first) : run["time REAL"];
+        addImprovementMetrics(planner, run);
     }
 
     /**

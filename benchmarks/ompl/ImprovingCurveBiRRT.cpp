@@ -6,7 +6,6 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
-#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 
 namespace ob = ompl::base;
@@ -48,7 +47,7 @@ namespace lastmile::bench
         checkValidity();
         if (!scenario_)
             throw ompl::Exception(getName(), "no scenario set");
-        segments_.clear();
+        plan_ = ScenarioPlan();
         ScenarioPlanningOptions options = defaultQualityOptions(DEFAULT_IMPROVEMENT_SHARE * budget_);
         options.seed = seed_;
         auto reported = std::make_shared<bool>(false);
@@ -59,20 +58,21 @@ namespace lastmile::bench
             *reported = true;
             reportFirstSolution(cost);
         };
-        const ScenarioPlan plan = planScenario(
+        plan_ = planScenario(
             *scenario_, [ptc] { return ptc; }, options);
-        nodes_ = plan.planner ? plan.planner->nodeCount() : 0;
-        if (!plan.solved())
-            return plannerStatus(plan.status);
-        segments_ = plan.segments;
-        pdef_->addSolutionPath(pathOf(segments_), false, 0.0, getName());
+        nodes_ = plan_.planner ? plan_.planner->nodeCount() : 0;
+        plan_.planner.reset(); // the trees and the setup are not needed after the run
+        plan_.setup.reset();
+        if (!plan_.solved())
+            return plannerStatus(plan_.status);
+        pdef_->addSolutionPath(pathOf(plan_.segments), false, 0.0, getName());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
 
     void ImprovingCurveBiRRT::clear()
     {
         ob::Planner::clear();
-        segments_.clear();
+        plan_ = ScenarioPlan();
         nodes_ = 0;
     }
 

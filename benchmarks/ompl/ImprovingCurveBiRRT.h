@@ -6,6 +6,7 @@
 #include <ompl/base/Planner.h>
 
 #include "lastmile/core/Scenario.h"
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
 namespace lastmile::bench
@@ -39,9 +40,12 @@ namespace lastmile::bench
         void clear() override;
 
         /** \brief The final path of the last solve() (empty unless it was solved). */
-        const std::vector<CurveSegment> &solutionSegments() const { return segments_; }
+        const std::vector<CurveSegment> &solutionSegments() const { return plan_.segments; }
         /** \brief The tree nodes of the last solve()'s first search. */
         unsigned long nodeCount() const { return nodes_; }
+        /** \brief What the last solve()'s planScenario() returned, without its setup and planner (lengths
+            before and after the post-processing, the time of each step). */
+        const ScenarioPlan &lastPlan() const { return plan_; }
 
     private:
         /** The segments' junction states in this planner's space, as a path for the problem definition. */
@@ -51,7 +55,7 @@ namespace lastmile::bench
         double budget_;
         std::optional<Scenario> scenario_;
         unsigned int seed_{1};
-        std::vector<CurveSegment> segments_;
+        ScenarioPlan plan_;
         unsigned long nodes_{0};
     };
 } // namespace lastmile::bench
