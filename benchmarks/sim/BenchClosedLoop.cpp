@@ -123,7 +123,7 @@ int main(int argc, char **argv)
     bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
     bool collisionFolders = false;
     std::string objective = "length";
-    double maneuverHorizon = -1.0, standingShare = -1.0;
+    double maneuverHorizon = -1.0, standingShare = -1.0, trafficReverseSpeed = 0.0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -154,6 +154,8 @@ int main(int argc, char **argv)
         "also drive this many generated traffic scenarios (makeTrafficScenario(seed)); one summary row per layout")(
         "traffic-first", po::value(&trafficFirst)->default_value(trafficFirst),
         "generator seed of the first traffic scenario (the held-out slice starts at 1000001)")(
+        "traffic-reverse-speed", po::value(&trafficReverseSpeed)->default_value(trafficReverseSpeed),
+        "the generated scenarios' vehicle.max_reverse_speed, m/s (0: forward only, as generated)")(
         "traffic-only", po::bool_switch(&trafficOnly), "drive the generated scenarios only, not --scenario-dir's")(
         "png", po::bool_switch(&png), "also render summary.svg to summary.png (rsvg-convert)")(
         "quick", po::bool_switch(&quick),
@@ -183,10 +185,12 @@ int main(int argc, char **argv)
         seeds = 2;
     }
     if (seeds < 1 || robustSeeds < 1 || jobs < 1 || jobs > 64 || firstSeed < 0 || traffic < 0 || trafficFirst < 0 ||
-        (trafficOnly && traffic == 0))
+        (trafficOnly && traffic == 0) ||
+        !(trafficReverseSpeed == 0.0 || (trafficReverseSpeed >= 0.1 && trafficReverseSpeed <= 50.0)))
     {
         std::fprintf(stderr, "bench_closed_loop: --seeds and --robust-seeds must be >= 1, --jobs in [1, 64], "
-                             "--first-seed, --traffic and --traffic-first >= 0, --traffic-only needs --traffic\n");
+                             "--first-seed, --traffic and --traffic-first >= 0, --traffic-only needs --traffic, "
+                             "--traffic-reverse-speed 0 or in [0.1, 50]\n");
         return 2;
     }
     if (png && viz::findRsvgConvert().empty())
@@ -251,6 +255,7 @@ int main(int argc, char **argv)
     {
         const TrafficScenario generated = makeTrafficScenario(static_cast<std::uint64_t>(trafficFirst + k));
         scenarios.push_back(generated.scenario);
+        scenarios.back().vehicle.maxReverseSpeed = trafficReverseSpeed;
         groups.push_back(std::string("traffic_") + toString(generated.layout));
     }
     std::vector<std::string> groupNames; // in order of first appearance

@@ -208,7 +208,7 @@ namespace lastmile::sim
         std::mt19937_64 rng(seed);
 
         const VehicleParams &veh = scenario.vehicle;
-        const double dt = simulationStepFor(config, std::max(veh.maxSpeed, veh.maxReverseSpeed));
+        const double dt = simulationStepFor(config, veh.topSpeed());
         const long stepsPerCycle = std::lround(config.cycle / dt);
         const long lastStep = static_cast<long>(std::floor(scenario.timeLimit / dt + 1e-9));
         const double scanPeriod = 1.0 / scenario.sensing.rateHz;

@@ -104,9 +104,7 @@ namespace lastmile::replanning
                 const double gap =
                     (Eigen::Vector2d(pose.x, pose.y) - egoAt).norm() - egoRadius - (boundingRadius(shape) + grow);
                 // Either way: the ego may be reversing, or may reverse.
-                const double early =
-                    earliestArrival(gap, std::abs(car.v), veh.maxAccel, std::max(veh.maxSpeed, veh.maxReverseSpeed)) -
-                    params.slack;
+                const double early = earliestArrival(gap, std::abs(car.v), veh.maxAccel, veh.topSpeed()) - params.slack;
                 const double late = std::max(gap, 0.0) / params.slowSpeed + params.slack;
                 if (tau < early || tau > late)
                     continue; // the ego cannot be there then, or will have long passed

@@ -281,7 +281,7 @@ namespace lastmile::replanning
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
         constexpr double STEP = 0.1;
-        const double margin = std::max(map_.vehicle.maxSpeed, map_.vehicle.maxReverseSpeed) * STEP / 2.0;
+        const double margin = map_.vehicle.topSpeed() * STEP / 2.0;
         // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
         // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
@@ -378,6 +378,8 @@ namespace lastmile::replanning
         Scenario problem = map_;
         problem.start.pose = from.pose;
         problem.start.kappa = std::clamp(from.kappa, -map_.vehicle.maxCurvature, map_.vehicle.maxCurvature);
+        // The search does not use the start speed (a path is geometry; adoption times it from the car's
+        // own signed state and its direction's limit): a Scenario's start speed is forward, within max_speed.
         problem.start.v = std::clamp(std::abs(from.v), 0.0, map_.vehicle.maxSpeed);
         // Tracked obstacles that have stopped become static, longer at both ends (they may drive off
         // along their length): the new path goes round them. The moving ones add their predicted swept
@@ -856,7 +858,12 @@ namespace lastmile::replanning
 
     bool ReplanningLoop::standingThrottled(const CycleContext &c) const
     {
-        return std::abs(c.car.v) <= 0.0 && c.car.t + 1e-9 < nextStandingLaunch_;
+        const double t = c.car.t;
+        if (!(std::abs(c.car.v) <= 0.0 && t + 1e-9 < nextStandingLaunch_))
+            return false;
+        // Escaping from a sweep predicted to reach the car soon: not held back.
+        const double soon = t + config_.standingUrgentTime;
+        return !(c.escaping && predictedClearance(motion_, t, c.threats, 0.0, soon, soon) <= 0.0);
     }
 
     ReplanningLoop::CycleState ReplanningLoop::launch(CycleContext &c)

@@ -380,32 +380,37 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
 {
     // The car stands at the start; a disk comes along the road at it, so standing is not clear and
     // every replan is an escape (escapePlanTime). Back to back (share 1) a replan starts as soon as the
-    // last is collected; with a share of 0.2 the next starts escapePlanTime / 0.2 after the last.
-    ReplanningConfig config = exactSensorConfig();
-    for (const double share : {1.0, 0.2})
+    // last is collected; with a share of 0.2 the next starts escapePlanTime / 0.2 after the last, until
+    // the disk is predicted to reach the car within standingUrgentTime (not within these 10 s at 1 s;
+    // from the start at 60 s: back to back again).
+    const struct
     {
-        config.standingReplanShare = share;
+        double share, urgent, spacing;
+    } cases[] = {{1.0, 1.0, 0.5}, {0.2, 1.0, 2.5}, {0.2, 60.0, 0.5}};
+    for (const auto &k : cases)
+    {
+        ReplanningConfig config = exactSensorConfig();
+        config.standingReplanShare = k.share;
+        config.standingUrgentTime = k.urgent;
         const std::vector<CycleReport> reports = standInTheWay(config);
         const std::vector<double> launches = launchTimes(reports);
-        ASSERT_GE(launches.size(), 3u) << "share " << share;
+        ASSERT_GE(launches.size(), 3u) << "share " << k.share;
         double budget = 0.0;
         for (const CycleReport &r : reports)
         {
-            if (r.replanAttempted)
-                EXPECT_EQ(r.replanBudget, config.escapePlanTime) << "t " << r.t;
-            else
-                EXPECT_EQ(r.replanBudget, 0.0) << "t " << r.t;
+            EXPECT_EQ(r.replanBudget, r.replanAttempted ? config.escapePlanTime : 0.0) << "t " << r.t;
             budget += r.replanBudget;
         }
-        const double spacing =
-            std::max(collectionDelay(config.escapePlanTime, config.cycle), config.escapePlanTime / share);
-        for (std::size_t k = 1; k < launches.size(); ++k)
-            EXPECT_NEAR(launches[k] - launches[k - 1], std::ceil(spacing / config.cycle - 1e-9) * config.cycle, 1e-9)
-                << "share " << share << ", attempt " << k;
-        // The planning budget over the time from the first launch: at most the share (one launch's worth
-        // of rounding at the end).
+        ASSERT_EQ(k.spacing, std::max(collectionDelay(config.escapePlanTime, config.cycle),
+                                      k.urgent < 10.0 ? config.escapePlanTime / k.share : 0.0));
+        for (std::size_t j = 1; j < launches.size(); ++j)
+            EXPECT_NEAR(launches[j] - launches[j - 1], k.spacing, 1e-9)
+                << "share " << k.share << ", urgent " << k.urgent << ", attempt " << j;
+        // The planning budget over the time from the first launch: its share of a core (one launch's
+        // worth of rounding at the end).
         const double span = reports.back().t - launches.front() + config.cycle;
-        EXPECT_LE(budget, share * span + config.escapePlanTime) << "share " << share;
-        EXPECT_GE(budget, share * span - config.escapePlanTime) << "share " << share;
+        const double share = config.escapePlanTime / k.spacing;
+        EXPECT_LE(budget, share * span + config.escapePlanTime) << "share " << k.share;
+        EXPECT_GE(budget, share * span - config.escapePlanTime) << "share " << k.share;
     }
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -228,12 +230,37 @@ TEST(SimulateCli, SeveralRunsWriteOneFolderEach)
     const nlohmann::json m = nlohmann::json::parse(readFile(out + "/run_001/metrics.json"));
     EXPECT_EQ(m["seed"].get<int>(), 4);
     // runs.csv: simulate does not time its runs, so wall_s and cpu_s are empty (they were written as 0).
+    // The standing sums after them are written.
+    const auto fields = [](const std::string &line)
+    {
+        std::vector<std::string> out(1);
+        for (const char c : line)
+            if (c == ',')
+                out.emplace_back();
+            else
+                out.back().push_back(c);
+        return out;
+    };
     std::istringstream runs(readFile(out + "/runs.csv"));
     std::string header, row;
     std::getline(runs, header);
-    ASSERT_EQ(header.substr(header.size() - 12), "wall_s,cpu_s");
+    const std::vector<std::string> names = fields(header);
+    const auto column = [&names](const char *name)
+    { return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin()); };
+    ASSERT_LT(column("cpu_s"), names.size());
+    ASSERT_EQ(column("cpu_s"), column("wall_s") + 1);
+    ASSERT_LT(column("standing_budget_s"), names.size());
+    int rows = 0;
     while (std::getline(runs, row))
-        EXPECT_EQ(row.substr(row.size() - 2), ",,") << row;
+    {
+        const std::vector<std::string> f = fields(row);
+        ASSERT_EQ(f.size(), names.size()) << row;
+        EXPECT_EQ(f[column("wall_s")], "") << row;
+        EXPECT_EQ(f[column("cpu_s")], "") << row;
+        EXPECT_GE(std::stod(f[column("standing_s")]), 1.0) << row; // the warm-up at the start alone
+        ++rows;
+    }
+    EXPECT_EQ(rows, 2);
 }
 
 TEST(SimulationConfig, DefaultsAreValidAndBadValuesAreNamed)

@@ -16,5 +16,8 @@ namespace lastmile
         double maxAccel{1.0}; ///< |longitudinal acceleration| limit, m/s^2
         /** Backward speed limit, m/s; 0 (the default) means the vehicle drives forward only. */
         double maxReverseSpeed{0.0};
+
+        /** \brief The top speed either way, m/s: how far the car can get in a given time. */
+        double topSpeed() const { return maxSpeed > maxReverseSpeed ? maxSpeed : maxReverseSpeed; }
     };
 } // namespace lastmile

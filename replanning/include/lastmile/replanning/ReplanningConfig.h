@@ -79,6 +79,9 @@ namespace lastmile::replanning
             (0, 1], 1: back to back. A standing car re-times its path every cycle all the same, so it
             drives off as soon as the way is clear. */
         double standingReplanShare{0.15};
+        /** An escape replan is not held back by standingReplanShare when a moving track is predicted to
+            reach the standing car within this, s: then a way out is worth a whole core. */
+        double standingUrgentTime{3.0};
         /** An escape (a motion that is not provably clear) replaces braking or standing only when its
             predicted minimum clearance is larger by this, m. */
         double escapeGain{0.05};
