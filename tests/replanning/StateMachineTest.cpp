@@ -42,6 +42,16 @@ namespace
         return segments;
     }
 
+    /** 10 m straight back from \e start (driven in reverse, heading kept), in 5 m pieces. */
+    std::vector<CurveSegment> straightBack(const Pose2 &start)
+    {
+        std::vector<CurveSegment> segments;
+        for (int k = 0; k < 2; ++k)
+            segments.push_back({PathNode{{start.x - 5.0 * k, start.y, start.theta}, 0.0, 5.0 * k, true},
+                                CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, 5.0)});
+        return segments;
+    }
+
     /** A planner that answers the first request with the known path and every later one with \e later. */
     class FakePlanner
     {
@@ -49,7 +59,8 @@ namespace
         enum class Later
         {
             KnownPath,
-            Timeout
+            Timeout,
+            StraightBack ///< straightBack() from the request's start
         };
 
         explicit FakePlanner(Later later) : later_(later) {}
@@ -60,6 +71,8 @@ namespace
             ++calls_;
             if (calls_ > 1 && later_ == Later::Timeout)
                 return {ScenarioPlanStatus::Timeout, {}};
+            if (calls_ > 1 && later_ == Later::StraightBack)
+                return {ScenarioPlanStatus::Solved, straightBack(request.problem.start.pose)};
             return {ScenarioPlanStatus::Solved, straightPath(request.problem.start.pose)};
         }
 
@@ -412,5 +425,62 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
         const double share = config.escapePlanTime / k.spacing;
         EXPECT_LE(budget, share * span + config.escapePlanTime) << "share " << k.share;
         EXPECT_GE(budget, share * span - config.escapePlanTime) << "share " << k.share;
+    }
+}
+
+TEST(ReplanningStates, AReplanThatStartsBackwardsIsTakenStandingButNotWhileDrivingForward)
+{
+    // Reversing allowed. Driving along the road, a standing obstacle appears 15 m ahead: the car brakes.
+    // Every replan answers 10 m straight back from its start. The timer's first replan is launched while
+    // the car still drives forward (it brakes from max_speed for 3 s, the timer runs 2 s), from where the
+    // car will be at the next cycle: a path that starts backwards cannot be driven from a car moving
+    // forward, so it is not taken. A later one, launched standing, is taken: the car then reverses.
+    const auto fake = std::make_shared<FakePlanner>(FakePlanner::Later::StraightBack);
+    const ReplanningConfig config = exactSensorConfig();
+    Scenario map = road();
+    map.vehicle.maxReverseSpeed = 1.5;
+    auto loop = std::make_unique<ReplanningLoop>(map, config, 1, plannerOf(fake));
+    ASSERT_TRUE(loop->initialize());
+    double blockerX = -1.0;
+    const auto scans = [&loop, &blockerX](double t) -> std::vector<timing::DetectionScan>
+    {
+        if (t + 1e-9 < 4.0)
+            return {};
+        if (blockerX < 0.0)
+            blockerX = loop->trajectory().stateAt(t).pose.x + 15.0;
+        return {standingDiskAt(t, blockerX)};
+    };
+    std::vector<double> speeds;
+    const std::vector<CycleReport> reports = drive(*loop, 20.0, scans, &speeds);
+    const int replans = loop->replans();
+    loop.reset();
+
+    const std::vector<double> launches = launchTimes(reports);
+    ASSERT_GE(launches.size(), 2u);
+    const auto speedAt = [&](double t) { return speeds[static_cast<std::size_t>(std::lround(t / config.cycle))]; };
+    ASSERT_GT(speedAt(launches[0]), 0.0) << "the first replan is to be launched while driving";
+    // Collected while the car still drives (or stands after braking): not taken either way.
+    const double firstCollected = launches[0] + collectionDelay(config.replanPlanTime, config.cycle);
+    EXPECT_NE(at(reports, firstCollected).outcome, CycleOutcome::Replanned);
+    EXPECT_TRUE(at(reports, firstCollected).replanCollected);
+    // Taken once, from a launch while standing; after it the car drives backwards.
+    EXPECT_EQ(replans, 1);
+    double adopted = -1.0;
+    for (const CycleReport &r : reports)
+        if (r.outcome == CycleOutcome::Replanned)
+            adopted = r.t;
+    ASSERT_GT(adopted, firstCollected);
+    double launchedAt = -1.0;
+    for (const double l : launches)
+        if (l < adopted - 1e-9)
+            launchedAt = l;
+    EXPECT_EQ(speedAt(launchedAt), 0.0) << "the adopted replan was launched at t " << launchedAt;
+    EXPECT_LT(*std::min_element(speeds.begin(), speeds.end()), 0.0);
+    for (std::size_t k = 0; k < speeds.size(); ++k)
+    {
+        if (reports[k].t < adopted - 1e-9)
+        {
+            EXPECT_GE(speeds[k], 0.0) << "t " << reports[k].t; // no reversing before it
+        }
     }
 }
