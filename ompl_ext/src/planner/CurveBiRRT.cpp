@@ -111,6 +111,8 @@ namespace lastmile
                              "1.:0.5:10.");
         declareParam<double>("cusp_penalty", this, &CurveBiRRT::setCuspPenalty, &CurveBiRRT::getCuspPenalty,
                              "0.:1.:50.");
+        declareParam<double>("turn_probability", this, &CurveBiRRT::setTurnProbability, &CurveBiRRT::getTurnProbability,
+                             "0.:0.05:1.");
 
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterationCount()); });
         addPlannerProgressProperty("nodes INTEGER", [this] { return std::to_string(nodeCount()); });
@@ -264,6 +266,12 @@ namespace lastmile
         costs.cuspPenalty = metres;
         ReversingLengthObjective::requireValid(costs);
         reversingCosts_ = costs;
+    }
+
+    void CurveBiRRT::setTurnProbability(double p)
+    {
+        requireFinite(p, 0.0, 1.0, "turn_probability");
+        turnProbability_ = p;
     }
 
     const std::vector<bool> &CurveBiRRT::directions() const
@@ -453,14 +461,12 @@ namespace lastmile
         // The goal tree drives backwards into its nodes: extend the flipped node, flip the result back
         // (a reversed edge: the other way round, see drivingFrame()).
         const PathNode frame = drivingFrame(near->tag, backwards, near);
-        CurveEntrySelector::UsedEntries &used = near->usedFor(backwards);
         const Pose2 rel = relativePose(frame.pose, Pose2{target.x(), target.y(), 0.0});
         const double rMax = range_ > 0.0 ? std::min(range_, lib.config().maxRadius) : lib.config().maxRadius;
         const double r =
             std::clamp(planarNorm(rel.x, rel.y), lib.config().minRadius, std::max(lib.config().minRadius, rMax));
         const double beta = std::atan2(rel.y, rel.x);
         const int level = lib.nearestCurvatureLevel(frame.kappa);
-        const bool onGrid = lib.exactCurvatureLevel(frame.kappa) >= 0;
 
         // The paper's choice first: among the cell's unused curves, the one whose end heading points
         // most directly at the sample. When it collides, a short step in the same direction (the
@@ -468,11 +474,24 @@ namespace lastmile
         // a node next to an obstacle still grows, and keeps growing until all its curves are tried.
         const CurveEntryRange cells[] = {lib.lookup(level, r, beta), lib.lookup(level, lib.config().minRadius, beta)};
         const Eigen::Vector2d aim = Eigen::Vector2d(rel.x, rel.y).normalized() * r;
+        return growWithEntries(near, backwards,
+                               [&](int attempt, const CurveEntrySelector::UsedEntries &used)
+                               {
+                                   const std::size_t best =
+                                       attempt < 2 ? entries_->bestCellEntry(used, cells[attempt], rel) : lib.size();
+                                   return best == lib.size() ? entries_->nearestLevelEntry(used, level, aim) : best;
+                               });
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::growWithEntries(Motion *near, bool backwards, const EntryChoice &choose)
+    {
+        const CurveLibrary &lib = *library_;
+        const PathNode frame = drivingFrame(near->tag, backwards, near);
+        CurveEntrySelector::UsedEntries &used = near->usedFor(backwards);
+        const bool onGrid = lib.exactCurvatureLevel(frame.kappa) >= 0;
         for (int attempt = 0; attempt < EXTEND_ATTEMPTS; ++attempt)
         {
-            std::size_t best = attempt < 2 ? entries_->bestCellEntry(used, cells[attempt], rel) : lib.size();
-            if (best == lib.size())
-                best = entries_->nearestLevelEntry(used, level, aim);
+            const std::size_t best = choose(attempt, used);
             if (best == lib.size())
             {
                 near->exhaustedFor(backwards) = true;
@@ -489,6 +508,55 @@ namespace lastmile
             if (isDuplicate(near, end, backwards))
                 continue;
             if (Motion *child = makeChild(near, curve, end, backwards))
+                return child;
+        }
+        return nullptr;
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading)
+    {
+        query_.node.pose = Pose2{target.x(), target.y(), 0.0};
+        std::vector<Motion *> nbrs;
+        tree->nearestK(&query_, NEAREST_CANDIDATES, nbrs);
+        const auto headingGap = [&](const Motion *m)
+        {
+            return m->exhausted && m->exhaustedReverse ? std::numeric_limits<double>::infinity()
+                                                       : std::abs(angleDifference(heading, m->node.pose.theta));
+        };
+        Motion *near = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), headingGap).item;
+        if (!near)
+            return nullptr;
+        // In each direction the turn that the node's driving frame needs (its heading is the body's, turned by
+        // pi where the frame is flipped); the direction whose best curve comes nearer to it goes first.
+        const CurveLibrary &lib = *library_;
+        struct Option
+        {
+            bool backwards;
+            double turn;
+            int level;
+            double miss;
+        };
+        std::vector<Option> options;
+        for (bool backwards : directions())
+        {
+            if (near->exhaustedFor(backwards))
+                continue;
+            const PathNode frame = drivingFrame(near->tag, backwards, near);
+            const double wanted = flipsFrame(near->tag, backwards) ? heading + M_PI : heading;
+            const double turn = angleDifference(wanted, frame.pose.theta);
+            const int level = lib.nearestCurvatureLevel(frame.kappa);
+            const std::size_t best = entries_->turnEntry(near->usedFor(backwards), level, turn);
+            const double miss =
+                best == entries_->none() ? 0.0 : std::abs(angleDifference(turn, lib.entry(best).dtheta));
+            options.push_back({backwards, turn, level, miss});
+        }
+        std::stable_sort(options.begin(), options.end(),
+                         [](const Option &a, const Option &b) { return a.miss < b.miss; });
+        for (const Option &o : options)
+        {
+            if (Motion *child = growWithEntries(near, o.backwards,
+                                                [&](int, const CurveEntrySelector::UsedEntries &used)
+                                                { return entries_->turnEntry(used, o.level, o.turn); }))
                 return child;
         }
         return nullptr;
@@ -894,6 +962,8 @@ namespace lastmile
             return *std::find_if(motions.begin(), motions.end(), [](const Motion *m) { return !m->parent; });
         };
         const Motion *s0 = firstRoot(tStart_), *g0 = firstRoot(tGoal_);
+        startRootHeading_ = s0->node.pose.theta;
+        goalRootHeading_ = g0->node.pose.theta;
         sampler_.startEllipse(Eigen::Vector2d(s0->node.pose.x, s0->node.pose.y),
                               Eigen::Vector2d(g0->node.pose.x, g0->node.pose.y), eccentricity_,
                               ELLIPSE_MIN_SEMI_MAJOR_CARS * space_->vehicle().length);
@@ -909,9 +979,15 @@ namespace lastmile
         Tree &tree = growStart ? tStart_ : tGoal_;
         Tree &other = growStart ? tGoal_ : tStart_;
         const Eigen::Vector2d target = drawSample();
-        bool backwards = false;
-        Motion *near = nearestForward(tree, target, backwards);
-        Motion *m = near ? extend(near, target, backwards) : nullptr;
+        Motion *m = nullptr;
+        if (reverse_ && rng_.uniform01() < turnProbability_)
+            m = turnTowards(tree, target, growStart ? goalRootHeading_ : startRootHeading_);
+        else
+        {
+            bool backwards = false;
+            Motion *near = nearestForward(tree, target, backwards);
+            m = near ? extend(near, target, backwards) : nullptr;
+        }
         if (!m)
             return false;
         tree->add(m);

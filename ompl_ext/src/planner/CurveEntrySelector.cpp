@@ -14,6 +14,8 @@ namespace lastmile
     {
         /** Weight of the tie-break towards ending straighter (such nodes extend in more directions). */
         constexpr double STRAIGHTER_END_WEIGHT = 1e-3;
+        /** Weight (rad per kmax) of a turning step's end curvature against the heading it misses. */
+        constexpr double TURN_END_CURVATURE_WEIGHT = 1.0;
         /** Weight of the bearing of the target from a two-step curve's end in that curve's score. */
         constexpr double TWO_STEP_BEARING_WEIGHT = 0.5;
         /** Below this distance (m) a steering step's end is at the target: only the heading change counts. */
@@ -75,6 +77,21 @@ namespace lastmile
             return isUsed(used, i) ? REJECTED : planarNorm(e.dx - aim.x(), e.dy - aim.y());
         };
         return bestEntryByScore(library_->levelEntries(level), nothingChosen(none()), distance).item;
+    }
+
+    std::size_t CurveEntrySelector::turnEntry(const UsedEntries &used, int level, double turn) const
+    {
+        // A turning step may be followed by a cusp, which keeps the curvature: a curved end would first turn
+        // the car back after it, so straighter ends are preferred.
+        const auto miss = [&](std::size_t i)
+        {
+            if (isUsed(used, i))
+                return REJECTED;
+            const CurveEntry &e = library_->entry(i);
+            return std::abs(angleDifference(turn, e.dtheta)) +
+                   TURN_END_CURVATURE_WEIGHT * std::abs(e.kappaF) / maxCurvature_;
+        };
+        return bestEntryByScore(library_->levelEntries(level), nothingChosen(none()), miss).item;
     }
 
     std::size_t CurveEntrySelector::twoStepEntry(const UsedEntries &used, int level, const PathNode &target,

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -187,6 +188,14 @@ namespace lastmile
         void setCuspPenalty(double metres);
         double getCuspPenalty() const { return reversingCosts_.cuspPenalty; }
 
+        /**
+         * \brief With reversing on, the probability that an iteration grows a turning step instead of an
+         * extension towards the sample (see the class description); default 0.3. Off, unused.
+         * \throws std::invalid_argument outside [0, 1]
+         */
+        void setTurnProbability(double p);
+        double getTurnProbability() const { return turnProbability_; }
+
         /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
         void setSeed(unsigned int seed);
         unsigned int getSeed() const { return seed_; }
@@ -320,6 +329,19 @@ namespace lastmile
         std::vector<Eigen::Vector2d> potentiallyShortestPath() const;
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
         Motion *extend(Motion *near, const Eigen::Vector2d &target, bool backwards = false);
+        /** \brief Chooses the library entry of an attempt (0, 1, ...) among the unused ones (none(): no more). */
+        using EntryChoice = std::function<std::size_t(int attempt, const CurveEntrySelector::UsedEntries &used)>;
+        /**
+         * \brief Grow \e near in direction \e backwards with up to EXTEND_ATTEMPTS entries chosen by \e choose
+         * (each marked used; a node whose choice finds none is exhausted that way); the first valid child.
+         */
+        Motion *growWithEntries(Motion *near, bool backwards, const EntryChoice &choose);
+        /**
+         * \brief A turning step: of the nodes nearest \e target, the one whose heading is nearest to \e heading,
+         * grown by the table curve whose heading change brings it nearest to \e heading, in the direction
+         * where that curve comes nearer (then the other); nullptr when none is valid.
+         */
+        Motion *turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading);
         /**
          * \brief The curve of library entry \e entry from \e frame (near's driving frame): the table's on the
          * grid, else solved online from frame's curvature; false when that has no feasible curve.
@@ -383,6 +405,9 @@ namespace lastmile
         double improvementTime_{0.0};
         bool reverse_{false};
         ReversingCosts reversingCosts_;
+        double turnProbability_{0.3};
+        double startRootHeading_{0.0}; ///< the first start root's heading: the goal tree's turning target
+        double goalRootHeading_{0.0};  ///< the first goal root's heading: the start tree's turning target
         ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())
         bool objectiveIsLength_{true};                   ///< objective_ is exactly PathLengthOptimizationObjective
 

@@ -57,6 +57,12 @@ namespace lastmile
          * whose end sees \e to best for a direct curve (near, ahead, with the natural heading change).
          */
         std::size_t steerEntry(const UsedEntries &used, const PathNode &from, const PathNode &to) const;
+        /**
+         * \brief A turning step: the unused entry of curvature \e level whose heading change is nearest to
+         * \e turn (rad, in the node's driving frame), ends straighter preferred (a cusp after the step keeps
+         * the end curvature): score |turn - dtheta| + |kappaF| / kmax; ties go to the smaller index.
+         */
+        std::size_t turnEntry(const UsedEntries &used, int level, double turn) const;
         /** \brief relativePose(end pose of \e entry, \e target), with the end heading's cos/sin cached. */
         Pose2 relativeToEntryEnd(std::size_t entry, const Pose2 &target) const;
 
