@@ -523,8 +523,10 @@ namespace lastmile
             return m->exhausted && m->exhaustedReverse ? std::numeric_limits<double>::infinity()
                                                        : std::abs(angleDifference(heading, m->node.pose.theta));
         };
-        Motion *near = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), headingGap).item;
-        if (!near)
+        const ScoredItem<Motion *> chosen = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), headingGap);
+        Motion *near = chosen.item;
+        // A node within the connection angle of the heading is joinable as it is: no turn needed.
+        if (!near || chosen.score <= connectionMaxAngle_)
             return nullptr;
         // In each direction the turn that the node's driving frame needs (its heading is the body's, turned by
         // pi where the frame is flipped); the direction whose best curve comes nearer to it goes first.
@@ -546,9 +548,8 @@ namespace lastmile
             const double turn = angleDifference(wanted, frame.pose.theta);
             const int level = lib.nearestCurvatureLevel(frame.kappa);
             const std::size_t best = entries_->turnEntry(near->usedFor(backwards), level, turn);
-            const double miss =
-                best == entries_->none() ? 0.0 : std::abs(angleDifference(turn, lib.entry(best).dtheta));
-            options.push_back({backwards, turn, level, miss});
+            if (best != entries_->none())
+                options.push_back({backwards, turn, level, std::abs(angleDifference(turn, lib.entry(best).dtheta))});
         }
         std::stable_sort(options.begin(), options.end(),
                          [](const Option &a, const Option &b) { return a.miss < b.miss; });
@@ -980,9 +981,11 @@ namespace lastmile
         Tree &other = growStart ? tGoal_ : tStart_;
         const Eigen::Vector2d target = drawSample();
         Motion *m = nullptr;
+        // With reversing, some iterations are turning steps; one that finds no node to turn, or no valid
+        // curve, extends towards the sample instead.
         if (reverse_ && rng_.uniform01() < turnProbability_)
             m = turnTowards(tree, target, growStart ? goalRootHeading_ : startRootHeading_);
-        else
+        if (!m)
         {
             bool backwards = false;
             Motion *near = nearestForward(tree, target, backwards);
