@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,7 +15,9 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 
+#include "lastmile/core/GeneratedParking.h"
 #include "lastmile/core/Geometry2D.h"
+#include "lastmile/core/ScenarioIO.h"
 #include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
@@ -96,13 +99,15 @@ namespace
     };
 
     PlanRun solve(const Scenario &sc, unsigned seed, bool reverse, unsigned long iterations = ITERATIONS,
-                  bool anytime = false)
+                  bool anytime = false, std::optional<double> turnProbability = std::nullopt)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         const auto ss = makeScenarioSetup(sc);
         const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
         planner->setSeed(seed);
         planner->setReverse(reverse);
+        if (turnProbability)
+            planner->setTurnProbability(*turnProbability);
         if (anytime)
             planner->setImprovementTime(std::numeric_limits<double>::infinity());
         ss->setup();
@@ -243,6 +248,66 @@ TEST(Reversing, BayIsReachedOnlyByReversingIn)
     EXPECT_GE(runs.size(), 4u);
     for (const PlanRun &run : runs)
         EXPECT_TRUE(run.segments.back().start.reverse) << "enters the bay backwards";
+}
+
+// A dead end this car turns round in only with many cusps: makeParkingWorld(23), a generated dead end
+// 7.2 m wide, and the shipped three-point turn (8 m), with the benchmark worlds' curvature rate 0.15 1/m^2.
+// Each move across the street turns the car by a few tenths of a radian (a cusp keeps the curvature, so
+// each move starts and ends nearly straight). The turning steps reach the turned headings: every seed
+// solves within the iteration bound, each path checked densely. The control: without turning steps
+// (turn_probability 0) the trees keep to their own halves of the headings and no seed joins them.
+TEST(Reversing, NarrowDeadEndsAreTurnedRoundWithTurningSteps)
+{
+    constexpr unsigned SEEDS = 8;
+    constexpr unsigned long TURN_ITERATIONS = 10000;
+    const Scenario worlds[] = {makeParkingWorld(23),
+                               loadScenario(std::string(LASTMILE_SOURCE_DIR) + "/scenarios/three_point_turn.json")};
+    for (const Scenario &sc : worlds)
+    {
+        ASSERT_LT(sc.bounds.ymax - sc.bounds.ymin, 2.0 / sc.vehicle.maxCurvature + sc.vehicle.width) << sc.name;
+        for (unsigned seed = 1; seed <= SEEDS; ++seed)
+        {
+            const PlanRun run = solve(sc, seed, true, TURN_ITERATIONS);
+            ASSERT_TRUE(run.solved) << sc.name << ", seed " << seed;
+            EXPECT_EQ(pathViolation(sc, run.segments), "") << sc.name << ", seed " << seed;
+            EXPECT_GE(cuspCount(run.segments), 2) << sc.name << ", seed " << seed;
+        }
+        for (unsigned seed = 1; seed <= 2; ++seed)
+            EXPECT_FALSE(solve(sc, seed, true, TURN_ITERATIONS, false, 0.0).solved)
+                << sc.name << ", seed " << seed << ", without turning steps";
+    }
+}
+
+// Turning steps are a reversing feature: with reversing off the same seeds give the same paths whatever
+// turn_probability is (the planner then draws nothing for it). The parameter is declared and checked.
+TEST(Reversing, TurnProbabilityLeavesForwardPlanningAlone)
+{
+    Scenario sc = reverseInBay();
+    sc.goal.pose = {25.0, 3.0, 0.0}; // reachable forward
+    for (unsigned seed = 1; seed <= 3; ++seed)
+    {
+        const PlanRun a = solve(sc, seed, false, ITERATIONS, false, 0.0);
+        const PlanRun b = solve(sc, seed, false, ITERATIONS, false, 1.0);
+        ASSERT_TRUE(a.solved) << "seed " << seed;
+        ASSERT_EQ(a.segments.size(), b.segments.size()) << "seed " << seed;
+        for (std::size_t i = 0; i < a.segments.size(); ++i)
+        {
+            EXPECT_EQ(a.segments[i].start.pose.x, b.segments[i].start.pose.x);
+            EXPECT_EQ(a.segments[i].start.pose.y, b.segments[i].start.pose.y);
+            EXPECT_EQ(a.segments[i].curve.length(), b.segments[i].curve.length());
+        }
+    }
+    // Control: with reversing on, turn_probability changes the search.
+    const Scenario deadEnd = makeParkingWorld(23);
+    EXPECT_NE(totalLength(solve(deadEnd, 1, true, ITERATIONS, false, 0.3).segments),
+              totalLength(solve(deadEnd, 1, true, ITERATIONS, false, 0.9).segments));
+    const auto ss = makeScenarioSetup(deadEnd);
+    const auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    EXPECT_TRUE(planner->params().setParam("turn_probability", "0.5"));
+    EXPECT_EQ(planner->getTurnProbability(), 0.5);
+    EXPECT_THROW(planner->setTurnProbability(1.5), std::invalid_argument);
+    EXPECT_THROW(planner->setTurnProbability(std::nan("")), std::invalid_argument);
+    EXPECT_EQ(planner->getTurnProbability(), 0.5);
 }
 
 // The whole pipeline on a hand-built scenario with max_reverse_speed > 0: the setup turns reversing on, and
