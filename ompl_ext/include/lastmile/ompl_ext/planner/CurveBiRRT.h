@@ -87,9 +87,15 @@ namespace lastmile
      * forward edges use the flipped frame, the unflipped one). The nearest node of a sample and its
      * direction are chosen by the reach cost of each direction (both alike, plus cusp_penalty where the
      * direction would change at a node; reverse_weight weighs routes, not the exploration); the direct connections are
-     * tried forward first. Routes are compared by ReversingLengthObjective's route cost (reverse_weight per reversed
-     * metre, cusp_penalty per cusp) when the objective is path length, or by that objective itself. Off (the default),
-     * the planner is exactly the forward-only one.
+     * tried forward first. With probability turn_probability an iteration is a turning step instead: of the nodes
+     * nearest the sample, the one whose heading is nearest to the other tree's first root's grows by the table curve
+     * that turns it nearest to that heading, ends straighter preferred (a cusp keeps the curvature, and a curved end
+     * would first turn the car back after it), in the better direction; a node already within connection_max_angle
+     * of that heading, or a step without a valid curve, makes it an ordinary extension. Without these steps the trees
+     * of a street narrower than a U-turn, where each move turns the car a little, keep to their own headings. Routes
+     * are compared by ReversingLengthObjective's route cost (reverse_weight per reversed metre, cusp_penalty per cusp)
+     * when the objective is path length, or by that objective itself. Off (the default), the planner is exactly the
+     * forward-only one.
      *
      * Errors: the parameter setters throw std::invalid_argument for a value out of range, setup() throws
      * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
