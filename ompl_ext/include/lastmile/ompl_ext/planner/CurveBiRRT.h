@@ -196,7 +196,7 @@ namespace lastmile
 
         /**
          * \brief With reversing on, the probability that an iteration grows a turning step instead of an
-         * extension towards the sample (see the class description); default 0.3. Off, unused.
+         * extension towards the sample (see the class description); default 0.4. Off, unused.
          * \throws std::invalid_argument outside [0, 1]
          */
         void setTurnProbability(double p);
@@ -411,7 +411,7 @@ namespace lastmile
         double improvementTime_{0.0};
         bool reverse_{false};
         ReversingCosts reversingCosts_;
-        double turnProbability_{0.3};
+        double turnProbability_{0.4};
         double startRootHeading_{0.0}; ///< the first start root's heading: the goal tree's turning target
         double goalRootHeading_{0.0};  ///< the first goal root's heading: the start tree's turning target
         ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())
