@@ -513,7 +513,7 @@ namespace lastmile
         return nullptr;
     }
 
-    CurveBiRRT::Motion *CurveBiRRT::turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading)
+    CurveBiRRT::Motion *CurveBiRRT::nodeToTurn(Tree &tree, const Eigen::Vector2d &target, double heading)
     {
         query_.node.pose = Pose2{target.x(), target.y(), 0.0};
         std::vector<Motion *> nbrs;
@@ -524,9 +524,14 @@ namespace lastmile
                                                        : std::abs(angleDifference(heading, m->node.pose.theta));
         };
         const ScoredItem<Motion *> chosen = bestByScore(nbrs, nothingChosen<Motion *>(nullptr), headingGap);
-        Motion *near = chosen.item;
         // A node within the connection angle of the heading is joinable as it is: no turn needed.
-        if (!near || chosen.score <= connectionMaxAngle_)
+        return chosen.item && chosen.score > connectionMaxAngle_ ? chosen.item : nullptr;
+    }
+
+    CurveBiRRT::Motion *CurveBiRRT::turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading)
+    {
+        Motion *near = nodeToTurn(tree, target, heading);
+        if (!near)
             return nullptr;
         // In each direction the turn that the node's driving frame needs (its heading is the body's, turned by
         // pi where the frame is flipped); the direction whose best curve comes nearer to it goes first.

@@ -349,6 +349,11 @@ namespace lastmile
          */
         Motion *turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading);
         /**
+         * \brief Of the nodes nearest \e target (not exhausted both ways), the one whose heading is nearest to
+         * \e heading; nullptr when there is none or it is within connection_max_angle of \e heading.
+         */
+        Motion *nodeToTurn(Tree &tree, const Eigen::Vector2d &target, double heading);
+        /**
          * \brief The curve of library entry \e entry from \e frame (near's driving frame): the table's on the
          * grid, else solved online from frame's curvature; false when that has no feasible curve.
          */
