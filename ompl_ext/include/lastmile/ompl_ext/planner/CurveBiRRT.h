@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,9 +87,15 @@ namespace lastmile
      * forward edges use the flipped frame, the unflipped one). The nearest node of a sample and its
      * direction are chosen by the reach cost of each direction (both alike, plus cusp_penalty where the
      * direction would change at a node; reverse_weight weighs routes, not the exploration); the direct connections are
-     * tried forward first. Routes are compared by ReversingLengthObjective's route cost (reverse_weight per reversed
-     * metre, cusp_penalty per cusp) when the objective is path length, or by that objective itself. Off (the default),
-     * the planner is exactly the forward-only one.
+     * tried forward first. With probability turn_probability an iteration is a turning step instead: of the nodes
+     * nearest the sample, the one whose heading is nearest to the other tree's first root's grows by the table curve
+     * that turns it nearest to that heading, ends straighter preferred (a cusp keeps the curvature, and a curved end
+     * would first turn the car back after it), in the better direction; a node already within connection_max_angle
+     * of that heading, or a step without a valid curve, makes it an ordinary extension. Without these steps the trees
+     * of a street narrower than a U-turn, where each move turns the car a little, keep to their own headings. Routes
+     * are compared by ReversingLengthObjective's route cost (reverse_weight per reversed metre, cusp_penalty per cusp)
+     * when the objective is path length, or by that objective itself. Off (the default), the planner is exactly the
+     * forward-only one.
      *
      * Errors: the parameter setters throw std::invalid_argument for a value out of range, setup() throws
      * ompl::Exception (no CurvatureStateSpace, a curve library that cannot be loaded or was made for another
@@ -186,6 +193,14 @@ namespace lastmile
         /** \brief Each cusp costs this many metres in the route cost (>= 0). \throws std::invalid_argument */
         void setCuspPenalty(double metres);
         double getCuspPenalty() const { return reversingCosts_.cuspPenalty; }
+
+        /**
+         * \brief With reversing on, the probability that an iteration grows a turning step instead of an
+         * extension towards the sample (see the class description); default 0.4. Off, unused.
+         * \throws std::invalid_argument outside [0, 1]
+         */
+        void setTurnProbability(double p);
+        double getTurnProbability() const { return turnProbability_; }
 
         /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
         void setSeed(unsigned int seed);
@@ -320,6 +335,24 @@ namespace lastmile
         std::vector<Eigen::Vector2d> potentiallyShortestPath() const;
         /** \brief Extend \e near towards \e target; nullptr when no unused curve fits or the curve is invalid. */
         Motion *extend(Motion *near, const Eigen::Vector2d &target, bool backwards = false);
+        /** \brief Chooses the library entry of an attempt (0, 1, ...) among the unused ones (none(): no more). */
+        using EntryChoice = std::function<std::size_t(int attempt, const CurveEntrySelector::UsedEntries &used)>;
+        /**
+         * \brief Grow \e near in direction \e backwards with up to EXTEND_ATTEMPTS entries chosen by \e choose
+         * (each marked used; a node whose choice finds none is exhausted that way); the first valid child.
+         */
+        Motion *growWithEntries(Motion *near, bool backwards, const EntryChoice &choose);
+        /**
+         * \brief A turning step: of the nodes nearest \e target, the one whose heading is nearest to \e heading,
+         * grown by the table curve whose heading change brings it nearest to \e heading, in the direction
+         * where that curve comes nearer (then the other); nullptr when none is valid.
+         */
+        Motion *turnTowards(Tree &tree, const Eigen::Vector2d &target, double heading);
+        /**
+         * \brief Of the nodes nearest \e target (not exhausted both ways), the one whose heading is nearest to
+         * \e heading; nullptr when there is none or it is within connection_max_angle of \e heading.
+         */
+        Motion *nodeToTurn(Tree &tree, const Eigen::Vector2d &target, double heading);
         /**
          * \brief The curve of library entry \e entry from \e frame (near's driving frame): the table's on the
          * grid, else solved online from frame's curvature; false when that has no feasible curve.
@@ -383,6 +416,9 @@ namespace lastmile
         double improvementTime_{0.0};
         bool reverse_{false};
         ReversingCosts reversingCosts_;
+        double turnProbability_{0.4};
+        double startRootHeading_{0.0}; ///< the first start root's heading: the goal tree's turning target
+        double goalRootHeading_{0.0};  ///< the first goal root's heading: the start tree's turning target
         ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())
         bool objectiveIsLength_{true};                   ///< objective_ is exactly PathLengthOptimizationObjective
 
