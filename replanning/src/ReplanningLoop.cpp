@@ -863,7 +863,8 @@ namespace lastmile::replanning
             return false;
         // Escaping from a sweep predicted to reach the car soon: not held back.
         const double soon = t + config_.standingUrgentTime;
-        return !(c.escaping && predictedClearance(motion_, t, c.threats, 0.0, soon, soon) <= 0.0);
+        return !(c.escaping && config_.standingUrgentTime > 0.0 &&
+                 predictedClearance(motion_, t, c.threats, 0.0, soon, soon) <= 0.0);
     }
 
     ReplanningLoop::CycleState ReplanningLoop::launch(CycleContext &c)

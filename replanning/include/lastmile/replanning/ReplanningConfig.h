@@ -80,8 +80,9 @@ namespace lastmile::replanning
             drives off as soon as the way is clear. */
         double standingReplanShare{0.15};
         /** An escape replan is not held back by standingReplanShare when a moving track is predicted to
-            reach the standing car within this, s: then a way out is worth a whole core. */
-        double standingUrgentTime{3.0};
+            reach the standing car within this, s (0: never). Off by default: on the generated traffic
+            it raised the CPU while standing without measurably fewer collisions. */
+        double standingUrgentTime{0.0};
         /** An escape (a motion that is not provably clear) replaces braking or standing only when its
             predicted minimum clearance is larger by this, m. */
         double escapeGain{0.05};
