@@ -106,6 +106,20 @@ namespace
         return scan;
     }
 
+    /** Scans with nothing before t = 4 s, then a standing disk 15 m ahead of where \e loop's car is at
+        that time (its x in \e blockerX) in every scan. */
+    auto blockerAhead(const ReplanningLoop &loop, double &blockerX)
+    {
+        return [&loop, &blockerX](double t) -> std::vector<timing::DetectionScan>
+        {
+            if (t + 1e-9 < 4.0)
+                return {};
+            if (blockerX < 0.0)
+                blockerX = loop.trajectory().stateAt(t).pose.x + 15.0;
+            return {standingDiskAt(t, blockerX)};
+        };
+    }
+
     ReplanningConfig exactSensorConfig()
     {
         ReplanningConfig config;
@@ -226,14 +240,7 @@ TEST(ReplanningStates, WithAFailingPlannerABlockerMakesItBrakeAndRetryOnTheRepla
     auto loop = std::make_unique<ReplanningLoop>(road(), config, 1, plannerOf(fake));
     ASSERT_TRUE(loop->initialize());
     double blockerX = -1.0;
-    const auto scans = [&loop, &blockerX](double t) -> std::vector<timing::DetectionScan>
-    {
-        if (t + 1e-9 < 4.0)
-            return {};
-        if (blockerX < 0.0)
-            blockerX = loop->trajectory().stateAt(t).pose.x + 15.0;
-        return {standingDiskAt(t, blockerX)};
-    };
+    const auto scans = blockerAhead(*loop, blockerX);
     std::vector<double> speeds;
     const std::vector<CycleReport> reports = drive(*loop, 20.0, scans, &speeds);
     const CarState end = loop->trajectory().stateAt(20.0);
@@ -442,14 +449,7 @@ TEST(ReplanningStates, AReplanThatStartsBackwardsIsTakenStandingButNotWhileDrivi
     auto loop = std::make_unique<ReplanningLoop>(map, config, 1, plannerOf(fake));
     ASSERT_TRUE(loop->initialize());
     double blockerX = -1.0;
-    const auto scans = [&loop, &blockerX](double t) -> std::vector<timing::DetectionScan>
-    {
-        if (t + 1e-9 < 4.0)
-            return {};
-        if (blockerX < 0.0)
-            blockerX = loop->trajectory().stateAt(t).pose.x + 15.0;
-        return {standingDiskAt(t, blockerX)};
-    };
+    const auto scans = blockerAhead(*loop, blockerX);
     std::vector<double> speeds;
     const std::vector<CycleReport> reports = drive(*loop, 20.0, scans, &speeds);
     const int replans = loop->replans();
