@@ -446,6 +446,10 @@ namespace lastmile::replanning
     CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
     {
         const double cpu0 = threadCpuSeconds();
+        if (!(std::abs(ego.v) <= 0.0))
+            standingSince_ = HUGE_VAL; // moving
+        else if (standingSince_ == HUGE_VAL)
+            standingSince_ = ego.t;
         CycleContext c(ego, motion_.stateAt(ego.t).pathS, scans);
         for (CycleState state = CycleState::Tracking; state != CycleState::Done;)
             state = step(state, c);
@@ -859,7 +863,8 @@ namespace lastmile::replanning
     bool ReplanningLoop::standingThrottled(const CycleContext &c) const
     {
         const double t = c.car.t;
-        if (!(std::abs(c.car.v) <= 0.0 && t + 1e-9 < nextStandingLaunch_))
+        if (!(std::abs(c.car.v) <= 0.0 && t + 1e-9 < nextStandingLaunch_) ||
+            t - standingSince_ < config_.standingGrace - 1e-9)
             return false;
         // Escaping from a sweep predicted to reach the car soon: not held back.
         const double soon = t + config_.standingUrgentTime;

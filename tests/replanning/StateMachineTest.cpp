@@ -400,35 +400,44 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
 {
     // The car stands at the start; a disk comes along the road at it, so standing is not clear and
     // every replan is an escape (escapePlanTime). Back to back (share 1) a replan starts as soon as the
-    // last is collected; with a share of 0.2 the next starts escapePlanTime / 0.2 after the last, until
-    // the disk is predicted to reach the car within standingUrgentTime (not within these 10 s at 1 s;
-    // from the start at 60 s: back to back again).
+    // last is collected; with a share of 0.2 the next starts escapePlanTime / 0.2 after the last, once
+    // the car has stood standingGrace, and until the disk is predicted to reach the car within
+    // standingUrgentTime (not within these 10 s at 1 s; from the start at 60 s: back to back again).
     const struct
     {
-        double share, urgent, spacing;
-    } cases[] = {{1.0, 1.0, 0.5}, {0.2, 1.0, 2.5}, {0.2, 60.0, 0.5}};
+        double share, urgent, grace, spacing;
+    } cases[] = {{1.0, 1.0, 0.0, 0.5}, {0.2, 1.0, 0.0, 2.5}, {0.2, 60.0, 0.0, 0.5}, {0.2, 1.0, 4.0, 2.5}};
     for (const auto &k : cases)
     {
         ReplanningConfig config = exactSensorConfig();
         config.standingReplanShare = k.share;
         config.standingUrgentTime = k.urgent;
+        config.standingGrace = k.grace;
         const std::vector<CycleReport> reports = standInTheWay(config);
         const std::vector<double> launches = launchTimes(reports);
         ASSERT_GE(launches.size(), 3u) << "share " << k.share;
+        for (const CycleReport &r : reports)
+            EXPECT_EQ(r.replanBudget, r.replanAttempted ? config.escapePlanTime : 0.0) << "t " << r.t;
+        const double backToBack = collectionDelay(config.escapePlanTime, config.cycle);
+        ASSERT_EQ(k.spacing, std::max(backToBack, k.urgent < 10.0 ? config.escapePlanTime / k.share : 0.0));
+        // Within the grace (the car stands from t = 0) back to back; after it, the share's spacing.
+        double graceEnd = launches.front();
+        for (std::size_t j = 1; j < launches.size(); ++j)
+        {
+            const bool inGrace = launches[j - 1] + backToBack < k.grace - 1e-9;
+            EXPECT_NEAR(launches[j] - launches[j - 1], inGrace ? backToBack : k.spacing, 1e-9)
+                << "share " << k.share << ", urgent " << k.urgent << ", grace " << k.grace << ", attempt " << j;
+            if (inGrace)
+                graceEnd = launches[j];
+        }
+        EXPECT_EQ(graceEnd > launches.front(), k.grace > 0.0) << "grace " << k.grace;
+        // The planning budget over the time from the last launch in the grace: its share of a core (one
+        // launch's worth of rounding at the end).
         double budget = 0.0;
         for (const CycleReport &r : reports)
-        {
-            EXPECT_EQ(r.replanBudget, r.replanAttempted ? config.escapePlanTime : 0.0) << "t " << r.t;
-            budget += r.replanBudget;
-        }
-        ASSERT_EQ(k.spacing, std::max(collectionDelay(config.escapePlanTime, config.cycle),
-                                      k.urgent < 10.0 ? config.escapePlanTime / k.share : 0.0));
-        for (std::size_t j = 1; j < launches.size(); ++j)
-            EXPECT_NEAR(launches[j] - launches[j - 1], k.spacing, 1e-9)
-                << "share " << k.share << ", urgent " << k.urgent << ", attempt " << j;
-        // The planning budget over the time from the first launch: its share of a core (one launch's
-        // worth of rounding at the end).
-        const double span = reports.back().t - launches.front() + config.cycle;
+            if (r.t >= graceEnd - 1e-9)
+                budget += r.replanBudget;
+        const double span = reports.back().t - graceEnd + config.cycle;
         const double share = config.escapePlanTime / k.spacing;
         EXPECT_LE(budget, share * span + config.escapePlanTime) << "share " << k.share;
         EXPECT_GE(budget, share * span - config.escapePlanTime) << "share " << k.share;

@@ -79,6 +79,9 @@ namespace lastmile::replanning
             (0, 1], 1: back to back. A standing car re-times its path every cycle all the same, so it
             drives off as soon as the way is clear. */
         double standingReplanShare{0.15};
+        /** The first this many seconds of a stand replan at full rate, s: just after stopping is when a
+            way out is likeliest needed or a new way opens; a long wait is what burns a core. */
+        double standingGrace{2.0};
         /** An escape replan is not held back by standingReplanShare when a moving track is predicted to
             reach the standing car within this, s (0: never). Off by default: on the generated traffic
             it raised the CPU while standing without measurably fewer collisions. */

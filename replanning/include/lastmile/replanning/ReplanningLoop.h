@@ -288,6 +288,7 @@ namespace lastmile::replanning
         double pendingDue_{0.0};               ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};                 ///< since the last adopted replan
         double nextStandingLaunch_{-HUGE_VAL}; ///< no replan while the car stands before this time
+        double standingSince_{HUGE_VAL};       ///< when the current stand began (HUGE_VAL: moving)
         /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
         BackOutBase backOut_;
         double backOutStopS_{-HUGE_VAL};
