@@ -23,6 +23,7 @@
 #include "lastmile/core/CpuTime.h"
 #include "lastmile/core/FileUtil.h"
 #include "lastmile/core/GeneratedTraffic.h"
+#include "lastmile/core/InputLimits.h"
 #include "lastmile/core/ScenarioIO.h"
 #include "sim/RunFolder.h"
 #include "sim/RunSummary.h"
@@ -186,7 +187,7 @@ int main(int argc, char **argv)
     }
     if (seeds < 1 || robustSeeds < 1 || jobs < 1 || jobs > 64 || firstSeed < 0 || traffic < 0 || trafficFirst < 0 ||
         (trafficOnly && traffic == 0) ||
-        !(trafficReverseSpeed == 0.0 || (trafficReverseSpeed >= 0.1 && trafficReverseSpeed <= 50.0)))
+        !(trafficReverseSpeed == 0.0 || MAX_REVERSE_SPEED_RANGE.contains(trafficReverseSpeed)))
     {
         std::fprintf(stderr, "bench_closed_loop: --seeds and --robust-seeds must be >= 1, --jobs in [1, 64], "
                              "--first-seed, --traffic and --traffic-first >= 0, --traffic-only needs --traffic, "

@@ -863,8 +863,7 @@ namespace lastmile::replanning
     bool ReplanningLoop::standingThrottled(const CycleContext &c) const
     {
         const double t = c.car.t;
-        if (!(std::abs(c.car.v) <= 0.0 && t + 1e-9 < nextStandingLaunch_) ||
-            t - standingSince_ < config_.standingGrace - 1e-9)
+        if (!(standsNow() && t + 1e-9 < nextStandingLaunch_) || t - standingSince_ < config_.standingGrace - 1e-9)
             return false;
         // Escaping from a sweep predicted to reach the car soon: not held back.
         const double soon = t + config_.standingUrgentTime;
@@ -894,7 +893,7 @@ namespace lastmile::replanning
             launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, budget);
         c.report.replanBudget = budget;
         // A car that stands now plans within standingReplanShare of a core, whichever the budget.
-        if (std::abs(c.car.v) <= 0.0)
+        if (standsNow())
             nextStandingLaunch_ = t + budget / config_.standingReplanShare;
         return CycleState::Done;
     }

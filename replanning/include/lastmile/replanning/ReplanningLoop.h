@@ -202,6 +202,8 @@ namespace lastmile::replanning
         double standingPlanBudget(const CycleContext &c) const;
         /** The current motion keeps the car standing from \e t for \e duration. */
         bool keepsStanding(double t, double duration) const;
+        /** The car stood at this cycle's start (its EgoState speed was 0). */
+        bool standsNow() const { return standingSince_ != HUGE_VAL; }
         /** The car stands, and a replan now would exceed standingReplanShare: it waits, unless it is an
             escape from a track predicted to reach the car within standingUrgentTime. */
         bool standingThrottled(const CycleContext &c) const;
