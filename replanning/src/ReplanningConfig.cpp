@@ -85,8 +85,8 @@ namespace lastmile::replanning
             return "escapePlanTime must be positive";
         if (!(standingReplanShare > 0.0 && standingReplanShare <= 1.0))
             return "standingReplanShare must be in (0, 1]";
-        if (!nonNegative(standingUrgentTime) || !nonNegative(standingGrace))
-            return "standingUrgentTime and standingGrace must be >= 0";
+        if (!nonNegative(standingUrgentTime) || !nonNegative(standingGrace) || !nonNegative(standingReleaseDistance))
+            return "standingUrgentTime, standingGrace and standingReleaseDistance must be >= 0";
         if (!nonNegative(escapeGain))
             return "escapeGain must be >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))

@@ -443,13 +443,21 @@ namespace lastmile::replanning
         report.t = ego.t;
     }
 
+    void ReplanningLoop::recordWait(const EgoState &ego)
+    {
+        if (std::abs(ego.v) <= 0.0)
+        {
+            if (!waits())
+                wait_ = {ego.t, ego.pose};
+        }
+        else if (std::hypot(ego.pose.x - wait_.pose.x, ego.pose.y - wait_.pose.y) > config_.standingReleaseDistance)
+            wait_ = {};
+    }
+
     CycleReport ReplanningLoop::cycle(const EgoState &ego, const std::vector<timing::DetectionScan> &scans)
     {
         const double cpu0 = threadCpuSeconds();
-        if (!(std::abs(ego.v) <= 0.0))
-            standingSince_ = HUGE_VAL; // moving
-        else if (standingSince_ == HUGE_VAL)
-            standingSince_ = ego.t;
+        recordWait(ego);
         CycleContext c(ego, motion_.stateAt(ego.t).pathS, scans);
         for (CycleState state = CycleState::Tracking; state != CycleState::Done;)
             state = step(state, c);
@@ -842,7 +850,7 @@ namespace lastmile::replanning
             return CycleState::Done;
         if (standingThrottled(c))
         {
-            c.report.reason += "; standing: the next replan waits (standingReplanShare)";
+            c.report.reason += "; waiting: the next replan waits (standingReplanShare)";
             return CycleState::Done;
         }
         return CycleState::LaunchingReplan;
@@ -863,7 +871,7 @@ namespace lastmile::replanning
     bool ReplanningLoop::standingThrottled(const CycleContext &c) const
     {
         const double t = c.car.t;
-        if (!(standsNow() && t + 1e-9 < nextStandingLaunch_) || t - standingSince_ < config_.standingGrace - 1e-9)
+        if (!(waits() && t + 1e-9 < nextStandingLaunch_) || t - wait_.since < config_.standingGrace - 1e-9)
             return false;
         // Escaping from a sweep predicted to reach the car soon: not held back.
         const double soon = t + config_.standingUrgentTime;
@@ -892,8 +900,8 @@ namespace lastmile::replanning
         else // from where this cycle's motion puts the car at the next cycle, when it is collected
             launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, budget);
         c.report.replanBudget = budget;
-        // A car that stands now plans within standingReplanShare of a core, whichever the budget.
-        if (standsNow())
+        // A car that waits plans within standingReplanShare of a core, whichever the budget.
+        if (waits())
             nextStandingLaunch_ = t + budget / config_.standingReplanShare;
         return CycleState::Done;
     }

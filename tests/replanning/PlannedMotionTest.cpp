@@ -203,4 +203,7 @@ TEST(ReplanningConfig, DefaultsAreValidAndBadValuesAreNamed)
     c = ReplanningConfig();
     c.tracker.standingReleaseSpeed = 0.1; // below standingSpeed: a stopped track would never be released
     EXPECT_NE(c.validate().find("standingReleaseSpeed"), std::string::npos);
+    c = ReplanningConfig();
+    c.standingReleaseDistance = -0.1;
+    EXPECT_NE(c.validate().find("standingReleaseDistance"), std::string::npos);
 }

@@ -444,6 +444,60 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
     }
 }
 
+TEST(ReplanningStates, CreepsShorterThanTheReleaseDistanceContinueTheWait)
+{
+    // As above (share 0.2, grace 2 s), but the car reports a creep of 1 cm every 1.5 s: one cycle at
+    // 0.1 m/s, then it stands again, 6 cm from its start by the end. Creeps shorter than
+    // standingReleaseDistance continue the wait: from the end of the grace, replans are spaced
+    // escapePlanTime / share, creeps or not. With a release distance of 0 every creep begins a new wait
+    // with its own grace, so no wait lasts 2 s and the replans run back to back throughout.
+    for (const double release : {0.5, 0.0})
+    {
+        ReplanningConfig config = exactSensorConfig();
+        config.standingReplanShare = 0.2;
+        config.standingGrace = 2.0;
+        config.standingReleaseDistance = release;
+        ReplanningLoop loop(road(), config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+        ASSERT_TRUE(loop.initialize());
+        std::vector<CycleReport> reports;
+        int creeps = 0;
+        for (int k = 0; k * config.cycle <= 10.0 + 1e-9; ++k)
+        {
+            const double t = k * config.cycle;
+            const CarState at = loop.trajectory().stateAt(t);
+            // The disk is coming: the loop never drives off (after a creep it brakes from the creep's speed).
+            ASSERT_LE(std::abs(at.v), 0.1) << "t " << t;
+            const bool creeping = k % 15 == 14;
+            creeps += creeping ? 1 : 0;
+            Pose2 pose = at.pose;
+            pose.x += 0.01 * creeps;
+            reports.push_back(loop.cycle({t, pose, at.kappa, creeping ? 0.1 : 0.0, 0.0}, oncomingDisk(t)));
+        }
+        const std::vector<double> launches = launchTimes(reports);
+        ASSERT_GE(launches.size(), 4u) << "release " << release;
+        const double backToBack = collectionDelay(config.escapePlanTime, config.cycle);
+        const double spaced = config.escapePlanTime / config.standingReplanShare;
+        double widest = 0.0;
+        for (std::size_t j = 1; j < launches.size(); ++j)
+        {
+            const double gap = launches[j] - launches[j - 1];
+            widest = std::max(widest, gap);
+            if (release > 0.0 && launches[j - 1] + backToBack >= config.standingGrace - 1e-9)
+            {
+                EXPECT_NEAR(gap, spaced, 1e-9) << "attempt " << j << " at t " << launches[j];
+            }
+        }
+        if (release > 0.0)
+        {
+            EXPECT_NEAR(widest, spaced, 1e-9);
+        }
+        else
+        {
+            EXPECT_LT(widest, spaced - 1e-9) << "no creep should leave a wait of the grace";
+        }
+    }
+}
+
 TEST(ReplanningStates, AReplanThatStartsBackwardsIsTakenStandingButNotWhileDrivingForward)
 {
     // Reversing allowed. Driving along the road, a standing obstacle appears 15 m ahead: the car brakes.

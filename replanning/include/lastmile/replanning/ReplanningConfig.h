@@ -79,9 +79,13 @@ namespace lastmile::replanning
             (0, 1], 1: back to back. A standing car re-times its path every cycle all the same, so it
             drives off as soon as the way is clear. */
         double standingReplanShare{0.15};
-        /** The first this many seconds of a stand replan at full rate, s: just after stopping is when a
+        /** The first this many seconds of a wait replan at full rate, s: just after stopping is when a
             way out is likeliest needed or a new way opens; a long wait is what burns a core. */
         double standingGrace{2.0};
+        /** A wait (the stand the grace and standingReplanShare count from) ends once the car has driven
+            this far from where it began, m: shorter creeps (a car that edges forward and stops again
+            while it waits) continue it; 0: any motion ends it. */
+        double standingReleaseDistance{0.5};
         /** An escape replan is not held back by standingReplanShare when a moving track is predicted to
             reach the standing car within this, s (0: never). Off by default: on the generated traffic
             it raised the CPU while standing without measurably fewer collisions. */

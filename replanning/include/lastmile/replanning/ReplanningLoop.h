@@ -202,9 +202,13 @@ namespace lastmile::replanning
         double standingPlanBudget(const CycleContext &c) const;
         /** The current motion keeps the car standing from \e t for \e duration. */
         bool keepsStanding(double t, double duration) const;
-        /** The car stood at this cycle's start (its EgoState speed was 0). */
-        bool standsNow() const { return standingSince_ != HUGE_VAL; }
-        /** The car stands, and a replan now would exceed standingReplanShare: it waits, unless it is an
+        /** Begins a wait when the car stands (its EgoState speed is 0) and none runs; ends it once the
+            car is standingReleaseDistance from where it began. */
+        void recordWait(const EgoState &ego);
+        /** The car waits: it stood at this cycle's start or has crept less than standingReleaseDistance
+            since it last stood. */
+        bool waits() const { return wait_.since != HUGE_VAL; }
+        /** The car waits, and a replan now would exceed standingReplanShare: it waits, unless it is an
             escape from a track predicted to reach the car within standingUrgentTime. */
         bool standingThrottled(const CycleContext &c) const;
 
@@ -289,8 +293,13 @@ namespace lastmile::replanning
         CarState pendingStart_;
         double pendingDue_{0.0};               ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};                 ///< since the last adopted replan
-        double nextStandingLaunch_{-HUGE_VAL}; ///< no replan while the car stands before this time
-        double standingSince_{HUGE_VAL};       ///< when the current stand began (HUGE_VAL: moving)
+        double nextStandingLaunch_{-HUGE_VAL}; ///< no replan while the car waits before this time
+        /** The current wait: when and where the car stopped (since HUGE_VAL: none). */
+        struct Wait
+        {
+            double since{HUGE_VAL};
+            Pose2 pose;
+        } wait_;
         /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
         BackOutBase backOut_;
         double backOutStopS_{-HUGE_VAL};
