@@ -31,6 +31,7 @@ namespace lastmile
         constexpr double ROUTE_HALF = 1.5;  ///< m, the witness corridor's half width
         constexpr double SAMPLE_DT = 0.02;  ///< s between the admission check's samples
         constexpr int MAX_ATTEMPTS = 40;    ///< mover candidates per scenario
+        constexpr double TURN_LENGTH = 1.0; ///< m, a mover's body turns to a new leg's direction within this
 
         bool chance(std::mt19937_64 &rng, double p)
         {
@@ -62,16 +63,25 @@ namespace lastmile
             Vec position() const { return {waypoints_.back().pose.x, waypoints_.back().pose.y}; }
             double heading() const { return waypoints_.back().pose.theta; }
 
-            /** Drives forward to \e p at \e speed, facing the way it goes. */
+            /**
+             * Drives forward to \e p at \e speed, facing the way it goes: the body turns to the leg's
+             * direction over its first TURN_LENGTH metres (at most half of it), then keeps it (between
+             * waypoints a heading turns linearly, so without that waypoint a car would crab along the
+             * whole leg).
+             */
             void driveTo(const Vec &p, double speed)
             {
                 const Vec d = p - position();
-                if (d.norm() < 1e-6)
+                const double length = d.norm();
+                if (length < 1e-6)
                     return;
                 const double heading = std::atan2(d.y(), d.x());
                 if (waypoints_.size() == 1)
                     waypoints_.front().pose.theta = heading;
-                push(d.norm() / speed, p, heading);
+                const double turn = std::min(TURN_LENGTH, 0.5 * length);
+                if (std::abs(angleDifference(heading, this->heading())) > 1e-9)
+                    push(turn / speed, position() + d * (turn / length), heading);
+                push((p - position()).norm() / speed, p, heading);
             }
 
             void follow(const std::vector<Vec> &points, double speed)

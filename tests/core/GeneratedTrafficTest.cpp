@@ -137,3 +137,38 @@ TEST(GeneratedTraffic, WaitingAtTheStartThenFollowingTheRouteMeetsNoMover)
     EXPECT_GT(withTraffic, SEEDS / 2);
     EXPECT_GE(2 * tight, withTraffic);
 }
+
+// Cars face the way they drive (forward, or backwards when they back): measured by finite
+// differences of the scripted poses, the distance a box mover covers while its heading is more than
+// 0.3 rad off its line of motion is at most 1 m per waypoint (the turn at the start of a leg). The
+// broken variant, a heading that turns linearly along a whole leg, drives most of its legs crabwise.
+TEST(GeneratedTraffic, CarsFaceTheWayTheyDrive)
+{
+    constexpr double DT = 0.02;
+    int cars = 0;
+    for (int seed = 1; seed <= SEEDS; ++seed)
+    {
+        const TrafficScenario t = makeTrafficScenario(static_cast<std::uint64_t>(seed));
+        for (const MovingObstacle &o : t.scenario.movingObstacles)
+        {
+            if (o.shape.type != ObstacleShape::Type::Box)
+                continue;
+            ++cars;
+            const auto &waypoints = o.trajectory.waypoints();
+            double crabbing = 0.0;
+            for (double time = waypoints.front().t; time + DT <= waypoints.back().t; time += DT)
+            {
+                const Pose2 a = o.trajectory.poseAt(time), b = o.trajectory.poseAt(time + DT);
+                const double step = std::hypot(b.x - a.x, b.y - a.y);
+                if (step < 1e-6)
+                    continue;
+                const double off = std::abs(angleDifference(std::atan2(b.y - a.y, b.x - a.x), a.theta));
+                if (std::min(off, M_PI - off) > 0.3)
+                    crabbing += step;
+            }
+            EXPECT_LE(crabbing, 1.0 * static_cast<double>(waypoints.size()) + 0.1)
+                << t.scenario.name << " " << o.id << ": " << crabbing << " m crabwise";
+        }
+    }
+    EXPECT_GT(cars, SEEDS / 2);
+}
