@@ -123,6 +123,7 @@ int main(int argc, char **argv)
     long long firstSeed = 1, trafficFirst = 1;
     bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
     bool collisionFolders = false;
+    bool frozenFolders = false;
     std::string objective = "length";
     double maneuverHorizon = -1.0, standingShare = -1.0, trafficReverseSpeed = 0.0;
     po::options_description desc(
@@ -151,6 +152,9 @@ int main(int argc, char **argv)
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
+        "frozen-folders", po::bool_switch(&frozenFolders),
+        "write the folder of every run that froze (planned, neither reached the goal nor collided), with its "
+        "scenario.json (OUT/frozen/SET/SCENARIO/seed_N)")(
         "traffic", po::value(&traffic)->default_value(traffic),
         "also drive this many generated traffic scenarios (makeTrafficScenario(seed)); one summary row per layout")(
         "traffic-first", po::value(&trafficFirst)->default_value(trafficFirst),
@@ -298,11 +302,16 @@ int main(int argc, char **argv)
             const std::string runName = set.name + "/" + scenario.name + "/seed_" + std::to_string(job.seed);
             if (runFolders)
                 sim::writeRunFolder(outDir + "/runs/" + runName, scenario, r);
-            if (collisionFolders && r.collided)
+            const auto keepFolder = [&](const std::string &kind)
             {
-                sim::writeRunFolder(outDir + "/collisions/" + runName, scenario, r);
-                writeFileAtomically(outDir + "/collisions/" + runName + "/scenario.json", formatScenarioJson(scenario));
-            }
+                sim::writeRunFolder(outDir + "/" + kind + "/" + runName, scenario, r);
+                writeFileAtomically(outDir + "/" + kind + "/" + runName + "/scenario.json",
+                                    formatScenarioJson(scenario));
+            };
+            if (collisionFolders && r.collided)
+                keepFolder("collisions");
+            if (frozenFolders && r.frozen())
+                keepFolder("frozen");
             records[j] = sim::makeRunRecord(groups[job.scenario], set.name, r);
             records[j].wallSeconds = wallRun;
             records[j].cpuSeconds = cpu;

@@ -13,9 +13,17 @@ endif()
 if(LASTMILE_BUILD_TESTS)
     add_test(NAME benchmark.closed_loop_quick_fails_on_collision
              COMMAND bench_closed_loop --quick --scenario-dir ${CMAKE_CURRENT_SOURCE_DIR}/control --scenarios rammed
-                     --jobs 2 --out ${CMAKE_CURRENT_BINARY_DIR}/quick_control)
+                     --jobs 2 --collision-folders --out ${CMAKE_CURRENT_BINARY_DIR}/quick_control)
     set_tests_properties(benchmark.closed_loop_quick_fails_on_collision PROPERTIES LABELS "benchmark" TIMEOUT 120
-                         PASS_REGULAR_EXPRESSION "bench_closed_loop: [1-9][0-9]* of [0-9]+ runs collided")
+                         PASS_REGULAR_EXPRESSION "bench_closed_loop: [1-9][0-9]* of [0-9]+ runs collided"
+                         FIXTURES_SETUP rammed_runs)
+    # ... and --collision-folders kept that run with the scenario that replays it.
+    add_test(NAME benchmark.closed_loop_collision_folder
+             COMMAND ${CMAKE_COMMAND} -E cat
+                     ${CMAKE_CURRENT_BINARY_DIR}/quick_control/collisions/nominal/rammed/seed_1/scenario.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/quick_control/collisions/nominal/rammed/seed_1/metrics.json)
+    set_tests_properties(benchmark.closed_loop_collision_folder PROPERTIES LABELS "benchmark" TIMEOUT 30
+                         FIXTURES_REQUIRED rammed_runs PASS_REGULAR_EXPRESSION "\"collided\": true")
 endif()
 # The generated-traffic path: one generated scenario (seed 1, a junction) gets its own summary row,
 # whatever the run's outcome (the campaign itself is by hand: docs/closed-loop.md).
