@@ -202,12 +202,16 @@ namespace lastmile
         plan.rawLength = totalLength(plan.segments);
         if (options.shortcut && !plan.segments.empty())
         {
-            const CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
+            CurvePathShortcutter shortcutter(plan.setup->getSpaceInformation());
+            shortcutter.setReversingCosts({plan.planner->getReverseWeight(), plan.planner->getCuspPenalty()});
             plan.segments = postProcessed(
                 [&](const auto &budget)
                 {
-                    return processPerStretch(plan.segments, [&](const auto &stretch)
-                                             { return shortcutter.shortcut(stretch, budget); });
+                    // Each stretch of one direction on its own, then what crosses the cusps between them.
+                    return shortcutter.shortcutAcrossCusps(
+                        processPerStretch(plan.segments,
+                                          [&](const auto &stretch) { return shortcutter.shortcut(stretch, budget); }),
+                        budget);
                 },
                 options.shortcutTimeLimit, ptc, plan.shortcutMs);
         }

@@ -121,6 +121,89 @@ TEST(CurvePathShortcutter, RejectsBadSettingsAndOtherSpaces)
     EXPECT_THROW(CurvePathShortcutter{se2}, ompl::Exception);
 }
 
+namespace
+{
+    /** The reversing open world's legs through \e nodes, each driven backwards when its flag says so, split. */
+    std::vector<CurveSegment> legs(const CurvatureStateSpace &space,
+                                   const std::vector<std::pair<PathNode, bool>> &nodes, double maxPiece)
+    {
+        std::vector<CurveSegment> path;
+        for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
+        {
+            PathNode from = nodes[k].first;
+            from.reverse = nodes[k].second;
+            const PathNode &to = nodes[k + 1].first;
+            const CurveSolverResult res = from.reverse ? space.connectBackwards(from, to) : space.connect(from, to);
+            EXPECT_TRUE(res.feasible()) << "leg " << k;
+            for (const CurveSegment &piece : splitCurve(from, res.curve, maxPiece))
+                path.push_back(piece);
+        }
+        double s = 0.0;
+        for (CurveSegment &seg : path)
+        {
+            seg.start.s = s;
+            s += seg.curve.length();
+        }
+        return path;
+    }
+
+    int cuspCount(const std::vector<CurveSegment> &path)
+    {
+        int cusps = 0;
+        for (std::size_t k = 1; k < path.size(); ++k)
+            cusps += path[k].start.reverse != path[k - 1].start.reverse;
+        return cusps;
+    }
+} // namespace
+
+// A route that goes 12 m, backs 4 m and goes on 22 m to the goal 30 m ahead: per stretch nothing is
+// shorter, across the cusps the 30 m chord is (closed form: collinear states at curvature 0), forward,
+// without a cusp. The same route ending 5 m behind the start (forward 10 m, back 15 m) becomes the
+// 5 m straight back. Paths without a cusp are not touched.
+TEST(CurvePathShortcutter, DrivesOutCuspsTheRouteDoesNotNeed)
+{
+    Scenario sc = openWorld();
+    sc.vehicle.maxReverseSpeed = 1.5;
+    const auto ss = makeScenarioSetup(sc);
+    const CurvatureStateSpace &space = spaceOf(*ss);
+    ASSERT_TRUE(space.reversing());
+    CurvePathShortcutter shortcutter(ss->getSpaceInformation());
+    const double piece = shortcutter.getMaxPieceLength();
+    const std::vector<CurveSegment> backAndForth = legs(
+        space,
+        {{test::node(0, 0), false}, {test::node(12, 0), true}, {test::node(8, 0), false}, {test::node(30, 0), false}},
+        piece);
+    ASSERT_EQ(cuspCount(backAndForth), 2);
+    ASSERT_EQ(test::firstPathViolation(sc, backAndForth), "");
+    const std::vector<CurveSegment> perStretch = processPerStretch(
+        backAndForth, [&](const std::vector<CurveSegment> &stretch) { return shortcutter.shortcut(stretch); });
+    EXPECT_EQ(cuspCount(perStretch), 2);
+    const std::vector<CurveSegment> out = shortcutter.shortcutAcrossCusps(backAndForth);
+    EXPECT_EQ(cuspCount(out), 0);
+    EXPECT_FALSE(out.front().start.reverse);
+    EXPECT_NEAR(totalLength(out), 30.0, 1e-6);
+    EXPECT_EQ(test::firstPathViolation(sc, out), "");
+    for (const PathNode &n : sampleSegments(out, 0.05))
+        EXPECT_NEAR(n.pose.y, 0.0, 1e-6);
+
+    sc.goal.pose = {-5.0, 0.0, 0.0};
+    const std::vector<CurveSegment> overshoot =
+        legs(space, {{test::node(0, 0), false}, {test::node(10, 0), true}, {test::node(-5, 0), true}}, piece);
+    ASSERT_EQ(cuspCount(overshoot), 1);
+    const std::vector<CurveSegment> back = shortcutter.shortcutAcrossCusps(overshoot);
+    EXPECT_EQ(cuspCount(back), 0);
+    EXPECT_TRUE(back.front().start.reverse);
+    EXPECT_NEAR(totalLength(back), 5.0, 1e-6);
+    EXPECT_EQ(test::firstPathViolation(sc, back), "");
+
+    const std::vector<CurveSegment> forward = detour(space, piece);
+    const std::vector<CurveSegment> same = shortcutter.shortcutAcrossCusps(forward);
+    ASSERT_EQ(same.size(), forward.size());
+    for (std::size_t k = 0; k < same.size(); ++k)
+        EXPECT_EQ(same[k].curve.length(), forward[k].curve.length());
+    EXPECT_THROW(shortcutter.setReversingCosts({0.5, 5.0}), std::invalid_argument);
+}
+
 // Property over disk worlds: every shortened path passes the independent checks (exact rectangle every
 // 2 cm, limits, curvature continuity, forward, edges shorter than the car, start, goal region), is
 // never longer, starts exactly where the planner's did and ends where it ended, and is the same when

@@ -310,9 +310,12 @@ TEST(Reversing, TurnProbabilityLeavesForwardPlanningAlone)
     EXPECT_EQ(planner->getTurnProbability(), 0.5);
 }
 
-// The whole pipeline on a hand-built scenario with max_reverse_speed > 0: the setup turns reversing on, and
-// the shortcut and the optimiser work on each stretch of one direction, so the cusps stay where they were.
-TEST(Reversing, PlanScenarioKeepsTheCuspsThroughShortcutAndOptimiser)
+// The whole pipeline on a hand-built scenario with max_reverse_speed > 0: the setup turns reversing on; the
+// shortcut and the optimiser work on each stretch of one direction, and the shortcut across cusps drives out
+// the cusps the route does not need. So the route gets cheaper (reversed metres and cusps priced as the
+// planner prices them), no cusp is added, and the dense check holds (the direction changes only at
+// junctions, continuous in pose and curvature there: the car does not steer while standing).
+TEST(Reversing, PlanScenarioDrivesOutCuspsOnlyWhereTheRouteGetsCheaper)
 {
     const Scenario sc = deadEndStreet();
     ScenarioPlanningOptions options = defaultQualityOptions(0.0);
@@ -325,20 +328,15 @@ TEST(Reversing, PlanScenarioKeepsTheCuspsThroughShortcutAndOptimiser)
     const ScenarioPlan plan = planScenario(sc, stopAfterChecks, options);
     ASSERT_TRUE(plan.solved());
     EXPECT_TRUE(plan.planner->getReverse());
-    const std::vector<PathNode> before = cusps(plan.planner->solutionSegments());
+    const std::vector<CurveSegment> &raw = plan.planner->solutionSegments();
+    const std::vector<PathNode> before = cusps(raw);
     const std::vector<PathNode> after = cusps(plan.segments);
-    // The stretches were worked on (a path handed over whole, cusps and all, comes back unchanged: the
-    // shortcutter and the optimiser find no valid forward curve across a reversed stretch).
-    EXPECT_GT(std::abs(plan.length - plan.rawLength), 1e-6);
+    const ReversingCosts costs{plan.planner->getReverseWeight(), plan.planner->getCuspPenalty()};
+    EXPECT_LT(ReversingLengthObjective::routeCost(plan.segments, costs),
+              ReversingLengthObjective::routeCost(raw, costs) - 1e-6);
     ASSERT_GE(before.size(), 1u);
-    ASSERT_EQ(after.size(), before.size());
-    for (std::size_t i = 0; i < before.size(); ++i)
-    {
-        EXPECT_NEAR(after[i].pose.x, before[i].pose.x, 1e-6);
-        EXPECT_NEAR(after[i].pose.y, before[i].pose.y, 1e-6);
-        EXPECT_NEAR(angleDifference(after[i].pose.theta, before[i].pose.theta), 0.0, 1e-6);
-        EXPECT_NEAR(after[i].kappa, before[i].kappa, 1e-9);
-    }
+    EXPECT_GE(after.size(), 1u); // a dead end needs at least one
+    EXPECT_LE(after.size(), before.size());
     EXPECT_EQ(pathViolation(sc, plan.segments), "");
 }
 

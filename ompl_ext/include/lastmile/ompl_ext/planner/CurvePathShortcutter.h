@@ -1,11 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "lastmile/ompl_ext/objectives/ReversingLengthObjective.h"
 #include "lastmile/ompl_ext/planner/CurvePathValidation.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
@@ -47,6 +49,22 @@ namespace lastmile
             const std::vector<CurveSegment> &segments,
             const ompl::base::PlannerTerminationCondition &ptc = ompl::base::plannerNonTerminatingCondition()) const;
 
+        /**
+         * \brief The path with runs of edges that hold a cusp replaced by single curves driven either way
+         * (forward, or backwards when the space reverses) wherever that lowers
+         * ReversingLengthObjective::routeCost() under reversingCosts(): a cusp the route does not need is
+         * driven out, one a curve can put somewhere cheaper moves there. What shortcut() cannot do on a
+         * reversing path, whose stretches it shortens one by one. Greedy and deterministic like shortcut(), with
+         * the same checks; every curve starts and ends with its vertices' curvature, so the path stays
+         * curvature-continuous through the cusps it keeps or makes. A path without cusps is returned unchanged.
+         */
+        std::vector<CurveSegment> shortcutAcrossCusps(
+            const std::vector<CurveSegment> &segments,
+            const ompl::base::PlannerTerminationCondition &ptc = ompl::base::plannerNonTerminatingCondition()) const;
+        /** \brief What reversed metres and cusps cost in shortcutAcrossCusps(); default ReversingCosts{}.
+            \throws std::invalid_argument when a cost is out of range (ReversingLengthObjective::requireValid) */
+        void setReversingCosts(const ReversingCosts &costs);
+        const ReversingCosts &getReversingCosts() const { return costs_; }
         /** \brief Longest stretch of the path (arc length) one curve may replace, m; default 15 car lengths. */
         void setMaxShortcutLength(double length);
         double getMaxShortcutLength() const { return maxShortcutLength_; }
@@ -65,14 +83,24 @@ namespace lastmile
         bool shortcutOnce(std::vector<CurveSegment> &segments,
                           const ompl::base::PlannerTerminationCondition &ptc) const;
 
+        /** One greedy pass of shortcutAcrossCusps(); true when something was replaced. */
+        bool shortcutCuspsOnce(std::vector<CurveSegment> &segments,
+                               const ompl::base::PlannerTerminationCondition &ptc) const;
         /** The pieces of the curve from \e from to \e to if it is feasible, shorter than \e stretch and valid. */
         bool replacement(const PathNode &from, const PathNode &to, double stretch,
                          std::vector<CurveSegment> &pieces) const;
+        /** The pieces of the cheapest valid curve from \e from to \e to driven either way whose cost with the
+            cusps it makes at its ends (\e before: the direction of the edge before it, if any; \e after:
+            that of the edge after it) is below \e budget. */
+        bool crossingReplacement(const PathNode &from, const PathNode &to, const std::optional<bool> &before,
+                                 const std::optional<bool> &after, double budget,
+                                 std::vector<CurveSegment> &pieces) const;
 
         const CurvatureStateSpace *space_;
         CurvePathValidation validation_;
         double maxShortcutLength_;
         double maxPieceLength_;
         unsigned int passes_{3};
+        ReversingCosts costs_;
     };
 } // namespace lastmile
