@@ -4,7 +4,8 @@
 //   bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]
 //                      [--scenarios DIR|none] [--budget S] [--reference-time S]
 //                      [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]
-//                      [--improvement-share X] [--restart-share X]
+//                      [--improvement-share X] [--restart-share X] [--route-bias X]
+//                      [--guided-restarts N] [--guide-first 0|1]
 //
 // --disk-first and --generated-first pick the first seed of the disk worlds and of every generated
 // kind (default 1), so that a held-out slice of worlds can be judged apart from the one tuned on.
@@ -12,6 +13,9 @@
 // --improvement-share and --restart-share split the "lastmile" entry's budget otherwise than
 // defaultQualityOptions() does (DEFAULT_IMPROVEMENT_SHARE, DEFAULT_RESTART_SHARE): the improvement
 // takes that share of the budget, each of its searches that share of the improvement time.
+// --route-bias, --guided-restarts and --guide-first set its free-space route guidance
+// (ScenarioPlanningOptions::routeBias, guidedRestarts, guideFirstSearch; defaults DEFAULT_ROUTE_BIAS,
+// DEFAULT_GUIDED_RESTARTS, off).
 //
 // Planners, each given --budget s of wall time for planning and smoothing together (their setup is
 // outside it): lastmile (defaultQualityOptions() with DEFAULT_IMPROVEMENT_SHARE of the budget for
@@ -86,6 +90,9 @@ namespace
     {
         double improvementShare{lastmile::DEFAULT_IMPROVEMENT_SHARE};
         double restartShare{lastmile::DEFAULT_RESTART_SHARE};
+        double routeBias{lastmile::DEFAULT_ROUTE_BIAS};
+        unsigned int guidedRestarts{lastmile::DEFAULT_GUIDED_RESTARTS};
+        bool guideFirstSearch{false};
     };
 
     struct Options
@@ -254,6 +261,9 @@ namespace
     {
         lastmile::ScenarioPlanningOptions options = lastmile::defaultQualityOptions(split.improvementShare * t);
         options.restartShare = split.restartShare;
+        options.routeBias = split.routeBias;
+        options.guidedRestarts = split.guidedRestarts;
+        options.guideFirstSearch = split.guideFirstSearch;
         return options;
     }
 
@@ -618,6 +628,12 @@ namespace
                                             opt.split.improvementShare = parseShare(a, v);
                                         else if (a == "--restart-share")
                                             opt.split.restartShare = parseShare(a, v);
+                                        else if (a == "--route-bias")
+                                            opt.split.routeBias = parseShare(a, v);
+                                        else if (a == "--guided-restarts")
+                                            opt.split.guidedRestarts = static_cast<unsigned>(parseCount(a, v, 0));
+                                        else if (a == "--guide-first")
+                                            opt.split.guideFirstSearch = parseCount(a, v, 0) != 0;
                                         else if (a == "--planners")
                                         {
                                             opt.planners = lastmile::bench::splitList(v);
@@ -679,7 +695,8 @@ int main(int argc, char **argv)
         "usage: bench_path_quality [--disk N] [--generated N] [--disk-first SEED] [--generated-first SEED]\n"
         "                          [--scenarios DIR|none] [--budget S] [--reference-time S]\n"
         "                          [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]\n"
-        "                          [--improvement-share X] [--restart-share X]\n",
+        "                          [--improvement-share X] [--restart-share X] [--route-bias X]\n"
+        "                          [--guided-restarts N] [--guide-first 0|1]\n",
         [&] { opt = parseOptions(argc, argv); },
         [&]
         {

@@ -12,5 +12,7 @@ target_sources(lastmile_ompl_ext PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathShortcutter.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathOptimizer.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ScenarioSetup.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/FreeSpaceRoute.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/RouteGuideSampler.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/ScenarioPlanning.cpp
 )

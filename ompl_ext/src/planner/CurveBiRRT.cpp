@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <typeinfo>
+#include <utility>
 
 #include <ompl/base/goals/GoalLazySamples.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -228,6 +229,14 @@ namespace lastmile
         setup_ = false;
     }
 
+    void CurveBiRRT::setGuideSampler(GuideSampler guide, double probability)
+    {
+        if (!(probability >= 0.0 && probability <= 1.0))
+            throw std::invalid_argument("CurveBiRRT: the guide probability must be in [0, 1]");
+        guide_ = std::move(guide);
+        guideProbability_ = guide_ ? probability : 0.0;
+    }
+
     void CurveBiRRT::setSeed(unsigned int seed)
     {
         seed_ = seed;
@@ -440,6 +449,8 @@ namespace lastmile
         const bool close = useMixture_ && closestStart_ && treeDistance_.load() < treeDistanceThreshold_;
         if (close && rng_.uniform01() < effectiveMixtureProbability())
             return sampler_.drawFromMixture(rng_, [this] { return potentiallyShortestPath(); });
+        if (guideProbability_ > 0.0 && rng_.uniform01() < guideProbability_)
+            return guide_(rng_);
         return sampler_.drawFromEllipse(rng_, space_->getBounds(), validator_->world());
     }
 

@@ -10,7 +10,9 @@
 #include "lastmile/ompl_ext/planner/CurvePathOptimizer.h"
 #include "lastmile/ompl_ext/planner/CurvePathShortcutter.h"
 #include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
+#include "lastmile/ompl_ext/planner/RouteGuideSampler.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
 
 namespace lastmile
 {
@@ -94,6 +96,37 @@ namespace lastmile
                    std::isfinite(options.improvementTime) && !options.improvementStop;
         }
 
+        /** Some search is guided by the free-space route (see ScenarioPlanningOptions::routeBias). */
+        bool guiding(const ScenarioPlanningOptions &options)
+        {
+            return options.routeBias > 0.0 &&
+                   (options.guideFirstSearch || (restarting(options) && options.guidedRestarts > 0));
+        }
+
+        /**
+         * The guide of \e scenario's searches: points around the free-space route of the footprint centre from
+         * the start to the goal pose, led out of the start and into the goal along their headings for a turning
+         * radius (none when there is no route or no FootprintValidityChecker to find it
+         * with); its length and wall time go to \e plan.
+         */
+        CurveBiRRT::GuideSampler routeGuide(const Scenario &scenario, const ScenarioPlanningOptions &options,
+                                            ScenarioPlan &plan)
+        {
+            const auto start = std::chrono::steady_clock::now();
+            const auto *checker = dynamic_cast<const FootprintValidityChecker *>(
+                plan.setup->getSpaceInformation()->getStateValidityChecker().get());
+            if (!checker)
+                return {};
+            const FreeSpaceRoute route(checker->world(), scenario.start.pose, scenario.goal.pose,
+                                       1.0 / scenario.vehicle.maxCurvature, options.routeResolution);
+            plan.routeMs = millisecondsSince(start);
+            if (!route.found() || !(route.length() > 0.0))
+                return {};
+            plan.routeLength = route.length();
+            const auto sampler = std::make_shared<const RouteGuideSampler>(route.points());
+            return [sampler](ompl::RNG &rng) { return sampler->sample(rng); };
+        }
+
         /**
          * New searches of a second CurveBiRRT on \e plan's problem (cleared trees, seeds options.seed + 1,
          * + 2, ..., each improved for \e searchImprovement s) while \e ptc and a window of \e window s from now
@@ -101,7 +134,8 @@ namespace lastmile
          * search's (its first path, trees and counts).
          */
         void restartSearches(ScenarioPlan &plan, const ompl::base::PlannerTerminationCondition &ptc, double window,
-                             double searchImprovement, const ScenarioPlanningOptions &options)
+                             double searchImprovement, const ScenarioPlanningOptions &options,
+                             const CurveBiRRT::GuideSampler &guide)
         {
             const ompl::base::PlannerTerminationCondition restarts =
                 ompl::base::plannerOrTerminationCondition(ptc, ompl::base::timedPlannerTerminationCondition(window));
@@ -115,6 +149,8 @@ namespace lastmile
             {
                 planner->clear();
                 planner->setSeed(options.seed == 0 ? 0 : options.seed + k);
+                planner->setGuideSampler(k <= options.guidedRestarts ? guide : CurveBiRRT::GuideSampler(),
+                                         options.routeBias);
                 const ScenarioPlanStatus status = scenarioPlanStatus(planner->solve(restarts));
                 if (status == ScenarioPlanStatus::Solved && planner->bestCost() < best)
                 {
@@ -130,6 +166,8 @@ namespace lastmile
         ScenarioPlanningOptions options;
         options.improvementTime = improvementTime;
         options.restartShare = DEFAULT_RESTART_SHARE;
+        options.routeBias = DEFAULT_ROUTE_BIAS;
+        options.guidedRestarts = DEFAULT_GUIDED_RESTARTS;
         options.shortcut = true;
         options.optimize = true;
         return options;
@@ -188,6 +226,9 @@ namespace lastmile
 
         const ompl::base::PlannerTerminationCondition ptc = stop();
         const auto solveStart = std::chrono::steady_clock::now();
+        const CurveBiRRT::GuideSampler guide = guiding(options) ? routeGuide(scenario, options, plan) : nullptr;
+        if (options.guideFirstSearch)
+            plan.planner->setGuideSampler(guide, options.routeBias);
         plan.status = scenarioPlanStatus(plan.setup->solve(searchCondition(ptc, *plan.planner, options)));
         if (!plan.solved())
         {
@@ -197,7 +238,7 @@ namespace lastmile
         plan.segments = plan.planner->solutionSegments();
         plan.firstPathLength = totalLength(plan.planner->firstSolutionSegments());
         if (restarting(options))
-            restartSearches(plan, ptc, options.improvementTime - searchImprovement, searchImprovement, options);
+            restartSearches(plan, ptc, options.improvementTime - searchImprovement, searchImprovement, options, guide);
         plan.solveMs = millisecondsSince(solveStart);
         plan.rawLength = totalLength(plan.segments);
         if (options.shortcut && !plan.segments.empty())

@@ -13,3 +13,4 @@ lastmile_add_gtest(NAME test_generated_worlds_solvable SOURCES GeneratedWorldsSo
                    LABELS ompl_ext planner)
 lastmile_add_gtest(NAME test_scenario_planning SOURCES ScenarioPlanningTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)
 lastmile_add_gtest(NAME test_reversing_planner SOURCES ReversingTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)
+lastmile_add_gtest(NAME test_free_space_route SOURCES FreeSpaceRouteTest.cpp LIBS lastmile::ompl_ext LABELS ompl_ext planner)

@@ -202,6 +202,17 @@ namespace lastmile
         void setTurnProbability(double p);
         double getTurnProbability() const { return turnProbability_; }
 
+        /** \brief Draws a guide sample with the planner's RNG (see setGuideSampler()). */
+        using GuideSampler = std::function<Eigen::Vector2d(ompl::RNG &)>;
+        /**
+         * \brief Samples not drawn from the mixture come from \e guide with probability \e probability (in
+         * [0, 1]) instead of the ellipse, e.g. a RouteGuideSampler's points around a route; they are counted
+         * in no sample statistics. An empty \e guide or probability 0 (the default): the paper's sampling,
+         * with the same random sequence. \throws std::invalid_argument for a probability outside [0, 1]
+         */
+        void setGuideSampler(GuideSampler guide, double probability);
+        double getGuideProbability() const { return guideProbability_; }
+
         /** \brief Seed of the planner's RNG (0: OMPL's global seeding). Reseeds now. */
         void setSeed(unsigned int seed);
         unsigned int getSeed() const { return seed_; }
@@ -417,6 +428,8 @@ namespace lastmile
         bool reverse_{false};
         ReversingCosts reversingCosts_;
         double turnProbability_{0.4};
+        GuideSampler guide_;
+        double guideProbability_{0.0};
         double startRootHeading_{0.0}; ///< the first start root's heading: the goal tree's turning target
         double goalRootHeading_{0.0};  ///< the first goal root's heading: the start tree's turning target
         ompl::base::OptimizationObjectivePtr objective_; ///< the ProblemDefinition's, else path length (solve())

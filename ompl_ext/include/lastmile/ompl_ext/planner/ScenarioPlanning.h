@@ -11,6 +11,7 @@
 
 #include "lastmile/core/Scenario.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/FreeSpaceRoute.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
 namespace lastmile
@@ -63,6 +64,19 @@ namespace lastmile
          * it.
          */
         double restartShare{0.0};
+        /**
+         * In [0, 1]: the guided searches draw this share of their samples that are not the mixture's around the
+         * shortest free-space route of the footprint centre (FreeSpaceRoute, computed once within the budget;
+         * RouteGuideSampler), the rest as the paper. The route leads a search into the homotopy class of the
+         * shortest path instead of the one its luck finds. 0 (or no route): no search is guided.
+         */
+        double routeBias{0.0};
+        /** With \e routeBias: the first search is guided too. */
+        bool guideFirstSearch{false};
+        /** With \e routeBias: the first this many restarts (see \e restartShare) are guided, the others not. */
+        unsigned int guidedRestarts{0};
+        /** The free-space route's grid cell side, m (FreeSpaceRoute). */
+        double routeResolution{FreeSpaceRoute::DEFAULT_RESOLUTION};
         /** Shorten the path with CurvePathShortcutter after the search. */
         bool shortcut{false};
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
@@ -96,10 +110,19 @@ namespace lastmile
         (ScenarioPlanningOptions::restartShare). */
     constexpr double DEFAULT_RESTART_SHARE = 0.25;
 
+    /** \brief The share of the guided searches' non-mixture samples drawn around the free-space route in the
+        default improvement (ScenarioPlanningOptions::routeBias). */
+    constexpr double DEFAULT_ROUTE_BIAS = 0.5;
+
+    /** \brief The restarts of the default improvement that are guided by the free-space route, the first ones
+        (ScenarioPlanningOptions::guidedRestarts). */
+    constexpr unsigned int DEFAULT_GUIDED_RESTARTS = 1;
+
     /**
      * \brief The default path quality: the first path improved for \e improvementTime s, by searches
      * restarted every DEFAULT_RESTART_SHARE of it (each improved in CurveBiRRT's anytime mode; the
-     * cheapest route kept), or with an infinite \e improvementTime by one search until
+     * cheapest route kept; the first DEFAULT_GUIDED_RESTARTS restarts guided by the free-space route with
+     * DEFAULT_ROUTE_BIAS), or with an infinite \e improvementTime by one search until
      * ScenarioPlanningOptions::improvementStop or the search's condition; then shortened by
      * CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal
      * admits any). The one place where the default pipeline is made.
@@ -112,6 +135,8 @@ namespace lastmile
         ScenarioPlanStatus status{ScenarioPlanStatus::NoPath};
         /** The path (shortened and optimised when asked); empty unless status is Solved. */
         std::vector<CurveSegment> segments;
+        double routeLength{0.0};     ///< m, the free-space route of a guided search (0: none computed or found)
+        double routeMs{0.0};         ///< wall time of the free-space route, within solveMs
         double firstPathLength{0.0}; ///< m, the first search's first path
         double rawLength{0.0};       ///< m, the searches' best route before the shortcut and the optimiser
         double length{0.0};          ///< m, the returned path

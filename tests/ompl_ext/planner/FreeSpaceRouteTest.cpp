@@ -1,0 +1,153 @@
+// The free-space route of the footprint centre against closed forms, and the route-guided search: a
+// guided CurveBiRRT takes the short way round a disk field where the unguided one goes the long way.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include "../../support/PathChecks.h"
+#include "lastmile/core/DiskWorld.h"
+#include "lastmile/ompl_ext/collision/CollisionWorld.h"
+#include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/FreeSpaceRoute.h"
+#include "lastmile/ompl_ext/planner/RouteGuideSampler.h"
+#include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+
+using namespace lastmile;
+
+namespace
+{
+    const CircleFootprint FOOTPRINT(4.0, 1.8);
+    const Bounds OPEN_BOUNDS{-20.0, -20.0, 20.0, 20.0};
+
+    /** The shortest path from (-a, 0) to (a, 0) round a disc of radius rho at the origin (rho < a):
+        two tangents and the arc between their tangent points. */
+    double closedFormAroundDisc(double a, double rho)
+    {
+        return 2.0 * std::sqrt(a * a - rho * rho) + rho * (M_PI - 2.0 * std::acos(rho / a));
+    }
+
+    /** The length of the first path of a CurveBiRRT on disk world 1, seeded \e seed, guided by \e guide
+        with probability \e bias (0: unguided), searched for at most 20000 iterations. */
+    double firstPathLength(unsigned int seed, const CurveBiRRT::GuideSampler &guide, double bias)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        const Scenario sc = makeDiskWorld(1);
+        const auto setup = makeScenarioSetup(sc);
+        auto planner = std::dynamic_pointer_cast<CurveBiRRT>(setup->getPlanner());
+        planner->setSeed(seed);
+        planner->setGuideSampler(guide, bias);
+        setup->setup();
+        const ompl::base::PlannerTerminationCondition iterations([&planner]
+                                                                 { return planner->iterationCount() >= 20000; });
+        if (setup->solve(iterations) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            return std::numeric_limits<double>::infinity();
+        EXPECT_EQ(test::firstPathViolation(sc, planner->solutionSegments()), "") << "seed " << seed;
+        return totalLength(planner->solutionSegments());
+    }
+} // namespace
+
+// Oracle: the closed form of the shortest path round a disc, for the disc grown by the footprint's
+// circle radius (the centre's free space). The route is within a cell of it, and goes round the disc,
+// not through it (a straight route would be 20 m, several cells shorter).
+TEST(FreeSpaceRoute, RoundOneDiscWithinAGridCellOfTheClosedForm)
+{
+    for (const double radius : {2.0, 4.0, 6.0})
+    {
+        const CollisionWorld world(OPEN_BOUNDS, {DiskObstacle{Eigen::Vector2d::Zero(), radius}}, FOOTPRINT);
+        const FreeSpaceRoute route(world, Eigen::Vector2d(-10.0, 0.0), Eigen::Vector2d(10.0, 0.0));
+        ASSERT_TRUE(route.found()) << radius;
+        const double expected = closedFormAroundDisc(10.0, radius + FOOTPRINT.radius());
+        std::printf("disc %.0f m: route %.3f m, closed form %.3f m, %zu points\n", radius, route.length(), expected,
+                    route.points().size());
+        EXPECT_NEAR(route.length(), expected, route.resolution()) << radius;
+        for (const Eigen::Vector2d &p : route.points())
+            EXPECT_GE(p.norm(), radius + FOOTPRINT.radius() - route.resolution()) << radius;
+    }
+}
+
+// Oracle: the open world's straight line; a wall across the world leaves no route (control: the same
+// wall with a gap wider than the circle has one, through the gap).
+TEST(FreeSpaceRoute, StraightInTheOpenNoneThroughAClosedWall)
+{
+    const CollisionWorld open(OPEN_BOUNDS, {}, FOOTPRINT);
+    const FreeSpaceRoute straight(open, Eigen::Vector2d(-10.0, 3.0), Eigen::Vector2d(10.0, -2.0));
+    ASSERT_TRUE(straight.found());
+    EXPECT_EQ(straight.points().size(), 2u);
+    EXPECT_NEAR(straight.length(), std::hypot(20.0, 5.0), 1e-9);
+
+    // A 1 m thick wall along x = 0 from y = -20 to gapLow and from gapHigh to 20.
+    const auto wall = [](double gapLow, double gapHigh)
+    {
+        std::vector<StaticObstacle> obstacles;
+        for (const auto &[low, high] : {std::pair{-20.0, gapLow}, std::pair{gapHigh, 20.0}})
+            if (high > low)
+            {
+                PolygonObstacle piece;
+                piece.vertices = {{-0.5, low}, {0.5, low}, {0.5, high}, {-0.5, high}};
+                obstacles.emplace_back(piece);
+            }
+        return obstacles;
+    };
+    const CollisionWorld closed(OPEN_BOUNDS, wall(20.0, 20.0), FOOTPRINT);
+    EXPECT_FALSE(FreeSpaceRoute(closed, Eigen::Vector2d(-10.0, 0.0), Eigen::Vector2d(10.0, 0.0)).found());
+    const CollisionWorld gap(OPEN_BOUNDS, wall(8.0, 12.0), FOOTPRINT);
+    const FreeSpaceRoute throughGap(gap, Eigen::Vector2d(-10.0, 0.0), Eigen::Vector2d(10.0, 0.0));
+    ASSERT_TRUE(throughGap.found());
+    // Through the gap's centre line at y = 10 at the latest: at least the two straight legs to it.
+    EXPECT_GE(throughGap.length(), 2.0 * std::hypot(10.0, 8.0 + FOOTPRINT.radius()) - throughGap.resolution());
+    EXPECT_LE(throughGap.length(), 2.0 * std::hypot(10.0, 10.0) + throughGap.resolution());
+}
+
+// Oracle: the sampler's points lie around the route: their mean distance across a straight route is
+// sigmaAcross * sqrt(2 / pi) (a half-normal's mean), and their positions along it cover its length.
+TEST(RouteGuideSampler, GaussianAcrossAStraightRoute)
+{
+    const RouteGuideSampler sampler({{0.0, 0.0}, {10.0, 0.0}, {30.0, 0.0}}, 2.0, 0.5);
+    ompl::RNG rng(7);
+    double across = 0.0, along = 0.0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k)
+    {
+        const Eigen::Vector2d p = sampler.sample(rng);
+        across += std::abs(p.y());
+        along += p.x();
+    }
+    EXPECT_NEAR(across / n, 0.5 * std::sqrt(2.0 / M_PI), 0.01);
+    EXPECT_NEAR(along / n, 15.0, 0.2);
+    EXPECT_THROW(RouteGuideSampler({{0.0, 0.0}}), std::invalid_argument);
+    EXPECT_THROW(RouteGuideSampler({{0.0, 0.0}, {1.0, 0.0}}, 0.0), std::invalid_argument);
+}
+
+// Oracle: the route's length, a lower bound (up to a cell) on any drivable path's (the centre of every
+// valid pose is in the middle circle's free space). On disk world 1 the unguided first paths of these
+// seeds go round the disk field (the control: at least half of them longer than 1.5 x the bound); the
+// guided ones take the short way (every one within 1.25 x the bound).
+TEST(RouteGuidedSearch, TakesTheShortWayWhereTheUnguidedGoesRound)
+{
+    const Scenario sc = makeDiskWorld(1);
+    const CollisionWorld world(sc);
+    const FreeSpaceRoute route(world, sc.start.pose, sc.goal.pose, 1.0 / sc.vehicle.maxCurvature);
+    ASSERT_TRUE(route.found());
+    const auto sampler = std::make_shared<const RouteGuideSampler>(route.points());
+    const CurveBiRRT::GuideSampler guide = [sampler](ompl::RNG &rng) { return sampler->sample(rng); };
+    int longUnguided = 0;
+    const unsigned int seeds[] = {1, 2, 3, 4, 5, 6};
+    for (const unsigned int seed : seeds)
+    {
+        const double unguided = firstPathLength(seed, nullptr, 0.0);
+        const double guided = firstPathLength(seed, guide, std::getenv("BIAS") ? std::atof(std::getenv("BIAS")) : 0.5);
+        std::printf("seed %u: route %.1f m, unguided %.1f m, guided %.1f m\n", seed, route.length(), unguided, guided);
+        longUnguided += unguided > 1.5 * route.length();
+        EXPECT_LE(guided, 1.25 * route.length()) << "seed " << seed;
+        EXPECT_GE(guided, route.length() - route.resolution()) << "seed " << seed;
+    }
+    EXPECT_GE(longUnguided, 3) << "the control: unguided searches no longer go the long way";
+}
