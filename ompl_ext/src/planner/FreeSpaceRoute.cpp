@@ -3,12 +3,22 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+static double cpuMsX()
+{
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 #include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include "lastmile/ompl_ext/collision/CollisionWorld.h"
@@ -21,6 +31,8 @@ namespace lastmile
         constexpr int BLOCK_CELLS = 4;
         /** Cells around the start's (goal's) own within which free cells are joined to it. */
         constexpr int END_JOIN_CELLS = 2;
+        /** The most cells an end is joined to. */
+        constexpr std::size_t JOIN_CELLS = (2 * END_JOIN_CELLS + 1) * (2 * END_JOIN_CELLS + 1);
         /** Steps per cell of the line test of the taut pulling. */
         constexpr int LINE_STEPS_PER_CELL = 4;
         /** Passes of the corners' sliding, and bisections of each slide (a corner ends within 1/64 of its way). */
@@ -31,15 +43,22 @@ namespace lastmile
         constexpr int SLIDE_BISECTIONS = 6;
 
         /** The 16-neighbourhood's half (the other half is the reverse): straight, diagonal and knight moves. */
+        /** Grid::axes of a cell where the car fits at every heading: every axis known and valid. */
+        constexpr std::uint16_t ALL_AXES = 0xffff;
+        /** EdgeLength::axis of an edge from the start or into the goal: no heading test. */
+        constexpr std::uint8_t NO_AXIS = 0xff;
         constexpr std::array<std::pair<int, int>, 8> NEIGHBOUR_OFFSETS{
             {{1, 0}, {0, 1}, {1, 1}, {1, -1}, {2, 1}, {1, 2}, {2, -1}, {1, -2}}};
 
-        struct EdgeLength
+        /** An edge: a move between cells, or a join of an end to a cell. */
+        struct Move
         {
-            double metres{0.0};
+            std::uint8_t axis{NO_AXIS}; ///< the move's index in NEIGHBOUR_OFFSETS, either way
         };
-        using RouteGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, EdgeLength>;
+        using RouteGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Move,
+                                                              boost::no_property, std::uint32_t, std::uint32_t>;
         using Vertex = boost::graph_traits<RouteGraph>::vertex_descriptor;
+        using Edge = boost::graph_traits<RouteGraph>::edge_descriptor;
 
         /** Thrown by the visitor to end the search at the goal (Boost Graph's way to stop early). */
         struct GoalReached
@@ -66,19 +85,58 @@ namespace lastmile
             Eigen::Vector2d origin;
             double side{0.0};
             int nx{0}, ny{0};
-            std::vector<char> free;              ///< the middle circle is free at the cell's centre
-            std::vector<char> whole;             ///< ... and at every point of the cell
+            std::size_t freeCount{0}; ///< cells marked free
+            std::vector<char> free;   ///< the middle circle is free at the cell's centre
+            std::vector<char> whole;  ///< ... and at every point of the cell (known so in a free block)
+            /** Bit a: whether the car's footprint is valid at the cell's centre heading along
+                NEIGHBOUR_OFFSETS[a] (either way: the footprint is symmetric) is known, bit 8 + a: it is; filled
+                in as the search asks (holdsCarAlong()). */
+            mutable std::vector<std::uint16_t> axes;
             std::array<Eigen::Vector2d, 2> ends; ///< start, goal
             const CollisionWorld *world{nullptr};
             double radius{0.0}; ///< the footprint's circle
             double inset{0.0};  ///< half the car's width: how far a centre must stay inside the bounds
 
+            /** \e p lies \e margin farther inside the bounds than \e inset. */
+            bool insetInside(const Eigen::Vector2d &p, double margin) const
+            {
+                const Bounds &b = world->bounds();
+                const double d = inset + margin;
+                return p.x() >= b.xmin + d && p.x() <= b.xmax - d && p.y() >= b.ymin + d && p.y() <= b.ymax - d;
+            }
+            /** How far inside the inset bounds the car fits at every heading: its rectangle's half-diagonal. */
+            double openInset() const
+            {
+                const CircleFootprint &car = world->footprint();
+                return 0.5 * std::hypot(car.length(), car.width()) - inset;
+            }
             /** The exact test of a point: inside the inset bounds, and the middle circle there free. */
             bool pointFree(const Eigen::Vector2d &p) const
             {
-                const Bounds &b = world->bounds();
-                return p.x() >= b.xmin + inset && p.x() <= b.xmax - inset && p.y() >= b.ymin + inset &&
-                       p.y() <= b.ymax - inset && world->isCircleFree(Circle{p, radius});
+                return insetInside(p, 0.0) && world->isCircleFree(Circle{p, radius});
+            }
+            /** The car's footprint is valid at vertex \e v heading along axis \e a (the ends: always). */
+            bool holdsCarAlong(Vertex v, std::uint8_t a) const
+            {
+                if (v >= cellCount())
+                    return true;
+                if (axes[v] == 0) // nothing known yet: first the test of every heading at once
+                {
+                    const Eigen::Vector2d c = position(v);
+                    if (insetInside(c, openInset()) &&
+                        world->isCircleFree(Circle{c, world->footprint().boundingRadius()}))
+                        axes[v] = ALL_AXES;
+                }
+                const auto known = static_cast<std::uint16_t>(1u << a),
+                           valid = static_cast<std::uint16_t>(1u << (8 + a));
+                if (!(axes[v] & known))
+                {
+                    const Eigen::Vector2d c = position(v);
+                    const auto [di, dj] = NEIGHBOUR_OFFSETS[a];
+                    const bool fits = world->isValid(Pose2{c.x(), c.y(), std::atan2(double(dj), double(di))});
+                    axes[v] = static_cast<std::uint16_t>(axes[v] | known | (fits ? valid : 0u));
+                }
+                return (axes[v] & valid) != 0;
             }
             /** The cell test of a point: its cell is whole, or the exact test. */
             bool reachable(const Eigen::Vector2d &p) const
@@ -89,8 +147,8 @@ namespace lastmile
 
             std::size_t cellCount() const { return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny); }
             Vertex index(int i, int j) const { return static_cast<Vertex>(j) * static_cast<Vertex>(nx) + i; }
-            Vertex startVertex() const { return cellCount(); }
-            Vertex goalVertex() const { return cellCount() + 1; }
+            Vertex startVertex() const { return static_cast<Vertex>(cellCount()); }
+            Vertex goalVertex() const { return static_cast<Vertex>(cellCount() + 1); }
             bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
             bool isFree(int i, int j) const { return inside(i, j) && free[index(i, j)]; }
             Eigen::Vector2d centre(int i, int j) const { return origin + side * Eigen::Vector2d(i + 0.5, j + 0.5); }
@@ -122,71 +180,88 @@ namespace lastmile
             }
         };
 
-        /** Marks the free and whole cells: blocks whose enlarged circle is free at once, the others cell by cell. */
+        /** Marks cell (i, j) (see Grid); \e blockFree and \e blockOpen: its block holds the middle circle, the car at
+            every heading, throughout. */
+        void markCell(Grid &grid, int i, int j, bool blockFree, bool blockOpen)
+        {
+            const CollisionWorld &world = *grid.world;
+            const Eigen::Vector2d c = grid.centre(i, j);
+            const Vertex v = grid.index(i, j);
+            grid.free[v] = grid.insetInside(c, 0.0) && (blockFree || world.isCircleFree(Circle{c, grid.radius}));
+            if (!grid.free[v])
+                return;
+            const double cellReach = std::sqrt(0.5) * grid.side; // every point of the cell is this near its centre
+            grid.whole[v] = blockFree && grid.insetInside(c, cellReach);
+            grid.axes[v] = blockOpen && grid.insetInside(c, grid.openInset()) ? ALL_AXES : 0;
+        }
+
+        /** Marks the cells, a block's at once where its enlarged circles are free. */
         void markFreeCells(Grid &grid)
         {
-            const Bounds &b = grid.world->bounds();
-            const auto insetInside = [&](const Eigen::Vector2d &c, double margin)
-            {
-                return c.x() >= b.xmin + grid.inset + margin && c.x() <= b.xmax - grid.inset - margin &&
-                       c.y() >= b.ymin + grid.inset + margin && c.y() <= b.ymax - grid.inset - margin;
-            };
-            // Every point of a block (a cell) lies within this of its centre.
+            // Every point of a block lies within this of its centre.
             const double blockReach = std::sqrt(0.5) * BLOCK_CELLS * grid.side;
-            const double cellReach = std::sqrt(0.5) * grid.side;
+            const double bounding = grid.world->footprint().boundingRadius();
             grid.free.assign(grid.cellCount(), 0);
             grid.whole.assign(grid.cellCount(), 0);
+            grid.axes.assign(grid.cellCount(), 0);
             for (int bj = 0; bj < grid.ny; bj += BLOCK_CELLS)
                 for (int bi = 0; bi < grid.nx; bi += BLOCK_CELLS)
                 {
                     const Eigen::Vector2d blockCentre =
                         grid.origin + grid.side * Eigen::Vector2d(bi + 0.5 * BLOCK_CELLS, bj + 0.5 * BLOCK_CELLS);
                     const bool blockFree = grid.world->isCircleFree(Circle{blockCentre, grid.radius + blockReach});
+                    const bool blockOpen =
+                        blockFree && grid.world->isCircleFree(Circle{blockCentre, bounding + blockReach});
                     for (int j = bj; j < std::min(bj + BLOCK_CELLS, grid.ny); ++j)
                         for (int i = bi; i < std::min(bi + BLOCK_CELLS, grid.nx); ++i)
-                        {
-                            const Eigen::Vector2d c = grid.centre(i, j);
-                            const Vertex v = grid.index(i, j);
-                            grid.free[v] =
-                                insetInside(c, 0.0) && (blockFree || grid.world->isCircleFree(Circle{c, grid.radius}));
-                            grid.whole[v] = grid.free[v] && insetInside(c, cellReach) &&
-                                            (blockFree || grid.world->isCircleFree(Circle{c, grid.radius + cellReach}));
-                        }
+                            markCell(grid, i, j, blockFree, blockOpen);
                 }
         }
 
         /** The graph's edges and their lengths: 16-neighbour moves between free cells, the ends joined. */
         RouteGraph makeGraph(const Grid &grid)
         {
+            // Edges sorted by source, as the graph stores them: every cell's moves (both ways of each axis), its
+            // join into the goal, then the start's joins; the goal has no edges out.
             std::vector<std::pair<Vertex, Vertex>> edges;
-            std::vector<EdgeLength> lengths;
-            const auto add = [&](Vertex u, Vertex v)
+            std::vector<Move> moves;
+            const std::size_t capacity = 2 * NEIGHBOUR_OFFSETS.size() * grid.freeCount + 2 * JOIN_CELLS;
+            edges.reserve(capacity);
+            moves.reserve(capacity);
+            const auto nearEnd = [&grid](int end, int i, int j)
             {
-                const double metres = (grid.position(u) - grid.position(v)).norm();
-                edges.emplace_back(u, v);
-                lengths.push_back({metres});
-                edges.emplace_back(v, u);
-                lengths.push_back({metres});
+                const auto [ci, cj] = grid.cellOf(grid.ends[end]);
+                return std::abs(i - ci) <= END_JOIN_CELLS && std::abs(j - cj) <= END_JOIN_CELLS;
             };
             for (int j = 0; j < grid.ny; ++j)
                 for (int i = 0; i < grid.nx; ++i)
                 {
                     if (!grid.isFree(i, j))
                         continue;
-                    for (const auto &[di, dj] : NEIGHBOUR_OFFSETS)
-                        if (grid.moveFree(i, j, di, dj))
-                            add(grid.index(i, j), grid.index(i + di, j + dj));
+                    for (const int sign : {1, -1})
+                        for (std::size_t a = 0; a < NEIGHBOUR_OFFSETS.size(); ++a)
+                        {
+                            const int di = sign * NEIGHBOUR_OFFSETS[a].first, dj = sign * NEIGHBOUR_OFFSETS[a].second;
+                            if (!grid.moveFree(i, j, di, dj))
+                                continue;
+                            edges.emplace_back(grid.index(i, j), grid.index(i + di, j + dj));
+                            moves.push_back({static_cast<std::uint8_t>(a)});
+                        }
+                    if (nearEnd(1, i, j))
+                    {
+                        edges.emplace_back(grid.index(i, j), grid.goalVertex());
+                        moves.push_back({NO_AXIS});
+                    }
                 }
-            for (int end = 0; end < 2; ++end)
-            {
-                const auto [ci, cj] = grid.cellOf(grid.ends[end]);
-                for (int j = cj - END_JOIN_CELLS; j <= cj + END_JOIN_CELLS; ++j)
-                    for (int i = ci - END_JOIN_CELLS; i <= ci + END_JOIN_CELLS; ++i)
-                        if (grid.isFree(i, j))
-                            add(end == 0 ? grid.startVertex() : grid.goalVertex(), grid.index(i, j));
-            }
-            return RouteGraph(boost::edges_are_unsorted_multi_pass, edges.begin(), edges.end(), lengths.begin(),
-                              grid.cellCount() + 2);
+            const auto [ci, cj] = grid.cellOf(grid.ends[0]);
+            for (int j = cj - END_JOIN_CELLS; j <= cj + END_JOIN_CELLS; ++j)
+                for (int i = ci - END_JOIN_CELLS; i <= ci + END_JOIN_CELLS; ++i)
+                    if (grid.isFree(i, j))
+                    {
+                        edges.emplace_back(grid.startVertex(), grid.index(i, j));
+                        moves.push_back({NO_AXIS});
+                    }
+            return RouteGraph(boost::edges_are_sorted, edges.begin(), edges.end(), moves.begin(), grid.cellCount() + 2);
         }
 
         /** The vertices' positions from the start to the goal by A*; empty when the goal is not reached. */
@@ -197,10 +272,21 @@ namespace lastmile
             std::vector<double> distance(num_vertices(graph));
             const Eigen::Vector2d goalPoint = grid.ends[1];
             const auto heuristic = [&grid, &goalPoint](Vertex v) { return (grid.position(v) - goalPoint).norm(); };
+            // A move's length, or infinity (never relaxed) when the car does not fit along it at its ends: asked
+            // only for the edges the search relaxes, so the footprint is tested only there.
+            const auto length = boost::make_function_property_map<Edge, double>(
+                [&grid, &graph](const Edge &e)
+                {
+                    const Vertex u = source(e, graph), v = target(e, graph);
+                    const std::uint8_t axis = graph[e].axis;
+                    const bool fits = axis == NO_AXIS || (grid.holdsCarAlong(u, axis) && grid.holdsCarAlong(v, axis));
+                    return fits ? (grid.position(u) - grid.position(v)).norm()
+                                : std::numeric_limits<double>::infinity();
+                });
             try
             {
                 boost::astar_search(graph, start, heuristic,
-                                    boost::weight_map(boost::get(&EdgeLength::metres, graph))
+                                    boost::weight_map(length)
                                         .predecessor_map(boost::make_iterator_property_map(
                                             predecessor.begin(), boost::get(boost::vertex_index, graph)))
                                         .distance_map(boost::make_iterator_property_map(
@@ -316,7 +402,8 @@ namespace lastmile
         grid.radius = world.footprint().radius();
         grid.inset = 0.5 * world.footprint().width();
         markFreeCells(grid);
-        freeCells_ = static_cast<std::size_t>(std::count(grid.free.begin(), grid.free.end(), 1));
+        grid.freeCount = static_cast<std::size_t>(std::count(grid.free.begin(), grid.free.end(), 1));
+        freeCells_ = grid.freeCount;
         const std::vector<Eigen::Vector2d> cellRoute = shortestCellRoute(grid, makeGraph(grid));
         if (cellRoute.empty())
             return;

@@ -43,7 +43,7 @@ namespace lastmile
         /** \brief Default cell side, m: half the default car's width (a gap's width to about a cell). */
         static constexpr double DEFAULT_RESOLUTION = 0.5;
         /** \brief Default largest number of cells (a 100 m x 100 m world at 0.5 m): the cost bound. */
-        static constexpr std::size_t DEFAULT_MAX_CELLS = 40000;
+        static constexpr std::size_t DEFAULT_MAX_CELLS = 4000;
 
         FreeSpaceRoute(const CollisionWorld &world, const Eigen::Vector2d &start, const Eigen::Vector2d &goal,
                        double resolution = DEFAULT_RESOLUTION, std::size_t maxCells = DEFAULT_MAX_CELLS);
