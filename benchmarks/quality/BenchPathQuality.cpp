@@ -5,7 +5,7 @@
 //                      [--scenarios DIR|none] [--budget S] [--reference-time S]
 //                      [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]
 //                      [--improvement-share X] [--restart-share X] [--route-bias X]
-//                      [--guided-restarts N] [--guide-first 0|1]
+//                      [--guided-searches N]
 //
 // --disk-first and --generated-first pick the first seed of the disk worlds and of every generated
 // kind (default 1), so that a held-out slice of worlds can be judged apart from the one tuned on.
@@ -13,9 +13,8 @@
 // --improvement-share and --restart-share split the "lastmile" entry's budget otherwise than
 // defaultQualityOptions() does (DEFAULT_IMPROVEMENT_SHARE, DEFAULT_RESTART_SHARE): the improvement
 // takes that share of the budget, each of its searches that share of the improvement time.
-// --route-bias, --guided-restarts and --guide-first set its free-space route guidance
-// (ScenarioPlanningOptions::routeBias, guidedRestarts, guideFirstSearch; defaults DEFAULT_ROUTE_BIAS,
-// DEFAULT_GUIDED_RESTARTS, off).
+// --route-bias and --guided-searches set its free-space route guidance (ScenarioPlanningOptions::routeBias,
+// guidedSearches; defaults DEFAULT_ROUTE_BIAS, every search; --route-bias 0: none).
 //
 // Planners, each given --budget s of wall time for planning and smoothing together (their setup is
 // outside it): lastmile (defaultQualityOptions() with DEFAULT_IMPROVEMENT_SHARE of the budget for
@@ -91,8 +90,7 @@ namespace
         double improvementShare{lastmile::DEFAULT_IMPROVEMENT_SHARE};
         double restartShare{lastmile::DEFAULT_RESTART_SHARE};
         double routeBias{lastmile::DEFAULT_ROUTE_BIAS};
-        unsigned int guidedRestarts{lastmile::DEFAULT_GUIDED_RESTARTS};
-        bool guideFirstSearch{false};
+        unsigned int guidedSearches{lastmile::EVERY_SEARCH};
     };
 
     struct Options
@@ -262,8 +260,7 @@ namespace
         lastmile::ScenarioPlanningOptions options = lastmile::defaultQualityOptions(split.improvementShare * t);
         options.restartShare = split.restartShare;
         options.routeBias = split.routeBias;
-        options.guidedRestarts = split.guidedRestarts;
-        options.guideFirstSearch = split.guideFirstSearch;
+        options.guidedSearches = split.guidedSearches;
         return options;
     }
 
@@ -630,10 +627,8 @@ namespace
                                             opt.split.restartShare = parseShare(a, v);
                                         else if (a == "--route-bias")
                                             opt.split.routeBias = parseShare(a, v);
-                                        else if (a == "--guided-restarts")
-                                            opt.split.guidedRestarts = static_cast<unsigned>(parseCount(a, v, 0));
-                                        else if (a == "--guide-first")
-                                            opt.split.guideFirstSearch = parseCount(a, v, 0) != 0;
+                                        else if (a == "--guided-searches")
+                                            opt.split.guidedSearches = static_cast<unsigned>(parseCount(a, v, 0));
                                         else if (a == "--planners")
                                         {
                                             opt.planners = lastmile::bench::splitList(v);
@@ -696,7 +691,7 @@ int main(int argc, char **argv)
         "                          [--scenarios DIR|none] [--budget S] [--reference-time S]\n"
         "                          [--reference-cache FILE] [--out DIR] [--seed N] [--planners NAME,...]\n"
         "                          [--improvement-share X] [--restart-share X] [--route-bias X]\n"
-        "                          [--guided-restarts N] [--guide-first 0|1]\n",
+        "                          [--guided-searches N]\n",
         [&] { opt = parseOptions(argc, argv); },
         [&]
         {

@@ -99,8 +99,7 @@ namespace lastmile
         /** Some search is guided by the free-space route (see ScenarioPlanningOptions::routeBias). */
         bool guiding(const ScenarioPlanningOptions &options)
         {
-            return options.routeBias > 0.0 &&
-                   (options.guideFirstSearch || (restarting(options) && options.guidedRestarts > 0));
+            return options.routeBias > 0.0 && options.guidedSearches > 0;
         }
 
         /**
@@ -149,7 +148,7 @@ namespace lastmile
             {
                 planner->clear();
                 planner->setSeed(options.seed == 0 ? 0 : options.seed + k);
-                planner->setGuideSampler(k <= options.guidedRestarts ? guide : CurveBiRRT::GuideSampler(),
+                planner->setGuideSampler(k < options.guidedSearches ? guide : CurveBiRRT::GuideSampler(),
                                          options.routeBias);
                 const ScenarioPlanStatus status = scenarioPlanStatus(planner->solve(restarts));
                 if (status == ScenarioPlanStatus::Solved && planner->bestCost() < best)
@@ -166,8 +165,12 @@ namespace lastmile
         ScenarioPlanningOptions options;
         options.improvementTime = improvementTime;
         options.restartShare = DEFAULT_RESTART_SHARE;
-        options.routeBias = DEFAULT_ROUTE_BIAS;
-        options.guidedRestarts = DEFAULT_GUIDED_RESTARTS;
+        // The loop's open-ended improvement (infinite, ended by improvementStop) keeps the paper's sampling.
+        if (std::isfinite(improvementTime))
+        {
+            options.routeBias = DEFAULT_ROUTE_BIAS;
+            options.guidedSearches = EVERY_SEARCH;
+        }
         options.shortcut = true;
         options.optimize = true;
         return options;
@@ -227,7 +230,7 @@ namespace lastmile
         const ompl::base::PlannerTerminationCondition ptc = stop();
         const auto solveStart = std::chrono::steady_clock::now();
         const CurveBiRRT::GuideSampler guide = guiding(options) ? routeGuide(scenario, options, plan) : nullptr;
-        if (options.guideFirstSearch)
+        if (options.guidedSearches > 0)
             plan.planner->setGuideSampler(guide, options.routeBias);
         plan.status = scenarioPlanStatus(plan.setup->solve(searchCondition(ptc, *plan.planner, options)));
         if (!plan.solved())

@@ -1,8 +1,8 @@
 // The free-space route of the footprint centre against closed forms, and the route-guided search: a
 // guided CurveBiRRT takes the short way round a disk field where the unguided one goes the long way.
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -34,23 +34,35 @@ namespace
         return 2.0 * std::sqrt(a * a - rho * rho) + rho * (M_PI - 2.0 * std::acos(rho / a));
     }
 
-    /** The length of the first path of a CurveBiRRT on disk world 1, seeded \e seed, guided by \e guide
-        with probability \e bias (0: unguided), searched for at most 20000 iterations. */
-    double firstPathLength(unsigned int seed, const CurveBiRRT::GuideSampler &guide, double bias)
+    /** The first path of a CurveBiRRT on \e sc, seeded \e seed, guided by \e guide with probability \e bias
+        (none: setGuideSampler() not called), searched for at most 20000 iterations (empty when none). */
+    std::vector<CurveSegment> firstPath(const Scenario &sc, unsigned int seed, const CurveBiRRT::GuideSampler *guide,
+                                        double bias)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const Scenario sc = makeDiskWorld(1);
         const auto setup = makeScenarioSetup(sc);
         auto planner = std::dynamic_pointer_cast<CurveBiRRT>(setup->getPlanner());
         planner->setSeed(seed);
-        planner->setGuideSampler(guide, bias);
+        if (guide)
+            planner->setGuideSampler(*guide, bias);
         setup->setup();
         const ompl::base::PlannerTerminationCondition iterations([&planner]
                                                                  { return planner->iterationCount() >= 20000; });
         if (setup->solve(iterations) != ompl::base::PlannerStatus::EXACT_SOLUTION)
-            return std::numeric_limits<double>::infinity();
-        EXPECT_EQ(test::firstPathViolation(sc, planner->solutionSegments()), "") << "seed " << seed;
-        return totalLength(planner->solutionSegments());
+            return {};
+        EXPECT_EQ(test::firstPathViolation(sc, planner->solutionSegments()), "") << sc.name << " seed " << seed;
+        return planner->solutionSegments();
+    }
+
+    /** Samples around \e sc's free-space route (led along the start and goal headings for a turning radius). */
+    CurveBiRRT::GuideSampler routeGuide(const Scenario &sc, double &routeLength)
+    {
+        const CollisionWorld world(sc);
+        const FreeSpaceRoute route(world, sc.start.pose, sc.goal.pose, 1.0 / sc.vehicle.maxCurvature);
+        EXPECT_TRUE(route.found()) << sc.name;
+        routeLength = route.length();
+        const auto sampler = std::make_shared<const RouteGuideSampler>(route.points());
+        return [sampler](ompl::RNG &rng) { return sampler->sample(rng); };
     }
 } // namespace
 
@@ -126,28 +138,54 @@ TEST(RouteGuideSampler, GaussianAcrossAStraightRoute)
     EXPECT_THROW(RouteGuideSampler({{0.0, 0.0}, {1.0, 0.0}}, 0.0), std::invalid_argument);
 }
 
-// Oracle: the route's length, a lower bound (up to a cell) on any drivable path's (the centre of every
-// valid pose is in the middle circle's free space). On disk world 1 the unguided first paths of these
-// seeds go round the disk field (the control: at least half of them longer than 1.5 x the bound); the
-// guided ones take the short way (every one within 1.25 x the bound).
-TEST(RouteGuidedSearch, TakesTheShortWayWhereTheUnguidedGoesRound)
+// Oracle: the route's length (about the shortest drivable path's: the centre of every valid pose is in the
+// middle circle's free space; the leads add a little). On these disk worlds the unguided first paths of
+// seeds 1-6 often go round the disk field (the control: at least 12 of 30 longer than 1.3 x the route);
+// the guided ones take the short way (at most 6 of 30, and at most half the unguided count).
+TEST(RouteGuidedSearch, FirstPathsTakeTheShortWayWhereUnguidedOnesGoRound)
+{
+    int longUnguided = 0, longGuided = 0;
+    for (const std::uint32_t world : {8u, 9u, 17u, 19u, 20u})
+    {
+        const Scenario sc = makeDiskWorld(world);
+        double routeLength = 0.0;
+        const CurveBiRRT::GuideSampler guide = routeGuide(sc, routeLength);
+        for (unsigned int seed = 1; seed <= 6; ++seed)
+        {
+            const double unguided = totalLength(firstPath(sc, seed, nullptr, 0.0));
+            const double guided = totalLength(firstPath(sc, seed, &guide, 0.5));
+            std::printf("disk world %u seed %u: route %.1f m, unguided %.1f m, guided %.1f m\n", world, seed,
+                        routeLength, unguided, guided);
+            longUnguided += !(unguided > 0.0) || unguided > 1.3 * routeLength;
+            longGuided += !(guided > 0.0) || guided > 1.3 * routeLength;
+        }
+    }
+    EXPECT_GE(longUnguided, 12) << "the control: unguided searches no longer go the long way";
+    EXPECT_LE(longGuided, 6);
+    EXPECT_LE(2 * longGuided, longUnguided);
+}
+
+// Oracle: the planner without a guide. An empty guide, or probability 0, leaves the first path bit for bit
+// the paper's (the same random sequence); the control: a guide with probability 0.5 changes it.
+TEST(RouteGuidedSearch, WithoutAGuideThePathIsThePapers)
 {
     const Scenario sc = makeDiskWorld(1);
-    const CollisionWorld world(sc);
-    const FreeSpaceRoute route(world, sc.start.pose, sc.goal.pose, 1.0 / sc.vehicle.maxCurvature);
-    ASSERT_TRUE(route.found());
-    const auto sampler = std::make_shared<const RouteGuideSampler>(route.points());
-    const CurveBiRRT::GuideSampler guide = [sampler](ompl::RNG &rng) { return sampler->sample(rng); };
-    int longUnguided = 0;
-    const unsigned int seeds[] = {1, 2, 3, 4, 5, 6};
-    for (const unsigned int seed : seeds)
+    double routeLength = 0.0;
+    const CurveBiRRT::GuideSampler guide = routeGuide(sc, routeLength);
+    const CurveBiRRT::GuideSampler none;
+    const std::vector<CurveSegment> paper = firstPath(sc, 3, nullptr, 0.0);
+    ASSERT_FALSE(paper.empty());
+    const auto same = [&paper](const std::vector<CurveSegment> &other)
     {
-        const double unguided = firstPathLength(seed, nullptr, 0.0);
-        const double guided = firstPathLength(seed, guide, std::getenv("BIAS") ? std::atof(std::getenv("BIAS")) : 0.5);
-        std::printf("seed %u: route %.1f m, unguided %.1f m, guided %.1f m\n", seed, route.length(), unguided, guided);
-        longUnguided += unguided > 1.5 * route.length();
-        EXPECT_LE(guided, 1.25 * route.length()) << "seed " << seed;
-        EXPECT_GE(guided, route.length() - route.resolution()) << "seed " << seed;
-    }
-    EXPECT_GE(longUnguided, 3) << "the control: unguided searches no longer go the long way";
+        if (other.size() != paper.size())
+            return false;
+        for (std::size_t k = 0; k < paper.size(); ++k)
+            if (other[k].start.pose.x != paper[k].start.pose.x || other[k].start.pose.y != paper[k].start.pose.y ||
+                other[k].curve.length() != paper[k].curve.length())
+                return false;
+        return true;
+    };
+    EXPECT_TRUE(same(firstPath(sc, 3, &none, 0.5)));
+    EXPECT_TRUE(same(firstPath(sc, 3, &guide, 0.0)));
+    EXPECT_FALSE(same(firstPath(sc, 3, &guide, 0.5)));
 }

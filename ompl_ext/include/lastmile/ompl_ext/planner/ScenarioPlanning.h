@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,16 +66,16 @@ namespace lastmile
          */
         double restartShare{0.0};
         /**
-         * In [0, 1]: the guided searches draw this share of their samples that are not the mixture's around the
-         * shortest free-space route of the footprint centre (FreeSpaceRoute, computed once within the budget;
-         * RouteGuideSampler), the rest as the paper. The route leads a search into the homotopy class of the
-         * shortest path instead of the one its luck finds. 0 (or no route): no search is guided.
+         * In [0, 1]: the guided searches (see \e guidedSearches) draw this share of their samples that are not the
+         * mixture's around the shortest free-space route of the footprint centre (FreeSpaceRoute, computed once,
+         * within the budget; RouteGuideSampler), the rest as the paper. The route leads a search into the
+         * homotopy class of the shortest path instead of the one its luck finds. 0 (or no route): the paper's
+         * sampling.
          */
         double routeBias{0.0};
-        /** With \e routeBias: the first search is guided too. */
-        bool guideFirstSearch{false};
-        /** With \e routeBias: the first this many restarts (see \e restartShare) are guided, the others not. */
-        unsigned int guidedRestarts{0};
+        /** With \e routeBias: the first this many searches are guided, counting the first search and then the
+            restarts in order (EVERY_SEARCH: all of them). */
+        unsigned int guidedSearches{0};
         /** The free-space route's grid cell side, m (FreeSpaceRoute). */
         double routeResolution{FreeSpaceRoute::DEFAULT_RESOLUTION};
         /** Shorten the path with CurvePathShortcutter after the search. */
@@ -110,22 +111,20 @@ namespace lastmile
         (ScenarioPlanningOptions::restartShare). */
     constexpr double DEFAULT_RESTART_SHARE = 0.25;
 
-    /** \brief The share of the guided searches' non-mixture samples drawn around the free-space route in the
-        default improvement (ScenarioPlanningOptions::routeBias). */
+    /** \brief The share of the searches' non-mixture samples drawn around the free-space route in the default
+        improvement with a finite time (ScenarioPlanningOptions::routeBias; every search guided). */
     constexpr double DEFAULT_ROUTE_BIAS = 0.5;
 
-    /** \brief The restarts of the default improvement that are guided by the free-space route, the first ones
-        (ScenarioPlanningOptions::guidedRestarts). */
-    constexpr unsigned int DEFAULT_GUIDED_RESTARTS = 1;
+    /** \brief ScenarioPlanningOptions::guidedSearches for every search. */
+    constexpr unsigned int EVERY_SEARCH = std::numeric_limits<unsigned int>::max();
 
     /**
      * \brief The default path quality: the first path improved for \e improvementTime s, by searches
      * restarted every DEFAULT_RESTART_SHARE of it (each improved in CurveBiRRT's anytime mode; the
-     * cheapest route kept; the first DEFAULT_GUIDED_RESTARTS restarts guided by the free-space route with
-     * DEFAULT_ROUTE_BIAS), or with an infinite \e improvementTime by one search until
-     * ScenarioPlanningOptions::improvementStop or the search's condition; then shortened by
-     * CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal
-     * admits any). The one place where the default pipeline is made.
+     * cheapest route kept; every search guided by the free-space route with DEFAULT_ROUTE_BIAS), or with an infinite \e
+     * improvementTime by one search until ScenarioPlanningOptions::improvementStop or the search's condition; then
+     * shortened by CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal admits
+     * any). The one place where the default pipeline is made.
      */
     ScenarioPlanningOptions defaultQualityOptions(double improvementTime);
 
