@@ -105,8 +105,9 @@ namespace lastmile
         /**
          * The guide of \e scenario's searches: points around the free-space route of the footprint centre from
          * the start to the goal pose, led out of the start and into the goal along their headings for a turning
-         * radius (none when there is no route or no FootprintValidityChecker to find it
-         * with); its length and wall time go to \e plan.
+         * radius (none when there is no route, no FootprintValidityChecker to find it with, or the car may
+         * reverse: the route leads out of the start and into the goal forwards); its length and wall time go to \e
+         * plan.
          */
         CurveBiRRT::GuideSampler routeGuide(const Scenario &scenario, const ScenarioPlanningOptions &options,
                                             ScenarioPlan &plan)
@@ -114,7 +115,7 @@ namespace lastmile
             const auto start = std::chrono::steady_clock::now();
             const auto *checker = dynamic_cast<const FootprintValidityChecker *>(
                 plan.setup->getSpaceInformation()->getStateValidityChecker().get());
-            if (!checker)
+            if (!checker || scenario.vehicle.maxReverseSpeed > 0.0) // the route is a forward car's
                 return {};
             const FreeSpaceRoute route(checker->world(), scenario.start.pose, scenario.goal.pose,
                                        1.0 / scenario.vehicle.maxCurvature, options.routeResolution);
@@ -165,8 +166,9 @@ namespace lastmile
         ScenarioPlanningOptions options;
         options.improvementTime = improvementTime;
         options.restartShare = DEFAULT_RESTART_SHARE;
-        // The loop's open-ended improvement (infinite, ended by improvementStop) keeps the paper's sampling.
-        if (std::isfinite(improvementTime))
+        // The loop's open-ended improvement (infinite, ended by improvementStop) and a plan without improvement
+        // keep the paper's sampling.
+        if (std::isfinite(improvementTime) && improvementTime > 0.0)
         {
             options.routeBias = DEFAULT_ROUTE_BIAS;
             options.guidedSearches = EVERY_SEARCH;

@@ -69,8 +69,8 @@ namespace lastmile
          * In [0, 1]: the guided searches (see \e guidedSearches) draw this share of their samples that are not the
          * mixture's around the shortest free-space route of the footprint centre (FreeSpaceRoute, computed once,
          * within the budget; RouteGuideSampler), the rest as the paper. The route leads a search into the
-         * homotopy class of the shortest path instead of the one its luck finds. 0 (or no route): the paper's
-         * sampling.
+         * homotopy class of the shortest path instead of the one its luck finds. 0, no route, or a car that may
+         * reverse (the route is a forward car's): the paper's sampling.
          */
         double routeBias{0.0};
         /** With \e routeBias: the first this many searches are guided, counting the first search and then the
@@ -112,7 +112,7 @@ namespace lastmile
     constexpr double DEFAULT_RESTART_SHARE = 0.25;
 
     /** \brief The share of the searches' non-mixture samples drawn around the free-space route in the default
-        improvement with a finite time (ScenarioPlanningOptions::routeBias; every search guided). */
+        improvement of a finite, positive time (ScenarioPlanningOptions::routeBias; every search guided). */
     constexpr double DEFAULT_ROUTE_BIAS = 0.5;
 
     /** \brief ScenarioPlanningOptions::guidedSearches for every search. */
