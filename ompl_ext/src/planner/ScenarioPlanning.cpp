@@ -106,8 +106,7 @@ namespace lastmile
          * The guide of \e scenario's searches: points around the free-space route of the footprint centre from
          * the start to the goal pose, led out of the start and into the goal along their headings for a turning
          * radius (none when there is no route, no FootprintValidityChecker to find it with, or the car may
-         * reverse: the route leads out of the start and into the goal forwards); its length and wall time go to \e
-         * plan.
+         * reverse: the route is a forward car's); its length and wall time go to \e plan.
          */
         CurveBiRRT::GuideSampler routeGuide(const Scenario &scenario, const ScenarioPlanningOptions &options,
                                             ScenarioPlan &plan)

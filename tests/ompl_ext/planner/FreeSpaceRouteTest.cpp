@@ -18,6 +18,7 @@
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
 #include "lastmile/ompl_ext/planner/FreeSpaceRoute.h"
 #include "lastmile/ompl_ext/planner/RouteGuideSampler.h"
+#include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
 
 using namespace lastmile;
@@ -188,4 +189,24 @@ TEST(RouteGuidedSearch, WithoutAGuideThePathIsThePapers)
     EXPECT_TRUE(same(firstPath(sc, 3, &none, 0.5)));
     EXPECT_TRUE(same(firstPath(sc, 3, &guide, 0.0)));
     EXPECT_FALSE(same(firstPath(sc, 3, &guide, 0.5)));
+}
+
+// Oracle: where the defaults guide. A finite improvement guides (a route at least the start-goal distance
+// long, and the path valid by the dense check); the paper's first solution and a car that may reverse are
+// not guided (no route computed).
+TEST(RouteGuidedSearch, DefaultsGuideOnlyAFiniteImprovementOfAForwardCar)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Scenario sc = makeDiskWorld(8);
+    const double distance = std::hypot(sc.goal.pose.x - sc.start.pose.x, sc.goal.pose.y - sc.start.pose.y);
+    const ScenarioPlan guided = planScenario(sc, 0.3, defaultQualityOptions(0.15));
+    ASSERT_TRUE(guided.solved());
+    EXPECT_GE(guided.routeLength, distance);
+    EXPECT_EQ(test::firstPathViolation(sc, guided.segments), "");
+    EXPECT_EQ(planScenario(sc, 0.3, ScenarioPlanningOptions::firstSolution()).routeLength, 0.0);
+    EXPECT_EQ(defaultQualityOptions(0.0).routeBias, 0.0);
+    EXPECT_EQ(defaultQualityOptions(std::numeric_limits<double>::infinity()).routeBias, 0.0);
+    Scenario reversing = sc;
+    reversing.vehicle.maxReverseSpeed = 1.0;
+    EXPECT_EQ(planScenario(reversing, 0.3, defaultQualityOptions(0.15)).routeLength, 0.0);
 }

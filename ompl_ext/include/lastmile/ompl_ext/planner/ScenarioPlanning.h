@@ -159,7 +159,8 @@ namespace lastmile
      * CurvePathOptimizer (the last state's curvature free when the goal is a PoseGoalRegion, which admits
      * any). Moving obstacles are not part of the problem.
      * \throws std::exception when the setup cannot be built (std::invalid_argument from
-     *         makeScenarioSetup(), for an unknown sampling or objective name, ompl::Exception from OMPL)
+     *         makeScenarioSetup(), for an unknown sampling or objective name, a routeBias outside [0, 1] or a
+     *         routeResolution that is not a positive number, ompl::Exception from OMPL)
      */
     ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
