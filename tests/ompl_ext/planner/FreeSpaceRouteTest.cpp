@@ -26,6 +26,9 @@ using namespace lastmile;
 namespace
 {
     const CircleFootprint FOOTPRINT(4.0, 1.8);
+    /** The tight guide's spread along and across the route, m. */
+    constexpr double TIGHT_SIGMA_ALONG = 2.0;
+    constexpr double TIGHT_SIGMA_ACROSS = 1.0;
     const Bounds OPEN_BOUNDS{-20.0, -20.0, 20.0, 20.0};
 
     /** The shortest path from (-a, 0) to (a, 0) round a disc of radius rho at the origin (rho < a):
@@ -55,14 +58,17 @@ namespace
         return planner->solutionSegments();
     }
 
-    /** Samples around \e sc's free-space route (led along the start and goal headings for a turning radius). */
+    /** Samples around \e sc's free-space route (led along the start and goal headings for a turning radius),
+        spread 2 m along and 1 m across it: a first path follows so tight a guide closely (the defaults' wider
+        spread serves the improvement after it). */
     CurveBiRRT::GuideSampler routeGuide(const Scenario &sc, double &routeLength)
     {
         const CollisionWorld world(sc);
         const FreeSpaceRoute route(world, sc.start.pose, sc.goal.pose, 1.0 / sc.vehicle.maxCurvature);
         EXPECT_TRUE(route.found()) << sc.name;
         routeLength = route.length();
-        const auto sampler = std::make_shared<const RouteGuideSampler>(route.points());
+        const auto sampler =
+            std::make_shared<const RouteGuideSampler>(route.points(), TIGHT_SIGMA_ALONG, TIGHT_SIGMA_ACROSS);
         return [sampler](ompl::RNG &rng) { return sampler->sample(rng); };
     }
 } // namespace

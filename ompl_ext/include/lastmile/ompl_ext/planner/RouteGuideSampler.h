@@ -20,10 +20,11 @@ namespace lastmile
     class RouteGuideSampler
     {
     public:
-        /** \brief Default spread along the route, m: samples lead the trees along it. */
-        static constexpr double DEFAULT_SIGMA_ALONG = 2.0;
-        /** \brief Default spread across the route, m: as the paper's mixture (CurveBiRRT's mixture sigma). */
-        static constexpr double DEFAULT_SIGMA_ACROSS = 1.0;
+        /** \brief Default spread along the route, m (about a car length): samples lead the trees along it. */
+        static constexpr double DEFAULT_SIGMA_ALONG = 4.0;
+        /** \brief Default spread across the route, m (about a car width): the trees grow curves the car can drive
+            near the route, not only against the corners it is pulled taut round. */
+        static constexpr double DEFAULT_SIGMA_ACROSS = 2.0;
 
         explicit RouteGuideSampler(std::vector<Eigen::Vector2d> route, double sigmaAlong = DEFAULT_SIGMA_ALONG,
                                    double sigmaAcross = DEFAULT_SIGMA_ACROSS);
