@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "lastmile/core/Scenario.h"
 #include "lastmile/ompl_ext/planner/CurveBiRRT.h"
+#include "lastmile/ompl_ext/planner/FreeSpaceRoute.h"
 #include "lastmile/ompl_ext/spaces/CurveSegment.h"
 
 namespace lastmile
@@ -63,6 +65,19 @@ namespace lastmile
          * it.
          */
         double restartShare{0.0};
+        /**
+         * In [0, 1]: the guided searches (see \e guidedSearches) draw this share of their samples that are not the
+         * mixture's around the shortest free-space route of the footprint centre (FreeSpaceRoute, computed once,
+         * within the budget; RouteGuideSampler), the rest as the paper. The route leads a search into the
+         * homotopy class of the shortest path instead of the one its luck finds. 0, no route, or a car that may
+         * reverse (the route is a forward car's): the paper's sampling.
+         */
+        double routeBias{0.0};
+        /** With \e routeBias: the first this many searches are guided, counting the first search and then the
+            restarts in order (EVERY_SEARCH: all of them). */
+        unsigned int guidedSearches{0};
+        /** The free-space route's grid cell side, m (FreeSpaceRoute). */
+        double routeResolution{FreeSpaceRoute::DEFAULT_RESOLUTION};
         /** Shorten the path with CurvePathShortcutter after the search. */
         bool shortcut{false};
         /** The shortcut's own budget, s of wall time from the end of the search; 0: it runs under the
@@ -96,13 +111,20 @@ namespace lastmile
         (ScenarioPlanningOptions::restartShare). */
     constexpr double DEFAULT_RESTART_SHARE = 0.25;
 
+    /** \brief The share of the searches' non-mixture samples drawn around the free-space route in the default
+        improvement of a finite, positive time (ScenarioPlanningOptions::routeBias; every search guided). */
+    constexpr double DEFAULT_ROUTE_BIAS = 0.5;
+
+    /** \brief ScenarioPlanningOptions::guidedSearches for every search. */
+    constexpr unsigned int EVERY_SEARCH = std::numeric_limits<unsigned int>::max();
+
     /**
      * \brief The default path quality: the first path improved for \e improvementTime s, by searches
      * restarted every DEFAULT_RESTART_SHARE of it (each improved in CurveBiRRT's anytime mode; the
-     * cheapest route kept), or with an infinite \e improvementTime by one search until
-     * ScenarioPlanningOptions::improvementStop or the search's condition; then shortened by
-     * CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal
-     * admits any). The one place where the default pipeline is made.
+     * cheapest route kept; every search guided by the free-space route with DEFAULT_ROUTE_BIAS), or with an infinite \e
+     * improvementTime by one search until ScenarioPlanningOptions::improvementStop or the search's condition; then
+     * shortened by CurvePathShortcutter and smoothed by CurvePathOptimizer (the end curvature free when the goal admits
+     * any). The one place where the default pipeline is made.
      */
     ScenarioPlanningOptions defaultQualityOptions(double improvementTime);
 
@@ -112,6 +134,8 @@ namespace lastmile
         ScenarioPlanStatus status{ScenarioPlanStatus::NoPath};
         /** The path (shortened and optimised when asked); empty unless status is Solved. */
         std::vector<CurveSegment> segments;
+        double routeLength{0.0};     ///< m, the free-space route of a guided search (0: none computed or found)
+        double routeMs{0.0};         ///< wall time of the free-space route, within solveMs
         double firstPathLength{0.0}; ///< m, the first search's first path
         double rawLength{0.0};       ///< m, the searches' best route before the shortcut and the optimiser
         double length{0.0};          ///< m, the returned path
@@ -135,7 +159,8 @@ namespace lastmile
      * CurvePathOptimizer (the last state's curvature free when the goal is a PoseGoalRegion, which admits
      * any). Moving obstacles are not part of the problem.
      * \throws std::exception when the setup cannot be built (std::invalid_argument from
-     *         makeScenarioSetup(), for an unknown sampling or objective name, ompl::Exception from OMPL)
+     *         makeScenarioSetup(), for an unknown sampling or objective name, a routeBias outside [0, 1] or a
+     *         routeResolution that is not a positive number, ompl::Exception from OMPL)
      */
     ScenarioPlan planScenario(const Scenario &scenario, const TerminationConditionFactory &stop,
                               const ScenarioPlanningOptions &options = ScenarioPlanningOptions());
