@@ -40,6 +40,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "lastmile/core/CpuTime.h"
 #include "lastmile/core/DiskWorld.h"
 #include "lastmile/core/GeneratedParking.h"
 #include "lastmile/core/ScenarioIO.h"
@@ -141,6 +142,10 @@ namespace
         int currentIndex{0};
         std::chrono::steady_clock::time_point started;
         std::atomic<double> firstSolution{-1.0};
+        /** The thread's CPU time at the run's start (the solves run in this thread, useThreads off), s. */
+        double startedCpu{0.0};
+        /** The thread's CPU time from the run's start to the first solution, s. */
+        std::atomic<double> firstSolutionCpu{-1.0};
     };
 
     /** The tree nodes of a lastmile planner (CurveBiRRT or ImprovingCurveBiRRT, its first search's). */
@@ -210,6 +215,9 @@ namespace
         // Planners that stop at their first solution report nothing intermediate: their time is it.
         const double first = ctx.firstSolution.load();
         run["time to first solution REAL"] = first >= 0.0 ? ompl::toString(first) : run["time REAL"];
+        // Its CPU share: on a shared machine the wall time also holds the time other work had the core.
+        if (const double cpu = ctx.firstSolutionCpu.load(); cpu >= 0.0)
+            run["cpu to first solution REAL"] = ompl::toString(cpu);
         addImprovementMetrics(planner, run);
     }
 
@@ -231,8 +239,11 @@ namespace
             [ctx](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost)
             {
                 if (ctx->firstSolution.load() < 0.0)
+                {
                     ctx->firstSolution =
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx->started).count();
+                    ctx->firstSolutionCpu = lastmile::threadCpuSeconds() - ctx->startedCpu;
+                }
             });
         b.setPreRunEvent(
             [ctx](const ob::PlannerPtr &planner)
@@ -249,6 +260,8 @@ namespace
                     improving->setSeed(static_cast<unsigned>(index + 1));
                 }
                 ctx->firstSolution = -1.0;
+                ctx->firstSolutionCpu = -1.0;
+                ctx->startedCpu = lastmile::threadCpuSeconds();
                 ctx->started = std::chrono::steady_clock::now();
             });
         b.setPostRunEvent([ctx](const ob::PlannerPtr &planner, ot::Benchmark::RunProperties &run)

@@ -91,6 +91,8 @@ namespace lastmile
                              &CurveBiRRT::getConnectionRadius, "0.1:0.1:20.");
         declareParam<double>("connection_max_angle", this, &CurveBiRRT::setConnectionMaxAngle,
                              &CurveBiRRT::getConnectionMaxAngle, "0.05:0.05:3.14");
+        declareParam<double>("connection_guess_factor", this, &CurveBiRRT::setConnectionGuessFactor,
+                             &CurveBiRRT::getConnectionGuessFactor, "0.:0.1:10.");
         // Whole-number parameters are parsed here, not by OMPL's conversion, which wraps "-1" to 4294967295
         // and truncates "4.7" to 4 without a word: a value that is not a whole number in range is rejected.
         declareUnsignedParam("ellipse_growth_iterations", &CurveBiRRT::setEllipseGrowthIterations,
@@ -195,6 +197,12 @@ namespace lastmile
     {
         requireFinite(a, MIN_CONNECTION_ANGLE, M_PI, "connection_max_angle");
         connectionMaxAngle_ = a;
+    }
+
+    void CurveBiRRT::setConnectionGuessFactor(double factor)
+    {
+        requireFinite(factor, 0.0, 1e6, "connection_guess_factor");
+        connectionGuessFactor_ = factor;
     }
 
     void CurveBiRRT::setDuplicateDistance(double d)

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "PlanarNorm.h"
+#include "lastmile/ompl_ext/curves/CurveSolver.h"
 #include "lastmile/ompl_ext/planner/BestByScore.h"
 #include "lastmile/ompl_ext/planner/CurveEntrySelector.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
@@ -68,6 +69,8 @@ namespace lastmile
             return false;
         if (std::abs(std::atan2(rel.y, rel.x)) > bearingLimit)
             return false;
+        if (!guessWithinLimits(from.kappa, to.kappa, rel))
+            return false;
         if (solves)
             ++*solves;
         const CurveSolverResult res = planner_.space_->connect(from, to);
@@ -75,6 +78,24 @@ namespace lastmile
             return false;
         curve = res.curve;
         return true;
+    }
+
+    bool TreeConnector::guessWithinLimits(double kappa0, double kappaF, const Pose2 &rel) const
+    {
+        // Most pairs that pass the rough conditions have no feasible curve, and each costs a Newton solve
+        // (a few iterations, each integrating the curve). The solver's closed-form initial guess says so
+        // first: a pair whose guess exceeds a limit by connection_guess_factor is not solved.
+        const double factor = planner_.connectionGuessFactor_;
+        if (!(factor > 0.0))
+            return true;
+        const VehicleParams &v = planner_.space_->vehicle();
+        double guess[3];
+        CurveSolver::initialGuess(kappa0, kappaF, rel.x, rel.y, normalizeAngle(rel.theta), guess);
+        if (!(guess[2] > 0.0)) // the solver starts only from a positive length
+            return false;
+        const CubicCurvatureCurve curve = CubicCurvatureCurve::fromKnots(kappa0, guess[0], guess[1], kappaF, guess[2]);
+        return curve.maxAbsCurvature() <= factor * v.maxCurvature &&
+               curve.maxAbsCurvatureRate() <= factor * v.maxCurvatureRate;
     }
 
     double TreeConnector::maxLinkLength() const

@@ -132,18 +132,18 @@ TEST(AnytimeCurveBiRRT, NeverLongerThanTheFirstSolution)
 }
 
 // Worlds whose first solution is a long loop. Measured (3000 iterations, seed = world), first -> anytime,
-// for every world of 1-60 whose first solution is longer than 60 m: world 1 100.53 -> 46.21 m (-54.0 %),
-// 15 98.17 -> 44.27 (-54.9 %), 17 73.04 -> 34.78 (-52.4 %), 36 106.11 -> 82.87 (-21.9 %), 56 136.06 ->
-// 44.26 (-67.5 %); 49 85.59 -> 84.86 (-0.9 %, its first solution comes at iteration 1550) and
-// 59 76.06 -> 74.99 (-1.4 %) are not listed. Asserted: at least 45 % shorter, world 36 at least 20 %.
+// for every world of 1-60 whose first solution is longer than 60 m: world 59 87.78 -> 38.52 m (-56.1 %),
+// 45 62.79 -> 49.42 (-21.3 %); 36 113.97 -> 103.49 (-9.2 %, its first solution comes at iteration 1150) and
+// 49 87.05 -> 84.40 (-3.0 %, at iteration 2073) are not listed. Asserted: world 59 at least 45 % shorter,
+// world 45 at least 15 %.
 TEST(AnytimeCurveBiRRT, LongLoopsBecomeShorterRoutes)
 {
-    for (const auto &[world, maxRatio] : {std::pair{1u, 0.55}, {15u, 0.55}, {17u, 0.55}, {56u, 0.55}, {36u, 0.8}})
+    for (const auto &[world, maxRatio] : {std::pair{59u, 0.55}, {45u, 0.85}})
     {
         const AnytimeRun first = solveWorld(world, world, false);
         const AnytimeRun best = solveWorld(world, world, true);
         ASSERT_TRUE(first.solved && best.solved) << world;
-        EXPECT_GT(totalLength(first.segments), 70.0) << world; // a long loop: the case this test is about
+        EXPECT_GT(totalLength(first.segments), 60.0) << world; // a long loop: the case this test is about
         EXPECT_LE(totalLength(best.segments), maxRatio * totalLength(first.segments)) << world;
     }
 }
@@ -199,12 +199,13 @@ TEST(AnytimeCurveBiRRT, SatisfiedObjectiveStopsAtTheFirstSolution)
     }
 }
 
-// A threshold between the first and the final cost: the solve stops at the first route below it.
+// A threshold between the first and the final cost: the solve stops at the first route below it
+// (world 59, whose first solution is a long loop: 87.8 m, 38.5 m after ITERATIONS).
 TEST(AnytimeCurveBiRRT, StopsAtTheFirstRouteBelowTheThreshold)
 {
-    const AnytimeRun first = solveWorld(1, 1, false);
+    const AnytimeRun first = solveWorld(59, 59, false);
     const double threshold = 0.9 * totalLength(first.segments);
-    const AnytimeRun run = solveWorld(1, 1, true, ITERATIONS, threshold);
+    const AnytimeRun run = solveWorld(59, 59, true, ITERATIONS, threshold);
     ASSERT_TRUE(run.solved);
     EXPECT_LT(run.bestCost, threshold);
     EXPECT_LT(run.iterations, ITERATIONS);

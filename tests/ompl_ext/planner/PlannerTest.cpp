@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "lastmile/ompl_ext/planner/EllipseSampler.h"
 #include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/planner/ScenarioSetup.h"
+#include "lastmile/ompl_ext/planner/TreeConnector.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
 #include "lastmile/ompl_ext/spaces/CurveMotionValidator.h"
 #include "lastmile/ompl_ext/spaces/FootprintValidityChecker.h"
@@ -443,6 +445,7 @@ TEST(CurveBiRRT, ParamsRoundTripAndRejectBadValues)
                                               {"eccentricity", "0.6"},
                                               {"connection_radius", "3"},
                                               {"connection_max_angle", "0.8"},
+                                              {"connection_guess_factor", "2"},
                                               {"sampling", "random"},
                                               {"seed", "42"}};
     EXPECT_TRUE(p->params().setParams(values));
@@ -486,6 +489,69 @@ TEST(CurveBiRRT, WholeNumberAndConnectionParamsRejectValuesThatWouldMisbehave)
     EXPECT_FALSE(params.setParam("connection_radius", "1e-6"));
     EXPECT_TRUE(params.setParam("connection_max_angle", "0.05"));
     EXPECT_TRUE(params.setParam("connection_radius", "0.1"));
+    EXPECT_FALSE(params.setParam("connection_guess_factor", "-1"));
+    EXPECT_TRUE(params.setParam("connection_guess_factor", "0"));
+}
+
+namespace
+{
+    /** Pairs (of 20 000 seeded ones) the solver joins feasibly, and of those the guess filter rejects. */
+    struct GuessFilterCount
+    {
+        int feasible{0};
+        int rejected{0};
+        int rejectedFeasible{0};
+    };
+
+    /**
+     * Random pairs as connections meet them: the target 0.5-22 m away within 1 rad of bearing, a heading
+     * change within 1 rad, both curvatures table levels (0, +-kmax/2, +-kmax); every pair solved (brute force).
+     */
+    GuessFilterCount countGuessFilter(const TreeConnector &connector, const CurvatureStateSpace &space)
+    {
+        const double kmax = space.vehicle().maxCurvature;
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> distance(0.5, 22.0), angle(-1.0, 1.0);
+        std::uniform_int_distribution<int> level(-2, 2);
+        GuessFilterCount count;
+        for (int i = 0; i < 20000; ++i)
+        {
+            const double d = distance(rng), bearing = angle(rng), turn = angle(rng);
+            PathNode from, to;
+            from.kappa = 0.5 * kmax * level(rng);
+            to.kappa = 0.5 * kmax * level(rng);
+            to.pose = Pose2{d * std::cos(bearing), d * std::sin(bearing), turn};
+            const bool feasible = space.connect(from, to).feasible();
+            const bool rejected = !connector.guessWithinLimits(from.kappa, to.kappa, to.pose);
+            count.feasible += feasible;
+            count.rejected += rejected;
+            count.rejectedFeasible += feasible && rejected;
+        }
+        return count;
+    }
+} // namespace
+
+// The connection guess filter (connection_guess_factor, default 1.5) skips the solve of pairs whose solver
+// guess is far over a limit: none of them has a feasible curve, and most pairs are skipped. Control: at a
+// factor of 0.8 pairs with a feasible curve are skipped too.
+TEST(TreeConnector, GuessFilterSkipsOnlyPairsWithoutAFeasibleCurve)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto ss = makeScenarioSetup(makeDiskWorld(1));
+    auto planner = std::dynamic_pointer_cast<CurveBiRRT>(ss->getPlanner());
+    ss->setup();
+    const auto &space = *ss->getStateSpace()->as<CurvatureStateSpace>();
+    const TreeConnector connector(*planner);
+    ASSERT_EQ(planner->getConnectionGuessFactor(), 1.5);
+    const GuessFilterCount standard = countGuessFilter(connector, space);
+    EXPECT_GT(standard.feasible, 1000);
+    EXPECT_GT(standard.rejected, 5000);
+    EXPECT_EQ(standard.rejectedFeasible, 0);
+
+    planner->setConnectionGuessFactor(0.8);
+    EXPECT_GT(countGuessFilter(connector, space).rejectedFeasible, 0);
+    planner->setConnectionGuessFactor(0.0); // off: every pair is solved
+    EXPECT_EQ(countGuessFilter(connector, space).rejected, 0);
 }
 
 // A table file that cannot be written (or read) is reported as an ompl::Exception from setup(), which an

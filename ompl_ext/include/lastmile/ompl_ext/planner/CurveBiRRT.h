@@ -159,6 +159,13 @@ namespace lastmile
         void setConnectionMaxAngle(double a);
         double getConnectionMaxAngle() const { return connectionMaxAngle_; }
         /**
+         * \brief A connection curve is solved only when the boundary-value solver's initial guess for it stays
+         * within this factor of the curvature and the curvature-rate limit (0: every pair that passes the
+         * rough conditions is solved). Default 1.5: no guess above it gave a feasible curve on the disk worlds.
+         */
+        void setConnectionGuessFactor(double factor);
+        double getConnectionGuessFactor() const { return connectionGuessFactor_; }
+        /**
          * \brief Duplicate pruning: a table step (extension or steering step) whose end lies within this
          * distance (m) of a node of the same tree with a heading within duplicateAngle and the same
          * curvature is not added (it is marked tried, like a colliding one). 0: off (every valid step is added).
@@ -406,8 +413,9 @@ namespace lastmile
         double eccentricity_{0.6};
         unsigned int ellipseGrowthIterations_{1000};
         unsigned int mixtureStallIterations_{0};
-        double connectionRadius_{8.0};
+        double connectionRadius_{15.0};
         double connectionMaxAngle_{1.0};
+        double connectionGuessFactor_{1.5};
         double duplicateDistance_{0.3};
         double duplicateAngle_{0.1};
         bool useMixture_{true};

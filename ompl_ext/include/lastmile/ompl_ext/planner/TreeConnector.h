@@ -51,6 +51,12 @@ namespace lastmile
          */
         bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                        int *solves = nullptr) const;
+        /**
+         * \brief False when the boundary-value solver's initial guess for the curve from curvature \e kappa0 to
+         * the pose \e rel (in the start's frame) with curvature \e kappaF exceeds the curvature or the rate limit
+         * by more than the planner's connection_guess_factor (0: always true).
+         */
+        bool guessWithinLimits(double kappa0, double kappaF, const Pose2 &rel) const;
         /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
         double maxLinkLength() const;
 
