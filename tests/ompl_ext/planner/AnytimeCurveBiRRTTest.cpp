@@ -103,19 +103,18 @@ namespace
         return true;
     }
 
-    /** Disk worlds 1-20, planner seed = world; world 4 is not solved within ITERATIONS (either mode). */
+    /** Disk worlds 1-20, planner seed = world: each is solved within ITERATIONS (both modes). */
     std::vector<unsigned> solvedWorlds()
     {
         std::vector<unsigned> worlds;
         for (unsigned w = 1; w <= 20; ++w)
-            if (w != 4)
-                worlds.push_back(w);
+            worlds.push_back(w);
         return worlds;
     }
 } // namespace
 
 // The first solution is the first candidate route, so the best one is never longer. Measured (3000
-// iterations, seed = world): shorter on 17 of these 19 worlds, equal on worlds 12 and 20.
+// iterations, seed = world): shorter on all 20 worlds (by 0.3-32 %).
 TEST(AnytimeCurveBiRRT, NeverLongerThanTheFirstSolution)
 {
     for (const unsigned world : solvedWorlds())
