@@ -12,7 +12,8 @@ namespace lastmile
     /**
      * \brief The ways CurveBiRRT joins its two trees after a new node m: from m to the other tree's nodes
      * within the connection radius (nearest first, at most MAX_CONNECTION_ATTEMPTS boundary-value
-     * solves), a direct curve solved online; for the nearest candidates also two curves through a free
+     * solves, a pair solved only when the solver's guess is within connection_guess_factor of the
+     * limits), a direct curve solved online; for the nearest candidates also two curves through a free
      * state near the chord's middle, and a table curve followed by a solved one; and when none joins, a
      * steering connection (RRT-Connect's "connect" for a car): m's tree grows a few table curves towards
      * the pose of the best-placed nearby node of the other tree, trying the direct curve after each.
