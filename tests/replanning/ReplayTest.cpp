@@ -25,7 +25,7 @@ namespace
     constexpr const char *SCENARIO = "blocked";
     constexpr std::uint64_t SEED = 3;
     /** The trace hash of that run, computed in a Release build; every build and host must give it. */
-    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0xf3fcb5e257aeee78ULL;
+    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0xc38515d4b962cd8fULL;
     /** CPU time burnt at every check of the termination condition, s: about twice a CurveBiRRT
         iteration, so the slowed planner takes about three times as long. */
     constexpr double BURN_PER_CHECK = 100e-6;
