@@ -12,7 +12,8 @@ namespace lastmile
     /**
      * \brief The ways CurveBiRRT joins its two trees after a new node m: from m to the other tree's nodes
      * within the connection radius (nearest first, at most MAX_CONNECTION_ATTEMPTS boundary-value
-     * solves), a direct curve solved online; for the nearest candidates also two curves through a free
+     * solves, a pair solved only when the solver's guess is within connection_guess_factor of the
+     * limits), a direct curve solved online; for the nearest candidates also two curves through a free
      * state near the chord's middle, and a table curve followed by a solved one; and when none joins, a
      * steering connection (RRT-Connect's "connect" for a car): m's tree grows a few table curves towards
      * the pose of the best-placed nearby node of the other tree, trying the direct curve after each.
@@ -51,6 +52,12 @@ namespace lastmile
          */
         bool solveLink(const PathNode &from, const PathNode &to, double maxLength, CubicCurvatureCurve &curve,
                        int *solves = nullptr) const;
+        /**
+         * \brief False when the boundary-value solver's initial guess for the curve from curvature \e kappa0 to
+         * the pose \e rel (in the start's frame) with curvature \e kappaF exceeds the curvature or the rate limit
+         * by more than the planner's connection_guess_factor (0: always true).
+         */
+        bool guessWithinLimits(double kappa0, double kappaF, const Pose2 &rel) const;
         /** \brief Longest direct connection curve (split into pieces shorter than the car), m. */
         double maxLinkLength() const;
 
