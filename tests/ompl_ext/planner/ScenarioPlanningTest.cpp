@@ -30,8 +30,7 @@ namespace
 
 // Oracle: the costs the searches report, in order. Every one reported is below all before it, the first
 // is the first search's first path and the route kept is the last (the lowest); a variant that kept the
-// last search's route instead fails when an earlier search found the better one. Seed 1's first route
-// on this world goes round the disks (about 100 m against about 45 m for the way through).
+// last search's route instead fails when an earlier search found the better one.
 TEST(ScenarioPlanning, RestartsKeepTheCheapestRouteOfAllSearches)
 {
     std::vector<double> costs;
