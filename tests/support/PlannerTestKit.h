@@ -40,16 +40,22 @@ namespace lastmile::test
 
     /**
      * \brief The BVP curves through \e nodes, each split into pieces shorter than \e maxPiece, s counted
-     * from 0 (a leg the solver finds no curve for is its last iterate: check the path).
+     * from 0 (a leg the solver finds no curve for is its last iterate: check the path); leg k driven
+     * backwards when \e reversed[k] (all forward when \e reversed is empty).
      */
     inline std::vector<CurveSegment> curvesThrough(const CurvatureStateSpace &space, const std::vector<PathNode> &nodes,
-                                                   double maxPiece)
+                                                   double maxPiece, const std::vector<bool> &reversed = {})
     {
         std::vector<CurveSegment> path;
         for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-            for (const CurveSegment &piece :
-                 splitCurve(nodes[k], space.connect(nodes[k], nodes[k + 1]).curve, maxPiece))
+        {
+            PathNode from = nodes[k];
+            from.reverse = k < reversed.size() && reversed[k];
+            const CubicCurvatureCurve curve = from.reverse ? space.connectBackwards(from, nodes[k + 1]).curve
+                                                           : space.connect(from, nodes[k + 1]).curve;
+            for (const CurveSegment &piece : splitCurve(from, curve, maxPiece))
                 path.push_back(piece);
+        }
         double s = 0.0;
         for (CurveSegment &seg : path)
         {

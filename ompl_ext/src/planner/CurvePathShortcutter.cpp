@@ -48,18 +48,11 @@ namespace lastmile
         return path;
     }
 
-    bool CurvePathShortcutter::shortcutOnce(std::vector<CurveSegment> &segments,
-                                            const ob::PlannerTerminationCondition &ptc) const
+    bool CurvePathShortcutter::greedyPass(std::vector<CurveSegment> &segments,
+                                          const ob::PlannerTerminationCondition &ptc, const std::vector<double> &along,
+                                          const Replacer &replace) const
     {
         const std::size_t n = segments.size();
-        if (n < 2)
-            return false;
-        // Vertex k is segment k's start (k < n) or the path's end (k = n); along[k] its arc length.
-        std::vector<double> along(n + 1, 0.0);
-        for (std::size_t k = 0; k < n; ++k)
-            along[k + 1] = along[k] + segments[k].curve.length();
-        const auto vertex = [&](std::size_t k) { return k < n ? segments[k].start : segments[n - 1].end(); };
-
         std::vector<CurveSegment> out;
         std::vector<CurveSegment> pieces;
         bool changed = false;
@@ -71,7 +64,7 @@ namespace lastmile
                 ++reach;
             std::size_t joined = i + 1;
             for (std::size_t j = reach; j >= i + 2 && !ptc(); --j)
-                if (replacement(vertex(i), vertex(j), along[j] - along[i], pieces))
+                if (replace(i, j, pieces))
                 {
                     joined = j;
                     break;
@@ -94,6 +87,22 @@ namespace lastmile
         }
         segments = std::move(out);
         return changed;
+    }
+
+    bool CurvePathShortcutter::shortcutOnce(std::vector<CurveSegment> &segments,
+                                            const ob::PlannerTerminationCondition &ptc) const
+    {
+        const std::size_t n = segments.size();
+        if (n < 2)
+            return false;
+        // Vertex k is segment k's start (k < n) or the path's end (k = n); along[k] its arc length.
+        std::vector<double> along(n + 1, 0.0);
+        for (std::size_t k = 0; k < n; ++k)
+            along[k + 1] = along[k] + segments[k].curve.length();
+        const auto vertex = [&](std::size_t k) { return k < n ? segments[k].start : segments[n - 1].end(); };
+        return greedyPass(segments, ptc, along,
+                          [&](std::size_t i, std::size_t j, std::vector<CurveSegment> &pieces)
+                          { return replacement(vertex(i), vertex(j), along[j] - along[i], pieces); });
     }
 
     void CurvePathShortcutter::setReversingCosts(const ReversingCosts &costs)
@@ -133,48 +142,19 @@ namespace lastmile
         const auto cuspAt = [&](std::size_t k) // at vertex k, 0 < k < n
         { return k > 0 && k < n && segments[k].start.reverse != segments[k - 1].start.reverse ? 1 : 0; };
 
-        std::vector<CurveSegment> out;
-        std::vector<CurveSegment> pieces;
-        bool changed = false;
-        std::size_t i = 0;
-        while (i < n)
-        {
-            std::size_t reach = i + 1;
-            while (reach < n && along[reach + 1] - along[i] <= maxShortcutLength_)
-                ++reach;
-            std::size_t joined = i + 1;
-            for (std::size_t j = reach; j >= i + 2 && !ptc(); --j)
+        return greedyPass(
+            segments, ptc, along,
+            [&](std::size_t i, std::size_t j, std::vector<CurveSegment> &pieces)
             {
                 if (cuspsWithin(i, j) == 0)
-                    continue; // a run of one direction: shortcut()'s
+                    return false; // a run of one direction: shortcut()'s
                 const double replaced =
                     driving[j] - driving[i] + costs_.cuspPenalty * (cuspsWithin(i, j) + cuspAt(i) + cuspAt(j));
                 const std::optional<bool> before =
                     i > 0 ? std::optional<bool>(segments[i - 1].start.reverse) : std::nullopt;
                 const std::optional<bool> after = j < n ? std::optional<bool>(segments[j].start.reverse) : std::nullopt;
-                if (crossingReplacement(vertex(i), vertex(j), before, after, replaced - MIN_SAVING, pieces))
-                {
-                    joined = j;
-                    break;
-                }
-            }
-            if (joined == i + 1)
-                out.push_back(segments[i]);
-            else
-            {
-                out.insert(out.end(), pieces.begin(), pieces.end());
-                changed = true;
-            }
-            i = joined;
-        }
-        double s = segments.front().start.s;
-        for (CurveSegment &seg : out)
-        {
-            seg.start.s = s;
-            s += seg.curve.length();
-        }
-        segments = std::move(out);
-        return changed;
+                return crossingReplacement(vertex(i), vertex(j), before, after, replaced - MIN_SAVING, pieces);
+            });
     }
 
     bool CurvePathShortcutter::crossingReplacement(const PathNode &from, const PathNode &to,

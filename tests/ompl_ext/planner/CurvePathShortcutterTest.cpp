@@ -123,30 +123,6 @@ TEST(CurvePathShortcutter, RejectsBadSettingsAndOtherSpaces)
 
 namespace
 {
-    /** The reversing open world's legs through \e nodes, each driven backwards when its flag says so, split. */
-    std::vector<CurveSegment> legs(const CurvatureStateSpace &space,
-                                   const std::vector<std::pair<PathNode, bool>> &nodes, double maxPiece)
-    {
-        std::vector<CurveSegment> path;
-        for (std::size_t k = 0; k + 1 < nodes.size(); ++k)
-        {
-            PathNode from = nodes[k].first;
-            from.reverse = nodes[k].second;
-            const PathNode &to = nodes[k + 1].first;
-            const CurveSolverResult res = from.reverse ? space.connectBackwards(from, to) : space.connect(from, to);
-            EXPECT_TRUE(res.feasible()) << "leg " << k;
-            for (const CurveSegment &piece : splitCurve(from, res.curve, maxPiece))
-                path.push_back(piece);
-        }
-        double s = 0.0;
-        for (CurveSegment &seg : path)
-        {
-            seg.start.s = s;
-            s += seg.curve.length();
-        }
-        return path;
-    }
-
     int cuspCount(const std::vector<CurveSegment> &path)
     {
         int cusps = 0;
@@ -169,10 +145,8 @@ TEST(CurvePathShortcutter, DrivesOutCuspsTheRouteDoesNotNeed)
     ASSERT_TRUE(space.reversing());
     CurvePathShortcutter shortcutter(ss->getSpaceInformation());
     const double piece = shortcutter.getMaxPieceLength();
-    const std::vector<CurveSegment> backAndForth = legs(
-        space,
-        {{test::node(0, 0), false}, {test::node(12, 0), true}, {test::node(8, 0), false}, {test::node(30, 0), false}},
-        piece);
+    const std::vector<CurveSegment> backAndForth = test::curvesThrough(
+        space, {test::node(0, 0), test::node(12, 0), test::node(8, 0), test::node(30, 0)}, piece, {false, true, false});
     ASSERT_EQ(cuspCount(backAndForth), 2);
     ASSERT_EQ(test::firstPathViolation(sc, backAndForth), "");
     const std::vector<CurveSegment> perStretch = processPerStretch(
@@ -188,7 +162,7 @@ TEST(CurvePathShortcutter, DrivesOutCuspsTheRouteDoesNotNeed)
 
     sc.goal.pose = {-5.0, 0.0, 0.0};
     const std::vector<CurveSegment> overshoot =
-        legs(space, {{test::node(0, 0), false}, {test::node(10, 0), true}, {test::node(-5, 0), true}}, piece);
+        test::curvesThrough(space, {test::node(0, 0), test::node(10, 0), test::node(-5, 0)}, piece, {false, true});
     ASSERT_EQ(cuspCount(overshoot), 1);
     const std::vector<CurveSegment> back = shortcutter.shortcutAcrossCusps(overshoot);
     EXPECT_EQ(cuspCount(back), 0);
