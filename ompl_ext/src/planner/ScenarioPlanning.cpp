@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "lastmile/ompl_ext/objectives/ObjectiveFactory.h"
 #include "lastmile/ompl_ext/planner/CurvePathOptimizer.h"
@@ -143,7 +144,9 @@ namespace lastmile
             planner->setImprovementTime(searchImprovement);
             planner->setProblemDefinition(plan.setup->getProblemDefinition());
             planner->setup();
-            double best = plan.planner->bestCost();
+            const auto score = [&options](double cost, const std::vector<CurveSegment> &segments)
+            { return cost * (1.0 + options.restartWiggleCost * curvatureSignChanges(segments)); };
+            double best = score(plan.planner->bestCost(), plan.segments);
             for (unsigned int k = 1; !restarts(); ++k)
             {
                 planner->clear();
@@ -151,20 +154,41 @@ namespace lastmile
                 planner->setGuideSampler(k < options.guidedSearches ? guide : CurveBiRRT::GuideSampler(),
                                          options.routeBias);
                 const ScenarioPlanStatus status = scenarioPlanStatus(planner->solve(restarts));
-                if (status == ScenarioPlanStatus::Solved && planner->bestCost() < best)
+                if (status != ScenarioPlanStatus::Solved)
+                    continue;
+                std::vector<CurveSegment> segments = planner->solutionSegments();
+                const double candidate = score(planner->bestCost(), segments);
+                if (candidate < best)
                 {
-                    best = planner->bestCost();
-                    plan.segments = planner->solutionSegments();
+                    best = candidate;
+                    plan.segments = std::move(segments);
                 }
             }
         }
     } // namespace
+
+    int curvatureSignChanges(const std::vector<CurveSegment> &segments)
+    {
+        if (segments.empty())
+            return 0;
+        int changes = 0, lastSign = 0;
+        for (const PathNode &node : sampleSegments(segments, WIGGLE_SPACING))
+        {
+            if (std::abs(node.kappa) <= WIGGLE_CURVATURE)
+                continue;
+            const int sign = node.kappa > 0.0 ? 1 : -1;
+            changes += lastSign != 0 && sign != lastSign ? 1 : 0;
+            lastSign = sign;
+        }
+        return changes;
+    }
 
     ScenarioPlanningOptions defaultQualityOptions(double improvementTime)
     {
         ScenarioPlanningOptions options;
         options.improvementTime = improvementTime;
         options.restartShare = DEFAULT_RESTART_SHARE;
+        options.restartWiggleCost = DEFAULT_RESTART_WIGGLE_COST;
         // The loop's open-ended improvement (infinite, ended by improvementStop) and a plan without improvement
         // keep the paper's sampling.
         if (std::isfinite(improvementTime) && improvementTime > 0.0)

@@ -1,5 +1,6 @@
 // The free-space route of the footprint centre against closed forms, and the route-guided search: a
-// guided CurveBiRRT takes the short way round a disk field where the unguided one goes the long way.
+// guided CurveBiRRT takes the short way round a disk field where the unguided one goes the long way; the
+// curvature sign changes the searches' routes are compared by.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -215,4 +216,38 @@ TEST(RouteGuidedSearch, DefaultsGuideOnlyAFiniteImprovementOfAForwardCar)
     Scenario reversing = sc;
     reversing.vehicle.maxReverseSpeed = 1.0;
     EXPECT_EQ(planScenario(reversing, 0.3, defaultQualityOptions(0.15)).routeLength, 0.0);
+}
+
+namespace
+{
+    /** Consecutive arcs of constant curvature \e kappas (1/m), each \e length m, from the origin. */
+    std::vector<CurveSegment> arcs(const std::vector<double> &kappas, double length)
+    {
+        std::vector<CurveSegment> segments;
+        PathNode start;
+        for (const double kappa : kappas)
+        {
+            start.kappa = kappa;
+            segments.push_back({start, CubicCurvatureCurve(kappa, 0.0, 0.0, 0.0, length)});
+            start = segments.back().end();
+        }
+        return segments;
+    }
+} // namespace
+
+// Oracle: counted by hand from arcs of constant curvature. A left, right, left weave has two sign
+// changes; a straight between two left turns none; a right curve below WIGGLE_CURVATURE between two left
+// turns none (the variant that counted every sign would find two); and a curvature that changes sign inside
+// one cubic segment (kappa = 0.1 - 0.02 s over 10 m) one.
+TEST(CurvatureSignChanges, CountsTurnsOfOppositeSignBeyondTheThreshold)
+{
+    EXPECT_EQ(curvatureSignChanges({}), 0);
+    EXPECT_EQ(curvatureSignChanges(arcs({0.1, -0.1, 0.1}, 5.0)), 2);
+    EXPECT_EQ(curvatureSignChanges(arcs({0.1, 0.0, 0.1}, 5.0)), 0);
+    EXPECT_EQ(curvatureSignChanges(arcs({0.1, -0.5 * WIGGLE_CURVATURE, 0.1}, 5.0)), 0);
+    EXPECT_EQ(curvatureSignChanges(arcs({0.1, -2.0 * WIGGLE_CURVATURE, 0.1}, 5.0)), 2);
+    PathNode start;
+    start.kappa = 0.1;
+    const std::vector<CurveSegment> turning{{start, CubicCurvatureCurve(0.1, -0.02, 0.0, 0.0, 10.0)}};
+    EXPECT_EQ(curvatureSignChanges(turning), 1);
 }

@@ -66,6 +66,12 @@ namespace lastmile
          */
         double restartShare{0.0};
         /**
+         * With restarts: the routes of the searches are compared by cost x (1 + this x their curvature sign changes)
+         * (curvatureSignChanges()), so of two routes of nearly the same cost the one that weaves less is kept. 0: by
+         * cost alone.
+         */
+        double restartWiggleCost{0.0};
+        /**
          * In [0, 1]: the guided searches (see \e guidedSearches) draw this share of their samples that are not the
          * mixture's around the shortest free-space route of the footprint centre (FreeSpaceRoute, computed once,
          * within the budget; RouteGuideSampler), the rest as the paper. The route leads a search into the
@@ -114,6 +120,23 @@ namespace lastmile
     /** \brief The share of the searches' non-mixture samples drawn around the free-space route in the default
         improvement of a finite, positive time (ScenarioPlanningOptions::routeBias; every search guided). */
     constexpr double DEFAULT_ROUTE_BIAS = 0.5;
+
+    /** \brief The share of a route's cost one curvature sign change adds when the default improvement compares its
+        searches' routes (ScenarioPlanningOptions::restartWiggleCost). */
+    constexpr double DEFAULT_RESTART_WIGGLE_COST = 0.03;
+
+    /** \brief Curvature beyond which a stretch of a path counts as a turn for curvatureSignChanges(), 1/m. */
+    constexpr double WIGGLE_CURVATURE = 0.03;
+
+    /** \brief The spacing of curvatureSignChanges()'s samples, m. */
+    constexpr double WIGGLE_SPACING = 0.1;
+
+    /**
+     * \brief The sign changes of the curvature along \e segments between stretches that curve beyond
+     * WIGGLE_CURVATURE (samples every WIGGLE_SPACING m): a path that turns one way round one obstacle and the
+     * other way round the next has one.
+     */
+    int curvatureSignChanges(const std::vector<CurveSegment> &segments);
 
     /** \brief ScenarioPlanningOptions::guidedSearches for every search. */
     constexpr unsigned int EVERY_SEARCH = std::numeric_limits<unsigned int>::max();
