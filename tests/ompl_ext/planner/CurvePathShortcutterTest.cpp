@@ -152,23 +152,23 @@ TEST(CurvePathShortcutter, DrivesOutCuspsTheRouteDoesNotNeed)
     const std::vector<CurveSegment> perStretch = processPerStretch(
         backAndForth, [&](const std::vector<CurveSegment> &stretch) { return shortcutter.shortcut(stretch); });
     EXPECT_EQ(cuspCount(perStretch), 2);
-    const std::vector<CurveSegment> out = shortcutter.shortcutAcrossCusps(backAndForth);
-    EXPECT_EQ(cuspCount(out), 0);
-    EXPECT_FALSE(out.front().start.reverse);
-    EXPECT_NEAR(totalLength(out), 30.0, 1e-6);
-    EXPECT_EQ(test::firstPathViolation(sc, out), "");
-    for (const PathNode &n : sampleSegments(out, 0.05))
-        EXPECT_NEAR(n.pose.y, 0.0, 1e-6);
+    // One straight run along y = 0 of the given direction and length, no cusp, passing the dense check.
+    const auto expectStraightRun = [&](const std::vector<CurveSegment> &out, bool reverse, double length)
+    {
+        EXPECT_EQ(cuspCount(out), 0);
+        EXPECT_EQ(out.front().start.reverse, reverse);
+        EXPECT_NEAR(totalLength(out), length, 1e-6);
+        EXPECT_EQ(test::firstPathViolation(sc, out), "");
+        for (const PathNode &n : sampleSegments(out, 0.05))
+            EXPECT_NEAR(n.pose.y, 0.0, 1e-6);
+    };
+    expectStraightRun(shortcutter.shortcutAcrossCusps(backAndForth), false, 30.0);
 
     sc.goal.pose = {-5.0, 0.0, 0.0};
     const std::vector<CurveSegment> overshoot =
         test::curvesThrough(space, {test::node(0, 0), test::node(10, 0), test::node(-5, 0)}, piece, {false, true});
     ASSERT_EQ(cuspCount(overshoot), 1);
-    const std::vector<CurveSegment> back = shortcutter.shortcutAcrossCusps(overshoot);
-    EXPECT_EQ(cuspCount(back), 0);
-    EXPECT_TRUE(back.front().start.reverse);
-    EXPECT_NEAR(totalLength(back), 5.0, 1e-6);
-    EXPECT_EQ(test::firstPathViolation(sc, back), "");
+    expectStraightRun(shortcutter.shortcutAcrossCusps(overshoot), true, 5.0);
 
     const std::vector<CurveSegment> forward = detour(space, piece);
     const std::vector<CurveSegment> same = shortcutter.shortcutAcrossCusps(forward);
