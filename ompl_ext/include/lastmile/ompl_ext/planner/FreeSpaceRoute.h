@@ -14,7 +14,7 @@ namespace lastmile
     /**
      * \brief The shortest 2-D route of the footprint centre from a start to a goal position through the
      * free space of the car's middle circle: a guess of the homotopy class of the shortest path, made in
-     * well under a millisecond on the benchmark worlds.
+     * about a millisecond of CPU on the benchmark worlds (a few on the largest polygon worlds).
      *
      * A grid of square cells over the world's bounds (side \e resolution, coarsened so that there are at
      * most \e maxCells); a cell is free when its centre lies at least half the car's width inside the
