@@ -15,6 +15,12 @@ namespace lastmile
         constexpr double DEFAULT_SHORTCUT_CAR_LENGTHS = 15.0; // 60 m for the default car
         /** A replacement must save more than this (m): rounding-level gains would only churn the path. */
         constexpr double MIN_SAVING = 1e-6;
+
+        /** Vertex \e k of a path: segment k's start, or the path's end for k = segments.size(). */
+        PathNode vertexOf(const std::vector<CurveSegment> &segments, std::size_t k)
+        {
+            return k < segments.size() ? segments[k].start : segments.back().end();
+        }
     } // namespace
 
     CurvePathShortcutter::CurvePathShortcutter(const ob::SpaceInformationPtr &si)
@@ -49,10 +55,15 @@ namespace lastmile
     }
 
     bool CurvePathShortcutter::greedyPass(std::vector<CurveSegment> &segments,
-                                          const ob::PlannerTerminationCondition &ptc, const std::vector<double> &along,
-                                          const Replacer &replace) const
+                                          const ob::PlannerTerminationCondition &ptc, const Replacer &replace) const
     {
         const std::size_t n = segments.size();
+        if (n < 2)
+            return false;
+        // along[k]: the arc length to vertex k (segment k's start, or the path's end for k = n).
+        std::vector<double> along(n + 1, 0.0);
+        for (std::size_t k = 0; k < n; ++k)
+            along[k + 1] = along[k] + segments[k].curve.length();
         std::vector<CurveSegment> out;
         std::vector<CurveSegment> pieces;
         bool changed = false;
@@ -64,7 +75,7 @@ namespace lastmile
                 ++reach;
             std::size_t joined = i + 1;
             for (std::size_t j = reach; j >= i + 2 && !ptc(); --j)
-                if (replace(i, j, pieces))
+                if (replace(i, j, along[j] - along[i], pieces))
                 {
                     joined = j;
                     break;
@@ -92,17 +103,9 @@ namespace lastmile
     bool CurvePathShortcutter::shortcutOnce(std::vector<CurveSegment> &segments,
                                             const ob::PlannerTerminationCondition &ptc) const
     {
-        const std::size_t n = segments.size();
-        if (n < 2)
-            return false;
-        // Vertex k is segment k's start (k < n) or the path's end (k = n); along[k] its arc length.
-        std::vector<double> along(n + 1, 0.0);
-        for (std::size_t k = 0; k < n; ++k)
-            along[k + 1] = along[k] + segments[k].curve.length();
-        const auto vertex = [&](std::size_t k) { return k < n ? segments[k].start : segments[n - 1].end(); };
-        return greedyPass(segments, ptc, along,
-                          [&](std::size_t i, std::size_t j, std::vector<CurveSegment> &pieces)
-                          { return replacement(vertex(i), vertex(j), along[j] - along[i], pieces); });
+        return greedyPass(segments, ptc,
+                          [&](std::size_t i, std::size_t j, double stretch, std::vector<CurveSegment> &pieces)
+                          { return replacement(vertexOf(segments, i), vertexOf(segments, j), stretch, pieces); });
     }
 
     void CurvePathShortcutter::setReversingCosts(const ReversingCosts &costs)
@@ -126,35 +129,34 @@ namespace lastmile
                                                  const ob::PlannerTerminationCondition &ptc) const
     {
         const std::size_t n = segments.size();
-        // Prefix sums over the edges: arc length, cost of driving (weighted when reversed), and cusps, where
-        // cusps[k] counts the direction changes at the vertices 1..k-1 (vertex k: where edge k starts).
-        std::vector<double> along(n + 1, 0.0), driving(n + 1, 0.0);
+        // Prefix sums over the edges: cost of driving (weighted when reversed), and cusps, where cusps[k]
+        // counts the direction changes at the vertices 1..k-1 (vertex k: where edge k starts).
+        std::vector<double> driving(n + 1, 0.0);
         std::vector<int> cusps(n + 1, 0);
         for (std::size_t k = 0; k < n; ++k)
         {
-            const double length = segments[k].curve.length();
-            along[k + 1] = along[k] + length;
-            driving[k + 1] = driving[k] + length * (segments[k].start.reverse ? costs_.reverseWeight : 1.0);
+            driving[k + 1] =
+                driving[k] + segments[k].curve.length() * (segments[k].start.reverse ? costs_.reverseWeight : 1.0);
             cusps[k + 1] = cusps[k] + (k > 0 && segments[k].start.reverse != segments[k - 1].start.reverse);
         }
-        const auto vertex = [&](std::size_t k) { return k < n ? segments[k].start : segments[n - 1].end(); };
         const auto cuspsWithin = [&](std::size_t i, std::size_t j) { return cusps[j] - cusps[i + 1]; }; // (i, j)
         const auto cuspAt = [&](std::size_t k) // at vertex k, 0 < k < n
         { return k > 0 && k < n && segments[k].start.reverse != segments[k - 1].start.reverse ? 1 : 0; };
 
-        return greedyPass(
-            segments, ptc, along,
-            [&](std::size_t i, std::size_t j, std::vector<CurveSegment> &pieces)
-            {
-                if (cuspsWithin(i, j) == 0)
-                    return false; // a run of one direction: shortcut()'s
-                const double replaced =
-                    driving[j] - driving[i] + costs_.cuspPenalty * (cuspsWithin(i, j) + cuspAt(i) + cuspAt(j));
-                const std::optional<bool> before =
-                    i > 0 ? std::optional<bool>(segments[i - 1].start.reverse) : std::nullopt;
-                const std::optional<bool> after = j < n ? std::optional<bool>(segments[j].start.reverse) : std::nullopt;
-                return crossingReplacement(vertex(i), vertex(j), before, after, replaced - MIN_SAVING, pieces);
-            });
+        return greedyPass(segments, ptc,
+                          [&](std::size_t i, std::size_t j, double, std::vector<CurveSegment> &pieces)
+                          {
+                              if (cuspsWithin(i, j) == 0)
+                                  return false; // a run of one direction: shortcut()'s
+                              const double replaced = driving[j] - driving[i] +
+                                                      costs_.cuspPenalty * (cuspsWithin(i, j) + cuspAt(i) + cuspAt(j));
+                              const std::optional<bool> before =
+                                  i > 0 ? std::optional<bool>(segments[i - 1].start.reverse) : std::nullopt;
+                              const std::optional<bool> after =
+                                  j < n ? std::optional<bool>(segments[j].start.reverse) : std::nullopt;
+                              return crossingReplacement(vertexOf(segments, i), vertexOf(segments, j), before, after,
+                                                         replaced - MIN_SAVING, pieces);
+                          });
     }
 
     bool CurvePathShortcutter::crossingReplacement(const PathNode &from, const PathNode &to,

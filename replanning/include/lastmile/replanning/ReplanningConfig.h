@@ -73,9 +73,9 @@ namespace lastmile::replanning
             that place. Such a replan is launched without the backoff, within standingReplanShare
             while the car stands. */
         double escapePlanTime{0.5};
-        /** While the car stands, its replans take at most this share of a core: a replan launched while
-            it stands, with budget B, is followed by the next one launched while it stands no earlier
-            than B / standingReplanShare after it, whatever their causes (timer, corridor, escape); in
+        /** While the car waits (standingReleaseDistance), its replans take at most this share of a core:
+            a replan launched while it waits, with budget B, is followed by the next one launched while it
+            waits no earlier than B / standingReplanShare after it, whatever their causes (timer, corridor, escape); in
             (0, 1], 1: back to back. A standing car re-times its path every cycle all the same, so it
             drives off as soon as the way is clear. */
         double standingReplanShare{0.15};

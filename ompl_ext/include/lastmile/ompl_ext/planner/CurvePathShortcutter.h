@@ -80,12 +80,14 @@ namespace lastmile
         unsigned int getPasses() const { return passes_; }
 
     private:
-        /** Gives the pieces that replace the edges from vertex i to vertex j (true), or false. */
-        using Replacer = std::function<bool(std::size_t i, std::size_t j, std::vector<CurveSegment> &pieces)>;
-        /** From the first vertex, the farthest later vertex within maxShortcutLength (\e along: the vertices'
-            arc lengths) that \e replace joins, then on from there; true when something was replaced. */
+        /** Gives the pieces that replace the edges from vertex i to vertex j, \e stretch m of path (true), or
+            false. */
+        using Replacer =
+            std::function<bool(std::size_t i, std::size_t j, double stretch, std::vector<CurveSegment> &pieces)>;
+        /** From the first vertex, the farthest later vertex within maxShortcutLength that \e replace joins,
+            then on from there; true when something was replaced. */
         bool greedyPass(std::vector<CurveSegment> &segments, const ompl::base::PlannerTerminationCondition &ptc,
-                        const std::vector<double> &along, const Replacer &replace) const;
+                        const Replacer &replace) const;
         /** One greedy pass; true when something was replaced. */
         bool shortcutOnce(std::vector<CurveSegment> &segments,
                           const ompl::base::PlannerTerminationCondition &ptc) const;
