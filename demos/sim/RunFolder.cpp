@@ -113,10 +113,10 @@ namespace lastmile::sim
 
     std::string cyclesCsv(const SimulationResult &r)
     {
-        std::string out = "t,outcome,planning_ms,tracks,replan_attempted\n";
+        std::string out = "t,outcome,planning_ms,tracks,replan_attempted,reason\n";
         for (const replanning::CycleReport &c : r.cycles)
             out += formatRoundTrip(c.t) + "," + toString(c.outcome) + "," + formatRoundTrip(c.planningMs) + "," +
-                   std::to_string(c.tracks) + "," + (c.replanAttempted ? "1" : "0") + "\n";
+                   std::to_string(c.tracks) + "," + (c.replanAttempted ? "1" : "0") + "," + csvField(c.reason) + "\n";
         return out;
     }
 

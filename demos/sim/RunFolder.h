@@ -21,7 +21,7 @@ namespace lastmile::sim
     /** \brief obstacles.csv: header "t,id,x,y,theta", one row per obstacle per step. */
     std::string obstaclesCsv(const SimulationResult &result);
 
-    /** \brief cycles.csv: one row per cycle, "t,outcome,planning_ms,tracks,replan_attempted". */
+    /** \brief cycles.csv: one row per cycle, "t,outcome,planning_ms,tracks,replan_attempted,reason". */
     std::string cyclesCsv(const SimulationResult &result);
 
     /**
