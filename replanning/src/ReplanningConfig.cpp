@@ -38,8 +38,8 @@ namespace lastmile::replanning
             return "cycle must be a positive number of seconds";
         if (!positive(timingHorizon))
             return "timingHorizon must be positive";
-        if (!nonNegative(uncertaintyCapTime))
-            return "uncertaintyCapTime must be >= 0";
+        if (!nonNegative(uncertaintyCapTime) || !nonNegative(standingUncertaintyCapTime))
+            return "uncertaintyCapTime and standingUncertaintyCapTime must be >= 0";
         if (!nonNegative(uncertaintyInflation))
             return "uncertaintyInflation must be >= 0";
         if (!usable(carManeuvers))

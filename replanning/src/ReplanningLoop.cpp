@@ -201,9 +201,10 @@ namespace lastmile::replanning
     std::shared_ptr<const timing::ObstaclePrediction> ReplanningLoop::trackPrediction(const timing::Track &track) const
     {
         const double t = tracker_.lastScanTime();
+        const double capTime = track.standing ? config_.standingUncertaintyCapTime : config_.uncertaintyCapTime;
         auto capped = std::make_shared<CappedPrediction>(
-            std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(track)),
-            t + config_.uncertaintyCapTime, config_.uncertaintyInflation);
+            std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(track)), t + capTime,
+            config_.uncertaintyInflation);
         const timing::ManeuverLimits &limits =
             track.shape.type == ObstacleShape::Type::Disk ? config_.pedestrianManeuvers : config_.carManeuvers;
         if (track.standing || !limits.active())

@@ -34,6 +34,11 @@ namespace lastmile::replanning
             law bounds the Kalman covariance up to 3 s (TrackerConfig::predictionHorizon); beyond it the
             radius would swallow the road, and the loop re-predicts every cycle anyway. */
         double uncertaintyCapTime{1.0};
+        /** The same for a standing track, s: its radius grows with the velocity estimate's noise, by about
+            0.75 m in a second, enough to close a lane beside a pedestrian who stands at the kerb for good.
+            A standing mover that starts off is a moving track again within about a second (the
+            tracker's standingReleaseSpeed), and the lag until then is what uncertaintyInflation covers. */
+        double standingUncertaintyCapTime{0.3};
         /** Added to every prediction's radius, m: covers the car's motion within one cycle at low speed
             and the tracker's lag after a standing start (up to ~0.75 m for ~1 s, docs/tracking.md). */
         double uncertaintyInflation{0.3};
