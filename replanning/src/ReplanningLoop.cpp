@@ -43,6 +43,9 @@ namespace lastmile::replanning
         constexpr double MIN_BACK_OUT = 1.0;
         /** A moving car backs out from a little beyond its braking distance (a stop within max_accel), m. */
         constexpr double BACK_OUT_STOP_MARGIN = 0.05;
+        /** m beyond the timing's reach of a standing track that a replan keeps off it: the planner's
+            exact footprint check may pass at the obstacle's edge, the timing must not fail there. */
+        constexpr double STANDING_GROWTH_MARGIN = 0.05;
 
         /** The piece of \e segments between arc lengths \e s0 < \e s1 (exact sub-curves), s as on the path. */
         std::vector<CurveSegment> pathPiece(const std::vector<CurveSegment> &segments, double s0, double s1)
@@ -374,6 +377,20 @@ namespace lastmile::replanning
         }
     }
 
+    double ReplanningLoop::standingGrowth(const timing::Track &track) const
+    {
+        // The timing keeps the car's circles off the track's covering circles grown by its prediction's
+        // (capped) radius and the sweep inflation; a box's circles stand out of its sides.
+        const ObstacleShape &shape = track.shape;
+        const double sides = shape.type == ObstacleShape::Type::Disk
+                                 ? 0.0
+                                 : CircleFootprint::circleRadius(shape.length, shape.width) - shape.width / 2.0;
+        const double reach =
+            trackPrediction(track)->uncertaintyRadius(tracker_.lastScanTime() + config_.timingHorizon) +
+            timer_.options().sweepInflation + sides;
+        return std::max(config_.stoppedInflation, reach + STANDING_GROWTH_MARGIN);
+    }
+
     Scenario ReplanningLoop::replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const
     {
         Scenario problem = map_;
@@ -388,16 +405,22 @@ namespace lastmile::replanning
         // way instead of re-finding the path the timing failed on.
         const RectangleCorners ego = orientedRectangle(from.pose, map_.vehicle.length, map_.vehicle.width);
         const RectangleCorners goal = orientedRectangle(map_.goal.pose, map_.vehicle.length, map_.vehicle.width);
+        const auto coversCarOrGoal = [&ego, &goal](const StaticObstacle &o)
+        {
+            if (const auto *d = std::get_if<DiskObstacle>(&o))
+                return rectangleIntersectsDisk(ego, d->centre, d->radius) ||
+                       rectangleIntersectsDisk(goal, d->centre, d->radius);
+            const auto &g = std::get<PolygonObstacle>(o);
+            return rectangleIntersectsPolygon(ego, g.vertices) || rectangleIntersectsPolygon(goal, g.vertices);
+        };
         for (const timing::Track *track : tracker_.confirmedTracks())
         {
             if (!track->standing)
                 continue;
             const Pose2 pose = tracker_.prediction(*track).poseAt(from.t);
-            appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation,
+            appendFootprintObstacle(problem.staticObstacles, track->shape, pose, standingGrowth(*track),
                                     config_.stoppedDriveOffClearance);
-            const auto *box = std::get_if<PolygonObstacle>(&problem.staticObstacles.back());
-            if (box &&
-                (rectangleIntersectsPolygon(ego, box->vertices) || rectangleIntersectsPolygon(goal, box->vertices)))
+            if (coversCarOrGoal(problem.staticObstacles.back()))
             {
                 problem.staticObstacles.pop_back();
                 appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation);

@@ -25,7 +25,7 @@ namespace
     constexpr const char *SCENARIO = "blocked";
     constexpr std::uint64_t SEED = 3;
     /** The trace hash of that run, computed in a Release build; every build and host must give it. */
-    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0xc38515d4b962cd8fULL;
+    constexpr std::uint64_t GOLDEN_TRACE_HASH = 0x2ee3ddf38908b7f8ULL;
     /** CPU time burnt at every check of the termination condition, s: about twice a CurveBiRRT
         iteration, so the slowed planner takes about three times as long. */
     constexpr double BURN_PER_CHECK = 100e-6;

@@ -587,3 +587,67 @@ TEST(ReplanningStates, APedestrianStandingAtTheKerbDoesNotStopTheCarBesideIt)
         }
     }
 }
+
+namespace
+{
+    /** Scans of a pedestrian (disk of radius 0.35) standing at (25, -offset), with the default sensing
+        noise from a fixed seed: the same noise whatever the offset, so the tracker's estimates differ
+        by the offset alone. */
+    struct StandingPedestrian
+    {
+        double offset;
+        std::mt19937 rng{11};
+        std::normal_distribution<double> noise{0.0, 0.1};
+
+        std::vector<timing::DetectionScan> operator()(double t)
+        {
+            timing::Detection d;
+            d.position = Eigen::Vector2d(25.0 + noise(rng), -offset + noise(rng));
+            d.shape = ObstacleShape::disk(0.35);
+            timing::DetectionScan scan;
+            scan.t = t;
+            scan.detections.push_back(d);
+            return {scan};
+        }
+    };
+
+    /** The known path whatever is asked, remembering the largest disk of the last replan problem. */
+    struct DiskRecordingPlanner
+    {
+        std::shared_ptr<double> disk = std::make_shared<double>(-1.0);
+
+        PlannedPath operator()(const PathRequest &request) const
+        {
+            for (const StaticObstacle &o : request.problem.staticObstacles)
+                if (const auto *d = std::get_if<DiskObstacle>(&o))
+                    *disk = std::max(*disk, d->radius);
+            return {ScenarioPlanStatus::Solved, straightPath(request.problem.start.pose)};
+        }
+    };
+
+    /** Where the car is after 40 s with the pedestrian standing \e offset beside the road's line. */
+    double drivenPast(double offset, DiskRecordingPlanner planner = {})
+    {
+        ReplanningLoop loop(road(), ReplanningConfig(), 1, planner);
+        EXPECT_TRUE(loop.initialize());
+        drive(loop, 40.0, StandingPedestrian{offset});
+        return loop.trajectory().stateAt(40.0).pose.x;
+    }
+} // namespace
+
+TEST(ReplanningStates, APathThatKeepsOffAStandingTracksStandInCanBeTimed)
+{
+    // A replan gets a standing track as a static disk: a path the planner finds keeps the car's three
+    // circles off it. The disk is grown as far as the timing's prediction of the track reaches, so such
+    // a path can be timed: with the pedestrian standing on the road's line, the replans record the
+    // disk's radius R; standing R + 5 cm beyond the circles' reach from the line, the car drives past
+    // on the line. Control: at the fixed stoppedInflation's distance (radius 0.35 + 0.5 m) the timing
+    // cannot pass, so a path round a disk grown only by stoppedInflation could not be driven.
+    DiskRecordingPlanner recorder;
+    EXPECT_LT(drivenPast(0.0, recorder), 25.0);
+    const double grown = *recorder.disk;
+    const double circles = CircleFootprint::circleRadius(road().vehicle.length, road().vehicle.width);
+    ASSERT_GT(grown, 0.35 + ReplanningConfig().stoppedInflation) << "no replan, or grown by stoppedInflation only";
+    EXPECT_NEAR(drivenPast(circles + grown + 0.05), GOAL_X, 1e-6);
+    EXPECT_LT(drivenPast(circles + 0.35 + ReplanningConfig().stoppedInflation + 0.05), 25.0);
+}

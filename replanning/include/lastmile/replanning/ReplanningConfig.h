@@ -108,7 +108,10 @@ namespace lastmile::replanning
             obstacle when replanning and predicted to stand in the timing. The hysteresis keeps a
             stopped car's noisy estimate (up to ~0.3 m/s) from flickering it back to moving. */
         timing::TrackerConfig tracker{replanningTrackerConfig()};
-        /** Static stand-ins of stopped obstacles are grown by this, m (tracker noise plus margin). */
+        /** Static stand-ins of stopped obstacles are grown by at least this, m (tracker noise plus
+            margin), and as far as the timing's prediction of the track reaches (its capped uncertainty
+            radius and the sweep inflation, ~1.1 m for a pedestrian): a path that passes closer could not
+            be timed. Where the larger growth would cover the car or the goal, this alone. */
         double stoppedInflation{0.5};
         /** A stopped car may drive off along its length, either way (a box's reported heading is known
             only up to a half turn): its static stand-in is longer by this at each end, m, so a replan

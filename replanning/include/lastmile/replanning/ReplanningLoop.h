@@ -262,6 +262,9 @@ namespace lastmile::replanning
         timing::ObstacleList movingTracks() const;
         bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
                                 const std::vector<StaticObstacle> &corridor) const;
+        /** How much a replan grows a standing track's static stand-in, m: at least stoppedInflation, and
+            as far as the timing's prediction of it reaches, so a path round it can also be timed. */
+        double standingGrowth(const timing::Track &track) const;
         /** The replan problem from \e from: stopped tracks and \e corridor as static obstacles. */
         Scenario replanProblem(const CarState &from, const std::vector<StaticObstacle> &corridor) const;
         /** A path from \e from around \e corridor within \e timeLimit, on this thread. */
