@@ -776,11 +776,13 @@ namespace lastmile::replanning
         // With reversing allowed, a car that drives (or stands) forward may stop and back along the
         // forward stretch it came, to a few stop points; the path then comes forward again the same way
         // and goes on as before, so the next cycles' timing takes it on once the way is clear. A car
-        // backing out already (or standing at the end of it) may back out further the same way.
+        // with a back-out under way (still braking to its pivot, backing, or standing at its end) may
+        // back out further the same way, along the same path: a back-out of the back-out's own path
+        // would drive to the pivot and back twice.
         if (!(map_.vehicle.maxReverseSpeed > 0.0) || motion_.segments().empty())
             return false;
         const double s = c.car.pathS, best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
-        if (backOut_.pivot <= s + CUSP_SNAP && s <= backOutStopS_ + CUSP_SNAP)
+        if (!backOut_.segments.empty() && s <= backOutStopS_ + CUSP_SNAP)
             return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, best, c);
         if (c.car.v < 0.0 || reversedAt(motion_.segments(), s + CUSP_SNAP))
             return false;

@@ -175,6 +175,26 @@ TEST(ClosedLoop, BackOutReversesOutOfThePassageLetsTheCarPassAndReachesTheGoal)
         ASSERT_GE(r.v, 0.0) << "t = " << r.t;
 }
 
+// Back-out, seed 14: a back-out is taken while the car drives, and another, longer one in the next
+// cycles while it still brakes to the first one's pivot. The longer one is built on the path the
+// first was built on, so the car backs out once: the trace changes direction twice (into reverse and
+// forward again), not four times (a back-out of the back-out's own path drives to its pivot twice and
+// reached the goal only at the time limit), and it reaches the goal.
+TEST(ClosedLoop, BackOutMadeLongerWhileBrakingToItsPivotBacksOutOnce)
+{
+    const test::TempDir dir;
+    const Trajectory trace = runAndJudge("back_out", 14, dir);
+    int changes = 0, way = 0;
+    for (const TrajectorySample &r : trace)
+    {
+        const int now = r.v > 1e-6 ? 1 : r.v < -1e-6 ? -1 : 0;
+        if (now != 0 && way != 0 && now != way)
+            ++changes;
+        way = now != 0 ? now : way;
+    }
+    EXPECT_EQ(changes, 2);
+}
+
 TEST(ClosedLoop, FollowKeepsBehindTheLeaderAndPedestrianEndsAtTheGoal)
 {
     const test::TempDir dir;
