@@ -2,9 +2,14 @@
 # Installs what is missing, builds lastmile (Release) and runs the whole test suite.
 # Usage: scripts/test.sh [--sanitize | --tsan]
 #   --sanitize: AddressSanitizer + UBSan build in build-asan/, the whole suite except seeds 2 and 3
-#               of the judged closed-loop runs and the closed-loop behaviour tests (ClosedLoop.*): the
-#               Release suite runs them; under the sanitizers seed 1 of every scenario and condition
-#               drives the same loop and simulator code for a fraction of the time
+#               of the judged closed-loop runs, the closed-loop behaviour tests (ClosedLoop.*) and
+#               the judged robustness runs but Pedestrian with missed detections and with occlusion
+#               (the van hides the pedestrian), the cheapest of each: the Release suite runs them
+#               all; under the sanitizers seed 1 of every scenario drives the same loop and simulator
+#               code for a fraction of the time, and the two robustness runs keep the paths a
+#               condition adds (dropped reports and the tracks that coast through them and are
+#               deleted; the line of sight, the phantom and the creep); noise3x only scales the noise
+#               every run draws
 #   --tsan:     ThreadSanitizer build in build-tsan/ of the replanning loop's tests only: the state
 #               machine's background replans with injected planners, planScenario, the loop's
 #               pieces, and one simulated closed-loop run (Cross) with CurveBiRRT replanning in the
@@ -35,7 +40,7 @@ if [ "${1:-}" = "--sanitize" ]; then
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
     export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    exclude=(-E 'ClosedLoopJudged\..*_seed[23]|^ClosedLoop\.')
+    exclude=(-E 'ClosedLoopJudged\..*_seed[23]|^ClosedLoop\.|/(cross|bypass)_miss20_|_noise3x_|/(bypass|blocked)_occlusion_')
 else
     build=build
     exclude=()

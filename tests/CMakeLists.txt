@@ -22,7 +22,7 @@ if(NOT LASTMILE_SANITIZE AND NOT LASTMILE_SANITIZE_THREAD)
                      -DPACKAGE_TEST_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package
                      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_test
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/package/RunPackageTest.cmake)
-    set_tests_properties(package.find_package_outside_project PROPERTIES LABELS "package" TIMEOUT 900)
+    set_tests_properties(package.find_package_outside_project PROPERTIES LABELS "package" TIMEOUT 900 COST 30)
 endif()
 
 # Style: every C++ source is what clang-format makes of it with the checked-in .clang-format.

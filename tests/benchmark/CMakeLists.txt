@@ -7,7 +7,7 @@ if(LASTMILE_BUILD_BENCHMARKS)
         add_test(NAME benchmark.ompl_quick_pipeline
                  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/benchmark_ompl.sh --bench $<TARGET_FILE:bench_ompl>
                          --out ${CMAKE_CURRENT_BINARY_DIR}/ompl_quick --quick --check)
-        set_tests_properties(benchmark.ompl_quick_pipeline PROPERTIES LABELS "benchmark" TIMEOUT 300)
+        set_tests_properties(benchmark.ompl_quick_pipeline PROPERTIES LABELS "benchmark" TIMEOUT 300 COST 20)
     else()
         message(STATUS "ompl_benchmark_statistics not found (package ompl-demos): benchmark pipeline test skipped")
     endif()
