@@ -1,7 +1,8 @@
 # lastmile_add_gtest(NAME <name> SOURCES <files...> LIBS <targets...> [LABELS <labels...>] [COST <cost>])
 # One GoogleTest executable; every TEST() becomes its own CTest test. COST (ctest's property, default
-# 0) makes `ctest -j` start the program's tests before those of lower cost: the programs with the
-# runs of a minute or so, so that none of them starts last and leaves the other core idle.
+# 0) makes `ctest -j` start the program's tests before those of lower cost: the programs with runs of
+# tens of seconds (a minute or more under the sanitizers), so that none of them starts last and
+# leaves the other core idle.
 function(lastmile_add_gtest)
     cmake_parse_arguments(ARG "" "NAME;COST" "SOURCES;LIBS;LABELS" ${ARGN})
     if(NOT ARG_COST)

@@ -3,7 +3,7 @@
 if(TARGET lastmile)
     lastmile_add_gtest(NAME cli_output_tests SOURCES CliOutputTest.cpp
         LIBS lastmile::core nlohmann_json::nlohmann_json
-        LABELS cli)
+        LABELS cli COST 5)
     target_compile_definitions(cli_output_tests PRIVATE LASTMILE_BINARY="$<TARGET_FILE:lastmile>")
     add_dependencies(cli_output_tests lastmile)
 endif()

@@ -13,4 +13,4 @@ lastmile_add_gtest(NAME replanning_judged_tests
     LABELS replanning COST 10)
 # A simulated run replays bit for bit under the counted work budget, however slow the host.
 lastmile_add_gtest(NAME replay_tests SOURCES QuietPlanner.cpp ReplayTest.cpp LIBS lastmile::replanning lastmile_sim
-    LABELS replanning)
+    LABELS replanning COST 5)
