@@ -27,4 +27,4 @@ add_library(lastmile_timing
 )
 lastmile_package_library(lastmile_timing timing)
 target_link_libraries(lastmile_timing PUBLIC lastmile::core Ceres::ceres)
-lastmile_precompile_headers(lastmile_timing <Eigen/Core> ${LASTMILE_PCH_CERES_HEADERS})
+lastmile_precompile_headers(lastmile_timing <Eigen/Core> <ceres/problem.h> <ceres/solver.h> <ceres/sized_cost_function.h>)

@@ -3,8 +3,6 @@ lastmile_add_benchmark(NAME bench_ompl
     SOURCES BenchOmpl.cpp ImprovingCurveBiRRT.cpp PathMetrics.cpp Se2Setup.cpp ../quality/QualityMetrics.cpp
     LIBS lastmile::ompl_ext)
 target_include_directories(bench_ompl PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/quality)
-# The OMPL-side benchmarks with several sources share its precompiled header (benchmarks/quality).
-lastmile_precompile_headers(bench_ompl <Eigen/Core> ${LASTMILE_PCH_OMPL_HEADERS})
 target_compile_definitions(bench_ompl PRIVATE LASTMILE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 # The reversing campaign end to end in --quick mode: logs and the summary table with every planner.
 add_test(NAME benchmark.ompl_reversing_quick

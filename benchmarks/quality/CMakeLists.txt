@@ -4,8 +4,6 @@ lastmile_add_benchmark(NAME bench_path_quality
             ../planner/LatticeSearch.cpp
     LIBS lastmile::ompl_ext)
 target_compile_definitions(bench_path_quality PRIVATE LASTMILE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-lastmile_reuse_precompiled_headers(bench_path_quality bench_ompl)
 # Best cost over time (OMPL Benchmark logs with progress properties) for scripts/plot_cost_over_time.py.
 lastmile_add_benchmark(NAME bench_cost_over_time SOURCES CostOverTime.cpp QualityWorlds.cpp Isolated.cpp ../ompl/Se2Setup.cpp
     LIBS lastmile::ompl_ext)
-lastmile_reuse_precompiled_headers(bench_cost_over_time bench_ompl)
