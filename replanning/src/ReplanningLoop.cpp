@@ -47,6 +47,16 @@ namespace lastmile::replanning
             exact footprint check may pass at the obstacle's edge, the timing must not fail there. */
         constexpr double STANDING_GROWTH_MARGIN = 0.05;
 
+        /** True when the rectangle \e r overlaps \e o, a disk or polygon (the loop's own stand-ins and
+            corridor pieces; other kinds: false). */
+        bool rectangleIntersects(const RectangleCorners &r, const StaticObstacle &o)
+        {
+            if (const auto *d = std::get_if<DiskObstacle>(&o))
+                return rectangleIntersectsDisk(r, d->centre, d->radius);
+            const auto *g = std::get_if<PolygonObstacle>(&o);
+            return g && rectangleIntersectsPolygon(r, g->vertices);
+        }
+
         /** The piece of \e segments between arc lengths \e s0 < \e s1 (exact sub-curves), s as on the path. */
         std::vector<CurveSegment> pathPiece(const std::vector<CurveSegment> &segments, double s0, double s1)
         {
@@ -365,13 +375,8 @@ namespace lastmile::replanning
             const RectangleCorners r =
                 orientedRectangle(pathStateAt(segments, s).pose, map_.vehicle.length, map_.vehicle.width);
             for (const StaticObstacle &o : corridor)
-            {
-                if (const auto *d = std::get_if<DiskObstacle>(&o);
-                    d && rectangleIntersectsDisk(r, d->centre, d->radius))
+                if (rectangleIntersects(r, o))
                     return true;
-                if (const auto *g = std::get_if<PolygonObstacle>(&o); g && rectangleIntersectsPolygon(r, g->vertices))
-                    return true;
-            }
             if (s >= end)
                 return false;
         }
@@ -405,14 +410,6 @@ namespace lastmile::replanning
         // way instead of re-finding the path the timing failed on.
         const RectangleCorners ego = orientedRectangle(from.pose, map_.vehicle.length, map_.vehicle.width);
         const RectangleCorners goal = orientedRectangle(map_.goal.pose, map_.vehicle.length, map_.vehicle.width);
-        const auto coversCarOrGoal = [&ego, &goal](const StaticObstacle &o)
-        {
-            if (const auto *d = std::get_if<DiskObstacle>(&o))
-                return rectangleIntersectsDisk(ego, d->centre, d->radius) ||
-                       rectangleIntersectsDisk(goal, d->centre, d->radius);
-            const auto &g = std::get<PolygonObstacle>(o);
-            return rectangleIntersectsPolygon(ego, g.vertices) || rectangleIntersectsPolygon(goal, g.vertices);
-        };
         for (const timing::Track *track : tracker_.confirmedTracks())
         {
             if (!track->standing)
@@ -420,7 +417,8 @@ namespace lastmile::replanning
             const Pose2 pose = tracker_.prediction(*track).poseAt(from.t);
             appendFootprintObstacle(problem.staticObstacles, track->shape, pose, standingGrowth(*track),
                                     config_.stoppedDriveOffClearance);
-            if (coversCarOrGoal(problem.staticObstacles.back()))
+            if (rectangleIntersects(ego, problem.staticObstacles.back()) ||
+                rectangleIntersects(goal, problem.staticObstacles.back()))
             {
                 problem.staticObstacles.pop_back();
                 appendFootprintObstacle(problem.staticObstacles, track->shape, pose, config_.stoppedInflation);

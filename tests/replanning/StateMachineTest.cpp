@@ -549,45 +549,6 @@ TEST(ReplanningStates, AReplanThatStartsBackwardsIsTakenStandingButNotWhileDrivi
     }
 }
 
-TEST(ReplanningStates, APedestrianStandingAtTheKerbDoesNotStopTheCarBesideIt)
-{
-    // A pedestrian (disk of radius 0.35) stands 2.75 m beside the road's line at x = 25, seen with the
-    // default sensing noise (0.1 m, seeded). The tracker predicts it to stand, its radius grown by the
-    // velocity estimate's noise. Capped at standingUncertaintyCapTime (0.3 s) the radius leaves the car
-    // its lane and it drives past to the goal; capped at 1 s, as a moving track's, the grown disk
-    // reaches into the car's three-circle footprint, no timing passes it and the car stops before it.
-    for (const double cap : {ReplanningConfig().standingUncertaintyCapTime, 1.0})
-    {
-        ReplanningConfig config;
-        config.standingUncertaintyCapTime = cap;
-        ReplanningLoop loop(road(), config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
-        ASSERT_TRUE(loop.initialize());
-        std::mt19937 rng(7);
-        std::normal_distribution<double> noise(0.0, 0.1);
-        const auto kerb = [&](double t)
-        {
-            timing::Detection d;
-            d.position = Eigen::Vector2d(25.0 + noise(rng), -2.75 + noise(rng));
-            d.shape = ObstacleShape::disk(0.35);
-            timing::DetectionScan scan;
-            scan.t = t;
-            scan.detections.push_back(d);
-            return std::vector<timing::DetectionScan>{scan};
-        };
-        drive(loop, 40.0, kerb);
-        const CarState end = loop.trajectory().stateAt(40.0);
-        if (cap < 1.0)
-        {
-            EXPECT_NEAR(end.pose.x, GOAL_X, 1e-6);
-            EXPECT_EQ(end.v, 0.0);
-        }
-        else
-        {
-            EXPECT_LT(end.pose.x, 25.0) << "the control passed: the grown disk no longer reaches the lane";
-        }
-    }
-}
-
 namespace
 {
     /** Scans of a pedestrian (disk of radius 0.35) standing at (25, -offset), with the default sensing
@@ -610,7 +571,37 @@ namespace
             return {scan};
         }
     };
+} // namespace
 
+TEST(ReplanningStates, APedestrianStandingAtTheKerbDoesNotStopTheCarBesideIt)
+{
+    // A pedestrian (disk of radius 0.35) stands 2.75 m beside the road's line at x = 25, seen with the
+    // default sensing noise (0.1 m, seeded). The tracker predicts it to stand, its radius grown by the
+    // velocity estimate's noise. Capped at standingUncertaintyCapTime (0.3 s) the radius leaves the car
+    // its lane and it drives past to the goal; capped at 1 s, as a moving track's, the grown disk
+    // reaches into the car's three-circle footprint, no timing passes it and the car stops before it.
+    for (const double cap : {ReplanningConfig().standingUncertaintyCapTime, 1.0})
+    {
+        ReplanningConfig config;
+        config.standingUncertaintyCapTime = cap;
+        ReplanningLoop loop(road(), config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+        ASSERT_TRUE(loop.initialize());
+        drive(loop, 40.0, StandingPedestrian{2.75});
+        const CarState end = loop.trajectory().stateAt(40.0);
+        if (cap < 1.0)
+        {
+            EXPECT_NEAR(end.pose.x, GOAL_X, 1e-6);
+            EXPECT_EQ(end.v, 0.0);
+        }
+        else
+        {
+            EXPECT_LT(end.pose.x, 25.0) << "the control passed: the grown disk no longer reaches the lane";
+        }
+    }
+}
+
+namespace
+{
     /** The known path whatever is asked, remembering the largest disk of the last replan problem. */
     struct DiskRecordingPlanner
     {
