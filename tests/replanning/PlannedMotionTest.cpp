@@ -206,4 +206,7 @@ TEST(ReplanningConfig, DefaultsAreValidAndBadValuesAreNamed)
     c = ReplanningConfig();
     c.standingReleaseDistance = -0.1;
     EXPECT_NE(c.validate().find("standingReleaseDistance"), std::string::npos);
+    c = ReplanningConfig();
+    c.standingUncertaintyCapTime = -0.1;
+    EXPECT_NE(c.validate().find("standingUncertaintyCapTime"), std::string::npos);
 }
