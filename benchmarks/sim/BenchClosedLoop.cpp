@@ -125,7 +125,8 @@ int main(int argc, char **argv)
     bool collisionFolders = false;
     bool frozenFolders = false;
     std::string objective = "length";
-    double maneuverHorizon = -1.0, standingShare = -1.0, trafficReverseSpeed = 0.0;
+    double maneuverHorizon = -1.0, standingShare = -1.0, standingUrgent = -1.0, trafficReverseSpeed = 0.0;
+    int standingUrgentReplans = -1;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -149,6 +150,11 @@ int main(int argc, char **argv)
         "look-ahead of the moving tracks' manoeuvre envelopes, s (0: constant velocity only; default: the loop's)")(
         "standing-share", po::value(&standingShare),
         "most of a core the replans take while the car stands, in (0, 1] (default: the loop's)")(
+        "standing-urgent-time", po::value(&standingUrgent),
+        "escapes from a track predicted to reach the standing car within this are not held back by "
+        "--standing-share, s (0: off; default: the loop's)")(
+        "standing-urgent-replans", po::value(&standingUrgentReplans),
+        "at most this many such escapes per wait (default: the loop's)")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
@@ -219,6 +225,10 @@ int main(int argc, char **argv)
             set.config.carManeuvers.horizon = set.config.pedestrianManeuvers.horizon = maneuverHorizon;
         if (standingShare >= 0.0)
             set.config.standingReplanShare = standingShare;
+        if (standingUrgent >= 0.0)
+            set.config.standingUrgentTime = standingUrgent;
+        if (standingUrgentReplans >= 0)
+            set.config.standingUrgentReplans = standingUrgentReplans;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());

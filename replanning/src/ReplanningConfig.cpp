@@ -87,6 +87,8 @@ namespace lastmile::replanning
             return "standingReplanShare must be in (0, 1]";
         if (!nonNegative(standingUrgentTime) || !nonNegative(standingGrace) || !nonNegative(standingReleaseDistance))
             return "standingUrgentTime, standingGrace and standingReleaseDistance must be >= 0";
+        if (standingUrgentReplans < 0)
+            return "standingUrgentReplans must be >= 0";
         if (!nonNegative(escapeGain))
             return "escapeGain must be >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))

@@ -470,7 +470,7 @@ namespace lastmile::replanning
         if (std::abs(ego.v) <= 0.0)
         {
             if (!waits())
-                wait_ = {ego.t, ego.pose};
+                wait_ = {ego.t, ego.pose, 0};
         }
         else if (std::hypot(ego.pose.x - wait_.pose.x, ego.pose.y - wait_.pose.y) > config_.standingReleaseDistance)
             wait_ = {};
@@ -892,14 +892,20 @@ namespace lastmile::replanning
         return std::abs(here.v) <= 0.0 && std::abs(later.v) <= 0.0 && std::abs(later.pathS - here.pathS) < 1e-9;
     }
 
+    bool ReplanningLoop::shareSpent(double t) const
+    {
+        return waits() && t + 1e-9 < nextStandingLaunch_ && t - wait_.since >= config_.standingGrace - 1e-9;
+    }
+
     bool ReplanningLoop::standingThrottled(const CycleContext &c) const
     {
         const double t = c.car.t;
-        if (!(waits() && t + 1e-9 < nextStandingLaunch_) || t - wait_.since < config_.standingGrace - 1e-9)
+        if (!shareSpent(t))
             return false;
-        // Escaping from a sweep predicted to reach the car soon: not held back.
+        // Escaping from a sweep predicted to reach the car soon: not held back, a few times per wait.
         const double soon = t + config_.standingUrgentTime;
         return !(c.escaping && config_.standingUrgentTime > 0.0 &&
+                 wait_.urgentReplans < config_.standingUrgentReplans &&
                  predictedClearance(motion_, t, c.threats, 0.0, soon, soon) <= 0.0);
     }
 
@@ -924,6 +930,8 @@ namespace lastmile::replanning
         else // from where this cycle's motion puts the car at the next cycle, when it is collected
             launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, budget);
         c.report.replanBudget = budget;
+        if (shareSpent(t))
+            ++wait_.urgentReplans;
         // A car that waits plans within standingReplanShare of a core, whichever the budget.
         if (waits())
             nextStandingLaunch_ = t + budget / config_.standingReplanShare;

@@ -209,4 +209,7 @@ TEST(ReplanningConfig, DefaultsAreValidAndBadValuesAreNamed)
     c = ReplanningConfig();
     c.standingUncertaintyCapTime = -0.1;
     EXPECT_NE(c.validate().find("standingUncertaintyCapTime"), std::string::npos);
+    c = ReplanningConfig();
+    c.standingUrgentReplans = -1;
+    EXPECT_NE(c.validate().find("standingUrgentReplans"), std::string::npos);
 }

@@ -413,6 +413,7 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
         ReplanningConfig config = exactSensorConfig();
         config.standingReplanShare = k.share;
         config.standingUrgentTime = k.urgent;
+        config.standingUrgentReplans = 1000; // every urgent escape; the cap per wait: the next test
         config.standingGrace = k.grace;
         const std::vector<CycleReport> reports = standInTheWay(config);
         const std::vector<double> launches = launchTimes(reports);
@@ -445,6 +446,28 @@ TEST(ReplanningStates, StandingInAMoversWayItsEscapeReplansTakeAtMostTheStanding
     }
 }
 
+TEST(ReplanningStates, AWaitLetsAtMostStandingUrgentReplansEscapesPastTheShare)
+{
+    // As above, the disk predicted to reach the car within standingUrgentTime from the start (60 s),
+    // no grace: after the first launch, standingUrgentReplans escapes run back to back, then the
+    // share's spacing holds for the rest of the wait.
+    for (const int cap : {0, 3})
+    {
+        ReplanningConfig config = exactSensorConfig();
+        config.standingReplanShare = 0.2;
+        config.standingUrgentTime = 60.0;
+        config.standingUrgentReplans = cap;
+        config.standingGrace = 0.0;
+        const std::vector<double> launches = launchTimes(standInTheWay(config));
+        ASSERT_GE(launches.size(), static_cast<std::size_t>(cap) + 3u) << "cap " << cap;
+        const double backToBack = collectionDelay(config.escapePlanTime, config.cycle);
+        const double spaced = config.escapePlanTime / config.standingReplanShare;
+        for (std::size_t j = 1; j < launches.size(); ++j)
+            EXPECT_NEAR(launches[j] - launches[j - 1], j <= static_cast<std::size_t>(cap) ? backToBack : spaced, 1e-9)
+                << "cap " << cap << ", attempt " << j;
+    }
+}
+
 TEST(ReplanningStates, CreepsShorterThanTheReleaseDistanceContinueTheWait)
 {
     // As above (share 0.2, grace 2 s), but the car reports a creep of 1 cm every 1.5 s: one cycle at
@@ -457,6 +480,7 @@ TEST(ReplanningStates, CreepsShorterThanTheReleaseDistanceContinueTheWait)
         ReplanningConfig config = exactSensorConfig();
         config.standingReplanShare = 0.2;
         config.standingGrace = 2.0;
+        config.standingUrgentTime = 0.0; // the share alone, as the disk nears
         config.standingReleaseDistance = release;
         ReplanningLoop loop(road(), config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
         ASSERT_TRUE(loop.initialize());

@@ -92,9 +92,12 @@ namespace lastmile::replanning
             while it waits) continue it; 0: any motion ends it. */
         double standingReleaseDistance{0.5};
         /** An escape replan is not held back by standingReplanShare when a moving track is predicted to
-            reach the standing car within this, s (0: never). Off by default: on the generated traffic
-            it raised the CPU while standing without measurably fewer collisions. */
-        double standingUrgentTime{0.0};
+            reach the standing car within this, s (0: never), for at most standingUrgentReplans such
+            replans per wait: Bypass's car on the centre line finds its way aside only as the oncoming
+            car nears, and a car standing by passing traffic would otherwise plan back to back. */
+        double standingUrgentTime{3.0};
+        /** Escape replans per wait that standingUrgentTime lets past standingReplanShare. */
+        int standingUrgentReplans{6};
         /** An escape (a motion that is not provably clear) replaces braking or standing only when its
             predicted minimum clearance is larger by this, m. */
         double escapeGain{0.05};

@@ -209,8 +209,11 @@ namespace lastmile::replanning
             since it last stood. */
         bool waits() const { return wait_.since != HUGE_VAL; }
         /** The car waits, and a replan now would exceed standingReplanShare: it waits, unless it is an
-            escape from a track predicted to reach the car within standingUrgentTime. */
+            escape from a track predicted to reach the car within standingUrgentTime (standingUrgentReplans
+            per wait). */
         bool standingThrottled(const CycleContext &c) const;
+        /** The car waits, past its standingGrace, and standingReplanShare holds the next replan back. */
+        bool shareSpent(double t) const;
 
         /** With reversing: a back-out along the forward stretch behind the car (then forward again and on),
             or a longer one of the back-out under way, into c.next when it beats braking and keeping by
@@ -302,6 +305,7 @@ namespace lastmile::replanning
         {
             double since{HUGE_VAL};
             Pose2 pose;
+            int urgentReplans{0}; ///< escapes launched past standingReplanShare (standingUrgentTime)
         } wait_;
         /** The back-out taken on the current path (its pivot HUGE_VAL: none) and the arc length of its stop. */
         BackOutBase backOut_;
