@@ -125,8 +125,8 @@ int main(int argc, char **argv)
     bool collisionFolders = false;
     bool frozenFolders = false;
     std::string objective = "length";
-    double maneuverHorizon = -1.0, standingShare = -1.0, standingUrgent = -1.0, trafficReverseSpeed = 0.0;
-    int standingUrgentReplans = -1;
+    double maneuverHorizon = 0.0, standingShare = 0.0, standingUrgent = 0.0, trafficReverseSpeed = 0.0;
+    int standingUrgentReplans = 0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
         "Drives every scenario of --scenario-dir in closed loop for --seeds seeds (nominal set) and\n"
@@ -221,13 +221,14 @@ int main(int argc, char **argv)
         }
         set.config.firstSolution = firstSolution;
         set.config.objective = objective;
-        if (maneuverHorizon >= 0.0)
+        // Given options replace the loop's defaults as they are: validate() names a bad value.
+        if (vm.count("maneuver-horizon"))
             set.config.carManeuvers.horizon = set.config.pedestrianManeuvers.horizon = maneuverHorizon;
-        if (standingShare >= 0.0)
+        if (vm.count("standing-share"))
             set.config.standingReplanShare = standingShare;
-        if (standingUrgent >= 0.0)
+        if (vm.count("standing-urgent-time"))
             set.config.standingUrgentTime = standingUrgent;
-        if (standingUrgentReplans >= 0)
+        if (vm.count("standing-urgent-replans"))
             set.config.standingUrgentReplans = standingUrgentReplans;
         if (const std::string why = set.config.validate(); !why.empty())
         {
