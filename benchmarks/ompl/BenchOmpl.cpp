@@ -10,6 +10,7 @@
 //              [--groups lastmile,reedsshepp,dubins,reference] [--param NAME=VALUE ...]
 //   bench_ompl --reversing [--quick] [--out DIR] [--time S] [--seed N] [--scenarios DIR] [--shipped-runs N]
 //              [--parking-worlds N] [--parking-seed N] [--parking-runs N] [--groups lastmile,reedsshepp]
+//              [--parking-kinds reverse_bay,parallel_gap,dead_end]
 //
 // Writes OMPL .log files into DIR (one per world, heading difference and planner group); turn them
 // into Planner Arena's SQLite database with `ompl_benchmark_statistics DIR/*.log -d results.db`,
@@ -97,7 +98,9 @@ namespace
         std::vector<std::pair<std::string, std::string>> params;
         /** The reversing campaign instead: the shipped reversing scenarios and generated parking worlds. */
         bool reversing{false};
-        int shippedRuns{10};   ///< runs per shipped reversing scenario
+        int shippedRuns{10}; ///< runs per shipped reversing scenario (0: none)
+        /** Generated parking kinds to run (toString() names); seeds of other kinds are skipped. */
+        std::vector<std::string> parkingKinds{"reverse_bay", "parallel_gap", "dead_end"};
         int parkingWorlds{30}; ///< generated parking worlds (seeds parkingSeed, parkingSeed + 1, ...)
         int parkingRuns{5};    ///< runs per generated parking world
         unsigned int parkingSeed{HELD_OUT_PARKING_SEED};
@@ -586,6 +589,8 @@ namespace
         summary.addRows(rows);
         for (const char *name : REVERSING_SCENARIOS)
         {
+            if (opt.shippedRuns == 0)
+                break;
             const Experiment ex =
                 fixedWorld(lastmile::loadScenario(opt.scenarioDir + "/" + name + ".json"), opt.shippedRuns);
             for (const auto &recorded : runReversingExperiment(ex, opt))
@@ -595,8 +600,11 @@ namespace
         for (int i = 0; i < opt.parkingWorlds; ++i)
         {
             const std::uint64_t seed = opt.parkingSeed + static_cast<std::uint64_t>(i);
+            const std::string kindName = lastmile::toString(lastmile::parkingKindOf(seed));
+            if (std::find(opt.parkingKinds.begin(), opt.parkingKinds.end(), kindName) == opt.parkingKinds.end())
+                continue;
             const Experiment ex = fixedWorld(lastmile::makeParkingWorld(seed), opt.parkingRuns);
-            const std::string kind = std::string("generated ") + lastmile::toString(lastmile::parkingKindOf(seed));
+            const std::string kind = "generated " + kindName;
             for (const auto &recorded : runReversingExperiment(ex, opt))
                 for (const std::string &row : {kind, generated, all})
                     summary.add(row, recorded);
@@ -611,6 +619,14 @@ namespace
             summary.printTargets(text, row);
         std::cout << text.str();
         std::ofstream(opt.outDir + "/reversing_summary.md") << text.str();
+    }
+
+    bool isParkingKindName(const std::string &name)
+    {
+        for (int k = 0; k < lastmile::PARKING_KIND_COUNT; ++k)
+            if (name == lastmile::toString(static_cast<lastmile::ParkingKind>(k)))
+                return true;
+        return false;
     }
 
     Options parseOptions(int argc, char **argv)
@@ -698,7 +714,15 @@ namespace
                             "--groups takes lastmile, reedsshepp, dubins, reference or none, got '" + g + "'");
             }
             else if (a == "--shipped-runs")
-                opt.shippedRuns = parseCount(a, v, 1);
+                opt.shippedRuns = parseCount(a, v, 0);
+            else if (a == "--parking-kinds")
+            {
+                opt.parkingKinds = splitList(v);
+                for (const std::string &k : opt.parkingKinds)
+                    if (!isParkingKindName(k))
+                        throw std::invalid_argument(
+                            "--parking-kinds takes reverse_bay, parallel_gap or dead_end, got '" + k + "'");
+            }
             else if (a == "--parking-worlds")
                 opt.parkingWorlds = parseCount(a, v, 0);
             else if (a == "--parking-runs")
@@ -734,6 +758,7 @@ int main(int argc, char **argv)
                "                  [--groups lastmile,reedsshepp,dubins,reference|none] [--param NAME=VALUE ...]\n"
                "       bench_ompl --reversing [--quick] [--out DIR] [--time S] [--seed N] [--scenarios DIR]\n"
                "                  [--shipped-runs N] [--parking-worlds N] [--parking-seed N] [--parking-runs N]\n"
+               "                  [--parking-kinds reverse_bay,parallel_gap,dead_end]\n"
                "                  [--groups lastmile,reedsshepp|none] [--param NAME=VALUE ...]\n";
         return *e.what() ? 2 : 0;
     }

@@ -5,6 +5,8 @@
 #include <random>
 #include <string>
 
+#include "lastmile/core/Footprint.h"
+
 #include "WorldRandom.h"
 #include "WorldShapes.h"
 
@@ -131,7 +133,8 @@ namespace lastmile
                                    0.3);
         std::mt19937_64 rng(seed);
         const double width = uniform(rng, P::MIN_STREET_WIDTH, P::MAX_STREET_WIDTH);
-        const double gap = uniform(rng, P::MIN_GAP_LENGTHS, P::MAX_GAP_LENGTHS) * sc.vehicle.length;
+        const double gap = uniform(rng, P::MIN_GAP_LENGTHS, P::MAX_GAP_LENGTHS) *
+                           CircleFootprint(sc.vehicle.length, sc.vehicle.width).coveredLength();
         const int behind = uniformInt(rng, P::MIN_BEHIND, P::MAX_BEHIND);
         const int ahead = uniformInt(rng, P::MIN_AHEAD, P::MAX_AHEAD);
         const double carY = P::KERB_GAP + 0.5 * G::CAR_WIDTH;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,24 @@ TEST(CircleFootprint, OneOrThreeCircles)
     EXPECT_DOUBLE_EQ(car.offsets()[1], 0.0);
     EXPECT_DOUBLE_EQ(car.offsets()[2], 4.0 / 3.0);
     EXPECT_DOUBLE_EQ(car.boundingRadius(), 4.0 / 3.0 + car.radius());
+}
+
+// Oracle: the circles' x extent at a pose heading along x, from the circles themselves.
+TEST(CircleFootprint, CoveredLengthIsTheCirclesExtentAlongTheHeading)
+{
+    for (const auto &[l, w] : {std::pair{4.0, 1.8}, std::pair{6.0, 2.2}, std::pair{0.5, 0.6}})
+    {
+        const CircleFootprint footprint(l, w);
+        double xmin = 0.0, xmax = 0.0;
+        for (const Circle &c : footprint.circlesAt({0.0, 0.0, 0.0}))
+        {
+            xmin = std::min(xmin, c.centre.x() - c.radius);
+            xmax = std::max(xmax, c.centre.x() + c.radius);
+        }
+        EXPECT_NEAR(footprint.coveredLength(), xmax - xmin, 1e-12) << l << " x " << w;
+        EXPECT_GT(footprint.coveredLength(), l) << "the circles reach past the rectangle's ends";
+    }
+    EXPECT_NEAR(CircleFootprint(4.0, 1.8).coveredLength(), 2.0 * (4.0 / 3.0 + 0.5 * std::hypot(4.0 / 3.0, 1.8)), 1e-12);
 }
 
 TEST(CircleFootprint, BadSizesAreRejected)

@@ -169,13 +169,17 @@ TEST(GeneratedParking, PolygonsAreSimpleCounterClockwiseDisjointAndInsideTheBoun
     }
 }
 
-TEST(GeneratedParking, ParallelGapIsOneAndAHalfToTwoVehicleLengthsWithTheGoalInItsMiddle)
+// The gap is measured in lengths of the three covering circles, closed form: centres at +-l/3, radius
+// sqrt((l^2 + 9 w^2) / 36), so the circles reach l/3 + radius either side of the centre.
+TEST(GeneratedParking, ParallelGapIsOneAndAHalfToTwoCoveredLengthsWithTheGoalInItsMiddle)
 {
     double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
     for (const Scenario &s : worldsOfKind(ParkingKind::ParallelGap))
     {
+        const double l = s.vehicle.length, w = s.vehicle.width;
+        const double coveredLength = 2.0 * (l / 3.0 + std::sqrt((l * l + 9.0 * w * w) / 36.0));
         const Gap g = gapAroundGoal(s);
-        const double gap = g.length() / s.vehicle.length;
+        const double gap = g.length() / coveredLength;
         EXPECT_NEAR(s.goal.pose.x, 0.5 * (g.behind + g.ahead), 1e-9) << s.name;
         EXPECT_GE(gap, ParallelGapWorld::MIN_GAP_LENGTHS - 1e-9) << s.name;
         EXPECT_LE(gap, ParallelGapWorld::MAX_GAP_LENGTHS + 1e-9) << s.name;

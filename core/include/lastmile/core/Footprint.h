@@ -57,6 +57,12 @@ namespace lastmile
         /** \brief Radius of the smallest circle about the pose centre that contains all circles. */
         double boundingRadius() const;
 
+        /**
+         * \brief The circles' extent along the heading, 2 boundingRadius(): the car's length as collision
+         * checking sees it (4.9 m for the shipped 4 m x 1.8 m car), m.
+         */
+        double coveredLength() const { return 2.0 * boundingRadius(); }
+
         /** \brief The four corners of the exact rectangle at \e pose, counter-clockwise. */
         std::array<Eigen::Vector2d, 4> rectangleCorners(const Pose2 &pose) const;
 

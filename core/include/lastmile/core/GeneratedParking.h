@@ -61,7 +61,9 @@ namespace lastmile
      * \brief A street along x with its kerb at y = 0 (the bounds) and cars parked along it, KERB_GAP from
      * the kerb; the street's width (the bounds' height) uniform in [MIN_STREET_WIDTH, MAX_STREET_WIDTH].
      * The gap to park in, between the rear bumper of the car ahead and the front bumper of the car behind
-     * (the polygons' x extents), is uniform in [MIN_GAP_LENGTHS, MAX_GAP_LENGTHS] vehicle lengths.
+     * (the polygons' x extents), is uniform in [MIN_GAP_LENGTHS, MAX_GAP_LENGTHS] lengths of the vehicle's
+     * covering circles (CircleFootprint::coveredLength(), the length collision checking sees: 7.4-9.8 m for
+     * the 4 m car), as the shipped parallel_parking's 8 m gap is 1.6 of them.
      * MIN_BEHIND..MAX_BEHIND cars behind the gap and MIN_AHEAD..MAX_AHEAD ahead of it, MIN_SPACING to
      * MAX_SPACING apart. Goal: the gap's centre, KERB_GAP + half the vehicle's width + GOAL_KERB_OFFSET
      * from the kerb, heading east (tolerances 0.3 m, 0.1 rad). Start: on the driving lane's centre line,
