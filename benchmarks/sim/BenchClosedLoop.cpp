@@ -124,6 +124,7 @@ int main(int argc, char **argv)
     bool runFolders = false, png = false, quick = false, firstSolution = false, trafficOnly = false;
     bool collisionFolders = false;
     bool frozenFolders = false;
+    bool escapeRefuges = false;
     std::string objective = "length";
     double maneuverHorizon = 0.0, standingShare = 0.0, standingUrgent = 0.0, trafficReverseSpeed = 0.0;
     int standingUrgentReplans = 0;
@@ -155,6 +156,8 @@ int main(int argc, char **argv)
         "--standing-share, s (0: off; default: the loop's)")(
         "standing-urgent-replans", po::value(&standingUrgentReplans),
         "at most this many such escapes per wait (default: the loop's)")(
+        "escape-refuges", po::value(&escapeRefuges),
+        "1: every other escape replan pulls aside to a refuge beside the car's way, 0: never (default: the loop's)")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
@@ -230,6 +233,8 @@ int main(int argc, char **argv)
             set.config.standingUrgentTime = standingUrgent;
         if (vm.count("standing-urgent-replans"))
             set.config.standingUrgentReplans = standingUrgentReplans;
+        if (vm.count("escape-refuges"))
+            set.config.escapeRefuges = escapeRefuges;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());

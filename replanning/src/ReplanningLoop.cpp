@@ -47,6 +47,42 @@ namespace lastmile::replanning
             exact footprint check may pass at the obstacle's edge, the timing must not fail there. */
         constexpr double STANDING_GROWTH_MARGIN = 0.05;
 
+        /** The refuges an escape tries, in the car's frame: this far ahead, m (a lane change of the side
+            offsets at the car's turning radius and curvature rate needs about 8 m)... */
+        constexpr std::array<double, 3> REFUGE_AHEAD{8.0, 12.0, 16.0};
+        /** ...and this far to its left (+) or right (-), m: about a lane's width over. */
+        constexpr std::array<double, 4> REFUGE_SIDE{2.5, -2.5, 3.5, -3.5};
+        /** A refuge's rectangle grown by this on every side is clear of the replan's static obstacles, m. */
+        constexpr double REFUGE_MARGIN = 0.3;
+        /** The refuge leg's goal tolerances, m and rad: the car stops wherever that leg ends. */
+        constexpr double REFUGE_POSITION_TOLERANCE = 0.75;
+        constexpr double REFUGE_HEADING_TOLERANCE = 0.3;
+        /** Predicted clearances are sampled this far apart in time, s. */
+        constexpr double CLEARANCE_STEP = 0.1;
+
+        /** The least distance at time \e tau between \e circles (the car's) and \e obstacles' covering circles,
+            those grown by their prediction's uncertainty and \e margin. */
+        double circlesClearance(const std::vector<Circle> &circles, double tau, const timing::ObstacleList &obstacles,
+                                double margin)
+        {
+            std::vector<double> offsets;
+            double r = 0.0;
+            double least = HUGE_VAL;
+            for (const auto &p : obstacles)
+            {
+                p->coveringCircles(offsets, r);
+                const Pose2 o = p->poseAt(tau);
+                const double reach = r + p->uncertaintyRadius(tau) + margin;
+                for (double d : offsets)
+                {
+                    const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
+                    for (const Circle &k : circles)
+                        least = std::min(least, (k.centre - c).norm() - k.radius - reach);
+                }
+            }
+            return least;
+        }
+
         /** True when the rectangle \e r overlaps \e o, a disk or polygon (the loop's own stand-ins and
             corridor pieces; other kinds: false). */
         bool rectangleIntersects(const RectangleCorners &r, const StaticObstacle &o)
@@ -293,9 +329,8 @@ namespace lastmile::replanning
         if (motion.empty())
             return HUGE_VAL;
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
-        // Samples every 0.1 s: between them a car circle moves at most vmax * 0.05 s from the nearer sample.
-        constexpr double STEP = 0.1;
-        const double margin = map_.vehicle.topSpeed() * STEP / 2.0;
+        // Between samples a car circle moves at most vmax * CLEARANCE_STEP / 2 from the nearer sample.
+        const double margin = map_.vehicle.topSpeed() * CLEARANCE_STEP / 2.0;
         // The motion is followed for keepHorizon, then the car brakes at max_accel and stands: that
         // whole fallback must be clear up to the timing horizon (standing included: an obstacle may
         // drive into the waiting car). Driving on for a while is what lets a conflict far ahead, which
@@ -305,29 +340,48 @@ namespace lastmile::replanning
         const double keepUntil = std::max(t + config_.keepHorizon, followUntil);
         const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
         const double end = std::min(t + config_.timingHorizon, scanUntil);
-        std::vector<double> offsets;
-        double r = 0.0;
         double least = HUGE_VAL;
-        for (double tau = t; tau <= end + 1e-9; tau += STEP)
+        for (double tau = t; tau <= end + 1e-9; tau += CLEARANCE_STEP)
         {
             const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
-            const std::vector<Circle> circles = car.circlesAt(s.pose);
-            for (const auto &p : obstacles)
-            {
-                p->coveringCircles(offsets, r);
-                const Pose2 o = p->poseAt(tau);
-                const double reach = r + p->uncertaintyRadius(tau) + margin;
-                for (double d : offsets)
-                {
-                    const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
-                    for (const Circle &k : circles)
-                        least = std::min(least, (k.centre - c).norm() - k.radius - reach);
-                    if (least <= stopBelow)
-                        return least;
-                }
-            }
+            least = std::min(least, circlesClearance(car.circlesAt(s.pose), tau, obstacles, margin));
+            if (least <= stopBelow)
+                return least;
         }
         return least;
+    }
+
+    std::optional<Pose2> ReplanningLoop::bestRefuge(const CarState &from, const Scenario &problem,
+                                                    const timing::ObstacleList &threats, double baseline) const
+    {
+        const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
+        const double vmax = map_.vehicle.topSpeed();
+        const double margin = vmax * CLEARANCE_STEP / 2.0;
+        const double end = from.t + config_.timingHorizon;
+        double best = baseline + config_.escapeGain;
+        std::optional<Pose2> refuge;
+        for (const double ahead : REFUGE_AHEAD)
+            for (const double side : REFUGE_SIDE)
+            {
+                const Pose2 pose = compose(from.pose, {ahead, side, 0.0});
+                const RectangleCorners r = orientedRectangle(pose, map_.vehicle.length + 2.0 * REFUGE_MARGIN,
+                                                             map_.vehicle.width + 2.0 * REFUGE_MARGIN);
+                if (!rectangleInsideBounds(r, problem.bounds) ||
+                    std::any_of(problem.staticObstacles.begin(), problem.staticObstacles.end(),
+                                [&r](const StaticObstacle &o) { return rectangleIntersects(r, o); }))
+                    continue;
+                // Standing there from the earliest the car could arrive.
+                const std::vector<Circle> circles = car.circlesAt(pose);
+                double least = HUGE_VAL;
+                for (double tau = from.t + ahead / vmax; tau <= end + 1e-9 && least > best; tau += CLEARANCE_STEP)
+                    least = std::min(least, circlesClearance(circles, tau, threats, margin));
+                if (least > best)
+                {
+                    best = least;
+                    refuge = pose;
+                }
+            }
+        return refuge;
     }
 
     bool ReplanningLoop::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
@@ -429,27 +483,61 @@ namespace lastmile::replanning
     }
 
     void ReplanningLoop::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
-                                      double limit)
+                                      double limit, const std::optional<Pose2> &refuge)
     {
         pendingStart_ = from;
         // Collected at the first cycle after the planning time has passed in simulated time too.
         pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
-        pending_ =
-            std::async(std::launch::async,
-                       [request = pathRequest(replanProblem(from, corridor), limit), planner = planner_]
-                       {
-                           const auto t0 = std::chrono::steady_clock::now();
-                           const double cpu0 = threadCpuSeconds();
-                           PlannedPath path = planner(request);
-                           ReplanResult r;
-                           r.found = path.found();
-                           if (r.found)
-                               r.segments = std::move(path.segments);
-                           r.ms =
-                               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                           r.cpuMs = 1000.0 * (threadCpuSeconds() - cpu0);
-                           return r;
-                       });
+        const Scenario problem = replanProblem(from, corridor);
+        if (!refuge)
+        {
+            pending_ = std::async(std::launch::async, [request = pathRequest(problem, limit), planner = planner_]
+                                  { return timedReplan([&] { return directPath(planner, request); }); });
+            return;
+        }
+        Scenario toRefuge = problem;
+        toRefuge.goal = {*refuge, REFUGE_POSITION_TOLERANCE, REFUGE_HEADING_TOLERANCE};
+        pending_ = std::async(std::launch::async, [first = pathRequest(std::move(toRefuge), limit / 2.0),
+                                                   onward = pathRequest(problem, limit / 2.0), planner = planner_]
+                              { return timedReplan([&] { return refugePath(planner, first, onward); }); });
+    }
+
+    ReplanningLoop::ReplanResult ReplanningLoop::timedReplan(const std::function<ReplanResult()> &plan)
+    {
+        const auto t0 = std::chrono::steady_clock::now();
+        const double cpu0 = threadCpuSeconds();
+        ReplanResult r = plan();
+        r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        r.cpuMs = 1000.0 * (threadCpuSeconds() - cpu0);
+        return r;
+    }
+
+    ReplanningLoop::ReplanResult ReplanningLoop::directPath(const PathPlanner &planner, const PathRequest &request)
+    {
+        PlannedPath path = planner(request);
+        ReplanResult r;
+        r.found = path.found();
+        if (r.found)
+            r.segments = std::move(path.segments);
+        return r;
+    }
+
+    ReplanningLoop::ReplanResult ReplanningLoop::refugePath(const PathPlanner &planner, const PathRequest &toRefuge,
+                                                            PathRequest onward)
+    {
+        // The car stops at the refuge and does not steer while standing: the onward path starts with the
+        // curvature the first one ends with.
+        ReplanResult r = directPath(planner, toRefuge);
+        if (!r.found)
+            return r;
+        const PathNode stop = r.segments.back().end();
+        onward.problem.start = {stop.pose, stop.kappa, 0.0};
+        const ReplanResult rest = directPath(planner, onward);
+        if (!rest.found)
+            return {};
+        r.refugeS = stop.s;
+        r.segments = joinStretches({r.segments, rest.segments});
+        return r;
     }
 
     ReplanningLoop::CycleContext::CycleContext(const EgoState &ego, double pathS,
@@ -701,6 +789,12 @@ namespace lastmile::replanning
             return {};
         CarState start = car;
         start.pathS = r.segments.front().start.s;
+        if (r.refugeS < HUGE_VAL)
+        {
+            const std::string how = refugeAdoption(r, c, start, out);
+            escape = !how.empty();
+            return how;
+        }
         // Timed safely, and either the current path has no safe timing or the new one arrives clearly
         // earlier (a slower detour is not taken).
         if (timeRemaining(r.segments, start, out) &&
@@ -718,6 +812,23 @@ namespace lastmile::replanning
             c.escaping && bestEscape(r.segments, start, c.threats, std::max(c.brakeClearance, c.keepClearance), out);
         return escape ? "escaping: standing here is in a track's predicted sweep; the new path's motion is clearer"
                       : std::string();
+    }
+
+    std::string ReplanningLoop::refugeAdoption(const ReplanResult &r, const CycleContext &c, const CarState &start,
+                                               PlannedMotion &out) const
+    {
+        // Driven to the refuge and stopped there; not taken when the current path has a safe timing again.
+        if (c.timed)
+            return {};
+        if (timeRemaining(r.segments, start, out, r.refugeS) && motionClear(out, c.car.t))
+            return "pulling aside: driving to a refuge and standing there is timed clear of the predictions";
+        PlannedMotion candidate;
+        if (!c.escaping || !timeRemaining(r.segments, start, candidate, r.refugeS, true) ||
+            !(predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime()) >
+              std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain))
+            return {};
+        out = std::move(candidate);
+        return "escaping: standing here is in a track's predicted sweep; pulling aside to a refuge is clearer";
     }
 
     void ReplanningLoop::recordFailedReplan(const CycleContext &c)
@@ -921,14 +1032,21 @@ namespace lastmile::replanning
         const double t = c.car.t;
         const double standingTime = standingPlanBudget(c);
         double budget = config_.replanPlanTime;
-        if (keepsStanding(t, standingTime + config_.cycle))
-        {
-            // Standing: time to plan, from the standing pose.
+        // Standing: time to plan, from the standing pose; else from where this cycle's motion puts the car
+        // at the next cycle, when it is collected.
+        const bool standing = keepsStanding(t, standingTime + config_.cycle);
+        if (standing)
             budget = standingTime;
-            launchReplan(motion_.stateAt(t), c.corridor, t, budget);
-        }
-        else // from where this cycle's motion puts the car at the next cycle, when it is collected
-            launchReplan(motion_.stateAt(t + config_.cycle), c.corridor, t, budget);
+        const CarState from = motion_.stateAt(standing ? t : t + config_.cycle);
+        std::optional<Pose2> refuge;
+        if (c.launch == LaunchCause::Escape && config_.escapeRefuges && escapeLaunches_ % 2 == 1)
+            refuge = bestRefuge(from, replanProblem(from, c.corridor), c.threats,
+                                std::max(c.brakeClearance, c.keepClearance));
+        if (c.launch == LaunchCause::Escape)
+            ++escapeLaunches_;
+        if (refuge)
+            c.report.reason += ", by way of a refuge beside it";
+        launchReplan(from, c.corridor, t, budget, refuge);
         c.report.replanBudget = budget;
         if (shareSpent(t))
             ++wait_.urgentReplans;

@@ -6,10 +6,12 @@
 #include <memory>
 #include <mutex>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "lastmile/core/Footprint.h"
 #include "lastmile/replanning/ReplanningLoop.h"
 
 using namespace lastmile;
@@ -665,4 +667,103 @@ TEST(ReplanningStates, APathThatKeepsOffAStandingTracksStandInCanBeTimed)
     ASSERT_GT(grown, 0.35 + ReplanningConfig().stoppedInflation) << "no replan, or grown by stoppedInflation only";
     EXPECT_NEAR(drivenPast(circles + grown + 0.05), GOAL_X, 1e-6);
     EXPECT_LT(drivenPast(circles + 0.35 + ReplanningConfig().stoppedInflation + 0.05), 25.0);
+}
+
+namespace
+{
+    /** A lane change of \e length from \e start (heading along x) by about \e offset across: one cubic
+        curvature curve kappa = k (L^2 s - 3 L s^2 + 2 s^3) / L^3, whose heading is back to 0 at its end
+        and whose offset is about k L^2 / 60. */
+    CurveSegment laneChange(const PathNode &start, double offset, double length)
+    {
+        const double k = 60.0 * offset / (length * length);
+        return {start, CubicCurvatureCurve(0.0, k / length, -3.0 * k / (length * length),
+                                           2.0 * k / (length * length * length), length)};
+    }
+
+    /** \e segments, then straight on along x to \e x (one piece). */
+    std::vector<CurveSegment> straightOnTo(std::vector<CurveSegment> segments, double x)
+    {
+        const PathNode end = segments.back().end();
+        if (x > end.pose.x + 1e-9)
+            segments.push_back({end, CubicCurvatureCurve(0.0, 0.0, 0.0, 0.0, x - end.pose.x)});
+        return segments;
+    }
+
+    /** A planner that answers the first request with the known path, a request for a goal off the
+        road's line (a refuge) with a lane change to its side and straight on to it, a request from off
+        the line with a lane change back and straight on to the goal, each only from a start heading along
+        the road with no curvature, and every other one (the road's goal from the road's line, a start
+        in a lane change) with a timeout. */
+    PathPlanner refugePlanner(int &calls)
+    {
+        constexpr double LANE_CHANGE = 12.0;
+        return [&calls](const PathRequest &request)
+        {
+            ++calls;
+            const Pose2 &from = request.problem.start.pose, &to = request.problem.goal.pose;
+            const PathNode start{from, request.problem.start.kappa, 0.0};
+            if (calls == 1)
+                return PlannedPath{ScenarioPlanStatus::Solved, straightPath(from)};
+            if (std::abs(to.y - from.y) > 1.0 && std::abs(from.theta) < 1e-3 && std::abs(start.kappa) < 1e-3)
+                return PlannedPath{ScenarioPlanStatus::Solved,
+                                   straightOnTo({laneChange(start, to.y - from.y, LANE_CHANGE)}, to.x)};
+            return PlannedPath{ScenarioPlanStatus::Timeout, {}};
+        };
+    }
+
+    /** One exact scan of a disk of radius 0.5 along the road's line from x = -40 at 5 m/s: faster than the car. */
+    std::vector<timing::DetectionScan> diskFromBehind(double t)
+    {
+        return {standingDiskAt(t, -40.0 + 5.0 * t)};
+    }
+} // namespace
+
+TEST(ReplanningStates, ACarFromBehindThatNoTimingOutrunsIsLetPastFromARefugeBesideTheRoad)
+{
+    // A disk comes up the road behind the car faster than the car can drive: no timing reaches the goal
+    // ahead of it and standing anywhere on the line is in its way, so every replan is an escape, and the
+    // planner finds no path along the road. With refuges, every other escape plans to a pose a lane's
+    // width aside and on from there: the car pulls aside, the disk passes, the car goes on to the goal.
+    // Without them (the control) it stays on the line and the disk runs into it. Judged on the exact
+    // motion: the car's covering circles against the disk's true position every 0.05 s.
+    for (const bool refuges : {true, false})
+    {
+        ReplanningConfig config = exactSensorConfig();
+        config.escapeRefuges = refuges;
+        int calls = 0;
+        ReplanningLoop loop(road(), config, 1, refugePlanner(calls));
+        ASSERT_TRUE(loop.initialize());
+        // Driven at 10 Hz, the robot executing the trajectory exactly; its pose recorded every 0.05 s.
+        const CircleFootprint footprint(road().vehicle.length, road().vehicle.width);
+        double clearance = HUGE_VAL;
+        bool pulledAside = false;
+        for (int k = 0; k <= 800; ++k)
+        {
+            const double t = 0.05 * k;
+            const CarState at = loop.trajectory().stateAt(t);
+            const Eigen::Vector2d disk(-40.0 + 5.0 * t, 0.0);
+            for (const Circle &c : footprint.circlesAt(at.pose))
+                clearance = std::min(clearance, (c.centre - disk).norm() - c.radius - 0.5);
+            if (k % 2 == 0)
+            {
+                const CycleReport r = loop.cycle({t, at.pose, at.kappa, at.v, at.a}, diskFromBehind(t));
+                pulledAside = pulledAside || (r.escape && r.reason.find("refuge") != std::string::npos);
+            }
+        }
+        const CarState end = loop.trajectory().stateAt(40.0);
+        if (refuges)
+        {
+            EXPECT_TRUE(pulledAside);
+            EXPECT_GT(clearance, 0.0) << "the disk passes the car pulled aside";
+            EXPECT_NEAR(end.pose.x, GOAL_X, road().goal.positionTolerance);
+            EXPECT_NEAR(end.pose.y, 0.0, road().goal.positionTolerance);
+            EXPECT_EQ(end.v, 0.0);
+        }
+        else
+        {
+            EXPECT_FALSE(pulledAside);
+            EXPECT_LT(clearance, 0.0) << "control: without a refuge the disk runs into the car";
+        }
+    }
 }

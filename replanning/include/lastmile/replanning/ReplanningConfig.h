@@ -101,6 +101,13 @@ namespace lastmile::replanning
         /** An escape (a motion that is not provably clear) replaces braking or standing only when its
             predicted minimum clearance is larger by this, m. */
         double escapeGain{0.05};
+        /** Every other escape replan plans to a refuge instead of straight to the goal: a pose beside the
+            car's way (a few metres ahead, a lane's width to either side) where standing is predicted
+            clearer of the moving tracks than here, then on from it to the goal; the car is timed to stop
+            there (ReplanningLoop::bestRefuge): a faster car from behind passes a car pulled aside, not one
+            that stops in its lane. Off by default: on the generated traffic it changed no outcome class
+            (docs/closed-loop.md). */
+        bool escapeRefuges{false};
         /** A failed corridor-triggered replan is retried after this, s, then after twice as long each
             time up to replanBackoffMax (the planning runs in the background, between cycles). */
         double replanRetry{0.5};

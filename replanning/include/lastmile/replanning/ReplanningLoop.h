@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <future>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -101,6 +103,8 @@ namespace lastmile::replanning
             std::vector<CurveSegment> segments;
             double ms{0.0};    ///< wall time
             double cpuMs{0.0}; ///< CPU time of the planning thread
+            /** A path by way of a refuge: the arc length of the refuge, where the car is to stop (HUGE_VAL: none). */
+            double refugeS{HUGE_VAL};
         };
 
         /**
@@ -261,6 +265,15 @@ namespace lastmile::replanning
             distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
         bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
                         const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const;
+        /** The refuge for an escape from \e from (escapeRefuges): of a few poses beside the car's way, statically
+            free in \e problem with a margin, the one where standing from the earliest arrival to the timing
+            horizon is predicted clearest of \e threats, if that beats \e baseline by escapeGain. */
+        std::optional<Pose2> bestRefuge(const CarState &from, const Scenario &problem,
+                                        const timing::ObstacleList &threats, double baseline) const;
+        /** The collected refuge path \e r's motion from \e start to its stop at the refuge, when timed clear or,
+            escaping, clearer than braking and keeping; empty when it is not taken. */
+        std::string refugeAdoption(const ReplanResult &r, const CycleContext &c, const CarState &start,
+                                   PlannedMotion &out) const;
         /** Confirmed moving tracks at least corridorTrackAge old, as capped predictions. */
         timing::ObstacleList movingTracks() const;
         bool pathEntersCorridor(const std::vector<CurveSegment> &segments, double fromS,
@@ -273,8 +286,16 @@ namespace lastmile::replanning
         /** A path from \e from around \e corridor within \e timeLimit, on this thread. */
         bool planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
                       std::vector<CurveSegment> &segments);
-        /** Starts planning from \e from in the background; collected by a later cycle. */
-        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit);
+        /** Starts planning from \e from in the background; collected by a later cycle. With a \e refuge: a path to
+            it in half the budget, then on from where that path ends to the goal in the rest, joined. */
+        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit,
+                          const std::optional<Pose2> &refuge = std::nullopt);
+        /** \e plan's result with the wall and planning-thread CPU time it took. */
+        static ReplanResult timedReplan(const std::function<ReplanResult()> &plan);
+        /** \e planner's path for \e request. */
+        static ReplanResult directPath(const PathPlanner &planner, const PathRequest &request);
+        /** A path to the refuge (\e toRefuge), then \e onward from where it ends, joined; not found unless both are. */
+        static ReplanResult refugePath(const PathPlanner &planner, const PathRequest &toRefuge, PathRequest onward);
         unsigned int nextPlannerSeed();
         /** The request for \e problem within \e timeLimit: the next seed and the config's path quality. */
         PathRequest pathRequest(Scenario problem, double timeLimit);
@@ -300,6 +321,7 @@ namespace lastmile::replanning
         double pendingDue_{0.0};               ///< the cycle time from which the pending replan is collected
         int failedReplans_{0};                 ///< since the last adopted replan
         double nextStandingLaunch_{-HUGE_VAL}; ///< no replan while the car waits before this time
+        int escapeLaunches_{0};                ///< escape replans launched (every other one via a refuge)
         /** The current wait: when and where the car stopped (since HUGE_VAL: none). */
         struct Wait
         {
