@@ -482,13 +482,12 @@ namespace lastmile::replanning
         return problem;
     }
 
-    void ReplanningLoop::launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t,
-                                      double limit, const std::optional<Pose2> &refuge)
+    void ReplanningLoop::launchReplan(const CarState &from, const Scenario &problem, double t, double limit,
+                                      const std::optional<Pose2> &refuge)
     {
         pendingStart_ = from;
         // Collected at the first cycle after the planning time has passed in simulated time too.
         pendingDue_ = t + std::ceil(limit / config_.cycle - 1e-9) * config_.cycle;
-        const Scenario problem = replanProblem(from, corridor);
         if (!refuge)
         {
             pending_ = std::async(std::launch::async, [request = pathRequest(problem, limit), planner = planner_]
@@ -1038,15 +1037,15 @@ namespace lastmile::replanning
         if (standing)
             budget = standingTime;
         const CarState from = motion_.stateAt(standing ? t : t + config_.cycle);
+        const Scenario problem = replanProblem(from, c.corridor);
         std::optional<Pose2> refuge;
         if (c.launch == LaunchCause::Escape && config_.escapeRefuges && escapeLaunches_ % 2 == 1)
-            refuge = bestRefuge(from, replanProblem(from, c.corridor), c.threats,
-                                std::max(c.brakeClearance, c.keepClearance));
+            refuge = bestRefuge(from, problem, c.threats, std::max(c.brakeClearance, c.keepClearance));
         if (c.launch == LaunchCause::Escape)
             ++escapeLaunches_;
         if (refuge)
             c.report.reason += ", by way of a refuge beside it";
-        launchReplan(from, c.corridor, t, budget, refuge);
+        launchReplan(from, problem, t, budget, refuge);
         c.report.replanBudget = budget;
         if (shareSpent(t))
             ++wait_.urgentReplans;

@@ -286,9 +286,10 @@ namespace lastmile::replanning
         /** A path from \e from around \e corridor within \e timeLimit, on this thread. */
         bool planPath(const CarState &from, const std::vector<StaticObstacle> &corridor, double timeLimit,
                       std::vector<CurveSegment> &segments);
-        /** Starts planning from \e from in the background; collected by a later cycle. With a \e refuge: a path to
-            it in half the budget, then on from where that path ends to the goal in the rest, joined. */
-        void launchReplan(const CarState &from, const std::vector<StaticObstacle> &corridor, double t, double limit,
+        /** Starts planning \e problem (replanProblem() from \e from) in the background; collected by a later cycle.
+            With a \e refuge: a path to it in half the budget, then on from where that path ends to the goal in
+            the rest, joined. */
+        void launchReplan(const CarState &from, const Scenario &problem, double t, double limit,
                           const std::optional<Pose2> &refuge = std::nullopt);
         /** \e plan's result with the wall and planning-thread CPU time it took. */
         static ReplanResult timedReplan(const std::function<ReplanResult()> &plan);
