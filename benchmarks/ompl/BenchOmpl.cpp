@@ -78,6 +78,15 @@ namespace
     /** The shipped scenarios that need reversing. */
     const char *const REVERSING_SCENARIOS[] = {"three_point_turn", "reverse_bay_parking", "parallel_parking"};
 
+    /** The toString() names of every ParkingKind. */
+    std::vector<std::string> parkingKindNames()
+    {
+        std::vector<std::string> names;
+        for (int k = 0; k < lastmile::PARKING_KIND_COUNT; ++k)
+            names.emplace_back(lastmile::toString(static_cast<lastmile::ParkingKind>(k)));
+        return names;
+    }
+
     struct Options
     {
         bool quick{false};
@@ -100,7 +109,7 @@ namespace
         bool reversing{false};
         int shippedRuns{10}; ///< runs per shipped reversing scenario (0: none)
         /** Generated parking kinds to run (toString() names); seeds of other kinds are skipped. */
-        std::vector<std::string> parkingKinds{"reverse_bay", "parallel_gap", "dead_end"};
+        std::vector<std::string> parkingKinds{parkingKindNames()};
         int parkingWorlds{30}; ///< generated parking worlds (seeds parkingSeed, parkingSeed + 1, ...)
         int parkingRuns{5};    ///< runs per generated parking world
         unsigned int parkingSeed{HELD_OUT_PARKING_SEED};
@@ -621,14 +630,6 @@ namespace
         std::ofstream(opt.outDir + "/reversing_summary.md") << text.str();
     }
 
-    bool isParkingKindName(const std::string &name)
-    {
-        for (int k = 0; k < lastmile::PARKING_KIND_COUNT; ++k)
-            if (name == lastmile::toString(static_cast<lastmile::ParkingKind>(k)))
-                return true;
-        return false;
-    }
-
     Options parseOptions(int argc, char **argv)
     {
         Options opt;
@@ -718,8 +719,9 @@ namespace
             else if (a == "--parking-kinds")
             {
                 opt.parkingKinds = splitList(v);
+                const std::vector<std::string> known = parkingKindNames();
                 for (const std::string &k : opt.parkingKinds)
-                    if (!isParkingKindName(k))
+                    if (std::find(known.begin(), known.end(), k) == known.end())
                         throw std::invalid_argument(
                             "--parking-kinds takes reverse_bay, parallel_gap or dead_end, got '" + k + "'");
             }
