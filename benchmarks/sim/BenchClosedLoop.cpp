@@ -127,6 +127,7 @@ int main(int argc, char **argv)
     bool escapeRefuges = false;
     std::string objective = "length";
     double maneuverHorizon = 0.0, standingShare = 0.0, standingUrgent = 0.0, trafficReverseSpeed = 0.0;
+    double escapeContactGain = 0.0;
     int standingUrgentReplans = 0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
@@ -158,6 +159,9 @@ int main(int argc, char **argv)
         "at most this many such escapes per wait (default: the loop's)")(
         "escape-refuges", po::value(&escapeRefuges),
         "1: every other escape replan pulls aside to a refuge beside the car's way, 0: never (default: the loop's)")(
+        "escape-contact-gain", po::value(&escapeContactGain),
+        "an escape's first predicted contact with a track's body must come this much later, s, or about as late "
+        "with a larger clearance (default: the loop's, inf: by clearance alone)")(
         "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
@@ -235,6 +239,8 @@ int main(int argc, char **argv)
             set.config.standingUrgentReplans = standingUrgentReplans;
         if (vm.count("escape-refuges"))
             set.config.escapeRefuges = escapeRefuges;
+        if (vm.count("escape-contact-gain"))
+            set.config.escapeContactGain = escapeContactGain;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());

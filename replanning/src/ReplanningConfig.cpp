@@ -89,8 +89,8 @@ namespace lastmile::replanning
             return "standingUrgentTime, standingGrace and standingReleaseDistance must be >= 0";
         if (standingUrgentReplans < 0)
             return "standingUrgentReplans must be >= 0";
-        if (!nonNegative(escapeGain))
-            return "escapeGain must be >= 0";
+        if (!nonNegative(escapeGain) || !(escapeContactGain >= 0.0))
+            return "escapeGain and escapeContactGain must be >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))
             return "improvementShare must be in [0, 1)";
         if (!isObjectiveName(objective))

@@ -61,9 +61,10 @@ namespace lastmile::replanning
         constexpr double CLEARANCE_STEP = 0.1;
 
         /** The least distance at time \e tau between \e circles (the car's) and \e obstacles' covering circles,
-            those grown by their prediction's uncertainty and \e margin. */
+            those grown by their prediction's uncertainty (unless \e uncertainty is false: the bodies on
+            their predicted lines) and \e margin. */
         double circlesClearance(const std::vector<Circle> &circles, double tau, const timing::ObstacleList &obstacles,
-                                double margin)
+                                double margin, bool uncertainty = true)
         {
             std::vector<double> offsets;
             double r = 0.0;
@@ -72,7 +73,7 @@ namespace lastmile::replanning
             {
                 p->coveringCircles(offsets, r);
                 const Pose2 o = p->poseAt(tau);
-                const double reach = r + p->uncertaintyRadius(tau) + margin;
+                const double reach = r + (uncertainty ? p->uncertaintyRadius(tau) : 0.0) + margin;
                 for (double d : offsets)
                 {
                     const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
@@ -322,12 +323,14 @@ namespace lastmile::replanning
         return !out.empty();
     }
 
-    double ReplanningLoop::predictedClearance(const PlannedMotion &motion, double t,
-                                              const timing::ObstacleList &obstacles, double stopBelow,
-                                              double followUntil, double scanUntil) const
+    ReplanningLoop::PredictedContact ReplanningLoop::scanFallback(const PlannedMotion &motion, double t,
+                                                                  const timing::ObstacleList &obstacles,
+                                                                  double stopBelow, double followUntil,
+                                                                  double scanUntil, bool findContact) const
     {
+        PredictedContact out;
         if (motion.empty())
-            return HUGE_VAL;
+            return out;
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         // Between samples a car circle moves at most vmax * CLEARANCE_STEP / 2 from the nearer sample.
         const double margin = map_.vehicle.topSpeed() * CLEARANCE_STEP / 2.0;
@@ -340,25 +343,36 @@ namespace lastmile::replanning
         const double keepUntil = std::max(t + config_.keepHorizon, followUntil);
         const PlannedMotion stop = motion.braking(motion.stateAt(keepUntil), map_.vehicle.maxAccel);
         const double end = std::min(t + config_.timingHorizon, scanUntil);
-        double least = HUGE_VAL;
         for (double tau = t; tau <= end + 1e-9; tau += CLEARANCE_STEP)
         {
             const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
-            least = std::min(least, circlesClearance(car.circlesAt(s.pose), tau, obstacles, margin));
-            if (least <= stopBelow)
-                return least;
+            const std::vector<Circle> circles = car.circlesAt(s.pose);
+            out.add(tau, circlesClearance(circles, tau, obstacles, margin),
+                    findContact ? circlesClearance(circles, tau, obstacles, margin, false) : HUGE_VAL);
+            if (out.clearance <= stopBelow)
+                break;
         }
-        return least;
+        return out;
+    }
+
+    bool ReplanningLoop::clearerBy(const PredictedContact &a, const PredictedContact &b, double clearanceGain) const
+    {
+        if (a.time > b.time + config_.escapeContactGain)
+            return true;
+        if (a.time < b.time - config_.escapeContactGain)
+            return false;
+        return a.clearance > b.clearance + clearanceGain;
     }
 
     std::optional<Pose2> ReplanningLoop::bestRefuge(const CarState &from, const Scenario &problem,
-                                                    const timing::ObstacleList &threats, double baseline) const
+                                                    const timing::ObstacleList &threats,
+                                                    const PredictedContact &baseline) const
     {
         const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
         const double vmax = map_.vehicle.topSpeed();
         const double margin = vmax * CLEARANCE_STEP / 2.0;
         const double end = from.t + config_.timingHorizon;
-        double best = baseline + config_.escapeGain;
+        PredictedContact best = baseline;
         std::optional<Pose2> refuge;
         for (const double ahead : REFUGE_AHEAD)
             for (const double side : REFUGE_SIDE)
@@ -372,12 +386,14 @@ namespace lastmile::replanning
                     continue;
                 // Standing there from the earliest the car could arrive.
                 const std::vector<Circle> circles = car.circlesAt(pose);
-                double least = HUGE_VAL;
-                for (double tau = from.t + ahead / vmax; tau <= end + 1e-9 && least > best; tau += CLEARANCE_STEP)
-                    least = std::min(least, circlesClearance(circles, tau, threats, margin));
-                if (least > best)
+                PredictedContact standing;
+                for (double tau = from.t + ahead / vmax; tau <= end + 1e-9; tau += CLEARANCE_STEP)
+                    standing.add(tau, circlesClearance(circles, tau, threats, margin),
+                                 circlesClearance(circles, tau, threats, margin, false));
+                // The first must be clearer than standing here, a later one than the best so far.
+                if (refuge ? clearerBy(standing, best, 0.0) : clearer(standing, best))
                 {
-                    best = least;
+                    best = standing;
                     refuge = pose;
                 }
             }
@@ -385,11 +401,12 @@ namespace lastmile::replanning
     }
 
     bool ReplanningLoop::bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
-                                    const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const
+                                    const timing::ObstacleList &threats, const PredictedContact &baseline,
+                                    PlannedMotion &out) const
     {
         // Timed without obstacles (no safe timing exists), stopping at a few distances along the new
-        // path: the one whose predicted clearance is largest is the best way out of the swept region.
-        double best = baseline + config_.escapeGain;
+        // path: the one predicted clearest is the best way out of the swept region.
+        PredictedContact best = baseline;
         bool found = false;
         for (const double fraction : ESCAPE_STOP_FRACTIONS)
         {
@@ -397,10 +414,10 @@ namespace lastmile::replanning
             if (!timeRemaining(segments, start, candidate, start.pathS + fraction * config_.partialReplanDistance,
                                true))
                 continue;
-            const double clearance = predictedClearance(candidate, start.t, threats);
-            if (clearance > best)
+            const PredictedContact contact = predictedContact(candidate, start.t, threats);
+            if (found ? clearerBy(contact, best, 0.0) : clearer(contact, best))
             {
-                best = clearance;
+                best = contact;
                 out = std::move(candidate);
                 found = true;
             }
@@ -722,10 +739,10 @@ namespace lastmile::replanning
         // leave (the replan treats it as static and goes round it).
         c.brake = motion_.braking(c.car, map_.vehicle.maxAccel);
         c.threats = movingTracks();
-        c.brakeClearance = predictedClearance(c.brake, c.car.t, c.threats);
-        c.escaping = c.brakeClearance <= 0.0;
+        c.brakeContact = predictedContact(c.brake, c.car.t, c.threats);
+        c.escaping = c.brakeContact.clearance <= 0.0;
         if (c.escaping)
-            c.keepClearance = predictedClearance(motion_, c.car.t, c.threats);
+            c.keepContact = predictedContact(motion_, c.car.t, c.threats);
         return CycleState::CollectingReplan;
     }
 
@@ -807,8 +824,7 @@ namespace lastmile::replanning
         if (timeRemaining(r.segments, start, out, start.pathS + config_.partialReplanDistance) &&
             motionClear(out, car.t))
             return "the first part of a new path, then a stop: neither path has a safe timing";
-        escape =
-            c.escaping && bestEscape(r.segments, start, c.threats, std::max(c.brakeClearance, c.keepClearance), out);
+        escape = c.escaping && bestEscape(r.segments, start, c.threats, standingContact(c), out);
         return escape ? "escaping: standing here is in a track's predicted sweep; the new path's motion is clearer"
                       : std::string();
     }
@@ -823,8 +839,7 @@ namespace lastmile::replanning
             return "pulling aside: driving to a refuge and standing there is timed clear of the predictions";
         PlannedMotion candidate;
         if (!c.escaping || !timeRemaining(r.segments, start, candidate, r.refugeS, true) ||
-            !(predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime()) >
-              std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain))
+            !clearer(predictedContact(candidate, c.car.t, c.threats, candidate.endTime()), standingContact(c)))
             return {};
         out = std::move(candidate);
         return "escaping: standing here is in a track's predicted sweep; pulling aside to a refuge is clearer";
@@ -874,7 +889,7 @@ namespace lastmile::replanning
         if (backingOut(c.car) && nearTermClear(motion_, c.car.t))
             return CycleState::ContinuingEscape;
         // An escape under way: braking would stop it in the way.
-        if (c.escaping && c.keepClearance > c.brakeClearance + config_.escapeGain)
+        if (c.escaping && clearer(c.keepContact, c.brakeContact))
             return CycleState::ContinuingEscape;
         return CycleState::Braking;
     }
@@ -889,9 +904,9 @@ namespace lastmile::replanning
         // would drive to the pivot and back twice.
         if (!(map_.vehicle.maxReverseSpeed > 0.0) || motion_.segments().empty())
             return false;
-        const double s = c.car.pathS, best = std::max(c.brakeClearance, c.keepClearance) + config_.escapeGain;
+        const double s = c.car.pathS;
         if (!backOut_.segments.empty() && s <= backOutStopS_ + CUSP_SNAP)
-            return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, best, c);
+            return longestClearBackOut(backOut_, backOutStopS_ - backOut_.pivot + MIN_BACK_OUT, c);
         if (c.car.v < 0.0 || reversedAt(motion_.segments(), s + CUSP_SNAP))
             return false;
         // The way the car came: the path since its start, and before it what was driven of earlier paths.
@@ -902,11 +917,10 @@ namespace lastmile::replanning
         const double brakeTo = c.car.v > 0.0 ? s + c.car.v * c.car.v / (2.0 * amax) + BACK_OUT_STOP_MARGIN : s;
         base.pivot = std::min(nextCuspOrEnd(segments, s), brakeTo);
         base.from = std::max(lastCuspAtOrBefore(segments, s), base.pivot - MAX_BACK_OUT);
-        return longestClearBackOut(base, MIN_BACK_OUT, best, c);
+        return longestClearBackOut(base, MIN_BACK_OUT, c);
     }
 
-    bool ReplanningLoop::longestClearBackOut(const BackOutBase &base, double minBack, double best,
-                                             CycleContext &c) const
+    bool ReplanningLoop::longestClearBackOut(const BackOutBase &base, double minBack, CycleContext &c) const
     {
         // Longest first: the farthest from what comes is taken when it is clearer than braking. Each is
         // timed without obstacles (no safe timing exists) and judged over its whole motion, to its stop.
@@ -923,7 +937,7 @@ namespace lastmile::replanning
                                pathPiece(segments, base.pivot - back, pathEnd)});
             PlannedMotion candidate;
             if (!timeRemaining(path, c.car, candidate, base.pivot + back, true) ||
-                !(predictedClearance(candidate, c.car.t, c.threats, -HUGE_VAL, candidate.endTime()) > best))
+                !clearer(predictedContact(candidate, c.car.t, c.threats, candidate.endTime()), standingContact(c)))
                 continue;
             c.next = std::move(candidate);
             c.backOut = base;
@@ -1040,7 +1054,7 @@ namespace lastmile::replanning
         const Scenario problem = replanProblem(from, c.corridor);
         std::optional<Pose2> refuge;
         if (c.launch == LaunchCause::Escape && config_.escapeRefuges && escapeLaunches_ % 2 == 1)
-            refuge = bestRefuge(from, problem, c.threats, std::max(c.brakeClearance, c.keepClearance));
+            refuge = bestRefuge(from, problem, c.threats, standingContact(c));
         if (c.launch == LaunchCause::Escape)
             ++escapeLaunches_;
         if (refuge)

@@ -767,3 +767,109 @@ TEST(ReplanningStates, ACarFromBehindThatNoTimingOutrunsIsLetPastFromARefugeBesi
         }
     }
 }
+
+namespace
+{
+    constexpr double SIDE_LANE = 7.0;
+
+    /** The road with a side lane SIDE_LANE beside its line, long enough ahead for a car coming down the
+        side lane from x = 120. */
+    Scenario twoLaneRoad()
+    {
+        Scenario map = road();
+        map.bounds = {-5.0, -12.0, 130.0, 12.0};
+        return map;
+    }
+
+    /** One exact detection of a disk of radius \e r at (x, y). */
+    timing::Detection diskAt(double x, double y, double r)
+    {
+        timing::Detection d;
+        d.position = Eigen::Vector2d(x, y);
+        d.shape = ObstacleShape::disk(r);
+        return d;
+    }
+
+    /** Where the two disks of sideLaneTraffic() are at \e t. */
+    Eigen::Vector2d oncomingOnTheLine(double t)
+    {
+        return {40.0 - 2.0 * t, 0.0};
+    }
+    Eigen::Vector2d oncomingInTheSideLane(double t)
+    {
+        return {120.0 - 3.0 * t, SIDE_LANE};
+    }
+
+    /** A disk of radius 0.5 coming along the road's line at 2 m/s, and a larger one (radius 1) down the
+        side lane at 3 m/s, far behind it: it reaches where the car can step aside some 30 s from now. */
+    std::vector<timing::DetectionScan> sideLaneTraffic(double t)
+    {
+        timing::DetectionScan scan;
+        scan.t = t;
+        const Eigen::Vector2d a = oncomingOnTheLine(t), b = oncomingInTheSideLane(t);
+        scan.detections = {diskAt(a.x(), a.y(), 0.5), diskAt(b.x(), b.y(), 1.0)};
+        return {scan};
+    }
+
+    /** The known path first; then, from the road's line, a lane change into the side lane and straight on
+        along it; every other request times out. */
+    PathPlanner sideLanePlanner()
+    {
+        return [calls = std::make_shared<int>(0)](const PathRequest &request)
+        {
+            const Pose2 &from = request.problem.start.pose;
+            if (++*calls == 1)
+                return PlannedPath{ScenarioPlanStatus::Solved, straightPath(from)};
+            if (std::abs(from.y) < 0.5 && std::abs(from.theta) < 1e-3 && std::abs(request.problem.start.kappa) < 1e-3)
+                return PlannedPath{ScenarioPlanStatus::Solved,
+                                   straightOnTo({laneChange({from, 0.0, 0.0}, SIDE_LANE, 14.2)}, GOAL_X)};
+            return PlannedPath{ScenarioPlanStatus::Timeout, {}};
+        };
+    }
+} // namespace
+
+TEST(ReplanningStates, AnEscapeThatPutsOffTheContactIsTakenThoughTheHorizonEndsDeeper)
+{
+    // The car stands at the start; a disk comes along the road's line at it (predicted to reach it in
+    // about 15 s), and no timing passes it. The escape replans step into the side lane, down which a
+    // larger disk comes some 30 s later: standing there, its predicted overlap late in the horizon is
+    // deeper than the line disk's. By least clearance over the horizon alone (the default, the
+    // control here) only a stop partway aside, still in the line disk's predicted sweep, beats braking,
+    // and the disk runs into the car. With escapeContactGain 0.5 s a step aside that puts the first
+    // contact off is taken, and the disk on the line passes. Judged on the exact motion: the car's covering
+    // circles against both disks' true positions every 0.05 s over 25 s.
+    for (const double gain : {0.5, HUGE_VAL})
+    {
+        ReplanningConfig config = exactSensorConfig();
+        config.escapeContactGain = gain;
+        config.keepHorizon = 10.0; // an escape is judged to its stop in the side lane, not braked halfway
+        ReplanningLoop loop(twoLaneRoad(), config, 1, sideLanePlanner());
+        ASSERT_TRUE(loop.initialize());
+        const CircleFootprint footprint(twoLaneRoad().vehicle.length, twoLaneRoad().vehicle.width);
+        double line = HUGE_VAL, side = HUGE_VAL;
+        bool escaped = false;
+        for (int k = 0; k <= 500; ++k)
+        {
+            const double t = 0.05 * k;
+            const CarState at = loop.trajectory().stateAt(t);
+            for (const Circle &c : footprint.circlesAt(at.pose))
+            {
+                line = std::min(line, (c.centre - oncomingOnTheLine(t)).norm() - c.radius - 0.5);
+                side = std::min(side, (c.centre - oncomingInTheSideLane(t)).norm() - c.radius - 1.0);
+            }
+            if (k % 2 == 0)
+                escaped = loop.cycle({t, at.pose, at.kappa, at.v, at.a}, sideLaneTraffic(t)).escape || escaped;
+        }
+        EXPECT_GT(side, 0.0) << "gain " << gain;
+        if (gain < HUGE_VAL)
+        {
+            EXPECT_TRUE(escaped);
+            EXPECT_GT(line, 0.0) << "the disk on the line passes the car stepped aside";
+        }
+        else
+        {
+            EXPECT_LT(line, 0.0) << "control: by least clearance the car stays or steps only partway aside, and "
+                                    "the disk on the line runs into it";
+        }
+    }
+}

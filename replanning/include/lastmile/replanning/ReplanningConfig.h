@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "lastmile/ompl_ext/planner/ScenarioPlanning.h"
@@ -98,9 +99,18 @@ namespace lastmile::replanning
         double standingUrgentTime{3.0};
         /** Escape replans per wait that standingUrgentTime lets past standingReplanShare. */
         int standingUrgentReplans{6};
-        /** An escape (a motion that is not provably clear) replaces braking or standing only when its
-            predicted minimum clearance is larger by this, m. */
+        /** An escape (a motion that is not provably clear) replaces braking or standing when its least
+            predicted clearance from the moving tracks over the horizon is larger by escapeGain, m. */
         double escapeGain{0.05};
+        /** Opt-in (finite values): an escape also replaces braking or standing when its first predicted
+            contact with a moving track's body (its shape on its predicted line, without the uncertainty
+            radius) comes this much later, s, and never when it comes this much earlier; between the two
+            escapeGain decides. A later contact leaves the next cycles time to get out of the way, and a
+            contact 40 s ahead no longer outweighs one 15 s ahead. Off (infinite) by default: on the
+            generated traffic's tuning slice 0.5 s reached 3 more goals and collided 3 times fewer while
+            moving, but in Bypass (seed 3) the car then stands in the oncoming car's way where a creep
+            aside that meets its body sooner, more shallowly, is the way out (docs/closed-loop.md). */
+        double escapeContactGain{HUGE_VAL};
         /** Every other escape replan plans to a refuge instead of straight to the goal: a pose beside the
             car's way (a few metres ahead, a lane's width to either side) where standing is predicted
             clearer of the moving tracks than here, then on from it to the goal; the car is timed to stop

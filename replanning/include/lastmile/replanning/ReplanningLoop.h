@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -158,6 +159,22 @@ namespace lastmile::replanning
             Escape,   ///< standing is not clear: a way out is needed now
         };
 
+        /** How a motion meets the moving tracks' predictions, what escapes are compared by. */
+        struct PredictedContact
+        {
+            double time{HUGE_VAL};      ///< of the first contact with a track's body, s (HUGE_VAL: none)
+            double clearance{HUGE_VAL}; ///< least predicted clearance (uncertainty included), m
+
+            bool contact() const { return time < HUGE_VAL; }
+            /** Adds the sample at \e tau: \e withUncertainty the clearance, \e fromBodies without uncertainty. */
+            void add(double tau, double withUncertainty, double fromBodies)
+            {
+                clearance = std::min(clearance, withUncertainty);
+                if (!contact() && fromBodies <= 0.0)
+                    time = tau;
+            }
+        };
+
         /** Everything one cycle works on, from state to state. */
         struct CycleContext
         {
@@ -170,11 +187,11 @@ namespace lastmile::replanning
                 start;          ///< for planningMs (moved on by waits that are not the cycle's)
             PlannedMotion next; ///< the new timing of the remaining path (or a back-out), if any
             bool timed{false};
-            bool crept{false};            ///< the timing is a creep past an occlusion phantom
-            PlannedMotion brake;          ///< braking to a stop along the path (no safe timing)
-            timing::ObstacleList threats; ///< the moving tracks (no safe timing)
-            double brakeClearance{HUGE_VAL};
-            double keepClearance{HUGE_VAL};       ///< of the last trajectory (escaping)
+            bool crept{false};                    ///< the timing is a creep past an occlusion phantom
+            PlannedMotion brake;                  ///< braking to a stop along the path (no safe timing)
+            timing::ObstacleList threats;         ///< the moving tracks (no safe timing)
+            PredictedContact brakeContact;        ///< of braking, from threats
+            PredictedContact keepContact;         ///< of the last trajectory (escaping)
             bool escaping{false};                 ///< no safe timing, and braking is not clear either
             BackOutBase backOut;                  ///< what the back-out in next is made of
             std::vector<StaticObstacle> corridor; ///< of the moving tracks, for a replan
@@ -220,12 +237,12 @@ namespace lastmile::replanning
         bool shareSpent(double t) const;
 
         /** With reversing: a back-out along the forward stretch behind the car (then forward again and on),
-            or a longer one of the back-out under way, into c.next when it beats braking and keeping by
-            escapeGain. */
+            or a longer one of the back-out under way, into c.next when it is clearer() than braking
+            and keeping. */
         bool backOut(CycleContext &c) const;
-        /** The longest back-out from \e base at least \e minBack long whose predicted clearance from
-            c.threats (over its whole motion) beats \e best, into c.next and c.backOut. */
-        bool longestClearBackOut(const BackOutBase &base, double minBack, double best, CycleContext &c) const;
+        /** The longest back-out from \e base at least \e minBack long whose predicted contact with c.threats
+            (over its whole motion) is clearer() than standingContact(c), into c.next and c.backOut. */
+        bool longestClearBackOut(const BackOutBase &base, double minBack, CycleContext &c) const;
         /** A creep of creepDistance along the path, when it and the stop after it are safe. */
         bool creepPastPhantom(CycleContext &c);
         /** The collected replan \e r's motion from the car in \e out, or why none: empty when it is not taken. */
@@ -248,7 +265,33 @@ namespace lastmile::replanning
             scan ends at \e scanUntil when that comes before the horizon. */
         double predictedClearance(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
                                   double stopBelow = -HUGE_VAL, double followUntil = -HUGE_VAL,
-                                  double scanUntil = HUGE_VAL) const;
+                                  double scanUntil = HUGE_VAL) const
+        {
+            return scanFallback(motion, t, obstacles, stopBelow, followUntil, scanUntil, false).clearance;
+        }
+        /** predictedClearance()'s scan; with \e findContact also the first contact with a track's body. */
+        PredictedContact scanFallback(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
+                                      double stopBelow, double followUntil, double scanUntil, bool findContact) const;
+        /** What escapes are compared by: \e motion's first contact with \e threats' bodies and its least
+            predicted clearance from them (followed to \e followUntil) over the timing horizon. */
+        PredictedContact predictedContact(const PlannedMotion &motion, double t, const timing::ObstacleList &threats,
+                                          double followUntil = -HUGE_VAL) const
+        {
+            return scanFallback(motion, t, threats, -HUGE_VAL, followUntil, HUGE_VAL, true);
+        }
+        /** \e a is clearer than \e b: its first contact comes escapeContactGain later, or about as late and
+            its least clearance is \e clearanceGain larger. */
+        bool clearerBy(const PredictedContact &a, const PredictedContact &b, double clearanceGain) const;
+        /** clearerBy() escapeGain: an escape that is clearer than standing. */
+        bool clearer(const PredictedContact &a, const PredictedContact &b) const
+        {
+            return clearerBy(a, b, config_.escapeGain);
+        }
+        /** The better of braking and keeping in \e c: what an escape must be clearer() than. */
+        const PredictedContact &standingContact(const CycleContext &c) const
+        {
+            return clearerBy(c.keepContact, c.brakeContact, 0.0) ? c.keepContact : c.brakeContact;
+        }
         bool motionClear(const PlannedMotion &motion, double t) const
         {
             return predictedClearance(motion, t, predictions_, 0.0) > 0.0;
@@ -262,14 +305,15 @@ namespace lastmile::replanning
         /** A back-out was taken on the current path and its stop is still ahead of \e car. */
         bool backingOut(const CarState &car) const { return backOutStopS_ > car.pathS + 1e-6; }
         /** The best escape along \e segments from \e start (timed without obstacles to one of a few stop
-            distances), if its predicted clearance from \e threats beats \e baseline by escapeGain. */
+            distances), if its predicted contact with \e threats is clearer() than \e baseline. */
         bool bestEscape(const std::vector<CurveSegment> &segments, const CarState &start,
-                        const timing::ObstacleList &threats, double baseline, PlannedMotion &out) const;
+                        const timing::ObstacleList &threats, const PredictedContact &baseline,
+                        PlannedMotion &out) const;
         /** The refuge for an escape from \e from (escapeRefuges): of a few poses beside the car's way, statically
             free in \e problem with a margin, the one where standing from the earliest arrival to the timing
-            horizon is predicted clearest of \e threats, if that beats \e baseline by escapeGain. */
+            horizon is predicted clearest of \e threats, if that is clearer() than \e baseline. */
         std::optional<Pose2> bestRefuge(const CarState &from, const Scenario &problem,
-                                        const timing::ObstacleList &threats, double baseline) const;
+                                        const timing::ObstacleList &threats, const PredictedContact &baseline) const;
         /** The collected refuge path \e r's motion from \e start to its stop at the refuge, when timed clear or,
             escaping, clearer than braking and keeping; empty when it is not taken. */
         std::string refugeAdoption(const ReplanResult &r, const CycleContext &c, const CarState &start,
