@@ -107,7 +107,7 @@ namespace lastmile::replanning
             radius) comes this much later, s, and never when it comes this much earlier; between the two
             escapeGain decides. A later contact leaves the next cycles time to get out of the way, and a
             contact 40 s ahead no longer outweighs one 15 s ahead. Off (infinite) by default: on the
-            generated traffic's tuning slice 0.5 s reached 3 more goals and collided 3 times fewer while
+            generated traffic's tuning slice 0.5 s reached 4 more goals and collided 4 times fewer while
             moving, but in Bypass (seed 3) the car then stands in the oncoming car's way where a creep
             aside that meets its body sooner, more shallowly, is the way out (docs/closed-loop.md). */
         double escapeContactGain{HUGE_VAL};
