@@ -373,6 +373,7 @@ namespace lastmile::replanning
         const double margin = vmax * CLEARANCE_STEP / 2.0;
         const double end = from.t + config_.timingHorizon;
         PredictedContact best = baseline;
+        const bool byContact = std::isfinite(config_.escapeContactGain);
         std::optional<Pose2> refuge;
         for (const double ahead : REFUGE_AHEAD)
             for (const double side : REFUGE_SIDE)
@@ -389,7 +390,7 @@ namespace lastmile::replanning
                 PredictedContact standing;
                 for (double tau = from.t + ahead / vmax; tau <= end + 1e-9; tau += CLEARANCE_STEP)
                     standing.add(tau, circlesClearance(circles, tau, threats, margin),
-                                 circlesClearance(circles, tau, threats, margin, false));
+                                 byContact ? circlesClearance(circles, tau, threats, margin, false) : HUGE_VAL);
                 // The first must be clearer than standing here, a later one than the best so far.
                 if (refuge ? clearerBy(standing, best, 0.0) : clearer(standing, best))
                 {

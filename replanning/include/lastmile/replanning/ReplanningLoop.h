@@ -272,12 +272,14 @@ namespace lastmile::replanning
         /** predictedClearance()'s scan; with \e findContact also the first contact with a track's body. */
         PredictedContact scanFallback(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
                                       double stopBelow, double followUntil, double scanUntil, bool findContact) const;
-        /** What escapes are compared by: \e motion's first contact with \e threats' bodies and its least
-            predicted clearance from them (followed to \e followUntil) over the timing horizon. */
+        /** What escapes are compared by: \e motion's first contact with \e threats' bodies (when
+            escapeContactGain is finite: else none) and its least predicted clearance from them (followed to
+            \e followUntil) over the timing horizon. */
         PredictedContact predictedContact(const PlannedMotion &motion, double t, const timing::ObstacleList &threats,
                                           double followUntil = -HUGE_VAL) const
         {
-            return scanFallback(motion, t, threats, -HUGE_VAL, followUntil, HUGE_VAL, true);
+            return scanFallback(motion, t, threats, -HUGE_VAL, followUntil, HUGE_VAL,
+                                std::isfinite(config_.escapeContactGain));
         }
         /** \e a is clearer than \e b: its first contact comes escapeContactGain later, or about as late and
             its least clearance is \e clearanceGain larger. */
