@@ -722,8 +722,12 @@ namespace
                 const std::vector<std::string> known = parkingKindNames();
                 for (const std::string &k : opt.parkingKinds)
                     if (std::find(known.begin(), known.end(), k) == known.end())
-                        throw std::invalid_argument(
-                            "--parking-kinds takes reverse_bay, parallel_gap or dead_end, got '" + k + "'");
+                    {
+                        std::string names;
+                        for (const std::string &n : known)
+                            names += (names.empty() ? "" : ", ") + n;
+                        throw std::invalid_argument("--parking-kinds takes " + names + ", got '" + k + "'");
+                    }
             }
             else if (a == "--parking-worlds")
                 opt.parkingWorlds = parseCount(a, v, 0);

@@ -97,15 +97,21 @@ namespace
         return [fake](const PathRequest &request) { return (*fake)(request); };
     }
 
+    /** One exact detection of a disk of radius \e r at (x, y). */
+    timing::Detection diskAt(double x, double y, double r)
+    {
+        timing::Detection d;
+        d.position = Eigen::Vector2d(x, y);
+        d.shape = ObstacleShape::disk(r);
+        return d;
+    }
+
     /** One scan of a disk of radius 0.5 standing at (x, 0), exact. */
     timing::DetectionScan standingDiskAt(double t, double x)
     {
-        timing::Detection d;
-        d.position = Eigen::Vector2d(x, 0.0);
-        d.shape = ObstacleShape::disk(0.5);
         timing::DetectionScan scan;
         scan.t = t;
-        scan.detections.push_back(d);
+        scan.detections.push_back(diskAt(x, 0.0, 0.5));
         return scan;
     }
 
@@ -779,15 +785,6 @@ namespace
         Scenario map = road();
         map.bounds = {-5.0, -12.0, 130.0, 12.0};
         return map;
-    }
-
-    /** One exact detection of a disk of radius \e r at (x, y). */
-    timing::Detection diskAt(double x, double y, double r)
-    {
-        timing::Detection d;
-        d.position = Eigen::Vector2d(x, y);
-        d.shape = ObstacleShape::disk(r);
-        return d;
     }
 
     /** Where the two disks of sideLaneTraffic() are at \e t. */
