@@ -1,6 +1,6 @@
 lastmile_add_gtest(NAME timing_tests
     SOURCES SafeIntervalTest.cpp SegmentMotionTest.cpp TimingPlannerTest.cpp ReferenceSolverTest.cpp TimingInputChecksTest.cpp
-        StartWaitTest.cpp ReversingTimingTest.cpp ManeuverEnvelopeTest.cpp
+        StartWaitTest.cpp ReversingTimingTest.cpp ManeuverEnvelopeTest.cpp SpeedLimitTimingTest.cpp
     LIBS lastmile::timing lastmile_test_support
     LABELS timing)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tracking/CMakeLists.txt)

@@ -134,6 +134,7 @@ namespace
         spec.accelWeight = weightMin + u(rng);
         spec.speedFloor = 1e-6;
         spec.maxSpeed = 3.0;
+        spec.endMaxSpeed = trial % 4 == 1 ? 2.0 : 3.0; // every fourth: the next segment's limit is lower
         spec.maxAccel = 1.0;
         spec.windowLower = 1.0 + u(rng);
         spec.windowUpper = spec.windowLower + 2.0 * u(rng);
@@ -251,8 +252,8 @@ TEST(SegmentResidual, SquaredResidualsAreTheAugmentedLagrangianTerms)
                                  t1 - spec.windowUpper};
         if (!spec.last)
         {
-            g.push_back((spec.speedFloor - v1) / spec.maxSpeed);
-            g.push_back((v1 - spec.maxSpeed) / spec.maxSpeed);
+            g.push_back((spec.speedFloor - v1) / spec.endMaxSpeed);
+            g.push_back((v1 - spec.endMaxSpeed) / spec.endMaxSpeed);
         }
         double expected = spec.accelWeight * (as * as + ae * ae);
         for (std::size_t k = 0; k < g.size(); ++k)

@@ -57,9 +57,10 @@ namespace lastmile::timing
         // Targets are taken a hair inside the reachable range so the constant-acceleration extreme
         // keeps a non-empty duration set after rounding.
         const int L = options_.speedLevels;
-        // A reversed segment has its own speed limit, shrunk the same way.
-        const MotionLimits reverseLimits =
-            MotionLimits{data.maxReverseSpeed, data.limits.maxAccel}.shrunk(options_.limitMargin);
+        // Every segment has its own speed limit (its direction's, or lower), shrunk the same way.
+        auto limitsOf = [&](std::size_t i) {
+            return MotionLimits{data.maxSpeed(i), data.limits.maxAccel}.shrunk(options_.limitMargin);
+        };
 
         // Remaining length to the next rest node (a cusp or the goal) at every node: the car must still be
         // able to stop there.
@@ -69,7 +70,7 @@ namespace lastmile::timing
 
         // The start speed is given, not chosen: it may lie above the margin-shrunk limit (a car cruising at
         // max speed). The first segment then allows speeds up to it; every later one keeps the shrunk limit.
-        MotionLimits startLimits = data.reversed(0) ? reverseLimits : limits;
+        MotionLimits startLimits = limitsOf(0);
         startLimits.maxSpeed = std::max(startLimits.maxSpeed, data.startSpeed);
         // All layers in one array (layer i is [layerBegin[i], layerBegin[i + 1])): one allocation instead of
         // one growing vector per layer; parents are indices into the whole array.
@@ -116,7 +117,7 @@ namespace lastmile::timing
         {
             const bool last = i + 2 == n;
             const bool rest = data.atRest(i + 1); // the last node or a cusp: arrival at rest
-            const MotionLimits &segmentLimits = data.reversed(i) ? reverseLimits : limits;
+            const MotionLimits segmentLimits = limitsOf(i);
             const MotionLimits reachLimits = segmentLimits.shrunk(1e-6);
             const double vmax = segmentLimits.maxSpeed;
             const double wait = data.dwell(i); // standstill at node i (a cusp) before the segment is driven
@@ -127,7 +128,10 @@ namespace lastmile::timing
             bucket.assign(intervalsNext * static_cast<std::size_t>(L), -1);
             const std::size_t outBegin = labels.size();
             const double ds = data.segmentLengths[i];
-            const double stopCap = std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]);
+            // The car must still be able to stop at the next rest node, and must not enter the next
+            // segment faster than that segment's limit.
+            const double stopCap = std::min(std::sqrt(2.0 * reachLimits.maxAccel * remaining[i + 1]),
+                                            last ? HUGE_VAL : limitsOf(i + 1).shrunk(1e-6).maxSpeed);
 
             auto offer = [&](double t1, double v1, std::size_t level, int parent)
             {

@@ -65,8 +65,8 @@ namespace lastmile::timing
         if (!endAtRest)
         {
             g[8] = spec.speedFloor - v1;
-            g[9] = v1 - vmax;
-            scale[8] = scale[9] = vmax;
+            g[9] = v1 - spec.endMaxSpeed;
+            scale[8] = scale[9] = spec.endMaxSpeed;
         }
         if (!dg)
             return count;
@@ -106,7 +106,7 @@ namespace lastmile::timing
                                      std::size_t index)
         : spec_(spec), al_(al), index_(index), sqrtAccelWeight_(std::sqrt(spec.accelWeight)),
           sqrtTimeWeight_(std::sqrt(2.0 * spec.timeWeight)), invSpeed_(1.0 / spec.maxSpeed),
-          invAccel_(1.0 / spec.maxAccel)
+          invEndSpeed_(1.0 / spec.endMaxSpeed), invAccel_(1.0 / spec.maxAccel)
     {
         set_num_residuals(residualCount(spec.last));
         mutable_parameter_block_sizes()->assign({2, spec.last ? 1 : 2});
@@ -162,7 +162,7 @@ namespace lastmile::timing
         else if (spec_.endAtRest)
             residuals[6] = 0.0; // v_{i+1} = 0 is fixed: the speed range holds
         else
-            pv = pair(6, 8, 9, v1, floor, vmax, invSpeed_);
+            pv = pair(6, 8, 9, v1, floor, spec_.endMaxSpeed, invEndSpeed_);
 
         if (!jacobians || (!jacobians[0] && !jacobians[1]))
             return true;
@@ -218,7 +218,7 @@ namespace lastmile::timing
                 J[10] = fw;
                 J[11] = 0.0;
                 J[12] = 0.0;
-                J[13] = slope(pv, invSpeed_);
+                J[13] = slope(pv, invEndSpeed_);
                 if (spec_.endAtRest) // v_{i+1} is held at 0
                     for (int row = 0; row < 7; ++row)
                         J[2 * row + 1] = 0.0;

@@ -57,7 +57,8 @@ namespace lastmile::timing
 
         /**
          * The obstacle-free minimum time of \e data's problem on \e path: every stretch between rest nodes
-         * (the cusps and the goal) at full acceleration under its direction's limit, plus every cusp's dwell.
+         * (the cusps and the goal) at full acceleration under its direction's limit, plus every cusp's dwell
+         * (segments' own speed limits left out: a lower bound then).
          */
         double minimumPathTime(const GeometricPath &path, const TimingProblemData &data)
         {
@@ -67,8 +68,8 @@ namespace lastmile::timing
             {
                 if (!data.atRest(k))
                     continue;
-                total +=
-                    minimumTraversalTime(path[k].s - path[from].s, v0, {data.maxSpeed(from), data.limits.maxAccel});
+                total += minimumTraversalTime(path[k].s - path[from].s, v0,
+                                              {data.directionMaxSpeed(from), data.limits.maxAccel});
                 total += data.dwell(k);
                 from = k;
                 v0 = 0.0;
@@ -92,7 +93,9 @@ namespace lastmile::timing
             s.startTime = departure;
             s.startSpeed = a == 0 ? data.startSpeed : 0.0;
             s.horizonEnd = data.horizonEnd;
-            s.limits = {data.maxSpeed(a), data.limits.maxAccel};
+            s.limits = {data.directionMaxSpeed(a), data.limits.maxAccel};
+            if (!data.speedLimits.empty())
+                s.speedLimits.assign(data.speedLimits.begin() + first, data.speedLimits.begin() + end);
             double length = 0.0;
             for (double ds : s.segmentLengths)
                 length += ds;
@@ -302,11 +305,16 @@ namespace lastmile::timing
             return "the path needs " + std::to_string(coverCircles) + " covering circles at sweep inflation " +
                    std::to_string(options_.sweepInflation) + " m (more than " + std::to_string(MAX_COVER_CIRCLES) +
                    "): shorten it or raise the sweep inflation";
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+            if (!(path[i].speedLimit > 0.0))
+                return "node " + std::to_string(i) + ": speed limit must be positive (infinite: the vehicle's)";
         if (!std::isfinite(start.time) || !std::isfinite(start.speed) || !std::isfinite(start.acceleration))
             return "start time, speed and acceleration must be finite";
         if (start.speed < 0.0 || start.speed > (path.front().reverse ? vehicle_.maxReverseSpeed : vehicle_.maxSpeed))
             return path.front().reverse ? "start speed must lie in [0, max reverse speed] (the path starts backwards)"
                                         : "start speed must lie in [0, max speed]";
+        if (start.speed > path.front().speedLimit)
+            return "start speed exceeds the first segment's speed limit (PathNode::speedLimit)";
         if (std::abs(start.acceleration) > vehicle_.maxAccel)
             return "start acceleration exceeds the acceleration limit";
         for (std::size_t j = 0; j < obstacles.size(); ++j)
@@ -363,6 +371,10 @@ namespace lastmile::timing
             data.maxReverseSpeed = vehicle_.maxReverseSpeed;
             data.cuspDwell = options_.cuspDwell;
         }
+        if (std::any_of(path.begin(), path.end() - 1,
+                        [](const PathNode &node) { return std::isfinite(node.speedLimit); }))
+            for (std::size_t i = 0; i + 1 < path.size(); ++i)
+                data.speedLimits.push_back(path[i].speedLimit);
         data.minimumTime = minimumPathTime(path, data);
         // The safe intervals are the expensive part: not built when the goal is out of reach anyway.
         if (std::isfinite(data.minimumTime) && data.startTime + data.minimumTime <= data.horizonEnd)

@@ -15,9 +15,9 @@ namespace lastmile::timing
           // a control speed negative.
           speedFloor_(data.limits.maxSpeed - limits.maxSpeed), accelWeight_(data.accelerationWeight()),
           timeWeight_(data.timeWeight()),
-          // A reversed segment's limit, shrunk by the same factor as the forward one.
-          reverseMaxSpeed_(data.maxReverseSpeed * (limits.maxSpeed / data.limits.maxSpeed)),
-          shrinkWindows_(shrinkWindows), variableDeparture_(variableDeparture)
+          // Every segment's own limit (its direction's or lower) is shrunk by the same factor as the forward one.
+          speedScale_(limits.maxSpeed / data.limits.maxSpeed), shrinkWindows_(shrinkWindows),
+          variableDeparture_(variableDeparture)
     {
     }
 
@@ -33,17 +33,25 @@ namespace lastmile::timing
         return shrinkWindows_ && hi - lo > 4.0 * WINDOW_MARGIN ? hi - WINDOW_MARGIN : hi;
     }
 
+    double TimingProblemBuilder::segmentMaxSpeed(std::size_t i) const
+    {
+        // The forward limit as the caller shrank it (bitwise), any other one by the same factor.
+        const double own = data_.maxSpeed(i);
+        return own == data_.limits.maxSpeed ? limits_.maxSpeed : own * speedScale_;
+    }
+
     SegmentResidualSpec TimingProblemBuilder::spec(std::size_t i) const
     {
         SegmentResidualSpec s;
         s.ds = data_.segmentLengths[i];
         s.accelWeight = accelWeight_;
         s.speedFloor = speedFloor_;
-        s.maxSpeed = data_.reversed(i) ? reverseMaxSpeed_ : limits_.maxSpeed;
+        s.maxSpeed = segmentMaxSpeed(i);
+        s.last = i + 2 == data_.nodeCount();
+        s.endMaxSpeed = s.last ? s.maxSpeed : std::min(s.maxSpeed, segmentMaxSpeed(i + 1));
         s.maxAccel = limits_.maxAccel;
         s.windowLower = windowLower(i + 1);
         s.windowUpper = windowUpper(i + 1);
-        s.last = i + 2 == data_.nodeCount();
         s.startTime = data_.startTime;
         s.timeWeight = timeWeight_;
         s.dwell = data_.dwell(i);

@@ -62,12 +62,13 @@ namespace lastmile::timing
                 fail(INFINITY, "timestamps not strictly increasing (or a cusp's dwell not kept)", onSegment, i);
                 continue;
             }
-            const double vmax = data.maxSpeed(i); // of the segment's direction
+            const double vmax = data.maxSpeed(i); // the segment's (its direction's, or its own where lower)
             double inside = INFINITY;             // distance by which [t_i, t_{i+1}] sticks out of the best interval
             for (const TimeInterval &J : data.segmentSafe[i])
                 inside = std::min(inside, std::max({0.0, J.begin - t[i], t[i + 1] - J.end}));
             fail(inside, "segment time span leaves its safe intervals", onSegment, i);
             fail(std::max(-v[i], v[i] - vmax), "node speed out of range", " at node ", i);
+            fail(v[i + 1] - vmax, "node speed above the previous segment's limit", " at node ", i + 1);
             // The speed is a quadratic Bezier in time with control values v_i, c, v_{i+1} (inside their range)
             // and the acceleration is linear in time: their end values bound the whole segment exactly.
             const SegmentMotion m = segmentMotion(data, i, t, v);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "lastmile/core/Pose2.h"
@@ -21,6 +22,9 @@ namespace lastmile
         double kappa{0.0};   ///< 1/m
         double s{0.0};       ///< m, distance driven from the path's start (non-decreasing, whichever the direction)
         bool reverse{false}; ///< the stretch from this node to the next is driven backwards (last node: unused)
+        /** m/s, the most the stretch from this node to the next may be driven at, in either direction
+            (infinite: the vehicle's limit; last node: unused). */
+        double speedLimit{std::numeric_limits<double>::infinity()};
     };
 
     using GeometricPath = std::vector<PathNode>;

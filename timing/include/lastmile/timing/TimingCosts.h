@@ -49,6 +49,7 @@ namespace lastmile::timing
         double accelWeight{0.0}; ///< w_a
         double speedFloor{0.0};  ///< m/s, lower bound of the control and node speeds
         double maxSpeed{1.0};    ///< m/s (the limit the solver aims at)
+        double endMaxSpeed{1.0}; ///< m/s, upper bound of v_{i+1}: the lower of this segment's and the next's
         double maxAccel{1.0};    ///< m/s^2
         double windowLower{0.0}; ///< s, window of t_{i+1}
         double windowUpper{0.0}; ///< s
@@ -63,7 +64,7 @@ namespace lastmile::timing
     /**
      * \brief The constraint values of one segment in multiplier order, in their own units (s, m/s,
      * m/s^2; <= 0 when satisfied), their gradients with respect to (t_i, v_i, t_{i+1}, v_{i+1}) (when
-     * \e dg is not null) and their natural scales (vmax, amax, 1 s). The motion lasts t_{i+1} - t_i -
+     * \e dg is not null) and their natural scales (the speed limit, amax, 1 s). The motion lasts t_{i+1} - t_i -
      * dwell. Returns the number of constraints (8 when the segment ends at rest, else 10).
      */
     int segmentConstraints(const SegmentResidualSpec &spec, double t0, double v0, double t1, double v1, double g[10],
@@ -102,7 +103,7 @@ namespace lastmile::timing
         SegmentResidualSpec spec_;
         const AugmentedLagrangianState *al_;
         std::size_t index_;
-        double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invAccel_; ///< precomputed once per segment
+        double sqrtAccelWeight_, sqrtTimeWeight_, invSpeed_, invEndSpeed_, invAccel_; ///< precomputed once per segment
         /**
          * sqrt(rho) and 1 / rho of the last rho seen (rho changes a few times per run, Evaluate() runs
          * thousands of times). Evaluate() updates them, so one SegmentResidual must not be evaluated by two

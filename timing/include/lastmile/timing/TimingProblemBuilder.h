@@ -89,6 +89,8 @@ namespace lastmile::timing
     private:
         double windowLower(std::size_t i) const;
         double windowUpper(std::size_t i) const;
+        /** Segment \e i's speed limit as the problem enforces it (shrunk like limits_). */
+        double segmentMaxSpeed(std::size_t i) const;
         SegmentResidualSpec spec(std::size_t i) const;
 
         const TimingProblemData &data_;
@@ -96,7 +98,7 @@ namespace lastmile::timing
         MotionLimits limits_;
         double speedFloor_;
         double accelWeight_, timeWeight_; ///< w_a, w_t, computed once (spec() runs per segment and outer step)
-        double reverseMaxSpeed_;          ///< the speed limit of reversed segments the problem enforces
+        double speedScale_;               ///< segment speed limits the problem enforces, per true limit
         bool shrinkWindows_;
         bool variableDeparture_;
     };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "lastmile/timing/SegmentMotion.h"
@@ -21,7 +22,7 @@ namespace lastmile::timing
      * segment has the speed limit maxReverseSpeed, a cusp node has speed 0, and t_k of a cusp k is the
      * arrival there: the car stands still for cuspDwell and drives segment k over [t_k + cuspDwell,
      * t_{k+1}] (segmentMotion()). Segment k's safe interval holds the whole [t_k, t_{k+1}], standstill
-     * included.
+     * included. A segment may also have a speed limit of its own (speedLimits), below its direction's.
      */
     struct TimingProblemData
     {
@@ -43,6 +44,8 @@ namespace lastmile::timing
         std::vector<bool> reverse;   ///< per segment: driven backwards (empty: every segment forward)
         double maxReverseSpeed{0.0}; ///< m/s, the speed limit of reversed segments (the true one)
         double cuspDwell{0.0};       ///< s, standstill at every cusp
+        /** Per segment: a speed limit below the direction's (PathNode::speedLimit; empty: none). */
+        std::vector<double> speedLimits;
 
         std::size_t nodeCount() const { return segmentLengths.size() + 1; }
         /** \brief Whether segment \e i is driven backwards. */
@@ -52,7 +55,12 @@ namespace lastmile::timing
         /** \brief Whether the car is at rest at node \e k: a cusp or the last node. */
         bool atRest(std::size_t k) const { return k + 1 == nodeCount() || isCusp(k); }
         /** \brief The speed limit of segment \e i's direction (the true one). */
-        double maxSpeed(std::size_t i) const { return reversed(i) ? maxReverseSpeed : limits.maxSpeed; }
+        double directionMaxSpeed(std::size_t i) const { return reversed(i) ? maxReverseSpeed : limits.maxSpeed; }
+        /** \brief Segment \e i's speed limit (the true one): its direction's, or its own where lower. */
+        double maxSpeed(std::size_t i) const
+        {
+            return speedLimits.empty() ? directionMaxSpeed(i) : std::min(directionMaxSpeed(i), speedLimits[i]);
+        }
         /** \brief Standstill at the start of segment \e i before it is driven: cuspDwell after a cusp, else 0. */
         double dwell(std::size_t i) const { return isCusp(i) ? cuspDwell : 0.0; }
         /** \brief The paper's w_t = 1 / t_min^2. */
