@@ -127,7 +127,7 @@ int main(int argc, char **argv)
     bool escapeRefuges = false;
     std::string objective = "length";
     double maneuverHorizon = 0.0, standingShare = 0.0, standingUrgent = 0.0, trafficReverseSpeed = 0.0;
-    double escapeContactGain = 0.0;
+    double escapeContactGain = 0.0, pedestrianPassingSpeed = 0.0;
     int standingUrgentReplans = 0;
     po::options_description desc(
         "bench_closed_loop [options]\n\n"
@@ -162,7 +162,10 @@ int main(int argc, char **argv)
         "escape-contact-gain", po::value(&escapeContactGain),
         "an escape's first predicted contact with a track's body must come this much later, s, or about as late "
         "with a larger clearance (default: the loop's, inf: by clearance alone)")(
-        "run-folders", po::bool_switch(&runFolders), "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
+        "pedestrian-passing-speed", po::value(&pedestrianPassingSpeed),
+        "the car drives at most this fast, m/s, where it passes a pedestrian track closely (default: the loop's, "
+        "inf: no limit)")("run-folders", po::bool_switch(&runFolders),
+                          "also write every run's folder (OUT/runs/SET/SCENARIO/seed_N)")(
         "collision-folders", po::bool_switch(&collisionFolders),
         "write the folder of every run that collided, with its scenario.json (OUT/collisions/SET/SCENARIO/seed_N)")(
         "frozen-folders", po::bool_switch(&frozenFolders),
@@ -241,6 +244,8 @@ int main(int argc, char **argv)
             set.config.escapeRefuges = escapeRefuges;
         if (vm.count("escape-contact-gain"))
             set.config.escapeContactGain = escapeContactGain;
+        if (vm.count("pedestrian-passing-speed"))
+            set.config.pedestrianPassingSpeed = pedestrianPassingSpeed;
         if (const std::string why = set.config.validate(); !why.empty())
         {
             std::fprintf(stderr, "bench_closed_loop: %s\n", why.c_str());

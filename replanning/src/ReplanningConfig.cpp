@@ -91,6 +91,8 @@ namespace lastmile::replanning
             return "standingUrgentReplans must be >= 0";
         if (!nonNegative(escapeGain) || !(escapeContactGain >= 0.0))
             return "escapeGain and escapeContactGain must be >= 0";
+        if (!(pedestrianPassingSpeed > 0.0) || !nonNegative(pedestrianPassingDistance))
+            return "pedestrianPassingSpeed must be positive (infinite: off), pedestrianPassingDistance >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))
             return "improvementShare must be in [0, 1)";
         if (!isObjectiveName(objective))

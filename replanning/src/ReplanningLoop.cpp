@@ -34,6 +34,10 @@ namespace lastmile::replanning
 
         /** A car this close before a cusp is on it (the curves' rounding), m: it drives the next stretch's way. */
         constexpr double CUSP_SNAP = 1e-6;
+        /** The share of the acceleration limit a speed limit past a pedestrian assumes braking at. */
+        constexpr double PASSING_BRAKE_SHARE = 0.9;
+        /** m between the poses at which a stretch is checked for pedestrians beside the way. */
+        constexpr double PASSING_SAMPLE_STEP = 0.5;
 
         /** The stop distances of a back-out, in the forward stretch behind the car (up to MAX_BACK_OUT),
             longest first: the first one clearer than braking is taken. */
@@ -270,6 +274,47 @@ namespace lastmile::replanning
         return out;
     }
 
+    void ReplanningLoop::limitSpeedPastPedestrians(const std::vector<CurveSegment> &segments, GeometricPath &path,
+                                                   double startSpeed) const
+    {
+        if (!std::isfinite(config_.pedestrianPassingSpeed))
+            return;
+        std::vector<Eigen::Vector2d> people;
+        std::vector<double> reach; // body radius + passing distance
+        for (const timing::Track *track : tracker_.confirmedTracks())
+            if (track->shape.type == ObstacleShape::Type::Disk)
+            {
+                people.push_back(track->filter.position());
+                reach.push_back(track->shape.radius + config_.pedestrianPassingDistance);
+            }
+        if (people.empty())
+            return;
+        const CircleFootprint car(map_.vehicle.length, map_.vehicle.width);
+        const double brake = PASSING_BRAKE_SHARE * map_.vehicle.maxAccel;
+        auto near = [&](double s)
+        {
+            const std::array<Eigen::Vector2d, 4> body = car.rectangleCorners(pathStateAt(segments, s).pose);
+            for (std::size_t j = 0; j < people.size(); ++j)
+                if (polygonDiskDistance(body, people[j], reach[j]) <= 0.0)
+                    return true;
+            return false;
+        };
+        for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        {
+            const double a = path[i].s, b = path[i + 1].s;
+            const int samples = static_cast<int>(std::ceil((b - a) / PASSING_SAMPLE_STEP));
+            bool passes = false;
+            for (int k = 0; k <= samples && !passes; ++k)
+                passes = near(a + (b - a) * k / samples);
+            if (!passes)
+                continue;
+            // The car cannot be slower than braking from its speed now gets it there.
+            const double braked = i == 0 ? startSpeed
+                                         : std::sqrt(std::max(0.0, startSpeed * startSpeed - 2.0 * brake * (a - path[0].s)));
+            path[i].speedLimit = std::max(config_.pedestrianPassingSpeed, braked);
+        }
+    }
+
     bool ReplanningLoop::timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car,
                                        PlannedMotion &out, double untilS, bool obstacleFree) const
     {
@@ -315,6 +360,7 @@ namespace lastmile::replanning
         // Both along the direction of the first segment, as the timing takes them.
         start.speed = std::clamp(speed, 0.0, here.reverse ? map_.vehicle.maxReverseSpeed : map_.vehicle.maxSpeed);
         start.acceleration = std::clamp(here.reverse ? -car.a : car.a, -map_.vehicle.maxAccel, map_.vehicle.maxAccel);
+        limitSpeedPastPedestrians(segments, path, start.speed);
         const timing::TimingResult r = timer_.plan(path, start, obstacleFree ? timing::ObstacleList{} : predictions_,
                                                    [&segments](double s) { return pathStateAt(segments, s); });
         if (!r.ok())

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "lastmile/core/Footprint.h"
+#include "lastmile/core/Geometry2D.h"
 #include "lastmile/replanning/ReplanningLoop.h"
 
 using namespace lastmile;
@@ -629,6 +630,40 @@ TEST(ReplanningStates, APedestrianStandingAtTheKerbDoesNotStopTheCarBesideIt)
         {
             EXPECT_LT(end.pose.x, 25.0) << "the control passed: the grown disk no longer reaches the lane";
         }
+    }
+}
+
+TEST(ReplanningStates, PastAPedestrianBesideTheWayTheCarKeepsThePassingSpeed)
+{
+    // The same pedestrian at the kerb, 2.75 m beside the road's line: its body is 1.45 m from the car's
+    // side as the car passes. With pedestrianPassingSpeed 1.5 m/s the car's speed is at most that
+    // wherever its exact body is within pedestrianPassingDistance (2 m) of the pedestrian's true disk;
+    // by default (no limit, the control) it passes at more than 2.5 m/s. Both reach the goal.
+    const Scenario map = road();
+    const CircleFootprint body(map.vehicle.length, map.vehicle.width);
+    const Eigen::Vector2d pedestrian(25.0, -2.75);
+    for (const double limit : {1.5, HUGE_VAL})
+    {
+        ReplanningConfig config;
+        config.pedestrianPassingSpeed = limit;
+        ReplanningLoop loop(map, config, 1, plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+        ASSERT_TRUE(loop.initialize());
+        StandingPedestrian scans{2.75};
+        double fastestBeside = 0.0; // at the cycles, each driven exactly from the loop's trajectory then
+        for (int k = 0; k <= 400; ++k)
+        {
+            const double t = k * config.cycle;
+            const CarState at = loop.trajectory().stateAt(t);
+            if (polygonDiskDistance(body.rectangleCorners(at.pose), pedestrian, 0.35) <=
+                config.pedestrianPassingDistance)
+                fastestBeside = std::max(fastestBeside, at.v);
+            loop.cycle({t, at.pose, at.kappa, at.v, at.a}, scans(t));
+        }
+        EXPECT_NEAR(loop.trajectory().stateAt(40.0).pose.x, GOAL_X, 1e-6) << limit;
+        if (std::isfinite(limit))
+            EXPECT_LE(fastestBeside, limit + 1e-6);
+        else
+            EXPECT_GT(fastestBeside, 2.5) << "the control: without the limit the car passes at cruise speed";
     }
 }
 

@@ -111,6 +111,13 @@ namespace lastmile::replanning
             moving, but in Bypass (seed 3) the car then stands in the oncoming car's way where a creep
             aside that meets its body sooner, more shallowly, is the way out (docs/closed-loop.md). */
         double escapeContactGain{HUGE_VAL};
+        /** Opt-in (finite values): where the car's body comes within pedestrianPassingDistance of a
+            pedestrian track (a disk) on its way, it drives at most this fast, m/s (or as slow as braking
+            at 0.9 of the acceleration limit allows, where it is already closer). A pedestrian who stands
+            beside the way may step out: from 3 m/s the car needs 4.5 m to stop, from 1.5 m/s 1.1 m. */
+        double pedestrianPassingSpeed{HUGE_VAL};
+        /** m, between the car's body and a pedestrian's, within which pedestrianPassingSpeed holds. */
+        double pedestrianPassingDistance{2.0};
         /** Every other escape replan plans to a refuge instead of straight to the goal: a pose beside the
             car's way (a few metres ahead, a lane's width to either side) where standing is predicted
             clearer of the moving tracks than here, then on from it to the goal; the car is timed to stop

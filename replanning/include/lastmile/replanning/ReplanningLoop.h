@@ -255,6 +255,10 @@ namespace lastmile::replanning
             (CappedPrediction), grown by the manoeuvre envelope of its kind while it moves. */
         std::shared_ptr<const timing::ObstaclePrediction> trackPrediction(const timing::Track &track) const;
         timing::ObstacleList cappedPredictions() const;
+        /** Speed limits past the pedestrian tracks (ReplanningConfig::pedestrianPassingSpeed) on the nodes of
+            \e path, the rest of \e segments from the car on, which leaves its first node at \e startSpeed. */
+        void limitSpeedPastPedestrians(const std::vector<CurveSegment> &segments, GeometricPath &path,
+                                       double startSpeed) const;
         /** Times the rest of \e segments from \e car (its state as the first node, then the later junctions). */
         bool timeRemaining(const std::vector<CurveSegment> &segments, const CarState &car, PlannedMotion &out,
                            double untilS = HUGE_VAL, bool obstacleFree = false) const;
