@@ -161,7 +161,8 @@ int main(int argc, char **argv)
         "1: every other escape replan pulls aside to a refuge beside the car's way, 0: never (default: the loop's)")(
         "escape-contact-gain", po::value(&escapeContactGain),
         "an escape's first predicted contact with a track's body must come this much later, s, or about as late "
-        "with a larger clearance (default: the loop's, inf: by clearance alone)")(
+        "with a larger clearance, whether or not the car may reverse (default: the loop's, inf: by clearance "
+        "alone)")(
         "pedestrian-passing-speed", po::value(&pedestrianPassingSpeed),
         "the car drives at most this fast, m/s, where it passes a pedestrian track closely (default: the loop's, "
         "inf: no limit)")("run-folders", po::bool_switch(&runFolders),
@@ -243,7 +244,7 @@ int main(int argc, char **argv)
         if (vm.count("escape-refuges"))
             set.config.escapeRefuges = escapeRefuges;
         if (vm.count("escape-contact-gain"))
-            set.config.escapeContactGain = escapeContactGain;
+            set.config.escapeContactGain = set.config.reversingEscapeContactGain = escapeContactGain;
         if (vm.count("pedestrian-passing-speed"))
             set.config.pedestrianPassingSpeed = pedestrianPassingSpeed;
         if (const std::string why = set.config.validate(); !why.empty())

@@ -89,8 +89,8 @@ namespace lastmile::replanning
             return "standingUrgentTime, standingGrace and standingReleaseDistance must be >= 0";
         if (standingUrgentReplans < 0)
             return "standingUrgentReplans must be >= 0";
-        if (!nonNegative(escapeGain) || !(escapeContactGain >= 0.0))
-            return "escapeGain and escapeContactGain must be >= 0";
+        if (!nonNegative(escapeGain) || !(escapeContactGain >= 0.0) || !(reversingEscapeContactGain >= 0.0))
+            return "escapeGain, escapeContactGain and reversingEscapeContactGain must be >= 0";
         if (!(pedestrianPassingSpeed > 0.0) || !nonNegative(pedestrianPassingDistance))
             return "pedestrianPassingSpeed must be positive (infinite: off), pedestrianPassingDistance >= 0";
         if (!(improvementShare >= 0.0 && improvementShare < 1.0))

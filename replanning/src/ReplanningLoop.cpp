@@ -403,9 +403,10 @@ namespace lastmile::replanning
 
     bool ReplanningLoop::clearerBy(const PredictedContact &a, const PredictedContact &b, double clearanceGain) const
     {
-        if (a.time > b.time + config_.escapeContactGain)
+        const double gain = contactGain();
+        if (a.time > b.time + gain)
             return true;
-        if (a.time < b.time - config_.escapeContactGain)
+        if (a.time < b.time - gain)
             return false;
         return a.clearance > b.clearance + clearanceGain;
     }
@@ -419,7 +420,7 @@ namespace lastmile::replanning
         const double margin = vmax * CLEARANCE_STEP / 2.0;
         const double end = from.t + config_.timingHorizon;
         PredictedContact best = baseline;
-        const bool byContact = std::isfinite(config_.escapeContactGain);
+        const bool byContact = std::isfinite(contactGain());
         std::optional<Pose2> refuge;
         for (const double ahead : REFUGE_AHEAD)
             for (const double side : REFUGE_SIDE)

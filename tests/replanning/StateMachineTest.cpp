@@ -868,16 +868,19 @@ TEST(ReplanningStates, AnEscapeThatPutsOffTheContactIsTakenThoughTheHorizonEndsD
     // deeper than the line disk's. By least clearance over the horizon alone (the default, the
     // control here) only a stop partway aside, still in the line disk's predicted sweep, beats braking,
     // and the disk runs into the car. With escapeContactGain 0.5 s a step aside that puts the first
-    // contact off is taken, and the disk on the line passes. Judged on the exact motion: the car's covering
-    // circles against both disks' true positions every 0.05 s over 25 s.
-    for (const double gain : {0.5, HUGE_VAL})
+    // contact off is taken, and the disk on the line passes. A car that may reverse compares by first
+    // contact by default (reversingEscapeContactGain 0.5 s). Judged on the exact motion: the car's
+    // covering circles against both disks' true positions every 0.05 s over 25 s.
+    for (const auto &[gain, reverseSpeed] : {std::pair{0.5, 0.0}, {HUGE_VAL, 0.0}, {HUGE_VAL, 1.5}})
     {
         ReplanningConfig config = exactSensorConfig();
         config.escapeContactGain = gain;
         config.keepHorizon = 10.0; // an escape is judged to its stop in the side lane, not braked halfway
-        ReplanningLoop loop(twoLaneRoad(), config, 1, sideLanePlanner());
+        Scenario map = twoLaneRoad();
+        map.vehicle.maxReverseSpeed = reverseSpeed;
+        ReplanningLoop loop(map, config, 1, sideLanePlanner());
         ASSERT_TRUE(loop.initialize());
-        const CircleFootprint footprint(twoLaneRoad().vehicle.length, twoLaneRoad().vehicle.width);
+        const CircleFootprint footprint(map.vehicle.length, map.vehicle.width);
         double line = HUGE_VAL, side = HUGE_VAL;
         bool escaped = false;
         for (int k = 0; k <= 500; ++k)
@@ -892,11 +895,12 @@ TEST(ReplanningStates, AnEscapeThatPutsOffTheContactIsTakenThoughTheHorizonEndsD
             if (k % 2 == 0)
                 escaped = loop.cycle({t, at.pose, at.kappa, at.v, at.a}, sideLaneTraffic(t)).escape || escaped;
         }
-        EXPECT_GT(side, 0.0) << "gain " << gain;
-        if (gain < HUGE_VAL)
+        EXPECT_GT(side, 0.0) << "gain " << gain << ", reverse speed " << reverseSpeed;
+        if (gain < HUGE_VAL || reverseSpeed > 0.0)
         {
-            EXPECT_TRUE(escaped);
-            EXPECT_GT(line, 0.0) << "the disk on the line passes the car stepped aside";
+            EXPECT_TRUE(escaped) << reverseSpeed;
+            EXPECT_GT(line, 0.0) << "the disk on the line passes the car stepped aside (reverse speed " << reverseSpeed
+                                 << ")";
         }
         else
         {

@@ -111,6 +111,9 @@ namespace lastmile::replanning
             moving, but in Bypass (seed 3) the car then stands in the oncoming car's way where a creep
             aside that meets its body sooner, more shallowly, is the way out (docs/closed-loop.md). */
         double escapeContactGain{HUGE_VAL};
+        /** escapeContactGain for a vehicle that may reverse (max_reverse_speed > 0), s. On by default:
+            a car that may back away is not stuck where a later contact left it (docs/closed-loop.md). */
+        double reversingEscapeContactGain{0.5};
         /** Opt-in (finite values): where the car's body comes within pedestrianPassingDistance of a
             pedestrian track (a disk) on its way, it drives at most this fast, m/s (or as slow as braking
             at 0.9 of the acceleration limit allows, where it is already closer). A pedestrian who stands

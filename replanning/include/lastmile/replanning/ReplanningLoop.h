@@ -282,10 +282,15 @@ namespace lastmile::replanning
         PredictedContact predictedContact(const PlannedMotion &motion, double t, const timing::ObstacleList &threats,
                                           double followUntil = -HUGE_VAL) const
         {
-            return scanFallback(motion, t, threats, -HUGE_VAL, followUntil, HUGE_VAL,
-                                std::isfinite(config_.escapeContactGain));
+            return scanFallback(motion, t, threats, -HUGE_VAL, followUntil, HUGE_VAL, std::isfinite(contactGain()));
         }
-        /** \e a is clearer than \e b: its first contact comes escapeContactGain later, or about as late and
+        /** The escapes' contact gain for this vehicle: reversingEscapeContactGain when it may reverse,
+            else escapeContactGain. */
+        double contactGain() const
+        {
+            return map_.vehicle.maxReverseSpeed > 0.0 ? config_.reversingEscapeContactGain : config_.escapeContactGain;
+        }
+        /** \e a is clearer than \e b: its first contact comes contactGain() later, or about as late and
             its least clearance is \e clearanceGain larger. */
         bool clearerBy(const PredictedContact &a, const PredictedContact &b, double clearanceGain) const;
         /** clearerBy() escapeGain: an escape that is clearer than standing. */
