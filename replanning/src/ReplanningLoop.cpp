@@ -64,25 +64,35 @@ namespace lastmile::replanning
         /** Predicted clearances are sampled this far apart in time, s. */
         constexpr double CLEARANCE_STEP = 0.1;
 
-        /** The least distance at time \e tau between \e circles (the car's) and \e obstacles' covering circles,
-            those grown by their prediction's uncertainty (unless \e uncertainty is false: the bodies on
-            their predicted lines) and \e margin. */
-        double circlesClearance(const std::vector<Circle> &circles, double tau, const timing::ObstacleList &obstacles,
-                                double margin, bool uncertainty = true)
+        /** The least distances at time \e tau between \e circles (the car's) and \e obstacles' covering
+            circles grown by \e margin: those also grown by their prediction's uncertainty, and (with
+            \e bodies, else HUGE_VAL) the bodies on their predicted lines. One pass over the obstacles. */
+        struct CirclesClearance
+        {
+            double grown{HUGE_VAL};
+            double bodies{HUGE_VAL};
+        };
+        CirclesClearance circlesClearance(const std::vector<Circle> &circles, double tau,
+                                          const timing::ObstacleList &obstacles, double margin, bool bodies)
         {
             std::vector<double> offsets;
             double r = 0.0;
-            double least = HUGE_VAL;
+            CirclesClearance least;
             for (const auto &p : obstacles)
             {
                 p->coveringCircles(offsets, r);
                 const Pose2 o = p->poseAt(tau);
-                const double reach = r + (uncertainty ? p->uncertaintyRadius(tau) : 0.0) + margin;
+                const double bodyReach = r + margin, reach = r + p->uncertaintyRadius(tau) + margin;
                 for (double d : offsets)
                 {
                     const Eigen::Vector2d c(o.x + d * std::cos(o.theta), o.y + d * std::sin(o.theta));
                     for (const Circle &k : circles)
-                        least = std::min(least, (k.centre - c).norm() - k.radius - reach);
+                    {
+                        const double gap = (k.centre - c).norm() - k.radius;
+                        least.grown = std::min(least.grown, gap - reach);
+                        if (bodies)
+                            least.bodies = std::min(least.bodies, gap - bodyReach);
+                    }
                 }
             }
             return least;
@@ -393,8 +403,8 @@ namespace lastmile::replanning
         {
             const CarState s = tau <= keepUntil ? motion.stateAt(tau) : stop.stateAt(tau);
             const std::vector<Circle> circles = car.circlesAt(s.pose);
-            out.add(tau, circlesClearance(circles, tau, obstacles, margin),
-                    findContact ? circlesClearance(circles, tau, obstacles, margin, false) : HUGE_VAL);
+            const CirclesClearance c = circlesClearance(circles, tau, obstacles, margin, findContact);
+            out.add(tau, c.grown, c.bodies);
             if (out.clearance <= stopBelow)
                 break;
         }
@@ -436,8 +446,10 @@ namespace lastmile::replanning
                 const std::vector<Circle> circles = car.circlesAt(pose);
                 PredictedContact standing;
                 for (double tau = from.t + ahead / vmax; tau <= end + 1e-9; tau += CLEARANCE_STEP)
-                    standing.add(tau, circlesClearance(circles, tau, threats, margin),
-                                 byContact ? circlesClearance(circles, tau, threats, margin, false) : HUGE_VAL);
+                {
+                    const CirclesClearance c = circlesClearance(circles, tau, threats, margin, byContact);
+                    standing.add(tau, c.grown, c.bodies);
+                }
                 // The first must be clearer than standing here, a later one than the best so far.
                 if (refuge ? clearerBy(standing, best, 0.0) : clearer(standing, best))
                 {

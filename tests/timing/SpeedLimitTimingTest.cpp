@@ -89,9 +89,7 @@ TEST(SpeedLimitedStretch, ALimitAtOrAboveTheVehiclesChangesNothing)
         limitStretch(limited, 0, limited.size() - 1, seed % 2 ? car.maxSpeed : 10.0);
         const TimingResult a = planner.plan(path, {}, obstacles), b = planner.plan(limited, {}, obstacles);
         ASSERT_EQ(a.status, b.status) << seed;
-        ASSERT_EQ(a.timestamps.size(), b.timestamps.size()) << seed;
-        for (std::size_t i = 0; i < a.timestamps.size(); ++i)
-            EXPECT_EQ(a.timestamps[i], b.timestamps[i]) << seed << " node " << i;
+        EXPECT_EQ(a.timestamps, b.timestamps) << seed;
     }
 }
 

@@ -259,9 +259,7 @@ TEST(TimingPlanner, FarObstacleChangesNothing)
             makeObstacle(ObstacleShape::disk(1.0), {{0.0, {200.0, 200.0, 0.0}}, {20.0, {180.0, 220.0, 0.0}}})));
         const TimingResult b = planner.plan(path, {}, withFar);
         ASSERT_EQ(a.status, b.status);
-        ASSERT_EQ(a.timestamps.size(), b.timestamps.size());
-        for (std::size_t i = 0; i < a.timestamps.size(); ++i)
-            EXPECT_EQ(a.timestamps[i], b.timestamps[i]);
+        EXPECT_EQ(a.timestamps, b.timestamps) << seed;
     }
 }
 

@@ -277,7 +277,7 @@ namespace lastmile::replanning
         PredictedContact scanFallback(const PlannedMotion &motion, double t, const timing::ObstacleList &obstacles,
                                       double stopBelow, double followUntil, double scanUntil, bool findContact) const;
         /** What escapes are compared by: \e motion's first contact with \e threats' bodies (when
-            escapeContactGain is finite: else none) and its least predicted clearance from them (followed to
+            contactGain() is finite: else none) and its least predicted clearance from them (followed to
             \e followUntil) over the timing horizon. */
         PredictedContact predictedContact(const PlannedMotion &motion, double t, const timing::ObstacleList &threats,
                                           double followUntil = -HUGE_VAL) const
