@@ -63,6 +63,10 @@ namespace lastmile::replanning
         constexpr double REFUGE_HEADING_TOLERANCE = 0.3;
         /** Predicted clearances are sampled this far apart in time, s. */
         constexpr double CLEARANCE_STEP = 0.1;
+        /** A standing track's held reach stops this far short of the car's circles, m: more than the
+            timing's sweep covers of a stretch reach beyond the car's circles at its start (twice
+            SafeIntervalOptions::sweepInflation, 0.1 m), and the estimate's jitter. */
+        constexpr double STANDING_REACH_GAP = 0.25;
 
         /** The least distances at time \e tau between \e circles (the car's) and \e obstacles' covering
             circles grown by \e margin: those also grown by their prediction's uncertainty, and (with
@@ -266,14 +270,47 @@ namespace lastmile::replanning
     {
         const double t = tracker_.lastScanTime();
         const double capTime = track.standing ? config_.standingUncertaintyCapTime : config_.uncertaintyCapTime;
+        const auto held = standingReach_.find(track.id);
         auto capped = std::make_shared<CappedPrediction>(
             std::make_shared<timing::ConstantVelocityPrediction>(tracker_.prediction(track)), t + capTime,
-            config_.uncertaintyInflation);
+            config_.uncertaintyInflation, track.standing && held != standingReach_.end() ? held->second : HUGE_VAL);
         const timing::ManeuverLimits &limits =
             track.shape.type == ObstacleShape::Type::Disk ? config_.pedestrianManeuvers : config_.carManeuvers;
         if (track.standing || !limits.active())
             return capped;
         return std::make_shared<timing::ManeuverEnvelopePrediction>(std::move(capped), t, limits);
+    }
+
+    void ReplanningLoop::holdStandingReaches(const CarState &car)
+    {
+        // Every timing would start inside such a radius, and the car could never leave. The held reach
+        // stops STANDING_REACH_GAP short of where the car's circles are (room for the timing's sweep
+        // covers of a first stretch away, and for the estimate's jitter); the replan's stand-in is grown
+        // to it, so a path round the track passes it no closer. Timed motions keep the car outside it;
+        // it is lowered only when braking (untimed) brought the car closer than that, and kept while
+        // the track stands.
+        const std::vector<Circle> circles =
+            CircleFootprint(map_.vehicle.length, map_.vehicle.width).circlesAt(car.pose);
+        std::map<int, double> held;
+        for (const timing::Track *track : tracker_.confirmedTracks())
+        {
+            if (!track->standing)
+                continue;
+            std::optional<double> previous;
+            if (const auto it = standingReach_.find(track->id); it != standingReach_.end())
+            {
+                previous = it->second;
+                standingReach_.erase(it); // the full radius, for the test below
+            }
+            const std::shared_ptr<const timing::ObstaclePrediction> p = trackPrediction(*track);
+            const double full = p->uncertaintyRadius(car.t + config_.timingHorizon);
+            const double gap = circlesClearance(circles, car.t, {p}, 0.0, true).bodies;
+            if (!previous && gap >= full)
+                continue;
+            const double room = std::max(0.0, gap - STANDING_REACH_GAP);
+            held[track->id] = previous && *previous <= gap ? *previous : room;
+        }
+        standingReach_ = std::move(held);
     }
 
     timing::ObstacleList ReplanningLoop::cappedPredictions() const
@@ -319,8 +356,8 @@ namespace lastmile::replanning
             if (!passes)
                 continue;
             // The car cannot be slower than braking from its speed now gets it there.
-            const double braked = i == 0 ? startSpeed
-                                         : std::sqrt(std::max(0.0, startSpeed * startSpeed - 2.0 * brake * (a - path[0].s)));
+            const double braked =
+                i == 0 ? startSpeed : std::sqrt(std::max(0.0, startSpeed * startSpeed - 2.0 * brake * (a - path[0].s)));
             path[i].speedLimit = std::max(config_.pedestrianPassingSpeed, braked);
         }
     }
@@ -698,6 +735,7 @@ namespace lastmile::replanning
     {
         for (const timing::DetectionScan &scan : c.scans)
             tracker_.processScan(scan);
+        holdStandingReaches(c.car);
         predictions_ = cappedPredictions();
         c.report.tracks = static_cast<int>(predictions_.size());
         const bool atStartBeforeWarmup =

@@ -191,6 +191,21 @@ TEST(CappedPrediction, RadiusIsNonDecreasingCappedAndInflated)
     EXPECT_TRUE(capped.hasUncertainty());
 }
 
+TEST(CappedPrediction, MaxRadiusBoundsTheRadius)
+{
+    ObstacleShape disk;
+    disk.radius = 0.4;
+    const auto base = std::make_shared<timing::ConstantVelocityPrediction>(disk, 2.0, Pose2{1.0, 2.0, 0.0},
+                                                                           Eigen::Vector2d(1.0, 0.0), 0.2, 0.4, 2.5);
+    const CappedPrediction held(base, 2.0 + 3.0, 0.3, 0.6);
+    for (double t = 2.0; t < 20.0; t += 0.05)
+        EXPECT_NEAR(held.uncertaintyRadius(t),
+                    std::min(std::min(base->uncertaintyRadius(t), base->uncertaintyRadius(5.0)) + 0.3, 0.6), 1e-12);
+    EXPECT_FALSE(CappedPrediction(base, 5.0, 0.3, 0.0).hasUncertainty());
+    EXPECT_THROW(CappedPrediction(base, 5.0, 0.3, -0.1), std::invalid_argument);
+    EXPECT_THROW(CappedPrediction(base, 5.0, 0.3, std::nan("")), std::invalid_argument);
+}
+
 TEST(ReplanningConfig, DefaultsAreValidAndBadValuesAreNamed)
 {
     EXPECT_EQ(ReplanningConfig().validate(), "");

@@ -584,19 +584,20 @@ TEST(ReplanningStates, AReplanThatStartsBackwardsIsTakenStandingButNotWhileDrivi
 
 namespace
 {
-    /** Scans of a pedestrian (disk of radius 0.35) standing at (25, -offset), with the default sensing
+    /** Scans of a pedestrian (disk of radius 0.35) standing at (x, -offset), with the default sensing
         noise from a fixed seed: the same noise whatever the offset, so the tracker's estimates differ
         by the offset alone. */
     struct StandingPedestrian
     {
         double offset;
+        double x{25.0};
         std::mt19937 rng{11};
         std::normal_distribution<double> noise{0.0, 0.1};
 
         std::vector<timing::DetectionScan> operator()(double t)
         {
             timing::Detection d;
-            d.position = Eigen::Vector2d(25.0 + noise(rng), -offset + noise(rng));
+            d.position = Eigen::Vector2d(x + noise(rng), -offset + noise(rng));
             d.shape = ObstacleShape::disk(0.35);
             timing::DetectionScan scan;
             scan.t = t;
@@ -629,6 +630,45 @@ TEST(ReplanningStates, APedestrianStandingAtTheKerbDoesNotStopTheCarBesideIt)
         else
         {
             EXPECT_LT(end.pose.x, 25.0) << "the control passed: the grown disk no longer reaches the lane";
+        }
+    }
+}
+
+TEST(ReplanningStates, ACarThatAStandingTracksGrownRadiusCoversLeavesButComesNoCloser)
+{
+    // The car stands at the start; a pedestrian (the kerb one's disk and noise) stands 0.4 m from the
+    // car's circles, within the radius its standing prediction grows to (about 0.5 m): every timing
+    // would start inside it. Beside the car's middle circle, the straight path keeps the car's
+    // circles 0.4 m off: the car drives off to the goal. Straight ahead of the front circle, the
+    // path would drive into the pedestrian: the car stays. Judged on the pedestrian's true disk.
+    const Scenario map = road();
+    const CircleFootprint footprint(map.vehicle.length, map.vehicle.width);
+    const std::vector<Circle> start = footprint.circlesAt(map.start.pose);
+    constexpr double GAP = 0.4, RADIUS = 0.35;
+    const Circle &middle = start[start.size() / 2], &front = start.back();
+    for (const bool beside : {true, false})
+    {
+        const Eigen::Vector2d at = beside ? Eigen::Vector2d(middle.centre.x(), -(middle.radius + RADIUS + GAP))
+                                          : Eigen::Vector2d(front.centre.x() + front.radius + RADIUS + GAP, 0.0);
+        ReplanningLoop loop(map, ReplanningConfig(), 1,
+                            plannerOf(std::make_shared<FakePlanner>(FakePlanner::Later::Timeout)));
+        ASSERT_TRUE(loop.initialize());
+        drive(loop, 40.0, StandingPedestrian{-at.y(), at.x()});
+        double clearance = HUGE_VAL;
+        for (double t = 0.0; t <= 40.0; t += 0.05)
+            for (const Circle &c : footprint.circlesAt(loop.trajectory().stateAt(t).pose))
+                clearance = std::min(clearance, (c.centre - at).norm() - c.radius - RADIUS);
+        const CarState end = loop.trajectory().stateAt(40.0);
+        if (beside)
+        {
+            EXPECT_NEAR(end.pose.x, GOAL_X, 1e-6) << "the car stays beside the pedestrian";
+            EXPECT_EQ(end.v, 0.0);
+            EXPECT_GT(clearance, GAP - 0.05);
+        }
+        else
+        {
+            EXPECT_LT(end.pose.x, map.start.pose.x + 0.05) << "the car drove towards the pedestrian";
+            EXPECT_GT(clearance, GAP - 0.05);
         }
     }
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <future>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -252,8 +253,13 @@ namespace lastmile::replanning
         bool planAroundCorridor(const CarState &car, std::vector<CurveSegment> &segments);
 
         /** A confirmed track's prediction as the loop uses it: constant velocity, capped and inflated
-            (CappedPrediction), grown by the manoeuvre envelope of its kind while it moves. */
+            (CappedPrediction, a standing one's radius at most its held reach), grown by the manoeuvre
+            envelope of its kind while it moves. */
         std::shared_ptr<const timing::ObstaclePrediction> trackPrediction(const timing::Track &track) const;
+        /** Holds the reach of every standing track whose grown radius has come over \e car's body (it
+            stopped beside the car, or its radius grew over it) short of the car, so that the car may leave,
+            while the track stands: timed motions, and paths round the track, come no closer. */
+        void holdStandingReaches(const CarState &car);
         timing::ObstacleList cappedPredictions() const;
         /** Speed limits past the pedestrian tracks (ReplanningConfig::pedestrianPassingSpeed) on the nodes of
             \e path, the rest of \e segments from the car on, which leaves its first node at \e startSpeed. */
@@ -390,5 +396,7 @@ namespace lastmile::replanning
         double backOutStopS_{-HUGE_VAL};
         /** With reversing: the last MAX_BACK_OUT metres driven on earlier paths, up to the current path's start. */
         std::vector<CurveSegment> trail_;
+        /** Standing tracks' held reaches (holdStandingReaches()), m, by track id. */
+        std::map<int, double> standingReach_;
     };
 } // namespace lastmile::replanning
