@@ -291,26 +291,21 @@ namespace lastmile::replanning
         // the track stands.
         const std::vector<Circle> circles =
             CircleFootprint(map_.vehicle.length, map_.vehicle.width).circlesAt(car.pose);
-        std::map<int, double> held;
+        const std::map<int, double> previous = std::move(standingReach_);
+        standingReach_.clear(); // trackPrediction() below: the full radii
         for (const timing::Track *track : tracker_.confirmedTracks())
         {
             if (!track->standing)
                 continue;
-            std::optional<double> previous;
-            if (const auto it = standingReach_.find(track->id); it != standingReach_.end())
-            {
-                previous = it->second;
-                standingReach_.erase(it); // the full radius, for the test below
-            }
             const std::shared_ptr<const timing::ObstaclePrediction> p = trackPrediction(*track);
             const double full = p->uncertaintyRadius(car.t + config_.timingHorizon);
             const double gap = circlesClearance(circles, car.t, {p}, 0.0, true).bodies;
-            if (!previous && gap >= full)
-                continue;
-            const double room = std::max(0.0, gap - STANDING_REACH_GAP);
-            held[track->id] = previous && *previous <= gap ? *previous : room;
+            const auto held = previous.find(track->id);
+            if (held != previous.end() && held->second <= gap)
+                standingReach_[track->id] = held->second;
+            else if (held != previous.end() || gap < full)
+                standingReach_[track->id] = std::max(0.0, gap - STANDING_REACH_GAP);
         }
-        standingReach_ = std::move(held);
     }
 
     timing::ObstacleList ReplanningLoop::cappedPredictions() const
