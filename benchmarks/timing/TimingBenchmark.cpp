@@ -6,6 +6,7 @@
 
 #include "TimingTestSupport.h"
 #include "lastmile/timing/LayeredIntervalSearch.h"
+#include "lastmile/timing/ManeuverEnvelopePrediction.h"
 #include "lastmile/timing/TimingOptimizer.h"
 #include "lastmile/timing/TimingPlanner.h"
 #include "lastmile/timing/TimingVerifier.h"
@@ -51,13 +52,50 @@ namespace
         return TimingPlanner(testVehicle(), o);
     }
 
-    void BM_SafeIntervals(benchmark::State &state)
+    /** Every segment's safe intervals of \e in, as buildProblem() computes them. */
+    void runSafeIntervals(benchmark::State &state, const Instance &in)
     {
-        const Instance in = makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
         const TimingPlanner planner = makePlanner();
         const SafeIntervalCalculator calc = planner.safeIntervalCalculator(0.0);
         for (auto _ : state)
             benchmark::DoNotOptimize(calc.segmentSafeIntervals(in.path, {}, in.obstacles));
+    }
+
+    void BM_SafeIntervals(benchmark::State &state)
+    {
+        runSafeIntervals(state, makeInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+    }
+
+    /**
+     * m tracked cars crossing the second half of an n-node path, as the replanning loop predicts them:
+     * constant velocity with a growing uncertainty radius, grown by a car's manoeuvre envelope. Every
+     * window of their pieces has a larger radius at its end than at its start, so safe intervals bisect.
+     */
+    Instance makeTrackedInstance(int n, int m)
+    {
+        std::mt19937 rng(static_cast<unsigned>(11 * n + m));
+        Instance in;
+        in.path = randomPath(rng, n);
+        std::uniform_int_distribution<int> node(n / 2, n - 2);
+        std::uniform_real_distribution<double> speed(1.0, 2.5);
+        const ManeuverLimits car{0.6, 1.5, 1.0};
+        for (int k = 0; k < m; ++k)
+        {
+            const Pose2 &q = in.path[static_cast<std::size_t>(node(rng))].pose;
+            const double tc = 2.0 + 3.0 * k, v = speed(rng);
+            const Eigen::Vector2d across(-std::sin(q.theta), std::cos(q.theta));
+            const Pose2 start{q.x - across.x() * v * tc, q.y - across.y() * v * tc, std::atan2(across.y(), across.x())};
+            const auto tracked = std::make_shared<ConstantVelocityPrediction>(ObstacleShape::box(4.0, 1.8), 0.0, start,
+                                                                              v * across, 0.1, 0.05, 2.0);
+            in.obstacles.push_back(std::make_shared<ManeuverEnvelopePrediction>(tracked, 0.0, car));
+        }
+        return in;
+    }
+
+    void BM_SafeIntervalsTracked(benchmark::State &state)
+    {
+        runSafeIntervals(state,
+                         makeTrackedInstance(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
     }
 
     void BM_IntervalSearch(benchmark::State &state)
@@ -344,6 +382,7 @@ namespace
 } // namespace
 
 BENCHMARK(BM_SafeIntervals)->Apply(sizes);
+BENCHMARK(BM_SafeIntervalsTracked)->Apply(sizes);
 BENCHMARK(BM_IntervalSearch)->Apply(sizes);
 BENCHMARK(BM_TimingOptimize)->Apply(sizes);
 BENCHMARK(BM_TimingOptimizeChain)->Apply(sizes);

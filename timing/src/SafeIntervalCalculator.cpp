@@ -24,6 +24,29 @@ namespace lastmile::timing
         }
 
         /**
+         * Appends \e i to \e out, or joins it to the last entry when the two overlap or touch: the union is
+         * the same (mergeIntervals() joins them all the same), and a bisection's leaves, which come in
+         * time order, take one entry instead of dozens.
+         */
+        void appendContact(IntervalList &out, const TimeInterval &i)
+        {
+            if (!out.empty() && i.begin <= out.back().end && out.back().begin <= i.end)
+                out.back() = {std::min(out.back().begin, i.begin), std::max(out.back().end, i.end)};
+            else
+                out.push_back(i);
+        }
+
+        /**
+         * How far an offset circle of unit offset leaves the chord between its end positions while the
+         * heading turns by 2 h: (1 - cos(h)) + (h - sin(h)) (radial and tangential parts bounded
+         * separately); times |d| for an offset d.
+         */
+        double windowArcBound(double h)
+        {
+            return h == 0.0 ? 0.0 : (1.0 - std::cos(h)) + (h - std::sin(h));
+        }
+
+        /**
          * Times in [wa, wb] at which the point moving linearly from c0 (at wa) to c1 (at wb) is within
          * distance D of q: the roots of a quadratic. Empty interval (end < begin) when none.
          */
@@ -63,6 +86,94 @@ namespace lastmile::timing
                 return none;
             return {wa + lo, wa + hi};
         }
+
+        /** A window [a, b] of an obstacle piece with its offset circle's centres and uncertainty radii at both ends. */
+        struct ContactWindow
+        {
+            double a, b;
+            Eigen::Vector2d ca, cb;
+            double ra, rb;
+        };
+
+        /** One covering circle of an obstacle (offset \e d along its heading) on one motion piece. */
+        class OffsetCircleMotion
+        {
+        public:
+            OffsetCircleMotion(const ObstaclePrediction &obstacle, const MotionSegment &piece, double d)
+                : obstacle_(obstacle), piece_(piece), d_(d), uncertain_(obstacle.hasUncertainty()),
+                  turn_(angleDifference(piece.pose1.theta, piece.pose0.theta)), duration_(piece.t1 - piece.t0),
+                  cos0_(std::cos(piece.pose0.theta)), sin0_(std::sin(piece.pose0.theta))
+            {
+            }
+
+            /** The circle's centre at t; on a piece that does not turn every pose has the start's heading. */
+            Eigen::Vector2d centreAt(double t) const
+            {
+                const Pose2 p = interpolatePiece(piece_, t);
+                return turn_ == 0.0 ? Eigen::Vector2d(p.x + d_ * cos0_, p.y + d_ * sin0_) : offsetCentre(p, d_);
+            }
+
+            double radiusAt(double t) const { return uncertain_ ? obstacle_.uncertaintyRadius(t) : 0.0; }
+
+            ContactWindow window(double a, double b) const
+            {
+                return {a, b, centreAt(a), centreAt(b), radiusAt(a), radiusAt(b)};
+            }
+
+            /** How far the circle may leave the chord of window [a, b]: half the turn over it. */
+            double arcAllowance(double a, double b) const
+            {
+                return std::abs(d_) *
+                       windowArcBound(duration_ > 0.0 ? 0.5 * std::abs(turn_) * (b - a) / duration_ : 0.0);
+            }
+
+        private:
+            const ObstaclePrediction &obstacle_;
+            const MotionSegment &piece_;
+            double d_;
+            bool uncertain_;
+            double turn_, duration_;
+            double cos0_, sin0_;
+        };
+
+        /**
+         * Depth-first bisection of \e whole for a probe circle at \e q of combined radius \e reach: each
+         * window is tested with its largest allowance (over-approximation) and its smallest (under);
+         * where they agree within \e tol, or the window is that short, the over-approximation is kept.
+         * A split computes centre and radius at the midpoint only; its halves take the rest from the window.
+         */
+        void bisectContact(const OffsetCircleMotion &circle, const ContactWindow &whole, const Eigen::Vector2d &q,
+                           double reach, double tol, std::vector<ContactWindow> &stack, IntervalList &out)
+        {
+            stack.assign(1, whole);
+            while (!stack.empty())
+            {
+                const ContactWindow w = stack.back();
+                stack.pop_back();
+                const double e = circle.arcAllowance(w.a, w.b);
+                const TimeInterval over = quadraticContact(q, w.ca, w.cb, w.a, w.b, reach + e + w.rb);
+                if (over.empty())
+                    continue;
+                if (e == 0.0 && w.ra == w.rb)
+                {
+                    appendContact(out, over);
+                    continue;
+                }
+                const TimeInterval under = quadraticContact(q, w.ca, w.cb, w.a, w.b, reach - e + w.ra);
+                const bool agree = !under.empty() && std::abs(over.begin - under.begin) <= tol &&
+                                   std::abs(over.end - under.end) <= tol;
+                if (agree || w.b - w.a <= tol)
+                {
+                    appendContact(out, over);
+                    continue;
+                }
+                const double mid = 0.5 * (w.a + w.b);
+                const Eigen::Vector2d cm = circle.centreAt(mid);
+                const double rm = circle.radiusAt(mid);
+                stack.push_back({mid, w.b, cm, w.cb, rm, w.rb});
+                stack.push_back({w.a, mid, w.ca, cm, w.ra, rm});
+            }
+        }
     } // namespace
 
     SafeIntervalCalculator::SafeIntervalCalculator(const CircleFootprint &car, const SafeIntervalOptions &options)
@@ -75,73 +186,25 @@ namespace lastmile::timing
                                               double radius, IntervalList &out) const
     {
         const double tol = std::max(1e-6, options_.bisectionTolerance);
-        const bool uncertain = obstacle.hasUncertainty();
-        const double totalTurn = std::abs(angleDifference(piece.pose1.theta, piece.pose0.theta));
-        const double T = piece.t1 - piece.t0;
-
-        struct Window
-        {
-            double a, b;
-        };
-        std::vector<Window> stack;
+        std::vector<ContactWindow> stack;
         for (double d : offsets)
         {
-            // Exactly the first window of the bisection below, so both paths give identical intervals.
-            const Eigen::Vector2d c0 = offsetCentre(interpolatePiece(piece, piece.t0), d),
-                                  c1 = offsetCentre(interpolatePiece(piece, piece.t1), d);
-            const double h0 = T > 0.0 ? 0.5 * totalTurn * (piece.t1 - piece.t0) / T : 0.0;
-            const double e0 = std::abs(d) * ((1.0 - std::cos(h0)) + (h0 - std::sin(h0)));
-            const double r0 = uncertain ? obstacle.uncertaintyRadius(piece.t0) : 0.0;
-            const double r1 = uncertain ? obstacle.uncertaintyRadius(piece.t1) : 0.0;
-            const bool exact = e0 == 0.0 && r0 == r1;
+            const OffsetCircleMotion circle(obstacle, piece, d);
+            const ContactWindow whole = circle.window(piece.t0, piece.t1);
+            const double e0 = circle.arcAllowance(whole.a, whole.b);
+            const bool exact = e0 == 0.0 && whole.ra == whole.rb;
             for (const Circle &q : probe)
             {
                 // The whole piece first: most probe circles never come near the obstacle, and a
                 // straight, certain piece needs nothing more.
-                const TimeInterval whole =
-                    quadraticContact(q.centre, c0, c1, piece.t0, piece.t1, q.radius + radius + e0 + r1);
-                if (whole.empty())
+                const TimeInterval contact =
+                    quadraticContact(q.centre, whole.ca, whole.cb, whole.a, whole.b, q.radius + radius + e0 + whole.rb);
+                if (contact.empty())
                     continue;
                 if (exact)
-                {
-                    out.push_back(whole);
-                    continue;
-                }
-                // Depth-first bisection over windows of the piece.
-                stack.assign(1, {piece.t0, piece.t1});
-                while (!stack.empty())
-                {
-                    const Window w = stack.back();
-                    stack.pop_back();
-                    const Pose2 pa = interpolatePiece(piece, w.a), pb = interpolatePiece(piece, w.b);
-                    const Eigen::Vector2d ca = offsetCentre(pa, d), cb = offsetCentre(pb, d);
-                    // The offset circle follows an arc while the heading turns; it stays within
-                    // |d| ((1 - cos(h)) + (h - sin(h))), h = half the turn, of the straight line between
-                    // its end positions (radial and tangential parts bounded separately).
-                    const double h = T > 0.0 ? 0.5 * totalTurn * (w.b - w.a) / T : 0.0;
-                    const double e = std::abs(d) * ((1.0 - std::cos(h)) + (h - std::sin(h)));
-                    const double rb = uncertain ? obstacle.uncertaintyRadius(w.b) : 0.0;
-                    const double ra = uncertain ? obstacle.uncertaintyRadius(w.a) : 0.0;
-                    const TimeInterval over = quadraticContact(q.centre, ca, cb, w.a, w.b, q.radius + radius + e + rb);
-                    if (over.empty())
-                        continue;
-                    if (e == 0.0 && ra == rb)
-                    {
-                        out.push_back(over);
-                        continue;
-                    }
-                    const TimeInterval under = quadraticContact(q.centre, ca, cb, w.a, w.b, q.radius + radius - e + ra);
-                    const bool agree = !under.empty() && std::abs(over.begin - under.begin) <= tol &&
-                                       std::abs(over.end - under.end) <= tol;
-                    if (agree || w.b - w.a <= tol)
-                    {
-                        out.push_back(over);
-                        continue;
-                    }
-                    const double mid = 0.5 * (w.a + w.b);
-                    stack.push_back({mid, w.b});
-                    stack.push_back({w.a, mid});
-                }
+                    appendContact(out, contact);
+                else
+                    bisectContact(circle, whole, q.centre, q.radius + radius, tol, stack, out);
             }
         }
     }
