@@ -7,6 +7,7 @@ target_sources(lastmile_ompl_ext PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRTSampler.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveEntrySelector.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/TreeConnector.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/CurveRoutePath.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurveBiRRT.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathValidation.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/CurvePathShortcutter.cpp

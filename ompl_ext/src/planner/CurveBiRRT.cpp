@@ -16,6 +16,7 @@
 #include "PlanarNorm.h"
 #include "lastmile/ompl_ext/planner/BestByScore.h"
 #include "lastmile/ompl_ext/planner/CurveLibraryCache.h"
+#include "lastmile/ompl_ext/planner/CurveRoutePath.h"
 #include "lastmile/ompl_ext/planner/PoseGoalRegion.h"
 #include "lastmile/ompl_ext/planner/TreeConnector.h"
 #include "lastmile/ompl_ext/spaces/CurvatureStateSpace.h"
@@ -806,9 +807,10 @@ namespace lastmile
         for (std::size_t i = startCount; i + 1 < chain.size(); ++i)
             push(chain[i]->node, chain[i]->curve, chain[i]->reverse);
 
-        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        std::vector<const ob::State *> states;
         for (const Motion *m : chain)
-            path->append(m->state);
+            states.push_back(m->state);
+        const auto path = std::make_shared<CurveRoutePath>(si_, states, totalLength(segments));
         links_.emplace_back(startSide, goalSide);
         ++routes_;
         const ob::Cost cost = routeCost(segments, *path);

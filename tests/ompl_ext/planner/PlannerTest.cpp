@@ -229,6 +229,28 @@ TEST(CurveBiRRT, OmplPathCheckLengthInterpolate)
     EXPECT_TRUE(path.check());
 }
 
+// The solution the planner reports through the ProblemDefinition tells its length without solving
+// every edge again, and the same length: the oracle is PathGeometric's own sum of distance() over a
+// sliced copy. Once a state is changed in place, it is that sum again, not the route's.
+TEST(CurveBiRRT, ReportedPathLengthIsTheRoutesUntilItsStatesChange)
+{
+    const Scenario sc = makeDiskWorld(3);
+    PlanRun r = plan(sc, 1);
+    ASSERT_TRUE(r.status == ob::PlannerStatus::EXACT_SOLUTION);
+    const ob::PathPtr reported = r.ss->getProblemDefinition()->getSolutionPath();
+    auto &geometric = *reported->as<ompl::geometric::PathGeometric>();
+    ASSERT_GE(geometric.getStateCount(), 3u);
+    const double arc = totalLength(r.planner->solutionSegments());
+    EXPECT_DOUBLE_EQ(reported->length(), arc);
+    EXPECT_NEAR(ompl::geometric::PathGeometric(geometric).length(), arc, 1e-6 * arc);
+
+    auto *moved = geometric.getState(1)->as<CurvatureStateSpace::StateType>();
+    moved->setX(moved->getX() + 0.5);
+    const double changed = ompl::geometric::PathGeometric(geometric).length();
+    EXPECT_GT(std::abs(changed - arc), 1e-3);
+    EXPECT_DOUBLE_EQ(reported->length(), changed);
+}
+
 namespace
 {
     /** A rule of the user's that the obstacle world does not know: no car centre in 7 < x < 9, y < 6. */
